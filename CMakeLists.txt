@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(navtune VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NAVTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(NAVTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# Bit-identical results are a requirement: keep the compiler from contracting a*b+c into FMAs
+# differently in different translation units or builds.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+# One library, one folder per module (see README "Architecture"). Sources are globbed per module
+# so that the module folders are the single source of truth.
+set(NAVTUNE_MODULES core sim log config filter)
+set(NAVTUNE_LIB_SOURCES)
+foreach(module IN LISTS NAVTUNE_MODULES)
+  file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+  list(APPEND NAVTUNE_LIB_SOURCES ${module_sources})
+endforeach()
+
+configure_file(${PROJECT_SOURCE_DIR}/include/navtune/core/version.hpp.in
+               ${PROJECT_BINARY_DIR}/generated/navtune/core/version.hpp @ONLY)
+
+add_library(navtune_lib STATIC ${NAVTUNE_LIB_SOURCES})
+target_include_directories(navtune_lib PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                              ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(navtune_lib PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
+
+file(GLOB NAVTUNE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(navtune ${NAVTUNE_CLI_SOURCES})
+target_link_libraries(navtune PRIVATE navtune_lib CLI11::CLI11)
+
+if(NAVTUNE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NAVTUNE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src IN LISTS bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE navtune_lib benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE NAVTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

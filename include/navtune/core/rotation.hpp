@@ -1,0 +1,29 @@
+#pragma once
+// Rotations in robot_localization's convention (tf2 setRPY): R = Rz(yaw) * Ry(pitch) * Rx(roll)
+// maps body vectors to world vectors.
+#include "navtune/core/state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace navtune {
+
+/// Wraps an angle to (-pi, pi], as angles::normalize_angle does.
+inline double wrap_angle(double a) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  double r = std::fmod(a + std::numbers::pi, two_pi);
+  if (r <= 0.0) r += two_pi;
+  return r - std::numbers::pi;
+}
+
+Mat3 rotation_from_rpy(double roll, double pitch, double yaw);
+inline Mat3 rotation_from_rpy(const Vec3& rpy) { return rotation_from_rpy(rpy[0], rpy[1], rpy[2]); }
+
+/// Inverse of rotation_from_rpy with pitch in [-pi/2, pi/2], roll and yaw in (-pi, pi].
+Vec3 rpy_from_rotation(const Mat3& r);
+
+/// Rotation by a rotation vector (axis * angle), Rodrigues' formula.
+Mat3 rotation_from_vector(const Vec3& v);
+
+}  // namespace navtune

@@ -1,0 +1,112 @@
+#pragma once
+// The measurement-log directory: the one format for simulated and real recorded data.
+//
+//   <dir>/manifest.yaml     format, scenario, seed, navtune version, one entry per sensor
+//   <dir>/truth.csv         t + the 15 states (simulation only; optional for real data)
+//   <dir>/truth_events.csv  faults and surfacings known only to the simulator (optional)
+//   <dir>/<sensor>.csv      t + the columns of its kind (see columns_for())
+//
+// Nothing in a sensor file tells a filter about faults: those go to truth_events.csv only.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace navtune::log {
+
+enum class SensorKind { Imu, Dvl, Depth, Usbl, SurfaceFix };
+
+std::string_view to_string(SensorKind kind);
+/// Parses "imu", "dvl", "depth", "usbl", "surface_fix"; returns nullopt otherwise.
+std::optional<SensorKind> sensor_kind_from_string(std::string_view text);
+
+/// The data columns (after "t") of a sensor file of this kind, in file order:
+///   imu: roll pitch yaw wx wy wz ax ay az  (orientation world ENU; body rates; specific force
+///        including gravity, m/s^2)
+///   dvl: vx vy vz (body frame, m/s)      depth: z (m, world up)
+///   usbl: x y z (world ENU, m)           surface_fix: x y (world ENU, m)
+const std::vector<std::string>& columns_for(SensorKind kind);
+
+/// A time series with named columns: row i is t[i] followed by data[i*cols() .. (i+1)*cols()).
+struct Table {
+  std::vector<std::string> columns;  // data columns, without "t"
+  std::vector<double> t;
+  std::vector<double> data;          // row-major
+
+  std::size_t rows() const { return t.size(); }
+  std::size_t cols() const { return columns.size(); }
+  double at(std::size_t row, std::size_t col) const { return data[row * cols() + col]; }
+  const double* row(std::size_t r) const { return data.data() + r * cols(); }
+  void append(double time, const double* values) {
+    t.push_back(time);
+    data.insert(data.end(), values, values + cols());
+  }
+  void reserve(std::size_t n) {
+    t.reserve(n);
+    data.reserve(n * cols());
+  }
+};
+
+/// What a sensor declares about itself; read by filters to build R.
+struct SensorInfo {
+  std::string name;           // unique in the log; the file is "<name>.csv" unless given
+  SensorKind kind = SensorKind::Imu;
+  std::string file;           // relative to the log directory
+  double rate_hz = 0.0;       // nominal rate
+  std::string frame;          // "base_link" for body-frame data, "world" (ENU) for positions
+  // Per data column, the standard deviation of the white noise each sample carries, as the
+  // simulator actually applied it (amplitude included). Real data: the datasheet figure.
+  std::vector<double> noise_std;
+  // Per data column, the standard deviation the device (or uuv_simulator's message) reports,
+  // which may differ from the noise actually applied (uuv's noise_amplitude semantics).
+  std::vector<double> reported_std;
+  // Every model parameter, for the record (bias random walk, correlation times, ...).
+  std::map<std::string, double> parameters;
+};
+
+/// A fault or manoeuvre interval known to the simulator only.
+struct TruthEvent {
+  std::string kind;    // usbl_stuck, usbl_outlier, usbl_dropout, dvl_lock_lost, surfacing, ...
+  std::string sensor;  // sensor name, or "vehicle"
+  double t_start = 0.0;
+  double t_end = 0.0;
+};
+
+struct Manifest {
+  std::string format = "navtune-log/1";
+  std::string scenario;           // scenario name (free text for real data)
+  std::optional<std::uint64_t> seed;
+  std::string navtune_version;
+  double duration = 0.0;          // s
+  std::map<std::string, std::string> mission;  // summary facts (overhead, surfacings, ...)
+  std::vector<SensorInfo> sensors;
+};
+
+struct SensorSeries {
+  SensorInfo info;
+  Table table;
+};
+
+struct MeasurementLog {
+  Manifest manifest;
+  std::vector<SensorSeries> sensors;
+  std::optional<Table> truth;       // columns: the 15 state names
+  std::vector<TruthEvent> events;
+
+  const SensorSeries* find(std::string_view name) const;
+};
+
+/// Writes the directory atomically: everything goes to a sibling temporary directory that is
+/// renamed to `dir` at the end, so an interrupted or failed write leaves no `dir` behind.
+/// `dir` must not exist (or be an empty directory) unless `overwrite` is set. Throws IoError.
+void write_log(const MeasurementLog& log, const std::filesystem::path& dir, bool overwrite = false);
+
+/// Reads and validates a log directory written by navtune or by hand from real data.
+/// Throws DataError naming the file and line on: a missing or malformed manifest, missing or
+/// extra columns, a field that is empty, non-numeric, NaN or infinite, time going backwards.
+MeasurementLog read_log(const std::filesystem::path& dir);
+
+}  // namespace navtune::log

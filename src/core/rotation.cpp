@@ -1,0 +1,38 @@
+#include "navtune/core/rotation.hpp"
+
+namespace navtune {
+
+Mat3 rotation_from_rpy(double roll, double pitch, double yaw) {
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  const double cp = std::cos(pitch), sp = std::sin(pitch);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  Mat3 r;
+  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+       -sp,     cp * sr,                cp * cr;
+  return r;
+}
+
+Vec3 rpy_from_rotation(const Mat3& r) {
+  // Clamp against rounding just outside [-1, 1] so asin never returns NaN.
+  const double s = std::clamp(-r(2, 0), -1.0, 1.0);
+  const double pitch = std::asin(s);
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  return {wrap_angle(roll), pitch, wrap_angle(yaw)};
+}
+
+Mat3 rotation_from_vector(const Vec3& v) {
+  const double angle = v.norm();
+  if (angle < 1e-12) {
+    Mat3 k;
+    k << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return Mat3::Identity() + k;
+  }
+  const Vec3 axis = v / angle;
+  Mat3 k;
+  k << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+  return Mat3::Identity() + std::sin(angle) * k + (1.0 - std::cos(angle)) * k * k;
+}
+
+}  // namespace navtune

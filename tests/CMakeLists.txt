@@ -1,0 +1,22 @@
+find_package(GTest 1.12 REQUIRED CONFIG)
+include(GoogleTest)
+
+# One test executable per module folder, so a module's tests build and run on their own.
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS test_dirs)
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(module ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      add_executable(test_${module} ${sources})
+      target_link_libraries(test_${module} PRIVATE navtune_lib GTest::gtest_main)
+      target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_compile_definitions(test_${module} PRIVATE
+        NAVTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        NAVTUNE_CLI_PATH="$<TARGET_FILE:navtune>")
+      add_dependencies(test_${module} navtune)
+      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60
+                           PROPERTIES LABELS ${module})
+    endif()
+  endif()
+endforeach()

@@ -10,7 +10,7 @@ foreach(dir IN LISTS test_dirs)
     if(sources)
       add_executable(test_${module} ${sources})
       target_link_libraries(test_${module} PRIVATE navtune_lib GTest::gtest_main)
-      target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
       target_compile_definitions(test_${module} PRIVATE
         NAVTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         NAVTUNE_CLI_PATH="$<TARGET_FILE:navtune>")

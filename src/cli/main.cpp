@@ -1,2 +1,23 @@
-// Temporary entry point; replaced by the CLI11 front end.
-int main() { return 0; }
+// The navtune command-line front end. Only this layer prints and chooses exit codes:
+//   0 success, 1 a run-time failure (I/O), 2 bad input (usage, configuration, data).
+#include "commands.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/core/version.hpp"
+
+#include <CLI/CLI.hpp>
+
+
+int main(int argc, char** argv) {
+  CLI::App app{"navtune: simulate, filter, tune and choose the navigation of an underwater vehicle"};
+  app.set_version_flag("--version", std::string(navtune::kVersion));
+  app.require_subcommand(1);
+  navtune::cli::register_simulate(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : navtune::cli::kExitBadInput;
+  }
+  return navtune::cli::run_selected(app);
+}

@@ -5,11 +5,18 @@ namespace {
 
 std::string config_message(const std::string& file, int line, int column, const std::string& key,
                            const std::string& problem) {
-  std::string where = file;
-  if (line > 0) where += ":" + std::to_string(line) + ":" + std::to_string(column);
-  std::string msg = where + ": ";
-  if (!key.empty()) msg += "'" + key + "': ";
-  return msg + problem;
+  // Built with append() only: GCC 12 issues a false -Wrestrict on chained operator+ here.
+  std::string msg = file;
+  if (line > 0) msg.append(":").append(std::to_string(line)).append(":").append(std::to_string(column));
+  msg.append(": ");
+  if (!key.empty()) msg.append("'").append(key).append("': ");
+  return msg.append(problem);
+}
+
+std::string data_message(const std::string& file, int line, const std::string& problem) {
+  std::string msg = file;
+  if (line > 0) msg.append(":").append(std::to_string(line));
+  return msg.append(": ").append(problem);
 }
 
 }  // namespace
@@ -23,7 +30,7 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       key_(std::move(key)) {}
 
 DataError::DataError(std::string file, int line, std::string problem)
-    : Error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + problem),
+    : Error(data_message(file, line, problem)),
       file_(std::move(file)),
       line_(line) {}
 

@@ -17,6 +17,13 @@
 
 namespace navtune::log {
 
+/// The value of `format:` in every manifest this reader accepts.
+inline constexpr std::string_view kLogFormat = "navtune-log/1";
+/// Fixed file names inside a log directory (truth and events may be renamed in the manifest).
+inline constexpr std::string_view kManifestFile = "manifest.yaml";
+inline constexpr std::string_view kTruthFile = "truth.csv";
+inline constexpr std::string_view kEventsFile = "truth_events.csv";
+
 enum class SensorKind { Imu, Dvl, Depth, Usbl, SurfaceFix };
 
 std::string_view to_string(SensorKind kind);
@@ -102,6 +109,11 @@ struct MeasurementLog {
 /// Writes the directory atomically: everything goes to a sibling temporary directory that is
 /// renamed to `dir` at the end, so an interrupted or failed write leaves no `dir` behind.
 /// `dir` must not exist (or be an empty directory) unless `overwrite` is set. Throws IoError.
+/// Also throws InvalidArgument, before touching the disk, for a log that read_log() would reject
+/// (non-finite values, time going backwards, table columns that do not match the kind, noise_std
+/// of the wrong length, duplicate sensor names or files, unsafe file names). An empty
+/// navtune_version is written as navtune::kVersion. A non-empty `dir` is only replaced if it
+/// holds a manifest.yaml, so `overwrite` on a wrong path cannot wipe an unrelated directory.
 void write_log(const MeasurementLog& log, const std::filesystem::path& dir, bool overwrite = false);
 
 /// Reads and validates a log directory written by navtune or by hand from real data.

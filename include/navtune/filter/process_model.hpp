@@ -1,0 +1,52 @@
+#pragma once
+// robot_localization's kinematic process model over a step dt, and its Jacobian.
+//
+//   p+ = p + R(e) d,            d = v dt + a dt^2 / 2     (p world, v and a body frame)
+//   e+ = wrap(e + T(roll, pitch) w dt)                    (e = roll, pitch, yaw; w body rates)
+//   v+ = v + a dt,   w+ = w,   a+ = a
+//
+// with R = Rz(yaw) Ry(pitch) Rx(roll) (body to world) and T the body-rate to Euler-rate map
+//   T = [1  sin(r) tan(p)   cos(r) tan(p) ]
+//       [0  cos(r)          -sin(r)       ]
+//       [0  sin(r)/cos(p)   cos(r)/cos(p) ].
+// There is no w x v coupling and no gravity; the model is singular at pitch = +-90 deg.
+//
+// The Jacobian J = df/dx (angle wrapping ignored) is the identity plus a few 3x3 blocks, which
+// ProcessJacobianBlocks stores so that J P J^T costs O(n^2) instead of two dense 15^3 products.
+#include "navtune/core/state.hpp"
+
+namespace navtune::filter {
+
+/// The entries of J = df/dx that differ from the identity.
+struct ProcessJacobianBlocks {
+  Mat3 position_angles = Mat3::Zero();    ///< dp/d(roll, pitch, yaw) = [dR/dr d, dR/dp d, dR/dy d]
+  Mat3 position_velocity = Mat3::Zero();  ///< dp/dv = R dt
+  Mat3 position_accel = Mat3::Zero();     ///< dp/da = R dt^2 / 2
+  Mat3 angles_angles = Mat3::Zero();      ///< de/de - I (the yaw column is zero)
+  Mat3 angles_rates = Mat3::Zero();       ///< de/dw = T dt
+  double velocity_accel = 0.0;            ///< dv/da = I dt
+};
+
+/// One step of the model: the predicted state and the Jacobian at the pre-step state.
+struct ProcessStep {
+  StateVector next_state = StateVector::Zero();
+  ProcessJacobianBlocks jacobian;
+};
+
+/// f(x, dt) and J(x, dt), sharing the trigonometry.
+ProcessStep process_step(const StateVector& x, double dt);
+
+/// f(x, dt), angles wrapped to (-pi, pi].
+StateVector process_model(const StateVector& x, double dt);
+
+/// J(x, dt) as a dense 15x15 matrix (for tests and callers that need it explicitly).
+StateMatrix process_jacobian(const StateVector& x, double dt);
+StateMatrix to_dense(const ProcessJacobianBlocks& jacobian);
+
+/// m <- J m, in place, touching only the rows J changes.
+void multiply_by_jacobian(const ProcessJacobianBlocks& jacobian, StateMatrix& m);
+
+/// p <- J p J^T, in place, in O(n^2) using the block structure of J.
+void propagate_covariance(const ProcessJacobianBlocks& jacobian, StateMatrix& p);
+
+}  // namespace navtune::filter

@@ -1,0 +1,23 @@
+#pragma once
+// Sub-commands of the navtune executable. CLI11 stays inside src/cli.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace navtune::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// Each register_* adds a sub-command whose callback is stored and run by run_selected().
+void register_simulate(CLI::App& app);
+
+/// Runs the callback of the sub-command that was parsed, translating navtune's typed errors
+/// into messages on stderr and exit codes.
+int run_selected(CLI::App& app);
+
+/// Registry used by register_* to attach the action of a sub-command.
+void set_action(CLI::App* sub, std::function<int()> action);
+
+}  // namespace navtune::cli

@@ -1,0 +1,145 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace navtune::config {
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string node_type(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "an undefined value";
+  }
+}
+
+}  // namespace
+
+std::string Range::describe() const {
+  const bool lo = std::isfinite(min), hi = std::isfinite(max);
+  if (lo && hi) return std::string("a number in ") + (min_exclusive ? "(" : "[") + number(min) + ", " + number(max) + (max_exclusive ? ")" : "]");
+  if (lo) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + number(min);
+  if (hi) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + number(max);
+  return "a number";
+}
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (min_exclusive ? !(v > min) : !(v >= min)) return false;
+  if (max_exclusive ? !(v < max) : !(v <= max)) return false;
+  return true;
+}
+
+YamlReader::YamlReader(const std::filesystem::path& file) : file_(file.string()) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw ConfigError(file_, 0, 0, "", "cannot open the file (it does not exist or is not a regular file)");
+  try {
+    root_ = YAML::LoadFile(file_);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, "", "invalid YAML: " + e.msg);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(file_, 0, 0, "", "cannot read the file");
+  }
+}
+
+void YamlReader::fail(const YAML::Node& node, const std::string& key, const std::string& problem) const {
+  int line = 0, column = 0;
+  if (node.IsDefined() && node.Mark().line >= 0) {
+    line = node.Mark().line + 1;
+    column = node.Mark().column + 1;
+  }
+  throw ConfigError(file_, line, column, key, problem);
+}
+
+void YamlReader::expect_map(const YAML::Node& node, const std::string& path,
+                            std::initializer_list<const char*> allowed) const {
+  expect_map(node, path, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::expect_map(const YAML::Node& node, const std::string& path,
+                            const std::vector<std::string>& allowed) const {
+  if (!node.IsMap()) fail(node, path.empty() ? "(document)" : path, "expected a mapping, found " + node_type(node));
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(kv.first, join(path, key), "unknown key; expected one of: " + list);
+    }
+  }
+}
+
+double YamlReader::as_double(const YAML::Node& node, const std::string& path, Range range) const {
+  if (!node.IsScalar()) fail(node, path, "expected " + range.describe() + ", found " + node_type(node));
+  const std::string& text = node.Scalar();
+  double v = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (!text.empty() && *first == '+') ++first;
+  const auto res = std::from_chars(first, last, v);
+  if (res.ec != std::errc() || res.ptr != last || text.empty())
+    fail(node, path, "expected " + range.describe() + ", found '" + text + "'");
+  if (!range.contains(v)) fail(node, path, "expected " + range.describe() + ", found " + text);
+  return v;
+}
+
+std::optional<double> YamlReader::find_double(const YAML::Node& map, const std::string& path, const char* key,
+                                              Range range) const {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return std::nullopt;
+  return as_double(n, join(path, key), range);
+}
+
+double YamlReader::get_double(const YAML::Node& map, const std::string& path, const char* key, double fallback,
+                              Range range) const {
+  return find_double(map, path, key, range).value_or(fallback);
+}
+
+double YamlReader::require_double(const YAML::Node& map, const std::string& path, const char* key,
+                                  Range range) const {
+  const auto v = find_double(map, path, key, range);
+  if (!v) fail(map, join(path, key), "missing; expected " + range.describe());
+  return *v;
+}
+
+bool YamlReader::get_bool(const YAML::Node& map, const std::string& path, const char* key, bool fallback) const {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return fallback;
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  if (s == "true") return true;
+  if (s == "false") return false;
+  fail(n, join(path, key), "expected true or false, found " + node_type(n));
+}
+
+std::string YamlReader::get_string(const YAML::Node& map, const std::string& path, const char* key,
+                                   const std::string& fallback) const {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return fallback;
+  if (!n.IsScalar()) fail(n, join(path, key), "expected a string, found " + node_type(n));
+  return n.Scalar();
+}
+
+std::uint64_t YamlReader::get_uint(const YAML::Node& map, const std::string& path, const char* key,
+                                   std::uint64_t fallback) const {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return fallback;
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  std::uint64_t v = 0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size())
+    fail(n, join(path, key), "expected a non-negative integer, found " + node_type(n));
+  return v;
+}
+
+}  // namespace navtune::config

@@ -1,0 +1,66 @@
+#pragma once
+// Validating access to a parsed YAML document: every accessor knows the file and the key path,
+// and reports problems as ConfigError with the node's line:column. Private to the library.
+#include "navtune/core/error.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <initializer_list>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace navtune::config {
+
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range probability() { return {0.0, 1.0, false, false}; }
+  std::string describe() const;
+  bool contains(double v) const;
+};
+
+class YamlReader {
+ public:
+  /// Parses the file; throws ConfigError if it is missing or is not valid YAML.
+  explicit YamlReader(const std::filesystem::path& file);
+
+  const YAML::Node& root() const { return root_; }
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& problem) const;
+
+  /// Requires a mapping and rejects keys outside `allowed` (a typo must not pass silently).
+  void expect_map(const YAML::Node& node, const std::string& path,
+                  std::initializer_list<const char*> allowed) const;
+  void expect_map(const YAML::Node& node, const std::string& path, const std::vector<std::string>& allowed) const;
+
+  double get_double(const YAML::Node& map, const std::string& path, const char* key, double fallback,
+                    Range range = {}) const;
+  std::optional<double> find_double(const YAML::Node& map, const std::string& path, const char* key,
+                                    Range range = {}) const;
+  double require_double(const YAML::Node& map, const std::string& path, const char* key, Range range = {}) const;
+  bool get_bool(const YAML::Node& map, const std::string& path, const char* key, bool fallback) const;
+  std::string get_string(const YAML::Node& map, const std::string& path, const char* key,
+                         const std::string& fallback) const;
+  std::uint64_t get_uint(const YAML::Node& map, const std::string& path, const char* key,
+                         std::uint64_t fallback) const;
+  /// A scalar interpreted as a double, with the key path for errors.
+  double as_double(const YAML::Node& node, const std::string& path, Range range = {}) const;
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+ private:
+  std::string file_;
+  YAML::Node root_;
+};
+
+}  // namespace navtune::config

@@ -1,0 +1,295 @@
+#include "navtune/sim/simulator.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/core/version.hpp"
+#include "navtune/sim/sensor_models.hpp"
+#include "navtune/sim/trajectory.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+namespace navtune::sim {
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+log::SensorSeries make_series(const std::string& name, log::SensorKind kind, double rate,
+                              std::string frame) {
+  log::SensorSeries s;
+  s.info.name = name;
+  s.info.kind = kind;
+  s.info.file = name + ".csv";
+  s.info.rate_hz = rate;
+  s.info.frame = std::move(frame);
+  s.table.columns = log::columns_for(kind);
+  return s;
+}
+
+std::string_view mode_name(ResurfacingMode m) {
+  switch (m) {
+    case ResurfacingMode::None: return "none";
+    case ResurfacingMode::Manoeuvre: return "manoeuvre";
+    case ResurfacingMode::Periodic: return "periodic";
+  }
+  return "none";
+}
+
+// Closes runs of consecutive flagged epochs into [first, last] events.
+class RunRecorder {
+ public:
+  RunRecorder(std::string kind, std::string sensor) : kind_(std::move(kind)), sensor_(std::move(sensor)) {}
+  void mark(double t, bool flagged, std::vector<log::TruthEvent>& out) {
+    if (flagged) {
+      if (!open_) start_ = t;
+      open_ = true;
+      last_ = t;
+    } else {
+      close(out);
+    }
+  }
+  void close(std::vector<log::TruthEvent>& out) {
+    if (open_) out.push_back({kind_, sensor_, start_, last_});
+    open_ = false;
+  }
+
+ private:
+  std::string kind_, sensor_;
+  bool open_ = false;
+  double start_ = 0.0, last_ = 0.0;
+};
+
+// Truth evaluated once at the union of all instants any sensor or the truth grid needs; each
+// sensor then walks it with a forward cursor (its instants are a sorted subset).
+class TruthTimeline {
+ public:
+  TruthTimeline(const Trajectory& trajectory, std::vector<double> times) : times_(std::move(times)) {
+    std::sort(times_.begin(), times_.end());
+    times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+    states_.reserve(times_.size());
+    for (double t : times_) states_.push_back(trajectory.state_at(t));
+  }
+  class Cursor {
+   public:
+    explicit Cursor(const TruthTimeline& timeline) : timeline_(timeline) {}
+    const StateVector& at(double t) {
+      while (timeline_.times_[index_] < t) ++index_;  // t is always present
+      return timeline_.states_[index_];
+    }
+
+   private:
+    const TruthTimeline& timeline_;
+    std::size_t index_ = 0;
+  };
+  Cursor cursor() const { return Cursor(*this); }
+  const std::vector<double>& times() const { return times_; }
+  const std::vector<StateVector>& states() const { return states_; }
+
+ private:
+  std::vector<double> times_;
+  std::vector<StateVector> states_;
+};
+
+}  // namespace
+
+std::vector<double> sample_times(double rate, double duration) {
+  std::vector<double> times;
+  if (rate <= 0.0) return times;
+  times.reserve(static_cast<std::size_t>(duration * rate) + 2);
+  for (std::int64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) / rate;
+    if (t > duration) break;
+    times.push_back(t);
+  }
+  return times;
+}
+
+log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
+  const Trajectory trajectory(spec.mission, spec.resurfacing);
+  const double duration = trajectory.duration();
+  log::MeasurementLog out;
+  auto& events = out.events;
+
+  // Every sensor's instants, fixed before any sampling (a sensor that reports nothing at an
+  // instant, for lack of bottom lock or a dropout, still has a truth row there).
+  const bool periodic_fix = spec.resurfacing.mode == ResurfacingMode::Periodic;
+  std::vector<double> fix_times;
+  if (spec.surface_fix) {
+    if (periodic_fix) {
+      // The drone sees the vehicle every period, wherever it is: t = period, 2 period, ...
+      for (std::int64_t j = 1;; ++j) {
+        const double t = static_cast<double>(j) * spec.resurfacing.period;
+        if (t > duration) break;
+        fix_times.push_back(t);
+      }
+    } else {
+      fix_times = sample_times(spec.surface_fix->rate, duration);
+    }
+  }
+  std::vector<double> all_times = sample_times(spec.truth_rate, duration);
+  const auto add_times = [&](const std::vector<double>& t) { all_times.insert(all_times.end(), t.begin(), t.end()); };
+  if (spec.imu) add_times(sample_times(spec.imu->rate, duration));
+  if (spec.dvl) add_times(sample_times(spec.dvl->rate, duration));
+  if (spec.depth) add_times(sample_times(spec.depth->rate, duration));
+  for (const UsblSpec& u : spec.usbls) add_times(sample_times(u.rate, duration));
+  add_times(fix_times);
+  const TruthTimeline timeline(trajectory, std::move(all_times));
+
+  if (spec.imu) {
+    const ImuSpec& s = *spec.imu;
+    ImuModel imu(s, spec.mission.gravity, RngStream(seed, s.name));
+    auto series = make_series(s.name, log::SensorKind::Imu, s.rate, "base_link");
+    const std::vector<double> times = sample_times(s.rate, duration);
+    series.table.reserve(times.size());
+    auto truth = timeline.cursor();
+    for (double t : times) series.table.append(t, imu.sample(truth.at(t)).data());
+    const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
+    series.info.noise_std = {a, a, a, g, g, g, f, f, f};
+    const double o = s.orientation_noise;
+    series.info.reported_std = {o, o, o,
+                                s.gyroscope_noise_density, s.gyroscope_noise_density, s.gyroscope_noise_density,
+                                s.accelerometer_noise_density, s.accelerometer_noise_density,
+                                s.accelerometer_noise_density};
+    series.info.parameters = {
+        {"noise_amplitude", s.noise_amplitude},
+        {"gyroscope_noise_density", s.gyroscope_noise_density},
+        {"gyroscope_random_walk", s.gyroscope_random_walk},
+        {"gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time},
+        {"gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma},
+        {"accelerometer_noise_density", s.accelerometer_noise_density},
+        {"accelerometer_random_walk", s.accelerometer_random_walk},
+        {"accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time},
+        {"accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma},
+        {"orientation_noise", s.orientation_noise},
+        {"orientation_noise_uuv_quirk", s.orientation_noise_uuv_quirk ? 1.0 : 0.0},
+        {"gravity", spec.mission.gravity}};
+    out.sensors.push_back(std::move(series));
+  }
+
+  if (spec.dvl) {
+    const DvlSpec& s = *spec.dvl;
+    DvlModel dvl(s, spec.mission.seabed_depth, RngStream(seed, s.name));
+    auto series = make_series(s.name, log::SensorKind::Dvl, s.rate, "base_link");
+    RunRecorder lock_lost("dvl_lock_lost", s.name);
+    auto truth = timeline.cursor();
+    for (double t : sample_times(s.rate, duration)) {
+      const auto v = dvl.sample(truth.at(t));
+      lock_lost.mark(t, !v.has_value(), events);
+      if (v) series.table.append(t, v->data());
+    }
+    lock_lost.close(events);
+    const double e = dvl.velocity_std();
+    series.info.noise_std = {e, e, e};
+    series.info.reported_std = {s.noise_sigma, s.noise_sigma, s.noise_sigma};
+    series.info.parameters = {{"noise_sigma", s.noise_sigma},
+                              {"noise_amplitude", s.noise_amplitude},
+                              {"min_altitude", s.min_altitude},
+                              {"max_altitude", s.max_altitude}};
+    out.sensors.push_back(std::move(series));
+  }
+
+  if (spec.depth) {
+    const DepthSpec& s = *spec.depth;
+    DepthModel depth(s, RngStream(seed, s.name));
+    auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "world");
+    auto truth = timeline.cursor();
+    for (double t : sample_times(s.rate, duration)) {
+      const double z = depth.sample(truth.at(t));
+      series.table.append(t, &z);
+    }
+    series.info.noise_std = {depth.z_std()};
+    series.info.reported_std = {s.noise_sigma / s.kpa_per_meter};
+    series.info.parameters = {{"noise_sigma_kpa", s.noise_sigma},
+                              {"noise_amplitude", s.noise_amplitude},
+                              {"standard_pressure_kpa", s.standard_pressure},
+                              {"kpa_per_meter", s.kpa_per_meter}};
+    out.sensors.push_back(std::move(series));
+  }
+
+  for (const UsblSpec& s : spec.usbls) {
+    UsblModel usbl(s, RngStream(seed, s.name));
+    auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "world");
+    auto truth = timeline.cursor();
+    for (double t : sample_times(s.rate, duration)) {
+      const auto o = usbl.sample(truth.at(t));
+      if (o.stuck_started) {
+        const double end = std::min(duration, t + usbl.hold_epochs() / s.rate);
+        events.push_back({"usbl_stuck", s.name, t, end});
+      }
+      if (o.outlier) events.push_back({"usbl_outlier", s.name, t, t});
+      if (o.dropout) events.push_back({"usbl_dropout", s.name, t, t});
+      if (o.fix) series.table.append(t, o.fix->data());
+    }
+    const double n = s.noise_sigma;
+    series.info.noise_std = {n, n, n};
+    series.info.reported_std = {n, n, n};
+    series.info.parameters = {{"noise_sigma", s.noise_sigma},
+                              {"stuck_probability", s.stuck_probability},
+                              {"stuck_duration", s.stuck_duration},
+                              {"outlier_probability", s.outlier_probability},
+                              {"outlier_sigma", s.outlier_sigma},
+                              {"dropout_probability", s.dropout_probability}};
+    out.sensors.push_back(std::move(series));
+  }
+
+  if (spec.surface_fix) {
+    const SurfaceFixSpec& s = *spec.surface_fix;
+    SurfaceFixModel fix(s, RngStream(seed, s.name));
+    auto series = make_series(s.name, log::SensorKind::SurfaceFix,
+                              periodic_fix ? 1.0 / spec.resurfacing.period : s.rate, "world");
+    auto truth = timeline.cursor();
+    for (double t : fix_times) {
+      const StateVector& x = truth.at(t);
+      const auto xy = fix.sample(x);  // drawn every epoch so the stream does not depend on depth
+      if (periodic_fix || -x[kZ] < s.depth_threshold) series.table.append(t, xy.data());
+    }
+    series.info.noise_std = {s.noise_sigma, s.noise_sigma};
+    series.info.reported_std = {s.noise_sigma, s.noise_sigma};
+    series.info.parameters = {{"noise_sigma", s.noise_sigma}, {"depth_threshold", s.depth_threshold}};
+    out.sensors.push_back(std::move(series));
+  }
+
+  for (const Interval& i : trajectory.surfacings()) events.push_back({"surfacing", "vehicle", i.start, i.end});
+  for (const Interval& i : trajectory.surface_stays()) events.push_back({"at_surface", "vehicle", i.start, i.end});
+  std::stable_sort(events.begin(), events.end(), [](const log::TruthEvent& a, const log::TruthEvent& b) {
+    if (a.t_start != b.t_start) return a.t_start < b.t_start;
+    return a.kind < b.kind;
+  });
+
+  // Truth at the truth rate and at every sensor instant.
+  log::Table truth;
+  truth.columns.assign(kStateNames.begin(), kStateNames.end());
+  truth.reserve(timeline.times().size());
+  for (std::size_t i = 0; i < timeline.times().size(); ++i) truth.append(timeline.times()[i], timeline.states()[i].data());
+  out.truth = std::move(truth);
+
+  log::Manifest& m = out.manifest;
+  m.scenario = spec.name;
+  m.seed = seed;
+  m.navtune_version = kVersion;
+  m.duration = duration;
+  m.sensors.reserve(out.sensors.size());
+  for (const auto& s : out.sensors) m.sensors.push_back(s.info);
+  const double overhead = duration - trajectory.nominal_duration();
+  m.mission = {{"preset", spec.preset.empty() ? "none" : spec.preset},
+               {"resurfacing_mode", std::string(mode_name(spec.resurfacing.mode))},
+               {"resurfacing_period_s", spec.resurfacing.mode == ResurfacingMode::None ? "none" : number(spec.resurfacing.period)},
+               {"surfacings", std::to_string(trajectory.surfacings().size())},
+               {"path_length_m", number(trajectory.path_length())},
+               {"turns", std::to_string(trajectory.turn_count())},
+               {"nominal_duration_s", number(trajectory.nominal_duration())},
+               {"overhead_s", number(overhead)},
+               {"overhead_fraction", number(overhead / trajectory.nominal_duration())},
+               {"depth_m", number(spec.mission.depth)},
+               {"seabed_depth_m", number(spec.mission.seabed_depth)},
+               {"gravity", number(spec.mission.gravity)},
+               {"truth_rate_hz", number(spec.truth_rate)}};
+  return out;
+}
+
+}  // namespace navtune::sim

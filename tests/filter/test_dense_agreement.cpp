@@ -1,0 +1,127 @@
+// The fast filter against the plain dense reference on long random streams, and long-run
+// properties of the covariance.
+#include "dense_reference_ekf.hpp"
+#include "test_support.hpp"
+
+#include "navtune/filter/ekf15.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace navtune::filter {
+namespace {
+
+using filter_test::RandomStream;
+using filter_test::TestRng;
+
+struct StreamCase {
+  std::string name;
+  std::uint64_t seed;
+  bool dynamic_process_noise;
+  bool full_process_noise;  // a dense random SPD Q instead of the diagonal default
+};
+
+Ekf15Params params_for(const StreamCase& c) {
+  Ekf15Params params;
+  params.dynamic_process_noise_covariance = c.dynamic_process_noise;
+  if (c.full_process_noise) {
+    TestRng rng(c.seed ^ 0x5bd1e995ULL);
+    params.process_noise_covariance = filter_test::random_spd(rng, kStateSize, 0.02, 0.5);
+  }
+  StateVector x0 = StateVector::Zero();
+  x0[kYaw] = -3.0;
+  x0[kVx] = 0.5;
+  params.initial_state = x0;
+  return params;
+}
+
+class DenseAgreement : public ::testing::TestWithParam<StreamCase> {};
+
+TEST_P(DenseAgreement, StatesCovariancesAndDecisionsMatchAtEveryStep) {
+  const StreamCase& c = GetParam();
+  const Ekf15Params params = params_for(c);
+  Ekf15 fast(params);
+  reference::DenseReferenceEkf dense(params.process_noise_covariance, params.initial_estimate_covariance,
+                                     params.initial_state, params.dynamic_process_noise_covariance);
+  RandomStream stream(c.seed);
+
+  constexpr int kSteps = 20000;
+  constexpr double kTolerance = 1e-9;
+  int accepted = 0, rejected = 0, predicted = 0, negative_dt = 0, full_size = 0;
+  double worst_state = 0.0, worst_covariance = 0.0;
+  for (int step = 0; step < kSteps; ++step) {
+    const Measurement m = stream.next();
+    const ProcessResult r = fast.process(m);
+    const reference::DenseResult rr = dense.process(m);
+
+    ASSERT_EQ(r.initialized_filter, rr.initialized_filter) << "step " << step;
+    ASSERT_EQ(r.predicted, rr.predicted) << "step " << step;
+    ASSERT_EQ(fast.last_time(), dense.last_time()) << "step " << step;
+    if (!r.initialized_filter) {
+      ASSERT_EQ(r.correction.accepted, rr.accepted) << "step " << step;
+      ASSERT_EQ(r.correction.measured_count, rr.measured_count) << "step " << step;
+      ASSERT_NEAR(r.correction.mahalanobis_squared, rr.mahalanobis_squared,
+                  kTolerance * std::max(1.0, rr.mahalanobis_squared))
+          << "step " << step;
+      (r.correction.accepted ? accepted : rejected) += 1;
+      if (r.correction.measured_count == kStateSize) ++full_size;
+    }
+    predicted += r.predicted;
+    negative_dt += r.dt < 0.0;
+
+    const auto d = filter_test::relative_difference(fast.state(), fast.covariance(), dense.state(),
+                                                    dense.covariance());
+    worst_state = std::max(worst_state, d.state);
+    worst_covariance = std::max(worst_covariance, d.covariance);
+    ASSERT_LE(d.state, kTolerance) << "state differs at step " << step;
+    ASSERT_LE(d.covariance, kTolerance) << "covariance differs at step " << step;
+  }
+  // The stream must actually exercise every path it claims to.
+  EXPECT_GT(rejected, 200);
+  EXPECT_GT(accepted, 10000);
+  EXPECT_GT(predicted, 10000);
+  EXPECT_GT(negative_dt, 1000);
+  EXPECT_GT(full_size, 0);
+  RecordProperty("worst_state_difference", std::to_string(worst_state));
+  RecordProperty("worst_covariance_difference", std::to_string(worst_covariance));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RandomStreams, DenseAgreement,
+    ::testing::Values(StreamCase{"DiagonalQ", 11, false, false},
+                      StreamCase{"DynamicProcessNoise", 12, true, false},
+                      StreamCase{"FullQDynamic", 13, true, true}),
+    [](const ::testing::TestParamInfo<StreamCase>& info) { return info.param.name; });
+
+TEST(Ekf15LongRun, CovarianceStaysSymmetricAndPositiveDefinite) {
+  Ekf15Params params;
+  params.dynamic_process_noise_covariance = true;
+  Ekf15 filter(params);
+  RandomStream stream(21);
+  double worst_asymmetry = 0.0, smallest_eigenvalue = 1e300;
+  for (int step = 0; step < 20000; ++step) {
+    filter.process(stream.next());
+    if (step % 50 != 49) continue;
+    const StateMatrix& p = filter.covariance();
+    for (int i = 0; i < kStateSize; ++i) {
+      for (int j = 0; j < i; ++j) {
+        worst_asymmetry = std::max(worst_asymmetry,
+                                   std::fabs(p(i, j) - p(j, i)) / std::sqrt(p(i, i) * p(j, j)));
+      }
+    }
+    const StateMatrix symmetric = 0.5 * (p + p.transpose());
+    ASSERT_EQ(Eigen::LLT<StateMatrix>(symmetric).info(), Eigen::Success) << "step " << step;
+    const double min_eigenvalue = Eigen::SelfAdjointEigenSolver<StateMatrix>(symmetric).eigenvalues()[0];
+    ASSERT_GT(min_eigenvalue, 0.0) << "step " << step;
+    smallest_eigenvalue = std::min(smallest_eigenvalue, min_eigenvalue);
+  }
+  EXPECT_LE(worst_asymmetry, 1e-9);
+  RecordProperty("worst_asymmetry", std::to_string(worst_asymmetry));
+  RecordProperty("smallest_eigenvalue", std::to_string(smallest_eigenvalue));
+}
+
+}  // namespace
+}  // namespace navtune::filter

@@ -11,6 +11,8 @@ mission:
   # Rectangle 30 m x 20 m, ending 2 m short of the start ("returning close to the start").
   waypoints: [[0, 0], [30, 0], [30, 20], [0, 20], [0, 2]]
   depth: 5               # m
+  start_at_surface: true # launched at the surface: dives to depth, then drives the rectangle
+  descent_rate: 0.5      # m/s
   speed: 0.5             # m/s cruise along track
   max_acceleration: 0.1  # m/s^2
   max_yaw_rate: 0.2      # rad/s

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(navtune::kVersion));
   app.require_subcommand(1);
   navtune::cli::register_simulate(app);
+  navtune::cli::register_filter_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

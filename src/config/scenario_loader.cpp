@@ -16,7 +16,7 @@ const Range kProbability = Range::probability();
 
 void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m) {
   const std::string p = "mission";
-  r.expect_map(n, p, {"waypoints", "depth", "speed", "max_acceleration", "max_yaw_rate",
+  r.expect_map(n, p, {"waypoints", "depth", "start_at_surface", "descent_rate", "speed", "max_acceleration", "max_yaw_rate",
                       "max_yaw_acceleration", "seabed_depth", "gravity"});
   const YAML::Node wps = n["waypoints"];
   if (!wps.IsDefined()) r.fail(n, "mission.waypoints", "missing; expected a list of [x, y] pairs");
@@ -29,6 +29,8 @@ void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m)
     m.waypoints.push_back({r.as_double(w[0], key + ".x"), r.as_double(w[1], key + ".y")});
   }
   m.depth = r.require_double(n, p, "depth", kPositive);
+  m.start_at_surface = r.get_bool(n, p, "start_at_surface", m.start_at_surface);
+  m.descent_rate = r.get_double(n, p, "descent_rate", m.descent_rate, kPositive);
   m.speed = r.require_double(n, p, "speed", kPositive);
   m.max_acceleration = r.get_double(n, p, "max_acceleration", m.max_acceleration, kPositive);
   m.max_yaw_rate = r.get_double(n, p, "max_yaw_rate", m.max_yaw_rate, kPositive);

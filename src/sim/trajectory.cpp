@@ -166,12 +166,16 @@ Trajectory::Trajectory(const MissionSpec& m, const ResurfacingSpec& r)
     : path_(m.waypoints, m.speed, m.max_yaw_rate, m.max_yaw_acceleration), depth_(m.depth) {
   const double length = path_.length();
   const SmoothMove whole = SmoothMove::over_distance(length, m.speed, m.max_acceleration);
-  nominal_duration_ = whole.duration();
   double t = 0.0, s = 0.0;
   auto push = [&](PhaseKind kind, const SmoothMove& move, double duration) {
     phases_.push_back({kind, t, s, move, duration});
     t += duration;
   };
+  if (m.start_at_surface) {
+    const SmoothMove dive = SmoothMove::over_distance(m.depth, m.descent_rate, m.max_acceleration);
+    push(PhaseKind::Descend, dive, dive.duration());
+  }
+  nominal_duration_ = t + whole.duration();
   if (r.mode != ResurfacingMode::Manoeuvre) {
     push(PhaseKind::Along, whole, whole.duration());
   } else {

@@ -112,8 +112,10 @@ TEST(Simulator, PeriodicSurfaceFixesEveryPeriodWithoutManoeuvre) {
   const double period = spec.resurfacing.period;
   EXPECT_EQ(fix->table.rows(), static_cast<std::size_t>(std::floor(log.manifest.duration / period)));
   for (std::size_t i = 0; i < fix->table.rows(); ++i) EXPECT_DOUBLE_EQ(fix->table.t[i], (i + 1) * period);
-  // No manoeuvre: the vehicle never leaves its depth.
-  for (std::size_t i = 0; i < log.truth->rows(); ++i) EXPECT_DOUBLE_EQ(log.truth->at(i, kZ), -spec.mission.depth);
+  // No manoeuvre: after its initial dive the vehicle never rises again.
+  for (std::size_t i = 1; i < log.truth->rows(); ++i) ASSERT_LE(log.truth->at(i, kZ), log.truth->at(i - 1, kZ));
+  EXPECT_DOUBLE_EQ(log.truth->at(log.truth->rows() - 1, kZ), -spec.mission.depth);
+  for (const auto& e : log.events) EXPECT_NE(e.kind, "surfacing");
 }
 
 TEST(Simulator, TruthHasARowAtEverySensorInstant) {

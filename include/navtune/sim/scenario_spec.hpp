@@ -16,6 +16,8 @@ struct Waypoint {
 struct MissionSpec {
   std::vector<Waypoint> waypoints;  // visited in order; the vehicle starts at rest at the first
   double depth = 5.0;               // mission depth (m, positive down)
+  bool start_at_surface = false;    // dive from the surface at descent_rate before the first leg
+  double descent_rate = 0.5;        // m/s, for the initial dive
   double speed = 0.5;               // cruise speed along track (m/s)
   double max_acceleration = 0.1;    // along-track and vertical (m/s^2)
   double max_yaw_rate = 0.2;        // rad/s

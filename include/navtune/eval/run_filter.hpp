@@ -1,0 +1,37 @@
+#pragma once
+// One filter run over one log, scored against the log's truth when it has one.
+#include "navtune/eval/metrics.hpp"
+#include "navtune/filter/filter_config.hpp"
+#include "navtune/filter/replay.hpp"
+#include "navtune/log/measurement_log.hpp"
+
+#include <filesystem>
+#include <optional>
+
+namespace navtune::eval {
+
+struct FilterRun {
+  filter::MeasurementStream stream;
+  filter::ReplayResult replay;
+  std::optional<Metrics> metrics;  // when the log has truth
+};
+
+/// Prepares the measurements from the log's sensors only (the filter never sees truth),
+/// replays them, and scores the estimate if the log carries truth.
+FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementLog& log, bool keep_trace = false);
+
+/// Writes the trace as CSV: t, part, initialized, accepted, d2, m, mask (15 characters 0/1),
+/// then z_<state>, r_<state> (variance), nu_<state> (innovation), s_<state> (diag S) for the
+/// 15 states, empty where the part does not measure the state.
+void write_trace(const std::filesystem::path& path, const filter::MeasurementStream& stream,
+                 const std::vector<filter::TraceRow>& trace);
+
+/// Per-part statistics beside an estimate (part, updates, rejected, nis_sum, dof_sum), so that
+/// `evaluate` can report NIS and rejections from files.
+void write_part_statistics(const std::filesystem::path& path, const filter::MeasurementStream& stream,
+                           const std::vector<filter::PartStatistics>& statistics);
+/// Reads them back; parts and statistics in file order. Throws DataError.
+void read_part_statistics(const std::filesystem::path& path, std::vector<filter::MeasurementPart>& parts,
+                          std::vector<filter::PartStatistics>& statistics);
+
+}  // namespace navtune::eval

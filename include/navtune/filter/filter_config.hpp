@@ -1,0 +1,53 @@
+#pragma once
+// A filter configuration with robot_localization's parameter names and meaning (so a tuned
+// result drops into an ekf_localization_node launch), plus navtune's own keys: which log sensor
+// each input reads and where its R comes from.
+#include "navtune/core/state.hpp"
+#include "navtune/filter/ekf15.hpp"
+#include "navtune/filter/measurement.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace navtune::filter {
+
+/// robot_localization's input families (imuN, twistN, poseN). odomN is not offered: the logs
+/// carry no odometry messages.
+enum class InputType { Imu, Twist, Pose };
+
+/// Where an input's measurement covariance R comes from.
+enum class CovarianceSource {
+  NoiseStd,     // the manifest's noise_std (the noise the simulator applied; datasheet for real data)
+  ReportedStd,  // the manifest's reported_std (what the device's message would carry)
+  Variances     // the variances given in the filter configuration
+};
+
+struct InputConfig {
+  std::string parameter;  // "imu0", "twist0", "pose1", ...
+  InputType type = InputType::Pose;
+  std::string sensor;     // the log sensor it reads (robot_localization: the topic)
+  StateMask config{};     // <in>_config
+  // Mahalanobis thresholds in sigmas (robot_localization's *_rejection_threshold). Pose and
+  // twist inputs use `rejection`; an IMU has one per part.
+  double rejection = kNoRejection;                      // poseN / twistN
+  double pose_rejection = kNoRejection;                 // imuN orientation
+  double twist_rejection = kNoRejection;                // imuN angular velocity
+  double linear_acceleration_rejection = kNoRejection;  // imuN linear acceleration
+  bool remove_gravitational_acceleration = false;       // imuN only
+  CovarianceSource covariance_source = CovarianceSource::NoiseStd;
+  std::vector<double> variances;  // per data column of the sensor's file, when Variances
+  double covariance_scale = 1.0;  // multiplies every variance of R
+};
+
+struct FilterConfig {
+  std::string name;
+  double frequency = 30.0;       // Hz, the node's timer and the estimate's output rate
+  double sensor_timeout = 1.0 / 30.0;  // s without measurements before a timer predict
+  bool two_d_mode = false;
+  double gravitational_acceleration = 9.80665;
+  Ekf15Params ekf;               // Q, P0, initial state, dynamic_process_noise_covariance
+  std::vector<InputConfig> inputs;
+};
+
+}  // namespace navtune::filter

@@ -1,0 +1,103 @@
+#include "navtune/eval/run_filter.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/log/table_file.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+namespace navtune::eval {
+namespace {
+
+void append(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementLog& log, bool keep_trace) {
+  FilterRun run;
+  run.stream = filter::prepare_measurements(config, log.sensors);
+  run.replay = filter::replay(config, run.stream, keep_trace);
+  if (log.truth && !run.replay.estimate.empty())
+    run.metrics = score(run.replay.estimate, *log.truth, run.stream.parts, run.replay.statistics);
+  return run;
+}
+
+void write_trace(const std::filesystem::path& path, const filter::MeasurementStream& stream,
+                 const std::vector<filter::TraceRow>& trace) {
+  std::string out = "t,part,initialized,accepted,d2,m,mask";
+  for (const char* prefix : {"z_", "r_", "nu_", "s_"})
+    for (auto name : kStateNames) out.append(",").append(prefix).append(name);
+  out += "\n";
+  out.reserve(trace.size() * 200);
+  for (const filter::TraceRow& row : trace) {
+    const filter::MeasurementPart& part = stream.parts[row.part];
+    append(out, row.time);
+    out += "," + part.name + (row.initialized_filter ? ",1," : ",0,") + (row.accepted ? "1," : "0,");
+    append(out, row.mahalanobis_squared);
+    out += "," + std::to_string(row.measured) + ",";
+    for (int k = 0; k < kStateSize; ++k) out += part.mask[k] ? '1' : '0';
+    const StateVector* columns[4] = {&row.values, &row.variances, &row.innovation, &row.innovation_variance};
+    for (int c = 0; c < 4; ++c) {
+      for (int k = 0; k < kStateSize; ++k) {
+        out += ",";
+        const bool present = part.mask[k] && (c < 2 || !row.initialized_filter);
+        if (present) append(out, (*columns[c])[k]);
+      }
+    }
+    out += "\n";
+  }
+  log::write_text_file_atomically(path, out);
+}
+
+void write_part_statistics(const std::filesystem::path& path, const filter::MeasurementStream& stream,
+                           const std::vector<filter::PartStatistics>& statistics) {
+  std::string out = "part,updates,rejected,nis_sum,dof_sum\n";
+  for (std::size_t p = 0; p < stream.parts.size(); ++p) {
+    const auto& s = statistics[p];
+    out += stream.parts[p].name + "," + std::to_string(s.updates) + "," + std::to_string(s.rejected) + ",";
+    append(out, s.nis_sum);
+    out += "," + std::to_string(s.dof_sum) + "\n";
+  }
+  log::write_text_file_atomically(path, out);
+}
+
+void read_part_statistics(const std::filesystem::path& path, std::vector<filter::MeasurementPart>& parts,
+                          std::vector<filter::PartStatistics>& statistics) {
+  std::ifstream in(path);
+  if (!in) throw DataError(path.string(), 0, "cannot open");
+  std::string line;
+  int number = 1;
+  if (!std::getline(in, line) || line != "part,updates,rejected,nis_sum,dof_sum")
+    throw DataError(path.string(), 1, "expected the header part,updates,rejected,nis_sum,dof_sum");
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string name, updates, rejected, nis, dof;
+    std::getline(ss, name, ',');
+    std::getline(ss, updates, ',');
+    std::getline(ss, rejected, ',');
+    std::getline(ss, nis, ',');
+    std::getline(ss, dof, ',');
+    filter::MeasurementPart part;
+    part.name = name;
+    filter::PartStatistics s;
+    try {
+      s.updates = std::stoull(updates);
+      s.rejected = std::stoull(rejected);
+      s.nis_sum = std::stod(nis);
+      s.dof_sum = std::stoull(dof);
+    } catch (const std::exception&) {
+      throw DataError(path.string(), number, "expected part,updates,rejected,nis_sum,dof_sum with numbers");
+    }
+    parts.push_back(part);
+    statistics.push_back(s);
+  }
+}
+
+}  // namespace navtune::eval

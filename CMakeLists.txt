@@ -23,7 +23,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
 # One library, one folder per module (see README "Architecture"). Sources are globbed per module
 # so that the module folders are the single source of truth.
-set(NAVTUNE_MODULES core log sim config filter eval)
+set(NAVTUNE_MODULES core log sim config filter eval report)
 set(NAVTUNE_LIB_SOURCES)
 foreach(module IN LISTS NAVTUNE_MODULES)
   file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)

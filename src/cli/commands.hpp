@@ -13,6 +13,7 @@ inline constexpr int kExitBadInput = 2;
 /// Each register_* adds a sub-command whose callback is stored and run by run_selected().
 void register_simulate(CLI::App& app);
 void register_filter_commands(CLI::App& app);
+void register_experiment_commands(CLI::App& app);
 
 /// Runs the callback of the sub-command that was parsed, translating navtune's typed errors
 /// into messages on stderr and exit codes.

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   navtune::cli::register_simulate(app);
   navtune::cli::register_filter_commands(app);
+  navtune::cli::register_experiment_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,59 @@
+#include "navtune/config/experiment_loader.hpp"
+
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/scenario_loader.hpp"
+#include "yaml_reader.hpp"
+
+namespace navtune::config {
+
+void override_scenario(sim::ScenarioSpec& scenario, const std::string& preset, double resurfacing_period) {
+  if (!preset.empty()) sim::apply_preset(scenario, preset);
+  if (resurfacing_period > 0.0) scenario.resurfacing.period = resurfacing_period;
+}
+
+eval::ExperimentSpec load_experiment(const std::filesystem::path& file) {
+  const YamlReader r(file);
+  const YAML::Node& root = r.root();
+  r.expect_map(root, "", {"name", "seeds", "runs"});
+  eval::ExperimentSpec spec;
+  spec.name = r.get_string(root, "", "name", file.stem().string());
+  const YAML::Node seeds = root["seeds"];
+  if (!seeds.IsDefined()) r.fail(root, "seeds", "missing; expected {first: N, count: M} or a list of seeds");
+  if (seeds.IsSequence()) {
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+      spec.seeds.push_back(static_cast<std::uint64_t>(r.as_double(seeds[i], "seeds[" + std::to_string(i) + "]", Range::non_negative())));
+  } else {
+    r.expect_map(seeds, "seeds", {"first", "count"});
+    const std::uint64_t first = r.get_uint(seeds, "seeds", "first", 1);
+    const std::uint64_t count = r.get_uint(seeds, "seeds", "count", 0);
+    if (count == 0) r.fail(seeds, "seeds.count", "expected a positive number of seeds");
+    for (std::uint64_t i = 0; i < count; ++i) spec.seeds.push_back(first + i);
+  }
+  if (spec.seeds.empty()) r.fail(seeds, "seeds", "expected at least one seed");
+  const YAML::Node runs = root["runs"];
+  if (!runs.IsSequence() || runs.size() == 0) r.fail(runs.IsDefined() ? runs : root, "runs", "expected a list of runs");
+  const std::filesystem::path base = file.parent_path();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string p = "runs[" + std::to_string(i) + "]";
+    const YAML::Node n = runs[i];
+    r.expect_map(n, p, {"label", "group", "scenario", "filter", "preset", "resurfacing_period"});
+    eval::ExperimentRun run;
+    run.label = r.get_string(n, p, "label", "run " + std::to_string(i + 1));
+    run.group = r.get_string(n, p, "group", "");
+    const std::string scenario = r.get_string(n, p, "scenario", "");
+    const std::string filter = r.get_string(n, p, "filter", "");
+    if (scenario.empty()) r.fail(n, p + ".scenario", "missing; expected a scenario YAML path");
+    if (filter.empty()) r.fail(n, p + ".filter", "missing; expected a filter YAML path");
+    run.scenario = load_scenario(base / scenario);
+    run.filter = load_filter(base / filter);
+    const std::string preset = r.get_string(n, p, "preset", "");
+    if (!preset.empty() && preset != "as-intended" && preset != "as-run")
+      r.fail(n["preset"], p + ".preset", "expected as-intended or as-run, found '" + preset + "'");
+    const double period = r.get_double(n, p, "resurfacing_period", 0.0, Range::positive());
+    override_scenario(run.scenario, preset, period);
+    spec.runs.push_back(std::move(run));
+  }
+  return spec;
+}
+
+}  // namespace navtune::config

@@ -1,0 +1,84 @@
+#include "navtune/eval/experiment.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/eval/run_filter.hpp"
+#include "navtune/sim/simulator.hpp"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace navtune::eval {
+
+RunSummary summarise(std::string label, std::string group, std::vector<Metrics> per_seed) {
+  RunSummary s;
+  s.label = std::move(label);
+  s.group = std::move(group);
+  s.per_seed = std::move(per_seed);
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> v;
+    for (const auto& m : s.per_seed) v.push_back(m.mse[k]);
+    s.mse[k] = mean_ci95(v);
+  }
+  std::vector<double> fpe, nees;
+  for (const auto& m : s.per_seed) {
+    fpe.push_back(m.final_position_error);
+    nees.push_back(m.nees_mean);
+  }
+  s.final_position_error = mean_ci95(fpe);
+  s.nees = mean_ci95(nees);
+  return s;
+}
+
+ExperimentResult run_experiment(const ExperimentSpec& spec, unsigned threads, const Progress& progress) {
+  const std::size_t seeds = spec.seeds.size(), total = spec.runs.size() * seeds;
+  std::vector<Metrics> results(total);
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto worker = [&]() {
+    while (true) {
+      const std::size_t job = next.fetch_add(1);
+      if (job >= total) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (failure) return;
+      }
+      try {
+        const ExperimentRun& run = spec.runs[job / seeds];
+        const log::MeasurementLog log = sim::simulate(run.scenario, spec.seeds[job % seeds]);
+        FilterRun fr = run_filter(run.filter, log);
+        if (!fr.metrics) throw InvalidArgument(run.label + ": the filter produced no estimate");
+        results[job] = std::move(*fr.metrics);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      if (progress) progress(done, total);
+    }
+  };
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(total, 1)));
+  std::vector<std::thread> pool;
+  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  ExperimentResult out;
+  out.name = spec.name;
+  out.seeds = spec.seeds;
+  for (std::size_t r = 0; r < spec.runs.size(); ++r) {
+    std::vector<Metrics> per_seed(results.begin() + static_cast<std::ptrdiff_t>(r * seeds),
+                                  results.begin() + static_cast<std::ptrdiff_t>((r + 1) * seeds));
+    out.runs.push_back(summarise(spec.runs[r].label, spec.runs[r].group, std::move(per_seed)));
+  }
+  return out;
+}
+
+}  // namespace navtune::eval

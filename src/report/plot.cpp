@@ -1,0 +1,116 @@
+#include "navtune/report/plot.hpp"
+
+#include "navtune/core/error.hpp"
+
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sys/wait.h>
+
+namespace navtune::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A double-quoted gnuplot string.
+std::string escape_path(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// Label text: also keep enhanced-text mode from turning _ and ^ into sub/superscripts.
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '_' || c == '^') out += "\\\\";
+    out += c;
+  }
+  return out;
+}
+
+void write_series(const fs::path& path, const Series& s) {
+  std::string out;
+  char buf[32];
+  for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+    auto r = std::to_chars(buf, buf + sizeof buf, s.x[i]);
+    out.append(buf, r.ptr).push_back(' ');
+    r = std::to_chars(buf, buf + sizeof buf, s.y[i]);
+    out.append(buf, r.ptr).push_back('\n');
+  }
+  std::ofstream f(path, std::ios::binary);
+  f << out;
+  if (!f) throw IoError("cannot write plot data " + path.string());
+}
+
+std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path>>& data, const std::string& terminal,
+                       const fs::path& output) {
+  const int rows = (static_cast<int>(fig.panels.size()) + fig.columns - 1) / fig.columns;
+  std::string s = "set terminal " + terminal + " size " + std::to_string(fig.width) + "," + std::to_string(fig.height) +
+                  " font \"Sans,11\"\n";
+  s += "set output \"" + escape_path(output.string()) + "\"\n";
+  s += "set grid\nset key top right box opaque\n";
+  s += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(fig.columns) + " title \"" + escape(fig.title) + "\"\n";
+  for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+    const Panel& panel = fig.panels[p];
+    s += "set title \"" + escape(panel.title) + "\"\n";
+    s += "set xlabel \"" + escape(panel.xlabel) + "\"\nset ylabel \"" + escape(panel.ylabel) + "\"\n";
+    s += panel.log_y ? "set logscale y\n" : "unset logscale y\n";
+    s += "plot ";
+    for (std::size_t i = 0; i < panel.series.size(); ++i) {
+      const Series& se = panel.series[i];
+      s += (i ? ", " : "") + std::string("\"") + escape_path(data[p][i].string()) + "\" using 1:2 with " + se.style +
+           " title \"" + escape(se.label) + "\"";
+    }
+    s += "\n";
+  }
+  s += "unset multiplot\nset output\n";
+  return s;
+}
+
+}  // namespace
+
+void render(const Figure& figure, const fs::path& stem) {
+  std::error_code ec;
+  if (stem.has_parent_path()) fs::create_directories(stem.parent_path(), ec);
+  const fs::path work = fs::temp_directory_path() / ("navtune-plot-" + std::to_string(std::random_device{}()));
+  fs::create_directories(work);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code e;
+      fs::remove_all(dir, e);
+    }
+  } cleanup{work};
+  std::vector<std::vector<fs::path>> data(figure.panels.size());
+  for (std::size_t p = 0; p < figure.panels.size(); ++p) {
+    for (std::size_t i = 0; i < figure.panels[p].series.size(); ++i) {
+      data[p].push_back(work / ("p" + std::to_string(p) + "s" + std::to_string(i) + ".dat"));
+      write_series(data[p].back(), figure.panels[p].series[i]);
+    }
+  }
+  const struct { const char* terminal; const char* ext; } outputs[] = {
+      {"svg dynamic enhanced", ".svg"}, {"pngcairo enhanced", ".png"}};
+  for (const auto& o : outputs) {
+    const fs::path target = stem.string() + o.ext, partial = stem.string() + o.ext + ".partial";
+    const fs::path script = work / (std::string("plot") + o.ext + ".gp");
+    std::ofstream(script) << script_for(figure, data, o.terminal, partial);
+    const std::string cmd = "gnuplot \"" + script.string() + "\" 2>\"" + (work / "gnuplot.err").string() + "\"";
+    const int status = std::system(cmd.c_str());
+    if (status != 0 || !fs::exists(partial)) {
+      std::ifstream err(work / "gnuplot.err");
+      std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+      fs::remove(partial, ec);
+      throw IoError("gnuplot failed drawing " + target.string() + (why.empty() ? " (is gnuplot installed?)" : ": " + why));
+    }
+    fs::rename(partial, target, ec);
+    if (ec) throw IoError("cannot write " + target.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace navtune::report

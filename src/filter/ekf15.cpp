@@ -12,8 +12,27 @@ namespace {
 
 // Bounded-size types: m <= 15 lives on the stack, so correct() never allocates.
 using SubMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateSize, kStateSize>;
-using RowsMatrix = Eigen::Matrix<double, Eigen::Dynamic, kStateSize, 0, kStateSize, kStateSize>;
-using ColsMatrix = Eigen::Matrix<double, kStateSize, Eigen::Dynamic, 0, kStateSize, kStateSize>;
+// m x 15, row-major so that each row (one measured entry's gain or covariance row) is contiguous.
+using RowsMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, kStateSize, Eigen::RowMajor, kStateSize, kStateSize>;
+using Lu = Eigen::PartialPivLU<SubMatrix>;
+
+// Solves A X = B in place given the LU factors of A (P A = L U), row by row. Eigen's blocked
+// triangular solver is tuned for large matrices; for m <= 15 rows of 15 right-hand sides plain
+// substitution on whole contiguous rows is several times faster.
+template <class Rows>
+void solve_in_place(const Lu& lu, Rows& rows) {
+  const SubMatrix& factors = lu.matrixLU();
+  const int m = static_cast<int>(factors.rows());
+  rows = lu.permutationP() * rows;
+  for (int i = 1; i < m; ++i) {  // L y = P b, unit diagonal
+    for (int k = 0; k < i; ++k) rows.row(i) -= factors(i, k) * rows.row(k);
+  }
+  for (int i = m - 1; i >= 0; --i) {  // U x = y
+    for (int k = i + 1; k < m; ++k) rows.row(i) -= factors(i, k) * rows.row(k);
+    rows.row(i) /= factors(i, i);
+  }
+}
 
 // robot_localization fuses only masked entries whose value is finite; NaN/Inf are dropped.
 int finite_measured_indices(const Measurement& measurement, std::array<int, kStateSize>& indices) {
@@ -121,7 +140,8 @@ CorrectionResult Ekf15::correct(const Measurement& measurement) {
   result.measured_count = m;
   const double threshold_squared = measurement.rejection_threshold * measurement.rejection_threshold;
   if (m == 0) {
-    // Nothing to fuse: d^2 = 0 against the gate, and x, P stay as they are.
+    // Nothing to fuse: d^2 = 0 against the gate; an accepted empty update only re-wraps the
+    // angles, as any accepted update does.
     result.accepted = 0.0 < threshold_squared;
     if (result.accepted) wrap_state_angles();
     return result;
@@ -145,32 +165,41 @@ CorrectionResult Ekf15::correct(const Measurement& measurement) {
     result.innovation[k] = nu;
     result.innovation_variance[k] = s_transposed(k, k);
   }
-  const Eigen::PartialPivLU<SubMatrix> lu(s_transposed);
+  const Lu lu(s_transposed);
 
   // nu^T S^-1 nu is a scalar, so it equals nu^T S^-T nu.
-  const MeasurementVector weighted_innovation = lu.solve(result.innovation);
+  MeasurementVector weighted_innovation = result.innovation;
+  solve_in_place(lu, weighted_innovation);
   result.mahalanobis_squared = result.innovation.dot(weighted_innovation);
+  // Written so that a NaN d^2 is rejected (see the header).
   if (!(result.mahalanobis_squared < threshold_squared)) return result;
   result.accepted = true;
 
-  RowsMatrix rows_of_p(m, kStateSize);  // H P, and (P H^T)^T row by row
-  RowsMatrix p_h_transposed(m, kStateSize);
+  // Row k of K^T solves S^T K^T = (P H^T)^T, whose row k is column idx[k] of P.
+  RowsMatrix gain_t(m, kStateSize);
+  RowsMatrix rows_of_p(m, kStateSize);  // H P
   for (int k = 0; k < m; ++k) {
+    gain_t.row(k) = covariance_.col(idx[k]).transpose();
     rows_of_p.row(k) = covariance_.row(idx[k]);
-    p_h_transposed.row(k) = covariance_.col(idx[k]).transpose();
   }
-  const RowsMatrix gain_transposed = lu.solve(p_h_transposed);  // K^T, m x 15
+  solve_in_place(lu, gain_t);
 
-  state_.noalias() += gain_transposed.transpose() * result.innovation;
+  for (int k = 0; k < m; ++k) state_ += result.innovation[k] * gain_t.row(k).transpose();
 
-  // Joseph form with H a selection: (I - K H) P = P - K (H P), and
-  // (I - K H) P (I - K H)^T + K R_S K^T = A + (K R_S - A H^T) K^T with A = (I - K H) P.
-  // Each product costs O(n^2 m).
-  covariance_.noalias() -= gain_transposed.transpose() * rows_of_p;
-  ColsMatrix correction(kStateSize, m);
-  for (int k = 0; k < m; ++k) correction.col(k) = -covariance_.col(idx[k]);
-  correction.noalias() += gain_transposed.transpose() * r_sub;
-  covariance_.noalias() += correction * gain_transposed;
+  // Joseph form with H a selection, as sums of m outer products (O(n^2 m) in all):
+  //   A = (I - K H) P = P - K (H P),
+  //   (I - K H) P (I - K H)^T + K R_S K^T = A + (K R_S - A H^T) K^T.
+  for (int k = 0; k < m; ++k) {
+    covariance_.noalias() -= gain_t.row(k).transpose() * rows_of_p.row(k);
+  }
+  RowsMatrix correction_t(m, kStateSize);  // (K R_S - A H^T)^T
+  for (int l = 0; l < m; ++l) {
+    correction_t.row(l) = -covariance_.col(idx[l]).transpose();
+    for (int k = 0; k < m; ++k) correction_t.row(l) += r_sub(k, l) * gain_t.row(k);
+  }
+  for (int l = 0; l < m; ++l) {
+    covariance_.noalias() += correction_t.row(l).transpose() * gain_t.row(l);
+  }
 
   wrap_state_angles();
   return result;

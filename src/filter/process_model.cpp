@@ -2,6 +2,8 @@
 
 #include "navtune/core/rotation.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace navtune::filter {
@@ -77,14 +79,16 @@ void multiply_by_jacobian(const ProcessJacobianBlocks& jacobian, StateMatrix& m)
   using RowBlock = Eigen::Matrix<double, 3, kStateSize>;
   // Only the position, angle and velocity rows of J differ from the identity. The new rows are
   // built from the old ones before any of them is overwritten.
+  // (lazyProduct: coefficient-wise evaluation; Eigen would otherwise send these 3 x 15 products
+  // through its blocked GEMM, which costs more than the arithmetic.)
   RowBlock position = m.middleRows<3>(kX);
-  position.noalias() += jacobian.position_angles * m.middleRows<3>(kRoll);
-  position.noalias() += jacobian.position_velocity * m.middleRows<3>(kVx);
-  position.noalias() += jacobian.position_accel * m.middleRows<3>(kAx);
+  position.noalias() += jacobian.position_angles.lazyProduct(m.middleRows<3>(kRoll));
+  position.noalias() += jacobian.position_velocity.lazyProduct(m.middleRows<3>(kVx));
+  position.noalias() += jacobian.position_accel.lazyProduct(m.middleRows<3>(kAx));
 
   RowBlock angles = m.middleRows<3>(kRoll);
-  angles.noalias() += jacobian.angles_angles.leftCols<2>() * m.middleRows<2>(kRoll);
-  angles.noalias() += jacobian.angles_rates * m.middleRows<3>(kVroll);
+  angles.noalias() += jacobian.angles_angles.leftCols<2>().lazyProduct(m.middleRows<2>(kRoll));
+  angles.noalias() += jacobian.angles_rates.lazyProduct(m.middleRows<3>(kVroll));
 
   m.middleRows<3>(kVx) += jacobian.velocity_accel * m.middleRows<3>(kAx);
   m.middleRows<3>(kX) = position;

@@ -234,7 +234,9 @@ ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream,
       ++next;
       processed = true;
     }
-    if (!processed && ekf.initialized() && now - ekf.last_time() >= config.sensor_timeout) ekf.predict_to(now);
+    // The node compares now - t_last >= sensor_timeout; ticks at k / frequency make that
+    // difference land a rounding error below a timeout of 1 / frequency, hence the tolerance.
+    if (!processed && ekf.initialized() && now - ekf.last_time() >= config.sensor_timeout - 1e-9) ekf.predict_to(now);
     if (ekf.initialized() && ekf.last_time() != previous_stamp) {
       previous_stamp = ekf.last_time();
       EstimateRow row;

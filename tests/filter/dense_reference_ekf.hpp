@@ -155,7 +155,11 @@ class DenseReferenceEkf {
     const int m = static_cast<int>(used.size());
     result.measured_count = m;
     if (m == 0) {
+      // d^2 = 0 against the gate; an accepted empty update changes nothing but the angle wrap.
       result.accepted = 0.0 < threshold * threshold;
+      if (result.accepted) {
+        for (int i = kRoll; i <= kYaw; ++i) x_(i) = wrap_angle(x_(i));
+      }
       return;
     }
     Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, kStateSize);

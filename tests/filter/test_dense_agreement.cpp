@@ -9,6 +9,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <ostream>
 #include <string>
 
 namespace navtune::filter {
@@ -22,6 +24,7 @@ struct StreamCase {
   std::uint64_t seed;
   bool dynamic_process_noise;
   bool full_process_noise;  // a dense random SPD Q instead of the diagonal default
+  friend void PrintTo(const StreamCase& c, std::ostream* os) { *os << c.name; }
 };
 
 Ekf15Params params_for(const StreamCase& c) {
@@ -36,6 +39,12 @@ Ekf15Params params_for(const StreamCase& c) {
   x0[kVx] = 0.5;
   params.initial_state = x0;
   return params;
+}
+
+std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", value);
+  return text;
 }
 
 class DenseAgreement : public ::testing::TestWithParam<StreamCase> {};
@@ -85,8 +94,11 @@ TEST_P(DenseAgreement, StatesCovariancesAndDecisionsMatchAtEveryStep) {
   EXPECT_GT(predicted, 10000);
   EXPECT_GT(negative_dt, 1000);
   EXPECT_GT(full_size, 0);
-  RecordProperty("worst_state_difference", std::to_string(worst_state));
-  RecordProperty("worst_covariance_difference", std::to_string(worst_covariance));
+  RecordProperty("worst_state_difference", scientific(worst_state));
+  RecordProperty("worst_covariance_difference", scientific(worst_covariance));
+  RecordProperty("accepted", accepted);
+  RecordProperty("rejected", rejected);
+  RecordProperty("full_size", full_size);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -119,8 +131,8 @@ TEST(Ekf15LongRun, CovarianceStaysSymmetricAndPositiveDefinite) {
     smallest_eigenvalue = std::min(smallest_eigenvalue, min_eigenvalue);
   }
   EXPECT_LE(worst_asymmetry, 1e-9);
-  RecordProperty("worst_asymmetry", std::to_string(worst_asymmetry));
-  RecordProperty("smallest_eigenvalue", std::to_string(smallest_eigenvalue));
+  RecordProperty("worst_asymmetry", scientific(worst_asymmetry));
+  RecordProperty("smallest_eigenvalue", scientific(smallest_eigenvalue));
 }
 
 }  // namespace

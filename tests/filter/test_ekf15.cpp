@@ -110,10 +110,10 @@ TEST(Ekf15, TimeBookkeepingFollowsProcessMeasurement) {
   EXPECT_EQ(filter.covariance()(kAz, kAz), before(kAz, kAz));  // no dt Q was added
   EXPECT_EQ(filter.last_time(), 10.5);
 
-  m.time = 10.2;  // dt < 0: correct against the current state, time does not go back
+  m.time = 10.25;  // dt < 0: correct against the current state, time does not go back
   r = filter.process(m);
   EXPECT_FALSE(r.predicted);
-  EXPECT_DOUBLE_EQ(r.dt, -0.3);
+  EXPECT_EQ(r.dt, -0.25);
   EXPECT_TRUE(r.correction.accepted);
   EXPECT_EQ(filter.last_time(), 10.5);
 }
@@ -229,7 +229,9 @@ TEST(Ekf15Wrap, YawInnovationIsTakenTheShortWayRound) {
     EXPECT_LE(yaw, kPi);
     // Gain 1/2 lands on the wrap point itself (-3.1 - 0.0416 ~ -pi); gain 4/5 crosses it.
     EXPECT_NEAR(wrap_angle(yaw - (-3.1 + gain * expected_innovation)), 0.0, 1e-12);
-    if (p_yaw == 4.0) EXPECT_NEAR(yaw, 2.0 * kPi - 3.1 + gain * expected_innovation, 1e-12);
+    if (p_yaw == 4.0) {
+      EXPECT_NEAR(yaw, 2.0 * kPi - 3.1 + gain * expected_innovation, 1e-12);
+    }
   }
 }
 
@@ -272,13 +274,19 @@ TEST(Ekf15Correct, VarianceIsMadePositiveAndFloored) {
 TEST(Ekf15Correct, EmptyMeasurementChangesNothing) {
   Ekf15 filter = filter_with(StateVector::Constant(0.3), StateVector::Constant(2.0));
   const StateVector x = filter.state();
+  const StateMatrix p = filter.covariance();
   Measurement m;
   m.set(kX, std::nan(""), 1.0);
   const CorrectionResult r = filter.process(m).correction;
   EXPECT_EQ(r.measured_count, 0);
   EXPECT_TRUE(r.accepted);
   EXPECT_EQ(r.mahalanobis_squared, 0.0);
-  EXPECT_EQ(filter.state(), x);
+  // Accepted, so the angles are re-wrapped as after any fused update; wrap_angle may move an
+  // in-range angle by an ulp, nothing more.
+  EXPECT_LE((filter.state() - x).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(filter.covariance(), p);
+  m.rejection_threshold = 0.0;  // d^2 = 0 is not < 0: even an empty measurement can be gated
+  EXPECT_FALSE(filter.process(m).correction.accepted);
 }
 
 TEST(Ekf15Correct, FullMeasurementWithKnownGain) {
@@ -313,9 +321,9 @@ TEST(Ekf15Predict, DynamicProcessNoiseScalesOnlyThePoseBlock) {
   };
   // At rest J = I and P starts at 0, so P after the step is exactly dt Q'.
   const StateMatrix at_rest = predicted_covariance(StateVector::Zero(), true);
-  EXPECT_EQ(at_rest.topLeftCorner<6, 6>(), Eigen::Matrix<double, 6, 6>::Zero());
-  EXPECT_EQ(at_rest.bottomRows<9>(), 0.5 * q.bottomRows<9>());
-  EXPECT_EQ(at_rest.topRightCorner<6, 9>(), 0.5 * q.topRightCorner<6, 9>());
+  EXPECT_TRUE((at_rest.topLeftCorner<6, 6>().isZero(0.0)));
+  EXPECT_TRUE((at_rest.bottomRows<9>() - 0.5 * q.bottomRows<9>()).isZero(0.0));
+  EXPECT_TRUE((at_rest.topRightCorner<6, 9>() - 0.5 * q.topRightCorner<6, 9>()).isZero(0.0));
   EXPECT_EQ(predicted_covariance(StateVector::Zero(), false), 0.5 * q);
 
   // Moving: with P = 0 before the step, J P J^T = 0, so the pose block is dt s^2 Q_pose,
@@ -326,7 +334,7 @@ TEST(Ekf15Predict, DynamicProcessNoiseScalesOnlyThePoseBlock) {
   const StateMatrix scaled = predicted_covariance(moving, true);
   EXPECT_LE((scaled.topLeftCorner<6, 6>() - 0.5 * 25.0 * q.topLeftCorner<6, 6>()).cwiseAbs().maxCoeff(),
             1e-14);
-  EXPECT_EQ(scaled.bottomRows<9>(), 0.5 * q.bottomRows<9>());
+  EXPECT_TRUE((scaled.bottomRows<9>() - 0.5 * q.bottomRows<9>()).isZero(0.0));
 }
 
 TEST(Ekf15Predict, CovarianceFollowsJacobianAndRateNoise) {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace navtune::filter {
@@ -107,6 +108,9 @@ TEST(Ekf15Consistency, NeesOfPositionVelocityBlockIsChiSquare) {
   double overall = 0.0;
   for (double nees : r.mean_nees) overall += nees / kSteps;
   EXPECT_NEAR(overall, 2.0, 0.1);
+  RecordProperty("final_mean_nees", std::to_string(r.mean_nees.back()));
+  RecordProperty("steps_outside", steps_outside(r));
+  RecordProperty("overall_mean_nees", std::to_string(overall));
 }
 
 TEST(Ekf15Consistency, NeesDetectsUnderstatedProcessNoise) {
@@ -114,6 +118,8 @@ TEST(Ekf15Consistency, NeesDetectsUnderstatedProcessNoise) {
   const NeesResult r = run_monte_carlo(200, 100, 0.1);
   EXPECT_GT(steps_outside(r), 50);
   EXPECT_GT(r.mean_nees.back(), r.upper);
+  RecordProperty("final_mean_nees", std::to_string(r.mean_nees.back()));
+  RecordProperty("steps_outside", steps_outside(r));
 }
 
 }  // namespace

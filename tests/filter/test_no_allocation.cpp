@@ -5,6 +5,8 @@
 
 #include "navtune/filter/ekf15.hpp"
 
+#include <Eigen/Core>
+
 #include <gtest/gtest.h>
 
 #include <cstddef>
@@ -26,24 +28,24 @@ thread_local long allocation_count = 0;
 }  // namespace
 
 extern "C" {
-void* malloc(std::size_t size) {
+void* malloc(std::size_t size) noexcept {
   if (counting_allocations) ++allocation_count;
   return __libc_malloc(size);
 }
-void* calloc(std::size_t count, std::size_t size) {
+void* calloc(std::size_t count, std::size_t size) noexcept {
   if (counting_allocations) ++allocation_count;
   return __libc_calloc(count, size);
 }
-void* realloc(void* pointer, std::size_t size) {
+void* realloc(void* pointer, std::size_t size) noexcept {
   if (counting_allocations) ++allocation_count;
   return __libc_realloc(pointer, size);
 }
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
   if (counting_allocations) ++allocation_count;
   *out = __libc_memalign(alignment, size);
   return *out ? 0 : 12;  // ENOMEM
 }
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
+void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
   if (counting_allocations) ++allocation_count;
   return __libc_memalign(alignment, size);
 }
@@ -57,12 +59,13 @@ TEST(Ekf15, ProcessPredictAndCorrectDoNotAllocate) {
 #ifndef NAVTUNE_COUNT_MALLOC
   GTEST_SKIP() << "malloc interposition needs glibc";
 #else
-  // The counter itself must work, or a zero below would prove nothing.
+  // The counter itself must see Eigen's heap allocations, or a zero below would prove nothing.
   counting_allocations = true;
-  std::vector<double>* probe = new std::vector<double>(100);
+  Eigen::MatrixXd probe = Eigen::MatrixXd::Identity(40, 40);
   counting_allocations = false;
-  delete probe;
-  ASSERT_GE(allocation_count, 2);
+  volatile double sink = probe.trace();
+  ASSERT_EQ(sink, 40.0);
+  ASSERT_GE(allocation_count, 1);
   allocation_count = 0;
 
   filter_test::RandomStream stream(31);

@@ -21,6 +21,10 @@
 
 namespace navtune::filter_test {
 
+using filter::Measurement;
+using filter::process_model;
+using filter::StateMask;
+
 class TestRng {
  public:
   explicit TestRng(std::uint64_t seed) : engine_(seed) {}

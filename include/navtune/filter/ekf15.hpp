@@ -11,6 +11,10 @@
 //                K = P H^T S^-1 and P = (I - K H) P (I - K H)^T + K R_S K^T (Joseph form, not
 //                re-symmetrised), angles wrapped.
 //
+// Two deliberate differences from robot_localization, both only for broken input: non-finite
+// measured values are skipped when initialising too (robot_localization would copy a NaN into
+// the state), and a NaN d^2 (NaN in P or R) rejects the update instead of fusing it.
+//
 // Everything is fixed-size: predict, correct and process never allocate.
 #include "navtune/core/state.hpp"
 #include "navtune/filter/measurement.hpp"

@@ -1,0 +1,106 @@
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "support/test_paths.hpp"
+
+#include <gtest/gtest.h>
+
+namespace navtune::config {
+namespace {
+
+using testing::TempDir;
+
+TEST(FilterLoader, PaperFilterHasEquationTwelveAndTwentyHertz) {
+  const auto cfg = load_filter(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));
+  EXPECT_DOUBLE_EQ(cfg.frequency, 20.0);
+  const double q[15] = {1e-3, 1e-3, 1e-3, 0.3, 0.3, 0.3, 0.5, 0.5, 0.1, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3};
+  for (int i = 0; i < 15; ++i) EXPECT_DOUBLE_EQ(cfg.ekf.process_noise_covariance(i, i), q[i]);
+  EXPECT_DOUBLE_EQ(cfg.ekf.process_noise_covariance(0, 1), 0.0);
+  ASSERT_EQ(cfg.inputs.size(), 4u);
+  EXPECT_EQ(cfg.inputs[0].parameter, "imu0");
+  EXPECT_TRUE(cfg.inputs[0].remove_gravitational_acceleration);
+  EXPECT_EQ(cfg.inputs[2].sensor, "dvl");
+  EXPECT_EQ(cfg.inputs[3].sensor, "usbl");
+  EXPECT_TRUE(cfg.inputs[3].config[kX] && cfg.inputs[3].config[kY] && !cfg.inputs[3].config[kZ]);
+  EXPECT_EQ(cfg.inputs[3].covariance_source, filter::CovarianceSource::ReportedStd);
+}
+
+TEST(FilterLoader, AllShippedFiltersLoad) {
+  for (const char* f : {"paper-imu.yaml", "paper-imu-usbl.yaml", "paper-imu-dvl.yaml", "paper-imu-dvl-usbl.yaml",
+                        "paper-imu-usbl-surface.yaml", "paper-imu-surface.yaml"})
+    EXPECT_NO_THROW(load_filter(testing::source_path(std::string("configs/filters/") + f))) << f;
+}
+
+TEST(FilterLoader, RosTwoParameterFileNestingAndFullMatrices) {
+  TempDir dir("filter");
+  std::string q = "[";
+  for (int i = 0; i < 225; ++i) q += (i ? ", " : "") + std::string(i % 16 == 0 ? "0.5" : "0");
+  q += "]";
+  testing::write_file(dir / "f.yaml", "ekf_filter_node:\n  ros__parameters:\n    frequency: 10\n    world_frame: odom\n"
+                                      "    process_noise_covariance: " + q + "\n    pose0: usbl\n"
+                                      "    pose0_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]\n"
+                                      "    pose0_rejection_threshold: 3\n");
+  const auto cfg = load_filter(dir / "f.yaml");
+  EXPECT_DOUBLE_EQ(cfg.frequency, 10.0);
+  EXPECT_DOUBLE_EQ(cfg.sensor_timeout, 0.1);  // robot_localization's default 1 / frequency
+  EXPECT_DOUBLE_EQ(cfg.ekf.process_noise_covariance(14, 14), 0.5);
+  EXPECT_DOUBLE_EQ(cfg.inputs[0].rejection, 3.0);
+}
+
+struct Case {
+  const char* label;
+  std::string yaml;
+  int line, column;
+  const char* key;
+  const char* says;
+  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+};
+
+const std::string kBase =
+    "frequency: 20\n"
+    "pose0: usbl\n"
+    "pose0_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]\n";
+
+class FilterErrors : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FilterErrors, NameFileLineColumnAndKey) {
+  const Case& c = GetParam();
+  TempDir dir("filter");
+  const auto file = dir / "bad.yaml";
+  testing::write_file(file, c.yaml);
+  try {
+    load_filter(file);
+    FAIL() << c.label;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_EQ(e.column(), c.column) << e.what();
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, FilterErrors,
+    ::testing::Values(
+        Case{"unknown parameter", kBase + "frequncy: 30\n", 4, 1, "frequncy", "unknown robot_localization parameter"},
+        Case{"unknown input key", kBase + "pose0_rejection: 3\n", 4, 1, "pose0_rejection", "unknown parameter for input pose0"},
+        Case{"short config", "pose0: usbl\npose0_config: [true, true]\n", 2, 15, "pose0_config", "15 booleans"},
+        Case{"bad boolean", "pose0: usbl\npose0_config: [yes, true, false, false, false, false, false, false, false, false, false, false, false, false, false]\n",
+             2, 16, "pose0_config[0]", "true or false"},
+        Case{"odometry", kBase + "odom0: wheels\n", 4, 1, "odom0", "not supported"},
+        Case{"differential", kBase + "pose0_differential: true\n", 4, 21, "pose0_differential", "only false"},
+        Case{"Q length", kBase + "process_noise_covariance: [1, 2, 3]\n", 4, 27, "process_noise_covariance", "15 (diagonal) or 225"},
+        Case{"negative threshold", kBase + "pose0_rejection_threshold: -1\n", 4, 28, "pose0_rejection_threshold", "> 0"},
+        Case{"covariance source", kBase + "pose0_covariance_source: datasheet\n", 4, 26, "pose0_covariance_source",
+             "noise_std, reported_std or variances"},
+        Case{"variances without source", kBase + "pose0_variances: [1, 2, 3]\n", 4, 18, "pose0_variances", "is not 'variances'"},
+        Case{"missing config", "frequency: 20\npose0: usbl\n", 2, 8, "pose0_config", "missing"},
+        Case{"no inputs", "frequency: 20\n", 1, 1, "(inputs)", "no inputs"}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string n = info.param.label;
+      for (char& ch : n) if (ch == ' ') ch = '_';
+      return n;
+    });
+
+}  // namespace
+}  // namespace navtune::config

@@ -1,0 +1,134 @@
+// End-to-end tests of run, evaluate, experiment and reproduce, run as a user would.
+#include "support/test_paths.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <sys/wait.h>
+
+namespace navtune {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+Result run(const std::string& args, const TempDir& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string cmd = "cd " + std::string(NAVTUNE_SOURCE_DIR) + " && " + NAVTUNE_CLI_PATH + " " + args + " >" +
+                          out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::read_file(out), testing::read_file(err)};
+}
+
+// The first number after `key` in a JSON text.
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+)");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) return std::nan("");
+  return std::stod(m[1]);
+}
+
+class FilterCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(run("simulate configs/scenarios/paper.yaml --seed 3 --out " + log_dir(), dir).exit_code, 0);
+  }
+  std::string log_dir() const { return (dir / "log").string(); }
+  TempDir dir{"filtercli"};
+};
+
+TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
+  const Result r = run("run configs/filters/paper-imu-dvl-usbl.yaml --log " + log_dir() + " --trace " +
+                           (dir / "trace.csv").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "log" / "estimate.csv"));
+  EXPECT_TRUE(fs::exists(dir / "log" / "estimate.parts.csv"));
+  const std::string trace = testing::read_file(dir / "trace.csv");
+  EXPECT_EQ(trace.rfind("t,part,initialized,accepted,d2,m,mask,z_x,", 0), 0u);
+  EXPECT_NE(trace.find(",imu0.orientation,1,1,"), std::string::npos);  // the initialising measurement
+  EXPECT_NE(trace.find(",pose1,0,"), std::string::npos);               // USBL updates
+
+  // Scoring the files gives the same MSE as scoring in-process (the estimate round-trips
+  // bit-exactly); NEES differs only in using the diagonal of P.
+  ASSERT_EQ(run("evaluate --log " + log_dir() + " --json " + (dir / "file.json").string(), dir).exit_code, 0);
+  ASSERT_EQ(run("evaluate --log " + log_dir() + " --filter configs/filters/paper-imu-dvl-usbl.yaml --json " +
+                    (dir / "mem.json").string(), dir).exit_code, 0);
+  const std::string a = testing::read_file(dir / "file.json"), b = testing::read_file(dir / "mem.json");
+  for (const char* key : {"x", "y", "z", "yaw", "final_position_error"}) {
+    EXPECT_EQ(json_number(a, key), json_number(b, key)) << key;
+    EXPECT_GT(json_number(a, key), 0.0) << key;
+  }
+  for (const char* key : {"\"mse\"", "\"rmse\"", "\"max_abs\"", "\"nees\"", "\"nis\"", "\"rejected_fraction\"", "\"pose1\""})
+    EXPECT_NE(a.find(key), std::string::npos) << key;
+  EXPECT_NE(a.find("\"from_diagonal\": true"), std::string::npos);
+  EXPECT_NE(b.find("\"from_diagonal\": false"), std::string::npos);
+}
+
+TEST_F(FilterCli, AFilterInputMissingFromTheLogIsBadInput) {
+  TempDir scratch("filtercli");
+  std::string text = testing::read_file(testing::source_path("configs/filters/paper-imu-usbl.yaml"));
+  text.replace(text.find("pose1: usbl"), 11, "pose1: gps0");
+  testing::write_file(scratch / "f.yaml", text);
+  const Result r = run("run " + (scratch / "f.yaml").string() + " --log " + log_dir(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("pose1: the log has no sensor 'gps0'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "log" / "estimate.csv"));
+}
+
+TEST_F(FilterCli, EvaluateWithoutTruthIsBadInput) {
+  fs::remove(dir / "log" / "truth.csv");
+  std::string manifest = testing::read_file(dir / "log" / "manifest.yaml");
+  manifest.replace(manifest.find("truth: truth.csv\n"), 17, "");
+  testing::write_file(dir / "log" / "manifest.yaml", manifest);
+  const Result r = run("evaluate --log " + log_dir() + " --filter configs/filters/paper-imu.yaml", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("no truth"), std::string::npos) << r.err;
+}
+
+TEST(ExperimentCli, SummaryDoesNotDependOnTheThreadCount) {
+  TempDir dir("expcli");
+  const std::string yaml = "name: small\nseeds: {first: 4, count: 3}\nruns:\n"
+                           "  - {label: IMU+DVL, scenario: " + testing::source_path("configs/scenarios/paper.yaml").string() +
+                           ", filter: " + testing::source_path("configs/filters/paper-imu-dvl.yaml").string() + "}\n"
+                           "  - {label: IMU+USBL as-run, scenario: " + testing::source_path("configs/scenarios/paper.yaml").string() +
+                           ", filter: " + testing::source_path("configs/filters/paper-imu-usbl.yaml").string() + ", preset: as-run}\n";
+  testing::write_file(dir / "e.yaml", yaml);
+  ASSERT_EQ(run("experiment " + (dir / "e.yaml").string() + " -q --threads 1 --out " + (dir / "one").string(), dir).exit_code, 0);
+  const Result r = run("experiment " + (dir / "e.yaml").string() + " -q --threads 2 --out " + (dir / "two").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"summary.csv", "per_seed.csv", "summary.md"})
+    EXPECT_EQ(testing::read_file(dir / "one" / f), testing::read_file(dir / "two" / f)) << f;
+  EXPECT_NE(r.out.find("| IMU+DVL |"), std::string::npos) << r.out;
+  // 3 seeds x 2 runs, plus the header.
+  const std::string per_seed = testing::read_file(dir / "one" / "per_seed.csv");
+  EXPECT_EQ(std::count(per_seed.begin(), per_seed.end(), '\n'), 7);
+}
+
+TEST(ReproduceCli, WritesTheReportWithEveryPaperCellAndTheFigures) {
+  TempDir dir("repcli");
+  const Result r = run("reproduce -q --seeds 2 --out " + (dir / "paper").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = testing::read_file(dir / "paper" / "README.md");
+  for (const char* s : {"## Table II", "## Table III", "## Table IV", "| IMU | x | 18.384 |", "| IMU+DVL+USBL | y | 0.28376 |",
+                        "surface fix every 30 s | y | 0.96057 |", "fig3_imu.png", "fig8_imu_surface.png"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  for (const char* fig : {"fig3_imu", "fig4_imu_dvl", "fig5_imu_usbl", "fig6_imu_dvl_usbl", "fig7_usbl_surface", "fig8_imu_surface"}) {
+    const std::string png = testing::read_file(dir / "paper" / (std::string(fig) + ".png"));
+    ASSERT_GT(png.size(), 8u) << fig;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << fig;
+    EXPECT_NE(testing::read_file(dir / "paper" / (std::string(fig) + ".svg")).find("<svg"), std::string::npos) << fig;
+  }
+  // No placeholders: every cell of ours is a number.
+  EXPECT_EQ(md.find("| — |"), std::string::npos);
+  EXPECT_EQ(md.find("nan"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace navtune

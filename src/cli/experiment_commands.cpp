@@ -58,7 +58,7 @@ struct ReproduceOptions {
   std::string out = "reports/paper";
   std::string configs = "configs";
   std::string templates = "reports/templates";
-  std::size_t seeds = 30;
+  std::size_t seeds = 50;
   unsigned threads = 0;
   bool quiet = false;
 };

@@ -1,0 +1,54 @@
+#pragma once
+// Bound-constrained minimisation (optionally with inequality constraints) through Ipopt or
+// NLopt. No Ipopt or NLopt type appears here: problems are plain callbacks.
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace navtune::optim {
+
+/// f(x) and, when `gradient` is non-null, its gradient (same length as x).
+using Function = std::function<double(const std::vector<double>& x, std::vector<double>* gradient)>;
+
+struct Problem {
+  std::vector<double> lower, upper;  // finite bounds (global NLopt methods need them)
+  std::vector<double> start;
+  Function objective;
+  std::vector<Function> constraints;  // each g(x) <= 0
+  bool has_gradient = true;           // objective and constraints fill gradients
+};
+
+struct Settings {
+  std::string optimizer = "ipopt";  // "ipopt" or "nlopt:<ALGORITHM>", e.g. nlopt:LD_LBFGS, nlopt:LN_BOBYQA
+  int max_iterations = 100;         // Ipopt iterations (NLopt: not separate from evaluations)
+  int max_evaluations = 500;        // objective evaluations
+  double relative_tolerance = 1e-6; // on the objective
+  double max_seconds = 0.0;         // 0: no limit
+};
+
+struct Result {
+  std::vector<double> x;       // the best point found
+  double value = 0.0;          // objective there
+  bool success = false;        // the optimiser reports convergence (or an accepted stop)
+  std::string status;          // the optimiser's own status in words
+  int iterations = 0;
+  int evaluations = 0;
+};
+
+/// Called after each iteration (Ipopt) or evaluation (NLopt) with the iteration count, the
+/// current objective and the best so far; returning false stops the run cleanly.
+using Observer = std::function<bool(int iteration, double value, double best)>;
+
+/// The optimisers navtune accepts, "ipopt" first.
+const std::vector<std::string>& supported_optimizers();
+/// Whether the optimiser uses gradients.
+bool uses_gradient(const std::string& optimizer);
+
+/// Runs the optimiser. Throws InvalidArgument for an unknown optimiser or inconsistent sizes;
+/// an exception thrown by a callback stops the run and is rethrown. Failures of the optimiser
+/// itself (no convergence, limits reached) come back in Result::status, never hidden.
+/// Never call two Ipopt runs at once in one process (its linear solver MUMPS is not thread-safe):
+/// minimise() serialises Ipopt runs with a process-wide lock.
+Result minimise(const Problem& problem, const Settings& settings, const Observer& observer = {});
+
+}  // namespace navtune::optim

@@ -1,0 +1,206 @@
+#include "backends.hpp"
+#include "navtune/core/error.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+
+namespace navtune::optim::detail {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+std::string describe(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to an acceptable level";
+    case Ipopt::Infeasible_Problem_Detected: return "Ipopt: the problem is locally infeasible";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction became too small";
+    case Ipopt::Diverging_Iterates: return "Ipopt: iterates diverged";
+    case Ipopt::User_Requested_Stop: return "Ipopt: stopped on request";
+    case Ipopt::Feasible_Point_Found: return "Ipopt: feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: stopped at the iteration limit before converging";
+    case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
+    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in the step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Ipopt: stopped at the time limit before converging";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
+    case Ipopt::Invalid_Option: return "Ipopt: invalid option";
+    case Ipopt::Invalid_Number_Detected: return "Ipopt: an evaluation returned NaN or infinity";
+    case Ipopt::Unrecoverable_Exception: return "Ipopt: unrecoverable exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "Ipopt: an exception was thrown by the problem";
+    case Ipopt::Insufficient_Memory: return "Ipopt: insufficient memory";
+    case Ipopt::Internal_Error: return "Ipopt: internal error";
+    default: return "Ipopt: status " + std::to_string(static_cast<int>(s));
+  }
+}
+
+// MUMPS, Ipopt's only linear solver in Debian's build, is not thread-safe.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+class Nlp : public Ipopt::TNLP {
+ public:
+  Nlp(const Problem& p, const Observer& o) : problem_(p), observer_(o) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = static_cast<Index>(problem_.start.size());
+    m = static_cast<Index>(problem_.constraints.size());
+    nnz_jac = n * m;
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    for (Index i = 0; i < n; ++i) {
+      xl[i] = problem_.lower[i];
+      xu[i] = problem_.upper[i];
+    }
+    for (Index j = 0; j < m; ++j) {
+      gl[j] = -1e19;  // Ipopt's -infinity
+      gu[j] = 0.0;
+    }
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x)
+      for (Index i = 0; i < n; ++i) x[i] = problem_.start[i];
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    return guarded([&] {
+      f = value_at(x, n);
+      return std::isfinite(f);
+    });
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    return guarded([&] {
+      std::vector<double> grad;
+      const std::vector<double> xv(x, x + n);
+      const double f = problem_.objective(xv, &grad);
+      ++evaluations_;
+      remember(xv, f);
+      for (Index i = 0; i < n; ++i) g[i] = grad[i];
+      return true;
+    });
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    return guarded([&] {
+      const std::vector<double> xv(x, x + n);
+      for (Index j = 0; j < m; ++j) g[j] = problem_.constraints[j](xv, nullptr);
+      return true;
+    });
+  }
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* cols, Number* values) override {
+    return guarded([&] {
+      if (!values) {
+        for (Index j = 0; j < m; ++j)
+          for (Index i = 0; i < n; ++i) {
+            rows[j * n + i] = j;
+            cols[j * n + i] = i;
+          }
+        return true;
+      }
+      const std::vector<double> xv(x, x + n);
+      for (Index j = 0; j < m; ++j) {
+        std::vector<double> grad;
+        problem_.constraints[j](xv, &grad);
+        for (Index i = 0; i < n; ++i) values[j * n + i] = grad[i];
+      }
+      return true;
+    });
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    if (failure_) return false;
+    if (observer_ && !observer_(static_cast<int>(iter), obj, best_)) return false;
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    final_x_.assign(x, x + n);
+    final_value_ = obj;
+  }
+
+  std::exception_ptr failure_;
+  int evaluations_ = 0;
+  int iterations_ = 0;
+  double best_ = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x_;
+  std::vector<double> final_x_;
+  double final_value_ = std::numeric_limits<double>::quiet_NaN();
+
+ private:
+  template <class F>
+  bool guarded(F&& f) {
+    if (failure_) return false;
+    try {
+      return f();
+    } catch (...) {
+      failure_ = std::current_exception();
+      return false;
+    }
+  }
+  double value_at(const Number* x, Index n) {
+    const std::vector<double> xv(x, x + n);
+    const double f = problem_.objective(xv, nullptr);
+    ++evaluations_;
+    remember(xv, f);
+    return f;
+  }
+  void remember(const std::vector<double>& x, double f) {
+    if (problem_.constraints.empty() && f < best_) {
+      best_ = f;
+      best_x_ = x;
+    }
+  }
+  const Problem& problem_;
+  const Observer& observer_;
+};
+
+}  // namespace
+
+Result minimise_ipopt(const Problem& problem, const Settings& settings, const Observer& observer) {
+  std::lock_guard<std::mutex> lock(ipopt_mutex());
+  Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, observer);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
+  app->Options()->SetNumericValue("tol", settings.relative_tolerance);
+  if (settings.max_seconds > 0) app->Options()->SetNumericValue("max_cpu_time", settings.max_seconds);
+  // Initialize("") keeps Ipopt from silently reading ./ipopt.opt from the working directory.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) throw InvalidArgument("Ipopt failed to initialise");
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  if (nlp->failure_) std::rethrow_exception(nlp->failure_);
+  Result r;
+  r.status = describe(status);
+  r.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  r.iterations = nlp->iterations_;
+  r.evaluations = nlp->evaluations_;
+  // Ipopt's final point, unless an earlier evaluated point was better (possible when it stops
+  // early); with constraints its final point is the answer.
+  if (!nlp->final_x_.empty() && (problem.constraints.empty() ? !(nlp->best_ < nlp->final_value_) : true)) {
+    r.x = nlp->final_x_;
+    r.value = nlp->final_value_;
+  } else if (!nlp->best_x_.empty()) {
+    r.x = nlp->best_x_;
+    r.value = nlp->best_;
+  } else {
+    r.x = problem.start;
+    r.value = std::numeric_limits<double>::quiet_NaN();
+  }
+  return r;
+}
+
+}  // namespace navtune::optim::detail

@@ -1,17 +1,13 @@
 #include "yaml_reader.hpp"
 
+#include "navtune/core/number_text.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
 namespace navtune::config {
 namespace {
-
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string node_type(const YAML::Node& n) {
   switch (n.Type()) {
@@ -27,9 +23,9 @@ std::string node_type(const YAML::Node& n) {
 
 std::string Range::describe() const {
   const bool lo = std::isfinite(min), hi = std::isfinite(max);
-  if (lo && hi) return std::string("a number in ") + (min_exclusive ? "(" : "[") + number(min) + ", " + number(max) + (max_exclusive ? ")" : "]");
-  if (lo) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + number(min);
-  if (hi) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + number(max);
+  if (lo && hi) return std::string("a number in ") + (min_exclusive ? "(" : "[") + shortest(min) + ", " + shortest(max) + (max_exclusive ? ")" : "]");
+  if (lo) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + shortest(min);
+  if (hi) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + shortest(max);
   return "a number";
 }
 

@@ -1,6 +1,7 @@
 #include "navtune/eval/metrics.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
 #include "navtune/core/rotation.hpp"
 #include "navtune/log/table_file.hpp"
 
@@ -51,9 +52,7 @@ void append(std::string& out, double v) {
     out += "null";
     return;
   }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  append_shortest(out, v);
 }
 
 std::string quoted(const std::string& s) {

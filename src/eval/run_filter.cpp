@@ -1,6 +1,7 @@
 #include "navtune/eval/run_filter.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
 #include "navtune/log/table_file.hpp"
 
 #include <charconv>
@@ -9,12 +10,6 @@
 
 namespace navtune::eval {
 namespace {
-
-void append(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
 
 }  // namespace
 
@@ -36,9 +31,9 @@ void write_trace(const std::filesystem::path& path, const filter::MeasurementStr
   out.reserve(trace.size() * 200);
   for (const filter::TraceRow& row : trace) {
     const filter::MeasurementPart& part = stream.parts[row.part];
-    append(out, row.time);
+    append_shortest(out, row.time);
     out += "," + part.name + (row.initialized_filter ? ",1," : ",0,") + (row.accepted ? "1," : "0,");
-    append(out, row.mahalanobis_squared);
+    append_shortest(out, row.mahalanobis_squared);
     out += "," + std::to_string(row.measured) + ",";
     for (int k = 0; k < kStateSize; ++k) out += part.mask[k] ? '1' : '0';
     const StateVector* columns[4] = {&row.values, &row.variances, &row.innovation, &row.innovation_variance};
@@ -46,7 +41,7 @@ void write_trace(const std::filesystem::path& path, const filter::MeasurementStr
       for (int k = 0; k < kStateSize; ++k) {
         out += ",";
         const bool present = part.mask[k] && (c < 2 || !row.initialized_filter);
-        if (present) append(out, (*columns[c])[k]);
+        if (present) append_shortest(out, (*columns[c])[k]);
       }
     }
     out += "\n";
@@ -60,7 +55,7 @@ void write_part_statistics(const std::filesystem::path& path, const filter::Meas
   for (std::size_t p = 0; p < stream.parts.size(); ++p) {
     const auto& s = statistics[p];
     out += stream.parts[p].name + "," + std::to_string(s.updates) + "," + std::to_string(s.rejected) + ",";
-    append(out, s.nis_sum);
+    append_shortest(out, s.nis_sum);
     out += "," + std::to_string(s.dof_sum) + "\n";
   }
   log::write_text_file_atomically(path, out);

@@ -2,6 +2,7 @@
 // Private to the log module: number formatting, whole-file I/O and the CSV dialect of a
 // measurement log (comma separated, no quoting, header line first, "\n" line ends on write;
 // "\r\n", surrounding blanks, a UTF-8 BOM and trailing blank lines tolerated on read).
+#include "navtune/core/number_text.hpp"
 #include "navtune/log/measurement_log.hpp"
 
 #include <charconv>
@@ -14,11 +15,7 @@
 namespace navtune::log::detail {
 
 /// Appends the shortest text that std::from_chars reads back as the identical double.
-inline void append_number(std::string& out, double value) {
-  char buffer[32];  // the longest shortest-form double is 24 characters
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
+inline void append_number(std::string& out, double value) { append_shortest(out, value); }
 
 inline void append_number(std::string& out, std::uint64_t value) {
   char buffer[24];

@@ -1,6 +1,7 @@
 #include "navtune/report/plot.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
 
 #include <charconv>
 #include <cstdlib>
@@ -36,12 +37,11 @@ std::string escape(const std::string& s) {
 
 void write_series(const fs::path& path, const Series& s) {
   std::string out;
-  char buf[32];
   for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-    auto r = std::to_chars(buf, buf + sizeof buf, s.x[i]);
-    out.append(buf, r.ptr).push_back(' ');
-    r = std::to_chars(buf, buf + sizeof buf, s.y[i]);
-    out.append(buf, r.ptr).push_back('\n');
+    append_shortest(out, s.x[i]);
+    out.push_back(' ');
+    append_shortest(out, s.y[i]);
+    out.push_back('\n');
   }
   std::ofstream f(path, std::ios::binary);
   f << out;

@@ -1,5 +1,7 @@
 #include "navtune/report/tables.hpp"
 
+#include "navtune/core/number_text.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -8,12 +10,6 @@
 
 namespace navtune::report {
 namespace {
-
-std::string exact(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -43,8 +39,8 @@ std::string per_seed_csv(const eval::ExperimentResult& result) {
     for (std::size_t i = 0; i < run.per_seed.size(); ++i) {
       const auto& m = run.per_seed[i];
       out += csv_field(run.label) + "," + csv_field(run.group) + "," + std::to_string(result.seeds[i]);
-      for (double v : m.mse) out += "," + exact(v);
-      out += "," + exact(m.final_position_error) + "," + exact(m.nees_mean) + "\n";
+      for (double v : m.mse) out += "," + shortest(v);
+      out += "," + shortest(m.final_position_error) + "," + shortest(m.nees_mean) + "\n";
     }
   }
   return out;
@@ -56,9 +52,9 @@ std::string summary_csv(const eval::ExperimentResult& result) {
   out += ",final_position_error,ci95_final_position_error,nees,ci95_nees\n";
   for (const auto& run : result.runs) {
     out += csv_field(run.label) + "," + csv_field(run.group) + "," + std::to_string(run.per_seed.size());
-    for (const auto& v : run.mse) out += "," + exact(v.mean) + "," + exact(v.half_width);
-    out += "," + exact(run.final_position_error.mean) + "," + exact(run.final_position_error.half_width);
-    out += "," + exact(run.nees.mean) + "," + exact(run.nees.half_width) + "\n";
+    for (const auto& v : run.mse) out += "," + shortest(v.mean) + "," + shortest(v.half_width);
+    out += "," + shortest(run.final_position_error.mean) + "," + shortest(run.final_position_error.half_width);
+    out += "," + shortest(run.nees.mean) + "," + shortest(run.nees.half_width) + "\n";
   }
   return out;
 }

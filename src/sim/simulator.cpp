@@ -1,6 +1,7 @@
 #include "navtune/sim/simulator.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/sim/sensor_models.hpp"
 #include "navtune/sim/trajectory.hpp"
@@ -12,12 +13,6 @@
 
 namespace navtune::sim {
 namespace {
-
-std::string number(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 log::SensorSeries make_series(const std::string& name, log::SensorKind kind, double rate,
                               std::string frame) {
@@ -278,17 +273,17 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   const double overhead = duration - trajectory.nominal_duration();
   m.mission = {{"preset", spec.preset.empty() ? "none" : spec.preset},
                {"resurfacing_mode", std::string(mode_name(spec.resurfacing.mode))},
-               {"resurfacing_period_s", spec.resurfacing.mode == ResurfacingMode::None ? "none" : number(spec.resurfacing.period)},
+               {"resurfacing_period_s", spec.resurfacing.mode == ResurfacingMode::None ? "none" : shortest(spec.resurfacing.period)},
                {"surfacings", std::to_string(trajectory.surfacings().size())},
-               {"path_length_m", number(trajectory.path_length())},
+               {"path_length_m", shortest(trajectory.path_length())},
                {"turns", std::to_string(trajectory.turn_count())},
-               {"nominal_duration_s", number(trajectory.nominal_duration())},
-               {"overhead_s", number(overhead)},
-               {"overhead_fraction", number(overhead / trajectory.nominal_duration())},
-               {"depth_m", number(spec.mission.depth)},
-               {"seabed_depth_m", number(spec.mission.seabed_depth)},
-               {"gravity", number(spec.mission.gravity)},
-               {"truth_rate_hz", number(spec.truth_rate)}};
+               {"nominal_duration_s", shortest(trajectory.nominal_duration())},
+               {"overhead_s", shortest(overhead)},
+               {"overhead_fraction", shortest(overhead / trajectory.nominal_duration())},
+               {"depth_m", shortest(spec.mission.depth)},
+               {"seabed_depth_m", shortest(spec.mission.seabed_depth)},
+               {"gravity", shortest(spec.mission.gravity)},
+               {"truth_rate_hz", shortest(spec.truth_rate)}};
   return out;
 }
 

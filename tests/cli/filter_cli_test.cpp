@@ -1,5 +1,5 @@
 // End-to-end tests of run, evaluate, experiment and reproduce, run as a user would.
-#include "support/test_paths.hpp"
+#include "support/cli_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,18 +14,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using Result = testing::CliResult;
 
-Result run(const std::string& args, const TempDir& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string cmd = "cd " + std::string(NAVTUNE_SOURCE_DIR) + " && " + NAVTUNE_CLI_PATH + " " + args + " >" +
-                          out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::read_file(out), testing::read_file(err)};
-}
+Result run(const std::string& args, const TempDir& scratch) { return testing::run_cli(args, scratch); }
 
 // The first number after `key` in a JSON text.
 double json_number(const std::string& json, const std::string& key) {

@@ -1,5 +1,5 @@
 // End-to-end tests of `navtune simulate`, run as a user would run it.
-#include "support/test_paths.hpp"
+#include "support/cli_runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,17 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-struct Result {
-  int exit_code;
-  std::string err;
-};
+using Result = testing::CliResult;
 
-Result run(const std::string& args, const TempDir& scratch) {
-  const fs::path err = scratch / "stderr.txt";
-  const std::string cmd = std::string(NAVTUNE_CLI_PATH) + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::read_file(err)};
-}
+Result run(const std::string& args, const TempDir& scratch) { return testing::run_cli(args, scratch); }
 
 std::string paper() { return testing::source_path("configs/scenarios/paper.yaml").string(); }
 

@@ -1,0 +1,21 @@
+#pragma once
+// The shortest decimal text that reads back as the identical double (std::to_chars), used
+// wherever navtune writes numbers so that files round-trip bit-exactly and are locale-free.
+#include <charconv>
+#include <string>
+
+namespace navtune {
+
+inline void append_shortest(std::string& out, double value) {
+  char buffer[32];  // the longest shortest-form double is 24 characters
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+inline std::string shortest(double value) {
+  std::string text;
+  append_shortest(text, value);
+  return text;
+}
+
+}  // namespace navtune

@@ -17,19 +17,7 @@ eval::ExperimentSpec load_experiment(const std::filesystem::path& file) {
   r.expect_map(root, "", {"name", "seeds", "runs"});
   eval::ExperimentSpec spec;
   spec.name = r.get_string(root, "", "name", file.stem().string());
-  const YAML::Node seeds = root["seeds"];
-  if (!seeds.IsDefined()) r.fail(root, "seeds", "missing; expected {first: N, count: M} or a list of seeds");
-  if (seeds.IsSequence()) {
-    for (std::size_t i = 0; i < seeds.size(); ++i)
-      spec.seeds.push_back(static_cast<std::uint64_t>(r.as_double(seeds[i], "seeds[" + std::to_string(i) + "]", Range::non_negative())));
-  } else {
-    r.expect_map(seeds, "seeds", {"first", "count"});
-    const std::uint64_t first = r.get_uint(seeds, "seeds", "first", 1);
-    const std::uint64_t count = r.get_uint(seeds, "seeds", "count", 0);
-    if (count == 0) r.fail(seeds, "seeds.count", "expected a positive number of seeds");
-    for (std::uint64_t i = 0; i < count; ++i) spec.seeds.push_back(first + i);
-  }
-  if (spec.seeds.empty()) r.fail(seeds, "seeds", "expected at least one seed");
+  spec.seeds = r.seed_list(root["seeds"], "seeds");
   const YAML::Node runs = root["runs"];
   if (!runs.IsSequence() || runs.size() == 0) r.fail(runs.IsDefined() ? runs : root, "runs", "expected a list of runs");
   const std::filesystem::path base = file.parent_path();

@@ -138,4 +138,24 @@ std::uint64_t YamlReader::get_uint(const YAML::Node& map, const std::string& pat
   return v;
 }
 
+std::vector<std::uint64_t> YamlReader::seed_list(const YAML::Node& node, const std::string& key) const {
+  std::vector<std::uint64_t> seeds;
+  if (!node.IsDefined()) fail(node, key, "missing; expected {first: N, count: M} or a list of seeds");
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const double v = as_double(node[i], key + "[" + std::to_string(i) + "]", Range::non_negative());
+      if (v != std::floor(v)) fail(node[i], key + "[" + std::to_string(i) + "]", "expected a whole number");
+      seeds.push_back(static_cast<std::uint64_t>(v));
+    }
+  } else {
+    expect_map(node, key, {"first", "count"});
+    const std::uint64_t first = get_uint(node, key, "first", 1);
+    const std::uint64_t count = get_uint(node, key, "count", 0);
+    if (count == 0) fail(node, key + ".count", "expected a positive number of seeds");
+    for (std::uint64_t i = 0; i < count; ++i) seeds.push_back(first + i);
+  }
+  if (seeds.empty()) fail(node, key, "expected at least one seed");
+  return seeds;
+}
+
 }  // namespace navtune::config

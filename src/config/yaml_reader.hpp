@@ -54,6 +54,9 @@ class YamlReader {
   /// A scalar interpreted as a double, with the key path for errors.
   double as_double(const YAML::Node& node, const std::string& path, Range range = {}) const;
 
+  /// Seeds as {first: N, count: M} or an explicit list; at least one.
+  std::vector<std::uint64_t> seed_list(const YAML::Node& node, const std::string& key) const;
+
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }

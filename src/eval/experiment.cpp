@@ -1,13 +1,11 @@
 #include "navtune/eval/experiment.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/parallel.hpp"
 #include "navtune/eval/run_filter.hpp"
 #include "navtune/sim/simulator.hpp"
 
-#include <atomic>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 namespace navtune::eval {
 
@@ -34,41 +32,18 @@ RunSummary summarise(std::string label, std::string group, std::vector<Metrics> 
 ExperimentResult run_experiment(const ExperimentSpec& spec, unsigned threads, const Progress& progress) {
   const std::size_t seeds = spec.seeds.size(), total = spec.runs.size() * seeds;
   std::vector<Metrics> results(total);
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
   std::mutex mutex;
-  std::exception_ptr failure;
-  auto worker = [&]() {
-    while (true) {
-      const std::size_t job = next.fetch_add(1);
-      if (job >= total) return;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (failure) return;
-      }
-      try {
-        const ExperimentRun& run = spec.runs[job / seeds];
-        const log::MeasurementLog log = sim::simulate(run.scenario, spec.seeds[job % seeds]);
-        FilterRun fr = run_filter(run.filter, log);
-        if (!fr.metrics) throw InvalidArgument(run.label + ": the filter produced no estimate");
-        results[job] = std::move(*fr.metrics);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      if (progress) progress(done, total);
-    }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(total, 1)));
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::size_t done = 0;
+  parallel_for(total, threads, [&](std::size_t job) {
+    const ExperimentRun& run = spec.runs[job / seeds];
+    const log::MeasurementLog log = sim::simulate(run.scenario, spec.seeds[job % seeds]);
+    FilterRun fr = run_filter(run.filter, log);
+    if (!fr.metrics) throw InvalidArgument(run.label + ": the filter produced no estimate");
+    results[job] = std::move(*fr.metrics);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    if (progress) progress(done, total);
+  });
 
   ExperimentResult out;
   out.name = spec.name;

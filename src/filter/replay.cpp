@@ -12,18 +12,6 @@ namespace {
 
 using log::SensorKind;
 
-// Which state each data column of a sensor kind measures (robot_localization's message fields).
-std::vector<int> column_states(SensorKind kind) {
-  switch (kind) {
-    case SensorKind::Imu: return {kRoll, kPitch, kYaw, kVroll, kVpitch, kVyaw, kAx, kAy, kAz};
-    case SensorKind::Dvl: return {kVx, kVy, kVz};
-    case SensorKind::Depth: return {kZ};
-    case SensorKind::Usbl: return {kX, kY, kZ};
-    case SensorKind::SurfaceFix: return {kX, kY};
-  }
-  return {};
-}
-
 bool kind_fits(InputType type, SensorKind kind) {
   switch (type) {
     case InputType::Imu: return kind == SensorKind::Imu;
@@ -66,6 +54,17 @@ struct PartSource {
 };
 
 }  // namespace
+
+std::vector<int> column_states(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::Imu: return {kRoll, kPitch, kYaw, kVroll, kVpitch, kVyaw, kAx, kAy, kAz};
+    case SensorKind::Dvl: return {kVx, kVy, kVz};
+    case SensorKind::Depth: return {kZ};
+    case SensorKind::Usbl: return {kX, kY, kZ};
+    case SensorKind::SurfaceFix: return {kX, kY};
+  }
+  return {};
+}
 
 MeasurementStream prepare_measurements(const FilterConfig& config, const std::vector<log::SensorSeries>& sensors) {
   MeasurementStream stream;

@@ -36,6 +36,10 @@ struct MeasurementStream {
   std::size_t size() const { return time.size(); }
 };
 
+/// The state each data column of a sensor kind measures (robot_localization's message fields),
+/// in file column order.
+std::vector<int> column_states(log::SensorKind kind);
+
 /// Builds the stream. Throws InvalidArgument naming the input parameter when the log lacks the
 /// sensor, the sensor's kind does not fit the input type, or the config enables a state the
 /// sensor does not provide.

@@ -14,6 +14,7 @@ inline constexpr int kExitBadInput = 2;
 void register_simulate(CLI::App& app);
 void register_filter_commands(CLI::App& app);
 void register_experiment_commands(CLI::App& app);
+void register_tuning_commands(CLI::App& app);
 
 /// Runs the callback of the sub-command that was parsed, translating navtune's typed errors
 /// into messages on stderr and exit codes.

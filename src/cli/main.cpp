@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   navtune::cli::register_simulate(app);
   navtune::cli::register_filter_commands(app);
   navtune::cli::register_experiment_commands(app);
+  navtune::cli::register_tuning_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

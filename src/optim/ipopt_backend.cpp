@@ -4,6 +4,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -179,6 +180,18 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   app->Options()->SetIntegerValue("max_iter", settings.max_iterations);
   app->Options()->SetNumericValue("tol", settings.relative_tolerance);
   if (settings.max_seconds > 0) app->Options()->SetNumericValue("max_cpu_time", settings.max_seconds);
+  // Ipopt's own scaling only ever scales a steep objective down. A flat one (gradient far below
+  // 1, common when tuning variances in log scale) would leave the barrier term dominant and the
+  // iterates stuck near the start, so scale the objective's largest initial partial to 1.
+  {
+    std::vector<double> g0;
+    const double f0 = problem.objective(problem.start, &g0);
+    double largest = 0.0;
+    for (double g : g0) largest = std::max(largest, std::abs(g));
+    if (std::isfinite(f0) && largest > 0.0 && std::isfinite(largest))
+      app->Options()->SetNumericValue("obj_scaling_factor", std::clamp(1.0 / largest, 1e-8, 1e8));
+  }
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
   // Initialize("") keeps Ipopt from silently reading ./ipopt.opt from the working directory.
   if (app->Initialize("") != Ipopt::Solve_Succeeded) throw InvalidArgument("Ipopt failed to initialise");
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));

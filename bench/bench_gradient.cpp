@@ -1,0 +1,102 @@
+// The tuning objective's cost: value() (a forward replay) against value_and_gradient() (forward
+// with tape + adjoint pass) on the paper scenario (seed 1, IMU+DVL+USBL paper filter), for the
+// full parameter set (15 Q + 15 P0 + one scale per measurement part).
+//   BM_Value, BM_ValueAndGradient: each on its own (items = measurements replayed).
+//   BM_GradientRatio: both, alternately in every iteration, timed with a steady clock; counter
+//   "ratio" = gradient time / value time (the target is <= 5), plus the tape size.
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/scenario_loader.hpp"
+#include "navtune/filter/replay.hpp"
+#include "navtune/sim/simulator.hpp"
+#include "navtune/tuning/parameters.hpp"
+#include "navtune/tuning/replay_objective.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+namespace {
+
+using namespace navtune;
+
+struct Problem {
+  filter::FilterConfig config;
+  filter::MeasurementStream stream;
+  log::Table truth;
+  std::unique_ptr<tuning::ReplayObjective> objective;
+  tuning::FilterParameters parameters;
+};
+
+const Problem& problem() {
+  static const Problem p = [] {
+    const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+    Problem p;
+    const sim::ScenarioSpec spec = config::load_scenario(root / "configs/scenarios/paper.yaml");
+    const log::MeasurementLog log = sim::simulate(spec, 1);
+    p.config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
+    p.stream = filter::prepare_measurements(p.config, log.sensors);
+    p.truth = *log.truth;
+    p.objective = std::make_unique<tuning::ReplayObjective>(p.config, p.stream, p.truth, tuning::ObjectiveOptions{});
+    p.parameters = tuning::parameters_of(p.config, p.stream);
+    return p;
+  }();
+  return p;
+}
+
+void set_common_counters(benchmark::State& state, const Problem& p) {
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.stream.size()));
+  state.counters["measurements"] = static_cast<double>(p.stream.size());
+  state.counters["parameters"] = static_cast<double>(tuning::parameter_count(p.parameters));
+}
+
+void BM_Value(benchmark::State& state) {
+  const Problem& p = problem();
+  for (auto _ : state) benchmark::DoNotOptimize(p.objective->value(p.parameters));
+  set_common_counters(state, p);
+}
+
+void BM_ValueAndGradient(benchmark::State& state) {
+  const Problem& p = problem();
+  tuning::FilterParameters gradient;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.objective->value_and_gradient(p.parameters, gradient));
+    benchmark::DoNotOptimize(gradient.process_noise_diagonal.data());
+  }
+  set_common_counters(state, p);
+}
+
+void BM_GradientRatio(benchmark::State& state) {
+  const Problem& p = problem();
+  tuning::FilterParameters gradient;
+  using Clock = std::chrono::steady_clock;
+  Clock::duration value_time{}, gradient_time{};
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(p.objective->value(p.parameters));
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(p.objective->value_and_gradient(p.parameters, gradient));
+    const auto t2 = Clock::now();
+    value_time += t1 - t0;
+    gradient_time += t2 - t1;
+  }
+  const double n = static_cast<double>(state.iterations());
+  const double value_ms = std::chrono::duration<double, std::milli>(value_time).count() / n;
+  const double gradient_ms = std::chrono::duration<double, std::milli>(gradient_time).count() / n;
+  set_common_counters(state, p);
+  state.counters["value_ms"] = value_ms;
+  state.counters["gradient_ms"] = gradient_ms;
+  state.counters["ratio"] = gradient_ms / value_ms;
+  state.counters["tape_MB"] = static_cast<double>(p.objective->tape_bytes()) / 1e6;
+  state.counters["tape_B_per_meas"] =
+      static_cast<double>(p.objective->tape_bytes()) / static_cast<double>(p.stream.size());
+}
+
+BENCHMARK(BM_Value)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ValueAndGradient)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GradientRatio)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

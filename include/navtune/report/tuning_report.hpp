@@ -1,0 +1,16 @@
+#pragma once
+// The Markdown report of a tuning study, with its convergence plot and, when the period was
+// searched, the MSE-versus-period plot.
+#include "navtune/tuning/tuned_file.hpp"
+#include "navtune/tuning/tuner.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace navtune::report {
+
+/// Draws the figures into `dir` and returns the report's Markdown (figure links relative).
+std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
+                          const std::filesystem::path& dir);
+
+}  // namespace navtune::report

@@ -1,0 +1,85 @@
+#pragma once
+// A tuning objective over one measurement stream, and its exact gradient by reverse mode.
+//
+// The evaluator replays the stream through the 15-state EKF with the node's timer semantics
+// (filter::replay) for given FilterParameters and returns
+//   Mse:            (1/N) sum over estimate rows of sum_k w_k e_k^2, e = estimate - truth at
+//                   the row's stamp on x y z roll pitch yaw (angle errors wrapped), N = rows;
+//   InnovationNll:  mean over accepted corrections (the initialising measurement and rejected
+//                   ones excluded) of 0.5 (log det S + nu^T S^-1 nu); needs no truth (an
+//                   accepted update without finite entries counts with a zero term);
+// plus, when nees_weight > 0, nees_weight * (log(mean NEES / 6))^2 with the NEES of each row
+// e^T P_pose^-1 e on the 6-dof pose block (needs truth).
+//
+// value_and_gradient() differentiates the replay exactly (to rounding) with respect to every
+// parameter in natural units: a forward pass records a tape (pre-predict state and covariance,
+// per accepted correction the gain and the weighted innovation), then an adjoint pass runs the
+// replay backwards. Gate decisions are held fixed (the objective is piecewise smooth; the gradient
+// is that of the branch taken) and angle wrapping has derivative 1. Cost: about 3 value() calls,
+// whatever the number of parameters.
+//
+// Everything that does not depend on the parameters (the tick and estimate-row timeline, the
+// truth at every row stamp, the measurement values and masks) is prepared once in the constructor.
+// Deterministic: the same inputs give bit-identical outputs. value() and value_and_gradient() may
+// be called concurrently on one object; the gradient reuses one tape buffer, and a call that
+// finds it busy uses its own.
+#include "navtune/filter/filter_config.hpp"
+#include "navtune/filter/replay.hpp"
+#include "navtune/log/measurement_log.hpp"
+#include "navtune/tuning/parameters.hpp"
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace navtune::tuning {
+
+struct ObjectiveOptions {
+  std::array<double, 6> axis_weights = {1, 1, 0, 0, 0, 0};  // x y z roll pitch yaw (Mse)
+  enum class Kind { Mse, InnovationNll } kind = Kind::Mse;
+  double nees_weight = 0.0;  // weight of the NEES-consistency penalty; 0 = none
+};
+
+class ReplayObjective {
+ public:
+  /// Throws InvalidArgument for a non-diagonal Q, an empty stream, no estimate rows, non-finite
+  /// options, or missing truth when the objective needs it (Mse, or nees_weight > 0); DataError
+  /// when truth does not cover an estimate stamp (as eval::score). P0's off-diagonal entries, if
+  /// any, are kept fixed; only its diagonal is a parameter. `truth` may be empty for
+  /// InnovationNll without the NEES term.
+  ReplayObjective(const filter::FilterConfig& config, const filter::MeasurementStream& stream,
+                  const log::Table& truth, ObjectiveOptions options);
+  ~ReplayObjective();
+  ReplayObjective(ReplayObjective&&) noexcept;
+  ReplayObjective& operator=(ReplayObjective&&) noexcept;
+
+  /// The objective (forward replay only, no tape). +infinity when it is undefined at `p` (a
+  /// non-positive-definite S for InnovationNll, or pose covariance for the NEES term).
+  /// Throws InvalidArgument when p has the wrong number of scales or a non-finite entry.
+  double value(const FilterParameters& p) const;
+
+  /// The objective and d value / d parameter (natural units, not log), written into `gradient`
+  /// (resized to p's layout). Where value is +infinity the gradient is NaN.
+  double value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const;
+
+  /// The gate's decision for every attempted correction (initialisation excluded), in processing
+  /// order: true = fused. The gradient is exact where these do not change.
+  std::vector<bool> gate_decisions(const FilterParameters& p) const;
+
+  const ObjectiveOptions& options() const;
+  std::size_t measurement_count() const;
+  std::size_t estimate_row_count() const;
+  std::size_t part_count() const;
+  /// Size of the tape value_and_gradient() records (an upper bound: rejected updates record
+  /// nothing), bytes.
+  std::size_t tape_bytes() const;
+
+ private:
+  struct Model;
+  struct TapeBuffer;
+  std::unique_ptr<const Model> model_;
+  std::unique_ptr<TapeBuffer> tape_;
+};
+
+}  // namespace navtune::tuning

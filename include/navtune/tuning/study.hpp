@@ -1,0 +1,56 @@
+#pragma once
+// A tuning study (tuning/studies/*.yaml): what is tuned within which bounds, the objective, the
+// optimiser, training and held-out validation seeds, and what to do with the resurfacing period.
+#include "navtune/filter/filter_config.hpp"
+#include "navtune/optim/optimizer.hpp"
+#include "navtune/sim/scenario_spec.hpp"
+#include "navtune/tuning/replay_objective.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace navtune::tuning {
+
+/// One family of free parameters: Q diagonal entries (by state name), P0 diagonal entries, or
+/// measurement-part scales (by part name, e.g. "pose1", "imu0.orientation").
+struct FreeGroup {
+  enum class Kind { ProcessNoise, InitialCovariance, MeasurementScale } kind = Kind::ProcessNoise;
+  std::vector<std::string> names;  // "all" expands to every entry
+  double lower = 1e-8, upper = 1e3;
+  bool log_scale = true;           // search log(value): variances span decades
+};
+
+struct PeriodSearch {
+  enum class Mode { Fixed, LongestFeasible } mode = Mode::Fixed;
+  // LongestFeasible: the longest resurfacing period whose tuned filter keeps the upper 95 %
+  // confidence bound of the horizontal position MSE (mse_x + mse_y) on the validation seeds at or
+  // below the target.
+  double target_horizontal_mse = 1.0;  // m^2
+  double lower = 1.0, upper = 120.0;   // s
+  double tolerance = 1.0;              // s, bracket width at which the search stops
+  std::string method = "bisection";    // bisection, or nlopt:LN_COBYLA / nlopt:GN_ISRES
+  int max_candidates = 12;             // periods tuned at most
+};
+
+struct StudySpec {
+  std::string name;
+  std::filesystem::path file;           // the study file (for the input hash)
+  std::vector<std::filesystem::path> inputs;  // every file the study read (hash)
+  sim::ScenarioSpec scenario;
+  filter::FilterConfig filter;
+  std::vector<FreeGroup> free;
+  // Start values by parameter name ("Q.x", "R.pose1", ...), overriding the filter's own: from a
+  // tuned.yaml (start_from) and then explicit ones (start_values). Unnamed parameters start at
+  // the filter's values.
+  std::map<std::string, double> start_values;
+  ObjectiveOptions objective;
+  optim::Settings optimizer;
+  std::vector<std::uint64_t> training_seeds;
+  std::vector<std::uint64_t> validation_seeds;
+  PeriodSearch period;
+};
+
+}  // namespace navtune::tuning

@@ -1,0 +1,48 @@
+#pragma once
+// tuned.yaml: what a study found (values, objective on training and validation seeds, optimiser
+// status, iterations, evaluations, seeds, navtune version, a hash of the inputs), beside the
+// tuned filter configuration (filter.yaml) it describes.
+#include "navtune/tuning/tuner.hpp"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace navtune::tuning {
+
+struct TunedRecord {
+  std::string name;
+  std::string navtune_version;
+  std::string input_hash;
+  std::string study;          // the study file as given
+  std::string filter_file;    // the tuned filter configuration, relative to tuned.yaml
+  double period = 0.0;        // 0: no resurfacing
+  std::vector<std::uint64_t> training_seeds, validation_seeds;
+  std::string optimizer, status;
+  bool success = false;
+  int iterations = 0, evaluations = 0;
+  double training_before = 0.0, training_after = 0.0;
+  std::array<double, 6> validation_configured{}, validation_tuned{};  // mean MSE per axis
+  std::array<double, 6> validation_tuned_ci{};
+  std::map<std::string, double> values;  // free parameter -> tuned value
+  struct Candidate {
+    double period;
+    double horizontal_upper;  // upper 95 % bound of mse_x + mse_y on the validation seeds
+    bool feasible;
+  };
+  std::string period_method;          // empty when the period was not searched
+  double target_horizontal_mse = 0.0;
+  std::vector<Candidate> candidates;  // every period tuned, in search order
+};
+
+/// The record of the chosen candidate of a study. Throws InvalidArgument when no candidate met
+/// the target (there is nothing to record).
+TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const std::string& study_path,
+                        const std::string& filter_file);
+
+std::string to_yaml(const TunedRecord& record);
+
+}  // namespace navtune::tuning

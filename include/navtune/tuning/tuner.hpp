@@ -1,0 +1,164 @@
+#pragma once
+// Running a tuning study: the optimiser's view of the filter parameters (log-scaled, bounded),
+// the objective averaged over training seeds (simulated once, replayed at every evaluation), an
+// evaluation log that makes interrupted runs resumable, validation on held-out seeds, and the
+// search for the longest resurfacing period that meets an accuracy target.
+#include "navtune/eval/experiment.hpp"
+#include "navtune/log/measurement_log.hpp"
+#include "navtune/optim/optimizer.hpp"
+#include "navtune/tuning/parameters.hpp"
+#include "navtune/tuning/replay_objective.hpp"
+#include "navtune/tuning/study.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace navtune::tuning {
+
+struct FreeParameter {
+  std::string name;         // "Q.x", "P0.yaw", "R.pose1"
+  std::size_t flat_index;   // index into to_vector(FilterParameters)
+  double lower, upper;      // in natural units
+  bool log_scale;
+};
+
+/// Maps optimiser vectors x (log of the value where log-scaled) to FilterParameters and back.
+class ParameterSpace {
+ public:
+  /// Resolves the groups' names against the stream's parts; throws InvalidArgument on an unknown
+  /// name or a start value outside its bounds.
+  ParameterSpace(const FilterParameters& base, const std::vector<FreeGroup>& groups,
+                 const filter::MeasurementStream& stream, const std::map<std::string, double>& start_values = {});
+  std::size_t size() const { return free_.size(); }
+  const std::vector<FreeParameter>& parameters() const { return free_; }
+  std::vector<double> start() const { return to_x(base_); }
+  std::vector<double> lower() const;
+  std::vector<double> upper() const;
+  std::vector<double> to_x(const FilterParameters& p) const;
+  FilterParameters from_x(const std::vector<double>& x) const;
+  /// Chain rule: d f / d x from d f / d parameter.
+  std::vector<double> gradient_in_x(const std::vector<double>& x, const FilterParameters& gradient) const;
+
+ private:
+  FilterParameters base_;
+  std::vector<FreeParameter> free_;
+};
+
+/// The objective over several seeds of one scenario: each seed is simulated once, its
+/// measurements prepared once; an evaluation replays all of them (in parallel threads) and
+/// averages in seed order, so the value does not depend on the thread count.
+class TrainingObjective {
+ public:
+  TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
+                    const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options, unsigned threads);
+  double value(const FilterParameters& p) const;
+  double value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const;
+  const filter::MeasurementStream& stream() const { return streams_.front(); }
+  /// The first seed's sensors (their declared noise gives the base R of each part).
+  const std::vector<log::SensorSeries>& sensors() const { return sensors_; }
+  FilterParameters base() const;
+
+ private:
+  filter::FilterConfig filter_;
+  std::vector<filter::MeasurementStream> streams_;
+  std::vector<ReplayObjective> objectives_;
+  std::vector<log::SensorSeries> sensors_;
+  unsigned threads_;
+};
+
+/// One evaluation, as logged.
+struct Evaluation {
+  int candidate = 0;   // index of the period candidate (0 for a fixed period)
+  double period = 0.0; // resurfacing period it was evaluated at (0: none)
+  std::vector<double> x;
+  double value = 0.0;
+  std::vector<double> gradient;  // empty when not computed
+};
+
+/// Every evaluation appended to <dir>/evaluations.csv as it happens (flushed), so an interrupted
+/// run loses nothing; with resume, the recorded evaluations answer repeated requests, and as the
+/// optimisers are deterministic a resumed run retraces its path at no cost and continues.
+class EvaluationLog {
+ public:
+  /// Creates the log, or with `resume` reads an existing one. Throws IoError when the file
+  /// exists without resume, and DataError when a resumed log belongs to other inputs (its
+  /// parameter names or input hash differ).
+  EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string input_hash, bool resume);
+  EvaluationLog(const EvaluationLog&) = delete;
+  ~EvaluationLog();
+
+  const Evaluation* find(int candidate, const std::vector<double>& x, bool need_gradient) const;
+  void append(const Evaluation& e);
+  std::size_t recorded() const { return records_.size(); }
+  std::size_t replayed() const { return replayed_; }
+  void count_replay() { ++replayed_; }
+
+ private:
+  std::filesystem::path file_;
+  std::vector<std::string> names_;
+  std::vector<Evaluation> records_;
+  std::map<std::pair<int, std::vector<double>>, std::size_t> index_;
+  std::FILE* out_ = nullptr;
+  std::size_t replayed_ = 0;
+};
+
+struct ProgressReport {
+  int candidate;
+  double period;
+  int evaluation;         // evaluations so far in this candidate
+  int budget;             // max evaluations
+  double value, best;
+  double evaluations_per_second;
+  double eta_seconds;     // to the evaluation budget
+};
+using ProgressCallback = std::function<void(const ProgressReport&)>;
+
+struct TuneResult {
+  double period = 0.0;  // 0 for a scenario without resurfacing
+  optim::Result optimizer;
+  FilterParameters initial, tuned;
+  filter::FilterConfig tuned_filter;
+  double training_before = 0.0, training_after = 0.0;
+  std::vector<std::pair<int, double>> history;  // (evaluation, value) in order
+  eval::RunSummary validation_before, validation_after;
+  double horizontal_upper = 0.0;  // upper 95 % bound of mse_x + mse_y, validation, tuned
+  bool feasible = true;
+};
+
+struct StudyResult {
+  std::string name;
+  std::string input_hash;
+  std::vector<FreeParameter> parameters;  // the free parameters, in the optimiser's order
+  std::vector<TuneResult> candidates;  // in the order they were tuned
+  int chosen = 0;                      // the answer; -1 when no candidate met the target
+  bool period_searched = false;
+  std::string period_method;
+  double target_horizontal_mse = 0.0;
+};
+
+struct RunOptions {
+  std::filesystem::path out;  // evaluation log goes here
+  bool resume = false;
+  unsigned threads = 0;
+  ProgressCallback progress;
+};
+
+/// FNV-1a hash (hex) of the contents of every file the study read.
+std::string input_hash(const StudySpec& spec);
+
+/// The filter configuration with the tuned Q and P0 diagonals and, per input, the tuned R as
+/// explicit variances (covariance_source: variances): each part's scale times its base variance.
+filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter::MeasurementStream& stream,
+                                  const std::vector<log::SensorSeries>& sensors, const FilterParameters& tuned);
+
+/// Tunes (and validates) at the scenario's own period, or searches the period (see
+/// PeriodSearch). Throws on configuration problems; optimiser failures are in the result.
+StudyResult run_study(const StudySpec& spec, const RunOptions& options);
+
+}  // namespace navtune::tuning

@@ -1,0 +1,148 @@
+// navtune tune <study.yaml> --out DIR [--resume] [--quiet] [--threads N]
+// navtune export-rl <tuned.yaml> --out ekf.yaml
+#include "commands.hpp"
+
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/filter_writer.hpp"
+#include "navtune/config/study_loader.hpp"
+#include "navtune/config/tuned_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/core/version.hpp"
+#include "navtune/log/table_file.hpp"
+#include "navtune/report/tables.hpp"
+#include "navtune/report/tuning_report.hpp"
+#include "navtune/tuning/tuned_file.hpp"
+#include "navtune/tuning/tuner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace navtune::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TuneOptions {
+  std::string study, out;
+  bool resume = false, quiet = false;
+  unsigned threads = 0;
+};
+
+std::string rl_export(const filter::FilterConfig& cfg, const std::string& source) {
+  return config::filter_to_yaml(cfg,
+                                "robot_localization ekf_localization_node parameters exported by navtune " +
+                                    std::string(kVersion) + " from " + source +
+                                    ".\nThe sensor names stand for the topics; remap them to yours.",
+                                "ekf_filter_node");
+}
+
+int tune(const TuneOptions& o) {
+  const tuning::StudySpec spec = config::load_study(o.study);
+  const fs::path out = o.out;
+  if (!o.resume && fs::exists(out / "evaluations.csv"))
+    throw IoError((out / "evaluations.csv").string() + " exists: continue the run with --resume, or choose another --out");
+  tuning::RunOptions run;
+  run.out = out;
+  run.resume = o.resume;
+  run.threads = o.threads;
+  if (!o.quiet) {
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+    run.progress = [last](const tuning::ProgressReport& p) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - *last < std::chrono::milliseconds(500) && p.evaluation != 1) return;
+      *last = now;
+      std::fprintf(stderr, "\r  %s eval %d/%d  objective %.6g  best %.6g  %.1f eval/s  ETA <= %.0f s      ",
+                   p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.evaluation, p.budget,
+                   p.value, p.best, p.evaluations_per_second, p.eta_seconds);
+    };
+  }
+  const tuning::StudyResult result = tuning::run_study(spec, run);
+  if (!o.quiet) std::fprintf(stderr, "\n");
+  log::write_text_file_atomically(out / "report.md", report::tuning_report(spec, result, out));
+  if (result.chosen < 0) {
+    std::cout << "study '" << spec.name << "': no resurfacing period met the target; see " << (out / "report.md").string() << "\n";
+    return kExitOk;
+  }
+  const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(result.chosen)];
+  log::write_text_file_atomically(out / "filter.yaml",
+                                  config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
+                                                                             spec.name + "' (navtune " + kVersion + ")"));
+  log::write_text_file_atomically(out / "ekf.yaml", rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
+  const tuning::TunedRecord record = tuning::make_record(spec, result, o.study, "filter.yaml");
+  log::write_text_file_atomically(out / "tuned.yaml", tuning::to_yaml(record));
+  std::cout << "study '" << spec.name << "': " << c.optimizer.status << "; validation MSE x "
+            << report::sig(c.validation_before.mse[0].mean) << " -> " << report::sig(c.validation_after.mse[0].mean) << ", y "
+            << report::sig(c.validation_before.mse[1].mean) << " -> " << report::sig(c.validation_after.mse[1].mean)
+            << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string()) << "\nwrote "
+            << (out / "tuned.yaml").string() << ", filter.yaml, ekf.yaml, report.md\n";
+  return kExitOk;
+}
+
+// The comparison of every tuned study under a directory against the configured (hand-set) filter.
+int summarise_tuned(const std::string& dir, const std::string& out_file) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && fs::exists(e.path() / "tuned.yaml")) files.push_back(e.path() / "tuned.yaml");
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InvalidArgument("no */tuned.yaml under " + dir);
+  std::string md = "# Tuned filters against the paper's hand-set filter\n\n"
+                   "Each row is a study under `tuning/studies/` (as-run preset), tuned on its training seeds and "
+                   "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
+                   "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "
+                   "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
+                   "| study | period (s) | X configured | X tuned | Y configured | Y tuned | tuned ≤ configured | optimiser |\n"
+                   "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& f : files) {
+    const tuning::TunedRecord r = config::load_tuned(f);
+    const bool better = r.validation_tuned[0] <= r.validation_configured[0] && r.validation_tuned[1] <= r.validation_configured[1];
+    md += "| [" + r.name + "](" + f.parent_path().filename().string() + "/report.md) | " +
+          (r.period > 0 ? report::sig(r.period) : std::string("—")) + " | " + report::sig(r.validation_configured[0]) + " | " +
+          report::sig(r.validation_tuned[0]) + " ± " + report::sig(r.validation_tuned_ci[0], 2) + " | " +
+          report::sig(r.validation_configured[1]) + " | " + report::sig(r.validation_tuned[1]) + " ± " +
+          report::sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " + r.status + " (" +
+          std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) + " ev.) |\n";
+  }
+  log::write_text_file_atomically(out_file, md);
+  std::cout << md;
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_tuning_commands(CLI::App& app) {
+  auto t = std::make_shared<TuneOptions>();
+  CLI::App* sub = app.add_subcommand("tune", "Tune a filter's Q/R (and the resurfacing period) with Ipopt or NLopt");
+  sub->add_option("study", t->study, "Study YAML (tuning/studies/*.yaml)")->required();
+  sub->add_option("--out", t->out, "Output directory (evaluation log, tuned.yaml, filter.yaml, ekf.yaml, report)")->required();
+  sub->add_flag("--resume", t->resume, "Continue an interrupted run from its evaluation log");
+  sub->add_flag("-q,--quiet", t->quiet, "No progress line");
+  sub->add_option("--threads", t->threads, "Worker threads (default: all cores); results do not depend on it");
+  set_action(sub, [t]() { return tune(*t); });
+
+  auto sdir = std::make_shared<std::string>();
+  auto sout = std::make_shared<std::string>();
+  CLI::App* sm = app.add_subcommand("summarise-tuned", "Compare every tuned study in a directory with its configured filter");
+  sm->add_option("dir", *sdir, "Directory of tuned study folders (tuning/tuned)")->required();
+  sm->add_option("--out", *sout, "Markdown file to write")->required();
+  set_action(sm, [sdir, sout]() { return summarise_tuned(*sdir, *sout); });
+
+  auto in = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* ex = app.add_subcommand("export-rl", "Write a tuned filter as a robot_localization parameter file");
+  ex->add_option("tuned", *in, "tuned.yaml written by navtune tune")->required();
+  ex->add_option("--out", *out, "robot_localization parameter file to write")->required();
+  set_action(ex, [in, out]() {
+    const tuning::TunedRecord record = config::load_tuned(*in);
+    const fs::path filter_file = fs::path(*in).parent_path() / record.filter_file;
+    const filter::FilterConfig cfg = config::load_filter(filter_file);
+    log::write_text_file_atomically(*out, rl_export(cfg, *in));
+    std::cout << "wrote " << *out << "\n";
+    return kExitOk;
+  });
+}
+
+}  // namespace navtune::cli

@@ -1,0 +1,43 @@
+#include "navtune/tuning/parameters.hpp"
+
+#include "navtune/core/error.hpp"
+
+#include <string>
+
+namespace navtune::tuning {
+
+FilterParameters parameters_of(const filter::FilterConfig& config, const filter::MeasurementStream& stream) {
+  FilterParameters p;
+  p.process_noise_diagonal = config.ekf.process_noise_covariance.diagonal();
+  p.initial_covariance_diagonal = config.ekf.initial_estimate_covariance.diagonal();
+  p.measurement_scale.assign(stream.parts.size(), 1.0);
+  return p;
+}
+
+std::size_t parameter_count(const FilterParameters& parameters) {
+  return 2 * static_cast<std::size_t>(kStateSize) + parameters.measurement_scale.size();
+}
+
+std::vector<double> to_vector(const FilterParameters& parameters) {
+  std::vector<double> v;
+  v.reserve(parameter_count(parameters));
+  for (int i = 0; i < kStateSize; ++i) v.push_back(parameters.process_noise_diagonal[i]);
+  for (int i = 0; i < kStateSize; ++i) v.push_back(parameters.initial_covariance_diagonal[i]);
+  v.insert(v.end(), parameters.measurement_scale.begin(), parameters.measurement_scale.end());
+  return v;
+}
+
+FilterParameters from_vector(const std::vector<double>& values, const FilterParameters& layout) {
+  if (values.size() != parameter_count(layout))
+    throw InvalidArgument("filter parameters: expected " + std::to_string(parameter_count(layout)) +
+                          " values, found " + std::to_string(values.size()));
+  FilterParameters p;
+  for (int i = 0; i < kStateSize; ++i) {
+    p.process_noise_diagonal[i] = values[static_cast<std::size_t>(i)];
+    p.initial_covariance_diagonal[i] = values[static_cast<std::size_t>(kStateSize + i)];
+  }
+  p.measurement_scale.assign(values.begin() + 2 * kStateSize, values.end());
+  return p;
+}
+
+}  // namespace navtune::tuning

@@ -1,0 +1,244 @@
+#include "navtune/core/error.hpp"
+#include "navtune/core/rng.hpp"
+#include "navtune/core/version.hpp"
+#include "navtune/eval/statistics.hpp"
+#include "navtune/tuning/tuner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace navtune::tuning {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double horizontal_upper(const eval::RunSummary& s) {
+  std::vector<double> h;
+  for (const auto& m : s.per_seed) h.push_back(m.mse[0] + m.mse[1]);
+  const eval::MeanCi c = eval::mean_ci95(h);
+  return c.mean + c.half_width;
+}
+
+// Tunes Q/R at one resurfacing period and validates before/after on the held-out seeds.
+class CandidateTuner {
+ public:
+  CandidateTuner(const StudySpec& spec, const RunOptions& options, EvaluationLog*& log, const std::string& hash,
+                 std::vector<FreeParameter>& parameters)
+      : spec_(spec), options_(options), log_(log), hash_(hash), parameters_(parameters) {}
+
+  /// `start`: start values by name (the nearest already-tuned period's result), over the study's.
+  TuneResult tune(int candidate, double period, const std::map<std::string, double>& start = {}) {
+    sim::ScenarioSpec scenario = spec_.scenario;
+    const bool resurfaces = scenario.resurfacing.mode != sim::ResurfacingMode::None;
+    if (resurfaces && period > 0.0) scenario.resurfacing.period = period;
+    TuneResult r;
+    r.period = resurfaces ? scenario.resurfacing.period : 0.0;
+    const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads);
+    std::map<std::string, double> start_values = spec_.start_values;
+    for (const auto& [k, v] : start) start_values[k] = v;
+    const ParameterSpace space(training.base(), spec_.free, training.stream(), start_values);
+    if (!log_) {
+      parameters_ = space.parameters();
+      std::vector<std::string> names;
+      for (const auto& p : parameters_) names.push_back(p.name);
+      owned_ = std::make_unique<EvaluationLog>(options_.out / "evaluations.csv", names, hash_, options_.resume);
+      log_ = owned_.get();
+    }
+    optim::Problem problem;
+    problem.lower = space.lower();
+    problem.upper = space.upper();
+    problem.start = space.start();
+    problem.has_gradient = true;
+    int evaluations = 0;
+    double best = std::numeric_limits<double>::infinity();
+    const auto started = Clock::now();
+    problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
+      const Evaluation* cached = log_->find(candidate, x, grad != nullptr);
+      double value;
+      if (cached) {
+        log_->count_replay();
+        value = cached->value;
+        if (grad) *grad = cached->gradient;
+      } else {
+        const FilterParameters p = space.from_x(x);
+        Evaluation e{candidate, r.period, x, 0.0, {}};
+        if (grad) {
+          FilterParameters g;
+          value = training.value_and_gradient(p, g);
+          *grad = space.gradient_in_x(x, g);
+          e.gradient = *grad;
+        } else {
+          value = training.value(p);
+        }
+        e.value = value;
+        log_->append(e);
+      }
+      ++evaluations;
+      if (evaluations == 1) r.training_before = value;
+      best = std::min(best, value);
+      r.history.push_back({evaluations, value});
+      if (options_.progress) {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+        const double rate = elapsed > 0 ? evaluations / elapsed : 0.0;
+        const int budget = spec_.optimizer.max_evaluations;
+        options_.progress({candidate, r.period, evaluations, budget, value, best, rate,
+                           rate > 0 ? std::max(0, budget - evaluations) / rate : 0.0});
+      }
+      return value;
+    };
+    r.optimizer = optim::minimise(problem, spec_.optimizer);
+    r.initial = space.from_x(problem.start);
+    r.tuned = space.from_x(r.optimizer.x);
+    r.training_after = r.optimizer.value;
+    r.tuned_filter = tuned_filter(spec_.filter, training.stream(), training.sensors(), r.tuned);
+
+    // Held-out validation: the configured (hand-set) filter and the tuned one, same seeds.
+    eval::ExperimentSpec validation;
+    validation.name = spec_.name + " validation";
+    validation.seeds = spec_.validation_seeds;
+    validation.runs.push_back({"configured", "", scenario, spec_.filter});
+    validation.runs.push_back({"tuned", "", scenario, r.tuned_filter});
+    const eval::ExperimentResult v = eval::run_experiment(validation, options_.threads);
+    r.validation_before = v.runs[0];
+    r.validation_after = v.runs[1];
+    r.horizontal_upper = horizontal_upper(r.validation_after);
+    r.feasible = r.horizontal_upper <= spec_.period.target_horizontal_mse;
+    return r;
+  }
+
+ private:
+  const StudySpec& spec_;
+  const RunOptions& options_;
+  EvaluationLog*& log_;
+  const std::string& hash_;
+  std::vector<FreeParameter>& parameters_;
+  std::unique_ptr<EvaluationLog> owned_;
+};
+
+}  // namespace
+
+std::string input_hash(const StudySpec& spec) {
+  std::string all = std::string("navtune ") + kVersion + "\n";
+  for (const auto& f : spec.inputs) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    all += f.filename().string() + "\n" + ss.str() + "\n";
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(all)));
+  return buf;
+}
+
+filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter::MeasurementStream& stream,
+                                  const std::vector<log::SensorSeries>& sensors, const FilterParameters& tuned) {
+  filter::FilterConfig cfg = base;
+  cfg.ekf.process_noise_covariance = tuned.process_noise_diagonal.asDiagonal();
+  for (int k = 0; k < kStateSize; ++k) cfg.ekf.initial_estimate_covariance(k, k) = tuned.initial_covariance_diagonal[k];
+  for (std::size_t i = 0; i < cfg.inputs.size(); ++i) {
+    filter::InputConfig& in = cfg.inputs[i];
+    const auto s = std::find_if(sensors.begin(), sensors.end(), [&](const auto& x) { return x.info.name == in.sensor; });
+    if (s == sensors.end()) throw InvalidArgument(in.parameter + ": the log has no sensor '" + in.sensor + "'");
+    const std::vector<int> states = filter::column_states(s->info.kind);
+    // Base variances per column, as prepare_measurements derived them...
+    std::vector<double> var(states.size(), 0.0);
+    const std::vector<double>* stds = in.covariance_source == filter::CovarianceSource::NoiseStd ? &s->info.noise_std
+                                      : in.covariance_source == filter::CovarianceSource::ReportedStd ? &s->info.reported_std
+                                                                                                      : nullptr;
+    for (std::size_t c = 0; c < var.size(); ++c)
+      var[c] = (stds ? (*stds)[c] * (*stds)[c] : in.variances[c]) * in.covariance_scale;
+    // ... then each part's tuned scale on the columns it measures.
+    for (std::size_t p = 0; p < stream.parts.size(); ++p) {
+      const filter::MeasurementPart& part = stream.parts[p];
+      if (part.input != static_cast<int>(i)) continue;
+      for (int k : part.indices) {
+        const auto c = std::find(states.begin(), states.end(), k);
+        if (c != states.end()) var[static_cast<std::size_t>(c - states.begin())] = part.variance[k] * tuned.measurement_scale[p];
+      }
+    }
+    in.covariance_source = filter::CovarianceSource::Variances;
+    in.variances = var;
+    in.covariance_scale = 1.0;
+  }
+  return cfg;
+}
+
+StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
+  StudyResult result;
+  result.name = spec.name;
+  result.input_hash = input_hash(spec);
+  EvaluationLog* log = nullptr;
+  CandidateTuner tuner(spec, options, log, result.input_hash, result.parameters);
+  if (spec.period.mode == PeriodSearch::Mode::Fixed) {
+    result.candidates.push_back(tuner.tune(0, 0.0));
+    result.candidates.back().feasible = true;
+    result.chosen = 0;
+    return result;
+  }
+  result.period_searched = true;
+  result.period_method = spec.period.method;
+  result.target_horizontal_mse = spec.period.target_horizontal_mse;
+  const PeriodSearch& ps = spec.period;
+  auto tune_at = [&](double period) -> const TuneResult& {
+    for (const auto& c : result.candidates)
+      if (c.period == period) return c;
+    if (static_cast<int>(result.candidates.size()) >= ps.max_candidates)
+      throw InvalidArgument("period search: more than " + std::to_string(ps.max_candidates) + " candidates (raise max_candidates)");
+    // Warm start from the nearest period tuned so far: neighbouring periods have similar optima,
+    // and starting there makes the tuned MSE-versus-period curve far less noisy.
+    std::map<std::string, double> start;
+    const TuneResult* nearest = nullptr;
+    for (const auto& c : result.candidates)
+      if (!nearest || std::abs(c.period - period) < std::abs(nearest->period - period)) nearest = &c;
+    if (nearest) {
+      const std::vector<double> flat = to_vector(nearest->tuned);
+      for (const auto& p : result.parameters) start[p.name] = flat[p.flat_index];
+    }
+    result.candidates.push_back(tuner.tune(static_cast<int>(result.candidates.size()), period, start));
+    return result.candidates.back();
+  };
+  if (ps.method == "bisection") {
+    // The tuned MSE is not smooth in the period (the number of surfacings changes in steps), but
+    // it grows with it overall: bracket the longest feasible period and halve the bracket.
+    // The shortest period first: its tuned values are the warm start for the longer ones.
+    if (!tune_at(ps.lower).feasible) {
+    } else if (tune_at(ps.upper).feasible) {
+    } else {
+      double lo = ps.lower, hi = ps.upper;
+      while (hi - lo > ps.tolerance && static_cast<int>(result.candidates.size()) < ps.max_candidates) {
+        const double mid = std::round(0.5 * (lo + hi) * 1000.0) / 1000.0;  // a readable period
+        (tune_at(mid).feasible ? lo : hi) = mid;
+      }
+    }
+  } else {
+    // Derivative-free: maximise the period subject to the MSE bound (one tuning per evaluation).
+    optim::Problem p;
+    p.lower = {ps.lower};
+    p.upper = {ps.upper};
+    p.start = {0.5 * (ps.lower + ps.upper)};
+    p.has_gradient = false;
+    p.objective = [&](const std::vector<double>& x, std::vector<double>*) { return -x[0] / ps.upper; };
+    p.constraints.push_back([&](const std::vector<double>& x, std::vector<double>*) {
+      return (tune_at(std::round(x[0] * 1000.0) / 1000.0).horizontal_upper - ps.target_horizontal_mse) / ps.target_horizontal_mse;
+    });
+    optim::Settings s;
+    s.optimizer = ps.method;
+    s.max_evaluations = ps.max_candidates;
+    s.relative_tolerance = ps.tolerance / ps.upper;
+    optim::minimise(p, s);
+  }
+  result.chosen = -1;
+  for (std::size_t i = 0; i < result.candidates.size(); ++i) {
+    const auto& c = result.candidates[i];
+    if (c.feasible && (result.chosen < 0 || c.period > result.candidates[result.chosen].period)) result.chosen = static_cast<int>(i);
+  }
+  return result;
+}
+
+}  // namespace navtune::tuning

@@ -1,0 +1,264 @@
+#include "navtune/tuning/tuner.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/core/parallel.hpp"
+#include "navtune/core/rng.hpp"
+#include "navtune/core/version.hpp"
+#include "navtune/eval/statistics.hpp"
+#include "navtune/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+namespace navtune::tuning {
+namespace {
+
+constexpr std::size_t kQ = 0, kP0 = kStateSize, kScale = 2 * kStateSize;
+
+std::string format_line(const Evaluation& e, std::size_t names) {
+  std::string line = std::to_string(e.candidate) + "," + shortest(e.period) + "," + shortest(e.value) + "," +
+                     (e.gradient.empty() ? "0" : "1");
+  for (double v : e.x) line += "," + shortest(v);
+  for (std::size_t i = 0; i < names; ++i) line += "," + (e.gradient.empty() ? std::string() : shortest(e.gradient[i]));
+  return line + "\n";
+}
+
+}  // namespace
+
+// --- ParameterSpace ---
+
+ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<FreeGroup>& groups,
+                               const filter::MeasurementStream& stream, const std::map<std::string, double>& start_values)
+    : base_(base) {
+  const std::vector<double> flat = to_vector(base);
+  auto add = [&](const std::string& name, std::size_t index, const FreeGroup& g) {
+    for (const auto& f : free_)
+      if (f.flat_index == index) throw InvalidArgument("parameter " + name + " is listed twice");
+    free_.push_back({name, index, g.lower, g.upper, g.log_scale});
+  };
+  for (const FreeGroup& g : groups) {
+    const bool all = g.names.size() == 1 && g.names[0] == "all";
+    if (g.kind == FreeGroup::Kind::MeasurementScale) {
+      for (std::size_t p = 0; p < stream.parts.size(); ++p) {
+        const std::string& part = stream.parts[p].name;
+        if (all || std::find(g.names.begin(), g.names.end(), part) != g.names.end()) add("R." + part, kScale + p, g);
+      }
+      for (const auto& n : g.names) {
+        if (all) break;
+        const bool known = std::any_of(stream.parts.begin(), stream.parts.end(), [&](const auto& p) { return p.name == n; });
+        if (!known) {
+          std::string list;
+          for (const auto& p : stream.parts) list += (list.empty() ? "" : ", ") + p.name;
+          throw InvalidArgument("measurement_scale: no measurement part '" + n + "' (the filter has " + list + ")");
+        }
+      }
+    } else {
+      const std::size_t offset = g.kind == FreeGroup::Kind::ProcessNoise ? kQ : kP0;
+      const std::string prefix = g.kind == FreeGroup::Kind::ProcessNoise ? "Q." : "P0.";
+      for (int k = 0; k < kStateSize; ++k) {
+        const std::string state(kStateNames[k]);
+        if (all || std::find(g.names.begin(), g.names.end(), state) != g.names.end())
+          add(prefix + state, offset + static_cast<std::size_t>(k), g);
+      }
+    }
+  }
+  // Start values given by name, then inside the bounds (a value outside them is moved to the
+  // nearest bound).
+  std::vector<double> v = flat;
+  for (const auto& f : free_) {
+    const auto it = start_values.find(f.name);
+    if (it != start_values.end()) v[f.flat_index] = it->second;
+  }
+  for (const auto& f : free_) v[f.flat_index] = std::clamp(v[f.flat_index], f.lower, f.upper);
+  base_ = from_vector(v, base);
+}
+
+std::vector<double> ParameterSpace::lower() const {
+  std::vector<double> x;
+  for (const auto& f : free_) x.push_back(f.log_scale ? std::log(f.lower) : f.lower);
+  return x;
+}
+std::vector<double> ParameterSpace::upper() const {
+  std::vector<double> x;
+  for (const auto& f : free_) x.push_back(f.log_scale ? std::log(f.upper) : f.upper);
+  return x;
+}
+
+std::vector<double> ParameterSpace::to_x(const FilterParameters& p) const {
+  const std::vector<double> flat = to_vector(p);
+  std::vector<double> x;
+  for (const auto& f : free_) {
+    const double v = flat[f.flat_index];
+    x.push_back(f.log_scale ? std::log(v) : v);
+  }
+  return x;
+}
+
+FilterParameters ParameterSpace::from_x(const std::vector<double>& x) const {
+  std::vector<double> flat = to_vector(base_);
+  for (std::size_t i = 0; i < free_.size(); ++i) flat[free_[i].flat_index] = free_[i].log_scale ? std::exp(x[i]) : x[i];
+  return from_vector(flat, base_);
+}
+
+std::vector<double> ParameterSpace::gradient_in_x(const std::vector<double>& x, const FilterParameters& gradient) const {
+  const std::vector<double> g = to_vector(gradient);
+  std::vector<double> out(free_.size());
+  for (std::size_t i = 0; i < free_.size(); ++i) {
+    const double d = g[free_[i].flat_index];
+    out[i] = free_[i].log_scale ? d * std::exp(x[i]) : d;  // d f / d log v = v d f / d v
+  }
+  return out;
+}
+
+// --- TrainingObjective ---
+
+TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
+                                     const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options,
+                                     unsigned threads)
+    : filter_(filter), threads_(threads) {
+  if (seeds.empty()) throw InvalidArgument("no training seeds");
+  std::vector<log::MeasurementLog> logs(seeds.size());
+  streams_.resize(seeds.size());
+  parallel_for(seeds.size(), threads, [&](std::size_t i) {
+    logs[i] = sim::simulate(scenario, seeds[i]);
+    streams_[i] = filter::prepare_measurements(filter, logs[i].sensors);
+  });
+  for (std::size_t i = 0; i < seeds.size(); ++i) objectives_.emplace_back(filter, streams_[i], *logs[i].truth, options);
+  sensors_ = logs.front().sensors;
+}
+
+FilterParameters TrainingObjective::base() const { return parameters_of(filter_, streams_.front()); }
+
+double TrainingObjective::value(const FilterParameters& p) const {
+  std::vector<double> v(objectives_.size());
+  parallel_for(objectives_.size(), threads_, [&](std::size_t i) { v[i] = objectives_[i].value(p); });
+  double sum = 0.0;
+  for (double x : v) sum += x;  // in seed order: independent of the thread count
+  return sum / static_cast<double>(v.size());
+}
+
+double TrainingObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
+  std::vector<double> v(objectives_.size());
+  std::vector<FilterParameters> g(objectives_.size());
+  parallel_for(objectives_.size(), threads_, [&](std::size_t i) { v[i] = objectives_[i].value_and_gradient(p, g[i]); });
+  const double n = static_cast<double>(v.size());
+  std::vector<double> sum(parameter_count(p), 0.0);
+  double value = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    value += v[i];
+    const std::vector<double> gi = to_vector(g[i]);
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += gi[k];
+  }
+  for (double& s : sum) s /= n;
+  gradient = from_vector(sum, p);
+  return value / n;
+}
+
+// --- EvaluationLog ---
+
+EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string hash,
+                             bool resume)
+    : file_(file), names_(std::move(names)) {
+  namespace fs = std::filesystem;
+  std::string header = "candidate,period,value,has_gradient";
+  for (const auto& n : names_) header += ",x:" + n;
+  for (const auto& n : names_) header += ",g:" + n;
+  const std::string comment = "# navtune " + std::string(kVersion) + " evaluations; inputs " + hash;
+  const bool exists = fs::exists(file);
+  if (exists && !resume)
+    throw IoError(file.string() + " exists: resume the run with --resume, or choose another --out");
+  if (exists) {
+    std::ifstream in(file);
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      if (number == 1) {
+        if (line.rfind("# navtune", 0) != 0 || line.find("inputs " + hash) == std::string::npos)
+          throw DataError(file.string(), 1, "this evaluation log belongs to other inputs (study, scenario or filter changed); start a new run");
+        continue;
+      }
+      if (number == 2) {
+        if (line != header) throw DataError(file.string(), 2, "the free parameters differ from this study's; start a new run");
+        continue;
+      }
+      if (line.empty()) continue;
+      // Split on every comma, keeping empty trailing fields (a value-only row ends in ",,").
+      std::vector<double> f;
+      std::size_t start = 0;
+      bool ok = true;
+      while (ok) {
+        const std::size_t comma = line.find(',', start);
+        const std::string cell = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        try {
+          f.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
+        } catch (const std::exception&) {
+          ok = false;
+          f.clear();
+        }
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      const std::size_t n = names_.size();
+      // A line cut short by an interruption is the last one: drop it.
+      if (f.size() != 4 + 2 * n) break;
+      Evaluation e;
+      e.candidate = static_cast<int>(f[0]);
+      e.period = f[1];
+      e.value = f[2];
+      e.x.assign(f.begin() + 4, f.begin() + 4 + static_cast<std::ptrdiff_t>(n));
+      if (f[3] != 0.0) e.gradient.assign(f.begin() + 4 + static_cast<std::ptrdiff_t>(n), f.end());
+      index_[{e.candidate, e.x}] = records_.size();
+      records_.push_back(std::move(e));
+    }
+    // Rewrite the complete records so that a torn last line does not stay behind.
+    const std::string tmp = file.string() + ".rewrite";
+    {
+      std::ofstream o(tmp);
+      o << comment << "\n" << header << "\n";
+      for (const auto& e : records_) o << format_line(e, names_.size());
+    }
+    fs::rename(tmp, file);
+  }
+  if (!exists) {
+    if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  }
+  out_ = std::fopen(file.string().c_str(), exists ? "a" : "w");
+  if (!out_) throw IoError("cannot write " + file.string());
+  if (!exists) {
+    std::fprintf(out_, "%s\n%s\n", comment.c_str(), header.c_str());
+    std::fflush(out_);
+  }
+}
+
+EvaluationLog::~EvaluationLog() {
+  if (out_) std::fclose(out_);
+}
+
+const Evaluation* EvaluationLog::find(int candidate, const std::vector<double>& x, bool need_gradient) const {
+  const auto it = index_.find({candidate, x});
+  if (it == index_.end()) return nullptr;
+  const Evaluation& e = records_[it->second];
+  if (need_gradient && e.gradient.empty()) return nullptr;
+  return &e;
+}
+
+void EvaluationLog::append(const Evaluation& e) {
+  const std::string line = format_line(e, names_.size());
+  if (std::fputs(line.c_str(), out_) < 0 || std::fflush(out_) != 0) throw IoError("cannot append to " + file_.string());
+  const auto key = std::make_pair(e.candidate, e.x);
+  const auto it = index_.find(key);
+  if (it == index_.end() || (records_[it->second].gradient.empty() && !e.gradient.empty())) {
+    index_[key] = records_.size();
+  }
+  records_.push_back(e);
+}
+
+}  // namespace navtune::tuning

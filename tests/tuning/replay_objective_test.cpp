@@ -1,0 +1,417 @@
+// ReplayObjective: its value against filter::replay + eval::score, its reverse-mode gradient
+// against central differences (gate inactive and active, Mse, InnovationNll, NEES, dynamic Q),
+// determinism and argument checks.
+#include "tuning_test_support.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/eval/metrics.hpp"
+#include "navtune/filter/ekf15.hpp"
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace navtune::tuning_test {
+namespace {
+
+using tuning::FilterParameters;
+using tuning::ObjectiveOptions;
+using tuning::ReplayObjective;
+
+constexpr double kGradientTolerance = 1e-5;
+
+// A 30 s piece of a short mission with a turn (about 5000 measurements): enough for every
+// sensor and the turn's attitude and rate terms, quick enough for 72 evaluations per check.
+const LogFixture& short_log() {
+  static const LogFixture f = make_log({{0, 0}, {8, 0}, {8, 6}}, 3, 30.0);
+  return f;
+}
+
+const LogFixture& paper_log() {
+  static const LogFixture f = make_log({}, 1, 0.0);
+  return f;
+}
+
+double weighted_mse(const eval::Metrics& m, const std::array<double, 6>& w) {
+  double v = 0.0;
+  for (int k = 0; k < 6; ++k) v += w[static_cast<std::size_t>(k)] * m.mse[static_cast<std::size_t>(k)];
+  return v;
+}
+
+// Puts the threshold of each part in `parts` into the middle (geometrically) of the gap between
+// that part's d^2 values around its current threshold. The d^2 values are those of the replay
+// with the current thresholds; moving a threshold inside its gap changes no decision, so the
+// trajectory and its d^2 stay the same and the result is self-consistent. Returns the smallest
+// relative distance between a threshold^2 and any d^2 of its part.
+double centre_thresholds_in_gaps(LogFixture& f, const std::vector<std::size_t>& parts) {
+  const filter::ReplayResult r = filter::replay(f.config, f.stream, true);
+  double margin = std::numeric_limits<double>::infinity();
+  for (std::size_t p : parts) {
+    const double t2 = f.stream.parts[p].rejection_threshold * f.stream.parts[p].rejection_threshold;
+    double below = 0.0, above = std::numeric_limits<double>::infinity();
+    for (const filter::TraceRow& row : r.trace) {
+      if (row.part != static_cast<int>(p) || row.initialized_filter) continue;
+      const double d2 = row.mahalanobis_squared;
+      if (d2 < t2) below = std::max(below, d2);
+      else above = std::min(above, d2);
+    }
+    const double centre = std::sqrt(below * above);
+    f.stream.parts[p].rejection_threshold = std::sqrt(centre);
+    margin = std::min(margin, std::min(centre / below - 1.0, 1.0 - centre / above));
+  }
+  return margin;
+}
+
+// The short log with the USBL (pose1) gated at about 2 sigma and the DVL (twist0) at about 2.5,
+// thresholds centred in gaps of their d^2 so that small parameter steps flip no decision.
+struct GatedLog {
+  LogFixture log;
+  double margin = 0.0;  // smallest relative distance of a threshold^2 from a d^2 of its part
+};
+
+const GatedLog& gated() {
+  static const GatedLog g = [] {
+    GatedLog result{short_log(), 0.0};
+    LogFixture& f = result.log;
+    const std::size_t usbl = part_index(f.stream, "pose1"), dvl = part_index(f.stream, "twist0");
+    f.stream.parts[usbl].rejection_threshold = 2.0;
+    f.stream.parts[dvl].rejection_threshold = 2.5;
+    result.margin = centre_thresholds_in_gaps(f, {usbl, dvl});
+    return result;
+  }();
+  return g;
+}
+
+const LogFixture& gated_short_log() { return gated().log; }
+
+std::size_t rejected_count(const std::vector<bool>& decisions) {
+  std::size_t n = 0;
+  for (bool d : decisions) n += !d;
+  return n;
+}
+
+// The parameter points of the gradient checks.
+struct NamedPoint {
+  std::string name;
+  FilterParameters parameters;
+};
+
+std::vector<NamedPoint> parameter_points(const LogFixture& f) {
+  const FilterParameters own = tuning::parameters_of(f.config, f.stream);
+  std::vector<NamedPoint> points;
+  points.push_back({"paper Q, P0 1e-9", own});
+  // P0 = 0.1 so that the initial covariance has a visible effect on the objective.
+  FilterParameters p = own;
+  p.initial_covariance_diagonal.setConstant(0.1);
+  points.push_back({"paper Q, P0 0.1", p});
+  FilterParameters up = p;
+  up.process_noise_diagonal *= 10.0;
+  points.push_back({"Q x 10", up});
+  FilterParameters down = p;
+  down.process_noise_diagonal *= 0.1;
+  points.push_back({"Q x 0.1", down});
+  FilterParameters scaled = p;
+  const double scales[] = {0.5, 2.0, 1.5, 0.7, 3.0, 0.3, 1.2, 0.8};
+  for (std::size_t i = 0; i < scaled.measurement_scale.size(); ++i) scaled.measurement_scale[i] = scales[i % 8];
+  points.push_back({"R scales != 1", scaled});
+  return points;
+}
+
+void expect_gradient_matches(const ReplayObjective& objective, const NamedPoint& point,
+                             const filter::MeasurementStream& stream, bool hold_decisions, const std::string& what) {
+  const GradientCheck c = check_gradient(objective, point.parameters, stream, hold_decisions);
+  std::printf("  [%s | %s] worst error %.3g (%s), worst relative %.3g; %d checked, %d of them absolutely; %d skipped\n",
+              what.c_str(), point.name.c_str(), c.worst_error, c.worst_parameter.c_str(), c.worst_relative_error,
+              c.checked, c.below_floor, c.skipped);
+  EXPECT_LT(c.worst_error, kGradientTolerance) << what << " at " << point.name << ": " << c.worst_parameter;
+  EXPECT_EQ(c.skipped, 0) << what << " at " << point.name;
+  for (std::size_t i = 0; i < c.analytic.size(); ++i) {
+    EXPECT_TRUE(std::isfinite(c.analytic[i])) << parameter_name(point.parameters, stream, i);
+  }
+}
+
+TEST(ReplayObjective, MseEqualsReplayAndScoreOnThePaperLog) {
+  const LogFixture& f = paper_log();
+  ASSERT_GT(f.stream.size(), 30000u);
+  const filter::ReplayResult r = filter::replay(f.config, f.stream);
+  const eval::Metrics m = eval::score(r.estimate, f.truth);
+  const FilterParameters own = tuning::parameters_of(f.config, f.stream);
+  for (const std::array<double, 6>& w : {std::array<double, 6>{1, 1, 0, 0, 0, 0}, std::array<double, 6>{1, 2, 3, 4, 5, 6}}) {
+    ObjectiveOptions options;
+    options.axis_weights = w;
+    const ReplayObjective objective(f.config, f.stream, f.truth, options);
+    EXPECT_EQ(objective.estimate_row_count(), r.estimate.size());
+    EXPECT_EQ(objective.measurement_count(), f.stream.size());
+    const double expected = weighted_mse(m, w);
+    EXPECT_NEAR(objective.value(own), expected, 1e-12 * expected);
+  }
+  // The NEES penalty against eval::score's mean NEES.
+  ObjectiveOptions options;
+  options.nees_weight = 0.7;
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  const double expected = weighted_mse(m, options.axis_weights) + 0.7 * std::pow(std::log(m.nees_mean / 6.0), 2);
+  EXPECT_NEAR(objective.value(own), expected, 1e-12 * expected);
+}
+
+TEST(ReplayObjective, MseEqualsReplayWithGatesAndOtherParameters) {
+  // Parameters other than the configuration's: the same filter written into the configuration
+  // (Q, P0) and into the parts' variances (R scales) must give the same value.
+  LogFixture f = short_log();
+  f.stream.parts[part_index(f.stream, "pose1")].rejection_threshold = 2.0;
+  f.stream.parts[part_index(f.stream, "twist0")].rejection_threshold = 2.5;
+  FilterParameters p = tuning::parameters_of(f.config, f.stream);
+  p.process_noise_diagonal *= 3.0;
+  p.initial_covariance_diagonal.setConstant(0.2);
+  for (std::size_t i = 0; i < p.measurement_scale.size(); ++i) p.measurement_scale[i] = 0.5 + 0.3 * static_cast<double>(i);
+
+  filter::FilterConfig config = f.config;
+  config.ekf.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
+  config.ekf.initial_estimate_covariance = p.initial_covariance_diagonal.asDiagonal();
+  filter::MeasurementStream scaled = f.stream;
+  for (std::size_t i = 0; i < scaled.parts.size(); ++i) scaled.parts[i].variance *= p.measurement_scale[i];
+  const filter::ReplayResult r = filter::replay(config, scaled, true);
+  const eval::Metrics m = eval::score(r.estimate, f.truth);
+
+  ObjectiveOptions options;
+  options.axis_weights = {1, 1, 1, 1, 1, 1};
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  const double expected = weighted_mse(m, options.axis_weights);
+  EXPECT_NEAR(objective.value(p), expected, 1e-12 * expected);
+
+  // Same decisions as the filter's trace.
+  std::vector<bool> trace_decisions;
+  for (const filter::TraceRow& row : r.trace) {
+    if (!row.initialized_filter) trace_decisions.push_back(row.accepted);
+  }
+  EXPECT_EQ(objective.gate_decisions(p), trace_decisions);
+  EXPECT_GT(rejected_count(trace_decisions), 0u);
+}
+
+// The innovation NLL computed independently: filter::Ekf15 driven through the node's loop (as
+// filter::replay does), with S = H P H^T + R_S taken from the filter's covariance between its
+// predict and its correct.
+double reference_innovation_nll(const filter::FilterConfig& config, const filter::MeasurementStream& stream) {
+  filter::Ekf15 ekf(config.ekf);
+  std::vector<filter::Measurement> templates(stream.parts.size());
+  for (std::size_t p = 0; p < stream.parts.size(); ++p) {
+    for (int k : stream.parts[p].indices) templates[p].set(k, 0.0, stream.parts[p].variance[k]);
+    templates[p].rejection_threshold = stream.parts[p].rejection_threshold;
+  }
+  double sum = 0.0;
+  std::size_t accepted = 0, next = 0;
+  const std::size_t n = stream.size();
+  for (std::int64_t k = 1; next < n; ++k) {
+    const double now = static_cast<double>(k) / config.frequency;
+    bool processed = false;
+    for (; next < n && stream.time[next] <= now; ++next) {
+      const filter::MeasurementPart& part = stream.parts[stream.part[next]];
+      filter::Measurement& m = templates[stream.part[next]];
+      m.time = stream.time[next];
+      for (std::size_t j = 0; j < part.indices.size(); ++j) m.values[part.indices[j]] = stream.values[stream.offset[next] + j];
+      processed = true;
+      if (!ekf.initialized()) {
+        ekf.process(m);
+        continue;
+      }
+      const double dt = m.time - ekf.last_time();
+      if (dt > 0.0) ekf.predict(dt);
+      const int size = static_cast<int>(part.indices.size());
+      Eigen::MatrixXd s(size, size);
+      for (int a = 0; a < size; ++a) {
+        for (int b = 0; b < size; ++b) s(a, b) = ekf.covariance()(part.indices[a], part.indices[b]) + m.covariance(part.indices[a], part.indices[b]);
+      }
+      const filter::CorrectionResult c = ekf.correct(m);
+      if (c.accepted) {
+        sum += 0.5 * (std::log(s.determinant()) + c.mahalanobis_squared);
+        ++accepted;
+      }
+      if (dt >= 0.0) ekf.initialize(ekf.state(), ekf.covariance(), m.time);
+    }
+    if (!processed && ekf.initialized() && now - ekf.last_time() >= config.sensor_timeout - 1e-9) ekf.predict_to(now);
+  }
+  return sum / static_cast<double>(accepted);
+}
+
+TEST(ReplayObjective, InnovationNllEqualsAnIndependentReplay) {
+  ObjectiveOptions options;
+  options.kind = ObjectiveOptions::Kind::InnovationNll;
+  for (const LogFixture* f : {&short_log(), &gated_short_log()}) {
+    const ReplayObjective objective(f->config, f->stream, log::Table{}, options);  // needs no truth
+    const double expected = reference_innovation_nll(f->config, f->stream);
+    EXPECT_NEAR(objective.value(tuning::parameters_of(f->config, f->stream)), expected, 1e-12 * std::fabs(expected));
+  }
+}
+
+TEST(ReplayObjective, MseGradientMatchesCentralDifferencesWithoutGate) {
+  const LogFixture& f = short_log();
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  EXPECT_EQ(rejected_count(objective.gate_decisions(tuning::parameters_of(f.config, f.stream))), 0u);
+  for (const NamedPoint& point : parameter_points(f)) expect_gradient_matches(objective, point, f.stream, false, "mse");
+}
+
+TEST(ReplayObjective, MseGradientOnAllAxesMatchesCentralDifferences) {
+  const LogFixture& f = short_log();
+  ObjectiveOptions options;
+  options.axis_weights = {1, 1, 4, 100, 100, 30};
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  const std::vector<NamedPoint> points = parameter_points(f);
+  expect_gradient_matches(objective, points[1], f.stream, false, "mse all axes");
+  expect_gradient_matches(objective, points[4], f.stream, false, "mse all axes");
+}
+
+TEST(ReplayObjective, MseGradientMatchesCentralDifferencesWithGate) {
+  // The margin keeps decision flips rare; check_gradient verifies the decisions at every point it
+  // evaluates and shrinks the step when one flips.
+  std::printf("  gate margin %.3g (relative distance of a threshold^2 from the nearest d^2)\n", gated().margin);
+  EXPECT_GT(gated().margin, 1e-3);
+  const LogFixture& f = gated_short_log();
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  for (const NamedPoint& point : parameter_points(f)) {
+    const std::vector<bool> decisions = objective.gate_decisions(point.parameters);
+    ASSERT_GT(rejected_count(decisions), 3u) << point.name;
+    expect_gradient_matches(objective, point, f.stream, true, "mse gated");
+  }
+}
+
+TEST(ReplayObjective, InnovationNllGradientMatchesCentralDifferences) {
+  ObjectiveOptions options;
+  options.kind = ObjectiveOptions::Kind::InnovationNll;
+  {
+    const LogFixture& f = short_log();
+    const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
+    for (const NamedPoint& point : parameter_points(f)) expect_gradient_matches(objective, point, f.stream, false, "nll");
+  }
+  {
+    const LogFixture& f = gated_short_log();
+    const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
+    for (const NamedPoint& point : parameter_points(f)) {
+      ASSERT_GT(rejected_count(objective.gate_decisions(point.parameters)), 3u) << point.name;
+      expect_gradient_matches(objective, point, f.stream, true, "nll gated");
+    }
+  }
+}
+
+TEST(ReplayObjective, NeesPenaltyGradientMatchesCentralDifferences) {
+  const LogFixture& f = gated_short_log();
+  const std::vector<NamedPoint> points = parameter_points(f);
+  ObjectiveOptions mse;
+  mse.nees_weight = 0.5;
+  const ReplayObjective with_mse(f.config, f.stream, f.truth, mse);
+  expect_gradient_matches(with_mse, points[1], f.stream, true, "mse + nees");
+  expect_gradient_matches(with_mse, points[4], f.stream, true, "mse + nees");
+  ObjectiveOptions nll;
+  nll.kind = ObjectiveOptions::Kind::InnovationNll;
+  nll.nees_weight = 2.0;
+  const ReplayObjective with_nll(f.config, f.stream, f.truth, nll);
+  expect_gradient_matches(with_nll, points[2], f.stream, true, "nll + nees");
+}
+
+TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {
+  LogFixture f = short_log();
+  f.config.ekf.dynamic_process_noise_covariance = true;
+  ObjectiveOptions options;
+  options.axis_weights = {1, 1, 1, 10, 10, 10};
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  const std::vector<NamedPoint> points = parameter_points(f);
+  expect_gradient_matches(objective, points[2], f.stream, false, "dynamic Q");
+
+  // And its value against the filter.
+  filter::FilterConfig config = f.config;
+  config.ekf.process_noise_covariance = points[2].parameters.process_noise_diagonal.asDiagonal();
+  config.ekf.initial_estimate_covariance = points[2].parameters.initial_covariance_diagonal.asDiagonal();
+  const eval::Metrics m = eval::score(filter::replay(config, f.stream).estimate, f.truth);
+  const double expected = weighted_mse(m, options.axis_weights);
+  EXPECT_NEAR(objective.value(points[2].parameters), expected, 1e-12 * expected);
+}
+
+TEST(ReplayObjective, DirectionalDerivativeAlongAllParametersAtOnce) {
+  // All parameters moved together, p_i (1 + t u_i): d/dt at t = 0 is sum_i g_i p_i u_i.
+  const LogFixture& f = gated_short_log();
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  const FilterParameters p = parameter_points(f)[4].parameters;
+  FilterParameters gradient;
+  objective.value_and_gradient(p, gradient);
+  const std::vector<double> x = tuning::to_vector(p), g = tuning::to_vector(gradient);
+  std::vector<double> u(x.size());
+  double analytic = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    u[i] = std::sin(1.0 + 3.0 * static_cast<double>(i));  // fixed, mixed signs
+    analytic += g[i] * x[i] * u[i];
+  }
+  const double t = 1e-5;
+  std::vector<double> plus = x, minus = x;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    plus[i] = x[i] * (1.0 + t * u[i]);
+    minus[i] = x[i] * (1.0 - t * u[i]);
+  }
+  const FilterParameters pp = tuning::from_vector(plus, p), pm = tuning::from_vector(minus, p);
+  ASSERT_EQ(objective.gate_decisions(pp), objective.gate_decisions(p));
+  ASSERT_EQ(objective.gate_decisions(pm), objective.gate_decisions(p));
+  const double numeric = (objective.value(pp) - objective.value(pm)) / (2.0 * t);
+  EXPECT_NEAR(analytic, numeric, 1e-6 * std::fabs(numeric));
+}
+
+TEST(ReplayObjective, DeterministicAndConsistentWithValue) {
+  const LogFixture& f = gated_short_log();
+  ObjectiveOptions options;
+  options.nees_weight = 0.3;
+  const ReplayObjective a(f.config, f.stream, f.truth, options);
+  const ReplayObjective b(f.config, f.stream, f.truth, options);
+  const FilterParameters p = parameter_points(f)[4].parameters;
+  FilterParameters ga, ga2, gb;
+  const double va = a.value_and_gradient(p, ga);
+  const double va2 = a.value_and_gradient(p, ga2);
+  const double vb = b.value_and_gradient(p, gb);
+  const double value = a.value(p);
+  EXPECT_EQ(std::memcmp(&va, &value, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&va, &va2, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&va, &vb, sizeof(double)), 0);
+  const std::vector<double> x1 = tuning::to_vector(ga), x2 = tuning::to_vector(ga2), x3 = tuning::to_vector(gb);
+  ASSERT_EQ(x1.size(), x3.size());
+  EXPECT_EQ(std::memcmp(x1.data(), x2.data(), x1.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(x1.data(), x3.data(), x1.size() * sizeof(double)), 0);
+}
+
+TEST(ReplayObjective, ParameterVectorRoundTrip) {
+  const LogFixture& f = short_log();
+  const FilterParameters p = parameter_points(f)[4].parameters;
+  const std::vector<double> v = tuning::to_vector(p);
+  EXPECT_EQ(v.size(), tuning::parameter_count(p));
+  EXPECT_EQ(v.size(), 30 + f.stream.parts.size());
+  EXPECT_EQ(tuning::to_vector(tuning::from_vector(v, p)), v);
+  EXPECT_THROW(tuning::from_vector(std::vector<double>(3, 1.0), p), InvalidArgument);
+}
+
+TEST(ReplayObjective, RejectsWhatItCannotTune) {
+  const LogFixture& f = short_log();
+  filter::FilterConfig correlated = f.config;
+  correlated.ekf.process_noise_covariance(kX, kY) = 1e-4;
+  correlated.ekf.process_noise_covariance(kY, kX) = 1e-4;
+  EXPECT_THROW(ReplayObjective(correlated, f.stream, f.truth, ObjectiveOptions{}), InvalidArgument);
+  EXPECT_THROW(ReplayObjective(f.config, f.stream, log::Table{}, ObjectiveOptions{}), InvalidArgument);
+  ObjectiveOptions nees;
+  nees.kind = ObjectiveOptions::Kind::InnovationNll;
+  nees.nees_weight = 1.0;
+  EXPECT_THROW(ReplayObjective(f.config, f.stream, log::Table{}, nees), InvalidArgument);
+  nees.nees_weight = -1.0;
+  EXPECT_THROW(ReplayObjective(f.config, f.stream, f.truth, nees), InvalidArgument);
+  EXPECT_THROW(ReplayObjective(f.config, filter::MeasurementStream{}, f.truth, ObjectiveOptions{}), InvalidArgument);
+
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  FilterParameters p = tuning::parameters_of(f.config, f.stream);
+  p.measurement_scale.pop_back();
+  EXPECT_THROW(objective.value(p), InvalidArgument);
+  p = tuning::parameters_of(f.config, f.stream);
+  p.process_noise_diagonal[kX] = std::numeric_limits<double>::quiet_NaN();
+  FilterParameters gradient;
+  EXPECT_THROW(objective.value_and_gradient(p, gradient), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace navtune::tuning_test

@@ -1,0 +1,273 @@
+// Tuning studies end to end: parameter space, evaluation log and resume, the tune and export-rl
+// commands, and regression tests on the committed tuned filters.
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/study_loader.hpp"
+#include "navtune/config/tuned_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/eval/experiment.hpp"
+#include "navtune/tuning/tuner.hpp"
+#include "support/cli_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace navtune::tuning {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+filter::MeasurementStream stream_with_parts(std::vector<std::string> names) {
+  filter::MeasurementStream s;
+  for (const auto& n : names) {
+    filter::MeasurementPart p;
+    p.name = n;
+    s.parts.push_back(p);
+  }
+  return s;
+}
+
+TEST(ParameterSpace, ResolvesNamesAndMapsLogScaleBothWays) {
+  FilterParameters base;
+  base.process_noise_diagonal = StateVector::Constant(0.3);
+  base.initial_covariance_diagonal = StateVector::Constant(1e-9);
+  base.measurement_scale = {1.0, 2.0};
+  const auto stream = stream_with_parts({"imu0.orientation", "pose1"});
+  std::vector<FreeGroup> groups(2);
+  groups[0].kind = FreeGroup::Kind::ProcessNoise;
+  groups[0].names = {"x", "vy"};
+  groups[1].kind = FreeGroup::Kind::MeasurementScale;
+  groups[1].names = {"pose1"};
+  groups[1].lower = 1e-2;
+  groups[1].upper = 1e2;
+  const ParameterSpace space(base, groups, stream);
+  ASSERT_EQ(space.size(), 3u);
+  EXPECT_EQ(space.parameters()[0].name, "Q.x");
+  EXPECT_EQ(space.parameters()[1].name, "Q.vy");
+  EXPECT_EQ(space.parameters()[2].name, "R.pose1");
+  const std::vector<double> x = space.start();
+  EXPECT_DOUBLE_EQ(x[0], std::log(0.3));
+  EXPECT_DOUBLE_EQ(x[2], std::log(2.0));
+  const FilterParameters back = space.from_x({std::log(0.5), std::log(0.7), std::log(3.0)});
+  EXPECT_NEAR(back.process_noise_diagonal[kX], 0.5, 1e-15);
+  EXPECT_NEAR(back.process_noise_diagonal[kVy], 0.7, 1e-15);
+  EXPECT_DOUBLE_EQ(back.process_noise_diagonal[kY], 0.3);  // not free: unchanged
+  EXPECT_NEAR(back.measurement_scale[1], 3.0, 1e-15);
+  EXPECT_DOUBLE_EQ(back.measurement_scale[0], 1.0);
+  // Chain rule: d f / d log v = v d f / d v.
+  FilterParameters g = base;
+  g.process_noise_diagonal.setZero();
+  g.process_noise_diagonal[kX] = 2.0;
+  g.measurement_scale = {5.0, 7.0};
+  const std::vector<double> gx = space.gradient_in_x(x, g);
+  EXPECT_NEAR(gx[0], 2.0 * 0.3, 1e-15);
+  EXPECT_NEAR(gx[1], 0.0, 0.0);
+  EXPECT_NEAR(gx[2], 7.0 * 2.0, 1e-14);
+  EXPECT_DOUBLE_EQ(space.lower()[2], std::log(1e-2));
+  groups[1].names = {"pose9"};
+  EXPECT_THROW(ParameterSpace(base, groups, stream), InvalidArgument);
+}
+
+TEST(EvaluationLog, RecordsReadBackBitExactlyAndForeignLogsAreRefused) {
+  TempDir dir("evallog");
+  const fs::path f = dir / "evaluations.csv";
+  {
+    EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", false);
+    log.append({0, 0.0, {0.1, -2.0 / 3.0}, 1.0 / 3.0, {}});
+    log.append({0, 0.0, {0.1, -2.0 / 3.0}, 1.0 / 3.0, {1e-300, -0.0}});
+    log.append({1, 5.0, {0.2, 0.3}, 4.0, {}});
+  }
+  EXPECT_THROW(EvaluationLog(f, {"Q.x", "R.pose1"}, "abc", false), IoError);
+  EXPECT_THROW(EvaluationLog(f, {"Q.x", "R.pose1"}, "other-inputs", true), DataError);
+  EXPECT_THROW(EvaluationLog(f, {"Q.x", "R.pose2"}, "abc", true), DataError);
+  // A run killed while writing leaves a torn last line: it is dropped on resume.
+  std::ofstream(f, std::ios::app) << "1,5,0.12";
+  EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", true);
+  EXPECT_EQ(log.recorded(), 3u);
+  const Evaluation* e = log.find(0, {0.1, -2.0 / 3.0}, true);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->value, 1.0 / 3.0);
+  EXPECT_EQ(e->gradient[0], 1e-300);
+  EXPECT_EQ(log.find(1, {0.2, 0.3}, true), nullptr);  // recorded without gradient
+  EXPECT_NE(log.find(1, {0.2, 0.3}, false), nullptr);
+  EXPECT_EQ(log.find(0, {0.2, 0.3}, false), nullptr);  // another candidate
+}
+
+// A small study on a short mission, tuned by the CLI as a user would.
+struct SmallStudy {
+  TempDir dir{"study"};
+  fs::path file;
+  SmallStudy(const std::string& optimizer = "nlopt:LD_LBFGS") {
+    std::string scenario = testing::read_file(testing::source_path("configs/scenarios/paper.yaml"));
+    scenario.replace(scenario.find("waypoints: [[0, 0], [30, 0], [30, 20], [0, 20], [0, 2]]"), 55,
+                     "waypoints: [[0, 0], [12, 0], [12, 8]]");
+    testing::write_file(dir / "short.yaml", scenario);
+    file = dir / "study.yaml";
+    testing::write_file(file, "name: small\nscenario: short.yaml\npreset: as-run\nfilter: " +
+                                  testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml").string() +
+                                  "\nfree:\n  process_noise: {entries: [x, y, vx, vy]}\n"
+                                  "  measurement_scale: {entries: [pose1, twist0], bounds: [1.0e-2, 1.0e4]}\n"
+                                  "optimizer: {name: " + optimizer + ", max_iterations: 6, max_evaluations: 10}\n"
+                                  "training_seeds: {first: 11, count: 2}\nvalidation_seeds: {first: 21, count: 3}\n");
+  }
+};
+
+TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
+  SmallStudy s("ipopt");  // Ipopt also logs value-only evaluations (line searches)
+  const auto r = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "a").string(), s.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"tuned.yaml", "filter.yaml", "ekf.yaml", "report.md", "evaluations.csv", "convergence.png"})
+    EXPECT_TRUE(fs::exists(s.dir / "a" / f)) << f;
+  const TunedRecord rec = config::load_tuned(s.dir / "a" / "tuned.yaml");
+  EXPECT_EQ(rec.values.size(), 6u);
+  EXPECT_LE(rec.training_after, rec.training_before);
+  EXPECT_EQ(rec.validation_seeds, (std::vector<std::uint64_t>{21, 22, 23}));
+  EXPECT_FALSE(rec.status.empty());
+
+  // Interrupt: keep the header and the first half of the evaluations plus a torn line.
+  const std::string log = testing::read_file(s.dir / "a" / "evaluations.csv");
+  std::vector<std::size_t> ends;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i] == '\n') ends.push_back(i);
+  ASSERT_GT(ends.size(), 6u);
+  const std::size_t keep = ends[2 + (ends.size() - 2) / 2];
+  fs::create_directories(s.dir / "b");
+  testing::write_file(s.dir / "b" / "evaluations.csv", log.substr(0, keep + 1) + "0,0,0.5");
+  const auto again = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "b").string(), s.dir);
+  EXPECT_NE(again.exit_code, 0);  // an existing log without --resume is refused
+  const auto resumed = testing::run_cli("tune " + s.file.string() + " -q --resume --out " + (s.dir / "b").string(), s.dir);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(testing::read_file(s.dir / "b" / "tuned.yaml"), testing::read_file(s.dir / "a" / "tuned.yaml"));
+  EXPECT_EQ(testing::read_file(s.dir / "b" / "evaluations.csv"), log);
+}
+
+TEST(ExportRl, ReadsBackToTheSameNumbers) {
+  SmallStudy s("ipopt");
+  ASSERT_EQ(testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "t").string(), s.dir).exit_code, 0);
+  const auto r = testing::run_cli("export-rl " + (s.dir / "t" / "tuned.yaml").string() + " --out " + (s.dir / "rl.yaml").string(), s.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = testing::read_file(s.dir / "rl.yaml");
+  EXPECT_NE(text.find("ekf_filter_node:\n  ros__parameters:\n"), std::string::npos);
+  const filter::FilterConfig tuned = config::load_filter(s.dir / "t" / "filter.yaml");
+  const filter::FilterConfig rl = config::load_filter(s.dir / "rl.yaml");
+  EXPECT_EQ(rl.ekf.process_noise_covariance, tuned.ekf.process_noise_covariance);
+  EXPECT_EQ(rl.ekf.initial_estimate_covariance, tuned.ekf.initial_estimate_covariance);
+  EXPECT_EQ(rl.frequency, tuned.frequency);
+  ASSERT_EQ(rl.inputs.size(), tuned.inputs.size());
+  for (std::size_t i = 0; i < rl.inputs.size(); ++i) {
+    EXPECT_EQ(rl.inputs[i].config, tuned.inputs[i].config);
+    EXPECT_EQ(rl.inputs[i].variances, tuned.inputs[i].variances);
+    EXPECT_EQ(rl.inputs[i].rejection, tuned.inputs[i].rejection);
+  }
+  // 225 values for Q, as robot_localization's node reads it.
+  const std::size_t start = text.find("process_noise_covariance: [");
+  const std::size_t end = text.find(']', start);
+  EXPECT_EQ(std::count(text.begin() + static_cast<std::ptrdiff_t>(start), text.begin() + static_cast<std::ptrdiff_t>(end), ','), 224);
+}
+
+TEST(StudyLoader, ErrorsNameTheKey) {
+  TempDir dir("study");
+  const std::string ok = "name: s\nscenario: " + testing::source_path("configs/scenarios/paper.yaml").string() +
+                         "\nfilter: " + testing::source_path("configs/filters/paper-imu.yaml").string() +
+                         "\nfree:\n  process_noise: {entries: all}\ntraining_seeds: [1, 2]\nvalidation_seeds: [3]\n";
+  const auto expect_error = [&](const std::string& text, const std::string& key) {
+    testing::write_file(dir / "s.yaml", text);
+    try {
+      config::load_study(dir / "s.yaml");
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_GT(e.line(), 0) << e.what();
+    }
+  };
+  EXPECT_NO_THROW({
+    testing::write_file(dir / "s.yaml", ok);
+    config::load_study(dir / "s.yaml");
+  });
+  expect_error(ok + "optimiser: ipopt\n", "optimiser");
+  expect_error(ok + "optimizer: {name: nlopt:LD_NEWTON}\n", "optimizer.name");
+  std::string overlap = ok;
+  overlap.replace(overlap.find("validation_seeds: [3]"), 21, "validation_seeds: [2]");
+  expect_error(overlap, "validation_seeds");
+  expect_error(ok + "period_search: {target_horizontal_mse: 1}\n", "period_search");  // paper.yaml never resurfaces
+  std::string bad_state = ok;
+  bad_state.replace(bad_state.find("{entries: all}"), 14, "{entries: [x, speed]}");
+  expect_error(bad_state, "free.process_noise.entries[1]");
+}
+
+// --- Regression: the committed tuned filters ---
+
+std::vector<fs::path> committed_records() {
+  std::vector<fs::path> out;
+  const fs::path dir = testing::source_path("tuning/tuned");
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (fs::exists(e.path() / "tuned.yaml")) out.push_back(e.path() / "tuned.yaml");
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(TunedRegression, EveryCommittedFilterReproducesItsValidationMse) {
+  const auto records = committed_records();
+  ASSERT_GE(records.size(), 9u) << "tuning/tuned should hold a tuned filter for every row of the paper's Tables II-IV";
+  for (const fs::path& f : records) {
+    const TunedRecord r = config::load_tuned(f);
+    const StudySpec study = config::load_study(testing::source_path(r.study));
+    eval::ExperimentSpec spec;
+    spec.seeds = r.validation_seeds;
+    eval::ExperimentRun run{"tuned", "", study.scenario, config::load_filter(f.parent_path() / r.filter_file)};
+    if (r.period > 0) run.scenario.resurfacing.period = r.period;
+    spec.runs.push_back(run);
+    const eval::ExperimentResult res = eval::run_experiment(spec);
+    // Simulation and filter are deterministic: only the summation order could differ, so the
+    // recorded mean is reproduced to a few ulps.
+    for (int k = 0; k < 2; ++k)
+      EXPECT_NEAR(res.runs[0].mse[k].mean, r.validation_tuned[k], 1e-9 * r.validation_tuned[k]) << r.name << " axis " << k;
+    // The tuned filter is at least as good as the paper's on both horizontal axes.
+    EXPECT_LE(r.validation_tuned[0], r.validation_configured[0] * (1 + 1e-12)) << r.name;
+    EXPECT_LE(r.validation_tuned[1], r.validation_configured[1] * (1 + 1e-12)) << r.name;
+  }
+}
+
+TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnTheHorizontalMse) {
+  // The paper's hand-set filter got 22x worse in X when the USBL was added; tuned, adding the
+  // USBL must not hurt the quantity both studies minimise, the horizontal MSE (x + y), on the
+  // held-out seeds. (Per axis, X alone is within its confidence interval of IMU+DVL's.)
+  const TunedRecord both = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-dvl-usbl/tuned.yaml"));
+  const TunedRecord dvl = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-dvl/tuned.yaml"));
+  EXPECT_LE(both.validation_tuned[0] + both.validation_tuned[1], dvl.validation_tuned[0] + dvl.validation_tuned[1]);
+  EXPECT_LT(both.validation_tuned[0], both.validation_configured[0] / 5.0);  // and the 22x regression is gone
+}
+
+TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
+  const TunedRecord r = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-usbl-surface-longest/tuned.yaml"));
+  ASSERT_FALSE(r.candidates.empty());
+  bool found = false;
+  for (const auto& c : r.candidates) {
+    EXPECT_EQ(c.feasible, c.horizontal_upper <= r.target_horizontal_mse) << c.period;
+    if (c.period == r.period) {
+      found = true;
+      EXPECT_TRUE(c.feasible);
+    }
+    if (c.feasible) EXPECT_LE(c.period, r.period);
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(TunedRegression, AShortReTuningFromThePapersQReachesTheRecordedOptimum) {
+  const TunedRecord r = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-usbl/tuned.yaml"));
+  StudySpec study = config::load_study(testing::source_path(r.study));
+  study.optimizer.max_iterations = 25;
+  study.optimizer.max_evaluations = 80;
+  TempDir dir("retune");
+  RunOptions options;
+  options.out = dir.path();
+  const StudyResult result = run_study(study, options);
+  const double reached = result.candidates[0].training_after;
+  EXPECT_LE(reached, r.training_after * 1.05) << "re-tuning reached " << reached << ", recorded optimum " << r.training_after;
+}
+
+}  // namespace
+}  // namespace navtune::tuning

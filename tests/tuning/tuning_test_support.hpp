@@ -1,0 +1,161 @@
+#pragma once
+// Simulated logs and a finite-difference gradient check for the tuning tests.
+#include "support/test_paths.hpp"
+
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/scenario_loader.hpp"
+#include "navtune/filter/replay.hpp"
+#include "navtune/sim/simulator.hpp"
+#include "navtune/tuning/parameters.hpp"
+#include "navtune/tuning/replay_objective.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace navtune::tuning_test {
+
+struct LogFixture {
+  filter::FilterConfig config;
+  filter::MeasurementStream stream;
+  log::Table truth;
+};
+
+/// The paper scenario and its IMU+DVL+USBL filter, with the mission replaced by `waypoints`
+/// (empty: the paper's own) and the stream cut after `duration` seconds (<= 0: whole log).
+inline LogFixture make_log(std::vector<sim::Waypoint> waypoints, std::uint64_t seed, double duration,
+                           bool start_at_surface = false) {
+  sim::ScenarioSpec spec = config::load_scenario(testing::source_path("configs/scenarios/paper.yaml"));
+  if (!waypoints.empty()) {
+    spec.mission.waypoints = std::move(waypoints);
+    spec.mission.start_at_surface = start_at_surface;
+  }
+  const log::MeasurementLog log = sim::simulate(spec, seed);
+  LogFixture f;
+  f.config = config::load_filter(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));
+  f.stream = filter::prepare_measurements(f.config, log.sensors);
+  f.truth = *log.truth;
+  if (duration > 0.0) {
+    filter::MeasurementStream& s = f.stream;
+    const std::size_t keep = static_cast<std::size_t>(
+        std::upper_bound(s.time.begin(), s.time.end(), duration) - s.time.begin());
+    if (keep < s.size()) {
+      s.values.resize(s.offset[keep]);
+      s.time.resize(keep);
+      s.part.resize(keep);
+      s.offset.resize(keep);
+    }
+  }
+  return f;
+}
+
+/// Index of the measurement part named `name` (e.g. "pose1" for the USBL).
+inline std::size_t part_index(const filter::MeasurementStream& stream, const std::string& name) {
+  for (std::size_t p = 0; p < stream.parts.size(); ++p) {
+    if (stream.parts[p].name == name) return p;
+  }
+  return stream.parts.size();
+}
+
+inline std::string parameter_name(const tuning::FilterParameters& p, const filter::MeasurementStream& stream,
+                                  std::size_t i) {
+  if (i < 15) return "Q." + std::string(kStateNames[i]);
+  if (i < 30) return "P0." + std::string(kStateNames[i - 15]);
+  (void)p;
+  return "scale." + stream.parts[i - 30].name;
+}
+
+struct GradientCheck {
+  double worst_error = 0.0;   // max over checked parameters of the error measure below
+  std::string worst_parameter;
+  int checked = 0;
+  int skipped = 0;            // a gate decision flipped at every step tried
+  int below_floor = 0;        // checked in absolute terms (elasticity < 1e-6)
+  double worst_relative_error = 0.0;  // max |g - fd| / max(|g|, |fd|) over the others
+  std::vector<double> analytic, numeric, error;
+};
+
+/// Relative noise of one objective evaluation (rounding through thousands of filter steps):
+/// measured at about 4e-15 on the test logs, taken as 1e-14.
+inline constexpr double kEvaluationNoise = 1e-14;
+
+/// Finite differences on every parameter against value_and_gradient().
+///
+/// The difference quotient: central differences D(h) = (f(p+h) - f(p-h)) / 2h at h and 2h,
+/// Richardson-combined, (4 D(h) - D(2h)) / 3, whose truncation error is O(h^4) instead of O(h^2).
+/// Parameters act on the objective on the scale of their own value (covariances enter as ratios),
+/// so with the relative step r = h / |p| the truncation error relative to the gradient is about
+/// r^4, and the rounding error about eps_f / (r e), with eps_f = kEvaluationNoise and e the
+/// parameter's elasticity |g p / f| (how much a relative change of p moves f relatively).
+/// Balancing the two gives r = (eps_f / e)^(1/5), clamped to [1e-5, 2e-2]: r ~ 1e-3 for the
+/// strong parameters (errors ~1e-12), up to 2e-2 for the weak ones. A plain central difference at
+/// r = 1e-5 would leave eps_f / (1e-5 e) = 1e-5 already at e = 1e-4, and several Q and scale
+/// entries here have elasticities of 1e-5..1e-9. The steps actually taken are those of the
+/// rounded p +- h, p +- 2h.
+///
+/// Error measure: |g - fd| / max(|g|, |fd|, floor_i) with floor_i = 1e-6 |f| / |p_i|, the
+/// gradient of elasticity 1e-6 (doubling p_i moves f by one part per million). Below it the
+/// rounding error eps_f / (r e) of even r = 2e-2 approaches 1e-5 relative, and the check becomes
+/// absolute: |g - fd| <= 1e-11 |f| / |p_i| for a measure of 1e-5 (the noise is ~5e-13 there).
+///
+/// With `hold_decisions`, the gate's decisions at all four points must equal those at p;
+/// otherwise the step is halved (up to 6 times) and the parameter skipped if they still differ.
+inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, const tuning::FilterParameters& p,
+                                    const filter::MeasurementStream& stream, bool hold_decisions) {
+  GradientCheck result;
+  tuning::FilterParameters gradient;
+  const double f = objective.value_and_gradient(p, gradient);
+  const std::vector<double> g = tuning::to_vector(gradient);
+  const std::vector<double> x = tuning::to_vector(p);
+  const std::vector<bool> decisions = hold_decisions ? objective.gate_decisions(p) : std::vector<bool>{};
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double elasticity = std::max(std::fabs(g[i] * x[i] / f), 1e-300);
+    double relative_step = std::clamp(std::pow(kEvaluationNoise / elasticity, 0.2), 1e-5, 2e-2);
+    bool ok = false;
+    double fd = 0.0;
+    for (int attempt = 0; attempt < 7 && !ok; ++attempt, relative_step /= 2.0) {
+      double quotient[2];
+      bool same = true;
+      for (int k = 0; k < 2 && same; ++k) {
+        const double h = (k + 1) * relative_step * std::fabs(x[i]);
+        std::vector<double> plus = x, minus = x;
+        plus[i] += h;
+        minus[i] -= h;
+        const tuning::FilterParameters pp = tuning::from_vector(plus, p), pm = tuning::from_vector(minus, p);
+        if (hold_decisions && (objective.gate_decisions(pp) != decisions || objective.gate_decisions(pm) != decisions))
+          same = false;
+        else
+          quotient[k] = (objective.value(pp) - objective.value(pm)) / (plus[i] - minus[i]);
+      }
+      if (!same) continue;
+      fd = (4.0 * quotient[0] - quotient[1]) / 3.0;
+      ok = true;
+    }
+    result.analytic.push_back(g[i]);
+    result.numeric.push_back(fd);
+    if (!ok) {
+      ++result.skipped;
+      result.error.push_back(0.0);
+      continue;
+    }
+    ++result.checked;
+    const double floor = 1e-6 * std::fabs(f) / std::fabs(x[i]);
+    if (std::fabs(g[i]) < floor) {
+      ++result.below_floor;
+    } else {
+      result.worst_relative_error =
+          std::max(result.worst_relative_error, std::fabs(g[i] - fd) / std::max(std::fabs(g[i]), std::fabs(fd)));
+    }
+    const double err = std::fabs(g[i] - fd) / std::max({std::fabs(g[i]), std::fabs(fd), floor});
+    result.error.push_back(err);
+    if (err >= result.worst_error) {
+      result.worst_error = err;
+      result.worst_parameter = parameter_name(p, stream, i);
+    }
+  }
+  return result;
+}
+
+}  // namespace navtune::tuning_test

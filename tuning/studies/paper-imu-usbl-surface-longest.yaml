@@ -1,0 +1,16 @@
+# The longest surface-fix period (the paper's drone camera, no manoeuvre) at which the tuned
+# IMU+USBL filter keeps the horizontal MSE (mse_x + mse_y) below 0.05 m^2 with 95 % confidence on
+# the validation seeds. Each candidate period is tuned on its own; the period is bracketed and
+# bisected (the tuned MSE is not smooth in the period, see the README).
+name: paper-imu-usbl-surface-longest
+scenario: ../../configs/scenarios/paper-surface.yaml
+preset: as-run
+filter: ../../configs/filters/paper-imu-usbl-surface.yaml
+free:
+  process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
+  measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
+objective: {kind: mse, weights: {x: 1, y: 1}}
+optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 250, relative_tolerance: 1.0e-6}
+training_seeds: {first: 101, count: 4}
+validation_seeds: {first: 1001, count: 20}
+period_search: {target_horizontal_mse: 0.05, bounds: [2, 64], tolerance: 2, method: bisection, max_candidates: 10}

@@ -28,5 +28,5 @@ if ((${#missing[@]})); then
 fi
 
 BUILD_DIR="${NAVTUNE_BUILD_DIR:-build}"
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNAVTUNE_BUILD_TESTS=ON -DNAVTUNE_BUILD_BENCH=ON >/dev/null
 cmake --build "$BUILD_DIR" -j "$(nproc)"

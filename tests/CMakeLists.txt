@@ -2,7 +2,7 @@ find_package(GTest 1.12 REQUIRED CONFIG)
 include(GoogleTest)
 
 # One test executable per module folder, so a module's tests build and run on their own.
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
   if(IS_DIRECTORY ${dir})
     get_filename_component(module ${dir} NAME)

@@ -59,36 +59,19 @@ class RunRecorder {
   double start_ = 0.0, last_ = 0.0;
 };
 
-// Truth evaluated once at the union of all instants any sensor or the truth grid needs; each
-// sensor then walks it with a forward cursor (its instants are a sorted subset).
-class TruthTimeline {
- public:
-  TruthTimeline(const Trajectory& trajectory, std::vector<double> times) : times_(std::move(times)) {
-    std::sort(times_.begin(), times_.end());
-    times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
-    states_.reserve(times_.size());
-    for (double t : times_) states_.push_back(trajectory.state_at(t));
+// The union of all instants the truth must cover (the truth grid and every sensor instant).
+// Each sensor evaluates the trajectory at its own instants: a closed-form evaluation is cheaper
+// than keeping every state of the union in memory (megabytes of page faults per run).
+std::vector<double> union_of(std::vector<std::vector<double>> lists) {
+  std::vector<double> out;
+  for (auto& l : lists) {
+    const auto middle = static_cast<std::ptrdiff_t>(out.size());
+    out.insert(out.end(), l.begin(), l.end());
+    std::inplace_merge(out.begin(), out.begin() + middle, out.end());  // both halves are sorted
+    out.erase(std::unique(out.begin(), out.end()), out.end());
   }
-  class Cursor {
-   public:
-    explicit Cursor(const TruthTimeline& timeline) : timeline_(timeline) {}
-    const StateVector& at(double t) {
-      while (timeline_.times_[index_] < t) ++index_;  // t is always present
-      return timeline_.states_[index_];
-    }
-
-   private:
-    const TruthTimeline& timeline_;
-    std::size_t index_ = 0;
-  };
-  Cursor cursor() const { return Cursor(*this); }
-  const std::vector<double>& times() const { return times_; }
-  const std::vector<StateVector>& states() const { return states_; }
-
- private:
-  std::vector<double> times_;
-  std::vector<StateVector> states_;
-};
+  return out;
+}
 
 }  // namespace
 
@@ -126,14 +109,13 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
       fix_times = sample_times(spec.surface_fix->rate, duration);
     }
   }
-  std::vector<double> all_times = sample_times(spec.truth_rate, duration);
-  const auto add_times = [&](const std::vector<double>& t) { all_times.insert(all_times.end(), t.begin(), t.end()); };
-  if (spec.imu) add_times(sample_times(spec.imu->rate, duration));
-  if (spec.dvl) add_times(sample_times(spec.dvl->rate, duration));
-  if (spec.depth) add_times(sample_times(spec.depth->rate, duration));
-  for (const UsblSpec& u : spec.usbls) add_times(sample_times(u.rate, duration));
-  add_times(fix_times);
-  const TruthTimeline timeline(trajectory, std::move(all_times));
+  std::vector<std::vector<double>> instants = {sample_times(spec.truth_rate, duration)};
+  if (spec.imu) instants.push_back(sample_times(spec.imu->rate, duration));
+  if (spec.dvl) instants.push_back(sample_times(spec.dvl->rate, duration));
+  if (spec.depth) instants.push_back(sample_times(spec.depth->rate, duration));
+  for (const UsblSpec& u : spec.usbls) instants.push_back(sample_times(u.rate, duration));
+  instants.push_back(fix_times);
+  const std::vector<double> truth_times = union_of(std::move(instants));
 
   if (spec.imu) {
     const ImuSpec& s = *spec.imu;
@@ -141,8 +123,7 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
     auto series = make_series(s.name, log::SensorKind::Imu, s.rate, "base_link");
     const std::vector<double> times = sample_times(s.rate, duration);
     series.table.reserve(times.size());
-    auto truth = timeline.cursor();
-    for (double t : times) series.table.append(t, imu.sample(truth.at(t)).data());
+    for (double t : times) series.table.append(t, imu.sample(trajectory.state_at(t)).data());
     const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
     series.info.noise_std = {a, a, a, g, g, g, f, f, f};
     const double o = s.orientation_noise;
@@ -171,9 +152,8 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
     DvlModel dvl(s, spec.mission.seabed_depth, RngStream(seed, s.name));
     auto series = make_series(s.name, log::SensorKind::Dvl, s.rate, "base_link");
     RunRecorder lock_lost("dvl_lock_lost", s.name);
-    auto truth = timeline.cursor();
     for (double t : sample_times(s.rate, duration)) {
-      const auto v = dvl.sample(truth.at(t));
+      const auto v = dvl.sample(trajectory.state_at(t));
       lock_lost.mark(t, !v.has_value(), events);
       if (v) series.table.append(t, v->data());
     }
@@ -192,9 +172,8 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
     const DepthSpec& s = *spec.depth;
     DepthModel depth(s, RngStream(seed, s.name));
     auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "world");
-    auto truth = timeline.cursor();
     for (double t : sample_times(s.rate, duration)) {
-      const double z = depth.sample(truth.at(t));
+      const double z = depth.sample(trajectory.state_at(t));
       series.table.append(t, &z);
     }
     series.info.noise_std = {depth.z_std()};
@@ -209,9 +188,8 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   for (const UsblSpec& s : spec.usbls) {
     UsblModel usbl(s, RngStream(seed, s.name));
     auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "world");
-    auto truth = timeline.cursor();
     for (double t : sample_times(s.rate, duration)) {
-      const auto o = usbl.sample(truth.at(t));
+      const auto o = usbl.sample(trajectory.state_at(t));
       if (o.stuck_started) {
         const double end = std::min(duration, t + usbl.hold_epochs() / s.rate);
         events.push_back({"usbl_stuck", s.name, t, end});
@@ -237,9 +215,8 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
     SurfaceFixModel fix(s, RngStream(seed, s.name));
     auto series = make_series(s.name, log::SensorKind::SurfaceFix,
                               periodic_fix ? 1.0 / spec.resurfacing.period : s.rate, "world");
-    auto truth = timeline.cursor();
     for (double t : fix_times) {
-      const StateVector& x = truth.at(t);
+      const StateVector x = trajectory.state_at(t);
       const auto xy = fix.sample(x);  // drawn every epoch so the stream does not depend on depth
       if (periodic_fix || -x[kZ] < s.depth_threshold) series.table.append(t, xy.data());
     }
@@ -259,8 +236,11 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   // Truth at the truth rate and at every sensor instant.
   log::Table truth;
   truth.columns.assign(kStateNames.begin(), kStateNames.end());
-  truth.reserve(timeline.times().size());
-  for (std::size_t i = 0; i < timeline.times().size(); ++i) truth.append(timeline.times()[i], timeline.states()[i].data());
+  truth.reserve(truth_times.size());
+  for (double t : truth_times) {
+    const StateVector x = trajectory.state_at(t);
+    truth.append(t, x.data());
+  }
   out.truth = std::move(truth);
 
   log::Manifest& m = out.manifest;

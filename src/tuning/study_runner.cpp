@@ -190,12 +190,17 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
       if (c.period == period) return c;
     if (static_cast<int>(result.candidates.size()) >= ps.max_candidates)
       throw InvalidArgument("period search: more than " + std::to_string(ps.max_candidates) + " candidates (raise max_candidates)");
-    // Warm start from the nearest period tuned so far: neighbouring periods have similar optima,
+    // Warm start from the nearest (feasible) period tuned so far: neighbouring periods have similar optima,
     // and starting there makes the tuned MSE-versus-period curve far less noisy.
     std::map<std::string, double> start;
     const TuneResult* nearest = nullptr;
+    // Prefer feasible candidates: an infeasible period's optimum (the surface fixes too sparse to
+    // trust) is a poor start for a shorter period.
     for (const auto& c : result.candidates)
-      if (!nearest || std::abs(c.period - period) < std::abs(nearest->period - period)) nearest = &c;
+      if (c.feasible && (!nearest || std::abs(c.period - period) < std::abs(nearest->period - period))) nearest = &c;
+    if (!nearest)
+      for (const auto& c : result.candidates)
+        if (!nearest || std::abs(c.period - period) < std::abs(nearest->period - period)) nearest = &c;
     if (nearest) {
       const std::vector<double> flat = to_vector(nearest->tuned);
       for (const auto& p : result.parameters) start[p.name] = flat[p.flat_index];

@@ -55,19 +55,11 @@ void append(std::string& out, double v) {
   append_shortest(out, v);
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
 
 void axes_object(std::string& out, const std::array<double, 6>& v) {
   out += "{";
   for (int i = 0; i < 6; ++i) {
-    out += (i ? ", " : "") + quoted(kPoseAxes[i]) + ": ";
+    out += (i ? ", " : "") + double_quoted(kPoseAxes[i]) + ": ";
     append(out, v[i]);
   }
   out += "}";
@@ -144,7 +136,7 @@ std::string to_json(const Metrics& m) {
   out += ", \"dof\": " + std::to_string(m.nees_dof) + ", \"from_diagonal\": " + (m.nees_from_diagonal ? "true" : "false") + "}";
   out += ",\n  \"nis\": {";
   for (std::size_t i = 0; i < m.parts.size(); ++i) {
-    out += (i ? ", " : "") + quoted(m.parts[i].name) + ": {\"mean\": ";
+    out += (i ? ", " : "") + double_quoted(m.parts[i].name) + ": {\"mean\": ";
     append(out, m.parts[i].nis_mean);
     out += ", \"dof\": ";
     append(out, m.parts[i].nis_dof);
@@ -152,7 +144,7 @@ std::string to_json(const Metrics& m) {
   }
   out += "},\n  \"rejected_fraction\": {";
   for (std::size_t i = 0; i < m.parts.size(); ++i) {
-    out += (i ? ", " : "") + quoted(m.parts[i].name) + ": ";
+    out += (i ? ", " : "") + double_quoted(m.parts[i].name) + ": ";
     append(out, m.parts[i].rejected_fraction);
   }
   out += "}\n}\n";

@@ -22,14 +22,6 @@ std::string axes(const std::array<double, 6>& v) {
   return out + "}";
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
 
 }  // namespace
 
@@ -71,14 +63,14 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
 std::string to_yaml(const TunedRecord& r) {
   std::string o = "# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.\n";
   o += "format: navtune-tuned/1\n";
-  o += "name: " + quoted(r.name) + "\n";
+  o += "name: " + double_quoted(r.name) + "\n";
   o += "navtune_version: " + r.navtune_version + "\n";
   o += "input_hash: \"" + r.input_hash + "\"\n";
-  o += "study: " + quoted(r.study) + "\n";
-  o += "filter: " + quoted(r.filter_file) + "\n";
+  o += "study: " + double_quoted(r.study) + "\n";
+  o += "filter: " + double_quoted(r.filter_file) + "\n";
   o += "period: " + (r.period > 0 ? shortest(r.period) : std::string("none")) + "\n";
   o += "seeds:\n  training: " + seeds(r.training_seeds) + "\n  validation: " + seeds(r.validation_seeds) + "\n";
-  o += "optimizer:\n  name: " + r.optimizer + "\n  status: " + quoted(r.status) + "\n  success: " +
+  o += "optimizer:\n  name: " + r.optimizer + "\n  status: " + double_quoted(r.status) + "\n  success: " +
        (r.success ? "true" : "false") + "\n  iterations: " + std::to_string(r.iterations) +
        "\n  evaluations: " + std::to_string(r.evaluations) + "\n";
   o += "objective:\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) + "\n";
@@ -92,7 +84,7 @@ std::string to_yaml(const TunedRecord& r) {
            ", feasible: " + (c.feasible ? "true" : "false") + "}\n";
   }
   o += "values:\n";
-  for (const auto& [k, v] : r.values) o += "  " + quoted(k) + ": " + shortest(v) + "\n";
+  for (const auto& [k, v] : r.values) o += "  " + double_quoted(k) + ": " + shortest(v) + "\n";
   return o;
 }
 

@@ -18,4 +18,14 @@ inline std::string shortest(double value) {
   return text;
 }
 
+/// A double-quoted string with '"' and '\\' escaped, valid in both JSON and YAML.
+inline std::string double_quoted(const std::string& text) {
+  std::string q = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
 }  // namespace navtune

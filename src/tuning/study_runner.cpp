@@ -93,7 +93,20 @@ class CandidateTuner {
       return value;
     };
     r.optimizer = optim::minimise(problem, spec_.optimizer);
-    r.initial = space.from_x(problem.start);
+    std::vector<double> chosen_start = problem.start;
+    if (!start.empty()) {
+      // A warm start can sit in a worse basin than the study's own start (the objective is
+      // multimodal in the variances): run from both and keep the better optimum.
+      const ParameterSpace own(training.base(), spec_.free, training.stream(), spec_.start_values);
+      optim::Problem second = problem;
+      second.start = own.start();
+      const optim::Result other = optim::minimise(second, spec_.optimizer);
+      if (other.value < r.optimizer.value) {
+        r.optimizer = other;
+        chosen_start = second.start;
+      }
+    }
+    r.initial = space.from_x(chosen_start);
     r.tuned = space.from_x(r.optimizer.x);
     r.training_after = r.optimizer.value;
     r.tuned_filter = tuned_filter(spec_.filter, training.stream(), training.sensors(), r.tuned);
@@ -190,7 +203,7 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
       if (c.period == period) return c;
     if (static_cast<int>(result.candidates.size()) >= ps.max_candidates)
       throw InvalidArgument("period search: more than " + std::to_string(ps.max_candidates) + " candidates (raise max_candidates)");
-    // Warm start from the nearest (feasible) period tuned so far: neighbouring periods have similar optima,
+    // Also start from the nearest (feasible) period tuned so far: neighbouring periods have similar optima,
     // and starting there makes the tuned MSE-versus-period curve far less noisy.
     std::map<std::string, double> start;
     const TuneResult* nearest = nullptr;

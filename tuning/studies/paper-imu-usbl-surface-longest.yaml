@@ -10,7 +10,7 @@ free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
 objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 250, relative_tolerance: 1.0e-6}
+optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 400, relative_tolerance: 1.0e-6}
 training_seeds: {first: 101, count: 4}
 validation_seeds: {first: 1001, count: 20}
 period_search: {target_horizontal_mse: 0.05, bounds: [2, 64], tolerance: 2, method: bisection, max_candidates: 10}

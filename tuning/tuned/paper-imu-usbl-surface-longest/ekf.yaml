@@ -7,7 +7,7 @@ ekf_filter_node:
     two_d_mode: false
     dynamic_process_noise_covariance: false
     gravitational_acceleration: 9.8
-    process_noise_covariance: [5.458970000653669e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.4804237605903844e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0928546266476918e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.7555340771461683, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.06583705217872132, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.07116175577055484, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 9.999999999999982e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 20.354909041276105, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.8984966476247874e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04675131373304424, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.046752372431896005, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04675028333020022, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.001432355879264615, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04652434872032202, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04638236168627178]
+    process_noise_covariance: [0.626384739820205, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.182228689915194e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0001286643731302297, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 99.49847825326206, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.645112765666467e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.1188967936373209, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 6.304570973857804e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.691571288714499, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.874017391061601e-07, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0010589712721392741, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0010589733511549597, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0010317244131551628, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.009239043341410597, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0008550040939598e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0018109377634732016]
     initial_estimate_covariance: [1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09]
 
     imu0: imu
@@ -16,25 +16,25 @@ ekf_filter_node:
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'imu' data).
     imu0_covariance_source: variances
-    imu0_variances: [2.069109606729415e-05, 2.069109606729415e-05, 2.069109606729415e-05, 2.037257585195863e-07, 2.037257585195863e-07, 2.037257585195863e-07, 3.697940284151495e-08, 3.697940284151495e-08, 3.697940284151495e-08]
+    imu0_variances: [0.00020183650319080578, 0.00020183650319080578, 0.00020183650319080578, 4.82961771089996e-07, 4.82961771089996e-07, 4.82961771089996e-07, 0.16000000000000014, 0.16000000000000014, 0.16000000000000014]
 
     pose0: depth
     pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'depth' data).
     pose0_covariance_source: variances
-    pose0_variances: [9.358905733103337e-05]
+    pose0_variances: [9.359109837810828e-05]
 
     pose1: usbl
     pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'usbl' data).
     pose1_covariance_source: variances
-    pose1_variances: [2500.0000000000023, 2500.0000000000023, 0.25]
+    pose1_variances: [2499.994491879533, 2499.994491879533, 0.25]
 
     pose2: surface_fix
     pose2_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'surface_fix' data).
     pose2_covariance_source: variances
-    pose2_variances: [1.884982377066446, 1.884982377066446]
+    pose2_variances: [4.958229314572304, 4.958229314572304]

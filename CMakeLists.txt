@@ -39,7 +39,7 @@ endif()
 # so that the module folders are the single source of truth.
 set(NAVTUNE_MODULES core log sim config filter eval report tuning)
 # Generic optimisation back-ends (Ipopt, NLopt); a separate line so module lists stay easy to edit.
-list(APPEND NAVTUNE_MODULES optim)
+list(APPEND NAVTUNE_MODULES optim selection)
 set(NAVTUNE_LIB_SOURCES)
 foreach(module IN LISTS NAVTUNE_MODULES)
   file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)

@@ -2,7 +2,11 @@
 // Sub-commands of the navtune executable. CLI11 stays inside src/cli.
 #include <CLI/CLI.hpp>
 
+#include "navtune/tuning/tuner.hpp"
+
+#include <filesystem>
 #include <functional>
+#include <string>
 
 namespace navtune::cli {
 
@@ -15,6 +19,13 @@ void register_simulate(CLI::App& app);
 void register_filter_commands(CLI::App& app);
 void register_experiment_commands(CLI::App& app);
 void register_tuning_commands(CLI::App& app);
+
+void register_selection_commands(CLI::App& app);
+
+/// Writes a study's report.md and, when a candidate was chosen, its filter.yaml, ekf.yaml
+/// (robot_localization export) and tuned.yaml into `out` (each file atomically).
+void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResult& result,
+                         const std::filesystem::path& out, const std::string& study_source);
 
 /// Runs the callback of the sub-command that was parsed, translating navtune's typed errors
 /// into messages on stderr and exit codes.

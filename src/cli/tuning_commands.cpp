@@ -40,6 +40,23 @@ std::string rl_export(const filter::FilterConfig& cfg, const std::string& source
                                 "ekf_filter_node");
 }
 
+}  // namespace
+
+void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResult& result, const fs::path& out,
+                         const std::string& study_source) {
+  log::write_text_file_atomically(out / "report.md", report::tuning_report(spec, result, out));
+  if (result.chosen < 0) return;
+  const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(result.chosen)];
+  log::write_text_file_atomically(out / "filter.yaml",
+                                  config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
+                                                                             spec.name + "' (navtune " + kVersion + ")"));
+  log::write_text_file_atomically(out / "ekf.yaml", rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
+  const tuning::TunedRecord record = tuning::make_record(spec, result, study_source, "filter.yaml");
+  log::write_text_file_atomically(out / "tuned.yaml", tuning::to_yaml(record));
+}
+
+namespace {
+
 int tune(const TuneOptions& o) {
   const tuning::StudySpec spec = config::load_study(o.study);
   const fs::path out = o.out;
@@ -62,18 +79,12 @@ int tune(const TuneOptions& o) {
   }
   const tuning::StudyResult result = tuning::run_study(spec, run);
   if (!o.quiet) std::fprintf(stderr, "\n");
-  log::write_text_file_atomically(out / "report.md", report::tuning_report(spec, result, out));
+  write_study_outputs(spec, result, out, o.study);
   if (result.chosen < 0) {
     std::cout << "study '" << spec.name << "': no resurfacing period met the target; see " << (out / "report.md").string() << "\n";
     return kExitOk;
   }
   const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(result.chosen)];
-  log::write_text_file_atomically(out / "filter.yaml",
-                                  config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
-                                                                             spec.name + "' (navtune " + kVersion + ")"));
-  log::write_text_file_atomically(out / "ekf.yaml", rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
-  const tuning::TunedRecord record = tuning::make_record(spec, result, o.study, "filter.yaml");
-  log::write_text_file_atomically(out / "tuned.yaml", tuning::to_yaml(record));
   std::cout << "study '" << spec.name << "': " << c.optimizer.status << "; validation MSE x "
             << report::sig(c.validation_before.mse[0].mean) << " -> " << report::sig(c.validation_after.mse[0].mean) << ", y "
             << report::sig(c.validation_before.mse[1].mean) << " -> " << report::sig(c.validation_after.mse[1].mean)

@@ -122,6 +122,9 @@ class CandidateTuner {
     r.validation_after = v.runs[1];
     r.horizontal_upper = horizontal_upper(r.validation_after);
     r.feasible = r.horizontal_upper <= spec_.period.target_horizontal_mse;
+    for (std::size_t a = 0; a < 3; ++a)
+      if (const auto& t = spec_.period.target_axis_mse[a])
+        r.feasible = r.feasible && r.validation_after.mse[a].mean + r.validation_after.mse[a].half_width <= *t;
     return r;
   }
 

@@ -6,7 +6,9 @@
 #include "navtune/sim/scenario_spec.hpp"
 #include "navtune/tuning/replay_objective.hpp"
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -28,7 +30,9 @@ struct PeriodSearch {
   // LongestFeasible: the longest resurfacing period whose tuned filter keeps the upper 95 %
   // confidence bound of the horizontal position MSE (mse_x + mse_y) on the validation seeds at or
   // below the target.
-  double target_horizontal_mse = 1.0;  // m^2
+  double target_horizontal_mse = 1.0;  // m^2 (infinity: per-axis targets only)
+  // Optional per-axis bounds on the upper 95 % bound of mse_x, mse_y, mse_z, met as well.
+  std::array<std::optional<double>, 3> target_axis_mse;
   double lower = 1.0, upper = 120.0;   // s
   double tolerance = 1.0;              // s, bracket width at which the search stops
   std::string method = "bisection";    // bisection, or nlopt:LN_COBYLA / nlopt:GN_ISRES

@@ -1,0 +1,101 @@
+// navtune select <selection.yaml> --out DIR [--resume] [--quiet] [--jobs N] [--threads N]
+#include "commands.hpp"
+
+#include "navtune/config/selection_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/log/table_file.hpp"
+#include "navtune/report/selection_report.hpp"
+#include "navtune/report/tables.hpp"
+#include "navtune/selection/search.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+
+namespace navtune::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct SelectOptions {
+  std::string selection, out;
+  bool resume = false, quiet = false;
+  unsigned jobs = 1, threads = 0;
+};
+
+int select(const SelectOptions& o) {
+  const selection::SelectionSpec spec = config::load_selection(o.selection);
+  const fs::path out = o.out;
+  selection::SearchOptions run;
+  run.out = out;
+  run.resume = o.resume;
+  run.jobs = o.jobs;
+  run.threads = o.threads;
+  const auto started = Clock::now();
+  auto elapsed = [started] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  if (!o.quiet) {
+    auto last = std::make_shared<Clock::time_point>();
+    auto line_open = std::make_shared<bool>(false);
+    run.tuning_progress = [last, line_open, elapsed](const tuning::ProgressReport& p) {
+      const auto now = Clock::now();
+      if (now - *last < std::chrono::milliseconds(500)) return;
+      *last = now;
+      std::fprintf(stderr, "\r    %s eval %d  objective %.4g  best %.4g  %.1f eval/s  %.0f s elapsed      ",
+                   p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.evaluation, p.value, p.best,
+                   p.evaluations_per_second, elapsed());
+      *line_open = true;
+    };
+    run.progress = [line_open, elapsed, currency = spec.catalog.currency](const selection::SearchProgress& p) {
+      if (*line_open) std::fprintf(stderr, "\n");
+      *line_open = false;
+      std::fprintf(stderr, "[%d/%d %.0f s] %s: %s%s\n", p.done, p.total, elapsed(), p.suite.c_str(), selection::status_name(p.status),
+                   std::isfinite(p.best_cost) ? ("; cheapest feasible so far " + report::sig(p.best_cost) + " " + currency).c_str()
+                                              : "");
+    };
+  }
+  run.write_suite = [&o](const selection::Suite&, const tuning::StudySpec& study, const tuning::StudyResult& result,
+                         const fs::path& dir) { write_study_outputs(study, result, dir, o.selection); };
+  const selection::SelectionResult result = selection::run_selection(spec, run);
+
+  log::write_text_file_atomically(out / "suites.csv", report::selection_csv(spec, result));
+  report::write_pareto_plot(spec, result, out / "pareto");
+  log::write_text_file_atomically(out / "README.md", report::selection_report(spec, result, out));
+
+  std::cout << "selection '" << spec.name << "': " << result.suites.size() << " suites, " << result.tuned << " tuned ("
+            << result.tuned_from_log << " from a previous run), " << result.pruned << " pruned, " << result.inferred
+            << " inferred infeasible, " << result.over_budget << " over budget; " << report::sig(elapsed(), 3) << " s\n";
+  if (result.chosen < 0) {
+    std::cout << "no suite meets the target; see " << (out / "README.md").string() << "\n";
+  } else {
+    const selection::SuiteOutcome& c = result.suites[static_cast<std::size_t>(result.chosen)];
+    std::cout << "cheapest suite meeting the target: " << c.suite.id << ", " << report::sig(c.total_cost) << " "
+              << spec.catalog.currency << " (hardware " << report::sig(c.suite.hardware_cost) << ", operations "
+              << report::sig(c.operations_cost) << ")" << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : "")
+              << "; horizontal MSE " << report::sig(c.horizontal.mean) << " m2 (upper 95 % " << report::sig(c.horizontal_upper)
+              << ")\n";
+  }
+  std::cout << "wrote " << (out / "README.md").string() << ", suites.csv, pareto.svg, pareto.png\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_selection_commands(CLI::App& app) {
+  auto s = std::make_shared<SelectOptions>();
+  CLI::App* sub = app.add_subcommand("select", "Find the cheapest sensor suite whose tuned filter meets an accuracy target");
+  sub->add_option("selection", s->selection, "Selection study YAML (configs/selection/*.yaml)")->required();
+  sub->add_option("--out", s->out, "Output directory (README.md report, suites.csv, pareto plot, suites/<id>/)")->required();
+  sub->add_flag("--resume", s->resume, "Continue an interrupted search: recorded suites are reused, a half-tuned one continues");
+  sub->add_flag("-q,--quiet", s->quiet, "No progress lines");
+  sub->add_option("--jobs", s->jobs, "Suites tuned at once (Ipopt solves stay serialised); results do not depend on it")
+      ->check(CLI::Range(1u, 64u));
+  sub->add_option("--threads", s->threads, "Threads per suite for the seeds (default: cores / jobs); results do not depend on it");
+  set_action(sub, [s]() { return select(*s); });
+}
+
+}  // namespace navtune::cli

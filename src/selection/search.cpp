@@ -1,0 +1,524 @@
+#include "navtune/selection/search.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/sim/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace navtune::selection {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double horizontal_upper_of(const eval::RunSummary& s, eval::MeanCi* ci = nullptr) {
+  std::vector<double> h;
+  h.reserve(s.per_seed.size());
+  for (const auto& m : s.per_seed) h.push_back(m.mse[0] + m.mse[1]);
+  const eval::MeanCi c = eval::mean_ci95(h);
+  if (ci) *ci = c;
+  return c.mean + c.half_width;
+}
+
+bool is_tuned(SuiteStatus s) { return s == SuiteStatus::Feasible || s == SuiteStatus::Infeasible; }
+
+// `a` is graded at or below `b` in every kind (b's options are all at least as good).
+bool graded_at_or_below(const Suite& a, const Suite& b) {
+  for (std::size_t k = 0; k < kKindCount; ++k)
+    if (a.options[k]->grade > b.options[k]->grade) return false;
+  return true;
+}
+
+// ---- The outcome log: one line per tuned suite, so an interrupted search loses nothing. ----
+
+const char* kOutcomeHeader =
+    "id,status,period,operations_cost,total_cost,mse_x,ci_x,sd_x,n_x,mse_y,ci_y,sd_y,n_y,mse_z,ci_z,sd_z,n_z,"
+    "horizontal,ci_horizontal,sd_horizontal,n_horizontal,horizontal_upper,candidates,evaluations,optimizer_status";
+
+void append_ci(std::string& line, const eval::MeanCi& c) {
+  for (double v : {c.mean, c.half_width, c.stddev}) {
+    line += ',';
+    append_shortest(line, v);
+  }
+  line += ',' + std::to_string(c.n);
+}
+
+std::string outcome_line(const SuiteOutcome& o) {
+  std::string line = o.suite.id + "," + status_name(o.status);
+  for (double v : {o.period, o.operations_cost, o.total_cost}) {
+    line += ',';
+    append_shortest(line, v);
+  }
+  for (const auto& c : o.mse) append_ci(line, c);
+  append_ci(line, o.horizontal);
+  line += ',';
+  append_shortest(line, o.horizontal_upper);
+  line += "," + std::to_string(o.candidates) + "," + std::to_string(o.evaluations) + ",";
+  std::string status = o.optimizer_status;
+  std::replace(status.begin(), status.end(), '\n', ' ');
+  return line + status;  // last: it may contain commas
+}
+
+struct RecordedOutcome {
+  SuiteStatus status;
+  double period, operations_cost, total_cost;
+  std::array<eval::MeanCi, 3> mse;
+  eval::MeanCi horizontal;
+  double horizontal_upper;
+  int candidates, evaluations;
+  std::string optimizer_status;
+};
+
+std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const std::string& hash) {
+  std::map<std::string, RecordedOutcome> out;
+  std::ifstream in(file);
+  if (!in) throw IoError("cannot read " + file.string());
+  std::string line;
+  int number = 0;
+  const std::size_t columns = std::count(kOutcomeHeader, kOutcomeHeader + std::char_traits<char>::length(kOutcomeHeader), ',') + 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) {
+      if (line.find("inputs " + hash) == std::string::npos)
+        throw DataError(file.string(), 1,
+                        "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
+      continue;
+    }
+    if (number == 2) {
+      if (line != kOutcomeHeader) throw DataError(file.string(), 2, "unexpected header; expected " + std::string(kOutcomeHeader));
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    while (f.size() + 1 < columns) {
+      const std::size_t comma = line.find(',', start);
+      if (comma == std::string::npos) break;
+      f.push_back(line.substr(start, comma - start));
+      start = comma + 1;
+    }
+    f.push_back(line.substr(start));
+    // A line cut short by an interruption is dropped: that suite is tuned again (from its own
+    // evaluation log, so at no cost).
+    if (f.size() != columns) continue;
+    auto number_at = [&](std::size_t i) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(f[i], &used);
+        if (used != f[i].size()) throw std::invalid_argument("trailing");
+        return v;
+      } catch (const std::exception&) {
+        throw DataError(file.string(), number, "column " + std::to_string(i + 1) + ": expected a number, found '" + f[i] + "'");
+      }
+    };
+    RecordedOutcome r;
+    if (f[1] == status_name(SuiteStatus::Feasible)) r.status = SuiteStatus::Feasible;
+    else if (f[1] == status_name(SuiteStatus::Infeasible)) r.status = SuiteStatus::Infeasible;
+    else if (f[1] == status_name(SuiteStatus::OverBudget)) r.status = SuiteStatus::OverBudget;
+    else throw DataError(file.string(), number, "column 2: expected feasible, infeasible or over-budget, found '" + f[1] + "'");
+    r.period = number_at(2);
+    r.operations_cost = number_at(3);
+    r.total_cost = number_at(4);
+    std::size_t c = 5;
+    auto ci = [&] {
+      eval::MeanCi m;
+      m.mean = number_at(c++);
+      m.half_width = number_at(c++);
+      m.stddev = number_at(c++);
+      m.n = static_cast<std::size_t>(number_at(c++));
+      return m;
+    };
+    for (auto& m : r.mse) m = ci();
+    r.horizontal = ci();
+    r.horizontal_upper = number_at(c++);
+    r.candidates = static_cast<int>(number_at(c++));
+    r.evaluations = static_cast<int>(number_at(c++));
+    r.optimizer_status = f[c];
+    out[f[0]] = r;
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* status_name(SuiteStatus s) {
+  switch (s) {
+    case SuiteStatus::Feasible: return "feasible";
+    case SuiteStatus::Infeasible: return "infeasible";
+    case SuiteStatus::InferredInfeasible: return "inferred-infeasible";
+    case SuiteStatus::Pruned: return "pruned";
+    case SuiteStatus::OverBudget: return "over-budget";
+  }
+  return "?";
+}
+
+std::vector<Suite> enumerate_suites(const SelectionSpec& spec) {
+  std::array<std::vector<const SensorOption*>, kKindCount> choices;
+  for (std::size_t k = 0; k < kKindCount; ++k) {
+    const auto kind = static_cast<SensorKind>(k);
+    const bool required = std::find(spec.required.begin(), spec.required.end(), kind) != spec.required.end();
+    for (const SensorOption* o : spec.catalog.options_of(kind))
+      if (!(required && o->none)) choices[k].push_back(o);
+    if (choices[k].empty())
+      throw InvalidArgument(std::string("catalog ") + spec.catalog.file.string() + ": no option for the " +
+                            (required ? "required " : "") + "kind '" + kind_name(kind) + "'");
+  }
+  std::vector<Suite> suites;
+  std::array<std::size_t, kKindCount> at{};
+  while (true) {
+    Suite s;
+    for (std::size_t k = 0; k < kKindCount; ++k) {
+      s.options[k] = choices[k][at[k]];
+      s.hardware_cost += s.options[k]->price.amount;
+      s.id += std::string(k ? "." : "") + kKindNames[k] + "-" + s.options[k]->id;
+    }
+    suites.push_back(std::move(s));
+    std::size_t k = kKindCount;
+    while (k > 0 && ++at[k - 1] == choices[k - 1].size()) at[--k] = 0;
+    if (k == 0) break;
+  }
+  std::sort(suites.begin(), suites.end(), [](const Suite& a, const Suite& b) {
+    return a.hardware_cost != b.hardware_cost ? a.hardware_cost < b.hardware_cost : a.id < b.id;
+  });
+  return suites;
+}
+
+tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite) {
+  tuning::StudySpec s;
+  s.name = spec.name + ": " + suite.id;
+  s.file = spec.file;
+  s.inputs = spec.inputs;
+  s.scenario = spec.scenario;
+  s.scenario.name = spec.scenario.name + "+" + suite.id;
+  s.scenario.imu = suite.option(SensorKind::Imu).imu;
+  s.scenario.dvl = suite.option(SensorKind::Dvl).dvl;
+  s.scenario.depth = suite.option(SensorKind::Depth).depth;
+  s.scenario.usbls.clear();
+  if (const auto& u = suite.option(SensorKind::Usbl).usbl) s.scenario.usbls.push_back(*u);
+  const SensorOption& surface = suite.option(SensorKind::SurfaceFix);
+  s.scenario.surface_fix = surface.surface_fix;
+  s.scenario.resurfacing.mode = surface.none ? sim::ResurfacingMode::None
+                                : surface.surface_method == SurfaceFixMethod::VehicleGps ? sim::ResurfacingMode::Manoeuvre
+                                                                                          : sim::ResurfacingMode::Periodic;
+  // The filter: the template's inputs whose sensor the suite has.
+  std::set<std::string> names;
+  if (s.scenario.imu) names.insert(s.scenario.imu->name);
+  if (s.scenario.dvl) names.insert(s.scenario.dvl->name);
+  if (s.scenario.depth) names.insert(s.scenario.depth->name);
+  for (const auto& u : s.scenario.usbls) names.insert(u.name);
+  if (s.scenario.surface_fix) names.insert(s.scenario.surface_fix->name);
+  s.filter = spec.filter_template;
+  s.filter.inputs.clear();
+  for (const auto& in : spec.filter_template.inputs)
+    if (names.count(in.sensor)) s.filter.inputs.push_back(in);
+  for (const std::string& n : names)
+    if (std::none_of(s.filter.inputs.begin(), s.filter.inputs.end(), [&](const auto& in) { return in.sensor == n; }))
+      throw InvalidArgument("selection " + spec.file.string() + ": the filter template has no input for sensor '" + n +
+                            "' (suite " + suite.id + ")");
+  s.free = spec.free;
+  s.objective = spec.objective;
+  s.optimizer = spec.optimizer;
+  s.training_seeds = spec.training_seeds;
+  s.validation_seeds = spec.validation_seeds;
+  s.period = spec.period;
+  if (surface.none) {
+    s.period.mode = tuning::PeriodSearch::Mode::Fixed;
+  } else {
+    s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
+    s.period.target_horizontal_mse = spec.target.horizontal_mse.value_or(kInf);
+    s.period.target_axis_mse = {spec.target.x_mse, spec.target.y_mse, spec.target.z_mse};
+    s.scenario.resurfacing.period = spec.period.upper;
+  }
+  return s;
+}
+
+double time_lost_per_fix(const SelectionSpec& spec, const Suite& suite) {
+  const SensorOption& surface = suite.option(SensorKind::SurfaceFix);
+  if (surface.none) return 0.0;
+  if (surface.surface_method == SurfaceFixMethod::DroneCamera || surface.time_lost_per_fix >= 0.0)
+    return std::max(0.0, surface.time_lost_per_fix);
+  // The manoeuvre on this mission: the stop, ascent, dwell, descent and restart, measured as the
+  // mission's extra duration per surfacing at the shortest period searched (most surfacings).
+  sim::ResurfacingSpec r = spec.scenario.resurfacing;
+  r.mode = sim::ResurfacingMode::Manoeuvre;
+  r.period = spec.period.lower;
+  const sim::Trajectory with(spec.scenario.mission, r);
+  if (with.surfacings().empty())
+    throw InvalidArgument("selection " + spec.file.string() + ": the mission never resurfaces at period " +
+                          shortest(r.period) + " s, so the time a surfacing costs cannot be measured");
+  return (with.duration() - with.nominal_duration()) / static_cast<double>(with.surfacings().size());
+}
+
+double operations_cost(const SelectionSpec& spec, const Suite& suite, double period) {
+  const SensorOption& surface = suite.option(SensorKind::SurfaceFix);
+  if (surface.none) return 0.0;
+  const Operations& ops = spec.catalog.operations;
+  const double lost_hours = period > 0.0 ? ops.planned_hours * time_lost_per_fix(spec, suite) / period : 0.0;
+  return lost_hours * ops.cost_per_hour + ops.planned_hours * surface.cost_per_hour;
+}
+
+bool meets_target(const AccuracyTarget& target, const eval::RunSummary& validation) {
+  if (target.horizontal_mse && horizontal_upper_of(validation) > *target.horizontal_mse) return false;
+  const std::array<const std::optional<double>*, 3> axis = {&target.x_mse, &target.y_mse, &target.z_mse};
+  for (std::size_t a = 0; a < 3; ++a)
+    if (*axis[a] && validation.mse[a].mean + validation.mse[a].half_width > **axis[a]) return false;
+  return true;
+}
+
+std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points) {
+  std::vector<int> order(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) order[i] = static_cast<int>(i);
+  // Ascending cost, then ascending error: a point is on the front when its error is below every
+  // error seen at a strictly lower cost, and no point of equal cost has a lower error.
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (points[a][0] != points[b][0]) return points[a][0] < points[b][0];
+    if (points[a][1] != points[b][1]) return points[a][1] < points[b][1];
+    return a < b;
+  });
+  std::vector<int> front;
+  double best = kInf;  // lowest error among strictly cheaper points, and equal-cost ones kept so far
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;  // the run of equal cost
+    while (j < order.size() && points[order[j]][0] == points[order[i]][0]) ++j;
+    const double lowest = points[order[i]][1];
+    if (lowest < best) {
+      for (std::size_t k = i; k < j && points[order[k]][1] == lowest; ++k) front.push_back(order[k]);
+      best = lowest;
+    }
+    i = j;
+  }
+  return front;
+}
+
+SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& options) {
+  SelectionResult result;
+  result.name = spec.name;
+  result.currency = spec.catalog.currency;
+  const std::vector<Suite> suites = enumerate_suites(spec);
+  if (suites.empty()) throw InvalidArgument("selection " + spec.file.string() + ": no suite to evaluate");
+  result.input_hash = tuning::input_hash(suite_study(spec, suites.front()));
+
+  // Every suite with its cost lower bound (hardware, plus the operations at the longest period).
+  for (const Suite& s : suites) {
+    SuiteOutcome o;
+    o.suite = s;
+    o.cost_lower_bound = s.hardware_cost + operations_cost(spec, s, s.has(SensorKind::SurfaceFix) ? spec.period.upper : 0.0);
+    o.directory = "suites/" + s.id;
+    result.suites.push_back(std::move(o));
+  }
+  std::stable_sort(result.suites.begin(), result.suites.end(), [](const SuiteOutcome& a, const SuiteOutcome& b) {
+    return a.cost_lower_bound != b.cost_lower_bound ? a.cost_lower_bound < b.cost_lower_bound : a.suite.id < b.suite.id;
+  });
+
+  fs::create_directories(options.out);
+  const fs::path outcomes_file = options.out / "outcomes.csv";
+  std::map<std::string, RecordedOutcome> recorded;
+  if (fs::exists(outcomes_file)) {
+    if (!options.resume)
+      throw IoError(outcomes_file.string() + " exists: continue the search with --resume, or choose another --out");
+    recorded = read_outcomes(outcomes_file, result.input_hash);
+  }
+  std::ofstream outcomes(outcomes_file, std::ios::app);
+  if (!outcomes) throw IoError("cannot write " + outcomes_file.string());
+  if (recorded.empty() && fs::file_size(outcomes_file) == 0) {
+    outcomes << "# navtune selection outcomes; inputs " << result.input_hash << "\n" << kOutcomeHeader << "\n";
+    outcomes.flush();
+  }
+
+  const std::size_t n = result.suites.size();
+  const unsigned jobs = std::max(1u, options.jobs);
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = options.threads ? options.threads : std::max(1u, hardware / jobs);
+
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<char> decided(n, 0);
+  std::size_t next = 0, done = 0;
+  double best = kInf;  // cheapest feasible total so far
+  std::exception_ptr failure;
+
+  auto decide = [&](std::size_t i, SuiteStatus status) {  // with the mutex held
+    result.suites[i].status = status;
+    decided[i] = 1;
+    ++done;
+    if (status == SuiteStatus::Feasible) best = std::min(best, result.suites[i].total_cost);
+    if (options.progress) options.progress({static_cast<int>(done), static_cast<int>(n), result.suites[i].suite.id, status, best});
+    changed.notify_all();
+  };
+
+  auto evaluate = [&](std::size_t i) {  // without the mutex
+    SuiteOutcome& o = result.suites[i];
+    if (const auto r = recorded.find(o.suite.id); r != recorded.end()) {
+      const RecordedOutcome& x = r->second;
+      o.period = x.period;
+      o.operations_cost = x.operations_cost;
+      o.total_cost = x.total_cost;
+      o.mse = x.mse;
+      o.horizontal = x.horizontal;
+      o.horizontal_upper = x.horizontal_upper;
+      o.candidates = x.candidates;
+      o.evaluations = x.evaluations;
+      o.optimizer_status = x.optimizer_status;
+      return std::pair{x.status, true};
+    }
+    const tuning::StudySpec study = suite_study(spec, o.suite);
+    tuning::RunOptions run;
+    run.out = options.out / o.directory;
+    run.resume = true;  // an interrupted suite continues from its evaluation log (checked against the inputs)
+    run.threads = threads;
+    run.progress = options.tuning_progress;
+    fs::create_directories(run.out);
+    const tuning::StudyResult r = tuning::run_study(study, run);
+    // The reported candidate: the longest feasible period, or else the most accurate one.
+    int pick = -1;
+    for (std::size_t c = 0; c < r.candidates.size(); ++c) {
+      const tuning::TuneResult& k = r.candidates[c];
+      if (!meets_target(spec.target, k.validation_after)) continue;
+      if (pick < 0 || k.period > r.candidates[static_cast<std::size_t>(pick)].period) pick = static_cast<int>(c);
+    }
+    const bool feasible = pick >= 0;
+    if (!feasible)
+      for (std::size_t c = 0; c < r.candidates.size(); ++c)
+        if (pick < 0 || horizontal_upper_of(r.candidates[c].validation_after) <
+                            horizontal_upper_of(r.candidates[static_cast<std::size_t>(pick)].validation_after))
+          pick = static_cast<int>(c);
+    tuning::StudyResult reported = r;
+    reported.chosen = pick;
+    const tuning::TuneResult& k = r.candidates[static_cast<std::size_t>(pick)];
+    o.period = k.period;
+    o.operations_cost = operations_cost(spec, o.suite, k.period);
+    o.total_cost = o.suite.hardware_cost + o.operations_cost;
+    for (std::size_t a = 0; a < 3; ++a) o.mse[a] = k.validation_after.mse[a];
+    o.horizontal_upper = horizontal_upper_of(k.validation_after, &o.horizontal);
+    o.optimizer_status = k.optimizer.status;
+    o.candidates = static_cast<int>(r.candidates.size());
+    o.evaluations = 0;
+    for (const auto& c : r.candidates) o.evaluations += static_cast<int>(c.history.size());
+    // A feasible suite whose total (operations at the chosen period included) exceeds the budget
+    // is not a candidate answer.
+    const SuiteStatus status = spec.budget && o.total_cost > *spec.budget ? SuiteStatus::OverBudget
+                               : feasible                                   ? SuiteStatus::Feasible
+                                                                            : SuiteStatus::Infeasible;
+    if (options.write_suite) {
+      static std::mutex write_mutex;
+      const std::lock_guard lock(write_mutex);
+      options.write_suite(o.suite, study, reported, run.out);
+    }
+    o.status = status;
+    return std::pair{status, false};
+  };
+
+  auto worker = [&] {
+    std::unique_lock lock(mutex);
+    while (!failure) {
+      if (next == n) return;
+      const std::size_t i = next++;
+      SuiteOutcome& o = result.suites[i];
+      if (spec.budget && o.cost_lower_bound > *spec.budget) {
+        decide(i, SuiteStatus::OverBudget);
+        continue;
+      }
+      if (spec.prune && o.cost_lower_bound > best) {
+        decide(i, SuiteStatus::Pruned);
+        continue;
+      }
+      if (spec.monotone_shortcut) {
+        // Wait for every earlier suite graded at or above this one, so that the inference does
+        // not depend on timing; then an infeasible one makes this one infeasible too.
+        const auto dominating = [&](std::size_t j) { return graded_at_or_below(o.suite, result.suites[j].suite); };
+        changed.wait(lock, [&] {
+          if (failure) return true;
+          for (std::size_t j = 0; j < i; ++j)
+            if (!decided[j] && dominating(j)) return false;
+          return true;
+        });
+        if (failure) return;
+        const SuiteOutcome* by = nullptr;
+        for (std::size_t j = 0; j < i && !by; ++j) {
+          const SuiteStatus sj = result.suites[j].status;
+          if ((sj == SuiteStatus::Infeasible || sj == SuiteStatus::InferredInfeasible) && dominating(j)) by = &result.suites[j];
+        }
+        if (by) {
+          o.inferred_from = by->status == SuiteStatus::Infeasible ? by->suite.id : by->inferred_from;
+          decide(i, SuiteStatus::InferredInfeasible);
+          continue;
+        }
+      }
+      lock.unlock();
+      std::pair<SuiteStatus, bool> r;
+      try {
+        r = evaluate(i);
+      } catch (...) {
+        lock.lock();
+        if (!failure) failure = std::current_exception();
+        changed.notify_all();
+        return;
+      }
+      lock.lock();
+      if (!r.second) {
+        outcomes << outcome_line(o) << "\n";
+        outcomes.flush();
+      } else {
+        ++result.tuned_from_log;
+      }
+      decide(i, r.first);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  // Final classification, independent of the order in which parallel jobs finished: with
+  // pruning, every suite whose lower bound exceeds the chosen cost is reported as pruned, even
+  // if a job tuned it before the cheaper feasible suite was known (its outcome stays in the log).
+  result.chosen = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const SuiteOutcome& o = result.suites[i];
+    if (o.status == SuiteStatus::Feasible &&
+        (result.chosen < 0 || o.total_cost < result.suites[static_cast<std::size_t>(result.chosen)].total_cost))
+      result.chosen = static_cast<int>(i);
+  }
+  const double chosen_cost = result.chosen >= 0 ? result.suites[static_cast<std::size_t>(result.chosen)].total_cost : kInf;
+  result.tuned_from_log = 0;
+  for (auto& o : result.suites) {
+    const bool decided_by_search = is_tuned(o.status) || o.status == SuiteStatus::InferredInfeasible;
+    if (spec.prune && decided_by_search && o.cost_lower_bound > chosen_cost) {
+      SuiteOutcome fresh;
+      fresh.suite = o.suite;
+      fresh.status = SuiteStatus::Pruned;
+      fresh.cost_lower_bound = o.cost_lower_bound;
+      fresh.directory = o.directory;
+      o = fresh;
+    }
+    if (is_tuned(o.status)) {
+      ++result.tuned;
+      if (recorded.count(o.suite.id)) ++result.tuned_from_log;
+    }
+    if (o.status == SuiteStatus::Pruned) ++result.pruned;
+    if (o.status == SuiteStatus::InferredInfeasible) ++result.inferred;
+    if (o.status == SuiteStatus::OverBudget) ++result.over_budget;
+  }
+  std::vector<std::array<double, 2>> points;
+  std::vector<int> index;
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_tuned(result.suites[i].status)) {
+      points.push_back({result.suites[i].total_cost, result.suites[i].horizontal.mean});
+      index.push_back(static_cast<int>(i));
+    }
+  for (int p : pareto_front(points)) result.pareto.push_back(index[static_cast<std::size_t>(p)]);
+  return result;
+}
+
+}  // namespace navtune::selection

@@ -2,6 +2,7 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
+#include "navtune/log/table_file.hpp"
 #include "navtune/sim/trajectory.hpp"
 
 #include <algorithm>
@@ -66,7 +67,8 @@ std::string outcome_line(const SuiteOutcome& o) {
   line += "," + std::to_string(o.candidates) + "," + std::to_string(o.evaluations) + ",";
   std::string status = o.optimizer_status;
   std::replace(status.begin(), status.end(), '\n', ' ');
-  return line + status;  // last: it may contain commas
+  std::replace(status.begin(), status.end(), '"', '\'');
+  return line + '"' + status + '"';  // last, quoted: it may contain commas, and a cut line lacks the closing quote
 }
 
 struct RecordedOutcome {
@@ -79,7 +81,9 @@ struct RecordedOutcome {
   std::string optimizer_status;
 };
 
-std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const std::string& hash) {
+// Reads the recorded outcomes; `kept` receives the complete lines (header included), so that the
+// file can be rewritten without a line an interruption cut short.
+std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const std::string& hash, std::string& kept) {
   std::map<std::string, RecordedOutcome> out;
   std::ifstream in(file);
   if (!in) throw IoError("cannot read " + file.string());
@@ -92,10 +96,12 @@ std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const
       if (line.find("inputs " + hash) == std::string::npos)
         throw DataError(file.string(), 1,
                         "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
+      kept += line + "\n";
       continue;
     }
     if (number == 2) {
       if (line != kOutcomeHeader) throw DataError(file.string(), 2, "unexpected header; expected " + std::string(kOutcomeHeader));
+      kept += line + "\n";
       continue;
     }
     if (line.empty()) continue;
@@ -110,7 +116,7 @@ std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const
     f.push_back(line.substr(start));
     // A line cut short by an interruption is dropped: that suite is tuned again (from its own
     // evaluation log, so at no cost).
-    if (f.size() != columns) continue;
+    if (f.size() != columns || f.back().size() < 2 || f.back().front() != '"' || f.back().back() != '"') continue;
     auto number_at = [&](std::size_t i) {
       try {
         std::size_t used = 0;
@@ -143,8 +149,9 @@ std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const
     r.horizontal_upper = number_at(c++);
     r.candidates = static_cast<int>(number_at(c++));
     r.evaluations = static_cast<int>(number_at(c++));
-    r.optimizer_status = f[c];
+    r.optimizer_status = f[c].substr(1, f[c].size() - 2);
     out[f[0]] = r;
+    kept += line + "\n";
   }
   return out;
 }
@@ -323,17 +330,18 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   fs::create_directories(options.out);
   const fs::path outcomes_file = options.out / "outcomes.csv";
   std::map<std::string, RecordedOutcome> recorded;
+  std::string kept = "# navtune selection outcomes; inputs " + result.input_hash + "\n" + kOutcomeHeader + "\n";
   if (fs::exists(outcomes_file)) {
     if (!options.resume)
       throw IoError(outcomes_file.string() + " exists: continue the search with --resume, or choose another --out");
-    recorded = read_outcomes(outcomes_file, result.input_hash);
+    std::string lines;
+    recorded = read_outcomes(outcomes_file, result.input_hash, lines);
+    if (!lines.empty()) kept = lines;
   }
+  // Rewritten whole (atomically) before appending: a line cut short by an interruption goes.
+  log::write_text_file_atomically(outcomes_file, kept);
   std::ofstream outcomes(outcomes_file, std::ios::app);
   if (!outcomes) throw IoError("cannot write " + outcomes_file.string());
-  if (recorded.empty() && fs::file_size(outcomes_file) == 0) {
-    outcomes << "# navtune selection outcomes; inputs " << result.input_hash << "\n" << kOutcomeHeader << "\n";
-    outcomes.flush();
-  }
 
   const std::size_t n = result.suites.size();
   const unsigned jobs = std::max(1u, options.jobs);

@@ -1,0 +1,397 @@
+// The sensor-suite search: enumeration, costs, the Pareto front against its definition, and whole
+// searches on a small synthetic catalog whose answer is known by construction (pruned,
+// exhaustive, monotonicity shortcut, parallel jobs, resumed).
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/core/rng.hpp"
+#include "navtune/selection/search.hpp"
+#include "navtune/sim/trajectory.hpp"
+#include "support/test_paths.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+
+namespace navtune::selection {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+
+SensorOption none_of(SensorKind kind) {
+  SensorOption o;
+  o.kind = kind;
+  o.id = "none";
+  o.none = true;
+  return o;
+}
+
+SensorOption imu_option(const std::string& id, int grade, double price, double noise_scale) {
+  SensorOption o;
+  o.kind = SensorKind::Imu;
+  o.id = id;
+  o.grade = grade;
+  o.price.amount = price;
+  sim::ImuSpec s;
+  s.gyroscope_noise_density *= noise_scale;
+  s.accelerometer_noise_density *= noise_scale;
+  s.orientation_noise *= noise_scale;
+  o.imu = s;
+  return o;
+}
+
+SensorOption usbl_option(const std::string& id, int grade, double price, double sigma) {
+  SensorOption o;
+  o.kind = SensorKind::Usbl;
+  o.id = id;
+  o.grade = grade;
+  o.price.amount = price;
+  sim::UsblSpec s;
+  s.noise_sigma = sigma;
+  s.stuck_probability = 0.0;
+  o.usbl = s;
+  return o;
+}
+
+// Two IMUs (the better one is the cheaper, so that the monotonicity shortcut has something to
+// infer), and USBLs from none through useless (sigma 20 m) and good (0.05 m) to premium. Without
+// a USBL nothing bounds the horizontal drift (tuned MSE far above the target); a 20 m USBL
+// cannot give an MSE near 1 m^2 either (its fixes scatter by 20 m, and a 40 s mission averages
+// at most 40 of them: the estimate's variance is at least 400/40 = 10 m^2 per axis); a 0.05 m
+// one gives a few 1e-3 m^2. Target 1 m^2: the answer is the better IMU with the good USBL.
+Catalog synthetic_catalog() {
+  Catalog c;
+  c.file = "synthetic";
+  c.currency = "EUR";
+  c.options.push_back(imu_option("grade1", 1, 10, 2.0));
+  c.options.push_back(imu_option("grade2", 2, 5, 1.0));
+  c.options.push_back(none_of(SensorKind::Dvl));
+  c.options.push_back(none_of(SensorKind::Usbl));
+  c.options.push_back(usbl_option("useless", 1, 100, 20.0));
+  c.options.push_back(usbl_option("good", 2, 1000, 0.05));
+  c.options.push_back(usbl_option("premium", 3, 5000, 0.04));
+  SensorOption depth;
+  depth.kind = SensorKind::Depth;
+  depth.id = "bar30";
+  depth.grade = 1;
+  depth.price.amount = 1;
+  depth.depth = sim::DepthSpec{};
+  c.options.push_back(depth);
+  c.options.push_back(none_of(SensorKind::SurfaceFix));
+  return c;
+}
+
+SelectionSpec synthetic_spec() {
+  SelectionSpec s;
+  s.name = "synthetic";
+  s.file = testing::source_path("configs/filters/paper-imu-usbl-surface.yaml");  // any readable file: hashed
+  s.inputs = {s.file};
+  s.scenario.name = "line";
+  s.scenario.mission.waypoints = {{0, 0}, {16, 0}};
+  s.scenario.mission.depth = 5;
+  s.scenario.mission.speed = 0.5;
+  s.filter_template = config::load_filter(testing::source_path("configs/filters/paper-imu-usbl-surface.yaml"));
+  s.catalog = synthetic_catalog();
+  s.target.horizontal_mse = 1.0;
+  s.required = {SensorKind::Imu, SensorKind::Depth};
+  tuning::FreeGroup q;
+  q.kind = tuning::FreeGroup::Kind::ProcessNoise;
+  q.names = {"x", "y", "vx", "vy", "yaw"};
+  q.lower = 1e-8;
+  q.upper = 1e2;
+  tuning::FreeGroup r;
+  r.kind = tuning::FreeGroup::Kind::MeasurementScale;
+  r.names = {"all"};
+  r.lower = 1e-3;
+  r.upper = 1e4;
+  s.free = {q, r};
+  s.objective.axis_weights = {1, 1, 0, 0, 0, 0};
+  s.optimizer.optimizer = "ipopt";
+  s.optimizer.max_iterations = 12;
+  s.optimizer.max_evaluations = 30;
+  s.training_seeds = {101, 102};
+  s.validation_seeds = {1001, 1002, 1003, 1004, 1005, 1006};
+  return s;
+}
+
+TEST(Suites, EveryCombinationOnceRequiredKindsWithoutNoneAscendingCost) {
+  SelectionSpec spec = synthetic_spec();
+  const std::vector<Suite> suites = enumerate_suites(spec);
+  ASSERT_EQ(suites.size(), 2u * 1u * 4u * 1u * 1u);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < suites.size(); ++i) {
+    ids.insert(suites[i].id);
+    EXPECT_TRUE(suites[i].has(SensorKind::Imu));
+    EXPECT_TRUE(suites[i].has(SensorKind::Depth));
+    double sum = 0;
+    for (const SensorOption* o : suites[i].options) sum += o->price.amount;
+    EXPECT_EQ(suites[i].hardware_cost, sum);
+    if (i) EXPECT_LE(suites[i - 1].hardware_cost, suites[i].hardware_cost);
+  }
+  EXPECT_EQ(ids.size(), suites.size());
+  EXPECT_EQ(suites.front().id, "imu-grade2.dvl-none.usbl-none.depth-bar30.surface_fix-none");
+  // Making the USBL required removes its "none".
+  spec.required.push_back(SensorKind::Usbl);
+  EXPECT_EQ(enumerate_suites(spec).size(), 2u * 3u);
+  // A required kind with only "none" cannot be satisfied.
+  spec.required.push_back(SensorKind::Dvl);
+  EXPECT_THROW(enumerate_suites(spec), InvalidArgument);
+}
+
+TEST(Suites, StudyHasTheSuitesSensorsAndOnlyTheirInputs) {
+  const SelectionSpec spec = synthetic_spec();
+  const std::vector<Suite> suites = enumerate_suites(spec);
+  const Suite& s = *std::find_if(suites.begin(), suites.end(), [](const Suite& x) {
+    return x.id == "imu-grade1.dvl-none.usbl-good.depth-bar30.surface_fix-none";
+  });
+  const tuning::StudySpec study = suite_study(spec, s);
+  ASSERT_TRUE(study.scenario.imu);
+  EXPECT_EQ(study.scenario.imu->gyroscope_noise_density, 2.0 * sim::ImuSpec{}.gyroscope_noise_density);
+  EXPECT_FALSE(study.scenario.dvl);
+  ASSERT_EQ(study.scenario.usbls.size(), 1u);
+  EXPECT_EQ(study.scenario.usbls[0].noise_sigma, 0.05);
+  EXPECT_FALSE(study.scenario.surface_fix);
+  EXPECT_EQ(study.scenario.resurfacing.mode, sim::ResurfacingMode::None);
+  EXPECT_EQ(study.period.mode, tuning::PeriodSearch::Mode::Fixed);
+  std::set<std::string> sensors;
+  for (const auto& in : study.filter.inputs) sensors.insert(in.sensor);
+  EXPECT_EQ(sensors, (std::set<std::string>{"imu", "depth", "usbl"}));  // the template's surface_fix input is dropped
+}
+
+TEST(Costs, ManoeuvreTimeLostAndOperationsCostFollowTheirDefinitions) {
+  SelectionSpec spec = synthetic_spec();
+  spec.scenario.mission.waypoints = {{0, 0}, {120, 0}};
+  spec.scenario.resurfacing.ascent_rate = 0.5;
+  spec.scenario.resurfacing.descent_rate = 0.25;
+  spec.scenario.resurfacing.dwell = 12;
+  spec.period.lower = 30;
+  spec.period.upper = 90;
+  spec.catalog.operations.cost_per_hour = 200;
+  spec.catalog.operations.planned_hours = 100;
+  SensorOption gps;
+  gps.kind = SensorKind::SurfaceFix;
+  gps.id = "gps";
+  gps.surface_fix = sim::SurfaceFixSpec{};
+  gps.surface_method = SurfaceFixMethod::VehicleGps;
+  gps.time_lost_per_fix = -1;  // from the manoeuvre
+  SensorOption drone = gps;
+  drone.id = "drone";
+  drone.surface_method = SurfaceFixMethod::DroneCamera;
+  drone.time_lost_per_fix = 0;
+  drone.cost_per_hour = 7;
+  spec.catalog.options.push_back(gps);
+  spec.catalog.options.push_back(drone);
+  const std::vector<Suite> suites = enumerate_suites(spec);
+  auto find = [&](const std::string& surface) {
+    return *std::find_if(suites.begin(), suites.end(), [&](const Suite& x) { return x.option(SensorKind::SurfaceFix).id == surface; });
+  };
+  const Suite with_gps = find("gps"), with_drone = find("drone"), without = find("none");
+  // At least the vertical travel at the rates plus the dwell; the stop and the restart add a
+  // few seconds more (smooth speed profiles), not minutes.
+  const double lost = time_lost_per_fix(spec, with_gps);
+  const double vertical = 5.0 / 0.5 + 12.0 + 5.0 / 0.25;
+  EXPECT_GT(lost, vertical);
+  EXPECT_LT(lost, vertical + 30.0);
+  EXPECT_DOUBLE_EQ(operations_cost(spec, with_gps, 45.0), 100.0 * lost / 45.0 * 200.0);
+  EXPECT_GT(operations_cost(spec, with_gps, 30.0), operations_cost(spec, with_gps, 60.0));  // a short period is not free
+  EXPECT_DOUBLE_EQ(operations_cost(spec, with_drone, 45.0), 100.0 * 7.0);
+  EXPECT_EQ(operations_cost(spec, without, 45.0), 0.0);
+  const tuning::StudySpec study = suite_study(spec, with_gps);
+  EXPECT_EQ(study.scenario.resurfacing.mode, sim::ResurfacingMode::Manoeuvre);
+  EXPECT_EQ(study.period.mode, tuning::PeriodSearch::Mode::LongestFeasible);
+  EXPECT_EQ(study.period.target_horizontal_mse, 1.0);
+  EXPECT_EQ(suite_study(spec, with_drone).scenario.resurfacing.mode, sim::ResurfacingMode::Periodic);
+}
+
+// The front by its definition: a point is on it iff no other point dominates it.
+std::vector<int> brute_force_front(const std::vector<std::array<double, 2>>& p) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    bool dominated = false;
+    for (std::size_t j = 0; j < p.size() && !dominated; ++j)
+      dominated = j != i && p[j][0] <= p[i][0] && p[j][1] <= p[i][1] && (p[j][0] < p[i][0] || p[j][1] < p[i][1]);
+    if (!dominated) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+TEST(ParetoFront, KeepsNoDominatedPointAndMissesNone) {
+  RngStream rng(7, "pareto");
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + trial % 40;
+    std::vector<std::array<double, 2>> p(static_cast<std::size_t>(n));
+    for (auto& q : p) {
+      // Coarse values so that ties in cost, in error and whole duplicates occur.
+      q = {std::floor(rng.uniform() * 8.0), std::floor(rng.uniform() * 8.0)};
+    }
+    std::vector<int> got = pareto_front(p);
+    std::vector<int> want = brute_force_front(p);
+    for (std::size_t k = 1; k < got.size(); ++k) EXPECT_LE(p[got[k - 1]][0], p[got[k]][0]);  // ascending cost
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, want) << "trial " << trial;
+  }
+}
+
+void expect_same_outcomes(const SelectionResult& a, const SelectionResult& b) {
+  ASSERT_EQ(a.suites.size(), b.suites.size());
+  EXPECT_EQ(a.chosen, b.chosen);
+  EXPECT_EQ(a.pareto, b.pareto);
+  for (std::size_t i = 0; i < a.suites.size(); ++i) {
+    const SuiteOutcome &x = a.suites[i], &y = b.suites[i];
+    EXPECT_EQ(x.suite.id, y.suite.id);
+    EXPECT_EQ(x.status, y.status) << x.suite.id;
+    EXPECT_EQ(x.total_cost, y.total_cost) << x.suite.id;
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(x.mse[k].mean, y.mse[k].mean) << x.suite.id;  // bit-identical
+      EXPECT_EQ(x.mse[k].half_width, y.mse[k].half_width) << x.suite.id;
+    }
+    EXPECT_EQ(x.horizontal_upper, y.horizontal_upper) << x.suite.id;
+  }
+}
+
+const SuiteOutcome& outcome(const SelectionResult& r, const std::string& imu, const std::string& usbl) {
+  const std::string id = "imu-" + imu + ".dvl-none.usbl-" + usbl + ".depth-bar30.surface_fix-none";
+  for (const auto& o : r.suites)
+    if (o.suite.id == id) return o;
+  throw std::runtime_error("no suite " + id);
+}
+
+// One fixture runs the searches once; the tests compare them.
+class SyntheticSearch : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("selection");
+    SelectionSpec spec = synthetic_spec();
+    SearchOptions o;
+    o.out = dir_->path() / "pruned";
+    o.threads = 2;
+    pruned_ = new SelectionResult(run_selection(spec, o));
+    spec.prune = false;
+    o.out = dir_->path() / "exhaustive";
+    exhaustive_ = new SelectionResult(run_selection(spec, o));
+  }
+  static void TearDownTestSuite() {
+    delete pruned_;
+    delete exhaustive_;
+    delete dir_;
+  }
+  static TempDir* dir_;
+  static SelectionResult* pruned_;
+  static SelectionResult* exhaustive_;
+};
+TempDir* SyntheticSearch::dir_ = nullptr;
+SelectionResult* SyntheticSearch::pruned_ = nullptr;
+SelectionResult* SyntheticSearch::exhaustive_ = nullptr;
+
+TEST_F(SyntheticSearch, FindsTheAnswerKnownByConstruction) {
+  const SelectionResult& r = *exhaustive_;
+  ASSERT_GE(r.chosen, 0);
+  EXPECT_EQ(r.suites[static_cast<std::size_t>(r.chosen)].suite.id, "imu-grade2.dvl-none.usbl-good.depth-bar30.surface_fix-none");
+  for (const char* imu : {"grade1", "grade2"}) {
+    EXPECT_EQ(outcome(r, imu, "none").status, SuiteStatus::Infeasible) << imu;
+    EXPECT_EQ(outcome(r, imu, "useless").status, SuiteStatus::Infeasible) << imu;
+    // The useless USBL's bound from its scatter (see synthetic_catalog).
+    EXPECT_GT(outcome(r, imu, "useless").horizontal.mean, 1.0) << imu;
+    EXPECT_EQ(outcome(r, imu, "good").status, SuiteStatus::Feasible) << imu;
+    EXPECT_LT(outcome(r, imu, "good").horizontal_upper, 1.0) << imu;
+  }
+  EXPECT_EQ(r.tuned, 8);
+  EXPECT_EQ(r.pruned, 0);
+  // Every tuned suite left its files for the report to link (written only with a write_suite
+  // callback; the evaluation log always).
+  EXPECT_TRUE(fs::exists(dir_->path() / "exhaustive" / outcome(r, "grade1", "good").directory / "evaluations.csv"));
+}
+
+TEST_F(SyntheticSearch, PruningGivesTheExhaustiveAnswerAndSkipsOnlyDearerSuites) {
+  const SelectionResult &p = *pruned_, &e = *exhaustive_;
+  ASSERT_GE(p.chosen, 0);
+  EXPECT_EQ(p.suites[static_cast<std::size_t>(p.chosen)].suite.id, e.suites[static_cast<std::size_t>(e.chosen)].suite.id);
+  const double chosen_cost = p.suites[static_cast<std::size_t>(p.chosen)].total_cost;
+  for (std::size_t i = 0; i < p.suites.size(); ++i) {
+    const SuiteOutcome& o = p.suites[i];
+    EXPECT_EQ(o.status == SuiteStatus::Pruned, o.cost_lower_bound > chosen_cost) << o.suite.id;
+    if (o.status != SuiteStatus::Pruned) {
+      EXPECT_EQ(o.status, e.suites[i].status) << o.suite.id;
+      EXPECT_EQ(o.horizontal_upper, e.suites[i].horizontal_upper) << o.suite.id;
+    }
+  }
+  EXPECT_EQ(p.pruned, 3);  // grade1+good (1011), and both premium suites
+  // The front of the pruned search is the exhaustive front cut at the chosen cost.
+  std::vector<int> cut;
+  for (int i : e.pareto)
+    if (e.suites[static_cast<std::size_t>(i)].total_cost <= chosen_cost) cut.push_back(i);
+  EXPECT_EQ(p.pareto, cut);
+}
+
+TEST_F(SyntheticSearch, ParetoFrontOfTheSearchMatchesItsDefinition) {
+  const SelectionResult& e = *exhaustive_;
+  std::vector<std::array<double, 2>> points;
+  std::vector<int> index;
+  for (std::size_t i = 0; i < e.suites.size(); ++i) {
+    points.push_back({e.suites[i].total_cost, e.suites[i].horizontal.mean});
+    index.push_back(static_cast<int>(i));
+  }
+  std::vector<int> want;
+  for (int k : brute_force_front(points)) want.push_back(index[static_cast<std::size_t>(k)]);
+  std::vector<int> got = e.pareto;
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, want);
+}
+
+TEST_F(SyntheticSearch, ParallelJobsGiveBitIdenticalOutcomes) {
+  SelectionSpec spec = synthetic_spec();
+  SearchOptions o;
+  o.out = dir_->path() / "jobs2";
+  o.jobs = 2;
+  o.threads = 1;
+  expect_same_outcomes(run_selection(spec, o), *pruned_);
+}
+
+TEST_F(SyntheticSearch, MonotonicityShortcutInfersAndAgreesWithTheExhaustiveSearch) {
+  SelectionSpec spec = synthetic_spec();
+  spec.monotone_shortcut = true;
+  spec.prune = false;
+  SearchOptions o;
+  o.out = dir_->path() / "monotone";
+  const SelectionResult m = run_selection(spec, o);
+  ASSERT_GE(m.chosen, 0);
+  EXPECT_EQ(m.suites[static_cast<std::size_t>(m.chosen)].suite.id,
+            exhaustive_->suites[static_cast<std::size_t>(exhaustive_->chosen)].suite.id);
+  // grade2 (cheaper, better) is tuned first; the grade1 suites it dominates inherit its infeasibility.
+  EXPECT_EQ(outcome(m, "grade1", "none").status, SuiteStatus::InferredInfeasible);
+  EXPECT_EQ(outcome(m, "grade1", "none").inferred_from, outcome(m, "grade2", "none").suite.id);
+  EXPECT_EQ(outcome(m, "grade1", "useless").status, SuiteStatus::InferredInfeasible);
+  EXPECT_EQ(m.inferred, 2);
+  EXPECT_EQ(outcome(m, "grade1", "good").status, SuiteStatus::Feasible);  // not dominated by an infeasible suite
+}
+
+TEST_F(SyntheticSearch, ResumedSearchReusesEveryOutcomeAndRefusesOtherInputs) {
+  SelectionSpec spec = synthetic_spec();
+  SearchOptions o;
+  o.out = dir_->path() / "pruned";
+  EXPECT_THROW(run_selection(spec, o), IoError);  // outcomes.csv exists: --resume or another directory
+  o.resume = true;
+  const SelectionResult again = run_selection(spec, o);
+  expect_same_outcomes(again, *pruned_);
+  EXPECT_EQ(again.tuned_from_log, again.tuned);
+  // An interruption that cut the last outcome line short: that suite is tuned again from its
+  // evaluation log, with the same result.
+  const fs::path file = o.out / "outcomes.csv";
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  text.resize(text.size() - 20);
+  std::ofstream(file, std::ios::trunc) << text;
+  const SelectionResult cut = run_selection(spec, o);
+  expect_same_outcomes(cut, *pruned_);
+  EXPECT_EQ(cut.tuned_from_log, cut.tuned - 1);
+  // Other inputs (here: a different seed list changes nothing in the files, so change the hashed file).
+  SelectionSpec other = spec;
+  other.inputs = {testing::source_path("configs/filters/paper-imu-usbl.yaml")};
+  EXPECT_THROW(run_selection(other, o), DataError);
+}
+
+}  // namespace
+}  // namespace navtune::selection

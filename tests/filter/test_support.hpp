@@ -72,9 +72,15 @@ inline Eigen::MatrixXd random_spd(TestRng& rng, int n, double scale, double corr
 /// produces (IMU orientation / angular velocity / linear acceleration, twist, pose z, pose x y,
 /// and occasionally an arbitrary mask), with random masks, correlated R, dt > 0, = 0 and < 0,
 /// NaN/Inf entries, negative variances, outliers and active gates.
+///
+/// With `exactly_symmetric_r`, every R block is made bitwise symmetric ((r + r^T) / 2: both
+/// triangles get the same rounded sum), as real sensors' covariances are; otherwise the Gram
+/// product random_spd forms leaves R symmetric only to rounding, and the first such R sends the
+/// fast filter off its symmetric path for good.
 class RandomStream {
  public:
-  explicit RandomStream(std::uint64_t seed) : rng_(seed) {
+  explicit RandomStream(std::uint64_t seed, bool exactly_symmetric_r = false)
+      : rng_(seed), exactly_symmetric_r_(exactly_symmetric_r) {
     truth_ = StateVector::Zero();
     truth_[kX] = 20.0;
     truth_[kY] = -5.0;
@@ -147,7 +153,8 @@ class RandomStream {
   void fill(Measurement& m, int first, int count, double sigma) {
     for (int i = first; i < first + count; ++i) m.mask[i] = rng_.chance(0.8);
     if (rng_.chance(0.01)) m.mask = StateMask{};  // nothing measured at all
-    const Eigen::MatrixXd r = random_spd(rng_, count, sigma * sigma, rng_.chance(0.5) ? 0.8 : 0.0);
+    Eigen::MatrixXd r = random_spd(rng_, count, sigma * sigma, rng_.chance(0.5) ? 0.8 : 0.0);
+    if (exactly_symmetric_r_) r = (0.5 * (r + r.transpose())).eval();
     m.covariance.block(first, first, count, count) = r;
     // Entries of R outside the measured block must be ignored: put junk there.
     if (count < kStateSize) m.covariance(first == 0 ? kStateSize - 1 : 0, first) = 123.0;
@@ -166,6 +173,7 @@ class RandomStream {
   }
 
   TestRng rng_;
+  bool exactly_symmetric_r_ = false;
   StateVector truth_;
   double newest_time_ = 0.0;
 };

@@ -43,6 +43,42 @@ void read_group(const YamlReader& r, const YAML::Node& n, const std::string& key
   out.push_back(g);
 }
 
+// period_search with method: grid: the periods (`candidates`, or `step` over `bounds`), and
+// whether to bisect between the longest feasible grid period and the next (`refine`).
+void read_period_grid(const YamlReader& r, const YAML::Node& p, tuning::PeriodSearch& out) {
+  out.method = "grid";
+  if (const YAML::Node b = p["bounds"]; b.IsDefined()) {
+    if (!b.IsSequence() || b.size() != 2) r.fail(b, "period_search.bounds", "expected [shortest, longest] in seconds");
+    out.lower = r.as_double(b[0], "period_search.bounds[0]", Range::positive());
+    out.upper = r.as_double(b[1], "period_search.bounds[1]", Range::positive());
+    if (!(out.lower < out.upper)) r.fail(b, "period_search.bounds", "the shortest period must be below the longest");
+  }
+  out.tolerance = r.get_double(p, "period_search", "tolerance", 1.0, Range::positive());
+  out.refine = r.get_bool(p, "period_search", "refine", false);
+  const YAML::Node c = p["candidates"];
+  if (c.IsDefined()) {
+    if (!c.IsSequence() || c.size() == 0) r.fail(c, "period_search.candidates", "expected a list of periods in seconds");
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const std::string key = "period_search.candidates[" + std::to_string(i) + "]";
+      out.grid.push_back(r.as_double(c[i], key, Range::positive()));
+      if (i > 0 && !(out.grid[i] > out.grid[i - 1])) r.fail(c[i], key, "the periods must increase");
+    }
+    if (p["step"].IsDefined()) r.fail(p["step"], "period_search.step", "give either candidates or a step over the bounds");
+    out.lower = out.grid.front();
+    out.upper = out.grid.back();
+  } else if (p["step"].IsDefined()) {
+    if (!p["bounds"].IsDefined()) r.fail(p, "period_search.bounds", "missing; a grid step needs [shortest, longest]");
+    out.step = r.get_double(p, "period_search", "step", 1.0, Range::positive());
+  } else {
+    r.fail(p, "period_search.candidates", "missing; method grid needs candidates (a list of periods) or a step over the bounds");
+  }
+  const std::size_t points = tuning::grid_periods(out).size();
+  out.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", points + (out.refine ? 12 : 0)));
+  if (points > static_cast<std::size_t>(out.max_candidates))
+    r.fail(p, "period_search.max_candidates",
+           "the grid has " + std::to_string(points) + " periods, more than max_candidates (" + std::to_string(out.max_candidates) + ")");
+}
+
 }  // namespace
 
 tuning::StudySpec load_study(const std::filesystem::path& file) {
@@ -120,22 +156,29 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
     if (std::find(s.training_seeds.begin(), s.training_seeds.end(), v) != s.training_seeds.end())
       r.fail(root["validation_seeds"], "validation_seeds", "seed " + std::to_string(v) + " is also a training seed; held-out seeds must differ");
   if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
-    r.expect_map(p, "period_search", {"target_horizontal_mse", "bounds", "tolerance", "method", "max_candidates"});
+    r.expect_map(p, "period_search",
+                 {"target_horizontal_mse", "bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
     if (s.scenario.resurfacing.mode == sim::ResurfacingMode::None)
       r.fail(p, "period_search", "the scenario has no resurfacing (resurfacing.mode none): there is no period to search");
     s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
     s.period.target_horizontal_mse = r.require_double(p, "period_search", "target_horizontal_mse", Range::positive());
-    if (const YAML::Node b = p["bounds"]; b.IsDefined()) {
-      if (!b.IsSequence() || b.size() != 2) r.fail(b, "period_search.bounds", "expected [shortest, longest] in seconds");
-      s.period.lower = r.as_double(b[0], "period_search.bounds[0]", Range::positive());
-      s.period.upper = r.as_double(b[1], "period_search.bounds[1]", Range::positive());
-      if (!(s.period.lower < s.period.upper)) r.fail(b, "period_search.bounds", "the shortest period must be below the longest");
+    if (r.get_string(p, "period_search", "method", "bisection") == "grid") {
+      read_period_grid(r, p, s.period);
+    } else {
+      for (const char* key : {"candidates", "step", "refine"})
+        if (p[key].IsDefined()) r.fail(p[key], std::string("period_search.") + key, "only with method: grid");
+      if (const YAML::Node b = p["bounds"]; b.IsDefined()) {
+        if (!b.IsSequence() || b.size() != 2) r.fail(b, "period_search.bounds", "expected [shortest, longest] in seconds");
+        s.period.lower = r.as_double(b[0], "period_search.bounds[0]", Range::positive());
+        s.period.upper = r.as_double(b[1], "period_search.bounds[1]", Range::positive());
+        if (!(s.period.lower < s.period.upper)) r.fail(b, "period_search.bounds", "the shortest period must be below the longest");
+      }
+      s.period.tolerance = r.get_double(p, "period_search", "tolerance", 1.0, Range::positive());
+      s.period.method = r.get_string(p, "period_search", "method", "bisection");
+      if (s.period.method != "bisection" && s.period.method != "nlopt:LN_COBYLA" && s.period.method != "nlopt:GN_ISRES")
+        r.fail(p["method"], "period_search.method", "expected bisection, grid, nlopt:LN_COBYLA or nlopt:GN_ISRES");
+      s.period.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", 12));
     }
-    s.period.tolerance = r.get_double(p, "period_search", "tolerance", 1.0, Range::positive());
-    s.period.method = r.get_string(p, "period_search", "method", "bisection");
-    if (s.period.method != "bisection" && s.period.method != "nlopt:LN_COBYLA" && s.period.method != "nlopt:GN_ISRES")
-      r.fail(p["method"], "period_search.method", "expected bisection, nlopt:LN_COBYLA or nlopt:GN_ISRES");
-    s.period.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", 12));
   }
   return s;
 }

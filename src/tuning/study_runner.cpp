@@ -25,6 +25,27 @@ double horizontal_upper(const eval::RunSummary& s) {
   return c.mean + c.half_width;
 }
 
+// How far a tuned candidate is from meeting the period search's targets, relative to each target:
+// the largest of (upper bound - target) / target over the horizontal target and every per-axis
+// one. At most 0 means feasible.
+double target_violation(const PeriodSearch& ps, const TuneResult& r) {
+  double v = -std::numeric_limits<double>::infinity();
+  if (std::isfinite(ps.target_horizontal_mse))
+    v = (r.horizontal_upper - ps.target_horizontal_mse) / ps.target_horizontal_mse;
+  for (std::size_t a = 0; a < 3; ++a)
+    if (const auto& t = ps.target_axis_mse[a]) {
+      const double upper = r.validation_after.mse[a].mean + r.validation_after.mse[a].half_width;
+      v = std::max(v, (upper - *t) / *t);
+    }
+  return v;
+}
+
+/// A start for one candidate: values by name, and where they came from.
+struct WarmStart {
+  double period;
+  std::map<std::string, double> values;
+};
+
 // Tunes Q/R at one resurfacing period and validates before/after on the held-out seeds.
 class CandidateTuner {
  public:
@@ -32,17 +53,19 @@ class CandidateTuner {
                  std::vector<FreeParameter>& parameters)
       : spec_(spec), options_(options), log_(log), hash_(hash), parameters_(parameters) {}
 
-  /// `start`: start values by name (the nearest already-tuned period's result), over the study's.
-  TuneResult tune(int candidate, double period, const std::map<std::string, double>& start = {}) {
+  /// `warm`: the tuned values of other periods. The objective is multimodal in the variances and
+  /// which basin the local optimiser from the study's own start ends in changes erratically with
+  /// the period, so every warm start is screened with one objective evaluation at this period,
+  /// and the optimiser runs from the best of them and from the study's own start; the better
+  /// optimum is kept.
+  TuneResult tune(int candidate, double period, const std::vector<WarmStart>& warm = {}) {
     sim::ScenarioSpec scenario = spec_.scenario;
     const bool resurfaces = scenario.resurfacing.mode != sim::ResurfacingMode::None;
     if (resurfaces && period > 0.0) scenario.resurfacing.period = period;
     TuneResult r;
     r.period = resurfaces ? scenario.resurfacing.period : 0.0;
     const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads);
-    std::map<std::string, double> start_values = spec_.start_values;
-    for (const auto& [k, v] : start) start_values[k] = v;
-    const ParameterSpace space(training.base(), spec_.free, training.stream(), start_values);
+    const ParameterSpace space(training.base(), spec_.free, training.stream(), spec_.start_values);
     if (!log_) {
       parameters_ = space.parameters();
       std::vector<std::string> names;
@@ -57,6 +80,7 @@ class CandidateTuner {
     problem.has_gradient = true;
     int evaluations = 0;
     double best = std::numeric_limits<double>::infinity();
+    std::map<std::vector<double>, double> value_at;
     const auto started = Clock::now();
     problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
       const Evaluation* cached = log_->find(candidate, x, grad != nullptr);
@@ -80,7 +104,7 @@ class CandidateTuner {
         log_->append(e);
       }
       ++evaluations;
-      if (evaluations == 1) r.training_before = value;
+      value_at.emplace(x, value);
       best = std::min(best, value);
       r.history.push_back({evaluations, value});
       if (options_.progress) {
@@ -92,22 +116,35 @@ class CandidateTuner {
       }
       return value;
     };
-    r.optimizer = optim::minimise(problem, spec_.optimizer);
-    std::vector<double> chosen_start = problem.start;
-    if (!start.empty()) {
-      // A warm start can sit in a worse basin than the study's own start (the objective is
-      // multimodal in the variances): run from both and keep the better optimum.
-      const ParameterSpace own(training.base(), spec_.free, training.stream(), spec_.start_values);
-      optim::Problem second = problem;
-      second.start = own.start();
-      const optim::Result other = optim::minimise(second, spec_.optimizer);
-      if (other.value < r.optimizer.value) {
-        r.optimizer = other;
-        chosen_start = second.start;
+    // The best warm start at this period (one evaluation each; the first of equals wins).
+    std::vector<double> warm_x;
+    double warm_value = std::numeric_limits<double>::infinity();
+    for (const WarmStart& w : warm) {
+      std::map<std::string, double> values = spec_.start_values;
+      for (const auto& [k, v] : w.values) values[k] = v;
+      const std::vector<double> x = ParameterSpace(training.base(), spec_.free, training.stream(), values).start();
+      const double value = problem.objective(x, nullptr);
+      if (value < warm_value) {
+        warm_value = value;
+        warm_x = x;
       }
+    }
+    std::vector<double> chosen_start = problem.start;
+    if (!warm_x.empty()) {
+      optim::Problem from_warm = problem;
+      from_warm.start = warm_x;
+      r.optimizer = optim::minimise(from_warm, spec_.optimizer);
+      chosen_start = warm_x;
+    }
+    const optim::Result own = optim::minimise(problem, spec_.optimizer);
+    if (warm_x.empty() || own.value < r.optimizer.value) {
+      r.optimizer = own;
+      chosen_start = problem.start;
     }
     r.initial = space.from_x(chosen_start);
     r.tuned = space.from_x(r.optimizer.x);
+    const auto before = value_at.find(chosen_start);
+    r.training_before = before != value_at.end() ? before->second : problem.objective(chosen_start, nullptr);
     r.training_after = r.optimizer.value;
     r.tuned_filter = tuned_filter(spec_.filter, training.stream(), training.sensors(), r.tuned);
 
@@ -121,10 +158,7 @@ class CandidateTuner {
     r.validation_before = v.runs[0];
     r.validation_after = v.runs[1];
     r.horizontal_upper = horizontal_upper(r.validation_after);
-    r.feasible = r.horizontal_upper <= spec_.period.target_horizontal_mse;
-    for (std::size_t a = 0; a < 3; ++a)
-      if (const auto& t = spec_.period.target_axis_mse[a])
-        r.feasible = r.feasible && r.validation_after.mse[a].mean + r.validation_after.mse[a].half_width <= *t;
+    r.feasible = target_violation(spec_.period, r) <= 0.0;
     return r;
   }
 
@@ -137,7 +171,27 @@ class CandidateTuner {
   std::unique_ptr<EvaluationLog> owned_;
 };
 
+double readable_period(double t) { return std::round(t * 1000.0) / 1000.0; }
+
 }  // namespace
+
+std::vector<double> grid_periods(const PeriodSearch& search) {
+  std::vector<double> g = search.grid;
+  if (g.empty()) {
+    if (!(search.step > 0.0)) throw InvalidArgument("period search: method grid needs a list of periods or a step");
+    for (std::int64_t k = 0;; ++k) {
+      const double t = readable_period(search.lower + static_cast<double>(k) * search.step);
+      if (t > search.upper + 1e-9) break;
+      g.push_back(t);
+    }
+    if (g.back() < search.upper) g.push_back(search.upper);
+  }
+  std::sort(g.begin(), g.end());
+  g.erase(std::unique(g.begin(), g.end()), g.end());
+  for (double t : g)
+    if (!(t > 0.0)) throw InvalidArgument("period search: grid periods must be positive");
+  return g;
+}
 
 std::string input_hash(const StudySpec& spec) {
   std::string all = std::string("navtune ") + kVersion + "\n";
@@ -206,39 +260,51 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
       if (c.period == period) return c;
     if (static_cast<int>(result.candidates.size()) >= ps.max_candidates)
       throw InvalidArgument("period search: more than " + std::to_string(ps.max_candidates) + " candidates (raise max_candidates)");
-    // Also start from the nearest (feasible) period tuned so far: neighbouring periods have similar optima,
-    // and starting there makes the tuned MSE-versus-period curve far less noisy.
-    std::map<std::string, double> start;
-    const TuneResult* nearest = nullptr;
-    // Prefer feasible candidates: an infeasible period's optimum (the surface fixes too sparse to
-    // trust) is a poor start for a shorter period.
-    for (const auto& c : result.candidates)
-      if (c.feasible && (!nearest || std::abs(c.period - period) < std::abs(nearest->period - period))) nearest = &c;
-    if (!nearest)
-      for (const auto& c : result.candidates)
-        if (!nearest || std::abs(c.period - period) < std::abs(nearest->period - period)) nearest = &c;
-    if (nearest) {
-      const std::vector<double> flat = to_vector(nearest->tuned);
-      for (const auto& p : result.parameters) start[p.name] = flat[p.flat_index];
+    // Every period tuned so far offers its optimum as a start, the nearest first (ties: the
+    // shorter); the tuner screens them at this period and optimises from the best.
+    std::vector<const TuneResult*> order;
+    for (const auto& c : result.candidates) order.push_back(&c);
+    std::stable_sort(order.begin(), order.end(), [&](const TuneResult* a, const TuneResult* b) {
+      const double da = std::abs(a->period - period), db = std::abs(b->period - period);
+      return da != db ? da < db : a->period < b->period;
+    });
+    std::vector<WarmStart> warm;
+    for (const TuneResult* c : order) {
+      const std::vector<double> flat = to_vector(c->tuned);
+      WarmStart w{c->period, {}};
+      for (const auto& p : result.parameters) w.values[p.name] = flat[p.flat_index];
+      warm.push_back(std::move(w));
     }
-    result.candidates.push_back(tuner.tune(static_cast<int>(result.candidates.size()), period, start));
+    result.candidates.push_back(tuner.tune(static_cast<int>(result.candidates.size()), period, warm));
     return result.candidates.back();
   };
+  auto bisect = [&](double lo, double hi) {
+    while (hi - lo > ps.tolerance && static_cast<int>(result.candidates.size()) < ps.max_candidates) {
+      const double mid = readable_period(0.5 * (lo + hi));
+      if (mid <= lo || mid >= hi) break;
+      (tune_at(mid).feasible ? lo : hi) = mid;
+    }
+  };
   if (ps.method == "bisection") {
-    // The tuned MSE is not smooth in the period (the number of surfacings changes in steps), but
-    // it grows with it overall: bracket the longest feasible period and halve the bracket.
+    // Brackets the longest feasible period and halves the bracket: relies on feasibility being
+    // monotone in the period, which the tuned MSE is only roughly (see the README; `grid` does not).
     // The shortest period first: its tuned values are the warm start for the longer ones.
     if (!tune_at(ps.lower).feasible) {
     } else if (tune_at(ps.upper).feasible) {
     } else {
-      double lo = ps.lower, hi = ps.upper;
-      while (hi - lo > ps.tolerance && static_cast<int>(result.candidates.size()) < ps.max_candidates) {
-        const double mid = std::round(0.5 * (lo + hi) * 1000.0) / 1000.0;  // a readable period
-        (tune_at(mid).feasible ? lo : hi) = mid;
-      }
+      bisect(ps.lower, ps.upper);
     }
+  } else if (ps.method == "grid") {
+    // Every grid period, shortest first (each screened against the optima of all shorter ones);
+    // the answer is the longest feasible one, whatever the candidates between.
+    const std::vector<double> grid = grid_periods(ps);
+    int longest = -1;
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      if (tune_at(grid[i]).feasible) longest = static_cast<int>(i);
+    if (ps.refine && longest >= 0 && longest + 1 < static_cast<int>(grid.size()))
+      bisect(grid[static_cast<std::size_t>(longest)], grid[static_cast<std::size_t>(longest) + 1]);
   } else {
-    // Derivative-free: maximise the period subject to the MSE bound (one tuning per evaluation).
+    // Derivative-free: maximise the period subject to the targets (one tuning per evaluation).
     optim::Problem p;
     p.lower = {ps.lower};
     p.upper = {ps.upper};
@@ -246,7 +312,7 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
     p.has_gradient = false;
     p.objective = [&](const std::vector<double>& x, std::vector<double>*) { return -x[0] / ps.upper; };
     p.constraints.push_back([&](const std::vector<double>& x, std::vector<double>*) {
-      return (tune_at(std::round(x[0] * 1000.0) / 1000.0).horizontal_upper - ps.target_horizontal_mse) / ps.target_horizontal_mse;
+      return target_violation(ps, tune_at(readable_period(x[0])));
     });
     optim::Settings s;
     s.optimizer = ps.method;

@@ -70,7 +70,21 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
     }
   }
   // Start values given by name, then inside the bounds (a value outside them is moved to the
-  // nearest bound).
+  // nearest bound). A name that is not a free parameter is an error: ignoring it would silently
+  // start from the filter's own value (a typo, or a parameter this study does not free).
+  for (const auto& [name, value] : start_values) {
+    (void)value;
+    if (std::any_of(free_.begin(), free_.end(), [&](const FreeParameter& f) { return f.name == name; })) continue;
+    std::string list;
+    for (const auto& f : free_) list += (list.empty() ? "" : ", ") + f.name;
+    bool exists = false;
+    for (int k = 0; k < kStateSize; ++k)
+      exists = exists || name == "Q." + std::string(kStateNames[k]) || name == "P0." + std::string(kStateNames[k]);
+    for (const auto& part : stream.parts) exists = exists || name == "R." + part.name;
+    throw InvalidArgument("start value for '" + name + "': " +
+                          (exists ? "that parameter is not free in this study" : "no such parameter") +
+                          " (the free parameters are " + list + ")");
+  }
   std::vector<double> v = flat;
   for (const auto& f : free_) {
     const auto it = start_values.find(f.name);

@@ -70,6 +70,41 @@ TEST(ParameterSpace, ResolvesNamesAndMapsLogScaleBothWays) {
   EXPECT_THROW(ParameterSpace(base, groups, stream), InvalidArgument);
 }
 
+TEST(ParameterSpace, AStartValueForAnUnknownOrFixedParameterIsAnError) {
+  FilterParameters base;
+  base.process_noise_diagonal = StateVector::Constant(0.3);
+  base.initial_covariance_diagonal = StateVector::Constant(1e-9);
+  base.measurement_scale = {1.0, 2.0};
+  const auto stream = stream_with_parts({"imu0.orientation", "pose1"});
+  std::vector<FreeGroup> groups(2);
+  groups[0].kind = FreeGroup::Kind::ProcessNoise;
+  groups[0].names = {"x", "vy"};
+  groups[1].kind = FreeGroup::Kind::MeasurementScale;
+  groups[1].names = {"all"};
+  // A known, free name is taken (and clamped into its bounds).
+  const ParameterSpace ok(base, groups, stream, {{"Q.vy", 0.25}, {"R.pose1", 1e9}});
+  EXPECT_DOUBLE_EQ(ok.start()[1], std::log(0.25));
+  EXPECT_DOUBLE_EQ(ok.start()[3], std::log(groups[1].upper));
+  const auto message = [&](const std::map<std::string, double>& start) -> std::string {
+    try {
+      ParameterSpace(base, groups, stream, start);
+    } catch (const InvalidArgument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // A typo: named, with every valid name listed.
+  const std::string typo = message({{"Q.vy", 0.25}, {"R.pose_1", 5.0}});
+  EXPECT_NE(typo.find("'R.pose_1'"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("no such parameter"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("Q.x, Q.vy, R.imu0.orientation, R.pose1"), std::string::npos) << typo;
+  // A real parameter that this study keeps fixed would be ignored just as silently.
+  const std::string fixed = message({{"Q.y", 0.25}});
+  EXPECT_NE(fixed.find("'Q.y'"), std::string::npos) << fixed;
+  EXPECT_NE(fixed.find("not free"), std::string::npos) << fixed;
+  EXPECT_NE(message({{"P0.x", 1.0}}).find("not free"), std::string::npos);
+}
+
 TEST(EvaluationLog, RecordsReadBackBitExactlyAndForeignLogsAreRefused) {
   TempDir dir("evallog");
   const fs::path f = dir / "evaluations.csv";
@@ -195,6 +230,41 @@ TEST(StudyLoader, ErrorsNameTheKey) {
   std::string bad_state = ok;
   bad_state.replace(bad_state.find("{entries: all}"), 14, "{entries: [x, speed]}");
   expect_error(bad_state, "free.process_noise.entries[1]");
+}
+
+TEST(StudyLoader, PeriodSearchGridKeys) {
+  TempDir dir("study-grid");
+  const std::string base = "name: s\nscenario: " + testing::source_path("configs/scenarios/paper-surface.yaml").string() +
+                           "\nfilter: " + testing::source_path("configs/filters/paper-imu-usbl-surface.yaml").string() +
+                           "\nfree:\n  process_noise: {entries: all}\ntraining_seeds: [1, 2]\nvalidation_seeds: [3]\n";
+  const auto load = [&](const std::string& period_search) {
+    testing::write_file(dir / "s.yaml", base + "period_search: " + period_search + "\n");
+    return config::load_study(dir / "s.yaml");
+  };
+  const auto expect_error = [&](const std::string& period_search, const std::string& key) {
+    try {
+      load(period_search);
+      ADD_FAILURE() << "no error for " << period_search;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  };
+  const StudySpec listed = load("{target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10], refine: true, tolerance: 0.5}");
+  EXPECT_EQ(listed.period.method, "grid");
+  EXPECT_EQ(grid_periods(listed.period), (std::vector<double>{2, 5, 10}));
+  EXPECT_TRUE(listed.period.refine);
+  EXPECT_GE(listed.period.max_candidates, 3);
+  const StudySpec stepped = load("{target_horizontal_mse: 0.05, method: grid, bounds: [2, 11], step: 3}");
+  EXPECT_EQ(grid_periods(stepped.period), (std::vector<double>{2, 5, 8, 11}));
+  EXPECT_FALSE(stepped.period.refine);
+  const StudySpec ragged = load("{target_horizontal_mse: 0.05, method: grid, bounds: [2, 10], step: 3}");
+  EXPECT_EQ(grid_periods(ragged.period), (std::vector<double>{2, 5, 8, 10}));  // the upper bound is always tried
+  expect_error("{target_horizontal_mse: 0.05, method: grid}", "period_search.candidates");
+  expect_error("{target_horizontal_mse: 0.05, method: grid, candidates: [5, 2]}", "period_search.candidates[1]");
+  expect_error("{target_horizontal_mse: 0.05, method: grid, step: 2}", "period_search.bounds");
+  expect_error("{target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10], max_candidates: 2}", "period_search.max_candidates");
+  expect_error("{target_horizontal_mse: 0.05, method: bisection, bounds: [2, 10], refine: true}", "period_search.refine");
+  expect_error("{target_horizontal_mse: 0.05, method: golden}", "period_search.method");
 }
 
 // --- Regression: the committed tuned filters ---

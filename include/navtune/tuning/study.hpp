@@ -35,9 +35,18 @@ struct PeriodSearch {
   std::array<std::optional<double>, 3> target_axis_mse;
   double lower = 1.0, upper = 120.0;   // s
   double tolerance = 1.0;              // s, bracket width at which the search stops
-  std::string method = "bisection";    // bisection, or nlopt:LN_COBYLA / nlopt:GN_ISRES
+  // bisection, grid, or nlopt:LN_COBYLA / nlopt:GN_ISRES. The tuned MSE is neither smooth nor
+  // monotone in the period (see the README), so `grid` is the robust choice: it tunes every grid
+  // period, shortest first, and answers the longest feasible one.
+  std::string method = "bisection";
+  std::vector<double> grid;            // grid: the periods (s), ascending; empty: lower, lower + step, ..., upper
+  double step = 0.0;                   // grid: spacing over [lower, upper] when `grid` is empty
+  bool refine = false;                 // grid: then bisect between the longest feasible grid period and the next
   int max_candidates = 12;             // periods tuned at most
 };
+
+/// The grid periods of a grid search (the explicit list, or the bounds stepped; always ascending).
+std::vector<double> grid_periods(const PeriodSearch& search);
 
 struct StudySpec {
   std::string name;
@@ -48,7 +57,7 @@ struct StudySpec {
   std::vector<FreeGroup> free;
   // Start values by parameter name ("Q.x", "R.pose1", ...), overriding the filter's own: from a
   // tuned.yaml (start_from) and then explicit ones (start_values). Unnamed parameters start at
-  // the filter's values.
+  // the filter's values; a name that is not a free parameter of the study is an error.
   std::map<std::string, double> start_values;
   ObjectiveOptions objective;
   optim::Settings optimizer;

@@ -32,7 +32,8 @@ struct FreeParameter {
 class ParameterSpace {
  public:
   /// Resolves the groups' names against the stream's parts; throws InvalidArgument on an unknown
-  /// name or a start value outside its bounds.
+  /// name, or on a start value for anything but a free parameter (naming it and listing the free
+  /// ones). A start value outside its bounds is moved to the nearest bound.
   ParameterSpace(const FilterParameters& base, const std::vector<FreeGroup>& groups,
                  const filter::MeasurementStream& stream, const std::map<std::string, double>& start_values = {});
   std::size_t size() const { return free_.size(); }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <utility>
 #include <sys/wait.h>
 
 namespace navtune::report {
@@ -61,11 +62,38 @@ std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path
     s += "set title \"" + escape(panel.title) + "\"\n";
     s += "set xlabel \"" + escape(panel.xlabel) + "\"\nset ylabel \"" + escape(panel.ylabel) + "\"\n";
     s += panel.log_y ? "set logscale y\n" : "unset logscale y\n";
+    s += panel.log_x ? "set logscale x\n" : "unset logscale x\n";
+    s += panel.x_min < panel.x_max ? "set xrange [" + shortest(panel.x_min) + ":" + shortest(panel.x_max) + "]\n"
+                                   : std::string("set autoscale x\n");
+    s += panel.y_min < panel.y_max ? "set yrange [" + shortest(panel.y_min) + ":" + shortest(panel.y_max) + "]\n"
+                                   : std::string("set autoscale y\n");
+    s += "set key " + panel.key + "\n";
+    const std::pair<const char*, double> margins[] = {{"lmargin", panel.margin_left}, {"rmargin", panel.margin_right},
+                                                      {"bmargin", panel.margin_bottom}, {"tmargin", panel.margin_top}};
+    for (const auto& [name, at] : margins)
+      s += std::string("set ") + name + (at >= 0 ? " at screen " + shortest(at) : std::string(" -1")) + "\n";
+    s += "unset arrow\n";
+    for (const Segment& g : panel.segments)
+      s += "set arrow from first " + shortest(g.x0) + ", first " + shortest(g.y0) + " to first " + shortest(g.x1) +
+           ", first " + shortest(g.y1) + " nohead back " + g.style + "\n";
+    s += "unset label\n";
+    for (const Label& l : panel.labels) {
+      const std::string text = l.bold ? "{/:Bold " + escape(l.text) + "}" : escape(l.text);
+      s += "set label \"" + text + "\" at " + (l.screen ? "screen " : "first ") + shortest(l.x) + ", " +
+           (l.screen ? "screen " : "first ") + shortest(l.y) + " " + l.align +
+           " offset screen " + shortest(l.dx / fig.width) + ", screen " + shortest(l.dy / fig.height) +
+           " textcolor rgb \"" + escape_path(l.color) + "\" font \"Sans," + std::to_string(l.font_size) + "\" front\n";
+    }
     s += "plot ";
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
       const Series& se = panel.series[i];
       s += (i ? ", " : "") + std::string("\"") + escape_path(data[p][i].string()) + "\" using 1:2 with " + se.style +
            " title \"" + escape(se.label) + "\"";
+    }
+    for (std::size_t i = 0; i < panel.lines.size(); ++i) {
+      const HorizontalLine& line = panel.lines[i];
+      s += (i || !panel.series.empty() ? ", " : "") + shortest(line.y) + " with " + line.style + " title \"" +
+           escape(line.label) + "\"";
     }
     s += "\n";
   }

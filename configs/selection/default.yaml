@@ -1,0 +1,24 @@
+# The default sensor-suite selection: the cheapest suite from the default catalog whose tuned
+# filter keeps the horizontal position MSE (mse_x + mse_y) on the validation seeds, upper 95 %
+# bound, at or below the target on the paper's mission. Every suite (one option per kind) is
+# tuned on the training seeds; suites with a surface fix also get the longest feasible
+# resurfacing period within the bounds.
+name: default
+scenario: ../scenarios/paper.yaml        # the mission only: the catalog supplies the sensors
+resurfacing:                             # the manoeuvre of the vehicle-GPS option
+  ascent_rate: 0.5                       # m/s
+  descent_rate: 0.5                      # m/s
+  dwell: 10                              # s at the surface
+filter: ../filters/selection-template.yaml
+catalog: ../sensors/catalog.yaml
+target: {horizontal_mse: 0.5}            # m^2 (placeholder, to be calibrated)
+required: [imu, depth]
+search: {prune: true, monotone_shortcut: false}
+free:
+  process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
+  measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
+objective: {kind: mse, weights: {x: 1, y: 1}}
+optimizer: {name: ipopt, max_iterations: 40, max_evaluations: 80}
+training_seeds: {first: 101, count: 3}
+validation_seeds: {first: 1001, count: 10}
+period_search: {bounds: [10, 80], tolerance: 10, method: bisection, max_candidates: 6}

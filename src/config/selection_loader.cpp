@@ -1,0 +1,157 @@
+#include "navtune/config/selection_loader.hpp"
+
+#include "navtune/config/catalog_loader.hpp"
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/scenario_loader.hpp"
+#include "study_fields.hpp"
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace navtune::config {
+namespace {
+
+using selection::SensorKind;
+
+const Range kPositive = Range::positive();
+const Range kNonNegative = Range::non_negative();
+
+std::string all_kind_names() {
+  std::string list;
+  for (const char* k : selection::kKindNames) list += (list.empty() ? "" : ", ") + std::string(k);
+  return list;
+}
+
+// The log sensor name a suite's option of `kind` produces (the Spec's default name).
+std::string sensor_name(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::Imu: return sim::ImuSpec{}.name;
+    case SensorKind::Dvl: return sim::DvlSpec{}.name;
+    case SensorKind::Usbl: return sim::UsblSpec{}.name;
+    case SensorKind::Depth: return sim::DepthSpec{}.name;
+    case SensorKind::SurfaceFix: return sim::SurfaceFixSpec{}.name;
+  }
+  return "";
+}
+
+void read_target(const YamlReader& r, const YAML::Node& root, selection::AccuracyTarget& t) {
+  const YAML::Node n = root["target"];
+  if (!n.IsDefined()) r.fail(root, "target", "missing; expected {horizontal_mse: m^2} and/or per-axis {x, y, z} in m^2");
+  r.expect_map(n, "target", {"horizontal_mse", "x", "y", "z"});
+  t.horizontal_mse = r.find_double(n, "target", "horizontal_mse", kPositive);
+  t.x_mse = r.find_double(n, "target", "x", kPositive);
+  t.y_mse = r.find_double(n, "target", "y", kPositive);
+  t.z_mse = r.find_double(n, "target", "z", kPositive);
+  if (!t.horizontal_mse && !t.x_mse && !t.y_mse && !t.z_mse)
+    r.fail(n, "target", "no bound given; expected horizontal_mse and/or x, y, z (MSE in m^2)");
+}
+
+std::vector<SensorKind> read_required(const YamlReader& r, const YAML::Node& root, const selection::Catalog& catalog) {
+  std::vector<SensorKind> out;
+  const YAML::Node n = root["required"];
+  if (!n.IsDefined()) return out;
+  if (!n.IsSequence()) r.fail(n, "required", "expected a list of sensor kinds (" + all_kind_names() + ")");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = "required[" + std::to_string(i) + "]";
+    const std::string name = n[i].IsScalar() ? n[i].Scalar() : "";
+    const auto it = std::find(selection::kKindNames.begin(), selection::kKindNames.end(), name);
+    if (it == selection::kKindNames.end())
+      r.fail(n[i], key, "expected a sensor kind (" + all_kind_names() + "), found " + (n[i].IsScalar() ? "'" + name + "'" : "a non-scalar"));
+    const auto kind = static_cast<SensorKind>(it - selection::kKindNames.begin());
+    if (std::find(out.begin(), out.end(), kind) != out.end()) r.fail(n[i], key, "'" + name + "' is listed twice");
+    const auto options = catalog.options_of(kind);
+    if (std::none_of(options.begin(), options.end(), [](const selection::SensorOption* o) { return !o->none; }))
+      r.fail(n[i], key, "the catalog has no " + name + " option besides none, so no suite could have one");
+    out.push_back(kind);
+  }
+  return out;
+}
+
+}  // namespace
+
+selection::SelectionSpec load_selection(const std::filesystem::path& file) {
+  const YamlReader r(file);
+  const YAML::Node& root = r.root();
+  r.expect_map(root, "", {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "search",
+                          "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search"});
+  selection::SelectionSpec s;
+  s.file = file;
+  s.inputs.push_back(file);
+  s.name = r.get_string(root, "", "name", file.stem().string());
+  const std::filesystem::path base = file.parent_path();
+  const auto path_of = [&](const char* key, const char* what) {
+    const std::string p = r.get_string(root, "", key, "");
+    if (p.empty()) r.fail(root, key, std::string("missing; expected a ") + what + " YAML path");
+    return base / p;
+  };
+  const auto scenario = path_of("scenario", "scenario");
+  const auto filter = path_of("filter", "filter template");
+  const auto catalog = path_of("catalog", "sensor catalog");
+  s.scenario = load_scenario(scenario);
+  s.filter_template = load_filter(filter);
+  s.catalog = load_catalog(catalog);
+  s.inputs.push_back(scenario);
+  s.inputs.push_back(filter);
+  s.inputs.push_back(catalog);
+
+  // The scenario gives the mission only: every suite brings its own sensors from the catalog
+  // (physical values, amplitude 1), so the scenario's sensors, its preset (already applied to
+  // those sensors by load_scenario, and only to them) and its resurfacing mode are dropped.
+  s.scenario.preset.clear();
+  s.scenario.imu.reset();
+  s.scenario.dvl.reset();
+  s.scenario.depth.reset();
+  s.scenario.usbls.clear();
+  s.scenario.surface_fix.reset();
+  s.scenario.resurfacing.mode = sim::ResurfacingMode::None;
+  if (const YAML::Node n = root["resurfacing"]; n.IsDefined()) {
+    auto& m = s.scenario.resurfacing;
+    r.expect_map(n, "resurfacing", {"period", "ascent_rate", "descent_rate", "dwell"});
+    m.period = r.get_double(n, "resurfacing", "period", m.period, kPositive);
+    m.ascent_rate = r.get_double(n, "resurfacing", "ascent_rate", m.ascent_rate, kPositive);
+    m.descent_rate = r.get_double(n, "resurfacing", "descent_rate", m.descent_rate, kPositive);
+    m.dwell = r.get_double(n, "resurfacing", "dwell", m.dwell, kNonNegative);
+  }
+
+  // Every sensor the catalog can put in a suite must have an input in the template.
+  for (std::size_t k = 0; k < selection::kKindCount; ++k) {
+    const auto kind = static_cast<SensorKind>(k);
+    const auto options = s.catalog.options_of(kind);
+    if (std::none_of(options.begin(), options.end(), [](const selection::SensorOption* o) { return !o->none; })) continue;
+    const std::string name = sensor_name(kind);
+    const auto& inputs = s.filter_template.inputs;
+    if (std::none_of(inputs.begin(), inputs.end(), [&](const filter::InputConfig& in) { return in.sensor == name; }))
+      r.fail(root["filter"], "filter", "the filter template has no input reading sensor '" + name + "', which the catalog's " +
+                                           selection::kind_name(kind) + " options produce");
+  }
+
+  read_target(r, root, s.target);
+  if (root["budget"].IsDefined()) s.budget = r.require_double(root, "", "budget", kPositive);
+  s.required = read_required(r, root, s.catalog);
+  if (const YAML::Node n = root["search"]; n.IsDefined()) {
+    r.expect_map(n, "search", {"prune", "monotone_shortcut"});
+    s.prune = r.get_bool(n, "search", "prune", s.prune);
+    s.monotone_shortcut = r.get_bool(n, "search", "monotone_shortcut", s.monotone_shortcut);
+  }
+
+  s.free = read_free_groups(r, root);
+  if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
+  if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+  read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
+
+  // The period search's target is the selection's: its upper 95 % bounds on the validation seeds.
+  s.period.target_horizontal_mse = s.target.horizontal_mse.value_or(std::numeric_limits<double>::infinity());
+  s.period.target_axis_mse = {s.target.x_mse, s.target.y_mse, s.target.z_mse};
+  if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
+    if (p.IsMap() && p["target_horizontal_mse"].IsDefined())
+      r.fail(p["target_horizontal_mse"], "period_search.target_horizontal_mse",
+             "not used in a selection study: the period search meets the selection's target");
+    r.expect_map(p, "period_search", {"bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
+    s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
+    read_period_method(r, p, s.period);
+  }
+  return s;
+}
+
+}  // namespace navtune::config

@@ -1,0 +1,163 @@
+#include "study_fields.hpp"
+
+#include "navtune/core/state.hpp"
+
+#include <algorithm>
+
+namespace navtune::config {
+namespace {
+
+using tuning::FreeGroup;
+
+void read_group(const YamlReader& r, const YAML::Node& n, const std::string& key, FreeGroup::Kind kind,
+                std::vector<FreeGroup>& out) {
+  r.expect_map(n, key, {"entries", "bounds", "log_scale"});
+  FreeGroup g;
+  g.kind = kind;
+  const YAML::Node entries = n["entries"];
+  if (!entries.IsDefined()) r.fail(n, key + ".entries", "missing; expected 'all' or a list of names");
+  if (entries.IsScalar() && entries.Scalar() == "all") {
+    g.names = {"all"};
+  } else if (entries.IsSequence()) {
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      if (!entries[i].IsScalar()) r.fail(entries[i], key + ".entries[" + std::to_string(i) + "]", "expected a name");
+      const std::string name = entries[i].Scalar();
+      if (kind != FreeGroup::Kind::MeasurementScale &&
+          std::find(kStateNames.begin(), kStateNames.end(), name) == kStateNames.end())
+        r.fail(entries[i], key + ".entries[" + std::to_string(i) + "]",
+               "expected a state name (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az), found '" + name + "'");
+      g.names.push_back(name);
+    }
+  } else {
+    r.fail(entries, key + ".entries", "expected 'all' or a list of names");
+  }
+  if (const YAML::Node b = n["bounds"]; b.IsDefined()) {
+    if (!b.IsSequence() || b.size() != 2) r.fail(b, key + ".bounds", "expected [lower, upper]");
+    g.lower = r.as_double(b[0], key + ".bounds[0]", Range::positive());
+    g.upper = r.as_double(b[1], key + ".bounds[1]", Range::positive());
+    if (!(g.lower < g.upper)) r.fail(b, key + ".bounds", "the lower bound must be below the upper one");
+  }
+  g.log_scale = r.get_bool(n, key, "log_scale", true);
+  out.push_back(g);
+}
+
+}  // namespace
+
+std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& root) {
+  std::vector<FreeGroup> groups;
+  const YAML::Node free = root["free"];
+  if (!free.IsDefined()) r.fail(root, "free", "missing; expected process_noise, measurement_scale and/or initial_covariance");
+  r.expect_map(free, "free", {"process_noise", "measurement_scale", "initial_covariance"});
+  if (free["process_noise"].IsDefined())
+    read_group(r, free["process_noise"], "free.process_noise", FreeGroup::Kind::ProcessNoise, groups);
+  if (free["measurement_scale"].IsDefined())
+    read_group(r, free["measurement_scale"], "free.measurement_scale", FreeGroup::Kind::MeasurementScale, groups);
+  if (free["initial_covariance"].IsDefined())
+    read_group(r, free["initial_covariance"], "free.initial_covariance", FreeGroup::Kind::InitialCovariance, groups);
+  if (groups.empty()) r.fail(free, "free", "nothing is free");
+  return groups;
+}
+
+void read_objective(const YamlReader& r, const YAML::Node& o, tuning::ObjectiveOptions& out) {
+  r.expect_map(o, "objective", {"kind", "weights", "nees_weight"});
+  const std::string kind = r.get_string(o, "objective", "kind", "mse");
+  if (kind == "mse") out.kind = tuning::ObjectiveOptions::Kind::Mse;
+  else if (kind == "innovation_nll") out.kind = tuning::ObjectiveOptions::Kind::InnovationNll;
+  else r.fail(o["kind"], "objective.kind", "expected mse or innovation_nll, found '" + kind + "'");
+  if (const YAML::Node w = o["weights"]; w.IsDefined()) {
+    r.expect_map(w, "objective.weights", {"x", "y", "z", "roll", "pitch", "yaw"});
+    const char* axes[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    for (int k = 0; k < 6; ++k) out.axis_weights[k] = r.get_double(w, "objective.weights", axes[k], 0.0, Range::non_negative());
+  }
+  out.nees_weight = r.get_double(o, "objective", "nees_weight", 0.0, Range::non_negative());
+}
+
+void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& out) {
+  r.expect_map(o, "optimizer", {"name", "max_iterations", "max_evaluations", "relative_tolerance", "max_seconds"});
+  out.optimizer = r.get_string(o, "optimizer", "name", "ipopt");
+  const auto& names = optim::supported_optimizers();
+  if (std::find(names.begin(), names.end(), out.optimizer) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    r.fail(o["name"], "optimizer.name", "expected one of " + list + ", found '" + out.optimizer + "'");
+  }
+  out.max_iterations = static_cast<int>(r.get_uint(o, "optimizer", "max_iterations", 60));
+  out.max_evaluations = static_cast<int>(r.get_uint(o, "optimizer", "max_evaluations", 400));
+  out.relative_tolerance = r.get_double(o, "optimizer", "relative_tolerance", 1e-6, Range::positive());
+  out.max_seconds = r.get_double(o, "optimizer", "max_seconds", 0.0, Range::non_negative());
+}
+
+void read_seed_lists(const YamlReader& r, const YAML::Node& root, std::vector<std::uint64_t>& training,
+                     std::vector<std::uint64_t>& validation) {
+  training = r.seed_list(root["training_seeds"], "training_seeds");
+  validation = r.seed_list(root["validation_seeds"], "validation_seeds");
+  for (auto v : validation)
+    if (std::find(training.begin(), training.end(), v) != training.end())
+      r.fail(root["validation_seeds"], "validation_seeds",
+             "seed " + std::to_string(v) + " is also a training seed; held-out seeds must differ");
+}
+
+namespace {
+
+void read_bounds_and_tolerance(const YamlReader& r, const YAML::Node& p, tuning::PeriodSearch& out) {
+  if (const YAML::Node b = p["bounds"]; b.IsDefined()) {
+    if (!b.IsSequence() || b.size() != 2) r.fail(b, "period_search.bounds", "expected [shortest, longest] in seconds");
+    out.lower = r.as_double(b[0], "period_search.bounds[0]", Range::positive());
+    out.upper = r.as_double(b[1], "period_search.bounds[1]", Range::positive());
+    if (!(out.lower < out.upper)) r.fail(b, "period_search.bounds", "the shortest period must be below the longest");
+  }
+  out.tolerance = r.get_double(p, "period_search", "tolerance", 1.0, Range::positive());
+}
+
+// period_search with method: grid: the periods (`candidates`, or `step` over `bounds`), and
+// whether to bisect between the longest feasible grid period and the next (`refine`).
+void read_period_grid(const YamlReader& r, const YAML::Node& p, tuning::PeriodSearch& out) {
+  out.method = "grid";
+  read_bounds_and_tolerance(r, p, out);
+  out.refine = r.get_bool(p, "period_search", "refine", false);
+  const YAML::Node c = p["candidates"];
+  if (c.IsDefined()) {
+    if (!c.IsSequence() || c.size() == 0) r.fail(c, "period_search.candidates", "expected a list of periods in seconds");
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const std::string key = "period_search.candidates[" + std::to_string(i) + "]";
+      out.grid.push_back(r.as_double(c[i], key, Range::positive()));
+      if (i > 0 && !(out.grid[i] > out.grid[i - 1])) r.fail(c[i], key, "the periods must increase");
+    }
+    if (p["step"].IsDefined()) r.fail(p["step"], "period_search.step", "give either candidates or a step over the bounds");
+    out.lower = out.grid.front();
+    out.upper = out.grid.back();
+  } else if (p["step"].IsDefined()) {
+    if (!p["bounds"].IsDefined()) r.fail(p, "period_search.bounds", "missing; a grid step needs [shortest, longest]");
+    out.step = r.get_double(p, "period_search", "step", 1.0, Range::positive());
+  } else {
+    r.fail(p, "period_search.candidates", "missing; method grid needs candidates (a list of periods) or a step over the bounds");
+  }
+  const std::size_t points = tuning::grid_periods(out).size();
+  out.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", points + (out.refine ? 12 : 0)));
+  if (points > static_cast<std::size_t>(out.max_candidates))
+    r.fail(p, "period_search.max_candidates",
+           "the grid has " + std::to_string(points) + " periods, more than max_candidates (" + std::to_string(out.max_candidates) + ")");
+}
+
+// bisection or an NLopt method over [lower, upper].
+void read_period_bracket(const YamlReader& r, const YAML::Node& p, tuning::PeriodSearch& out) {
+  read_bounds_and_tolerance(r, p, out);
+  out.method = r.get_string(p, "period_search", "method", "bisection");
+  if (out.method != "bisection" && out.method != "nlopt:LN_COBYLA" && out.method != "nlopt:GN_ISRES")
+    r.fail(p["method"], "period_search.method", "expected bisection, grid, nlopt:LN_COBYLA or nlopt:GN_ISRES");
+  out.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", 12));
+}
+
+}  // namespace
+
+void read_period_method(const YamlReader& r, const YAML::Node& p, tuning::PeriodSearch& out) {
+  if (r.get_string(p, "period_search", "method", "bisection") == "grid") {
+    read_period_grid(r, p, out);
+  } else {
+    for (const char* key : {"candidates", "step", "refine"})
+      if (p[key].IsDefined()) r.fail(p[key], std::string("period_search.") + key, "only with method: grid");
+    read_period_bracket(r, p, out);
+  }
+}
+
+}  // namespace navtune::config

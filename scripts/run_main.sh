@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
 # README command (1): set up, build and run the main job on the bundled default configuration:
-# simulate the paper's scenario, run the paper's IMU+DVL+USBL filter over the log, score it.
+#   1. simulate the paper's scenario and run the paper's IMU+DVL+USBL filter over the log, scored
+#      against truth (the measurement log a real recording would replace);
+#   2. the sensor-suite selection on the default catalog: every suite simulated, tuned (Q/R and,
+#      with a surface fix, the resurfacing period) and validated, the cheapest one meeting the
+#      target chosen, and the cost-versus-accuracy report written.
+# An interrupted run continues where it stopped when started again (the selection resumes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 BUILD_DIR="${NAVTUNE_BUILD_DIR:-build}"
-OUT="${1:-out/paper-seed1}"
-"$BUILD_DIR/navtune" simulate configs/scenarios/paper.yaml --seed 1 --out "$OUT" --overwrite
+OUT="${1:-out}"
+"$BUILD_DIR/navtune" simulate configs/scenarios/paper.yaml --seed 1 --out "$OUT/paper-seed1" --overwrite
 echo
-"$BUILD_DIR/navtune" run configs/filters/paper-imu-dvl-usbl.yaml --log "$OUT" --trace "$OUT/trace.csv"
-"$BUILD_DIR/navtune" evaluate --log "$OUT" --json "$OUT/metrics.json" >/dev/null
+"$BUILD_DIR/navtune" run configs/filters/paper-imu-dvl-usbl.yaml --log "$OUT/paper-seed1" --trace "$OUT/paper-seed1/trace.csv"
+"$BUILD_DIR/navtune" evaluate --log "$OUT/paper-seed1" --json "$OUT/paper-seed1/metrics.json" >/dev/null
 echo
-echo "main job done: log, estimate.csv, trace.csv and metrics.json in $OUT"
+echo "== sensor-suite selection (configs/selection/default.yaml) =="
+"$BUILD_DIR/navtune" select configs/selection/default.yaml --out "$OUT/selection" --resume
+echo
+echo "main job done:"
+echo "  $OUT/paper-seed1/: the simulated log, estimate.csv, trace.csv, metrics.json"
+echo "  $OUT/selection/README.md: the selection report (suites.csv, pareto.png, suites/<id>/ tuned files)"

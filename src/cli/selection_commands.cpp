@@ -63,7 +63,6 @@ int select(const SelectOptions& o) {
   const selection::SelectionResult result = selection::run_selection(spec, run);
 
   log::write_text_file_atomically(out / "suites.csv", report::selection_csv(spec, result));
-  report::write_pareto_plot(spec, result, out / "pareto");
   log::write_text_file_atomically(out / "README.md", report::selection_report(spec, result, out));
 
   std::cout << "selection '" << spec.name << "': " << result.suites.size() << " suites, " << result.tuned << " tuned ("

@@ -71,7 +71,13 @@ std::string money(double v) {
 std::string source_text(bool verified, const std::string& source, bool bold) {
   if (verified) return "verified: " + cell(source);
   const std::string word = bold ? "**estimate**" : "estimate";
-  return source.empty() || source == "estimate" ? word : word + " (" + cell(source) + ")";
+  // Catalog sources often start with the word themselves ("estimate: ..."): say it once.
+  std::string rest = source;
+  if (rest.rfind("estimate", 0) == 0) {
+    rest.erase(0, 8);
+    while (!rest.empty() && (rest.front() == ':' || rest.front() == ' ')) rest.erase(0, 1);
+  }
+  return rest.empty() ? word : word + " (" + cell(rest) + ")";
 }
 
 std::string yes_no(bool b) { return b ? "yes" : "no"; }

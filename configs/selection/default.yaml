@@ -11,14 +11,18 @@ resurfacing:                             # the manoeuvre of the vehicle-GPS opti
   dwell: 10                              # s at the surface
 filter: ../filters/selection-template.yaml
 catalog: ../sensors/catalog.yaml
-target: {horizontal_mse: 0.5}            # m^2 (placeholder, to be calibrated)
+# 0.5 m^2 is a horizontal RMS error of 0.71 m: about one length of a small inspection ROV
+# (the Mini TORTUGA the paper's project targets is 0.67 m long), enough to find a structure again.
+target: {horizontal_mse: 0.5}            # m^2
 required: [imu, depth]
 search: {prune: true, monotone_shortcut: false}
 free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
-objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 40, max_evaluations: 80}
-training_seeds: {first: 101, count: 3}
-validation_seeds: {first: 1001, count: 10}
+# x, y and z: with x and y alone the optimiser may trade the depth estimate away (nothing
+# penalises it), and a suite's filter must keep all three.
+objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
+optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 150}
+training_seeds: {first: 101, count: 4}
+validation_seeds: {first: 1001, count: 20}
 period_search: {bounds: [10, 80], tolerance: 10, method: bisection, max_candidates: 6}

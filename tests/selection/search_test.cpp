@@ -109,8 +109,8 @@ SelectionSpec synthetic_spec() {
   s.free = {q, r};
   s.objective.axis_weights = {1, 1, 0, 0, 0, 0};
   s.optimizer.optimizer = "ipopt";
-  s.optimizer.max_iterations = 12;
-  s.optimizer.max_evaluations = 30;
+  s.optimizer.max_iterations = 8;
+  s.optimizer.max_evaluations = 20;
   s.training_seeds = {101, 102};
   s.validation_seeds = {1001, 1002, 1003, 1004, 1005, 1006};
   return s;
@@ -258,56 +258,51 @@ const SuiteOutcome& outcome(const SelectionResult& r, const std::string& imu, co
   throw std::runtime_error("no suite " + id);
 }
 
-// One fixture runs the searches once; the tests compare them.
-class SyntheticSearch : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir("selection");
-    SelectionSpec spec = synthetic_spec();
-    SearchOptions o;
-    o.out = dir_->path() / "pruned";
-    o.threads = 2;
-    pruned_ = new SelectionResult(run_selection(spec, o));
-    spec.prune = false;
-    o.out = dir_->path() / "exhaustive";
-    exhaustive_ = new SelectionResult(run_selection(spec, o));
-  }
-  static void TearDownTestSuite() {
-    delete pruned_;
-    delete exhaustive_;
-    delete dir_;
-  }
-  static TempDir* dir_;
-  static SelectionResult* pruned_;
-  static SelectionResult* exhaustive_;
-};
-TempDir* SyntheticSearch::dir_ = nullptr;
-SelectionResult* SyntheticSearch::pruned_ = nullptr;
-SelectionResult* SyntheticSearch::exhaustive_ = nullptr;
+const char* kAnswer = "imu-grade2.dvl-none.usbl-good.depth-bar30.surface_fix-none";
 
-TEST_F(SyntheticSearch, FindsTheAnswerKnownByConstruction) {
-  const SelectionResult& r = *exhaustive_;
-  ASSERT_GE(r.chosen, 0);
-  EXPECT_EQ(r.suites[static_cast<std::size_t>(r.chosen)].suite.id, "imu-grade2.dvl-none.usbl-good.depth-bar30.surface_fix-none");
-  for (const char* imu : {"grade1", "grade2"}) {
-    EXPECT_EQ(outcome(r, imu, "none").status, SuiteStatus::Infeasible) << imu;
-    EXPECT_EQ(outcome(r, imu, "useless").status, SuiteStatus::Infeasible) << imu;
-    // The useless USBL's bound from its scatter (see synthetic_catalog).
-    EXPECT_GT(outcome(r, imu, "useless").horizontal.mean, 1.0) << imu;
-    EXPECT_EQ(outcome(r, imu, "good").status, SuiteStatus::Feasible) << imu;
-    EXPECT_LT(outcome(r, imu, "good").horizontal_upper, 1.0) << imu;
-  }
-  EXPECT_EQ(r.tuned, 8);
-  EXPECT_EQ(r.pruned, 0);
-  // Every tuned suite left its files for the report to link (written only with a write_suite
-  // callback; the evaluation log always).
-  EXPECT_TRUE(fs::exists(dir_->path() / "exhaustive" / outcome(r, "grade1", "good").directory / "evaluations.csv"));
+SelectionResult run(const SelectionSpec& spec, const fs::path& out, unsigned jobs = 1, unsigned threads = 2) {
+  SearchOptions o;
+  o.out = out;
+  o.jobs = jobs;
+  o.threads = threads;
+  return run_selection(spec, o);
 }
 
-TEST_F(SyntheticSearch, PruningGivesTheExhaustiveAnswerAndSkipsOnlyDearerSuites) {
-  const SelectionResult &p = *pruned_, &e = *exhaustive_;
+// (ctest runs every test in its own process, so each test runs the searches it compares.)
+TEST(SyntheticSearch, KnownAnswerAndPruningGivesTheExhaustiveAnswerAndFront) {
+  TempDir dir("selection");
+  SelectionSpec spec = synthetic_spec();
+  const SelectionResult p = run(spec, dir / "pruned");
+  spec.prune = false;
+  const SelectionResult e = run(spec, dir / "exhaustive");
+
+  // The exhaustive search finds the answer known by construction.
+  ASSERT_GE(e.chosen, 0);
+  EXPECT_EQ(e.suites[static_cast<std::size_t>(e.chosen)].suite.id, kAnswer);
+  for (const char* imu : {"grade1", "grade2"}) {
+    EXPECT_EQ(outcome(e, imu, "none").status, SuiteStatus::Infeasible) << imu;
+    EXPECT_EQ(outcome(e, imu, "useless").status, SuiteStatus::Infeasible) << imu;
+    // The useless USBL's bound from its scatter (see synthetic_catalog).
+    EXPECT_GT(outcome(e, imu, "useless").horizontal.mean, 1.0) << imu;
+    EXPECT_EQ(outcome(e, imu, "good").status, SuiteStatus::Feasible) << imu;
+    EXPECT_LT(outcome(e, imu, "good").horizontal_upper, 1.0) << imu;
+  }
+  EXPECT_EQ(e.tuned, 8);
+  EXPECT_EQ(e.pruned, 0);
+  EXPECT_TRUE(fs::exists(dir / "exhaustive" / outcome(e, "grade1", "good").directory / "evaluations.csv"));
+
+  // Its Pareto front is the front by definition over the tuned suites.
+  {
+    std::vector<std::array<double, 2>> points;
+    for (const auto& o : e.suites) points.push_back({o.total_cost, o.horizontal.mean});
+    std::vector<int> got = e.pareto;
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, brute_force_front(points));
+  }
+
+  // Pruning: the same answer, only suites dearer than it skipped, the rest unchanged.
   ASSERT_GE(p.chosen, 0);
-  EXPECT_EQ(p.suites[static_cast<std::size_t>(p.chosen)].suite.id, e.suites[static_cast<std::size_t>(e.chosen)].suite.id);
+  EXPECT_EQ(p.suites[static_cast<std::size_t>(p.chosen)].suite.id, kAnswer);
   const double chosen_cost = p.suites[static_cast<std::size_t>(p.chosen)].total_cost;
   for (std::size_t i = 0; i < p.suites.size(); ++i) {
     const SuiteOutcome& o = p.suites[i];
@@ -325,56 +320,18 @@ TEST_F(SyntheticSearch, PruningGivesTheExhaustiveAnswerAndSkipsOnlyDearerSuites)
   EXPECT_EQ(p.pareto, cut);
 }
 
-TEST_F(SyntheticSearch, ParetoFrontOfTheSearchMatchesItsDefinition) {
-  const SelectionResult& e = *exhaustive_;
-  std::vector<std::array<double, 2>> points;
-  std::vector<int> index;
-  for (std::size_t i = 0; i < e.suites.size(); ++i) {
-    points.push_back({e.suites[i].total_cost, e.suites[i].horizontal.mean});
-    index.push_back(static_cast<int>(i));
-  }
-  std::vector<int> want;
-  for (int k : brute_force_front(points)) want.push_back(index[static_cast<std::size_t>(k)]);
-  std::vector<int> got = e.pareto;
-  std::sort(got.begin(), got.end());
-  EXPECT_EQ(got, want);
-}
+TEST(SyntheticSearch, ParallelJobsAndResumedRunsGiveBitIdenticalOutcomes) {
+  TempDir dir("selection");
+  const SelectionSpec spec = synthetic_spec();
+  const SelectionResult one = run(spec, dir / "one");
+  expect_same_outcomes(run(spec, dir / "two", 2, 1), one);
 
-TEST_F(SyntheticSearch, ParallelJobsGiveBitIdenticalOutcomes) {
-  SelectionSpec spec = synthetic_spec();
   SearchOptions o;
-  o.out = dir_->path() / "jobs2";
-  o.jobs = 2;
-  o.threads = 1;
-  expect_same_outcomes(run_selection(spec, o), *pruned_);
-}
-
-TEST_F(SyntheticSearch, MonotonicityShortcutInfersAndAgreesWithTheExhaustiveSearch) {
-  SelectionSpec spec = synthetic_spec();
-  spec.monotone_shortcut = true;
-  spec.prune = false;
-  SearchOptions o;
-  o.out = dir_->path() / "monotone";
-  const SelectionResult m = run_selection(spec, o);
-  ASSERT_GE(m.chosen, 0);
-  EXPECT_EQ(m.suites[static_cast<std::size_t>(m.chosen)].suite.id,
-            exhaustive_->suites[static_cast<std::size_t>(exhaustive_->chosen)].suite.id);
-  // grade2 (cheaper, better) is tuned first; the grade1 suites it dominates inherit its infeasibility.
-  EXPECT_EQ(outcome(m, "grade1", "none").status, SuiteStatus::InferredInfeasible);
-  EXPECT_EQ(outcome(m, "grade1", "none").inferred_from, outcome(m, "grade2", "none").suite.id);
-  EXPECT_EQ(outcome(m, "grade1", "useless").status, SuiteStatus::InferredInfeasible);
-  EXPECT_EQ(m.inferred, 2);
-  EXPECT_EQ(outcome(m, "grade1", "good").status, SuiteStatus::Feasible);  // not dominated by an infeasible suite
-}
-
-TEST_F(SyntheticSearch, ResumedSearchReusesEveryOutcomeAndRefusesOtherInputs) {
-  SelectionSpec spec = synthetic_spec();
-  SearchOptions o;
-  o.out = dir_->path() / "pruned";
+  o.out = dir / "one";
   EXPECT_THROW(run_selection(spec, o), IoError);  // outcomes.csv exists: --resume or another directory
   o.resume = true;
   const SelectionResult again = run_selection(spec, o);
-  expect_same_outcomes(again, *pruned_);
+  expect_same_outcomes(again, one);
   EXPECT_EQ(again.tuned_from_log, again.tuned);
   // An interruption that cut the last outcome line short: that suite is tuned again from its
   // evaluation log, with the same result.
@@ -385,12 +342,30 @@ TEST_F(SyntheticSearch, ResumedSearchReusesEveryOutcomeAndRefusesOtherInputs) {
   text.resize(text.size() - 20);
   std::ofstream(file, std::ios::trunc) << text;
   const SelectionResult cut = run_selection(spec, o);
-  expect_same_outcomes(cut, *pruned_);
+  expect_same_outcomes(cut, one);
   EXPECT_EQ(cut.tuned_from_log, cut.tuned - 1);
-  // Other inputs (here: a different seed list changes nothing in the files, so change the hashed file).
+  // A log written for other inputs is refused.
   SelectionSpec other = spec;
   other.inputs = {testing::source_path("configs/filters/paper-imu-usbl.yaml")};
   EXPECT_THROW(run_selection(other, o), DataError);
+}
+
+TEST(SyntheticSearch, MonotonicityShortcutInfersAndKeepsTheAnswer) {
+  TempDir dir("selection");
+  SelectionSpec spec = synthetic_spec();
+  spec.monotone_shortcut = true;
+  spec.prune = false;
+  const SelectionResult m = run(spec, dir / "monotone");
+  ASSERT_GE(m.chosen, 0);
+  EXPECT_EQ(m.suites[static_cast<std::size_t>(m.chosen)].suite.id, kAnswer);
+  // grade2 (cheaper, better) is tuned first; the grade1 suites it dominates inherit its infeasibility.
+  EXPECT_EQ(outcome(m, "grade1", "none").status, SuiteStatus::InferredInfeasible);
+  EXPECT_EQ(outcome(m, "grade1", "none").inferred_from, outcome(m, "grade2", "none").suite.id);
+  EXPECT_EQ(outcome(m, "grade1", "useless").status, SuiteStatus::InferredInfeasible);
+  EXPECT_EQ(m.inferred, 2);
+  EXPECT_EQ(outcome(m, "grade1", "good").status, SuiteStatus::Feasible);  // not dominated by an infeasible suite
+  // Parallel jobs wait for the dominating suites, so the inference does not depend on timing.
+  expect_same_outcomes(run(spec, dir / "monotone2", 2, 1), m);
 }
 
 }  // namespace

@@ -258,6 +258,12 @@ const SuiteOutcome& outcome(const SelectionResult& r, const std::string& imu, co
   throw std::runtime_error("no suite " + id);
 }
 
+const SuiteOutcome& outcome_of(const SelectionResult& r, const std::string& suffix) {
+  for (const auto& o : r.suites)
+    if (o.suite.id.size() >= suffix.size() && o.suite.id.compare(o.suite.id.size() - suffix.size(), suffix.size(), suffix) == 0) return o;
+  throw std::runtime_error("no suite ending in " + suffix);
+}
+
 const char* kAnswer = "imu-grade2.dvl-none.usbl-good.depth-bar30.surface_fix-none";
 
 SelectionResult run(const SelectionSpec& spec, const fs::path& out, unsigned jobs = 1, unsigned threads = 2) {
@@ -366,6 +372,73 @@ TEST(SyntheticSearch, MonotonicityShortcutInfersAndKeepsTheAnswer) {
   EXPECT_EQ(outcome(m, "grade1", "good").status, SuiteStatus::Feasible);  // not dominated by an infeasible suite
   // Parallel jobs wait for the dominating suites, so the inference does not depend on timing.
   expect_same_outcomes(run(spec, dir / "monotone2", 2, 1), m);
+}
+
+
+TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
+  TempDir dir("selection");
+  SelectionSpec spec = synthetic_spec();
+  // One IMU, no USBL; surface fixes from a drone (no time lost, an hourly cost) or the vehicle's
+  // GPS after a manoeuvre (time lost).
+  Catalog& c = spec.catalog;
+  c.options.erase(std::remove_if(c.options.begin(), c.options.end(),
+                                 [](const SensorOption& o) {
+                                   return o.id == "grade1" || (o.kind == SensorKind::Usbl && !o.none) ||
+                                          o.kind == SensorKind::SurfaceFix;
+                                 }),
+                  c.options.end());
+  SensorOption drone;
+  drone.kind = SensorKind::SurfaceFix;
+  drone.id = "drone";
+  drone.grade = 1;
+  drone.price.amount = 50;
+  drone.surface_fix = sim::SurfaceFixSpec{};
+  drone.surface_method = SurfaceFixMethod::DroneCamera;
+  drone.time_lost_per_fix = 0;
+  drone.cost_per_hour = 2;
+  SensorOption gps = drone;
+  gps.id = "gps";
+  gps.surface_method = SurfaceFixMethod::VehicleGps;
+  gps.time_lost_per_fix = -1;
+  gps.cost_per_hour = 0;
+  c.options.push_back(none_of(SensorKind::SurfaceFix));
+  c.options.push_back(drone);
+  c.options.push_back(gps);
+  c.operations.cost_per_hour = 100;
+  c.operations.planned_hours = 10;
+  spec.prune = false;
+  spec.period.lower = 6;
+  spec.period.upper = 18;
+  spec.period.tolerance = 6;
+  spec.period.max_candidates = 4;
+  spec.optimizer.max_iterations = 4;
+  const SelectionResult r = run(spec, dir / "surface");
+  ASSERT_EQ(r.suites.size(), 3u);
+  for (const SuiteOutcome& o : r.suites) {
+    SCOPED_TRACE(o.suite.id);
+    ASSERT_TRUE(o.status == SuiteStatus::Feasible || o.status == SuiteStatus::Infeasible);
+    EXPECT_EQ(o.total_cost, o.suite.hardware_cost + o.operations_cost);
+    if (!o.suite.has(SensorKind::SurfaceFix)) {
+      EXPECT_EQ(o.period, 0.0);
+      EXPECT_EQ(o.candidates, 1);
+      EXPECT_EQ(o.operations_cost, 0.0);
+      continue;
+    }
+    // Bisection tunes the shortest period first; when even that misses the target no longer
+    // one is tried, and the suite is reported at it (its most accurate candidate).
+    EXPECT_GE(o.candidates, 1);
+    if (o.status == SuiteStatus::Infeasible && o.candidates == 1) EXPECT_EQ(o.period, spec.period.lower);
+    if (o.status == SuiteStatus::Feasible) EXPECT_LE(o.horizontal_upper, 1.0);
+    EXPECT_GE(o.period, spec.period.lower);
+    EXPECT_LE(o.period, spec.period.upper);
+    EXPECT_EQ(o.operations_cost, operations_cost(spec, o.suite, o.period));
+    EXPECT_GE(o.cost_lower_bound, o.suite.hardware_cost);
+    EXPECT_LE(o.cost_lower_bound, o.total_cost);  // the bound holds at the period found
+    if (o.suite.option(SensorKind::SurfaceFix).id == "gps") EXPECT_GT(o.operations_cost, 0.0);  // mission time lost
+    if (o.suite.option(SensorKind::SurfaceFix).id == "drone") EXPECT_EQ(o.operations_cost, 10.0 * 2.0);
+  }
+  // Fixes every few seconds at 5 cm bound the drift that the IMU alone cannot.
+  EXPECT_LT(outcome_of(r, "surface_fix-drone").horizontal.mean, outcome_of(r, "surface_fix-none").horizontal.mean);
 }
 
 }  // namespace

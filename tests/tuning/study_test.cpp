@@ -324,6 +324,16 @@ TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
     if (c.feasible) EXPECT_LE(c.period, r.period);
   }
   EXPECT_TRUE(found);
+  // Consistency with the fixed-period studies of the same filter: a dedicated study whose tuned
+  // filter already meets the target proves that period feasible, so the search must not answer
+  // a shorter one (the old bisection answered 3.94 s while the 10 s study met the target).
+  for (const char* fixed : {"paper-imu-usbl-surface-5s", "paper-imu-usbl-surface-10s"}) {
+    const TunedRecord f = config::load_tuned(testing::source_path(std::string("tuning/tuned/") + fixed + "/tuned.yaml"));
+    const double upper_bound_x = f.validation_tuned[0] + f.validation_tuned_ci[0];
+    const double upper_bound_y = f.validation_tuned[1] + f.validation_tuned_ci[1];
+    // The sum of the per-axis upper bounds bounds that of the sum (sd(x + y) <= sd(x) + sd(y)).
+    if (upper_bound_x + upper_bound_y <= r.target_horizontal_mse) EXPECT_GE(r.period, f.period) << fixed;
+  }
 }
 
 TEST(TunedRegression, AShortReTuningFromThePapersQReachesTheRecordedOptimum) {

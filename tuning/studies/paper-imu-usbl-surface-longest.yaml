@@ -1,7 +1,9 @@
 # The longest surface-fix period (the paper's drone camera, no manoeuvre) at which the tuned
 # IMU+USBL filter keeps the horizontal MSE (mse_x + mse_y) below 0.05 m^2 with 95 % confidence on
-# the validation seeds. Each candidate period is tuned on its own; the period is bracketed and
-# bisected (the tuned MSE is not smooth in the period, see the README).
+# the validation seeds. Each candidate period is tuned on its own (from the study's start and from
+# the best of the other periods' optima). A grid, not a bisection: the tuned MSE is neither smooth
+# nor monotone in the period (see the README), then bisection between the longest feasible grid
+# period and the next one.
 name: paper-imu-usbl-surface-longest
 scenario: ../../configs/scenarios/paper-surface.yaml
 preset: as-run
@@ -13,4 +15,4 @@ objective: {kind: mse, weights: {x: 1, y: 1}}
 optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 400, relative_tolerance: 1.0e-6}
 training_seeds: {first: 101, count: 4}
 validation_seeds: {first: 1001, count: 20}
-period_search: {target_horizontal_mse: 0.05, bounds: [2, 64], tolerance: 2, method: bisection, max_candidates: 10}
+period_search: {target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10, 15, 20, 30, 45, 64], refine: true, tolerance: 2}

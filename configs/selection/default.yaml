@@ -25,4 +25,6 @@ objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
 optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 150}
 training_seeds: {first: 101, count: 4}
 validation_seeds: {first: 1001, count: 20}
-period_search: {bounds: [10, 80], tolerance: 10, method: bisection, max_candidates: 6}
+# A grid, not bisection: the tuned MSE is neither smooth nor monotone in the period (see the
+# README), so every grid period is tuned and the longest feasible one is taken.
+period_search: {method: grid, candidates: [10, 20, 40, 80]}

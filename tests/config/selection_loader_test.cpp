@@ -168,9 +168,9 @@ TEST(SelectionLoader, DefaultSelectionLoadsEverything) {
   EXPECT_FALSE(s.period.target_axis_mse[0] || s.period.target_axis_mse[1] || s.period.target_axis_mse[2]);
   EXPECT_EQ(s.period.lower, 10.0);
   EXPECT_EQ(s.period.upper, 80.0);
-  EXPECT_EQ(s.period.tolerance, 10.0);
-  EXPECT_EQ(s.period.method, "bisection");
-  EXPECT_EQ(s.period.max_candidates, 6);
+  EXPECT_EQ(s.period.method, "grid");
+  EXPECT_EQ(s.period.grid, (std::vector<double>{10, 20, 40, 80}));
+  EXPECT_FALSE(s.period.refine);
 }
 
 // A small valid catalog and selection, written beside each other; the cases below break one line.

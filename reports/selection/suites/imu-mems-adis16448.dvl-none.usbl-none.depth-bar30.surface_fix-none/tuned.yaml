@@ -2,7 +2,7 @@
 format: navtune-tuned/1
 name: "default: imu-mems-adis16448.dvl-none.usbl-none.depth-bar30.surface_fix-none"
 navtune_version: 0.1.0
-input_hash: "f2f3aadf0acb5ffb"
+input_hash: "f93f8ba3046f3e0e"
 study: "configs/selection/default.yaml"
 filter: "filter.yaml"
 period: none

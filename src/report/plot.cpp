@@ -61,7 +61,8 @@ std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path
     const Panel& panel = fig.panels[p];
     s += "set title \"" + escape(panel.title) + "\"\n";
     s += "set xlabel \"" + escape(panel.xlabel) + "\"\nset ylabel \"" + escape(panel.ylabel) + "\"\n";
-    s += panel.log_y ? "set logscale y\n" : "unset logscale y\n";
+    // %g on a log axis: decades read 0.001 ... 1e+05 instead of fixed-point columns that overflow.
+    s += panel.log_y ? "set logscale y\nset format y \"%g\"\n" : "unset logscale y\nset format y\n";
     s += panel.log_x ? "set logscale x\n" : "unset logscale x\n";
     s += panel.x_min < panel.x_max ? "set xrange [" + shortest(panel.x_min) + ":" + shortest(panel.x_max) + "]\n"
                                    : std::string("set autoscale x\n");

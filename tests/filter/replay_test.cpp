@@ -88,7 +88,9 @@ TEST(PrepareMeasurements, OrderIsByStampThenInputThenPart) {
   ASSERT_EQ(s.size(), 2u + 18u);
   for (std::size_t i = 1; i < s.size(); ++i) {
     ASSERT_LE(s.time[i - 1], s.time[i]);
-    if (s.time[i - 1] == s.time[i]) EXPECT_LT(s.part[i - 1], s.part[i]);
+    if (s.time[i - 1] == s.time[i]) {
+      EXPECT_LT(s.part[i - 1], s.part[i]);
+    }
   }
   EXPECT_EQ(s.parts[s.part[0]].name, "pose0");  // depth is input 0: first at t = 0
 }

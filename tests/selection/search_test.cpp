@@ -128,7 +128,9 @@ TEST(Suites, EveryCombinationOnceRequiredKindsWithoutNoneAscendingCost) {
     double sum = 0;
     for (const SensorOption* o : suites[i].options) sum += o->price.amount;
     EXPECT_EQ(suites[i].hardware_cost, sum);
-    if (i) EXPECT_LE(suites[i - 1].hardware_cost, suites[i].hardware_cost);
+    if (i) {
+      EXPECT_LE(suites[i - 1].hardware_cost, suites[i].hardware_cost);
+    }
   }
   EXPECT_EQ(ids.size(), suites.size());
   EXPECT_EQ(suites.front().id, "imu-grade2.dvl-none.usbl-none.depth-bar30.surface_fix-none");
@@ -427,15 +429,23 @@ TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
     // Bisection tunes the shortest period first; when even that misses the target no longer
     // one is tried, and the suite is reported at it (its most accurate candidate).
     EXPECT_GE(o.candidates, 1);
-    if (o.status == SuiteStatus::Infeasible && o.candidates == 1) EXPECT_EQ(o.period, spec.period.lower);
-    if (o.status == SuiteStatus::Feasible) EXPECT_LE(o.horizontal_upper, 1.0);
+    if (o.status == SuiteStatus::Infeasible && o.candidates == 1) {
+      EXPECT_EQ(o.period, spec.period.lower);
+    }
+    if (o.status == SuiteStatus::Feasible) {
+      EXPECT_LE(o.horizontal_upper, 1.0);
+    }
     EXPECT_GE(o.period, spec.period.lower);
     EXPECT_LE(o.period, spec.period.upper);
     EXPECT_EQ(o.operations_cost, operations_cost(spec, o.suite, o.period));
     EXPECT_GE(o.cost_lower_bound, o.suite.hardware_cost);
     EXPECT_LE(o.cost_lower_bound, o.total_cost);  // the bound holds at the period found
-    if (o.suite.option(SensorKind::SurfaceFix).id == "gps") EXPECT_GT(o.operations_cost, 0.0);  // mission time lost
-    if (o.suite.option(SensorKind::SurfaceFix).id == "drone") EXPECT_EQ(o.operations_cost, 10.0 * 2.0);
+    if (o.suite.option(SensorKind::SurfaceFix).id == "gps") {
+      EXPECT_GT(o.operations_cost, 0.0);  // mission time lost
+    }
+    if (o.suite.option(SensorKind::SurfaceFix).id == "drone") {
+      EXPECT_EQ(o.operations_cost, 10.0 * 2.0);
+    }
   }
   // Fixes every few seconds at 5 cm bound the drift that the IMU alone cannot.
   EXPECT_LT(outcome_of(r, "surface_fix-drone").horizontal.mean, outcome_of(r, "surface_fix-none").horizontal.mean);

@@ -321,7 +321,9 @@ TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
       found = true;
       EXPECT_TRUE(c.feasible);
     }
-    if (c.feasible) EXPECT_LE(c.period, r.period);
+    if (c.feasible) {
+      EXPECT_LE(c.period, r.period);
+    }
   }
   EXPECT_TRUE(found);
   // Consistency with the fixed-period studies of the same filter: a dedicated study whose tuned
@@ -332,7 +334,9 @@ TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
     const double upper_bound_x = f.validation_tuned[0] + f.validation_tuned_ci[0];
     const double upper_bound_y = f.validation_tuned[1] + f.validation_tuned_ci[1];
     // The sum of the per-axis upper bounds bounds that of the sum (sd(x + y) <= sd(x) + sd(y)).
-    if (upper_bound_x + upper_bound_y <= r.target_horizontal_mse) EXPECT_GE(r.period, f.period) << fixed;
+    if (upper_bound_x + upper_bound_y <= r.target_horizontal_mse) {
+      EXPECT_GE(r.period, f.period) << fixed;
+    }
   }
 }
 

@@ -9,6 +9,13 @@
 
 namespace navtune::eval {
 
+MeanCi horizontal_mse(const RunSummary& s) {
+  std::vector<double> h;
+  h.reserve(s.per_seed.size());
+  for (const auto& m : s.per_seed) h.push_back(m.mse[0] + m.mse[1]);
+  return mean_ci95(h);
+}
+
 RunSummary summarise(std::string label, std::string group, std::vector<Metrics> per_seed) {
   RunSummary s;
   s.label = std::move(label);

@@ -82,7 +82,6 @@ std::string source_text(bool verified, const std::string& source, bool bold) {
 
 std::string yes_no(bool b) { return b ? "yes" : "no"; }
 
-double upper(const eval::MeanCi& m) { return m.mean + m.half_width; }
 
 // The bounds of the target and a suite's upper 95 % bounds against them.
 struct Check {
@@ -97,7 +96,7 @@ std::vector<Check> checks(const AccuracyTarget& t, const SuiteOutcome& o) {
   const std::optional<double>* axes[3] = {&t.x_mse, &t.y_mse, &t.z_mse};
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
-    if (*axes[k]) out.push_back({names[k], upper(o.mse[static_cast<std::size_t>(k)]), **axes[k]});
+    if (*axes[k]) out.push_back({names[k], eval::upper_bound(o.mse[static_cast<std::size_t>(k)]), **axes[k]});
   return out;
 }
 
@@ -676,7 +675,7 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
           " seeds):\n\n| quantity | mean ± CI (m²) | upper 95 % bound (m²) | target (m²) |\n|---|---|---|---|\n";
     const std::optional<double> axis_targets[3] = {spec.target.x_mse, spec.target.y_mse, spec.target.z_mse};
     for (std::size_t k = 0; k < 3; ++k)
-      md += "| mse_" + std::string(eval::kPoseAxes[k]) + " | " + mean_pm(c.mse[k]) + " | " + sig(upper(c.mse[k])) + " | " +
+      md += "| mse_" + std::string(eval::kPoseAxes[k]) + " | " + mean_pm(c.mse[k]) + " | " + sig(eval::upper_bound(c.mse[k])) + " | " +
             (axis_targets[k] ? "≤ " + sig(*axis_targets[k]) : std::string("—")) + " |\n";
     md += "| horizontal (mse_x + mse_y) | " + mean_pm(c.horizontal) + " | " + sig(c.horizontal_upper) + " | " +
           (spec.target.horizontal_mse ? "≤ " + sig(*spec.target.horizontal_mse) : std::string("—")) + " |\n";

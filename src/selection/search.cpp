@@ -22,15 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double horizontal_upper_of(const eval::RunSummary& s, eval::MeanCi* ci = nullptr) {
-  std::vector<double> h;
-  h.reserve(s.per_seed.size());
-  for (const auto& m : s.per_seed) h.push_back(m.mse[0] + m.mse[1]);
-  const eval::MeanCi c = eval::mean_ci95(h);
-  if (ci) *ci = c;
-  return c.mean + c.half_width;
-}
-
 bool is_tuned(SuiteStatus s) { return s == SuiteStatus::Feasible || s == SuiteStatus::Infeasible; }
 
 // `a` is graded at or below `b` in every kind (b's options are all at least as good).
@@ -71,20 +62,10 @@ std::string outcome_line(const SuiteOutcome& o) {
   return line + '"' + status + '"';  // last, quoted: it may contain commas, and a cut line lacks the closing quote
 }
 
-struct RecordedOutcome {
-  SuiteStatus status;
-  double period, operations_cost, total_cost;
-  std::array<eval::MeanCi, 3> mse;
-  eval::MeanCi horizontal;
-  double horizontal_upper;
-  int candidates, evaluations;
-  std::string optimizer_status;
-};
-
-// Reads the recorded outcomes; `kept` receives the complete lines (header included), so that the
+// Reads the recorded outcomes (the tuned fields and the status of each suite, by id); `kept` receives the complete lines (header included), so that the
 // file can be rewritten without a line an interruption cut short.
-std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const std::string& hash, std::string& kept) {
-  std::map<std::string, RecordedOutcome> out;
+std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const std::string& hash, std::string& kept) {
+  std::map<std::string, SuiteOutcome> out;
   std::ifstream in(file);
   if (!in) throw IoError("cannot read " + file.string());
   std::string line;
@@ -127,7 +108,7 @@ std::map<std::string, RecordedOutcome> read_outcomes(const fs::path& file, const
         throw DataError(file.string(), number, "column " + std::to_string(i + 1) + ": expected a number, found '" + f[i] + "'");
       }
     };
-    RecordedOutcome r;
+    SuiteOutcome r;
     if (f[1] == status_name(SuiteStatus::Feasible)) r.status = SuiteStatus::Feasible;
     else if (f[1] == status_name(SuiteStatus::Infeasible)) r.status = SuiteStatus::Infeasible;
     else if (f[1] == status_name(SuiteStatus::OverBudget)) r.status = SuiteStatus::OverBudget;
@@ -238,12 +219,13 @@ tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite) {
   s.training_seeds = spec.training_seeds;
   s.validation_seeds = spec.validation_seeds;
   s.period = spec.period;
+  // The targets in both modes: the search judges every suite's candidates by them.
+  s.period.target_horizontal_mse = spec.target.horizontal_mse.value_or(kInf);
+  s.period.target_axis_mse = {spec.target.x_mse, spec.target.y_mse, spec.target.z_mse};
   if (surface.none) {
     s.period.mode = tuning::PeriodSearch::Mode::Fixed;
   } else {
     s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
-    s.period.target_horizontal_mse = spec.target.horizontal_mse.value_or(kInf);
-    s.period.target_axis_mse = {spec.target.x_mse, spec.target.y_mse, spec.target.z_mse};
     s.scenario.resurfacing.period = spec.period.upper;
   }
   return s;
@@ -272,14 +254,6 @@ double operations_cost(const SelectionSpec& spec, const Suite& suite, double per
   const Operations& ops = spec.catalog.operations;
   const double lost_hours = period > 0.0 ? ops.planned_hours * time_lost_per_fix(spec, suite) / period : 0.0;
   return lost_hours * ops.cost_per_hour + ops.planned_hours * surface.cost_per_hour;
-}
-
-bool meets_target(const AccuracyTarget& target, const eval::RunSummary& validation) {
-  if (target.horizontal_mse && horizontal_upper_of(validation) > *target.horizontal_mse) return false;
-  const std::array<const std::optional<double>*, 3> axis = {&target.x_mse, &target.y_mse, &target.z_mse};
-  for (std::size_t a = 0; a < 3; ++a)
-    if (*axis[a] && validation.mse[a].mean + validation.mse[a].half_width > **axis[a]) return false;
-  return true;
 }
 
 std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points) {
@@ -329,7 +303,7 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
 
   fs::create_directories(options.out);
   const fs::path outcomes_file = options.out / "outcomes.csv";
-  std::map<std::string, RecordedOutcome> recorded;
+  std::map<std::string, SuiteOutcome> recorded;
   std::string kept = "# navtune selection outcomes; inputs " + result.input_hash + "\n" + kOutcomeHeader + "\n";
   if (fs::exists(outcomes_file)) {
     if (!options.resume)
@@ -367,16 +341,11 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   auto evaluate = [&](std::size_t i) {  // without the mutex
     SuiteOutcome& o = result.suites[i];
     if (const auto r = recorded.find(o.suite.id); r != recorded.end()) {
-      const RecordedOutcome& x = r->second;
-      o.period = x.period;
-      o.operations_cost = x.operations_cost;
-      o.total_cost = x.total_cost;
-      o.mse = x.mse;
-      o.horizontal = x.horizontal;
-      o.horizontal_upper = x.horizontal_upper;
-      o.candidates = x.candidates;
-      o.evaluations = x.evaluations;
-      o.optimizer_status = x.optimizer_status;
+      SuiteOutcome x = r->second;  // the tuned fields; the suite's own come from the enumeration
+      x.suite = o.suite;
+      x.cost_lower_bound = o.cost_lower_bound;
+      x.directory = o.directory;
+      o = x;
       return std::pair{x.status, true};
     }
     const tuning::StudySpec study = suite_study(spec, o.suite);
@@ -391,14 +360,13 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
     int pick = -1;
     for (std::size_t c = 0; c < r.candidates.size(); ++c) {
       const tuning::TuneResult& k = r.candidates[c];
-      if (!meets_target(spec.target, k.validation_after)) continue;
+      if (tuning::target_violation(study.period, k.validation_after) > 0.0) continue;
       if (pick < 0 || k.period > r.candidates[static_cast<std::size_t>(pick)].period) pick = static_cast<int>(c);
     }
     const bool feasible = pick >= 0;
     if (!feasible)
       for (std::size_t c = 0; c < r.candidates.size(); ++c)
-        if (pick < 0 || horizontal_upper_of(r.candidates[c].validation_after) <
-                            horizontal_upper_of(r.candidates[static_cast<std::size_t>(pick)].validation_after))
+        if (pick < 0 || r.candidates[c].horizontal_upper < r.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
           pick = static_cast<int>(c);
     tuning::StudyResult reported = r;
     reported.chosen = pick;
@@ -407,7 +375,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
     o.operations_cost = operations_cost(spec, o.suite, k.period);
     o.total_cost = o.suite.hardware_cost + o.operations_cost;
     for (std::size_t a = 0; a < 3; ++a) o.mse[a] = k.validation_after.mse[a];
-    o.horizontal_upper = horizontal_upper_of(k.validation_after, &o.horizontal);
+    o.horizontal = eval::horizontal_mse(k.validation_after);
+    o.horizontal_upper = k.horizontal_upper;
     o.optimizer_status = k.optimizer.status;
     o.candidates = static_cast<int>(r.candidates.size());
     o.evaluations = 0;

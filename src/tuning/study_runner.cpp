@@ -18,28 +18,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double horizontal_upper(const eval::RunSummary& s) {
-  std::vector<double> h;
-  for (const auto& m : s.per_seed) h.push_back(m.mse[0] + m.mse[1]);
-  const eval::MeanCi c = eval::mean_ci95(h);
-  return c.mean + c.half_width;
-}
-
-// How far a tuned candidate is from meeting the period search's targets, relative to each target:
-// the largest of (upper bound - target) / target over the horizontal target and every per-axis
-// one. At most 0 means feasible.
-double target_violation(const PeriodSearch& ps, const TuneResult& r) {
-  double v = -std::numeric_limits<double>::infinity();
-  if (std::isfinite(ps.target_horizontal_mse))
-    v = (r.horizontal_upper - ps.target_horizontal_mse) / ps.target_horizontal_mse;
-  for (std::size_t a = 0; a < 3; ++a)
-    if (const auto& t = ps.target_axis_mse[a]) {
-      const double upper = r.validation_after.mse[a].mean + r.validation_after.mse[a].half_width;
-      v = std::max(v, (upper - *t) / *t);
-    }
-  return v;
-}
-
 /// A start for one candidate: values by name, and where they came from.
 struct WarmStart {
   double period;
@@ -157,8 +135,8 @@ class CandidateTuner {
     const eval::ExperimentResult v = eval::run_experiment(validation, options_.threads);
     r.validation_before = v.runs[0];
     r.validation_after = v.runs[1];
-    r.horizontal_upper = horizontal_upper(r.validation_after);
-    r.feasible = target_violation(spec_.period, r) <= 0.0;
+    r.horizontal_upper = eval::upper_bound(eval::horizontal_mse(r.validation_after));
+    r.feasible = target_violation(spec_.period, r.validation_after) <= 0.0;
     return r;
   }
 
@@ -174,6 +152,15 @@ class CandidateTuner {
 double readable_period(double t) { return std::round(t * 1000.0) / 1000.0; }
 
 }  // namespace
+
+double target_violation(const PeriodSearch& ps, const eval::RunSummary& validation) {
+  double v = -std::numeric_limits<double>::infinity();
+  if (std::isfinite(ps.target_horizontal_mse))
+    v = (eval::upper_bound(eval::horizontal_mse(validation)) - ps.target_horizontal_mse) / ps.target_horizontal_mse;
+  for (std::size_t a = 0; a < 3; ++a)
+    if (const auto& t = ps.target_axis_mse[a]) v = std::max(v, (eval::upper_bound(validation.mse[a]) - *t) / *t);
+  return v;
+}
 
 std::vector<double> grid_periods(const PeriodSearch& search) {
   std::vector<double> g = search.grid;
@@ -312,7 +299,7 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
     p.has_gradient = false;
     p.objective = [&](const std::vector<double>& x, std::vector<double>*) { return -x[0] / ps.upper; };
     p.constraints.push_back([&](const std::vector<double>& x, std::vector<double>*) {
-      return target_violation(ps, tune_at(readable_period(x[0])));
+      return target_violation(ps, tune_at(readable_period(x[0])).validation_after);
     });
     optim::Settings s;
     s.optimizer = ps.method;

@@ -68,9 +68,7 @@ TEST(CommittedSelection, TunedSuitesReproduceTheirRecordedValidationMse) {
     e.seeds = spec.validation_seeds;
     e.runs.push_back({"tuned", "", study.scenario, config::load_filter(dir / row.at("directory") / "filter.yaml")});
     const eval::RunSummary r = eval::run_experiment(e).runs[0];
-    std::vector<double> h;
-    for (const auto& m : r.per_seed) h.push_back(m.mse[0] + m.mse[1]);
-    const eval::MeanCi hc = eval::mean_ci95(h);
+    const eval::MeanCi hc = eval::horizontal_mse(r);
     const double recorded_x = std::stod(row.at("mse_x")), recorded_h = std::stod(row.at("horizontal_mse"));
     EXPECT_NEAR(r.mse[0].mean, recorded_x, 1e-12 * recorded_x);
     EXPECT_NEAR(hc.mean, recorded_h, 1e-12 * recorded_h);

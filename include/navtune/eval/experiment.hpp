@@ -53,4 +53,7 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, unsigned threads = 0
 /// Summary statistics of per-seed metrics.
 RunSummary summarise(std::string label, std::string group, std::vector<Metrics> per_seed);
 
+/// Mean and 95 % confidence interval of the horizontal MSE, mse_x + mse_y per seed.
+MeanCi horizontal_mse(const RunSummary& s);
+
 }  // namespace navtune::eval

@@ -14,6 +14,9 @@ struct MeanCi {
 /// With n < 2 the half-width is infinite.
 MeanCi mean_ci95(const std::vector<double>& values);
 
+/// The upper bound of the 95 % confidence interval of the mean.
+inline double upper_bound(const MeanCi& m) { return m.mean + m.half_width; }
+
 /// The 0.975 quantile of Student's t with `dof` degrees of freedom.
 double student_t_975(std::size_t dof);
 

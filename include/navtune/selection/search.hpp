@@ -95,9 +95,6 @@ tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite);
 double time_lost_per_fix(const SelectionSpec& spec, const Suite& suite);
 double operations_cost(const SelectionSpec& spec, const Suite& suite, double period);
 
-/// Whether a tuning candidate meets the target (upper 95 % bounds on the validation seeds).
-bool meets_target(const AccuracyTarget& target, const eval::RunSummary& validation);
-
 /// Indices of the points (cost, error) that no other point dominates (no worse in both, better in
 /// one), in ascending cost. Equal points are all kept.
 std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points);

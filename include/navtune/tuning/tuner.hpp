@@ -150,6 +150,11 @@ struct RunOptions {
   ProgressCallback progress;
 };
 
+/// How far a validated filter is from the period search's targets, relative to each: the largest
+/// (upper 95 % bound - target) / target over the horizontal target and every per-axis one.
+/// At most 0: the targets are met.
+double target_violation(const PeriodSearch& ps, const eval::RunSummary& validation);
+
 /// FNV-1a hash (hex) of the contents of every file the study read.
 std::string input_hash(const StudySpec& spec);
 

@@ -10,6 +10,7 @@
 #include "navtune/core/version.hpp"
 #include "navtune/log/table_file.hpp"
 #include "navtune/report/tables.hpp"
+#include "navtune/report/tuned_summary.hpp"
 #include "navtune/report/tuning_report.hpp"
 #include "navtune/tuning/tuned_file.hpp"
 #include "navtune/tuning/tuner.hpp"
@@ -93,30 +94,23 @@ int tune(const TuneOptions& o) {
   return kExitOk;
 }
 
-// The comparison of every tuned study under a directory against the configured (hand-set) filter.
+// The comparison of every tuned study under a directory against the configured (hand-set) filter
+// and, where one study adds sensors to another, against each other.
 int summarise_tuned(const std::string& dir, const std::string& out_file) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && fs::exists(e.path() / "tuned.yaml")) files.push_back(e.path() / "tuned.yaml");
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InvalidArgument("no */tuned.yaml under " + dir);
-  std::string md = "# Tuned filters against the paper's hand-set filter\n\n"
-                   "Each row is a study under `tuning/studies/` (as-run preset), tuned on its training seeds and "
-                   "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
-                   "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "
-                   "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
-                   "| study | period (s) | X configured | X tuned | Y configured | Y tuned | tuned ≤ configured | optimiser |\n"
-                   "|---|---|---|---|---|---|---|---|\n";
+  std::vector<report::TunedEntry> entries;
   for (const auto& f : files) {
-    const tuning::TunedRecord r = config::load_tuned(f);
-    const bool better = r.validation_tuned[0] <= r.validation_configured[0] && r.validation_tuned[1] <= r.validation_configured[1];
-    md += "| [" + r.name + "](" + f.parent_path().filename().string() + "/report.md) | " +
-          (r.period > 0 ? report::sig(r.period) : std::string("—")) + " | " + report::sig(r.validation_configured[0]) + " | " +
-          report::sig(r.validation_tuned[0]) + " ± " + report::sig(r.validation_tuned_ci[0], 2) + " | " +
-          report::sig(r.validation_configured[1]) + " | " + report::sig(r.validation_tuned[1]) + " ± " +
-          report::sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " + r.status + " (" +
-          std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) + " ev.) |\n";
+    report::TunedEntry e;
+    e.dir = f.parent_path().filename().string();
+    e.record = config::load_tuned(f);
+    e.filter = config::load_filter(f.parent_path() / e.record.filter_file);
+    entries.push_back(std::move(e));
   }
+  const std::string md = report::tuned_summary(entries);
   log::write_text_file_atomically(out_file, md);
   std::cout << md;
   return kExitOk;

@@ -18,8 +18,9 @@ std::array<double, 6> read_axes(const YamlReader& r, const YAML::Node& n, const 
 tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"format", "name", "navtune_version", "input_hash", "study", "filter", "period", "seeds",
-                          "optimizer", "objective", "validation_mse", "values", "period_search"});
+  r.expect_map(root, "", {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period",
+                          "seeds", "optimizer", "objective", "validation_mse", "validation_per_seed", "values",
+                          "period_search"});
   if (r.get_string(root, "", "format", "") != "navtune-tuned/1")
     r.fail(root["format"], "format", "expected navtune-tuned/1");
   tuning::TunedRecord t;
@@ -27,6 +28,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   t.navtune_version = r.get_string(root, "", "navtune_version", "");
   t.input_hash = r.get_string(root, "", "input_hash", "");
   t.study = r.get_string(root, "", "study", "");
+  t.scenario = r.get_string(root, "", "scenario", "");
   t.filter_file = r.get_string(root, "", "filter", "");
   if (t.filter_file.empty()) r.fail(root, "filter", "missing; expected the tuned filter configuration's file");
   t.period = root["period"].IsDefined() && root["period"].Scalar() != "none" ? r.get_double(root, "", "period", 0.0, Range::positive()) : 0.0;
@@ -50,6 +52,19 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");
   t.validation_tuned = read_axes(r, v["tuned"], "validation_mse.tuned");
   t.validation_tuned_ci = read_axes(r, v["tuned_ci95"], "validation_mse.tuned_ci95");
+  if (const YAML::Node ps = root["validation_per_seed"]; ps.IsDefined()) {
+    r.expect_map(ps, "validation_per_seed", {"x", "y"});
+    const char* axes[2] = {"x", "y"};
+    for (int k = 0; k < 2; ++k) {
+      const std::string key = std::string("validation_per_seed.") + axes[k];
+      const YAML::Node list = ps[axes[k]];
+      if (!list.IsSequence() || list.size() != t.validation_seeds.size())
+        r.fail(list.IsDefined() ? list : ps, key,
+               "expected a list of " + std::to_string(t.validation_seeds.size()) + " MSE values, one per validation seed");
+      for (std::size_t i = 0; i < list.size(); ++i)
+        t.validation_tuned_per_seed[k].push_back(r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
+    }
+  }
   if (const YAML::Node vals = root["values"]; vals.IsMap())
     for (const auto& kv : vals) t.values[kv.first.Scalar()] = r.as_double(kv.second, "values." + kv.first.Scalar());
   if (const YAML::Node ps = root["period_search"]; ps.IsDefined()) {

@@ -11,6 +11,10 @@ namespace navtune::tuning {
 namespace {
 
 std::string seeds(const std::vector<std::uint64_t>& s) {
+  bool contiguous = !s.empty();
+  for (std::size_t i = 1; contiguous && i < s.size(); ++i) contiguous = s[i] == s[i - 1] + 1;
+  if (contiguous && s.size() > 2)
+    return "{first: " + std::to_string(s.front()) + ", count: " + std::to_string(s.size()) + "}";
   std::string out = "[";
   for (std::size_t i = 0; i < s.size(); ++i) out += (i ? ", " : "") + std::to_string(s[i]);
   return out + "]";
@@ -22,6 +26,11 @@ std::string axes(const std::array<double, 6>& v) {
   return out + "}";
 }
 
+std::string numbers(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + shortest(v[i]);
+  return out + "]";
+}
 
 }  // namespace
 
@@ -50,6 +59,9 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
     r.validation_tuned[k] = c.validation_after.mse[k].mean;
     r.validation_tuned_ci[k] = c.validation_after.mse[k].half_width;
   }
+  for (const eval::Metrics& m : c.validation_after.per_seed)
+    for (int k = 0; k < 2; ++k) r.validation_tuned_per_seed[k].push_back(m.mse[k]);
+  r.scenario = spec.scenario.name + (spec.scenario.preset.empty() ? "" : " (" + spec.scenario.preset + ")");
   const std::vector<double> flat = to_vector(c.tuned);
   for (const FreeParameter& p : result.parameters) r.values[p.name] = flat[p.flat_index];
   if (result.period_searched) {
@@ -67,6 +79,7 @@ std::string to_yaml(const TunedRecord& r) {
   o += "navtune_version: " + r.navtune_version + "\n";
   o += "input_hash: \"" + r.input_hash + "\"\n";
   o += "study: " + double_quoted(r.study) + "\n";
+  if (!r.scenario.empty()) o += "scenario: " + double_quoted(r.scenario) + "\n";
   o += "filter: " + double_quoted(r.filter_file) + "\n";
   o += "period: " + (r.period > 0 ? shortest(r.period) : std::string("none")) + "\n";
   o += "seeds:\n  training: " + seeds(r.training_seeds) + "\n  validation: " + seeds(r.validation_seeds) + "\n";
@@ -76,6 +89,9 @@ std::string to_yaml(const TunedRecord& r) {
   o += "objective:\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) + "\n";
   o += "validation_mse:\n  configured: " + axes(r.validation_configured) + "\n  tuned: " + axes(r.validation_tuned) +
        "\n  tuned_ci95: " + axes(r.validation_tuned_ci) + "\n";
+  if (!r.validation_tuned_per_seed[0].empty())
+    o += "validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order\n  x: " +
+         numbers(r.validation_tuned_per_seed[0]) + "\n  y: " + numbers(r.validation_tuned_per_seed[1]) + "\n";
   if (!r.period_method.empty()) {
     o += "period_search:\n  method: " + r.period_method + "\n  target_horizontal_mse: " + shortest(r.target_horizontal_mse) +
          "\n  candidates:\n";

@@ -159,7 +159,16 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   EXPECT_EQ(rec.values.size(), 6u);
   EXPECT_LE(rec.training_after, rec.training_before);
   EXPECT_EQ(rec.validation_seeds, (std::vector<std::uint64_t>{21, 22, 23}));
+  EXPECT_NE(testing::read_file(s.dir / "a" / "tuned.yaml").find("validation: {first: 21, count: 3}"), std::string::npos);
   EXPECT_FALSE(rec.status.empty());
+  EXPECT_EQ(rec.scenario, "paper (as-run)");
+  // The per-seed record is what the means were taken over.
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(rec.validation_tuned_per_seed[k].size(), 3u);
+    double sum = 0;
+    for (double v : rec.validation_tuned_per_seed[k]) sum += v;
+    EXPECT_NEAR(sum / 3, rec.validation_tuned[k], 1e-15 * rec.validation_tuned[k]) << k;
+  }
 
   // Interrupt: keep the header and the first half of the evaluations plus a torn line.
   const std::string log = testing::read_file(s.dir / "a" / "evaluations.csv");

@@ -27,6 +27,11 @@ struct TunedRecord {
   double training_before = 0.0, training_after = 0.0;
   std::array<double, 6> validation_configured{}, validation_tuned{};  // mean MSE per axis
   std::array<double, 6> validation_tuned_ci{};
+  // The tuned filter's mse_x and mse_y on each validation seed, in seed order, so that two
+  // studies on the same scenario and seeds can be compared seed by seed (paired). Empty in
+  // records written before navtune recorded them.
+  std::array<std::vector<double>, 2> validation_tuned_per_seed;
+  std::string scenario;       // the scenario's name and preset, e.g. "paper (as-run)"; empty in older records
   std::map<std::string, double> values;  // free parameter -> tuned value
   struct Candidate {
     double period;

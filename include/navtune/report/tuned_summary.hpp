@@ -1,0 +1,37 @@
+#pragma once
+// The comparison of committed tuned studies (tuning/tuned/README.md): each tuned filter against
+// the configured (hand-set) one, and, for every pair of studies where one adds sensors to the
+// other on the same scenario, period and validation seeds, the seed-by-seed (paired) difference
+// of their tuned filters' MSE: does adding the sensor help once both filters are tuned?
+#include "navtune/eval/statistics.hpp"
+#include "navtune/filter/filter_config.hpp"
+#include "navtune/tuning/tuned_file.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace navtune::report {
+
+struct TunedEntry {
+  std::string dir;              // folder name, for links
+  tuning::TunedRecord record;
+  filter::FilterConfig filter;  // the tuned filter (its inputs decide which study nests in which)
+};
+
+struct SensorAddition {
+  std::size_t base = 0, extended = 0;  // indices into the entries
+  std::vector<std::string> added;      // sensors the extended study's filter fuses in addition
+  // Per horizontal axis (x, y): mean and 95 % CI of extended - base over the validation seeds.
+  std::array<eval::MeanCi, 2> difference;
+};
+
+/// Every (base, extended) pair where the extended filter fuses every input of the base filter
+/// (same sensor, same fused variables) and more, on the same scenario and preset, period and
+/// validation seeds, with per-seed validation MSE recorded for both. Base order, then extended.
+std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entries);
+
+/// The Markdown of tuning/tuned/README.md.
+std::string tuned_summary(const std::vector<TunedEntry>& entries);
+
+}  // namespace navtune::report

@@ -1,0 +1,109 @@
+#include "navtune/report/tuned_summary.hpp"
+
+#include "navtune/report/tables.hpp"
+
+#include <algorithm>
+
+namespace navtune::report {
+namespace {
+
+// What an input contributes: the sensor it reads and the state variables it fuses.
+std::string input_identity(const filter::InputConfig& in) {
+  std::string id = in.sensor + ":";
+  for (bool b : in.config) id += b ? '1' : '0';
+  return id;
+}
+
+std::vector<std::string> identities(const filter::FilterConfig& f) {
+  std::vector<std::string> ids;
+  for (const auto& in : f.inputs) ids.push_back(input_identity(in));
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+bool comparable(const tuning::TunedRecord& a, const tuning::TunedRecord& b) {
+  return !a.scenario.empty() && a.scenario == b.scenario && a.period == b.period &&
+         a.validation_seeds == b.validation_seeds && !a.validation_tuned_per_seed[0].empty() &&
+         a.validation_tuned_per_seed[0].size() == b.validation_tuned_per_seed[0].size();
+}
+
+std::string verdict(const eval::MeanCi& d) {
+  if (d.mean + d.half_width < 0) return "better (significant)";
+  if (d.mean <= 0) return "at least as good";
+  if (d.mean - d.half_width > 0) return "**worse (significant)**";
+  return "**worse** (within the CI)";
+}
+
+std::string signed_sig(double v, int digits = 3) { return (v > 0 ? "+" : "") + sig(v, digits); }
+
+}  // namespace
+
+std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entries) {
+  std::vector<std::vector<std::string>> ids;
+  for (const auto& e : entries) ids.push_back(identities(e.filter));
+  std::vector<SensorAddition> out;
+  for (std::size_t b = 0; b < entries.size(); ++b)
+    for (std::size_t x = 0; x < entries.size(); ++x) {
+      if (b == x || !comparable(entries[b].record, entries[x].record)) continue;
+      if (ids[x].size() <= ids[b].size() || !std::includes(ids[x].begin(), ids[x].end(), ids[b].begin(), ids[b].end()))
+        continue;
+      SensorAddition a;
+      a.base = b;
+      a.extended = x;
+      for (const auto& in : entries[x].filter.inputs)
+        if (!std::binary_search(ids[b].begin(), ids[b].end(), input_identity(in))) a.added.push_back(in.sensor);
+      for (int k = 0; k < 2; ++k) {
+        const auto& vb = entries[b].record.validation_tuned_per_seed[k];
+        const auto& vx = entries[x].record.validation_tuned_per_seed[k];
+        std::vector<double> d(vb.size());
+        for (std::size_t i = 0; i < d.size(); ++i) d[i] = vx[i] - vb[i];
+        a.difference[k] = eval::mean_ci95(d);
+      }
+      out.push_back(std::move(a));
+    }
+  return out;
+}
+
+std::string tuned_summary(const std::vector<TunedEntry>& entries) {
+  std::string md = "# Tuned filters against the paper's hand-set filter\n\n"
+                   "Each row is a study under `tuning/studies/` (as-run preset), tuned on its training seeds and "
+                   "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
+                   "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "
+                   "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
+                   "| study | period (s) | seeds (train / valid.) | X configured | X tuned | Y configured | Y tuned | tuned ≤ configured | optimiser |\n"
+                   "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& e : entries) {
+    const tuning::TunedRecord& r = e.record;
+    const bool better = r.validation_tuned[0] <= r.validation_configured[0] && r.validation_tuned[1] <= r.validation_configured[1];
+    md += "| [" + r.name + "](" + e.dir + "/report.md) | " + (r.period > 0 ? sig(r.period) : std::string("—")) + " | " +
+          std::to_string(r.training_seeds.size()) + " / " + std::to_string(r.validation_seeds.size()) + " | " +
+          sig(r.validation_configured[0]) + " | " + sig(r.validation_tuned[0]) + " ± " + sig(r.validation_tuned_ci[0], 2) +
+          " | " + sig(r.validation_configured[1]) + " | " + sig(r.validation_tuned[1]) + " ± " +
+          sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " + r.status + " (" +
+          std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) + " ev.) |\n";
+  }
+  const std::vector<SensorAddition> additions = sensor_additions(entries);
+  if (additions.empty()) return md;
+  md += "\n## Does adding a sensor help, once both filters are tuned?\n\n"
+        "For every pair of studies on the same scenario, period and validation seeds where one filter fuses "
+        "everything the other does and more: the difference of the tuned filters' MSE (with − without), "
+        "seed by seed, as mean ± the 95 % CI half-width of the paired difference (Student t). Pairing removes "
+        "the variation the seeds share, so these intervals are much narrower than those of the two means. "
+        "Negative: the added sensor helps.\n\n"
+        "| without | with | added | X without | X with | ΔX | Y without | Y with | ΔY |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (const SensorAddition& a : additions) {
+    const tuning::TunedRecord& b = entries[a.base].record;
+    const tuning::TunedRecord& x = entries[a.extended].record;
+    std::string added;
+    for (const auto& s : a.added) added += (added.empty() ? "" : ", ") + s;
+    md += "| " + b.name + " | " + x.name + " | " + added + " | " + sig(b.validation_tuned[0]) + " | " +
+          sig(x.validation_tuned[0]) + " | " + signed_sig(a.difference[0].mean) + " ± " + sig(a.difference[0].half_width, 2) +
+          ": " + verdict(a.difference[0]) + " | " + sig(b.validation_tuned[1]) + " | " + sig(x.validation_tuned[1]) + " | " +
+          signed_sig(a.difference[1].mean) + " ± " + sig(a.difference[1].half_width, 2) + ": " + verdict(a.difference[1]) +
+          " |\n";
+  }
+  return md;
+}
+
+}  // namespace navtune::report

@@ -17,7 +17,7 @@ for variant in exhaustive monotone; do
   [ "$variant" = monotone ] && shortcut=true
   sed -e "s/^name: default/name: default-$variant-check/" \
       -e "s/^search: .*/search: {prune: false, monotone_shortcut: $shortcut}/" \
-      -e "s/^optimizer: .*/optimizer: {name: ipopt, max_iterations: 10, max_evaluations: 40}/" \
+      -e "s/^optimizer: .*/optimizer: {name: ipopt, max_iterations: 10, max_evaluations: 200}/" \
       -e "s/^training_seeds: .*/training_seeds: {first: 101, count: 2}/" \
       -e "s/^validation_seeds: .*/validation_seeds: {first: 1001, count: 6}/" \
       -e "s/^period_search: .*/period_search: {method: grid, candidates: [20, 80]}/" \

@@ -17,7 +17,17 @@ echo
 "$BUILD_DIR/navtune" evaluate --log "$OUT/paper-seed1" --json "$OUT/paper-seed1/metrics.json" >/dev/null
 echo
 echo "== sensor-suite selection (configs/selection/default.yaml) =="
-"$BUILD_DIR/navtune" select configs/selection/default.yaml --out "$OUT/selection" --resume
+# Resume a previous run; if its outcomes belong to other inputs (the selection, catalog, scenario
+# or filter changed since), keep them aside as selection.stale/ and start afresh.
+run_selection() { "$BUILD_DIR/navtune" select configs/selection/default.yaml --out "$OUT/selection" "$@" 2>&1 | tee "$OUT/select.log"; }
+if ! run_selection --resume; then
+  grep -q "belong to other inputs" "$OUT/select.log" || exit 1
+  rm -rf "$OUT/selection.stale"
+  mv "$OUT/selection" "$OUT/selection.stale"
+  echo "the inputs changed since $OUT/selection was written: kept it as $OUT/selection.stale, starting afresh"
+  run_selection
+fi
+rm -f "$OUT/select.log"
 echo
 echo "main job done:"
 echo "  $OUT/paper-seed1/: the simulated log, estimate.csv, trace.csv, metrics.json"

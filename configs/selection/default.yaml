@@ -22,7 +22,7 @@ free:
 # x, y and z: with x and y alone the optimiser may trade the depth estimate away (nothing
 # penalises it), and a suite's filter must keep all three.
 objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
-optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 150}
+optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 800}
 training_seeds: {first: 101, count: 4}
 validation_seeds: {first: 1001, count: 20}
 # A grid, not bisection: the tuned MSE is neither smooth nor monotone in the period (see the

@@ -49,7 +49,8 @@ std::mutex& ipopt_mutex() {
 
 class Nlp : public Ipopt::TNLP {
  public:
-  Nlp(const Problem& p, const Observer& o) : problem_(p), observer_(o) {}
+  Nlp(const Problem& p, const Observer& o, int max_evaluations)
+      : problem_(p), observer_(o), max_evaluations_(max_evaluations) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = static_cast<Index>(problem_.start.size());
@@ -123,6 +124,12 @@ class Nlp : public Ipopt::TNLP {
     iterations_ = iter;
     if (failure_) return false;
     if (observer_ && !observer_(static_cast<int>(iter), obj, best_)) return false;
+    // Ipopt has no evaluation limit of its own; checked here, after each iteration, so the last
+    // iteration's line search may take the count a few evaluations past the limit.
+    if (max_evaluations_ > 0 && evaluations_ >= max_evaluations_) {
+      evaluation_limit_reached_ = true;
+      return false;
+    }
     return true;
   }
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
@@ -135,6 +142,7 @@ class Nlp : public Ipopt::TNLP {
   std::exception_ptr failure_;
   int evaluations_ = 0;
   int iterations_ = 0;
+  bool evaluation_limit_reached_ = false;
   double best_ = std::numeric_limits<double>::infinity();
   std::vector<double> best_x_;
   std::vector<double> final_x_;
@@ -166,13 +174,14 @@ class Nlp : public Ipopt::TNLP {
   }
   const Problem& problem_;
   const Observer& observer_;
+  const int max_evaluations_;
 };
 
 }  // namespace
 
 Result minimise_ipopt(const Problem& problem, const Settings& settings, const Observer& observer) {
   std::lock_guard<std::mutex> lock(ipopt_mutex());
-  Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, observer);
+  Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, observer, settings.max_evaluations);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
   app->Options()->SetIntegerValue("print_level", 0);
@@ -197,7 +206,7 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   if (nlp->failure_) std::rethrow_exception(nlp->failure_);
   Result r;
-  r.status = describe(status);
+  r.status = nlp->evaluation_limit_reached_ ? "Ipopt: stopped at the evaluation limit before converging" : describe(status);
   r.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   r.iterations = nlp->iterations_;
   r.evaluations = nlp->evaluations_;

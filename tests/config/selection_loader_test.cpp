@@ -158,7 +158,7 @@ TEST(SelectionLoader, DefaultSelectionLoadsEverything) {
   EXPECT_EQ(s.objective.axis_weights, (std::array<double, 6>{1, 1, 1, 0, 0, 0}));
   EXPECT_EQ(s.optimizer.optimizer, "ipopt");
   EXPECT_EQ(s.optimizer.max_iterations, 60);
-  EXPECT_EQ(s.optimizer.max_evaluations, 150);
+  EXPECT_EQ(s.optimizer.max_evaluations, 800);
   EXPECT_EQ(s.training_seeds, (std::vector<std::uint64_t>{101, 102, 103, 104}));
   ASSERT_EQ(s.validation_seeds.size(), 20u);
   EXPECT_EQ(s.validation_seeds.front(), 1001u);

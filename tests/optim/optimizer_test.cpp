@@ -96,6 +96,14 @@ TEST(Optimizer, LimitsAndFailuresAreReportedInWords) {
   Result r = minimise(bowl(), s);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.status.find("iteration limit"), std::string::npos) << r.status;
+  // Ipopt has no evaluation limit of its own; navtune stops it after the iteration that reaches it.
+  s.max_iterations = 1000;
+  s.max_evaluations = 3;
+  r = minimise(bowl(), s);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.status.find("evaluation limit"), std::string::npos) << r.status;
+  EXPECT_GE(r.evaluations, 3);
+  EXPECT_LT(r.iterations, 3);  // every iteration evaluates at least once
   s.optimizer = "nlopt:LN_SBPLX";
   s.max_evaluations = 5;
   r = minimise(bowl(), s);

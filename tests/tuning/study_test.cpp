@@ -302,21 +302,30 @@ TEST(TunedRegression, EveryCommittedFilterReproducesItsValidationMse) {
     const eval::ExperimentResult res = eval::run_experiment(spec);
     // Simulation and filter are deterministic: only the summation order could differ, so the
     // recorded mean is reproduced to a few ulps.
-    for (int k = 0; k < 2; ++k)
+    for (int k = 0; k < 2; ++k) {
       EXPECT_NEAR(res.runs[0].mse[k].mean, r.validation_tuned[k], 1e-9 * r.validation_tuned[k]) << r.name << " axis " << k;
+      // Each seed's MSE is one deterministic replay: reproduced to rounding.
+      ASSERT_EQ(r.validation_tuned_per_seed[k].size(), r.validation_seeds.size()) << r.name;
+      for (std::size_t i = 0; i < r.validation_seeds.size(); ++i)
+        EXPECT_NEAR(res.runs[0].per_seed[i].mse[k], r.validation_tuned_per_seed[k][i], 1e-12 * r.validation_tuned_per_seed[k][i])
+            << r.name << " seed " << r.validation_seeds[i] << " axis " << k;
+    }
     // The tuned filter is at least as good as the paper's on both horizontal axes.
     EXPECT_LE(r.validation_tuned[0], r.validation_configured[0] * (1 + 1e-12)) << r.name;
     EXPECT_LE(r.validation_tuned[1], r.validation_configured[1] * (1 + 1e-12)) << r.name;
   }
 }
 
-TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnTheHorizontalMse) {
-  // The paper's hand-set filter got 22x worse in X when the USBL was added; tuned, adding the
-  // USBL must not hurt the quantity both studies minimise, the horizontal MSE (x + y), on the
-  // held-out seeds. (Per axis, X alone is within its confidence interval of IMU+DVL's.)
+TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnEveryHorizontalAxis) {
+  // The paper's hand-set filter got 22x worse in X when the USBL was added. Tuned, adding the
+  // USBL must not make either horizontal axis worse on the held-out seeds (the same seeds for
+  // both studies, so the comparison is paired).
   const TunedRecord both = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-dvl-usbl/tuned.yaml"));
   const TunedRecord dvl = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-dvl/tuned.yaml"));
-  EXPECT_LE(both.validation_tuned[0] + both.validation_tuned[1], dvl.validation_tuned[0] + dvl.validation_tuned[1]);
+  ASSERT_EQ(both.validation_seeds, dvl.validation_seeds);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LE(both.validation_tuned[k], dvl.validation_tuned[k]) << "axis " << k;
+  }
   EXPECT_LT(both.validation_tuned[0], both.validation_configured[0] / 5.0);  // and the 22x regression is gone
 }
 
@@ -353,7 +362,7 @@ TEST(TunedRegression, AShortReTuningFromThePapersQReachesTheRecordedOptimum) {
   const TunedRecord r = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-usbl/tuned.yaml"));
   StudySpec study = config::load_study(testing::source_path(r.study));
   study.optimizer.max_iterations = 25;
-  study.optimizer.max_evaluations = 80;
+  study.optimizer.max_evaluations = 400;  // the iterations bind
   TempDir dir("retune");
   RunOptions options;
   options.out = dir.path();

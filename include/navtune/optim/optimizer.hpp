@@ -21,7 +21,8 @@ struct Problem {
 struct Settings {
   std::string optimizer = "ipopt";  // "ipopt" or "nlopt:<ALGORITHM>", e.g. nlopt:LD_LBFGS, nlopt:LN_BOBYQA
   int max_iterations = 100;         // Ipopt iterations (NLopt: not separate from evaluations)
-  int max_evaluations = 500;        // objective evaluations
+  int max_evaluations = 500;        // objective evaluations (Ipopt: checked after each iteration,
+                                    // so its line search may go a few past)
   double relative_tolerance = 1e-6; // on the objective
   double max_seconds = 0.0;         // 0: no limit
 };

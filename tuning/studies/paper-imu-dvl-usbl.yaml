@@ -1,5 +1,5 @@
 # IMU+DVL+USBL (Table II), as-run preset: tune Q's diagonal and every measurement part's R scale for the
-# horizontal MSE on 4 training seeds; validate on 20 held-out seeds. It starts from the tuned
+# horizontal MSE on 4 training seeds; validate on 200 held-out seeds (enough to resolve the paired differences between studies; see tuning/tuned/README.md). It starts from the tuned
 # IMU+DVL filter with the USBL's R scaled far up (the USBL all but ignored), so the search begins
 # where IMU+DVL ended and can only improve on it by trusting the USBL where that helps.
 name: paper-imu-dvl-usbl
@@ -12,6 +12,6 @@ free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
 objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 400, relative_tolerance: 1.0e-6}
+optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 2000, relative_tolerance: 1.0e-6}
 training_seeds: {first: 101, count: 4}
-validation_seeds: {first: 1001, count: 20}
+validation_seeds: {first: 1001, count: 200}

@@ -1,5 +1,5 @@
 # IMU with a surface fix every 30 s (Table IV), as-run preset: tune Q's diagonal and every measurement part's R scale for the
-# horizontal MSE on 4 training seeds; validate on 20 held-out seeds.
+# position MSE on 4 training seeds; validate on 200 held-out seeds (enough to resolve the paired differences between studies; see tuning/tuned/README.md).
 name: paper-imu-surface-30s
 scenario: ../../configs/scenarios/paper-surface.yaml
 preset: as-run
@@ -8,7 +8,9 @@ filter: ../../configs/filters/paper-imu-surface.yaml
 free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
-objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 400, relative_tolerance: 1.0e-6}
+# x, y and z: with x and y alone the optimiser traded the depth estimate away (nothing penalised
+# it): the 10 s filter tuned that way had a depth MSE of 1.5 m², against 5e-10 m² configured.
+objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
+optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 2000, relative_tolerance: 1.0e-6}
 training_seeds: {first: 101, count: 4}
-validation_seeds: {first: 1001, count: 20}
+validation_seeds: {first: 1001, count: 200}

@@ -11,8 +11,10 @@ filter: ../../configs/filters/paper-imu-usbl-surface.yaml
 free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
-objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 400, relative_tolerance: 1.0e-6}
+# x, y and z: with x and y alone the optimiser traded the depth estimate away (nothing penalised
+# it): the 10 s filter tuned that way had a depth MSE of 1.5 m², against 5e-10 m² configured.
+objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
+optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 2000, relative_tolerance: 1.0e-6}
 training_seeds: {first: 101, count: 4}
-validation_seeds: {first: 1001, count: 20}
+validation_seeds: {first: 1001, count: 200}
 period_search: {target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10, 15, 20, 30, 45, 64], refine: true, tolerance: 2}

@@ -22,7 +22,7 @@ void read_group(const YamlReader& r, const YAML::Node& n, const std::string& key
     for (std::size_t i = 0; i < entries.size(); ++i) {
       if (!entries[i].IsScalar()) r.fail(entries[i], key + ".entries[" + std::to_string(i) + "]", "expected a name");
       const std::string name = entries[i].Scalar();
-      if (kind != FreeGroup::Kind::MeasurementScale &&
+      if ((kind == FreeGroup::Kind::ProcessNoise || kind == FreeGroup::Kind::InitialCovariance) &&
           std::find(kStateNames.begin(), kStateNames.end(), name) == kStateNames.end())
         r.fail(entries[i], key + ".entries[" + std::to_string(i) + "]",
                "expected a state name (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az), found '" + name + "'");
@@ -46,12 +46,15 @@ void read_group(const YamlReader& r, const YAML::Node& n, const std::string& key
 std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& root) {
   std::vector<FreeGroup> groups;
   const YAML::Node free = root["free"];
-  if (!free.IsDefined()) r.fail(root, "free", "missing; expected process_noise, measurement_scale and/or initial_covariance");
-  r.expect_map(free, "free", {"process_noise", "measurement_scale", "initial_covariance"});
+  if (!free.IsDefined())
+    r.fail(root, "free", "missing; expected process_noise, measurement_scale, measurement_variance and/or initial_covariance");
+  r.expect_map(free, "free", {"process_noise", "measurement_scale", "measurement_variance", "initial_covariance"});
   if (free["process_noise"].IsDefined())
     read_group(r, free["process_noise"], "free.process_noise", FreeGroup::Kind::ProcessNoise, groups);
   if (free["measurement_scale"].IsDefined())
     read_group(r, free["measurement_scale"], "free.measurement_scale", FreeGroup::Kind::MeasurementScale, groups);
+  if (free["measurement_variance"].IsDefined())
+    read_group(r, free["measurement_variance"], "free.measurement_variance", FreeGroup::Kind::MeasurementVariance, groups);
   if (free["initial_covariance"].IsDefined())
     read_group(r, free["initial_covariance"], "free.initial_covariance", FreeGroup::Kind::InitialCovariance, groups);
   if (groups.empty()) r.fail(free, "free", "nothing is free");

@@ -184,7 +184,8 @@ std::string free_groups(const std::vector<tuning::FreeGroup>& groups) {
     if (!out.empty()) out += "; ";
     out += g.kind == tuning::FreeGroup::Kind::ProcessNoise        ? "Q diagonal ("
            : g.kind == tuning::FreeGroup::Kind::InitialCovariance ? "P0 diagonal ("
-                                                                  : "R scales (";
+           : g.kind == tuning::FreeGroup::Kind::MeasurementScale  ? "R scales ("
+                                                                  : "R variances (";
     for (std::size_t i = 0; i < g.names.size(); ++i) out += (i ? ", " : "") + g.names[i];
     out += ") in [" + shortest(g.lower) + ", " + shortest(g.upper) + "]" + (g.log_scale ? ", searched in log scale" : "");
   }

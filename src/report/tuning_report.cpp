@@ -34,7 +34,7 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
     md += "\nFree parameters (start → tuned):\n\n| parameter | start | tuned |\n|---|---|---|\n";
     const std::vector<double> a = tuning::to_vector(c.initial), b = tuning::to_vector(c.tuned);
     for (const auto& p : result.parameters)
-      md += "| " + p.name + " | " + sig(a[p.flat_index]) + " | " + sig(b[p.flat_index]) + " |\n";
+      md += "| " + p.name + " | " + sig(p.value_in(a)) + " | " + sig(p.value_in(b)) + " |\n";
   }
   // Convergence of the chosen candidate.
   Figure conv;

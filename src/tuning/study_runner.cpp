@@ -259,7 +259,7 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
     for (const TuneResult* c : order) {
       const std::vector<double> flat = to_vector(c->tuned);
       WarmStart w{c->period, {}};
-      for (const auto& p : result.parameters) w.values[p.name] = flat[p.flat_index];
+      for (const auto& p : result.parameters) w.values[p.name] = p.value_in(flat);
       warm.push_back(std::move(w));
     }
     result.candidates.push_back(tuner.tune(static_cast<int>(result.candidates.size()), period, warm));

@@ -63,7 +63,7 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
     for (int k = 0; k < 2; ++k) r.validation_tuned_per_seed[k].push_back(m.mse[k]);
   r.scenario = spec.scenario.name + (spec.scenario.preset.empty() ? "" : " (" + spec.scenario.preset + ")");
   const std::vector<double> flat = to_vector(c.tuned);
-  for (const FreeParameter& p : result.parameters) r.values[p.name] = flat[p.flat_index];
+  for (const FreeParameter& p : result.parameters) r.values[p.name] = p.value_in(flat);
   if (result.period_searched) {
     r.period_method = result.period_method;
     r.target_horizontal_mse = result.target_horizontal_mse;

@@ -38,17 +38,33 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
                                const filter::MeasurementStream& stream, const std::map<std::string, double>& start_values)
     : base_(base) {
   const std::vector<double> flat = to_vector(base);
-  auto add = [&](const std::string& name, std::size_t index, const FreeGroup& g) {
+  auto add = [&](const std::string& name, std::size_t index, const FreeGroup& g, double unit = 1.0) {
     for (const auto& f : free_)
-      if (f.flat_index == index) throw InvalidArgument("parameter " + name + " is listed twice");
-    free_.push_back({name, index, g.lower, g.upper, g.log_scale});
+      if (f.flat_index == index)
+        throw InvalidArgument(f.name == name ? "parameter " + name + " is listed twice"
+                                             : name + " and " + f.name + " are the same parameter; free one of them");
+    free_.push_back({name, index, g.lower, g.upper, g.log_scale, unit});
   };
   for (const FreeGroup& g : groups) {
     const bool all = g.names.size() == 1 && g.names[0] == "all";
-    if (g.kind == FreeGroup::Kind::MeasurementScale) {
+    const bool scale = g.kind == FreeGroup::Kind::MeasurementScale;
+    if (scale || g.kind == FreeGroup::Kind::MeasurementVariance) {
+      const char* key = scale ? "measurement_scale" : "measurement_variance";
       for (std::size_t p = 0; p < stream.parts.size(); ++p) {
-        const std::string& part = stream.parts[p].name;
-        if (all || std::find(g.names.begin(), g.names.end(), part) != g.names.end()) add("R." + part, kScale + p, g);
+        const filter::MeasurementPart& part = stream.parts[p];
+        if (!all && std::find(g.names.begin(), g.names.end(), part.name) == g.names.end()) continue;
+        if (scale) {
+          add("R." + part.name, kScale + p, g);
+          continue;
+        }
+        // A variance parameter sets every fused entry of the part, so they must share one.
+        const double declared = part.indices.empty() ? 0.0 : part.variance[part.indices.front()];
+        for (int i : part.indices)
+          if (part.variance[i] != declared || !(declared > 0.0))
+            throw InvalidArgument(std::string(key) + ": the entries part '" + part.name +
+                                  "' fuses have different (or no) declared variances, so one variance cannot set "
+                                  "them; tune its scale under measurement_scale instead");
+        add("Rvar." + part.name, kScale + p, g, declared);
       }
       for (const auto& n : g.names) {
         if (all) break;
@@ -56,7 +72,7 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
         if (!known) {
           std::string list;
           for (const auto& p : stream.parts) list += (list.empty() ? "" : ", ") + p.name;
-          throw InvalidArgument("measurement_scale: no measurement part '" + n + "' (the filter has " + list + ")");
+          throw InvalidArgument(std::string(key) + ": no measurement part '" + n + "' (the filter has " + list + ")");
         }
       }
     } else {
@@ -80,7 +96,7 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
     bool exists = false;
     for (int k = 0; k < kStateSize; ++k)
       exists = exists || name == "Q." + std::string(kStateNames[k]) || name == "P0." + std::string(kStateNames[k]);
-    for (const auto& part : stream.parts) exists = exists || name == "R." + part.name;
+    for (const auto& part : stream.parts) exists = exists || name == "R." + part.name || name == "Rvar." + part.name;
     throw InvalidArgument("start value for '" + name + "': " +
                           (exists ? "that parameter is not free in this study" : "no such parameter") +
                           " (the free parameters are " + list + ")");
@@ -88,9 +104,9 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
   std::vector<double> v = flat;
   for (const auto& f : free_) {
     const auto it = start_values.find(f.name);
-    if (it != start_values.end()) v[f.flat_index] = it->second;
+    const double natural = it != start_values.end() ? it->second : f.value_in(flat);
+    v[f.flat_index] = std::clamp(natural, f.lower, f.upper) / f.unit;
   }
-  for (const auto& f : free_) v[f.flat_index] = std::clamp(v[f.flat_index], f.lower, f.upper);
   base_ = from_vector(v, base);
 }
 
@@ -109,7 +125,7 @@ std::vector<double> ParameterSpace::to_x(const FilterParameters& p) const {
   const std::vector<double> flat = to_vector(p);
   std::vector<double> x;
   for (const auto& f : free_) {
-    const double v = flat[f.flat_index];
+    const double v = f.value_in(flat);
     x.push_back(f.log_scale ? std::log(v) : v);
   }
   return x;
@@ -117,7 +133,8 @@ std::vector<double> ParameterSpace::to_x(const FilterParameters& p) const {
 
 FilterParameters ParameterSpace::from_x(const std::vector<double>& x) const {
   std::vector<double> flat = to_vector(base_);
-  for (std::size_t i = 0; i < free_.size(); ++i) flat[free_[i].flat_index] = free_[i].log_scale ? std::exp(x[i]) : x[i];
+  for (std::size_t i = 0; i < free_.size(); ++i)
+    flat[free_[i].flat_index] = (free_[i].log_scale ? std::exp(x[i]) : x[i]) / free_[i].unit;
   return from_vector(flat, base_);
 }
 
@@ -125,8 +142,8 @@ std::vector<double> ParameterSpace::gradient_in_x(const std::vector<double>& x, 
   const std::vector<double> g = to_vector(gradient);
   std::vector<double> out(free_.size());
   for (std::size_t i = 0; i < free_.size(); ++i) {
-    const double d = g[free_[i].flat_index];
-    out[i] = free_[i].log_scale ? d * std::exp(x[i]) : d;  // d f / d log v = v d f / d v
+    const double d = g[free_[i].flat_index] / free_[i].unit;  // d f / d v, v = unit * flat value
+    out[i] = free_[i].log_scale ? d * std::exp(x[i]) : d;    // d f / d log v = v d f / d v
   }
   return out;
 }

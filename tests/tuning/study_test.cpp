@@ -105,6 +105,54 @@ TEST(ParameterSpace, AStartValueForAnUnknownOrFixedParameterIsAnError) {
   EXPECT_NE(message({{"P0.x", 1.0}}).find("not free"), std::string::npos);
 }
 
+TEST(ParameterSpace, VariancesThemselvesAreTheDeclaredVarianceTimesTheScale) {
+  FilterParameters base;
+  base.process_noise_diagonal = StateVector::Constant(0.3);
+  base.initial_covariance_diagonal = StateVector::Constant(1e-9);
+  base.measurement_scale = {1.0, 2.0};
+  auto stream = stream_with_parts({"imu0.orientation", "pose1"});
+  stream.parts[1].indices = {kX, kY};
+  stream.parts[1].variance[kX] = stream.parts[1].variance[kY] = 0.25;  // the USBL's declared 0.5 m sigma
+  stream.parts[0].indices = {kRoll, kPitch};
+  stream.parts[0].variance[kRoll] = 1e-4;
+  stream.parts[0].variance[kPitch] = 4e-4;
+  std::vector<FreeGroup> groups(1);
+  groups[0].kind = FreeGroup::Kind::MeasurementVariance;
+  groups[0].names = {"pose1"};
+  groups[0].lower = 1e-2;
+  groups[0].upper = 1e2;
+  const ParameterSpace space(base, groups, stream);
+  ASSERT_EQ(space.size(), 1u);
+  EXPECT_EQ(space.parameters()[0].name, "Rvar.pose1");
+  EXPECT_DOUBLE_EQ(space.start()[0], std::log(0.5));  // scale 2 on 0.25 m^2
+  EXPECT_DOUBLE_EQ(space.lower()[0], std::log(1e-2));  // bounds in m^2
+  EXPECT_NEAR(space.from_x({std::log(4.0)}).measurement_scale[1], 16.0, 1e-14);
+  // d f / d log v = v (d f / d s) / 0.25 = s d f / d s, the same as for the log scale.
+  FilterParameters g = base;
+  g.process_noise_diagonal.setZero();
+  g.measurement_scale = {0.0, 3.0};
+  EXPECT_NEAR(space.gradient_in_x({std::log(4.0)}, g)[0], 16.0 * 3.0, 1e-13);
+  // Start values and the tuned record are in m^2 as well, clamped into the bounds.
+  EXPECT_DOUBLE_EQ(ParameterSpace(base, groups, stream, {{"Rvar.pose1", 1e3}}).start()[0], std::log(1e2));
+  const auto message = [&](const std::vector<FreeGroup>& gs) -> std::string {
+    try {
+      ParameterSpace(base, gs, stream);
+    } catch (const InvalidArgument& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // One variance cannot set entries declared with different ones.
+  groups[0].names = {"imu0.orientation"};
+  EXPECT_NE(message(groups).find("'imu0.orientation'"), std::string::npos) << message(groups);
+  EXPECT_NE(message(groups).find("measurement_scale instead"), std::string::npos);
+  // A part's scale and its variance are one parameter.
+  groups[0].names = {"pose1"};
+  groups.push_back(groups[0]);
+  groups[1].kind = FreeGroup::Kind::MeasurementScale;
+  EXPECT_NE(message(groups).find("the same parameter"), std::string::npos) << message(groups);
+}
+
 TEST(EvaluationLog, RecordsReadBackBitExactlyAndForeignLogsAreRefused) {
   TempDir dir("evallog");
   const fs::path f = dir / "evaluations.csv";
@@ -185,6 +233,29 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(testing::read_file(s.dir / "b" / "tuned.yaml"), testing::read_file(s.dir / "a" / "tuned.yaml"));
   EXPECT_EQ(testing::read_file(s.dir / "b" / "evaluations.csv"), log);
+}
+
+TEST(TuneCli, ATunedVarianceIsTheVarianceTheTunedFilterDeclares) {
+  SmallStudy s("nlopt:LD_LBFGS");
+  std::string study = testing::read_file(s.file);
+  const std::string scales = "  measurement_scale: {entries: [pose1, twist0], bounds: [1.0e-2, 1.0e4]}";
+  ASSERT_NE(study.find(scales), std::string::npos);
+  study.replace(study.find(scales), scales.size(), "  measurement_variance: {entries: [pose1], bounds: [1.0e-2, 1.0e3]}");
+  testing::write_file(s.file, study);
+  const auto r = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "v").string(), s.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const TunedRecord rec = config::load_tuned(s.dir / "v" / "tuned.yaml");
+  ASSERT_EQ(rec.values.count("Rvar.pose1"), 1u);
+  const double v = rec.values.at("Rvar.pose1");
+  EXPECT_GE(v, 1e-2);
+  EXPECT_LE(v, 1e3);
+  const filter::FilterConfig tuned = config::load_filter(s.dir / "v" / "filter.yaml");
+  for (const auto& in : tuned.inputs)
+    if (in.parameter == "pose1") {
+      ASSERT_GE(in.variances.size(), 2u);
+      EXPECT_NEAR(in.variances[0], v, 1e-12 * v);  // x and y, the entries the USBL input fuses
+      EXPECT_NEAR(in.variances[1], v, 1e-12 * v);
+    }
 }
 
 TEST(ExportRl, ReadsBackToTheSameNumbers) {

@@ -22,10 +22,12 @@
 namespace navtune::tuning {
 
 struct FreeParameter {
-  std::string name;         // "Q.x", "P0.yaw", "R.pose1"
+  std::string name;         // "Q.x", "P0.yaw", "R.pose1" (a scale), "Rvar.pose1" (a variance)
   std::size_t flat_index;   // index into to_vector(FilterParameters)
   double lower, upper;      // in natural units
   bool log_scale;
+  double unit = 1.0;        // natural value = unit * flat value (a part's declared variance for Rvar)
+  double value_in(const std::vector<double>& flat) const { return unit * flat[flat_index]; }
 };
 
 /// Maps optimiser vectors x (log of the value where log-scaled) to FilterParameters and back.

@@ -45,9 +45,9 @@ int select(const SelectOptions& o) {
       const auto now = Clock::now();
       if (now - *last < std::chrono::milliseconds(500)) return;
       *last = now;
-      std::fprintf(stderr, "\r    %s eval %d  objective %.4g  best %.4g  %.1f eval/s  %.0f s elapsed      ",
-                   p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.evaluation, p.value, p.best,
-                   p.evaluations_per_second, elapsed());
+      std::fprintf(stderr, "\r    %s iteration %d  eval %d  objective %.4g  best %.4g  %.1f eval/s  %.0f s elapsed      ",
+                   p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.iteration, p.evaluation,
+                   p.value, p.best, p.evaluations_per_second, elapsed());
       *line_open = true;
     };
     run.progress = [line_open, elapsed, currency = spec.catalog.currency](const selection::SearchProgress& p) {

@@ -73,9 +73,9 @@ int tune(const TuneOptions& o) {
       const auto now = std::chrono::steady_clock::now();
       if (now - *last < std::chrono::milliseconds(500) && p.evaluation != 1) return;
       *last = now;
-      std::fprintf(stderr, "\r  %s eval %d/%d  objective %.6g  best %.6g  %.1f eval/s  ETA <= %.0f s      ",
-                   p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.evaluation, p.budget,
-                   p.value, p.best, p.evaluations_per_second, p.eta_seconds);
+      std::fprintf(stderr, "\r  %s iteration %d/%d  eval %d  objective %.6g  best %.6g  %.1f eval/s  ETA %.0f s      ",
+                   p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.iteration,
+                   p.max_iterations, p.evaluation, p.value, p.best, p.evaluations_per_second, p.eta_seconds);
     };
   }
   const tuning::StudyResult result = tuning::run_study(spec, run);

@@ -57,6 +57,8 @@ class CandidateTuner {
     problem.start = space.start();
     problem.has_gradient = true;
     int evaluations = 0;
+    int iteration = 0, evaluations_at_run_start = 0;
+    auto run_started = Clock::now();
     double best = std::numeric_limits<double>::infinity();
     std::map<std::vector<double>, double> value_at;
     const auto started = Clock::now();
@@ -89,8 +91,19 @@ class CandidateTuner {
         const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
         const double rate = elapsed > 0 ? evaluations / elapsed : 0.0;
         const int budget = spec_.optimizer.max_evaluations;
-        options_.progress({candidate, r.period, evaluations, budget, value, best, rate,
-                           rate > 0 ? std::max(0, budget - evaluations) / rate : 0.0});
+        const int max_iterations = spec_.optimizer.max_iterations;
+        // The run ends at whichever limit comes first, the evaluations (counted per run) or,
+        // for Ipopt, the iterations at the pace so far in this run.
+        const int run_evaluations = evaluations - evaluations_at_run_start;
+        double eta = rate > 0 ? std::max(0, budget - run_evaluations) / rate : 0.0;
+        if (spec_.optimizer.optimizer == "ipopt" && iteration > 0) {
+          const double per_iteration = std::chrono::duration<double>(Clock::now() - run_started).count() / iteration;
+          eta = std::min(eta, std::max(0, max_iterations - iteration) * per_iteration);
+        }
+        ProgressReport report{candidate, r.period, evaluations, budget, value, best, rate, eta};
+        report.iteration = iteration;
+        report.max_iterations = max_iterations;
+        options_.progress(report);
       }
       return value;
     };
@@ -107,14 +120,23 @@ class CandidateTuner {
         warm_x = x;
       }
     }
+    const auto minimise = [&](const optim::Problem& pr) {
+      iteration = 0;
+      evaluations_at_run_start = evaluations;
+      run_started = Clock::now();
+      return optim::minimise(pr, spec_.optimizer, [&](int it, double, double) {
+        iteration = it;
+        return true;
+      });
+    };
     std::vector<double> chosen_start = problem.start;
     if (!warm_x.empty()) {
       optim::Problem from_warm = problem;
       from_warm.start = warm_x;
-      r.optimizer = optim::minimise(from_warm, spec_.optimizer);
+      r.optimizer = minimise(from_warm);
       chosen_start = warm_x;
     }
-    const optim::Result own = optim::minimise(problem, spec_.optimizer);
+    const optim::Result own = minimise(problem);
     if (warm_x.empty() || own.value < r.optimizer.value) {
       r.optimizer = own;
       chosen_start = problem.start;

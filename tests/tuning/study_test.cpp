@@ -258,6 +258,32 @@ TEST(TuneCli, ATunedVarianceIsTheVarianceTheTunedFilterDeclares) {
     }
 }
 
+TEST(RunStudy, ProgressReportsIterationsEvaluationsAndAnEta) {
+  SmallStudy s("ipopt");
+  const StudySpec spec = config::load_study(s.file);
+  std::vector<ProgressReport> reports;
+  RunOptions options;
+  options.out = s.dir / "p";
+  options.progress = [&](const ProgressReport& p) { reports.push_back(p); };
+  const StudyResult result = run_study(spec, options);
+  ASSERT_FALSE(reports.empty());
+  // One report per evaluation, counted up; iterations never go back within the run and stay
+  // within the limit; the ETA is finite and non-negative.
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    EXPECT_EQ(reports[i].evaluation, static_cast<int>(i) + 1);
+    EXPECT_EQ(reports[i].max_iterations, spec.optimizer.max_iterations);
+    EXPECT_LE(reports[i].iteration, spec.optimizer.max_iterations);
+    EXPECT_TRUE(std::isfinite(reports[i].eta_seconds) && reports[i].eta_seconds >= 0) << i;
+    if (i > 0) {
+      EXPECT_GE(reports[i].iteration, reports[i - 1].iteration) << i;
+    }
+    EXPECT_LE(reports[i].best, reports[i].value);
+  }
+  // The last report comes from the last iteration's evaluations, before Ipopt counts it done.
+  EXPECT_GE(reports.back().iteration, result.candidates[0].optimizer.iterations - 1);
+  EXPECT_LE(reports.back().iteration, result.candidates[0].optimizer.iterations);
+}
+
 TEST(ExportRl, ReadsBackToTheSameNumbers) {
   SmallStudy s("ipopt");
   ASSERT_EQ(testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "t").string(), s.dir).exit_code, 0);

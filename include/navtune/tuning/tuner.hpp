@@ -118,7 +118,9 @@ struct ProgressReport {
   int budget;             // max evaluations
   double value, best;
   double evaluations_per_second;
-  double eta_seconds;     // to the evaluation budget
+  double eta_seconds;     // to the first limit reached at the current pace: evaluations or iterations
+  int iteration = 0;      // optimiser iterations completed in the current run (NLopt: evaluations)
+  int max_iterations = 0;
 };
 using ProgressCallback = std::function<void(const ProgressReport&)>;
 

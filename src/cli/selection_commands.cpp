@@ -93,7 +93,7 @@ void register_selection_commands(CLI::App& app) {
   sub->add_flag("-q,--quiet", s->quiet, "No progress lines");
   sub->add_option("--jobs", s->jobs, "Suites tuned at once (Ipopt solves stay serialised); results do not depend on it")
       ->check(CLI::Range(1u, 64u));
-  sub->add_option("--threads", s->threads, "Threads per suite for the seeds (default: cores / jobs); results do not depend on it");
+  sub->add_option("--threads", s->threads, "Threads per suite for the seeds (default: all cores with Ipopt, whose solves are serialised; cores / jobs otherwise); results do not depend on it");
   set_action(sub, [s]() { return select(*s); });
 }
 

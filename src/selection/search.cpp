@@ -320,7 +320,12 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   const std::size_t n = result.suites.size();
   const unsigned jobs = std::max(1u, options.jobs);
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = options.threads ? options.threads : std::max(1u, hardware / jobs);
+  // Ipopt solves are serialised in the process and every objective evaluation happens inside a
+  // solve, so with Ipopt the suite that holds the solver should have every core: splitting them
+  // across jobs left the solving suite on one core while the others waited (2.4x slower at
+  // --jobs 2 on 2 cores). NLopt solves run concurrently and share the cores.
+  const bool serialised = spec.optimizer.optimizer == "ipopt";
+  const unsigned threads = options.threads ? options.threads : serialised ? hardware : std::max(1u, hardware / jobs);
 
   std::mutex mutex;
   std::condition_variable changed;

@@ -21,6 +21,9 @@ bool uses_gradient(const std::string& optimizer) {
   return optimizer.rfind("nlopt:LD_", 0) == 0 || optimizer.rfind("nlopt:GD_", 0) == 0;
 }
 
+bool solves_serialised(const std::string& optimizer) { return optimizer == "ipopt"; }
+bool has_iteration_limit(const std::string& optimizer) { return optimizer == "ipopt"; }
+
 Result minimise(const Problem& problem, const Settings& settings, const Observer& observer) {
   const std::size_t n = problem.start.size();
   if (n == 0) throw InvalidArgument("nothing to optimise: no free parameters");

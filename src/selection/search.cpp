@@ -324,7 +324,7 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   // solve, so with Ipopt the suite that holds the solver should have every core: splitting them
   // across jobs left the solving suite on one core while the others waited (2.4x slower at
   // --jobs 2 on 2 cores). NLopt solves run concurrently and share the cores.
-  const bool serialised = spec.optimizer.optimizer == "ipopt";
+  const bool serialised = optim::solves_serialised(spec.optimizer.optimizer);
   const unsigned threads = options.threads ? options.threads : serialised ? hardware : std::max(1u, hardware / jobs);
 
   std::mutex mutex;

@@ -96,7 +96,7 @@ class CandidateTuner {
         // for Ipopt, the iterations at the pace so far in this run.
         const int run_evaluations = evaluations - evaluations_at_run_start;
         double eta = rate > 0 ? std::max(0, budget - run_evaluations) / rate : 0.0;
-        if (spec_.optimizer.optimizer == "ipopt" && iteration > 0) {
+        if (optim::has_iteration_limit(spec_.optimizer.optimizer) && iteration > 0) {
           const double per_iteration = std::chrono::duration<double>(Clock::now() - run_started).count() / iteration;
           eta = std::min(eta, std::max(0, max_iterations - iteration) * per_iteration);
         }

@@ -29,11 +29,17 @@ filter::MeasurementStream stream_with_parts(std::vector<std::string> names) {
   return s;
 }
 
+// Q 0.3 and P0 1e-9 on every state, scales 1 and 2 on two measurement parts.
+FilterParameters two_part_parameters() {
+  FilterParameters p;
+  p.process_noise_diagonal = StateVector::Constant(0.3);
+  p.initial_covariance_diagonal = StateVector::Constant(1e-9);
+  p.measurement_scale = {1.0, 2.0};
+  return p;
+}
+
 TEST(ParameterSpace, ResolvesNamesAndMapsLogScaleBothWays) {
-  FilterParameters base;
-  base.process_noise_diagonal = StateVector::Constant(0.3);
-  base.initial_covariance_diagonal = StateVector::Constant(1e-9);
-  base.measurement_scale = {1.0, 2.0};
+  const FilterParameters base = two_part_parameters();
   const auto stream = stream_with_parts({"imu0.orientation", "pose1"});
   std::vector<FreeGroup> groups(2);
   groups[0].kind = FreeGroup::Kind::ProcessNoise;
@@ -71,10 +77,7 @@ TEST(ParameterSpace, ResolvesNamesAndMapsLogScaleBothWays) {
 }
 
 TEST(ParameterSpace, AStartValueForAnUnknownOrFixedParameterIsAnError) {
-  FilterParameters base;
-  base.process_noise_diagonal = StateVector::Constant(0.3);
-  base.initial_covariance_diagonal = StateVector::Constant(1e-9);
-  base.measurement_scale = {1.0, 2.0};
+  const FilterParameters base = two_part_parameters();
   const auto stream = stream_with_parts({"imu0.orientation", "pose1"});
   std::vector<FreeGroup> groups(2);
   groups[0].kind = FreeGroup::Kind::ProcessNoise;
@@ -106,10 +109,7 @@ TEST(ParameterSpace, AStartValueForAnUnknownOrFixedParameterIsAnError) {
 }
 
 TEST(ParameterSpace, VariancesThemselvesAreTheDeclaredVarianceTimesTheScale) {
-  FilterParameters base;
-  base.process_noise_diagonal = StateVector::Constant(0.3);
-  base.initial_covariance_diagonal = StateVector::Constant(1e-9);
-  base.measurement_scale = {1.0, 2.0};
+  const FilterParameters base = two_part_parameters();
   auto stream = stream_with_parts({"imu0.orientation", "pose1"});
   stream.parts[1].indices = {kX, kY};
   stream.parts[1].variance[kX] = stream.parts[1].variance[kY] = 0.25;  // the USBL's declared 0.5 m sigma

@@ -44,6 +44,10 @@ using Observer = std::function<bool(int iteration, double value, double best)>;
 const std::vector<std::string>& supported_optimizers();
 /// Whether the optimiser uses gradients.
 bool uses_gradient(const std::string& optimizer);
+/// Whether minimise() runs one such solve at a time per process (Ipopt: see minimise()).
+bool solves_serialised(const std::string& optimizer);
+/// Whether the optimiser counts iterations apart from evaluations (Ipopt's max_iterations).
+bool has_iteration_limit(const std::string& optimizer);
 
 /// Runs the optimiser. Throws InvalidArgument for an unknown optimiser or inconsistent sizes;
 /// an exception thrown by a callback stops the run and is rethrown. Failures of the optimiser

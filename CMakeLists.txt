@@ -11,6 +11,7 @@ endif()
 
 option(NAVTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NAVTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(NAVTUNE_WERROR "Treat compiler warnings as errors (the test command's build)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
@@ -30,33 +31,61 @@ target_link_libraries(navtune_ipopt INTERFACE ${IPOPT_LIBRARY})
 # Bit-identical results are a requirement: keep the compiler from contracting a*b+c into FMAs
 # differently in different translation units or builds.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(NAVTUNE_WERROR)
+  add_compile_options(-Werror)
+endif()
 # GCC 12 reports false -Wrestrict positives inside libstdc++ string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()
 
-# One library, one folder per module (see README "Architecture"). Sources are globbed per module
-# so that the module folders are the single source of truth.
-set(NAVTUNE_MODULES core log sim config filter eval report tuning)
-# Generic optimisation back-ends (Ipopt, NLopt); a separate line so module lists stay easy to edit.
-list(APPEND NAVTUNE_MODULES optim selection)
-set(NAVTUNE_LIB_SOURCES)
-foreach(module IN LISTS NAVTUNE_MODULES)
-  file(GLOB module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
-  list(APPEND NAVTUNE_LIB_SOURCES ${module_sources})
-endforeach()
+# One static library per module (src/<module>/, headers in include/navtune/<module>/), linked
+# only to the modules below it. Each module sees the headers of its own folder and of the modules
+# it links, nothing else: its include root in the build tree holds a link to its own header
+# folder only, so an include against the direction fails to compile.
+set(NAVTUNE_MODULE_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/module_include)
+function(navtune_module name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS;PRIVATE_LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(navtune_${name} STATIC ${sources})
+  set(root ${NAVTUNE_MODULE_INCLUDE_ROOT}/${name})
+  file(MAKE_DIRECTORY ${root}/navtune)
+  if(NOT EXISTS ${root}/navtune/${name})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/navtune/${name} ${root}/navtune/${name} SYMBOLIC)
+  endif()
+  target_include_directories(navtune_${name} PUBLIC ${root})
+  foreach(dependency IN LISTS ARG_DEPENDS)
+    target_link_libraries(navtune_${name} PUBLIC navtune_${dependency})
+  endforeach()
+  target_link_libraries(navtune_${name} PRIVATE ${ARG_PRIVATE_LIBS})
+  set_property(GLOBAL APPEND PROPERTY NAVTUNE_MODULE_TARGETS navtune_${name})
+endfunction()
 
 configure_file(${PROJECT_SOURCE_DIR}/include/navtune/core/version.hpp.in
                ${PROJECT_BINARY_DIR}/generated/navtune/core/version.hpp @ONLY)
 
-add_library(navtune_lib STATIC ${NAVTUNE_LIB_SOURCES})
-target_include_directories(navtune_lib PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                              ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(navtune_lib PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp NLopt::nlopt navtune_ipopt)
+# From the ground up (see docs/architecture.md).
+navtune_module(core)
+target_include_directories(navtune_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(navtune_core PUBLIC Eigen3::Eigen Threads::Threads)
+navtune_module(log DEPENDS core PRIVATE_LIBS yaml-cpp)
+navtune_module(optim DEPENDS core PRIVATE_LIBS NLopt::nlopt navtune_ipopt)
+navtune_module(sim DEPENDS core log)
+navtune_module(filter DEPENDS core log)
+navtune_module(eval DEPENDS core log filter sim)
+navtune_module(tuning DEPENDS core log sim filter eval optim)
+navtune_module(selection DEPENDS tuning)
+navtune_module(report DEPENDS eval selection tuning)
+navtune_module(config DEPENDS sim filter eval optim tuning selection PRIVATE_LIBS yaml-cpp)
+
+# Everything, for the executable, the tests and the benchmarks.
+get_property(NAVTUNE_MODULE_TARGETS GLOBAL PROPERTY NAVTUNE_MODULE_TARGETS)
+add_library(navtune_all INTERFACE)
+target_link_libraries(navtune_all INTERFACE ${NAVTUNE_MODULE_TARGETS})
 
 file(GLOB NAVTUNE_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(navtune ${NAVTUNE_CLI_SOURCES})
-target_link_libraries(navtune PRIVATE navtune_lib CLI11::CLI11)
+target_link_libraries(navtune PRIVATE navtune_all CLI11::CLI11)
 
 if(NAVTUNE_BUILD_TESTS)
   enable_testing()

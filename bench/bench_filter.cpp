@@ -88,9 +88,9 @@ Stream make_stream() {
     truth[kRoll] = 0.02 * std::sin(0.1 * time);
     truth[kPitch] = 0.03 * std::sin(0.07 * time);
     for (int part : {kImuOrientation, kImuRate, kImuAccel}) emit(time, part);
-    for (auto [next, period, part] : {std::tuple{&next_dvl, 1.0 / 7.0, int{kDvl}},
-                                      std::tuple{&next_depth, 0.1, int{kDepth}},
-                                      std::tuple{&next_usbl, 1.0, int{kUsbl}}}) {
+    for (auto [next, period, part] :
+         {std::tuple{&next_dvl, 1.0 / 7.0, int{kDvl}}, std::tuple{&next_depth, 0.1, int{kDepth}},
+          std::tuple{&next_usbl, 1.0, int{kUsbl}}}) {
       // Each sensor fires at its own rate; stamps fall between IMU samples.
       while (*next < time + imu_dt && *next <= duration) {
         if (*next >= time) emit(*next, part);
@@ -174,9 +174,8 @@ void BM_DenseReference(benchmark::State& state) {
   const Ekf15Params params = bench_params();
   FinalEstimate e;
   for (auto _ : state) {
-    reference::DenseReferenceEkf filter(params.process_noise_covariance,
-                                        params.initial_estimate_covariance, params.initial_state,
-                                        params.dynamic_process_noise_covariance);
+    reference::DenseReferenceEkf filter(params.process_noise_covariance, params.initial_estimate_covariance,
+                                        params.initial_state, params.dynamic_process_noise_covariance);
     e.accepted = replay(filter, s);
     benchmark::DoNotOptimize(filter.state().data());
     e.state = filter.state();
@@ -187,14 +186,13 @@ void BM_DenseReference(benchmark::State& state) {
 
   // Outside the timed loop: the two implementations must end in the same place.
   if (!fast_result) fast_result = run_fast();
-  const auto d = filter_test::relative_difference(fast_result->state, fast_result->covariance,
-                                                  e.state, e.covariance);
+  const auto d = filter_test::relative_difference(fast_result->state, fast_result->covariance, e.state, e.covariance);
   state.counters["state_diff"] = d.state;
   state.counters["covariance_diff"] = d.covariance;
   if (d.state > 1e-9 || d.covariance > 1e-9 || fast_result->accepted != e.accepted) {
-    state.SkipWithError(("fast and dense filters disagree: state " + std::to_string(d.state) +
-                         ", covariance " + std::to_string(d.covariance) + ", accepted " +
-                         std::to_string(fast_result->accepted) + " vs " + std::to_string(e.accepted))
+    state.SkipWithError(("fast and dense filters disagree: state " + std::to_string(d.state) + ", covariance " +
+                         std::to_string(d.covariance) + ", accepted " + std::to_string(fast_result->accepted) + " vs " +
+                         std::to_string(e.accepted))
                             .c_str());
   }
 }

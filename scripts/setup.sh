@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(
-  ca-certificates g++ cmake ninja-build pkg-config git
+  ca-certificates g++ cmake ninja-build pkg-config git clang-format
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev libnlopt-cxx-dev
@@ -28,5 +28,5 @@ if ((${#missing[@]})); then
 fi
 
 BUILD_DIR="${NAVTUNE_BUILD_DIR:-build}"
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNAVTUNE_BUILD_TESTS=ON -DNAVTUNE_BUILD_BENCH=ON >/dev/null
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DNAVTUNE_BUILD_TESTS=ON -DNAVTUNE_BUILD_BENCH=ON -DNAVTUNE_WERROR=ON >/dev/null
 cmake --build "$BUILD_DIR" -j "$(nproc)"

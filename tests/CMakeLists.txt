@@ -9,7 +9,7 @@ foreach(dir IN LISTS test_dirs)
     file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
       add_executable(test_${module} ${sources})
-      target_link_libraries(test_${module} PRIVATE navtune_lib GTest::gtest_main)
+      target_link_libraries(test_${module} PRIVATE navtune_all GTest::gtest_main)
       target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
       target_compile_definitions(test_${module} PRIVATE
         NAVTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -20,3 +20,7 @@ foreach(dir IN LISTS test_dirs)
     endif()
   endif()
 endforeach()
+
+# Style is not a matter of review: every C++ file must be as clang-format leaves it.
+add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+set_tests_properties(format PROPERTIES LABELS style)

@@ -160,7 +160,8 @@ report::Figure feedback_figure(const std::string& title, const Trajectories& wit
     p.xlabel = "t (s)";
     p.ylabel = kUnits[k];
     p.series.push_back({"ground truth", with.truth_t, with.truth[k], "lines lw 2 lc rgb \"#1f77b4\""});
-    p.series.push_back({"estimate without surface feedback", without.est_t, without.est[k], "lines lw 1.5 lc rgb \"#ff7f0e\""});
+    p.series.push_back(
+        {"estimate without surface feedback", without.est_t, without.est[k], "lines lw 1.5 lc rgb \"#ff7f0e\""});
     p.series.push_back({with_label, with.est_t, with.est[k], "lines lw 1.5 lc rgb \"black\""});
     fig.panels.push_back(p);
   }
@@ -184,31 +185,43 @@ int reproduce(const ReproduceOptions& o) {
   const std::vector<PaperJob> jobs = paper_jobs();
   for (const char* preset : {"as-intended", "as-run"})
     for (const PaperJob& job : jobs) spec.runs.push_back(make_run(job, preset, configs));
-  if (!o.quiet) std::fprintf(stderr, "reproduce: %zu configurations x %zu seeds\n", spec.runs.size(), spec.seeds.size());
+  if (!o.quiet)
+    std::fprintf(stderr, "reproduce: %zu configurations x %zu seeds\n", spec.runs.size(), spec.seeds.size());
   const eval::ExperimentResult result = eval::run_experiment(spec, o.threads, progress_line(o.quiet));
 
   // Figures from seed 1 of the as-run preset (whose attitude errors match the paper's), in the
   // paper's order.
   std::vector<report::FigureRef> figures;
   const auto run_of = [&](std::size_t job) { return make_run(jobs[job], "as-run", configs); };
-  const struct { std::size_t job; const char* file; const char* caption; } pose_figs[] = {
+  const struct {
+    std::size_t job;
+    const char* file;
+    const char* caption;
+  } pose_figs[] = {
       {0, "fig3_imu", "Fig. 3: pose estimate (orange) and ground truth (blue), IMU only"},
       {2, "fig4_imu_dvl", "Fig. 4: pose estimate and ground truth, IMU+DVL"},
       {1, "fig5_imu_usbl", "Fig. 5: pose estimate and ground truth, IMU+USBL"},
       {3, "fig6_imu_dvl_usbl", "Fig. 6: pose estimate and ground truth, IMU+DVL+USBL"},
   };
   for (const auto& f : pose_figs) {
-    report::render(pose_figure(f.caption + std::string(" (seed 1, as-run)"), trajectories(run_of(f.job), 1)), out / f.file);
+    report::render(pose_figure(f.caption + std::string(" (seed 1, as-run)"), trajectories(run_of(f.job), 1)),
+                   out / f.file);
     figures.push_back({std::string(f.file) + ".png", f.caption + std::string(" (seed 1, as-run)")});
   }
   report::render(feedback_figure("Fig. 7: IMU+USBL with a surface fix every 1 s (black) and without (orange)",
-                                 trajectories(run_of(4), 1), trajectories(run_of(5), 1), "estimate with surface feedback every 1 s"),
+                                 trajectories(run_of(4), 1), trajectories(run_of(5), 1),
+                                 "estimate with surface feedback every 1 s"),
                  out / "fig7_usbl_surface");
-  figures.push_back({"fig7_usbl_surface.png", "Fig. 7: ground truth (blue), IMU+USBL without surface feedback (orange), with a surface fix every 1 s (black); seed 1, as-run"});
+  figures.push_back({"fig7_usbl_surface.png",
+                     "Fig. 7: ground truth (blue), IMU+USBL without surface feedback (orange), with a surface fix "
+                     "every 1 s (black); seed 1, as-run"});
   report::render(feedback_figure("Fig. 8: IMU with a surface fix every 30 s (black) and without (orange)",
-                                 trajectories(run_of(8), 1), trajectories(run_of(9), 1), "estimate with surface feedback every 30 s"),
+                                 trajectories(run_of(8), 1), trajectories(run_of(9), 1),
+                                 "estimate with surface feedback every 30 s"),
                  out / "fig8_imu_surface");
-  figures.push_back({"fig8_imu_surface.png", "Fig. 8: ground truth (blue), IMU only (orange), IMU with a surface fix every 30 s (black); seed 1, as-run"});
+  figures.push_back(
+      {"fig8_imu_surface.png",
+       "Fig. 8: ground truth (blue), IMU only (orange), IMU with a surface fix every 30 s (black); seed 1, as-run"});
 
   report::PaperReportInput input;
   input.result = result;
@@ -242,12 +255,14 @@ void register_experiment_commands(CLI::App& app) {
     const eval::ExperimentResult result = eval::run_experiment(spec, ex->threads, progress_line(ex->quiet));
     const fs::path out = ex->out.empty() ? fs::path("out") / spec.name : fs::path(ex->out);
     write_experiment(result, out);
-    std::cout << report::summary_markdown(result) << "\nwrote " << out.string() << "/{summary.md,summary.csv,per_seed.csv}\n";
+    std::cout << report::summary_markdown(result) << "\nwrote " << out.string()
+              << "/{summary.md,summary.csv,per_seed.csv}\n";
     return kExitOk;
   });
 
   auto rep = std::make_shared<ReproduceOptions>();
-  CLI::App* rsub = app.add_subcommand("reproduce", "Re-run the paper's Tables II-IV and Figs. 3-8 and write the report");
+  CLI::App* rsub =
+      app.add_subcommand("reproduce", "Re-run the paper's Tables II-IV and Figs. 3-8 and write the report");
   rsub->add_option("--out", rep->out, "Report directory")->capture_default_str();
   rsub->add_option("--seeds", rep->seeds, "Seeds per configuration")->capture_default_str();
   rsub->add_option("--configs", rep->configs, "The configs directory (scenarios/, filters/)")->capture_default_str();

@@ -3,9 +3,9 @@
 #include "commands.hpp"
 
 #include "navtune/config/filter_loader.hpp"
+#include "navtune/core/error.hpp"
 #include "navtune/eval/metrics.hpp"
 #include "navtune/eval/run_filter.hpp"
-#include "navtune/core/error.hpp"
 #include "navtune/log/table_file.hpp"
 
 #include <cstdio>
@@ -56,7 +56,8 @@ void register_filter_commands(CLI::App& app) {
   sub->add_option("filter", run->filter, "Filter YAML (configs/filters/*.yaml)")->required();
   sub->add_option("--log", run->log_dir, "Measurement-log directory")->required();
   sub->add_option("--out", run->out, "Estimate CSV (default: <log>/estimate.csv)");
-  sub->add_option("--trace", run->trace, "Also write every measurement as fed to the filter, with innovation, d^2 and the gate's decision");
+  sub->add_option("--trace", run->trace,
+                  "Also write every measurement as fed to the filter, with innovation, d^2 and the gate's decision");
   sub->add_flag("-q,--quiet", run->quiet, "Print nothing on success");
   set_action(sub, [run]() {
     const filter::FilterConfig config = config::load_filter(run->filter);
@@ -67,8 +68,9 @@ void register_filter_commands(CLI::App& app) {
     eval::write_part_statistics(stats_path_for(out), result.stream, result.replay.statistics);
     if (!run->trace.empty()) eval::write_trace(run->trace, result.stream, result.replay.trace);
     if (!run->quiet) {
-      std::cout << "filter '" << config.name << "' over " << result.stream.size() << " measurements: "
-                << result.replay.estimate.size() << " estimates at " << config.frequency << " Hz -> " << out.string() << "\n";
+      std::cout << "filter '" << config.name << "' over " << result.stream.size()
+                << " measurements: " << result.replay.estimate.size() << " estimates at " << config.frequency
+                << " Hz -> " << out.string() << "\n";
       if (result.metrics) print_metrics(*result.metrics);
     }
     return kExitOk;
@@ -77,12 +79,14 @@ void register_filter_commands(CLI::App& app) {
   auto ev = std::make_shared<EvaluateOptions>();
   CLI::App* esub = app.add_subcommand("evaluate", "Score an estimate against the log's truth");
   esub->add_option("--log", ev->log_dir, "Measurement-log directory (with truth.csv)")->required();
-  auto* f = esub->add_option("--filter", ev->filter, "Run this filter configuration in-process (full pose covariance for NEES)");
+  auto* f = esub->add_option("--filter", ev->filter,
+                             "Run this filter configuration in-process (full pose covariance for NEES)");
   esub->add_option("--estimate", ev->estimate, "Estimate CSV to score (default: <log>/estimate.csv)")->excludes(f);
   esub->add_option("--json", ev->json, "Also write the metrics as JSON");
   set_action(esub, [ev]() {
     const log::MeasurementLog log = log::read_log(ev->log_dir);
-    if (!log.truth) throw DataError((fs::path(ev->log_dir) / "truth.csv").string(), 0, "the log has no truth to evaluate against");
+    if (!log.truth)
+      throw DataError((fs::path(ev->log_dir) / "truth.csv").string(), 0, "the log has no truth to evaluate against");
     eval::Metrics metrics;
     if (!ev->filter.empty()) {
       const eval::FilterRun result = eval::run_filter(config::load_filter(ev->filter), log);

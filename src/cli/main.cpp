@@ -7,7 +7,6 @@
 
 #include <CLI/CLI.hpp>
 
-
 int main(int argc, char** argv) {
   CLI::App app{"navtune: simulate, filter, tune and choose the navigation of an underwater vehicle"};
   app.set_version_flag("--version", std::string(navtune::kVersion));

@@ -45,7 +45,8 @@ int select(const SelectOptions& o) {
       const auto now = Clock::now();
       if (now - *last < std::chrono::milliseconds(500)) return;
       *last = now;
-      std::fprintf(stderr, "\r    %s iteration %d  eval %d  objective %.4g  best %.4g  %.1f eval/s  %.0f s elapsed      ",
+      std::fprintf(stderr,
+                   "\r    %s iteration %d  eval %d  objective %.4g  best %.4g  %.1f eval/s  %.0f s elapsed      ",
                    p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.iteration, p.evaluation,
                    p.value, p.best, p.evaluations_per_second, elapsed());
       *line_open = true;
@@ -53,9 +54,11 @@ int select(const SelectOptions& o) {
     run.progress = [line_open, elapsed, currency = spec.catalog.currency](const selection::SearchProgress& p) {
       if (*line_open) std::fprintf(stderr, "\n");
       *line_open = false;
-      std::fprintf(stderr, "[%d/%d %.0f s] %s: %s%s\n", p.done, p.total, elapsed(), p.suite.c_str(), selection::status_name(p.status),
-                   std::isfinite(p.best_cost) ? ("; cheapest feasible so far " + report::sig(p.best_cost) + " " + currency).c_str()
-                                              : "");
+      std::fprintf(stderr, "[%d/%d %.0f s] %s: %s%s\n", p.done, p.total, elapsed(), p.suite.c_str(),
+                   selection::status_name(p.status),
+                   std::isfinite(p.best_cost)
+                       ? ("; cheapest feasible so far " + report::sig(p.best_cost) + " " + currency).c_str()
+                       : "");
     };
   }
   run.write_suite = [&o](const selection::Suite&, const tuning::StudySpec& study, const tuning::StudyResult& result,
@@ -67,16 +70,17 @@ int select(const SelectOptions& o) {
 
   std::cout << "selection '" << spec.name << "': " << result.suites.size() << " suites, " << result.tuned << " tuned ("
             << result.tuned_from_log << " from a previous run), " << result.pruned << " pruned, " << result.inferred
-            << " inferred infeasible, " << result.over_budget << " over budget; " << report::sig(elapsed(), 3) << " s\n";
+            << " inferred infeasible, " << result.over_budget << " over budget; " << report::sig(elapsed(), 3)
+            << " s\n";
   if (result.chosen < 0) {
     std::cout << "no suite meets the target; see " << (out / "README.md").string() << "\n";
   } else {
     const selection::SuiteOutcome& c = result.suites[static_cast<std::size_t>(result.chosen)];
     std::cout << "cheapest suite meeting the target: " << c.suite.id << ", " << report::sig(c.total_cost) << " "
               << spec.catalog.currency << " (hardware " << report::sig(c.suite.hardware_cost) << ", operations "
-              << report::sig(c.operations_cost) << ")" << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : "")
-              << "; horizontal MSE " << report::sig(c.horizontal.mean) << " m2 (upper 95 % " << report::sig(c.horizontal_upper)
-              << ")\n";
+              << report::sig(c.operations_cost) << ")"
+              << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : "") << "; horizontal MSE "
+              << report::sig(c.horizontal.mean) << " m2 (upper 95 % " << report::sig(c.horizontal_upper) << ")\n";
   }
   std::cout << "wrote " << (out / "README.md").string() << ", suites.csv, pareto.svg, pareto.png\n";
   return kExitOk;
@@ -86,14 +90,19 @@ int select(const SelectOptions& o) {
 
 void register_selection_commands(CLI::App& app) {
   auto s = std::make_shared<SelectOptions>();
-  CLI::App* sub = app.add_subcommand("select", "Find the cheapest sensor suite whose tuned filter meets an accuracy target");
+  CLI::App* sub =
+      app.add_subcommand("select", "Find the cheapest sensor suite whose tuned filter meets an accuracy target");
   sub->add_option("selection", s->selection, "Selection study YAML (configs/selection/*.yaml)")->required();
-  sub->add_option("--out", s->out, "Output directory (README.md report, suites.csv, pareto plot, suites/<id>/)")->required();
-  sub->add_flag("--resume", s->resume, "Continue an interrupted search: recorded suites are reused, a half-tuned one continues");
+  sub->add_option("--out", s->out, "Output directory (README.md report, suites.csv, pareto plot, suites/<id>/)")
+      ->required();
+  sub->add_flag("--resume", s->resume,
+                "Continue an interrupted search: recorded suites are reused, a half-tuned one continues");
   sub->add_flag("-q,--quiet", s->quiet, "No progress lines");
   sub->add_option("--jobs", s->jobs, "Suites tuned at once (Ipopt solves stay serialised); results do not depend on it")
       ->check(CLI::Range(1u, 64u));
-  sub->add_option("--threads", s->threads, "Threads per suite for the seeds (default: all cores with Ipopt, whose solves are serialised; cores / jobs otherwise); results do not depend on it");
+  sub->add_option("--threads", s->threads,
+                  "Threads per suite for the seeds (default: all cores with Ipopt, whose solves are serialised; cores "
+                  "/ jobs otherwise); results do not depend on it");
   set_action(sub, [s]() { return select(*s); });
 }
 

@@ -38,10 +38,9 @@ void print_summary(const log::MeasurementLog& log, const std::string& dir) {
   std::cout << "scenario '" << m.scenario << "' (preset " << fact("preset") << "), seed " << *m.seed << "\n";
   std::cout << "mission: " << format("%.1f", std::stod(fact("path_length_m"))) << " m path, " << fact("turns")
             << " turns, " << format("%.1f", m.duration) << " s (nominal "
-            << format("%.1f", std::stod(fact("nominal_duration_s"))) << " s; resurfacing "
-            << fact("resurfacing_mode") << ", " << fact("surfacings") << " surfacings, overhead "
-            << format("%.1f", std::stod(fact("overhead_s"))) << " s = "
-            << format("%.1f", 100.0 * std::stod(fact("overhead_fraction"))) << " %)\n";
+            << format("%.1f", std::stod(fact("nominal_duration_s"))) << " s; resurfacing " << fact("resurfacing_mode")
+            << ", " << fact("surfacings") << " surfacings, overhead " << format("%.1f", std::stod(fact("overhead_s")))
+            << " s = " << format("%.1f", 100.0 * std::stod(fact("overhead_fraction"))) << " %)\n";
   std::printf("  %-12s %-12s %8s %8s  %s\n", "sensor", "kind", "rate Hz", "samples", "noise std per sample (columns)");
   for (const auto& s : log.sensors) {
     std::string noise;

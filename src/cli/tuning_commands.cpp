@@ -48,9 +48,9 @@ void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResul
   log::write_text_file_atomically(out / "report.md", report::tuning_report(spec, result, out));
   if (result.chosen < 0) return;
   const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(result.chosen)];
-  log::write_text_file_atomically(out / "filter.yaml",
-                                  config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
-                                                                             spec.name + "' (navtune " + kVersion + ")"));
+  log::write_text_file_atomically(
+      out / "filter.yaml", config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
+                                                                      spec.name + "' (navtune " + kVersion + ")"));
   log::write_text_file_atomically(out / "ekf.yaml", rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
   const tuning::TunedRecord record = tuning::make_record(spec, result, study_source, "filter.yaml");
   log::write_text_file_atomically(out / "tuned.yaml", tuning::to_yaml(record));
@@ -62,7 +62,8 @@ int tune(const TuneOptions& o) {
   const tuning::StudySpec spec = config::load_study(o.study);
   const fs::path out = o.out;
   if (!o.resume && fs::exists(out / "evaluations.csv"))
-    throw IoError((out / "evaluations.csv").string() + " exists: continue the run with --resume, or choose another --out");
+    throw IoError((out / "evaluations.csv").string() +
+                  " exists: continue the run with --resume, or choose another --out");
   tuning::RunOptions run;
   run.out = out;
   run.resume = o.resume;
@@ -82,13 +83,15 @@ int tune(const TuneOptions& o) {
   if (!o.quiet) std::fprintf(stderr, "\n");
   write_study_outputs(spec, result, out, o.study);
   if (result.chosen < 0) {
-    std::cout << "study '" << spec.name << "': no resurfacing period met the target; see " << (out / "report.md").string() << "\n";
+    std::cout << "study '" << spec.name << "': no resurfacing period met the target; see "
+              << (out / "report.md").string() << "\n";
     return kExitOk;
   }
   const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(result.chosen)];
   std::cout << "study '" << spec.name << "': " << c.optimizer.status << "; validation MSE x "
-            << report::sig(c.validation_before.mse[0].mean) << " -> " << report::sig(c.validation_after.mse[0].mean) << ", y "
-            << report::sig(c.validation_before.mse[1].mean) << " -> " << report::sig(c.validation_after.mse[1].mean)
+            << report::sig(c.validation_before.mse[0].mean) << " -> " << report::sig(c.validation_after.mse[0].mean)
+            << ", y " << report::sig(c.validation_before.mse[1].mean) << " -> "
+            << report::sig(c.validation_after.mse[1].mean)
             << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string()) << "\nwrote "
             << (out / "tuned.yaml").string() << ", filter.yaml, ekf.yaml, report.md\n";
   return kExitOk;
@@ -122,7 +125,8 @@ void register_tuning_commands(CLI::App& app) {
   auto t = std::make_shared<TuneOptions>();
   CLI::App* sub = app.add_subcommand("tune", "Tune a filter's Q/R (and the resurfacing period) with Ipopt or NLopt");
   sub->add_option("study", t->study, "Study YAML (tuning/studies/*.yaml)")->required();
-  sub->add_option("--out", t->out, "Output directory (evaluation log, tuned.yaml, filter.yaml, ekf.yaml, report)")->required();
+  sub->add_option("--out", t->out, "Output directory (evaluation log, tuned.yaml, filter.yaml, ekf.yaml, report)")
+      ->required();
   sub->add_flag("--resume", t->resume, "Continue an interrupted run from its evaluation log");
   sub->add_flag("-q,--quiet", t->quiet, "No progress line");
   sub->add_option("--threads", t->threads, "Worker threads (default: all cores); results do not depend on it");
@@ -130,7 +134,8 @@ void register_tuning_commands(CLI::App& app) {
 
   auto sdir = std::make_shared<std::string>();
   auto sout = std::make_shared<std::string>();
-  CLI::App* sm = app.add_subcommand("summarise-tuned", "Compare every tuned study in a directory with its configured filter");
+  CLI::App* sm =
+      app.add_subcommand("summarise-tuned", "Compare every tuned study in a directory with its configured filter");
   sm->add_option("dir", *sdir, "Directory of tuned study folders (tuning/tuned)")->required();
   sm->add_option("--out", *sout, "Markdown file to write")->required();
   set_action(sm, [sdir, sout]() { return summarise_tuned(*sdir, *sout); });

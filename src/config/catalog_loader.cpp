@@ -69,7 +69,8 @@ void require_positive(const YamlReader& r, const YAML::Node& model, const std::s
 void require_amplitude(const YamlReader& r, const YAML::Node& model, const std::string& path, double spec_default) {
   if (!model["noise_amplitude"].IsDefined())
     r.fail(model, YamlReader::join(path, "noise_amplitude"),
-           "missing; give it explicitly (usually 1: the catalog's sigmas are physical values; the simulator's default is " +
+           "missing; give it explicitly (usually 1: the catalog's sigmas are physical values; the simulator's default "
+           "is " +
                std::to_string(static_cast<int>(spec_default)) + ")");
 }
 
@@ -127,22 +128,28 @@ void read_surface_method(const YamlReader& r, const YAML::Node& n, const std::st
   const YAML::Node m = n["method"];
   if (!m.IsDefined()) r.fail(n, path + ".method", "missing; expected vehicle_gps or drone_camera");
   const std::string method = r.get_string(n, path, "method", "");
-  if (method == "vehicle_gps") o.surface_method = selection::SurfaceFixMethod::VehicleGps;
-  else if (method == "drone_camera") o.surface_method = selection::SurfaceFixMethod::DroneCamera;
-  else r.fail(m, path + ".method", "expected vehicle_gps or drone_camera, found '" + method + "'");
+  if (method == "vehicle_gps")
+    o.surface_method = selection::SurfaceFixMethod::VehicleGps;
+  else if (method == "drone_camera")
+    o.surface_method = selection::SurfaceFixMethod::DroneCamera;
+  else
+    r.fail(m, path + ".method", "expected vehicle_gps or drone_camera, found '" + method + "'");
   const bool gps = o.surface_method == selection::SurfaceFixMethod::VehicleGps;
   o.time_lost_per_fix = gps ? -1.0 : 0.0;
   if (const YAML::Node t = n["time_lost_per_fix"]; t.IsDefined()) {
     const std::string key = path + ".time_lost_per_fix";
     const std::string text = t.IsScalar() ? t.Scalar() : "";
     if (text == "auto") {
-      if (!gps) r.fail(t, key, "'auto' (from the resurfacing manoeuvre) applies to vehicle_gps only; expected a number >= 0 (s)");
+      if (!gps)
+        r.fail(t, key,
+               "'auto' (from the resurfacing manoeuvre) applies to vehicle_gps only; expected a number >= 0 (s)");
       o.time_lost_per_fix = -1.0;
     } else if (is_number(text)) {
       o.time_lost_per_fix = r.as_double(t, key, kNonNegative);
     } else {
-      r.fail(t, key, std::string("expected ") + (gps ? "auto or " : "") + "a number >= 0 (s), found " +
-                         (t.IsScalar() ? "'" + text + "'" : std::string("a non-scalar")));
+      r.fail(t, key,
+             std::string("expected ") + (gps ? "auto or " : "") + "a number >= 0 (s), found " +
+                 (t.IsScalar() ? "'" + text + "'" : std::string("a non-scalar")));
     }
   }
 }
@@ -152,10 +159,13 @@ SensorOption read_option(const YamlReader& r, const YAML::Node& n, SensorKind ki
   o.kind = kind;
   if (!n.IsMap()) r.expect_map(n, path, std::vector<std::string>{});
   const YAML::Node id = n["id"];
-  if (!id.IsDefined()) r.fail(n, path + ".id", "missing; expected an id (lower-case letters, digits, '_' or '-'), or none");
+  if (!id.IsDefined())
+    r.fail(n, path + ".id", "missing; expected an id (lower-case letters, digits, '_' or '-'), or none");
   o.id = r.get_string(n, path, "id", "");
   if (o.id.empty() || o.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
-    r.fail(id, path + ".id", "an id must be lower-case letters, digits, '_' or '-' (it names suites and directories), found '" + o.id + "'");
+    r.fail(
+        id, path + ".id",
+        "an id must be lower-case letters, digits, '_' or '-' (it names suites and directories), found '" + o.id + "'");
   if (o.id == "none") {
     r.expect_map(n, path, {"id"});  // "no sensor": nothing else to say
     o.none = true;
@@ -172,7 +182,8 @@ SensorOption read_option(const YamlReader& r, const YAML::Node& n, SensorKind ki
   r.expect_map(n, path, keys);
   o.label = r.get_string(n, path, "label", o.id);
   const YAML::Node g = n["grade"];
-  if (!g.IsDefined()) r.fail(n, path + ".grade", "missing; expected an integer >= 1 (the rank within the kind, higher = better)");
+  if (!g.IsDefined())
+    r.fail(n, path + ".grade", "missing; expected an integer >= 1 (the rank within the kind, higher = better)");
   const double grade = r.as_double(g, path + ".grade", Range{1.0, 1e6});
   if (grade != std::floor(grade)) r.fail(g, path + ".grade", "expected an integer >= 1, found " + g.Scalar());
   o.grade = static_cast<int>(grade);
@@ -199,7 +210,8 @@ selection::Catalog load_catalog(const std::filesystem::path& file) {
     r.expect_map(ops, "operations", {"cost_per_hour", "planned_hours", "source"});
     c.operations.cost_per_hour = r.require_double(ops, "operations", "cost_per_hour", kNonNegative);
     c.operations.planned_hours = r.require_double(ops, "operations", "planned_hours", kNonNegative);
-    c.operations.source = require_string(r, ops, "operations", "source", "where cost_per_hour comes from, or 'estimate: ...'");
+    c.operations.source =
+        require_string(r, ops, "operations", "source", "where cost_per_hour comes from, or 'estimate: ...'");
   }
   for (std::size_t k = 0; k < selection::kKindCount; ++k) {
     const auto kind = static_cast<SensorKind>(k);

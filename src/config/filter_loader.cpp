@@ -12,17 +12,30 @@ using filter::InputType;
 
 // robot_localization parameters that describe ROS plumbing (frames, TF, diagnostics) and do not
 // change the estimate: accepted so that a node's parameter file loads, and otherwise ignored.
-const std::vector<std::string> kPlumbingKeys = {
-    "map_frame", "odom_frame", "base_link_frame", "base_link_frame_output", "world_frame", "publish_tf",
-    "publish_acceleration", "print_diagnostics", "debug", "debug_out_file", "permit_corrected_publication",
-    "transform_time_offset", "transform_timeout", "use_sim_time", "disabled_at_startup", "reset_on_time_jump"};
+const std::vector<std::string> kPlumbingKeys = {"map_frame",
+                                                "odom_frame",
+                                                "base_link_frame",
+                                                "base_link_frame_output",
+                                                "world_frame",
+                                                "publish_tf",
+                                                "publish_acceleration",
+                                                "print_diagnostics",
+                                                "debug",
+                                                "debug_out_file",
+                                                "permit_corrected_publication",
+                                                "transform_time_offset",
+                                                "transform_timeout",
+                                                "use_sim_time",
+                                                "disabled_at_startup",
+                                                "reset_on_time_jump"};
 
 StateMatrix read_covariance(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || (n.size() != 15 && n.size() != 225))
     r.fail(n, key, "expected a list of 15 (diagonal) or 225 (row-major) numbers");
   StateMatrix m = StateMatrix::Zero();
   if (n.size() == 15) {
-    for (int i = 0; i < 15; ++i) m(i, i) = r.as_double(n[i], key + "[" + std::to_string(i) + "]", Range::non_negative());
+    for (int i = 0; i < 15; ++i)
+      m(i, i) = r.as_double(n[i], key + "[" + std::to_string(i) + "]", Range::non_negative());
   } else {
     for (int i = 0; i < 225; ++i) m(i / 15, i % 15) = r.as_double(n[i], key + "[" + std::to_string(i) + "]");
     if (!m.isApprox(m.transpose(), 1e-12)) r.fail(n, key, "the 225 values must form a symmetric matrix");
@@ -36,8 +49,10 @@ filter::StateMask read_mask(const YamlReader& r, const YAML::Node& n, const std:
   filter::StateMask mask{};
   for (int i = 0; i < 15; ++i) {
     const std::string s = n[i].IsScalar() ? n[i].Scalar() : "";
-    if (s == "true") mask[i] = true;
-    else if (s != "false") r.fail(n[i], key + "[" + std::to_string(i) + "]", "expected true or false, found '" + s + "'");
+    if (s == "true")
+      mask[i] = true;
+    else if (s != "false")
+      r.fail(n[i], key + "[" + std::to_string(i) + "]", "expected true or false, found '" + s + "'");
   }
   return mask;
 }
@@ -58,17 +73,27 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
   filter::FilterConfig cfg;
   cfg.name = file.stem().string();
   const std::regex input_key(R"(^(imu|twist|pose|odom)([0-9]+)(_.*)?$)");
-  std::vector<std::string> allowed = {"name", "frequency", "sensor_timeout", "two_d_mode",
-                                      "dynamic_process_noise_covariance", "gravitational_acceleration",
-                                      "process_noise_covariance", "initial_estimate_covariance", "initial_state",
-                                      "smooth_lagged_data", "history_length", "predict_to_current_time", "use_control"};
+  std::vector<std::string> allowed = {"name",
+                                      "frequency",
+                                      "sensor_timeout",
+                                      "two_d_mode",
+                                      "dynamic_process_noise_covariance",
+                                      "gravitational_acceleration",
+                                      "process_noise_covariance",
+                                      "initial_estimate_covariance",
+                                      "initial_state",
+                                      "smooth_lagged_data",
+                                      "history_length",
+                                      "predict_to_current_time",
+                                      "use_control"};
   allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
   std::vector<std::string> input_names;
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();
     std::smatch m;
     if (std::regex_match(key, m, input_key)) {
-      if (m[1] == "odom") r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
+      if (m[1] == "odom")
+        r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
       const std::string base = std::string(m[1]) + std::string(m[2]);
       if (!m[3].matched) input_names.push_back(base);
       continue;
@@ -89,7 +114,8 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
         read_covariance(r, root["initial_estimate_covariance"], "initial_estimate_covariance");
   if (const YAML::Node s = root["initial_state"]; s.IsDefined()) {
     if (!s.IsSequence() || s.size() != 15) r.fail(s, "initial_state", "expected 15 numbers in state order");
-    for (int i = 0; i < 15; ++i) cfg.ekf.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
+    for (int i = 0; i < 15; ++i)
+      cfg.ekf.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
   }
   for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
     if (r.get_bool(root, "", unsupported, false))
@@ -98,15 +124,24 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
   for (const std::string& base : input_names) {
     InputConfig in;
     in.parameter = base;
-    in.type = base.rfind("imu", 0) == 0 ? InputType::Imu : base.rfind("twist", 0) == 0 ? InputType::Twist : InputType::Pose;
+    in.type = base.rfind("imu", 0) == 0     ? InputType::Imu
+              : base.rfind("twist", 0) == 0 ? InputType::Twist
+                                            : InputType::Pose;
     in.sensor = r.get_string(root, "", base.c_str(), "");
     if (in.sensor.empty()) r.fail(root[base], base, "expected the name of a sensor in the log");
     const std::string config_key = base + "_config";
     if (!root[config_key].IsDefined()) r.fail(root[base], config_key, "missing; expected 15 booleans");
     in.config = read_mask(r, root[config_key], config_key);
-    std::vector<std::string> keys = {base, config_key, base + "_covariance_source", base + "_variances",
-                                     base + "_covariance_scale", base + "_differential", base + "_relative",
-                                     base + "_queue_size", base + "_nodelay", base + "_pose_use_child_frame"};
+    std::vector<std::string> keys = {base,
+                                     config_key,
+                                     base + "_covariance_source",
+                                     base + "_variances",
+                                     base + "_covariance_scale",
+                                     base + "_differential",
+                                     base + "_relative",
+                                     base + "_queue_size",
+                                     base + "_nodelay",
+                                     base + "_pose_use_child_frame"};
     const auto threshold = [&](const std::string& key) {
       keys.push_back(key);
       return r.get_double(root, "", key.c_str(), filter::kNoRejection, Range::positive());
@@ -116,7 +151,8 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
       in.twist_rejection = threshold(base + "_twist_rejection_threshold");
       in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
       keys.push_back(base + "_remove_gravitational_acceleration");
-      in.remove_gravitational_acceleration = r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
+      in.remove_gravitational_acceleration =
+          r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
     } else {
       in.rejection = threshold(base + "_rejection_threshold");
     }
@@ -124,15 +160,21 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
       if (r.get_bool(root, "", (base + flag).c_str(), false))
         r.fail(root[base + flag], base + flag, "only false is supported by navtune's replay");
     const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "noise_std");
-    if (source == "noise_std") in.covariance_source = filter::CovarianceSource::NoiseStd;
-    else if (source == "reported_std") in.covariance_source = filter::CovarianceSource::ReportedStd;
-    else if (source == "variances") in.covariance_source = filter::CovarianceSource::Variances;
-    else r.fail(root[base + "_covariance_source"], base + "_covariance_source",
-                "expected noise_std, reported_std or variances, found '" + source + "'");
+    if (source == "noise_std")
+      in.covariance_source = filter::CovarianceSource::NoiseStd;
+    else if (source == "reported_std")
+      in.covariance_source = filter::CovarianceSource::ReportedStd;
+    else if (source == "variances")
+      in.covariance_source = filter::CovarianceSource::Variances;
+    else
+      r.fail(root[base + "_covariance_source"], base + "_covariance_source",
+             "expected noise_std, reported_std or variances, found '" + source + "'");
     if (const YAML::Node v = root[base + "_variances"]; v.IsDefined()) {
-      if (!v.IsSequence()) r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
+      if (!v.IsSequence())
+        r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
       for (std::size_t i = 0; i < v.size(); ++i)
-        in.variances.push_back(r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]", Range::non_negative()));
+        in.variances.push_back(
+            r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]", Range::non_negative()));
       if (in.covariance_source != filter::CovarianceSource::Variances)
         r.fail(v, base + "_variances", "given, but " + base + "_covariance_source is not 'variances'");
     } else if (in.covariance_source == filter::CovarianceSource::Variances) {

@@ -32,7 +32,8 @@ std::string mask(const filter::StateMask& m) {
 
 }  // namespace
 
-std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& header_comment, const std::string& ros2_node) {
+std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& header_comment,
+                           const std::string& ros2_node) {
   const bool nested = !ros2_node.empty();
   const std::string in = nested ? "    " : "";
   std::string out;
@@ -53,7 +54,8 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
   line("process_noise_covariance", matrix(c.ekf.process_noise_covariance, nested));
   line("initial_estimate_covariance", matrix(c.ekf.initial_estimate_covariance, nested));
   if (!c.ekf.initial_state.isZero(0.0))
-    line("initial_state", list(std::vector<double>(c.ekf.initial_state.data(), c.ekf.initial_state.data() + kStateSize)));
+    line("initial_state",
+         list(std::vector<double>(c.ekf.initial_state.data(), c.ekf.initial_state.data() + kStateSize)));
   for (const filter::InputConfig& i : c.inputs) {
     const std::string& p = i.parameter;
     out += "\n";
@@ -74,8 +76,12 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
       out += in + "# navtune: robot_localization takes R from each message's covariance; have the sensor\n" + in +
              "# driver publish these variances (one per column of the '" + i.sensor + "' data).\n";
     switch (i.covariance_source) {
-      case filter::CovarianceSource::NoiseStd: line(p + "_covariance_source", "noise_std"); break;
-      case filter::CovarianceSource::ReportedStd: line(p + "_covariance_source", "reported_std"); break;
+      case filter::CovarianceSource::NoiseStd:
+        line(p + "_covariance_source", "noise_std");
+        break;
+      case filter::CovarianceSource::ReportedStd:
+        line(p + "_covariance_source", "reported_std");
+        break;
       case filter::CovarianceSource::Variances:
         line(p + "_covariance_source", "variances");
         line(p + "_variances", list(i.variances));

@@ -16,8 +16,9 @@ const Range kNonNegative = Range::non_negative();
 
 void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m) {
   const std::string p = "mission";
-  r.expect_map(n, p, {"waypoints", "depth", "start_at_surface", "descent_rate", "speed", "max_acceleration", "max_yaw_rate",
-                      "max_yaw_acceleration", "seabed_depth", "gravity"});
+  r.expect_map(n, p,
+               {"waypoints", "depth", "start_at_surface", "descent_rate", "speed", "max_acceleration", "max_yaw_rate",
+                "max_yaw_acceleration", "seabed_depth", "gravity"});
   const YAML::Node wps = n["waypoints"];
   if (!wps.IsDefined()) r.fail(n, "mission.waypoints", "missing; expected a list of [x, y] pairs");
   if (!wps.IsSequence() || wps.size() < 2)
@@ -37,20 +38,27 @@ void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m)
   m.max_yaw_acceleration = r.get_double(n, p, "max_yaw_acceleration", m.max_yaw_acceleration, kPositive);
   m.seabed_depth = r.get_double(n, p, "seabed_depth", m.seabed_depth, kPositive);
   m.gravity = r.get_double(n, p, "gravity", m.gravity, kPositive);
-  if (m.seabed_depth <= m.depth) r.fail(n["seabed_depth"].IsDefined() ? n["seabed_depth"] : n, "mission.seabed_depth",
-                                        "must be deeper than mission.depth");
+  if (m.seabed_depth <= m.depth)
+    r.fail(n["seabed_depth"].IsDefined() ? n["seabed_depth"] : n, "mission.seabed_depth",
+           "must be deeper than mission.depth");
 }
 
 void read_resurfacing(const YamlReader& r, const YAML::Node& n, sim::ResurfacingSpec& s) {
   const std::string p = "resurfacing";
   r.expect_map(n, p, {"mode", "period", "ascent_rate", "descent_rate", "dwell"});
   const std::string mode = r.get_string(n, p, "mode", "none");
-  if (mode == "none") s.mode = sim::ResurfacingMode::None;
-  else if (mode == "manoeuvre") s.mode = sim::ResurfacingMode::Manoeuvre;
-  else if (mode == "periodic") s.mode = sim::ResurfacingMode::Periodic;
-  else r.fail(n["mode"], "resurfacing.mode", "expected none, manoeuvre or periodic, found '" + mode + "'");
-  if (s.mode != sim::ResurfacingMode::None) s.period = r.require_double(n, p, "period", kPositive);
-  else s.period = r.get_double(n, p, "period", s.period, kPositive);
+  if (mode == "none")
+    s.mode = sim::ResurfacingMode::None;
+  else if (mode == "manoeuvre")
+    s.mode = sim::ResurfacingMode::Manoeuvre;
+  else if (mode == "periodic")
+    s.mode = sim::ResurfacingMode::Periodic;
+  else
+    r.fail(n["mode"], "resurfacing.mode", "expected none, manoeuvre or periodic, found '" + mode + "'");
+  if (s.mode != sim::ResurfacingMode::None)
+    s.period = r.require_double(n, p, "period", kPositive);
+  else
+    s.period = r.get_double(n, p, "period", s.period, kPositive);
   s.ascent_rate = r.get_double(n, p, "ascent_rate", s.ascent_rate, kPositive);
   s.descent_rate = r.get_double(n, p, "descent_rate", s.descent_rate, kPositive);
   s.dwell = r.get_double(n, p, "dwell", s.dwell, kNonNegative);
@@ -74,7 +82,8 @@ ScenarioSpec load_scenario(const std::filesystem::path& file) {
   if (root["resurfacing"].IsDefined()) read_resurfacing(r, root["resurfacing"], spec.resurfacing);
 
   const YAML::Node sensors = root["sensors"];
-  if (!sensors.IsDefined()) r.fail(root, "sensors", "missing; expected a mapping of sensors (imu, dvl, depth, usbl, surface_fix)");
+  if (!sensors.IsDefined())
+    r.fail(root, "sensors", "missing; expected a mapping of sensors (imu, dvl, depth, usbl, surface_fix)");
   r.expect_map(sensors, "sensors", {"imu", "dvl", "depth", "usbl", "surface_fix"});
   // Presence first, then the preset, then the explicit keys, so that a key overrides the preset.
   if (sensors["imu"].IsDefined()) spec.imu.emplace();
@@ -108,7 +117,8 @@ ScenarioSpec load_scenario(const std::filesystem::path& file) {
   // Sensor names become file names and RNG stream names: they must be unique and file-safe.
   std::set<std::string> names;
   auto check_name = [&](const std::string& name, const YAML::Node& where, const std::string& key) {
-    const bool safe = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+    const bool safe =
+        !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
     if (!safe) r.fail(where, key, "a sensor name must be lower-case letters, digits, '_' or '-', found '" + name + "'");
     if (name == "truth" || name == "truth_events" || name == "manifest" || name == "estimate")
       r.fail(where, key, "'" + name + "' is reserved for the log's own files");
@@ -117,7 +127,8 @@ ScenarioSpec load_scenario(const std::filesystem::path& file) {
   if (spec.imu) check_name(spec.imu->name, sensors["imu"], "sensors.imu.name");
   if (spec.dvl) check_name(spec.dvl->name, sensors["dvl"], "sensors.dvl.name");
   if (spec.depth) check_name(spec.depth->name, sensors["depth"], "sensors.depth.name");
-  for (std::size_t i = 0; i < spec.usbls.size(); ++i) check_name(spec.usbls[i].name, sensors["usbl"], "sensors.usbl.name");
+  for (std::size_t i = 0; i < spec.usbls.size(); ++i)
+    check_name(spec.usbls[i].name, sensors["usbl"], "sensors.usbl.name");
   if (spec.surface_fix) check_name(spec.surface_fix->name, sensors["surface_fix"], "sensors.surface_fix.name");
   if (spec.resurfacing.mode == sim::ResurfacingMode::Periodic && !spec.surface_fix)
     r.fail(root["resurfacing"], "resurfacing.mode", "periodic surface fixes need a sensors.surface_fix section");

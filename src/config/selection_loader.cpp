@@ -26,18 +26,24 @@ std::string all_kind_names() {
 // The log sensor name a suite's option of `kind` produces (the Spec's default name).
 std::string sensor_name(SensorKind kind) {
   switch (kind) {
-    case SensorKind::Imu: return sim::ImuSpec{}.name;
-    case SensorKind::Dvl: return sim::DvlSpec{}.name;
-    case SensorKind::Usbl: return sim::UsblSpec{}.name;
-    case SensorKind::Depth: return sim::DepthSpec{}.name;
-    case SensorKind::SurfaceFix: return sim::SurfaceFixSpec{}.name;
+    case SensorKind::Imu:
+      return sim::ImuSpec{}.name;
+    case SensorKind::Dvl:
+      return sim::DvlSpec{}.name;
+    case SensorKind::Usbl:
+      return sim::UsblSpec{}.name;
+    case SensorKind::Depth:
+      return sim::DepthSpec{}.name;
+    case SensorKind::SurfaceFix:
+      return sim::SurfaceFixSpec{}.name;
   }
   return "";
 }
 
 void read_target(const YamlReader& r, const YAML::Node& root, selection::AccuracyTarget& t) {
   const YAML::Node n = root["target"];
-  if (!n.IsDefined()) r.fail(root, "target", "missing; expected {horizontal_mse: m^2} and/or per-axis {x, y, z} in m^2");
+  if (!n.IsDefined())
+    r.fail(root, "target", "missing; expected {horizontal_mse: m^2} and/or per-axis {x, y, z} in m^2");
   r.expect_map(n, "target", {"horizontal_mse", "x", "y", "z"});
   t.horizontal_mse = r.find_double(n, "target", "horizontal_mse", kPositive);
   t.x_mse = r.find_double(n, "target", "x", kPositive);
@@ -57,7 +63,9 @@ std::vector<SensorKind> read_required(const YamlReader& r, const YAML::Node& roo
     const std::string name = n[i].IsScalar() ? n[i].Scalar() : "";
     const auto it = std::find(selection::kKindNames.begin(), selection::kKindNames.end(), name);
     if (it == selection::kKindNames.end())
-      r.fail(n[i], key, "expected a sensor kind (" + all_kind_names() + "), found " + (n[i].IsScalar() ? "'" + name + "'" : "a non-scalar"));
+      r.fail(n[i], key,
+             "expected a sensor kind (" + all_kind_names() + "), found " +
+                 (n[i].IsScalar() ? "'" + name + "'" : "a non-scalar"));
     const auto kind = static_cast<SensorKind>(it - selection::kKindNames.begin());
     if (std::find(out.begin(), out.end(), kind) != out.end()) r.fail(n[i], key, "'" + name + "' is listed twice");
     const auto options = catalog.options_of(kind);
@@ -73,8 +81,9 @@ std::vector<SensorKind> read_required(const YamlReader& r, const YAML::Node& roo
 selection::SelectionSpec load_selection(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "search",
-                          "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search"});
+  r.expect_map(root, "",
+               {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "search",
+                "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search"});
   selection::SelectionSpec s;
   s.file = file;
   s.inputs.push_back(file);
@@ -118,12 +127,14 @@ selection::SelectionSpec load_selection(const std::filesystem::path& file) {
   for (std::size_t k = 0; k < selection::kKindCount; ++k) {
     const auto kind = static_cast<SensorKind>(k);
     const auto options = s.catalog.options_of(kind);
-    if (std::none_of(options.begin(), options.end(), [](const selection::SensorOption* o) { return !o->none; })) continue;
+    if (std::none_of(options.begin(), options.end(), [](const selection::SensorOption* o) { return !o->none; }))
+      continue;
     const std::string name = sensor_name(kind);
     const auto& inputs = s.filter_template.inputs;
     if (std::none_of(inputs.begin(), inputs.end(), [&](const filter::InputConfig& in) { return in.sensor == name; }))
-      r.fail(root["filter"], "filter", "the filter template has no input reading sensor '" + name + "', which the catalog's " +
-                                           selection::kind_name(kind) + " options produce");
+      r.fail(root["filter"], "filter",
+             "the filter template has no input reading sensor '" + name + "', which the catalog's " +
+                 selection::kind_name(kind) + " options produce");
   }
 
   read_target(r, root, s.target);
@@ -147,7 +158,8 @@ selection::SelectionSpec load_selection(const std::filesystem::path& file) {
     if (p.IsMap() && p["target_horizontal_mse"].IsDefined())
       r.fail(p["target_horizontal_mse"], "period_search.target_horizontal_mse",
              "not used in a selection study: the period search meets the selection's target");
-    r.expect_map(p, "period_search", {"bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
+    r.expect_map(p, "period_search",
+                 {"bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
     s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
     read_period_method(r, p, s.period);
   }

@@ -20,11 +20,12 @@ std::vector<std::string> keys(Naming naming, std::initializer_list<const char*> 
 }  // namespace
 
 void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::ImuSpec& s, Naming naming) {
-  r.expect_map(n, p, keys(naming, {"name", "rate", "noise_amplitude", "gyroscope_noise_density", "gyroscope_random_walk",
-                                  "gyroscope_bias_correlation_time", "gyroscope_turn_on_bias_sigma",
-                                  "accelerometer_noise_density", "accelerometer_random_walk",
-                                  "accelerometer_bias_correlation_time", "accelerometer_turn_on_bias_sigma",
-                                  "orientation_noise", "orientation_noise_model"}));
+  r.expect_map(
+      n, p,
+      keys(naming, {"name", "rate", "noise_amplitude", "gyroscope_noise_density", "gyroscope_random_walk",
+                    "gyroscope_bias_correlation_time", "gyroscope_turn_on_bias_sigma", "accelerometer_noise_density",
+                    "accelerometer_random_walk", "accelerometer_bias_correlation_time",
+                    "accelerometer_turn_on_bias_sigma", "orientation_noise", "orientation_noise_model"}));
   s.name = r.get_string(n, p, "name", s.name);
   s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
   s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNonNegative);
@@ -45,9 +46,13 @@ void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, si
   s.orientation_noise = r.get_double(n, p, "orientation_noise", s.orientation_noise, kNonNegative);
   if (n["orientation_noise_model"].IsDefined()) {
     const std::string model = r.get_string(n, p, "orientation_noise_model", "");
-    if (model == "uuv") s.orientation_noise_uuv_quirk = true;
-    else if (model == "intended") s.orientation_noise_uuv_quirk = false;
-    else r.fail(n["orientation_noise_model"], p + ".orientation_noise_model", "expected uuv or intended, found '" + model + "'");
+    if (model == "uuv")
+      s.orientation_noise_uuv_quirk = true;
+    else if (model == "intended")
+      s.orientation_noise_uuv_quirk = false;
+    else
+      r.fail(n["orientation_noise_model"], p + ".orientation_noise_model",
+             "expected uuv or intended, found '" + model + "'");
   }
 }
 
@@ -59,11 +64,13 @@ void read_dvl(const YamlReader& r, const YAML::Node& n, const std::string& p, si
   s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNonNegative);
   s.min_altitude = r.get_double(n, p, "min_altitude", s.min_altitude, kNonNegative);
   s.max_altitude = r.get_double(n, p, "max_altitude", s.max_altitude, kPositive);
-  if (s.max_altitude <= s.min_altitude) r.fail(n["max_altitude"].IsDefined() ? n["max_altitude"] : n, p + ".max_altitude", "must exceed min_altitude");
+  if (s.max_altitude <= s.min_altitude)
+    r.fail(n["max_altitude"].IsDefined() ? n["max_altitude"] : n, p + ".max_altitude", "must exceed min_altitude");
 }
 
 void read_depth(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::DepthSpec& s, Naming naming) {
-  r.expect_map(n, p, keys(naming, {"name", "rate", "noise_sigma", "noise_amplitude", "standard_pressure", "kpa_per_meter"}));
+  r.expect_map(n, p,
+               keys(naming, {"name", "rate", "noise_sigma", "noise_amplitude", "standard_pressure", "kpa_per_meter"}));
   s.name = r.get_string(n, p, "name", s.name);
   s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
   s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNonNegative);
@@ -73,8 +80,9 @@ void read_depth(const YamlReader& r, const YAML::Node& n, const std::string& p, 
 }
 
 void read_usbl(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::UsblSpec& s, Naming naming) {
-  r.expect_map(n, p, keys(naming, {"name", "rate", "noise_sigma", "stuck_probability", "stuck_duration",
-                                  "outlier_probability", "outlier_sigma", "dropout_probability"}));
+  r.expect_map(n, p,
+               keys(naming, {"name", "rate", "noise_sigma", "stuck_probability", "stuck_duration",
+                             "outlier_probability", "outlier_sigma", "dropout_probability"}));
   s.name = r.get_string(n, p, "name", s.name);
   s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
   s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNonNegative);
@@ -85,7 +93,8 @@ void read_usbl(const YamlReader& r, const YAML::Node& n, const std::string& p, s
   s.dropout_probability = r.get_double(n, p, "dropout_probability", s.dropout_probability, kProbability);
 }
 
-void read_surface_fix(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::SurfaceFixSpec& s, Naming naming) {
+void read_surface_fix(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::SurfaceFixSpec& s,
+                      Naming naming) {
   r.expect_map(n, p, keys(naming, {"name", "rate", "noise_sigma", "depth_threshold"}));
   s.name = r.get_string(n, p, "name", s.name);
   s.rate = r.get_double(n, p, "rate", s.rate, kPositive);

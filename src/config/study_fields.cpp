@@ -24,8 +24,9 @@ void read_group(const YamlReader& r, const YAML::Node& n, const std::string& key
       const std::string name = entries[i].Scalar();
       if ((kind == FreeGroup::Kind::ProcessNoise || kind == FreeGroup::Kind::InitialCovariance) &&
           std::find(kStateNames.begin(), kStateNames.end(), name) == kStateNames.end())
-        r.fail(entries[i], key + ".entries[" + std::to_string(i) + "]",
-               "expected a state name (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az), found '" + name + "'");
+        r.fail(
+            entries[i], key + ".entries[" + std::to_string(i) + "]",
+            "expected a state name (x y z roll pitch yaw vx vy vz vroll vpitch vyaw ax ay az), found '" + name + "'");
       g.names.push_back(name);
     }
   } else {
@@ -47,14 +48,16 @@ std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& r
   std::vector<FreeGroup> groups;
   const YAML::Node free = root["free"];
   if (!free.IsDefined())
-    r.fail(root, "free", "missing; expected process_noise, measurement_scale, measurement_variance and/or initial_covariance");
+    r.fail(root, "free",
+           "missing; expected process_noise, measurement_scale, measurement_variance and/or initial_covariance");
   r.expect_map(free, "free", {"process_noise", "measurement_scale", "measurement_variance", "initial_covariance"});
   if (free["process_noise"].IsDefined())
     read_group(r, free["process_noise"], "free.process_noise", FreeGroup::Kind::ProcessNoise, groups);
   if (free["measurement_scale"].IsDefined())
     read_group(r, free["measurement_scale"], "free.measurement_scale", FreeGroup::Kind::MeasurementScale, groups);
   if (free["measurement_variance"].IsDefined())
-    read_group(r, free["measurement_variance"], "free.measurement_variance", FreeGroup::Kind::MeasurementVariance, groups);
+    read_group(r, free["measurement_variance"], "free.measurement_variance", FreeGroup::Kind::MeasurementVariance,
+               groups);
   if (free["initial_covariance"].IsDefined())
     read_group(r, free["initial_covariance"], "free.initial_covariance", FreeGroup::Kind::InitialCovariance, groups);
   if (groups.empty()) r.fail(free, "free", "nothing is free");
@@ -64,13 +67,17 @@ std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& r
 void read_objective(const YamlReader& r, const YAML::Node& o, tuning::ObjectiveOptions& out) {
   r.expect_map(o, "objective", {"kind", "weights", "nees_weight"});
   const std::string kind = r.get_string(o, "objective", "kind", "mse");
-  if (kind == "mse") out.kind = tuning::ObjectiveOptions::Kind::Mse;
-  else if (kind == "innovation_nll") out.kind = tuning::ObjectiveOptions::Kind::InnovationNll;
-  else r.fail(o["kind"], "objective.kind", "expected mse or innovation_nll, found '" + kind + "'");
+  if (kind == "mse")
+    out.kind = tuning::ObjectiveOptions::Kind::Mse;
+  else if (kind == "innovation_nll")
+    out.kind = tuning::ObjectiveOptions::Kind::InnovationNll;
+  else
+    r.fail(o["kind"], "objective.kind", "expected mse or innovation_nll, found '" + kind + "'");
   if (const YAML::Node w = o["weights"]; w.IsDefined()) {
     r.expect_map(w, "objective.weights", {"x", "y", "z", "roll", "pitch", "yaw"});
     const char* axes[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
-    for (int k = 0; k < 6; ++k) out.axis_weights[k] = r.get_double(w, "objective.weights", axes[k], 0.0, Range::non_negative());
+    for (int k = 0; k < 6; ++k)
+      out.axis_weights[k] = r.get_double(w, "objective.weights", axes[k], 0.0, Range::non_negative());
   }
   out.nees_weight = r.get_double(o, "objective", "nees_weight", 0.0, Range::non_negative());
 }
@@ -120,26 +127,31 @@ void read_period_grid(const YamlReader& r, const YAML::Node& p, tuning::PeriodSe
   out.refine = r.get_bool(p, "period_search", "refine", false);
   const YAML::Node c = p["candidates"];
   if (c.IsDefined()) {
-    if (!c.IsSequence() || c.size() == 0) r.fail(c, "period_search.candidates", "expected a list of periods in seconds");
+    if (!c.IsSequence() || c.size() == 0)
+      r.fail(c, "period_search.candidates", "expected a list of periods in seconds");
     for (std::size_t i = 0; i < c.size(); ++i) {
       const std::string key = "period_search.candidates[" + std::to_string(i) + "]";
       out.grid.push_back(r.as_double(c[i], key, Range::positive()));
       if (i > 0 && !(out.grid[i] > out.grid[i - 1])) r.fail(c[i], key, "the periods must increase");
     }
-    if (p["step"].IsDefined()) r.fail(p["step"], "period_search.step", "give either candidates or a step over the bounds");
+    if (p["step"].IsDefined())
+      r.fail(p["step"], "period_search.step", "give either candidates or a step over the bounds");
     out.lower = out.grid.front();
     out.upper = out.grid.back();
   } else if (p["step"].IsDefined()) {
     if (!p["bounds"].IsDefined()) r.fail(p, "period_search.bounds", "missing; a grid step needs [shortest, longest]");
     out.step = r.get_double(p, "period_search", "step", 1.0, Range::positive());
   } else {
-    r.fail(p, "period_search.candidates", "missing; method grid needs candidates (a list of periods) or a step over the bounds");
+    r.fail(p, "period_search.candidates",
+           "missing; method grid needs candidates (a list of periods) or a step over the bounds");
   }
   const std::size_t points = tuning::grid_periods(out).size();
-  out.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", points + (out.refine ? 12 : 0)));
+  out.max_candidates =
+      static_cast<int>(r.get_uint(p, "period_search", "max_candidates", points + (out.refine ? 12 : 0)));
   if (points > static_cast<std::size_t>(out.max_candidates))
     r.fail(p, "period_search.max_candidates",
-           "the grid has " + std::to_string(points) + " periods, more than max_candidates (" + std::to_string(out.max_candidates) + ")");
+           "the grid has " + std::to_string(points) + " periods, more than max_candidates (" +
+               std::to_string(out.max_candidates) + ")");
 }
 
 // bisection or an NLopt method over [lower, upper].

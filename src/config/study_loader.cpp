@@ -12,8 +12,9 @@ namespace navtune::config {
 tuning::StudySpec load_study(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"name", "scenario", "preset", "resurfacing_period", "filter", "free", "objective", "optimizer",
-                          "training_seeds", "validation_seeds", "period_search", "start_from", "start_values"});
+  r.expect_map(root, "",
+               {"name", "scenario", "preset", "resurfacing_period", "filter", "free", "objective", "optimizer",
+                "training_seeds", "validation_seeds", "period_search", "start_from", "start_values"});
   tuning::StudySpec s;
   s.file = file;
   s.inputs.push_back(file);
@@ -40,17 +41,21 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   }
   if (const YAML::Node v = root["start_values"]; v.IsDefined()) {
     if (!v.IsMap()) r.fail(v, "start_values", "expected a mapping of parameter names (Q.x, R.pose1, ...) to values");
-    for (const auto& kv : v) s.start_values[kv.first.Scalar()] = r.as_double(kv.second, "start_values." + kv.first.Scalar(), Range::positive());
+    for (const auto& kv : v)
+      s.start_values[kv.first.Scalar()] =
+          r.as_double(kv.second, "start_values." + kv.first.Scalar(), Range::positive());
   }
 
   if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
   if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
   read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
   if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
-    r.expect_map(p, "period_search",
-                 {"target_horizontal_mse", "bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
+    r.expect_map(
+        p, "period_search",
+        {"target_horizontal_mse", "bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
     if (s.scenario.resurfacing.mode == sim::ResurfacingMode::None)
-      r.fail(p, "period_search", "the scenario has no resurfacing (resurfacing.mode none): there is no period to search");
+      r.fail(p, "period_search",
+             "the scenario has no resurfacing (resurfacing.mode none): there is no period to search");
     s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
     s.period.target_horizontal_mse = r.require_double(p, "period_search", "target_horizontal_mse", Range::positive());
     read_period_method(r, p, s.period);

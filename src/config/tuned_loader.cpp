@@ -18,9 +18,9 @@ std::array<double, 6> read_axes(const YamlReader& r, const YAML::Node& n, const 
 tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period",
-                          "seeds", "optimizer", "objective", "validation_mse", "validation_per_seed", "values",
-                          "period_search"});
+  r.expect_map(root, "",
+               {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
+                "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search"});
   if (r.get_string(root, "", "format", "") != "navtune-tuned/1")
     r.fail(root["format"], "format", "expected navtune-tuned/1");
   tuning::TunedRecord t;
@@ -31,7 +31,9 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   t.scenario = r.get_string(root, "", "scenario", "");
   t.filter_file = r.get_string(root, "", "filter", "");
   if (t.filter_file.empty()) r.fail(root, "filter", "missing; expected the tuned filter configuration's file");
-  t.period = root["period"].IsDefined() && root["period"].Scalar() != "none" ? r.get_double(root, "", "period", 0.0, Range::positive()) : 0.0;
+  t.period = root["period"].IsDefined() && root["period"].Scalar() != "none"
+                 ? r.get_double(root, "", "period", 0.0, Range::positive())
+                 : 0.0;
   const YAML::Node seeds = root["seeds"];
   r.expect_map(seeds, "seeds", {"training", "validation"});
   t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
@@ -59,10 +61,12 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       const std::string key = std::string("validation_per_seed.") + axes[k];
       const YAML::Node list = ps[axes[k]];
       if (!list.IsSequence() || list.size() != t.validation_seeds.size())
-        r.fail(list.IsDefined() ? list : ps, key,
-               "expected a list of " + std::to_string(t.validation_seeds.size()) + " MSE values, one per validation seed");
+        r.fail(
+            list.IsDefined() ? list : ps, key,
+            "expected a list of " + std::to_string(t.validation_seeds.size()) + " MSE values, one per validation seed");
       for (std::size_t i = 0; i < list.size(); ++i)
-        t.validation_tuned_per_seed[k].push_back(r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
+        t.validation_tuned_per_seed[k].push_back(
+            r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
     }
   }
   if (const YAML::Node vals = root["values"]; vals.IsMap())

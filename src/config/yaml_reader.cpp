@@ -11,11 +11,16 @@ namespace {
 
 std::string node_type(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "an undefined value";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Null:
+      return "nothing";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -23,7 +28,9 @@ std::string node_type(const YAML::Node& n) {
 
 std::string Range::describe() const {
   const bool lo = std::isfinite(min), hi = std::isfinite(max);
-  if (lo && hi) return std::string("a number in ") + (min_exclusive ? "(" : "[") + shortest(min) + ", " + shortest(max) + (max_exclusive ? ")" : "]");
+  if (lo && hi)
+    return std::string("a number in ") + (min_exclusive ? "(" : "[") + shortest(min) + ", " + shortest(max) +
+           (max_exclusive ? ")" : "]");
   if (lo) return std::string("a number ") + (min_exclusive ? "> " : ">= ") + shortest(min);
   if (hi) return std::string("a number ") + (max_exclusive ? "< " : "<= ") + shortest(max);
   return "a number";
@@ -102,8 +109,7 @@ double YamlReader::get_double(const YAML::Node& map, const std::string& path, co
   return find_double(map, path, key, range).value_or(fallback);
 }
 
-double YamlReader::require_double(const YAML::Node& map, const std::string& path, const char* key,
-                                  Range range) const {
+double YamlReader::require_double(const YAML::Node& map, const std::string& path, const char* key, Range range) const {
   const auto v = find_double(map, path, key, range);
   if (!v) fail(map, join(path, key), "missing; expected " + range.describe());
   return *v;

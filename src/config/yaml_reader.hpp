@@ -37,8 +37,7 @@ class YamlReader {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& problem) const;
 
   /// Requires a mapping and rejects keys outside `allowed` (a typo must not pass silently).
-  void expect_map(const YAML::Node& node, const std::string& path,
-                  std::initializer_list<const char*> allowed) const;
+  void expect_map(const YAML::Node& node, const std::string& path, std::initializer_list<const char*> allowed) const;
   void expect_map(const YAML::Node& node, const std::string& path, const std::vector<std::string>& allowed) const;
 
   double get_double(const YAML::Node& map, const std::string& path, const char* key, double fallback,
@@ -49,8 +48,7 @@ class YamlReader {
   bool get_bool(const YAML::Node& map, const std::string& path, const char* key, bool fallback) const;
   std::string get_string(const YAML::Node& map, const std::string& path, const char* key,
                          const std::string& fallback) const;
-  std::uint64_t get_uint(const YAML::Node& map, const std::string& path, const char* key,
-                         std::uint64_t fallback) const;
+  std::uint64_t get_uint(const YAML::Node& map, const std::string& path, const char* key, std::uint64_t fallback) const;
   /// A scalar interpreted as a double, with the key path for errors.
   double as_double(const YAML::Node& node, const std::string& path, Range range = {}) const;
 

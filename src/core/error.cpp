@@ -21,8 +21,7 @@ std::string data_message(const std::string& file, int line, const std::string& p
 
 }  // namespace
 
-ConfigError::ConfigError(std::string file, int line, int column, std::string key,
-                         std::string problem)
+ConfigError::ConfigError(std::string file, int line, int column, std::string key, std::string problem)
     : Error(config_message(file, line, column, key, problem)),
       file_(std::move(file)),
       line_(line),
@@ -30,8 +29,6 @@ ConfigError::ConfigError(std::string file, int line, int column, std::string key
       key_(std::move(key)) {}
 
 DataError::DataError(std::string file, int line, std::string problem)
-    : Error(data_message(file, line, problem)),
-      file_(std::move(file)),
-      line_(line) {}
+    : Error(data_message(file, line, problem)), file_(std::move(file)), line_(line) {}
 
 }  // namespace navtune

@@ -7,9 +7,11 @@ Mat3 rotation_from_rpy(double roll, double pitch, double yaw) {
   const double cp = std::cos(pitch), sp = std::sin(pitch);
   const double cy = std::cos(yaw), sy = std::sin(yaw);
   Mat3 r;
+  // clang-format off
   r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
        sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
        -sp,     cp * sr,                cp * cr;
+  // clang-format on
   return r;
 }
 

@@ -14,9 +14,7 @@
 namespace navtune::eval {
 namespace {
 
-StateVector truth_row(const log::Table& truth, std::size_t i) {
-  return Eigen::Map<const StateVector>(truth.row(i));
-}
+StateVector truth_row(const log::Table& truth, std::size_t i) { return Eigen::Map<const StateVector>(truth.row(i)); }
 
 Vec3 world_velocity(const StateVector& x) {
   return rotation_from_rpy(x[kRoll], x[kPitch], x[kYaw]) * Vec3(x[kVx], x[kVy], x[kVz]);
@@ -31,8 +29,9 @@ StateVector truth_at(const log::Table& truth, double t, bool& interpolated) {
     return truth_row(truth, static_cast<std::size_t>(it - times.begin()));
   }
   if (it == times.begin() || it == times.end())
-    throw DataError("truth", 0, "no truth around t = " + std::to_string(t) + " (truth covers [" +
-                                    std::to_string(times.front()) + ", " + std::to_string(times.back()) + "])");
+    throw DataError("truth", 0,
+                    "no truth around t = " + std::to_string(t) + " (truth covers [" + std::to_string(times.front()) +
+                        ", " + std::to_string(times.back()) + "])");
   interpolated = true;
   const std::size_t hi = static_cast<std::size_t>(it - times.begin()), lo = hi - 1;
   const StateVector a = truth_row(truth, lo), b = truth_row(truth, hi);
@@ -54,7 +53,6 @@ void append(std::string& out, double v) {
   }
   append_shortest(out, v);
 }
-
 
 void axes_object(std::string& out, const std::array<double, 6>& v) {
   out += "{";
@@ -133,7 +131,8 @@ std::string to_json(const Metrics& m) {
   append(out, m.final_position_error);
   out += ",\n  \"nees\": {\"mean\": ";
   append(out, m.nees_mean);
-  out += ", \"dof\": " + std::to_string(m.nees_dof) + ", \"from_diagonal\": " + (m.nees_from_diagonal ? "true" : "false") + "}";
+  out += ", \"dof\": " + std::to_string(m.nees_dof) +
+         ", \"from_diagonal\": " + (m.nees_from_diagonal ? "true" : "false") + "}";
   out += ",\n  \"nis\": {";
   for (std::size_t i = 0; i < m.parts.size(); ++i) {
     out += (i ? ", " : "") + double_quoted(m.parts[i].name) + ": {\"mean\": ";

@@ -9,9 +9,7 @@
 #include <sstream>
 
 namespace navtune::eval {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementLog& log, bool keep_trace) {
   FilterRun run;

@@ -9,11 +9,37 @@ namespace navtune::eval {
 double student_t_975(std::size_t dof) {
   // Exact table to 30 degrees of freedom; beyond, the Cornish-Fisher expansion around the
   // normal quantile 1.959964 (error < 1e-5 for dof > 30).
-  static constexpr std::array<double, 31> table = {
-      std::numeric_limits<double>::infinity(), 12.7062, 4.30265, 3.18245, 2.77645, 2.57058, 2.44691, 2.36462,
-      2.30600, 2.26216, 2.22814, 2.20099, 2.17881, 2.16037, 2.14479, 2.13145, 2.11991, 2.10982,
-      2.10092, 2.09302, 2.08596, 2.07961, 2.07387, 2.06866, 2.06390, 2.05954, 2.05553, 2.05183,
-      2.04841, 2.04523, 2.04227};
+  static constexpr std::array<double, 31> table = {std::numeric_limits<double>::infinity(),
+                                                   12.7062,
+                                                   4.30265,
+                                                   3.18245,
+                                                   2.77645,
+                                                   2.57058,
+                                                   2.44691,
+                                                   2.36462,
+                                                   2.30600,
+                                                   2.26216,
+                                                   2.22814,
+                                                   2.20099,
+                                                   2.17881,
+                                                   2.16037,
+                                                   2.14479,
+                                                   2.13145,
+                                                   2.11991,
+                                                   2.10982,
+                                                   2.10092,
+                                                   2.09302,
+                                                   2.08596,
+                                                   2.07961,
+                                                   2.07387,
+                                                   2.06866,
+                                                   2.06390,
+                                                   2.05954,
+                                                   2.05553,
+                                                   2.05183,
+                                                   2.04841,
+                                                   2.04523,
+                                                   2.04227};
   if (dof < table.size()) return table[dof];
   const double z = 1.959963984540054, n = static_cast<double>(dof);
   const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;

@@ -47,8 +47,7 @@ void wrap_angles(StateVector& x) {
 // Bounded-size types: m <= 15 lives on the stack, so correct() never allocates.
 using SubMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateSize, kStateSize>;
 // m x 15, row-major so that each row (one measured entry's gain or covariance row) is contiguous.
-using RowsMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, kStateSize, Eigen::RowMajor, kStateSize, kStateSize>;
+using RowsMatrix = Eigen::Matrix<double, Eigen::Dynamic, kStateSize, Eigen::RowMajor, kStateSize, kStateSize>;
 using Lu = Eigen::PartialPivLU<SubMatrix>;
 
 // Solves A X = B in place given the LU factors of A (P A = L U), row by row. Eigen's blocked
@@ -107,8 +106,8 @@ bool exactly_symmetric(const double* m) {
     const __m128d row = _mm_loadh_pd(_mm_load_sd(m + 14 + kN * (2 * a)), m + 14 + kN * (2 * a + 1));
     equal = _mm_and_pd(equal, _mm_cmpeq_pd(_mm_loadu_pd(m + 2 * a + kN * 14), row));
     // Inside the diagonal tile: (2a, 2a+1) against (2a+1, 2a).
-    equal = _mm_and_pd(equal, _mm_cmpeq_pd(_mm_load_sd(m + 2 * a + kN * (2 * a + 1)),
-                                           _mm_load_sd(m + 2 * a + 1 + kN * (2 * a))));
+    equal = _mm_and_pd(
+        equal, _mm_cmpeq_pd(_mm_load_sd(m + 2 * a + kN * (2 * a + 1)), _mm_load_sd(m + 2 * a + 1 + kN * (2 * a))));
   }
   return _mm_movemask_pd(equal) == 3;
 #else
@@ -144,8 +143,8 @@ void add_process_noise(const StateMatrix& q, double pose_scale, double scale, do
 // blocks added in the order angles, velocity, acceleration); terms that are structurally zero in
 // process_step's Jacobian (the yaw column of de/de, de/de(pitch, pitch), de/dw(pitch and yaw,
 // roll rate), dz/dyaw) are skipped.
-bool propagate_symmetric(const ProcessJacobianBlocks& jacobian, const StateMatrix& q,
-                         double pose_scale, double scale, double* m) {
+bool propagate_symmetric(const ProcessJacobianBlocks& jacobian, const StateMatrix& q, double pose_scale, double scale,
+                         double* m) {
   const Mat3& pa = jacobian.position_angles;
   const Mat3& pv = jacobian.position_velocity;
   const Mat3& pc = jacobian.position_accel;
@@ -168,8 +167,8 @@ bool propagate_symmetric(const ProcessJacobianBlocks& jacobian, const StateMatri
   const double va = jacobian.velocity_accel;
 
   // The 9 changed entries of one row (stage 1) or column (stage 2), from the entries 3..14.
-  auto position = [&](int r, double base, double e0, double e1, double e2, double v0, double v1,
-                      double v2, double a0, double a1, double a2) {
+  auto position = [&](int r, double base, double e0, double e1, double e2, double v0, double v1, double v2, double a0,
+                      double a1, double a2) {
     const double pe = r == 0   ? pa00 * e0 + pa01 * e1 + pa02 * e2
                       : r == 1 ? pa10 * e0 + pa11 * e1 + pa12 * e2
                                : pa20 * e0 + pa21 * e1;
@@ -179,9 +178,7 @@ bool propagate_symmetric(const ProcessJacobianBlocks& jacobian, const StateMatri
   auto roll = [&](double e0, double e1, double w0, double w1, double w2) {
     return (e0 + (aa00 * e0 + aa01 * e1)) + (ar00 * w0 + ar01 * w1 + ar02 * w2);
   };
-  auto pitch = [&](double e0, double e1, double w1, double w2) {
-    return (e1 + aa10 * e0) + (ar11 * w1 + ar12 * w2);
-  };
+  auto pitch = [&](double e0, double e1, double w1, double w2) { return (e1 + aa10 * e0) + (ar11 * w1 + ar12 * w2); };
   auto yaw = [&](double e0, double e1, double e2, double w1, double w2) {
     return (e2 + (aa20 * e0 + aa21 * e1)) + (ar21 * w1 + ar22 * w2);
   };
@@ -226,9 +223,8 @@ bool propagate_symmetric(const ProcessJacobianBlocks& jacobian, const StateMatri
     if constexpr (j <= 7) c[7] = v1 + va * a1;
     c[8] = v2 + va * a2;
   };
-  [&]<int... J>(std::integer_sequence<int, J...>) {
-    (column(std::integral_constant<int, J>{}), ...);
-  }(std::make_integer_sequence<int, 9>{});
+  [&]<int... J>(std::integer_sequence<int, J...>) { (column(std::integral_constant<int, J>{}), ...); }
+  (std::make_integer_sequence<int, 9>{});
 
   // Upper triangle := lower triangle, plus the noise on both, comparing Q with its transpose on
   // the way (rows 9..14 of columns 9..14 were not touched and are symmetric already).
@@ -313,16 +309,13 @@ bool propagate_symmetric(const ProcessJacobianBlocks& jacobian, const StateMatri
 }
 
 // predict(dt); returns true if P is then known to be exactly symmetric.
-bool predict_covariance_and_state(const Ekf15Params& params, double dt, StateVector& x,
-                                  StateMatrix& p) {
+bool predict_covariance_and_state(const Ekf15Params& params, double dt, StateVector& x, StateMatrix& p) {
   const ProcessStep step = process_step(x, dt);
   // Speed of the pre-predict state: a vehicle at rest gets no pose process noise.
-  const double pose_scale =
-      params.dynamic_process_noise_covariance ? dt * x.segment<6>(kVx).squaredNorm() : dt;
+  const double pose_scale = params.dynamic_process_noise_covariance ? dt * x.segment<6>(kVx).squaredNorm() : dt;
   bool symmetric = false;
   if (exactly_symmetric(p.data())) {
-    symmetric = propagate_symmetric(step.jacobian, params.process_noise_covariance, pose_scale,
-                                    dt, p.data());
+    symmetric = propagate_symmetric(step.jacobian, params.process_noise_covariance, pose_scale, dt, p.data());
   } else {
     propagate_covariance(step.jacobian, p);
     add_process_noise(params.process_noise_covariance, pose_scale, dt, p.data());
@@ -361,8 +354,7 @@ void gather(int m_runtime, const int* idx, const double* pm, bool symmetric, Row
 // P+(i, j) = P(i, j) - sum_k K(i, k) L(k, j) + sum_l C(i, l) K(j, l) for rows 0..j of every
 // column j, each value also stored at (j, i): the upper triangle, mirrored as it is computed.
 template <int M>
-void joseph_symmetric(int m_runtime, const Rows& gain, const Rows& corr, const Rows& l,
-                      double* pm) {
+void joseph_symmetric(int m_runtime, const Rows& gain, const Rows& corr, const Rows& l, double* pm) {
   const int m = M > 0 ? M : m_runtime;
   constexpr int kMax = M > 0 ? M : kStateSize;
   // One entry, in the same order as the packets below.
@@ -481,9 +473,8 @@ void joseph_full(int m_runtime, const Rows& gain, const Rows& corr, const Rows& 
 // symmetric too: only its upper triangle is computed, and mirrored, which keeps P exactly
 // symmetric.
 template <int M, class R>
-void apply_update(int m_runtime, const int* idx, const double* nu, const Rows& g,
-                  const Rows& gain, const Rows& l, const R& r, bool symmetric, StateVector& x,
-                  StateMatrix& p) {
+void apply_update(int m_runtime, const int* idx, const double* nu, const Rows& g, const Rows& gain, const Rows& l,
+                  const R& r, bool symmetric, StateVector& x, StateMatrix& p) {
   const int m = M > 0 ? M : m_runtime;
   for (int i = 0; i < kN; ++i) {
     double v = x[i];
@@ -542,8 +533,8 @@ Small<M> small_inverse(const Small<M>& s) {
 }
 
 template <int M>
-void correct_fixed(const Measurement& measurement, double threshold_squared, bool known_symmetric,
-                   StateVector& x, StateMatrix& p, CorrectionResult& result) {
+void correct_fixed(const Measurement& measurement, double threshold_squared, bool known_symmetric, StateVector& x,
+                   StateMatrix& p, CorrectionResult& result) {
   const int* idx = result.measured_indices.data();
   const double* pm = p.data();
 
@@ -592,9 +583,8 @@ void correct_fixed(const Measurement& measurement, double threshold_squared, boo
 }
 
 // Any m >= 1: S factored by LU, as a general matrix.
-void correct_general(const Measurement& measurement, int m, double threshold_squared,
-                     bool known_symmetric, StateVector& x, StateMatrix& p,
-                     CorrectionResult& result) {
+void correct_general(const Measurement& measurement, int m, double threshold_squared, bool known_symmetric,
+                     StateVector& x, StateMatrix& p, CorrectionResult& result) {
   const std::array<int, kStateSize>& idx = result.measured_indices;
   SubMatrix r_sub(m, m);
   bool r_symmetric = true;
@@ -639,14 +629,13 @@ void correct_general(const Measurement& measurement, int m, double threshold_squ
     for (int i = 0; i < kStateSize; ++i) gain.v[k][i] = gain_t(k, i);
     gain.v[k][kN] = 0.0;
   }
-  apply_update<0>(m, idx.data(), result.innovation.data(), g, gain, symmetric ? g : l, r_sub,
-                  symmetric, x, p);
+  apply_update<0>(m, idx.data(), result.innovation.data(), g, gain, symmetric ? g : l, r_sub, symmetric, x, p);
 }
 
 // correct(z); known_symmetric: P is known to be exactly symmetric (saves checking it).
 // result must be freshly default-constructed.
-void correct_state(const Measurement& measurement, bool known_symmetric, StateVector& x,
-                   StateMatrix& p, CorrectionResult& result) {
+void correct_state(const Measurement& measurement, bool known_symmetric, StateVector& x, StateMatrix& p,
+                   CorrectionResult& result) {
   const int m = finite_measured_indices(measurement, result.measured_indices);
   result.measured_count = m;
   const double threshold_squared = measurement.rejection_threshold * measurement.rejection_threshold;
@@ -670,8 +659,7 @@ void correct_state(const Measurement& measurement, bool known_symmetric, StateVe
 
 StateMatrix default_process_noise_covariance() {
   StateVector diag;
-  diag << 0.05, 0.05, 0.06, 0.03, 0.03, 0.06, 0.025, 0.025, 0.04, 0.01, 0.01, 0.02, 0.01, 0.01,
-      0.015;
+  diag << 0.05, 0.05, 0.06, 0.03, 0.03, 0.06, 0.025, 0.025, 0.04, 0.01, 0.01, 0.02, 0.01, 0.01, 0.015;
   return diag.asDiagonal();
 }
 

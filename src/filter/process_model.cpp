@@ -28,9 +28,11 @@ ProcessStep process_step(const StateVector& x, double dt) {
   const double sp = std::sin(x[kPitch]), cp = std::cos(x[kPitch]), tp = sp / cp;
   const double sy = std::sin(x[kYaw]), cy = std::cos(x[kYaw]);
   Mat3 rot;
+  // clang-format off
   rot << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
          -sp,     cp * sr,                cp * cr;
+  // clang-format on
 
   const Vec3 rates = x.segment<3>(kVroll);
   const Vec3 accel = x.segment<3>(kAx);
@@ -40,9 +42,11 @@ ProcessStep process_step(const StateVector& x, double dt) {
   const Vec3 d_world = rot * d_body;
 
   Mat3 euler_rate;  // T: body rates -> Euler angle rates
+  // clang-format off
   euler_rate << 1.0, sr * tp, cr * tp,
                 0.0, cr, -sr,
                 0.0, sr / cp, cr / cp;
+  // clang-format on
 
   ProcessStep step;
   StateVector& next = step.next_state;
@@ -90,9 +94,7 @@ StateMatrix to_dense(const ProcessJacobianBlocks& jacobian) {
   return j;
 }
 
-StateMatrix process_jacobian(const StateVector& x, double dt) {
-  return to_dense(process_step(x, dt).jacobian);
-}
+StateMatrix process_jacobian(const StateVector& x, double dt) { return to_dense(process_step(x, dt).jacobian); }
 
 void multiply_by_jacobian(const ProcessJacobianBlocks& jacobian, StateMatrix& m) {
   using RowBlock = Eigen::Matrix<double, 3, kStateSize>;
@@ -139,14 +141,13 @@ void propagate_covariance(const ProcessJacobianBlocks& jacobian, StateMatrix& p)
     const double w0 = c[9], w1 = c[10], w2 = c[11];
     const double a0 = c[12], a1 = c[13], a2 = c[14];
     for (int r = 0; r < 3; ++r) {
-      c[r] = ((c[r] + (pa(r, 0) * e0 + pa(r, 1) * e1 + pa(r, 2) * e2)) +
-              (pv(r, 0) * v0 + pv(r, 1) * v1 + pv(r, 2) * v2)) +
-             (pc(r, 0) * a0 + pc(r, 1) * a1 + pc(r, 2) * a2);
+      c[r] =
+          ((c[r] + (pa(r, 0) * e0 + pa(r, 1) * e1 + pa(r, 2) * e2)) + (pv(r, 0) * v0 + pv(r, 1) * v1 + pv(r, 2) * v2)) +
+          (pc(r, 0) * a0 + pc(r, 1) * a1 + pc(r, 2) * a2);
     }
     const double e[3] = {e0, e1, e2};
     for (int r = 0; r < 3; ++r) {
-      c[3 + r] = (e[r] + (aa(r, 0) * e0 + aa(r, 1) * e1)) +
-                 (ar(r, 0) * w0 + ar(r, 1) * w1 + ar(r, 2) * w2);
+      c[3 + r] = (e[r] + (aa(r, 0) * e0 + aa(r, 1) * e1)) + (ar(r, 0) * w0 + ar(r, 1) * w1 + ar(r, 2) * w2);
     }
     c[6] = v0 + va * a0;
     c[7] = v1 + va * a1;
@@ -166,9 +167,8 @@ void propagate_covariance(const ProcessJacobianBlocks& jacobian, StateMatrix& p)
     caa[r][0] = aa(r, 0);
     caa[r][1] = aa(r, 1);
   }
-  double* const col[n] = {m,          m + n,      m + 2 * n,  m + 3 * n,  m + 4 * n,
-                          m + 5 * n,  m + 6 * n,  m + 7 * n,  m + 8 * n,  m + 9 * n,
-                          m + 10 * n, m + 11 * n, m + 12 * n, m + 13 * n, m + 14 * n};
+  double* const col[n] = {m,         m + n,     m + 2 * n,  m + 3 * n,  m + 4 * n,  m + 5 * n,  m + 6 * n, m + 7 * n,
+                          m + 8 * n, m + 9 * n, m + 10 * n, m + 11 * n, m + 12 * n, m + 13 * n, m + 14 * n};
   for (int i = 0; i < n; ++i) {
     const double e0 = col[3][i], e1 = col[4][i], e2 = col[5][i];
     const double v0 = col[6][i], v1 = col[7][i], v2 = col[8][i];
@@ -182,8 +182,7 @@ void propagate_covariance(const ProcessJacobianBlocks& jacobian, StateMatrix& p)
     }
     const double e[3] = {e0, e1, e2};
     for (int r = 0; r < 3; ++r) {
-      out[3 + r] = (e[r] + (caa[r][0] * e0 + caa[r][1] * e1)) +
-                   (car[r][0] * w0 + car[r][1] * w1 + car[r][2] * w2);
+      out[3 + r] = (e[r] + (caa[r][0] * e0 + caa[r][1] * e1)) + (car[r][0] * w0 + car[r][1] * w1 + car[r][2] * w2);
     }
     out[6] = v0 + va * a0;
     out[7] = v1 + va * a1;

@@ -14,9 +14,12 @@ using log::SensorKind;
 
 bool kind_fits(InputType type, SensorKind kind) {
   switch (type) {
-    case InputType::Imu: return kind == SensorKind::Imu;
-    case InputType::Twist: return kind == SensorKind::Dvl;
-    case InputType::Pose: return kind == SensorKind::Depth || kind == SensorKind::Usbl || kind == SensorKind::SurfaceFix;
+    case InputType::Imu:
+      return kind == SensorKind::Imu;
+    case InputType::Twist:
+      return kind == SensorKind::Dvl;
+    case InputType::Pose:
+      return kind == SensorKind::Depth || kind == SensorKind::Usbl || kind == SensorKind::SurfaceFix;
   }
   return false;
 }
@@ -47,7 +50,7 @@ std::vector<double> column_variances(const InputConfig& in, const log::SensorSer
 }
 
 struct PartSource {
-  std::size_t sensor;  // index into sensors
+  std::size_t sensor;        // index into sensors
   std::vector<int> columns;  // data column per enabled state (part.indices order)
   bool remove_gravity = false;
   int gravity_part = -1;  // for linear acceleration: columns of orientation used for gravity
@@ -57,11 +60,16 @@ struct PartSource {
 
 std::vector<int> column_states(SensorKind kind) {
   switch (kind) {
-    case SensorKind::Imu: return {kRoll, kPitch, kYaw, kVroll, kVpitch, kVyaw, kAx, kAy, kAz};
-    case SensorKind::Dvl: return {kVx, kVy, kVz};
-    case SensorKind::Depth: return {kZ};
-    case SensorKind::Usbl: return {kX, kY, kZ};
-    case SensorKind::SurfaceFix: return {kX, kY};
+    case SensorKind::Imu:
+      return {kRoll, kPitch, kYaw, kVroll, kVpitch, kVyaw, kAx, kAy, kAz};
+    case SensorKind::Dvl:
+      return {kVx, kVy, kVz};
+    case SensorKind::Depth:
+      return {kZ};
+    case SensorKind::Usbl:
+      return {kX, kY, kZ};
+    case SensorKind::SurfaceFix:
+      return {kX, kY};
   }
   return {};
 }
@@ -71,12 +79,13 @@ MeasurementStream prepare_measurements(const FilterConfig& config, const std::ve
   std::vector<PartSource> sources;
   for (std::size_t i = 0; i < config.inputs.size(); ++i) {
     const InputConfig& in = config.inputs[i];
-    const auto it = std::find_if(sensors.begin(), sensors.end(), [&](const auto& s) { return s.info.name == in.sensor; });
+    const auto it =
+        std::find_if(sensors.begin(), sensors.end(), [&](const auto& s) { return s.info.name == in.sensor; });
     if (it == sensors.end()) throw InvalidArgument(in.parameter + ": the log has no sensor '" + in.sensor + "'");
     const log::SensorSeries& s = *it;
     if (!kind_fits(in.type, s.info.kind))
-      throw InvalidArgument(in.parameter + ": sensor '" + in.sensor + "' is a " + std::string(log::to_string(s.info.kind)) +
-                            ", which does not fit this input type");
+      throw InvalidArgument(in.parameter + ": sensor '" + in.sensor + "' is a " +
+                            std::string(log::to_string(s.info.kind)) + ", which does not fit this input type");
     const std::vector<int> states = column_states(s.info.kind);
     const std::vector<double> var = column_variances(in, s);
     // robot_localization ignores config entries outside the message's fields (an IMU never
@@ -90,7 +99,11 @@ MeasurementStream prepare_measurements(const FilterConfig& config, const std::ve
         throw InvalidArgument(in.parameter + "_config enables " + state_name(k) + " but sensor '" + in.sensor +
                               "' does not measure it");
     }
-    struct Group { const char* suffix; int first, last; double threshold; };
+    struct Group {
+      const char* suffix;
+      int first, last;
+      double threshold;
+    };
     std::vector<Group> groups;
     if (in.type == InputType::Imu)
       groups = {{".orientation", kRoll, kYaw, in.pose_rejection},
@@ -120,7 +133,8 @@ MeasurementStream prepare_measurements(const FilterConfig& config, const std::ve
           part.variance[k] = 1e-6;
         }
         part.indices.clear();
-        for (int k = 0; k < kStateSize; ++k) if (part.mask[k]) part.indices.push_back(k);
+        for (int k = 0; k < kStateSize; ++k)
+          if (part.mask[k]) part.indices.push_back(k);
         src.columns.clear();
         for (int k : part.indices) {
           const auto pos = std::find(states.begin(), states.end(), k);
@@ -136,11 +150,16 @@ MeasurementStream prepare_measurements(const FilterConfig& config, const std::ve
   if (stream.parts.size() > 65535) throw InvalidArgument("too many measurement parts");
 
   // Merge all parts' samples by (time, part order): a stable sort over the concatenation.
-  struct Entry { double time; std::uint16_t part; std::uint32_t row; };
+  struct Entry {
+    double time;
+    std::uint16_t part;
+    std::uint32_t row;
+  };
   std::vector<Entry> entries;
   for (std::size_t p = 0; p < stream.parts.size(); ++p) {
     const auto& t = sensors[sources[p].sensor].table.t;
-    for (std::size_t r = 0; r < t.size(); ++r) entries.push_back({t[r], static_cast<std::uint16_t>(p), static_cast<std::uint32_t>(r)});
+    for (std::size_t r = 0; r < t.size(); ++r)
+      entries.push_back({t[r], static_cast<std::uint16_t>(p), static_cast<std::uint32_t>(r)});
   }
   std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
   stream.time.reserve(entries.size());

@@ -13,9 +13,7 @@
 namespace navtune::log::detail {
 namespace {
 
-std::string system_reason(int error_number) {
-  return std::generic_category().message(error_number);
-}
+std::string system_reason(int error_number) { return std::generic_category().message(error_number); }
 
 struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
@@ -70,9 +68,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    fields.push_back(trim_blanks(line.substr(start, comma == std::string_view::npos
-                                                         ? std::string_view::npos
-                                                         : comma - start)));
+    fields.push_back(
+        trim_blanks(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -84,15 +81,13 @@ std::size_t count_fields(std::string_view line) {
 }
 
 /// Checks that the first line is exactly `expected` (already including "t" or "kind").
-void check_header(LineReader& lines, const std::string& file,
-                  const std::vector<std::string>& expected) {
+void check_header(LineReader& lines, const std::string& file, const std::vector<std::string>& expected) {
   std::string_view line;
   if (!lines.next(line)) {
     throw DataError(file, 1, "empty file; expected the header '" + join_header(expected) + "'");
   }
   if (is_blank(line)) {
-    throw DataError(file, 1, "blank line where the header '" + join_header(expected) +
-                                 "' was expected");
+    throw DataError(file, 1, "blank line where the header '" + join_header(expected) + "' was expected");
   }
   const auto found = split_fields(line);
   const std::string expected_text = " (expected header '" + join_header(expected) + "')";
@@ -100,17 +95,15 @@ void check_header(LineReader& lines, const std::string& file,
   for (std::size_t i = 0; i < common; ++i) {
     if (found[i] != expected[i]) {
       throw DataError(file, 1,
-                      "column " + std::to_string(i + 1) + ": expected '" + expected[i] +
-                          "', found '" + std::string(found[i]) + "'" + expected_text);
+                      "column " + std::to_string(i + 1) + ": expected '" + expected[i] + "', found '" +
+                          std::string(found[i]) + "'" + expected_text);
     }
   }
   if (found.size() < expected.size()) {
     throw DataError(file, 1, "missing column '" + expected[found.size()] + "'" + expected_text);
   }
   if (found.size() > expected.size()) {
-    throw DataError(file, 1,
-                    "unexpected extra column '" + std::string(found[expected.size()]) + "'" +
-                        expected_text);
+    throw DataError(file, 1, "unexpected extra column '" + std::string(found[expected.size()]) + "'" + expected_text);
   }
 }
 
@@ -142,15 +135,14 @@ class DataLines {
   int first_blank_line_ = 0;
 };
 
-[[noreturn]] void throw_field_count(const std::string& file, int line, std::size_t expected,
-                                    std::size_t found, const std::vector<std::string>& header) {
-  throw DataError(file, line,
-                  "expected " + std::to_string(expected) + " fields (" + join_header(header) +
-                      "), found " + std::to_string(found));
+[[noreturn]] void throw_field_count(const std::string& file, int line, std::size_t expected, std::size_t found,
+                                    const std::vector<std::string>& header) {
+  throw DataError(
+      file, line,
+      "expected " + std::to_string(expected) + " fields (" + join_header(header) + "), found " + std::to_string(found));
 }
 
-double parse_field(std::string_view field, const std::string& file, int line,
-                   const std::string& column) {
+double parse_field(std::string_view field, const std::string& file, int line, const std::string& column) {
   double value = 0.0;
   const NumberProblem problem = parse_finite_double(field, value);
   if (problem != NumberProblem::None) {
@@ -189,11 +181,16 @@ std::string describe(NumberProblem problem, std::string_view text) {
   quoted.append(trim_blanks(text));
   quoted += '\'';
   switch (problem) {
-    case NumberProblem::None: return "valid number " + quoted;
-    case NumberProblem::Empty: return "empty field, expected a number";
-    case NumberProblem::NotANumber: return quoted + " is not a number";
-    case NumberProblem::NotFinite: return quoted + " is not finite (NaN and infinity are not allowed)";
-    case NumberProblem::OutOfRange: return quoted + " is out of the range of a double";
+    case NumberProblem::None:
+      return "valid number " + quoted;
+    case NumberProblem::Empty:
+      return "empty field, expected a number";
+    case NumberProblem::NotANumber:
+      return quoted + " is not a number";
+    case NumberProblem::NotFinite:
+      return quoted + " is not finite (NaN and infinity are not allowed)";
+    case NumberProblem::OutOfRange:
+      return quoted + " is out of the range of a double";
   }
   return quoted + " is not a number";
 }
@@ -227,8 +224,7 @@ void write_text_file(const std::filesystem::path& path, std::string_view content
   // fclose flushes: a full disk may only show up here.
   const bool closed = std::fclose(raw) == 0;
   if (!written || !closed) {
-    throw IoError("cannot write '" + path.string() + "': " +
-                  system_reason(written ? errno : write_errno));
+    throw IoError("cannot write '" + path.string() + "': " + system_reason(written ? errno : write_errno));
   }
 }
 
@@ -302,8 +298,7 @@ Table read_table_csv(const std::filesystem::path& path, const std::vector<std::s
     for (std::size_t field = 0; field < fields_per_row; ++field) {
       std::size_t comma = line.find(',', start);
       if (comma == std::string_view::npos) comma = line.size();
-      const double value =
-          parse_field(line.substr(start, comma - start), file, line_number, header[field]);
+      const double value = parse_field(line.substr(start, comma - start), file, line_number, header[field]);
       if (field == 0) {
         t = value;
       } else {
@@ -313,8 +308,8 @@ Table read_table_csv(const std::filesystem::path& path, const std::vector<std::s
     }
     if (have_previous && t < previous_t) {
       throw DataError(file, line_number,
-                      "time goes backwards: t = " + format_number(t) + " after t = " +
-                          format_number(previous_t) + " on the previous row");
+                      "time goes backwards: t = " + format_number(t) + " after t = " + format_number(previous_t) +
+                          " on the previous row");
     }
     have_previous = true;
     previous_t = t;
@@ -350,9 +345,9 @@ std::vector<TruthEvent> read_events_csv(const std::filesystem::path& path) {
     event.t_start = parse_field(fields[2], file, line_number, header[2]);
     event.t_end = parse_field(fields[3], file, line_number, header[3]);
     if (event.t_end < event.t_start) {
-      throw DataError(file, line_number,
-                      "column 't_end': " + format_number(event.t_end) + " is before t_start " +
-                          format_number(event.t_start));
+      throw DataError(
+          file, line_number,
+          "column 't_end': " + format_number(event.t_end) + " is before t_start " + format_number(event.t_start));
     }
     events.push_back(std::move(event));
   }

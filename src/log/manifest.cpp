@@ -20,22 +20,19 @@ namespace {
 // Writing
 
 bool is_plain_safe_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' ||
-         c == '/';
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '/';
 }
 
 bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
          });
 }
 
 // Words some YAML readers (YAML 1.1: PyYAML, ROS tools) turn into bools or null.
 bool is_yaml_keyword(std::string_view text) {
-  static constexpr std::array<std::string_view, 11> keywords = {
-      "true", "false", "yes", "no", "on", "off", "null", "y", "n", "nan", "inf"};
+  static constexpr std::array<std::string_view, 11> keywords = {"true", "false", "yes", "no",  "on", "off",
+                                                                "null", "y",     "n",   "nan", "inf"};
   return std::any_of(keywords.begin(), keywords.end(),
                      [&](std::string_view word) { return equals_ignoring_case(text, word); });
 }
@@ -64,11 +61,21 @@ void append_double_quoted(std::string& out, std::string_view text) {
   for (char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (byte < 0x20 || byte == 0x7F) {
           out += "\\x";
@@ -111,11 +118,16 @@ std::string join(const std::vector<std::string_view>& words) {
 
 const char* type_name(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Undefined: break;
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
   }
   return "nothing";
 }
@@ -127,37 +139,32 @@ struct Entry {
 
 class ManifestReader {
  public:
-  ManifestReader(const std::string& file, const std::filesystem::path& dir)
-      : file_(file), dir_(dir) {}
+  ManifestReader(const std::string& file, const std::filesystem::path& dir) : file_(file), dir_(dir) {}
 
   ParsedManifest read(const std::string& text) {
     YAML::Node root;
     try {
       root = YAML::Load(text);
     } catch (const YAML::Exception& error) {
-      throw DataError(file_, error.mark.is_null() ? 0 : error.mark.line + 1,
-                      "invalid YAML: " + error.msg);
+      throw DataError(file_, error.mark.is_null() ? 0 : error.mark.line + 1, "invalid YAML: " + error.msg);
     }
     if (!root.IsDefined() || root.IsNull()) {
       throw DataError(file_, 1, "empty manifest; expected at least 'format' and 'sensors'");
     }
     if (!root.IsMap()) {
-      fail(root, "", std::string("expected a mapping of keys at the top level, found ") +
-                         type_name(root));
+      fail(root, "", std::string("expected a mapping of keys at the top level, found ") + type_name(root));
     }
     try {
       return read_root(root);
     } catch (const YAML::Exception& error) {  // should not happen after the checks; be safe
-      throw DataError(file_, error.mark.is_null() ? 0 : error.mark.line + 1,
-                      "invalid manifest: " + error.msg);
+      throw DataError(file_, error.mark.is_null() ? 0 : error.mark.line + 1, "invalid manifest: " + error.msg);
     }
   }
 
  private:
   using Entries = std::map<std::string, Entry>;
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& context,
-                         const std::string& problem) const {
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& context, const std::string& problem) const {
     throw DataError(file_, line_of(at), context.empty() ? problem : context + ": " + problem);
   }
 
@@ -174,15 +181,14 @@ class ManifestReader {
       const YAML::Node key = it->first;
       if (!key.IsScalar()) fail(key, context, "keys must be plain names");
       const std::string& name = key.Scalar();
-      if (!allowed.empty() &&
-          std::find(allowed.begin(), allowed.end(), std::string_view(name)) == allowed.end()) {
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), std::string_view(name)) == allowed.end()) {
         fail(key, context, "unknown key '" + name + "' (allowed keys: " + join(allowed) + ")");
       }
       const auto [previous, inserted] = entries.emplace(name, Entry{key, it->second});
       if (!inserted) {
-        fail(key, context,
-             "duplicate key '" + name + "' (first given on line " +
-                 std::to_string(line_of(previous->second.key)) + ")");
+        fail(
+            key, context,
+            "duplicate key '" + name + "' (first given on line " + std::to_string(line_of(previous->second.key)) + ")");
       }
     }
     return entries;
@@ -221,8 +227,7 @@ class ManifestReader {
   std::vector<double> as_number_list(const Entry& entry, const std::string& context) const {
     const std::string where = key_context(context, entry.key.Scalar());
     if (!entry.value.IsSequence()) {
-      fail(entry.value, where, std::string("expected a list of numbers, found ") +
-                                   type_name(entry.value));
+      fail(entry.value, where, std::string("expected a list of numbers, found ") + type_name(entry.value));
     }
     std::vector<double> numbers;
     numbers.reserve(entry.value.size());
@@ -241,16 +246,14 @@ class ManifestReader {
     return file;
   }
 
-  void require_exists(const std::string& file, const YAML::Node& at,
-                      const std::string& context) const {
+  void require_exists(const std::string& file, const YAML::Node& at, const std::string& context) const {
     if (!std::filesystem::is_regular_file(dir_ / file)) {
       fail(at, context, "file '" + file + "' does not exist in " + dir_.string());
     }
   }
 
   /// Every file a log uses must be distinct, or one would silently shadow another.
-  void claim_file(const std::string& file, const std::string& owner, const YAML::Node& at,
-                  const std::string& context) {
+  void claim_file(const std::string& file, const std::string& owner, const YAML::Node& at, const std::string& context) {
     const std::string normal = std::filesystem::path(file).lexically_normal().string();
     const auto [previous, inserted] = claimed_files_.emplace(normal, owner);
     if (!inserted) {
@@ -259,9 +262,9 @@ class ManifestReader {
   }
 
   ParsedManifest read_root(const YAML::Node& root) {
-    const Entries entries = collect(root, "", {"format", "scenario", "seed", "navtune_version",
-                                               "duration", "mission", "truth", "events",
-                                               "sensors"});
+    const Entries entries =
+        collect(root, "",
+                {"format", "scenario", "seed", "navtune_version", "duration", "mission", "truth", "events", "sensors"});
     ParsedManifest parsed;
     Manifest& manifest = parsed.manifest;
 
@@ -269,8 +272,7 @@ class ManifestReader {
     manifest.format = as_string(format, "");
     if (manifest.format != kLogFormat) {
       fail(format.value, "'format'",
-           "unsupported format '" + manifest.format + "' (expected " + std::string(kLogFormat) +
-               ")");
+           "unsupported format '" + manifest.format + "' (expected " + std::string(kLogFormat) + ")");
     }
     if (const Entry* e = find(entries, "scenario")) manifest.scenario = as_string(*e, "");
     if (const Entry* e = find(entries, "navtune_version")) {
@@ -284,15 +286,12 @@ class ManifestReader {
     if (const Entry* e = find(entries, "mission")) manifest.mission = read_mission(*e);
 
     claim_file(std::string(kManifestFile), "the manifest", root, "");
-    read_optional_file(entries, root, "truth", kTruthFile, parsed.truth_file,
-                       parsed.truth_required);
-    read_optional_file(entries, root, "events", kEventsFile, parsed.events_file,
-                       parsed.events_required);
+    read_optional_file(entries, root, "truth", kTruthFile, parsed.truth_file, parsed.truth_required);
+    read_optional_file(entries, root, "events", kEventsFile, parsed.events_file, parsed.events_required);
 
     const Entry& sensors = require(entries, "sensors", root, "");
     if (!sensors.value.IsSequence()) {
-      fail(sensors.value, "'sensors'",
-           std::string("expected a list of sensors, found ") + type_name(sensors.value));
+      fail(sensors.value, "'sensors'", std::string("expected a list of sensors, found ") + type_name(sensors.value));
     }
     std::map<std::string, int> name_lines;
     for (std::size_t i = 0; i < sensors.value.size(); ++i) {
@@ -338,20 +337,17 @@ class ManifestReader {
     return mission;
   }
 
-  SensorInfo read_sensor(const YAML::Node& node, std::size_t index,
-                         std::map<std::string, int>& name_lines) {
+  SensorInfo read_sensor(const YAML::Node& node, std::size_t index, std::map<std::string, int>& name_lines) {
     std::string context = "sensor " + std::to_string(index + 1);
     if (!node.IsMap()) {
-      fail(node, context, std::string("expected a mapping (name, kind, ...), found ") +
-                              type_name(node));
+      fail(node, context, std::string("expected a mapping (name, kind, ...), found ") + type_name(node));
     }
     // Name the sensor in messages as early as possible, even before its keys are checked.
     if (const YAML::Node name = node["name"]; name.IsDefined() && name.IsScalar()) {
       context = "sensor '" + name.Scalar() + "'";
     }
-    const Entries entries =
-        collect(node, context, {"name", "kind", "file", "rate", "frame", "columns", "noise_std",
-                                "reported_std", "parameters"});
+    const Entries entries = collect(
+        node, context, {"name", "kind", "file", "rate", "frame", "columns", "noise_std", "reported_std", "parameters"});
     SensorInfo info;
 
     const Entry& name = require(entries, "name", node, context);
@@ -359,9 +355,9 @@ class ManifestReader {
     if (info.name.empty()) fail(name.value, key_context(context, "name"), "must not be empty");
     const auto [previous, inserted] = name_lines.emplace(info.name, line_of(name.value));
     if (!inserted) {
-      fail(name.value, key_context(context, "name"),
-           "duplicate sensor name '" + info.name + "' (first defined on line " +
-               std::to_string(previous->second) + ")");
+      fail(
+          name.value, key_context(context, "name"),
+          "duplicate sensor name '" + info.name + "' (first defined on line " + std::to_string(previous->second) + ")");
     }
 
     const Entry& kind = require(entries, "kind", node, context);
@@ -369,8 +365,7 @@ class ManifestReader {
     const auto parsed_kind = sensor_kind_from_string(kind_text);
     if (!parsed_kind) {
       fail(kind.value, key_context(context, "kind"),
-           "unknown sensor kind '" + kind_text +
-               "' (expected one of imu, dvl, depth, usbl, surface_fix)");
+           "unknown sensor kind '" + kind_text + "' (expected one of imu, dvl, depth, usbl, surface_fix)");
     }
     info.kind = *parsed_kind;
     const auto& columns = columns_for(info.kind);
@@ -380,8 +375,7 @@ class ManifestReader {
     } else {
       info.file = info.name + ".csv";
       if (!is_safe_relative_file(info.file)) {
-        fail(name.value, key_context(context, "name"),
-             "cannot be used as a file name; give 'file' explicitly");
+        fail(name.value, key_context(context, "name"), "cannot be used as a file name; give 'file' explicitly");
       }
     }
     // Without a 'file' key the file comes from the name: point at the sensor entry instead.
@@ -394,23 +388,21 @@ class ManifestReader {
     if (const Entry* e = find(entries, "rate")) {
       info.rate_hz = as_number(e->value, key_context(context, "rate"));
       if (!(info.rate_hz > 0.0)) {
-        fail(e->value, key_context(context, "rate"),
-             "must be > 0 Hz, found " + e->value.Scalar());
+        fail(e->value, key_context(context, "rate"), "must be > 0 Hz, found " + e->value.Scalar());
       }
     }
     if (const Entry* e = find(entries, "frame")) info.frame = as_string(*e, context);
 
     if (const Entry* e = find(entries, "columns")) check_columns(*e, columns, context);
-    for (auto [key, target] : {std::pair{"noise_std", &info.noise_std},
-                               std::pair{"reported_std", &info.reported_std}}) {
+    for (auto [key, target] :
+         {std::pair{"noise_std", &info.noise_std}, std::pair{"reported_std", &info.reported_std}}) {
       const Entry* e = find(entries, key);
       if (!e) continue;
       *target = as_number_list(*e, context);
       if (target->size() != columns.size()) {
         fail(e->value, key_context(context, key),
-             "has " + std::to_string(target->size()) + " values but kind '" + kind_text +
-                 "' has " + std::to_string(columns.size()) + " columns (" + join_columns(columns) +
-                 ")");
+             "has " + std::to_string(target->size()) + " values but kind '" + kind_text + "' has " +
+                 std::to_string(columns.size()) + " columns (" + join_columns(columns) + ")");
       }
       for (double value : *target) {
         if (value < 0.0) fail(e->value, key_context(context, key), "values must not be negative");
@@ -432,8 +424,7 @@ class ManifestReader {
   }
 
   // `columns` is informative (the CSV header is authoritative) but must not contradict the kind.
-  void check_columns(const Entry& entry, const std::vector<std::string>& expected,
-                     const std::string& context) const {
+  void check_columns(const Entry& entry, const std::vector<std::string>& expected, const std::string& context) const {
     const std::string where = key_context(context, "columns");
     bool matches = entry.value.IsSequence() && entry.value.size() == expected.size();
     for (std::size_t i = 0; matches && i < expected.size(); ++i) {
@@ -442,13 +433,11 @@ class ManifestReader {
     if (!matches) fail(entry.value, where, "must be [" + join_columns(expected) + "] for this kind");
   }
 
-  std::map<std::string, double> read_parameters(const Entry& entry,
-                                                const std::string& where) const {
+  std::map<std::string, double> read_parameters(const Entry& entry, const std::string& where) const {
     std::map<std::string, double> parameters;
     if (entry.value.IsNull()) return parameters;
     if (!entry.value.IsMap()) {
-      fail(entry.value, where,
-           std::string("expected a mapping of names to numbers, found ") + type_name(entry.value));
+      fail(entry.value, where, std::string("expected a mapping of names to numbers, found ") + type_name(entry.value));
     }
     for (const auto& [name, item] : collect(entry.value, where, {})) {
       parameters.emplace(name, as_number(item.value, where + ": '" + name + "'"));
@@ -477,9 +466,8 @@ bool is_safe_relative_file(std::string_view file) {
 }
 
 std::string yaml_scalar(std::string_view text) {
-  const bool starts_safely =
-      !text.empty() && (std::isalpha(static_cast<unsigned char>(text.front())) ||
-                        text.front() == '_' || text.front() == '/');
+  const bool starts_safely = !text.empty() && (std::isalpha(static_cast<unsigned char>(text.front())) ||
+                                               text.front() == '_' || text.front() == '/');
   const bool plain_chars = std::all_of(text.begin(), text.end(), is_plain_safe_char);
   std::string out;
   if (plain_chars && ((starts_safely && !is_yaml_keyword(text)) || is_dotted_version(text))) {
@@ -532,8 +520,7 @@ std::string format_manifest(const Manifest& manifest, std::string_view navtune_v
   for (const auto& sensor : manifest.sensors) {
     line("  - ", "name") += yaml_scalar(sensor.name) + "\n";
     line("    ", "kind") += std::string(to_string(sensor.kind)) + "\n";
-    line("    ", "file") += yaml_scalar(sensor.file.empty() ? sensor.name + ".csv" : sensor.file) +
-                            "\n";
+    line("    ", "file") += yaml_scalar(sensor.file.empty() ? sensor.name + ".csv" : sensor.file) + "\n";
     if (sensor.rate_hz > 0.0) {
       append_number(line("    ", "rate"), sensor.rate_hz);
       out += '\n';
@@ -565,8 +552,7 @@ std::string format_manifest(const Manifest& manifest, std::string_view navtune_v
   return out;
 }
 
-ParsedManifest parse_manifest(const std::string& text, const std::string& file,
-                              const std::filesystem::path& dir) {
+ParsedManifest parse_manifest(const std::string& text, const std::string& file, const std::filesystem::path& dir) {
   return ManifestReader(file, dir).read(text);
 }
 

@@ -35,7 +35,6 @@ struct ParsedManifest {
 
 /// Parses and validates manifest text. `file` is the name used in errors; `dir` is the log
 /// directory, used to check that every listed file exists. Throws DataError.
-ParsedManifest parse_manifest(const std::string& text, const std::string& file,
-                              const std::filesystem::path& dir);
+ParsedManifest parse_manifest(const std::string& text, const std::string& file, const std::filesystem::path& dir);
 
 }  // namespace navtune::log::detail

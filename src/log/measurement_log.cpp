@@ -24,33 +24,27 @@ const std::vector<std::string>& truth_columns() {
   return columns;
 }
 
-std::string effective_file(const SensorInfo& info) {
-  return info.file.empty() ? info.name + ".csv" : info.file;
-}
+std::string effective_file(const SensorInfo& info) { return info.file.empty() ? info.name + ".csv" : info.file; }
 
 // ---------------------------------------------------------------------------------------------
 // Validation before writing: anything read_log() would reject is refused up front, so a
 // simulator bug shows up where it happens rather than when the log is read back.
 
-[[noreturn]] void invalid(const std::string& problem) {
-  throw InvalidArgument("write_log: " + problem);
-}
+[[noreturn]] void invalid(const std::string& problem) { throw InvalidArgument("write_log: " + problem); }
 
 void check_finite(double value, const std::string& what) {
   if (!std::isfinite(value)) invalid(what + " is not finite (" + detail::format_number(value) + ")");
 }
 
-void check_table(const Table& table, const std::vector<std::string>& expected,
-                 const std::string& what) {
+void check_table(const Table& table, const std::vector<std::string>& expected, const std::string& what) {
   if (table.columns != expected) {
     std::string names;
     for (const auto& column : expected) names += (names.empty() ? "" : ",") + column;
     invalid(what + ": table columns must be " + names);
   }
   if (table.data.size() != table.rows() * table.cols()) {
-    invalid(what + ": table has " + std::to_string(table.data.size()) + " values for " +
-            std::to_string(table.rows()) + " rows of " + std::to_string(table.cols()) +
-            " columns");
+    invalid(what + ": table has " + std::to_string(table.data.size()) + " values for " + std::to_string(table.rows()) +
+            " rows of " + std::to_string(table.cols()) + " columns");
   }
   for (std::size_t r = 0; r < table.rows(); ++r) {
     if (!std::isfinite(table.t[r]) || (r > 0 && table.t[r] < table.t[r - 1])) {
@@ -60,8 +54,8 @@ void check_table(const Table& table, const std::vector<std::string>& expected,
     const double* values = table.row(r);
     for (std::size_t c = 0; c < table.cols(); ++c) {
       if (!std::isfinite(values[c])) {
-        invalid(what + ": row " + std::to_string(r) + ", column '" + table.columns[c] +
-                "' is not finite (" + detail::format_number(values[c]) + ")");
+        invalid(what + ": row " + std::to_string(r) + ", column '" + table.columns[c] + "' is not finite (" +
+                detail::format_number(values[c]) + ")");
       }
     }
   }
@@ -71,19 +65,17 @@ void check_table(const Table& table, const std::vector<std::string>& expected,
 void check_csv_text(const std::string& text, const std::string& what) {
   const bool bad_char = text.find_first_of(",\"\n\r") != std::string::npos;
   if (text.empty() || bad_char || detail::trim_blanks(text).size() != text.size()) {
-    invalid(what + " '" + text + "' must be non-empty, without commas, quotes, line breaks or " +
-            "surrounding blanks");
+    invalid(what + " '" + text + "' must be non-empty, without commas, quotes, line breaks or " + "surrounding blanks");
   }
 }
 
 bool same_info(const SensorInfo& a, const SensorInfo& b) {
-  return a.name == b.name && a.kind == b.kind && effective_file(a) == effective_file(b) &&
-         a.rate_hz == b.rate_hz && a.frame == b.frame && a.noise_std == b.noise_std &&
-         a.reported_std == b.reported_std && a.parameters == b.parameters;
+  return a.name == b.name && a.kind == b.kind && effective_file(a) == effective_file(b) && a.rate_hz == b.rate_hz &&
+         a.frame == b.frame && a.noise_std == b.noise_std && a.reported_std == b.reported_std &&
+         a.parameters == b.parameters;
 }
 
-void check_sensor(const SensorSeries& sensor, std::set<std::string>& names,
-                  std::set<std::string>& files) {
+void check_sensor(const SensorSeries& sensor, std::set<std::string>& names, std::set<std::string>& files) {
   const SensorInfo& info = sensor.info;
   const std::string what = "sensor '" + info.name + "'";
   if (info.name.empty()) invalid("a sensor has an empty name");
@@ -98,8 +90,7 @@ void check_sensor(const SensorSeries& sensor, std::set<std::string>& names,
   check_finite(info.rate_hz, what + " rate");
   if (info.rate_hz < 0.0) invalid(what + ": rate must not be negative (0 means unknown)");
   const std::size_t cols = columns_for(info.kind).size();
-  for (auto [key, values] : {std::pair{"noise_std", &info.noise_std},
-                             std::pair{"reported_std", &info.reported_std}}) {
+  for (auto [key, values] : {std::pair{"noise_std", &info.noise_std}, std::pair{"reported_std", &info.reported_std}}) {
     if (!values->empty() && values->size() != cols) {
       invalid(what + ": " + key + " has " + std::to_string(values->size()) + " values, kind '" +
               std::string(to_string(info.kind)) + "' has " + std::to_string(cols) + " columns");
@@ -142,8 +133,7 @@ void check_for_write(const MeasurementLog& log) {
   }
   // Reserve the fixed names even without truth: the reader would take a sensor's truth.csv
   // for ground truth.
-  std::set<std::string> files = {std::string(kManifestFile), std::string(kTruthFile),
-                                 std::string(kEventsFile)};
+  std::set<std::string> files = {std::string(kManifestFile), std::string(kTruthFile), std::string(kEventsFile)};
   std::set<std::string> names;
   for (const auto& sensor : log.sensors) check_sensor(sensor, names, files);
   if (log.truth) check_table(*log.truth, truth_columns(), "truth");
@@ -188,9 +178,8 @@ class TemporaryDirectory {
 /// `<parent>/<name>.partial-<pid>-<n>`: unique across processes (pid) and threads (n).
 fs::path sibling_name(const fs::path& target, const std::string& suffix) {
   static std::atomic<unsigned> counter{0};
-  return target.parent_path() /
-         (target.filename().string() + ".partial-" + std::to_string(::getpid()) + "-" +
-          std::to_string(counter.fetch_add(1)) + suffix);
+  return target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()) + "-" +
+                                 std::to_string(counter.fetch_add(1)) + suffix);
 }
 
 fs::path make_temporary_directory(const fs::path& target) {
@@ -234,8 +223,7 @@ void write_contents(const MeasurementLog& log, const fs::path& root) {
   }
   const std::string_view version =
       manifest.navtune_version.empty() ? std::string_view(kVersion) : manifest.navtune_version;
-  detail::write_text_file(root / kManifestFile,
-                          detail::format_manifest(manifest, version, truth_file, events_file));
+  detail::write_text_file(root / kManifestFile, detail::format_manifest(manifest, version, truth_file, events_file));
 }
 
 /// Absolute, normalised, without a trailing separator ("out/" and "out" are the same log).
@@ -257,8 +245,9 @@ void write_log_unchecked(const MeasurementLog& log, const fs::path& dir, bool ov
     if (!fs::is_empty(target)) {
       if (!overwrite) io_failure(dir, "it already exists and is not empty (overwrite not set)");
       if (!fs::exists(target / kManifestFile)) {
-        io_failure(dir, "refusing to replace a non-empty directory that is not a measurement "
-                        "log (it has no manifest.yaml)");
+        io_failure(dir,
+                   "refusing to replace a non-empty directory that is not a measurement "
+                   "log (it has no manifest.yaml)");
       }
       replace_existing = true;
     }
@@ -300,36 +289,45 @@ void write_log_unchecked(const MeasurementLog& log, const fs::path& dir, bool ov
 
 std::string_view to_string(SensorKind kind) {
   switch (kind) {
-    case SensorKind::Imu: return "imu";
-    case SensorKind::Dvl: return "dvl";
-    case SensorKind::Depth: return "depth";
-    case SensorKind::Usbl: return "usbl";
-    case SensorKind::SurfaceFix: return "surface_fix";
+    case SensorKind::Imu:
+      return "imu";
+    case SensorKind::Dvl:
+      return "dvl";
+    case SensorKind::Depth:
+      return "depth";
+    case SensorKind::Usbl:
+      return "usbl";
+    case SensorKind::SurfaceFix:
+      return "surface_fix";
   }
   return "unknown";
 }
 
 std::optional<SensorKind> sensor_kind_from_string(std::string_view text) {
-  for (SensorKind kind : {SensorKind::Imu, SensorKind::Dvl, SensorKind::Depth, SensorKind::Usbl,
-                          SensorKind::SurfaceFix}) {
+  for (SensorKind kind :
+       {SensorKind::Imu, SensorKind::Dvl, SensorKind::Depth, SensorKind::Usbl, SensorKind::SurfaceFix}) {
     if (text == to_string(kind)) return kind;
   }
   return std::nullopt;
 }
 
 const std::vector<std::string>& columns_for(SensorKind kind) {
-  static const std::vector<std::string> imu = {"roll", "pitch", "yaw", "wx", "wy",
-                                               "wz",   "ax",    "ay",  "az"};
+  static const std::vector<std::string> imu = {"roll", "pitch", "yaw", "wx", "wy", "wz", "ax", "ay", "az"};
   static const std::vector<std::string> dvl = {"vx", "vy", "vz"};
   static const std::vector<std::string> depth = {"z"};
   static const std::vector<std::string> usbl = {"x", "y", "z"};
   static const std::vector<std::string> surface_fix = {"x", "y"};
   switch (kind) {
-    case SensorKind::Imu: return imu;
-    case SensorKind::Dvl: return dvl;
-    case SensorKind::Depth: return depth;
-    case SensorKind::Usbl: return usbl;
-    case SensorKind::SurfaceFix: return surface_fix;
+    case SensorKind::Imu:
+      return imu;
+    case SensorKind::Dvl:
+      return dvl;
+    case SensorKind::Depth:
+      return depth;
+    case SensorKind::Usbl:
+      return usbl;
+    case SensorKind::SurfaceFix:
+      return surface_fix;
   }
   return imu;  // unreachable for valid enumerators
 }
@@ -357,8 +355,7 @@ MeasurementLog read_log(const std::filesystem::path& dir) {
     throw DataError(dir.string(), 0, "measurement-log directory does not exist");
   }
   if (!fs::is_regular_file(manifest_path)) {
-    throw DataError(manifest_path.string(), 0,
-                    "missing manifest: this is not a measurement-log directory");
+    throw DataError(manifest_path.string(), 0, "missing manifest: this is not a measurement-log directory");
   }
   const detail::ParsedManifest parsed =
       detail::parse_manifest(detail::read_text_file(manifest_path), manifest_path.string(), dir);

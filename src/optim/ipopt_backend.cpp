@@ -18,26 +18,46 @@ using Ipopt::Number;
 
 std::string describe(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "Ipopt: optimal solution found";
-    case Ipopt::Solved_To_Acceptable_Level: return "Ipopt: solved to an acceptable level";
-    case Ipopt::Infeasible_Problem_Detected: return "Ipopt: the problem is locally infeasible";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Ipopt: search direction became too small";
-    case Ipopt::Diverging_Iterates: return "Ipopt: iterates diverged";
-    case Ipopt::User_Requested_Stop: return "Ipopt: stopped on request";
-    case Ipopt::Feasible_Point_Found: return "Ipopt: feasible point found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Ipopt: stopped at the iteration limit before converging";
-    case Ipopt::Restoration_Failed: return "Ipopt: restoration phase failed";
-    case Ipopt::Error_In_Step_Computation: return "Ipopt: error in the step computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Ipopt: stopped at the time limit before converging";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Ipopt: not enough degrees of freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Ipopt: invalid problem definition";
-    case Ipopt::Invalid_Option: return "Ipopt: invalid option";
-    case Ipopt::Invalid_Number_Detected: return "Ipopt: an evaluation returned NaN or infinity";
-    case Ipopt::Unrecoverable_Exception: return "Ipopt: unrecoverable exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "Ipopt: an exception was thrown by the problem";
-    case Ipopt::Insufficient_Memory: return "Ipopt: insufficient memory";
-    case Ipopt::Internal_Error: return "Ipopt: internal error";
-    default: return "Ipopt: status " + std::to_string(static_cast<int>(s));
+    case Ipopt::Solve_Succeeded:
+      return "Ipopt: optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Ipopt: solved to an acceptable level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Ipopt: the problem is locally infeasible";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Ipopt: search direction became too small";
+    case Ipopt::Diverging_Iterates:
+      return "Ipopt: iterates diverged";
+    case Ipopt::User_Requested_Stop:
+      return "Ipopt: stopped on request";
+    case Ipopt::Feasible_Point_Found:
+      return "Ipopt: feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Ipopt: stopped at the iteration limit before converging";
+    case Ipopt::Restoration_Failed:
+      return "Ipopt: restoration phase failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Ipopt: error in the step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Ipopt: stopped at the time limit before converging";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Ipopt: not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Ipopt: invalid problem definition";
+    case Ipopt::Invalid_Option:
+      return "Ipopt: invalid option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Ipopt: an evaluation returned NaN or infinity";
+    case Ipopt::Unrecoverable_Exception:
+      return "Ipopt: unrecoverable exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "Ipopt: an exception was thrown by the problem";
+    case Ipopt::Insufficient_Memory:
+      return "Ipopt: insufficient memory";
+    case Ipopt::Internal_Error:
+      return "Ipopt: internal error";
+    default:
+      return "Ipopt: status " + std::to_string(static_cast<int>(s));
   }
 }
 
@@ -120,7 +140,8 @@ class Nlp : public Ipopt::TNLP {
     });
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number, Number, Number, Number, Number,
-                             Number, Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                             Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     if (failure_) return false;
     if (observer_ && !observer_(static_cast<int>(iter), obj, best_)) return false;
@@ -206,7 +227,8 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   if (nlp->failure_) std::rethrow_exception(nlp->failure_);
   Result r;
-  r.status = nlp->evaluation_limit_reached_ ? "Ipopt: stopped at the evaluation limit before converging" : describe(status);
+  r.status =
+      nlp->evaluation_limit_reached_ ? "Ipopt: stopped at the evaluation limit before converging" : describe(status);
   r.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   r.iterations = nlp->iterations_;
   r.evaluations = nlp->evaluations_;

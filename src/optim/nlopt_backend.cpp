@@ -13,8 +13,8 @@ namespace {
 
 const std::map<std::string, nlopt::algorithm>& algorithm_table() {
   static const std::map<std::string, nlopt::algorithm> table = {
-      {"LD_LBFGS", nlopt::LD_LBFGS},     {"LD_MMA", nlopt::LD_MMA},       {"LD_SLSQP", nlopt::LD_SLSQP},
-      {"LN_BOBYQA", nlopt::LN_BOBYQA},   {"LN_SBPLX", nlopt::LN_SBPLX},   {"LN_COBYLA", nlopt::LN_COBYLA},
+      {"LD_LBFGS", nlopt::LD_LBFGS},       {"LD_MMA", nlopt::LD_MMA},         {"LD_SLSQP", nlopt::LD_SLSQP},
+      {"LN_BOBYQA", nlopt::LN_BOBYQA},     {"LN_SBPLX", nlopt::LN_SBPLX},     {"LN_COBYLA", nlopt::LN_COBYLA},
       {"GN_DIRECT_L", nlopt::GN_DIRECT_L}, {"GN_CRS2_LM", nlopt::GN_CRS2_LM}, {"GN_ISRES", nlopt::GN_ISRES}};
   return table;
 }
@@ -25,18 +25,30 @@ bool supports_constraints(const std::string& a) {
 
 std::string describe(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "NLopt: success";
-    case nlopt::STOPVAL_REACHED: return "NLopt: stop value reached";
-    case nlopt::FTOL_REACHED: return "NLopt: converged (relative objective tolerance reached)";
-    case nlopt::XTOL_REACHED: return "NLopt: converged (parameter tolerance reached)";
-    case nlopt::MAXEVAL_REACHED: return "NLopt: stopped at the evaluation limit before converging";
-    case nlopt::MAXTIME_REACHED: return "NLopt: stopped at the time limit before converging";
-    case nlopt::FAILURE: return "NLopt: generic failure";
-    case nlopt::INVALID_ARGS: return "NLopt: invalid arguments";
-    case nlopt::OUT_OF_MEMORY: return "NLopt: out of memory";
-    case nlopt::ROUNDOFF_LIMITED: return "NLopt: halted because roundoff errors limited progress";
-    case nlopt::FORCED_STOP: return "NLopt: stopped on request";
-    default: return "NLopt: result code " + std::to_string(static_cast<int>(r));
+    case nlopt::SUCCESS:
+      return "NLopt: success";
+    case nlopt::STOPVAL_REACHED:
+      return "NLopt: stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "NLopt: converged (relative objective tolerance reached)";
+    case nlopt::XTOL_REACHED:
+      return "NLopt: converged (parameter tolerance reached)";
+    case nlopt::MAXEVAL_REACHED:
+      return "NLopt: stopped at the evaluation limit before converging";
+    case nlopt::MAXTIME_REACHED:
+      return "NLopt: stopped at the time limit before converging";
+    case nlopt::FAILURE:
+      return "NLopt: generic failure";
+    case nlopt::INVALID_ARGS:
+      return "NLopt: invalid arguments";
+    case nlopt::OUT_OF_MEMORY:
+      return "NLopt: out of memory";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "NLopt: halted because roundoff errors limited progress";
+    case nlopt::FORCED_STOP:
+      return "NLopt: stopped on request";
+    default:
+      return "NLopt: result code " + std::to_string(static_cast<int>(r));
   }
 }
 
@@ -92,7 +104,8 @@ Result minimise_nlopt(const Problem& problem, const Settings& settings, const Ob
   const auto it = algorithm_table().find(algorithm);
   if (it == algorithm_table().end()) throw InvalidArgument("unknown NLopt algorithm '" + algorithm + "'");
   if (!problem.constraints.empty() && !supports_constraints(algorithm))
-    throw InvalidArgument("nlopt:" + algorithm + " cannot handle constraints; use LN_COBYLA, GN_ISRES, LD_MMA or LD_SLSQP");
+    throw InvalidArgument("nlopt:" + algorithm +
+                          " cannot handle constraints; use LN_COBYLA, GN_ISRES, LD_MMA or LD_SLSQP");
   const unsigned n = static_cast<unsigned>(problem.start.size());
   nlopt::opt opt(it->second, n);
   opt.set_lower_bounds(problem.lower);

@@ -45,20 +45,26 @@ std::string run_label(const PaperRow& row, const std::string& preset) {
 
 std::string paper_report_markdown(const PaperReportInput& in) {
   std::string out = "# The paper's experiments, reproduced\n\n";
-  out += "Maer, Tamás, Buşoniu, *Underwater Robot Pose Estimation Using Acoustic Methods and Intermittent "
-         "Position Measurements at the Surface* (2022), Tables II-IV and Figs. 3-8, re-run with navtune's simulator "
-         "and its robot_localization-compatible EKF.\n\n";
+  out +=
+      "Maer, Tamás, Buşoniu, *Underwater Robot Pose Estimation Using Acoustic Methods and Intermittent "
+      "Position Measurements at the Surface* (2022), Tables II-IV and Figs. 3-8, re-run with navtune's simulator "
+      "and its robot_localization-compatible EKF.\n\n";
   out += "Regenerate with `" + in.command + "`.\n\n" + in.setup + "\n";
   const std::size_t seeds = in.result.seeds.size();
-  out += "\nEvery cell: the paper's single run, then navtune's mean ± half-width of the 95 % confidence interval "
-         "of the mean over " + std::to_string(seeds) + " seeds, and the ratio of our mean to the paper's value. "
-         "MSE in m² for X/Y/Z and rad² for the angles; the paper omits the angles in Tables III and IV.\n";
+  out +=
+      "\nEvery cell: the paper's single run, then navtune's mean ± half-width of the 95 % confidence interval "
+      "of the mean over " +
+      std::to_string(seeds) +
+      " seeds, and the ratio of our mean to the paper's value. "
+      "MSE in m² for X/Y/Z and rad² for the angles; the paper omits the angles in Tables III and IV.\n";
   const char* titles[] = {"II", "III", "IV"};
   const char* names[] = {"Table II: underwater-only estimation", "Table III: IMU+USBL with surface feedback",
                          "Table IV: IMU with surface fixes"};
   for (int t = 0; t < 3; ++t) {
     out += "\n## " + std::string(names[t]) + "\n\n";
-    out += "| configuration | axis | paper | ours, as-intended | ratio | ours, as-run | ratio |\n|---|---|---|---|---|---|---|\n";
+    out +=
+        "| configuration | axis | paper | ours, as-intended | ratio | ours, as-run | ratio "
+        "|\n|---|---|---|---|---|---|---|\n";
     for (const PaperRow& row : paper_rows()) {
       if (row.table != titles[t]) continue;
       const eval::RunSummary* a = find_run(in.result, run_label(row, "as-intended"));
@@ -66,13 +72,17 @@ std::string paper_report_markdown(const PaperReportInput& in) {
       for (int k = 0; k < 6; ++k) {
         if (std::isnan(row.mse[k])) continue;
         out += "| " + row.label + " | " + eval::kPoseAxes[k] + " | " + sig(row.mse[k], 5);
-        out += " | " + (a ? mean_pm(a->mse[k]) : std::string("—")) + " | " + (a ? ratio(a->mse[k].mean, row.mse[k]) : "");
-        out += " | " + (b ? mean_pm(b->mse[k]) : std::string("—")) + " | " + (b ? ratio(b->mse[k].mean, row.mse[k]) : "") + " |\n";
+        out +=
+            " | " + (a ? mean_pm(a->mse[k]) : std::string("—")) + " | " + (a ? ratio(a->mse[k].mean, row.mse[k]) : "");
+        out += " | " + (b ? mean_pm(b->mse[k]) : std::string("—")) + " | " +
+               (b ? ratio(b->mse[k].mean, row.mse[k]) : "") + " |\n";
       }
     }
   }
-  out += "\n## Consistency (not in the paper)\n\nMean NEES of the 6-dof pose over the run (a consistent filter gives 6) and "
-         "the final position error.\n\n| configuration [preset] | NEES | final position error (m) |\n|---|---|---|\n";
+  out +=
+      "\n## Consistency (not in the paper)\n\nMean NEES of the 6-dof pose over the run (a consistent filter gives 6) "
+      "and "
+      "the final position error.\n\n| configuration [preset] | NEES | final position error (m) |\n|---|---|---|\n";
   for (const auto& run : in.result.runs)
     out += "| " + run.label + " | " + mean_pm(run.nees) + " | " + mean_pm(run.final_position_error) + " |\n";
   if (!in.discussion.empty()) out += "\n" + in.discussion + "\n";

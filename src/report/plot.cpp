@@ -3,12 +3,12 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
 
+#include <sys/wait.h>
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <random>
 #include <utility>
-#include <sys/wait.h>
 
 namespace navtune::report {
 namespace {
@@ -56,7 +56,8 @@ std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path
                   " font \"Sans,11\"\n";
   s += "set output \"" + escape_path(output.string()) + "\"\n";
   s += "set grid\nset key top right box opaque\n";
-  s += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(fig.columns) + " title \"" + escape(fig.title) + "\"\n";
+  s += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(fig.columns) + " title \"" +
+       escape(fig.title) + "\"\n";
   for (std::size_t p = 0; p < fig.panels.size(); ++p) {
     const Panel& panel = fig.panels[p];
     s += "set title \"" + escape(panel.title) + "\"\n";
@@ -69,8 +70,10 @@ std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path
     s += panel.y_min < panel.y_max ? "set yrange [" + shortest(panel.y_min) + ":" + shortest(panel.y_max) + "]\n"
                                    : std::string("set autoscale y\n");
     s += "set key " + panel.key + "\n";
-    const std::pair<const char*, double> margins[] = {{"lmargin", panel.margin_left}, {"rmargin", panel.margin_right},
-                                                      {"bmargin", panel.margin_bottom}, {"tmargin", panel.margin_top}};
+    const std::pair<const char*, double> margins[] = {{"lmargin", panel.margin_left},
+                                                      {"rmargin", panel.margin_right},
+                                                      {"bmargin", panel.margin_bottom},
+                                                      {"tmargin", panel.margin_top}};
     for (const auto& [name, at] : margins)
       s += std::string("set ") + name + (at >= 0 ? " at screen " + shortest(at) : std::string(" -1")) + "\n";
     s += "unset arrow\n";
@@ -81,9 +84,9 @@ std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path
     for (const Label& l : panel.labels) {
       const std::string text = l.bold ? "{/:Bold " + escape(l.text) + "}" : escape(l.text);
       s += "set label \"" + text + "\" at " + (l.screen ? "screen " : "first ") + shortest(l.x) + ", " +
-           (l.screen ? "screen " : "first ") + shortest(l.y) + " " + l.align +
-           " offset screen " + shortest(l.dx / fig.width) + ", screen " + shortest(l.dy / fig.height) +
-           " textcolor rgb \"" + escape_path(l.color) + "\" font \"Sans," + std::to_string(l.font_size) + "\" front\n";
+           (l.screen ? "screen " : "first ") + shortest(l.y) + " " + l.align + " offset screen " +
+           shortest(l.dx / fig.width) + ", screen " + shortest(l.dy / fig.height) + " textcolor rgb \"" +
+           escape_path(l.color) + "\" font \"Sans," + std::to_string(l.font_size) + "\" front\n";
     }
     s += "plot ";
     for (std::size_t i = 0; i < panel.series.size(); ++i) {
@@ -123,8 +126,10 @@ void render(const Figure& figure, const fs::path& stem) {
       write_series(data[p].back(), figure.panels[p].series[i]);
     }
   }
-  const struct { const char* terminal; const char* ext; } outputs[] = {
-      {"svg dynamic enhanced", ".svg"}, {"pngcairo enhanced", ".png"}};
+  const struct {
+    const char* terminal;
+    const char* ext;
+  } outputs[] = {{"svg dynamic enhanced", ".svg"}, {"pngcairo enhanced", ".png"}};
   for (const auto& o : outputs) {
     const fs::path target = stem.string() + o.ext, partial = stem.string() + o.ext + ".partial";
     const fs::path script = work / (std::string("plot") + o.ext + ".gp");
@@ -135,7 +140,8 @@ void render(const Figure& figure, const fs::path& stem) {
       std::ifstream err(work / "gnuplot.err");
       std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
       fs::remove(partial, ec);
-      throw IoError("gnuplot failed drawing " + target.string() + (why.empty() ? " (is gnuplot installed?)" : ": " + why));
+      throw IoError("gnuplot failed drawing " + target.string() +
+                    (why.empty() ? " (is gnuplot installed?)" : ": " + why));
     }
     fs::rename(partial, target, ec);
     if (ec) throw IoError("cannot write " + target.string() + ": " + ec.message());

@@ -28,7 +28,9 @@ using selection::SuiteStatus;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool is_tuned(const SuiteOutcome& o) { return o.status == SuiteStatus::Feasible || o.status == SuiteStatus::Infeasible; }
+bool is_tuned(const SuiteOutcome& o) {
+  return o.status == SuiteStatus::Feasible || o.status == SuiteStatus::Infeasible;
+}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -41,9 +43,12 @@ std::string csv_field(const std::string& s) {
 std::string cell(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -82,7 +87,6 @@ std::string source_text(bool verified, const std::string& source, bool bold) {
 
 std::string yes_no(bool b) { return b ? "yes" : "no"; }
 
-
 // The bounds of the target and a suite's upper 95 % bounds against them.
 struct Check {
   std::string what;  // "horizontal", "x", ...
@@ -103,7 +107,8 @@ std::vector<Check> checks(const AccuracyTarget& t, const SuiteOutcome& o) {
 // How far a tuned suite is from the target: the largest ratio of upper bound to bound.
 double worst_ratio(const AccuracyTarget& t, const SuiteOutcome& o) {
   double worst = -kInf;
-  for (const Check& c : checks(t, o)) worst = std::max(worst, c.bound > 0 ? c.value / c.bound : (c.value > 0 ? kInf : 0.0));
+  for (const Check& c : checks(t, o))
+    worst = std::max(worst, c.bound > 0 ? c.value / c.bound : (c.value > 0 ? kInf : 0.0));
   if (worst == -kInf) worst = o.horizontal_upper;  // no bound at all: rank by the horizontal bound
   return std::isnan(worst) ? kInf : worst;
 }
@@ -127,7 +132,8 @@ std::string target_text(const AccuracyTarget& t) {
   if (t.z_mse) parts.push_back("mse_z ≤ " + sig(*t.z_mse) + " m²");
   if (parts.empty()) return "none (every tuned suite meets it)";
   std::string out;
-  for (std::size_t i = 0; i < parts.size(); ++i) out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
   return out;
 }
 
@@ -187,17 +193,20 @@ std::string free_groups(const std::vector<tuning::FreeGroup>& groups) {
            : g.kind == tuning::FreeGroup::Kind::MeasurementScale  ? "R scales ("
                                                                   : "R variances (";
     for (std::size_t i = 0; i < g.names.size(); ++i) out += (i ? ", " : "") + g.names[i];
-    out += ") in [" + shortest(g.lower) + ", " + shortest(g.upper) + "]" + (g.log_scale ? ", searched in log scale" : "");
+    out +=
+        ") in [" + shortest(g.lower) + ", " + shortest(g.upper) + "]" + (g.log_scale ? ", searched in log scale" : "");
   }
   return out;
 }
 
 std::string objective_text(const tuning::ObjectiveOptions& o) {
-  if (o.kind == tuning::ObjectiveOptions::Kind::InnovationNll) return "negative log-likelihood of the innovations (no truth)";
+  if (o.kind == tuning::ObjectiveOptions::Kind::InnovationNll)
+    return "negative log-likelihood of the innovations (no truth)";
   std::string w;
   for (std::size_t k = 0; k < o.axis_weights.size(); ++k)
     if (o.axis_weights[k] != 0.0) w += (w.empty() ? "" : ", ") + sig(o.axis_weights[k]) + " × " + eval::kPoseAxes[k];
-  std::string out = "weighted MSE against truth on the training seeds (" + (w.empty() ? std::string("no weights") : w) + ")";
+  std::string out =
+      "weighted MSE against truth on the training seeds (" + (w.empty() ? std::string("no weights") : w) + ")";
   if (o.nees_weight != 0.0) out += " plus " + sig(o.nees_weight) + " × a NEES-consistency penalty";
   return out;
 }
@@ -247,8 +256,10 @@ std::string status_words(const SelectionSpec& spec, const SelectionResult& r, co
   const SuiteOutcome& o = r.suites[static_cast<std::size_t>(i)];
   const std::string cur = currency_of(spec, r);
   switch (o.status) {
-    case SuiteStatus::Feasible: return i == r.chosen ? "tuned, **chosen**" : "tuned";
-    case SuiteStatus::Infeasible: return "tuned";
+    case SuiteStatus::Feasible:
+      return i == r.chosen ? "tuned, **chosen**" : "tuned";
+    case SuiteStatus::Infeasible:
+      return "tuned";
     case SuiteStatus::InferredInfeasible: {
       const int from = names.index_of(o.inferred_from);
       return "not tuned: inferred infeasible (every option at or below those of " +
@@ -257,8 +268,9 @@ std::string status_words(const SelectionSpec& spec, const SelectionResult& r, co
     }
     case SuiteStatus::Pruned:
       return "pruned: costs at least " + money(o.cost_lower_bound) + " " + cur +
-             (r.chosen >= 0 ? ", more than the chosen suite's " + money(r.suites[static_cast<std::size_t>(r.chosen)].total_cost)
-                            : std::string());
+             (r.chosen >= 0
+                  ? ", more than the chosen suite's " + money(r.suites[static_cast<std::size_t>(r.chosen)].total_cost)
+                  : std::string());
     case SuiteStatus::OverBudget:
       return "over budget: costs at least " + money(o.cost_lower_bound) + " " + cur +
              (spec.budget ? " > " + money(*spec.budget) : std::string());
@@ -306,14 +318,17 @@ bool crosses(const Box& b, double ax, double ay, double bx, double by) {
 }
 
 // Returns whether every label found a place clear of the other labels and inside the plot.
-bool place_labels(const Layout& layout, const std::vector<std::array<double, 2>>& points, const std::vector<Label>& wanted,
-                  Panel& panel, const std::optional<std::array<double, 2>>& circled) {
+bool place_labels(const Layout& layout, const std::vector<std::array<double, 2>>& points,
+                  const std::vector<Label>& wanted, Panel& panel, const std::optional<std::array<double, 2>>& circled) {
   bool clean = true;
-  struct Direction { double dx, dy, step_x, step_y; const char* align; };
+  struct Direction {
+    double dx, dy, step_x, step_y;
+    const char* align;
+  };
   // Below-left first: no point lies below and left of a point of the front (it would dominate it).
   static const Direction directions[] = {
-      {-8, -10, -6, -13, "right"}, {8, -10, 6, -13, "left"},  {0, -16, 0, -13, "center"}, {-10, 0, -22, 0, "right"},
-      {-8, 10, -6, 13, "right"},   {8, 10, 6, 13, "left"},    {0, 16, 0, 13, "center"},   {10, 0, 22, 0, "left"}};
+      {-8, -10, -6, -13, "right"}, {8, -10, 6, -13, "left"}, {0, -16, 0, -13, "center"}, {-10, 0, -22, 0, "right"},
+      {-8, 10, -6, 13, "right"},   {8, 10, 6, 13, "left"},   {0, 16, 0, 13, "center"},   {10, 0, 22, 0, "left"}};
   constexpr int kLevels = 9;
   const Box area = layout.area();
   std::vector<Box> markers;
@@ -338,8 +353,13 @@ bool place_labels(const Layout& layout, const std::vector<std::array<double, 2>>
       for (const Direction& d : directions) {
         const double ax = x + d.dx + level * d.step_x, ay = y + d.dy + level * d.step_y;
         const std::string align = d.align;
-        const Box b{align == "right" ? ax - w : align == "center" ? ax - w / 2 : ax,
-                    align == "right" ? ax : align == "center" ? ax + w / 2 : ax + w, ay - h / 2, ay + h / 2};
+        const Box b{align == "right"    ? ax - w
+                    : align == "center" ? ax - w / 2
+                                        : ax,
+                    align == "right"    ? ax
+                    : align == "center" ? ax + w / 2
+                                        : ax + w,
+                    ay - h / 2, ay + h / 2};
         double score = 0.05 * std::hypot(ax - x, ay - y);
         if (b.x0 < area.x0 + 2 || b.x1 > area.x1 - 2 || b.y0 < area.y0 + 2 || b.y1 > area.y1 - 2) score += 1000;
         for (const Box& p : placed)
@@ -391,9 +411,10 @@ std::string selection_csv(const SelectionSpec& spec, const SelectionResult& resu
   (void)spec;
   std::string out = "id";
   for (const char* k : selection::kKindNames) out += std::string(",") + k;
-  out += ",hardware_cost,operations_cost,total_cost,cost_lower_bound,period,mse_x,ci95_x,mse_y,ci95_y,mse_z,ci95_z,"
-         "horizontal_mse,ci95_horizontal,horizontal_upper95,status,meets_target,pareto,chosen,optimizer_status,"
-         "candidates,evaluations,directory\n";
+  out +=
+      ",hardware_cost,operations_cost,total_cost,cost_lower_bound,period,mse_x,ci95_x,mse_y,ci95_y,mse_z,ci95_z,"
+      "horizontal_mse,ci95_horizontal,horizontal_upper95,status,meets_target,pareto,chosen,optimizer_status,"
+      "candidates,evaluations,directory\n";
   const std::set<int> pareto(result.pareto.begin(), result.pareto.end());
   for (std::size_t i = 0; i < result.suites.size(); ++i) {
     const SuiteOutcome& o = result.suites[i];
@@ -448,7 +469,8 @@ void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result,
   base.log_y = true;
   base.key = "below center horizontal box";
   if (has_target)
-    base.lines.push_back({target, "target: upper 95 % bound ≤ " + sig(target) + " m²", "lines dt 2 lw 2 lc rgb \"black\""});
+    base.lines.push_back(
+        {target, "target: upper 95 % bound ≤ " + sig(target) + " m²", "lines dt 2 lw 2 lc rgb \"black\""});
 
   Layout layout;
   layout.width = fig.width;
@@ -526,7 +548,10 @@ void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result,
     points.push_back({at(i).total_cost, at(i).horizontal.mean});
   }
   Series line{"Pareto front", {}, {}, "steps lw 2 lc rgb \"#2ca02c\""};
-  struct FrontPoint { int index; int number; };  // number: 1-based position in result.pareto
+  struct FrontPoint {
+    int index;
+    int number;
+  };  // number: 1-based position in result.pareto
   std::vector<FrontPoint> front;
   for (std::size_t j = 0; j < result.pareto.size(); ++j)
     if (plottable(result.pareto[j])) front.push_back({result.pareto[j], static_cast<int>(j) + 1});
@@ -539,8 +564,10 @@ void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result,
   if (!line.x.empty()) base.series.push_back(line);
   const bool chosen_shown = plottable(result.chosen);
   if (chosen_shown)
-    base.series.push_back({"chosen: " + names.name(at(result.chosen).suite), {at(result.chosen).total_cost},
-                           {at(result.chosen).horizontal.mean}, "points pt 6 ps 2.8 lw 2 lc rgb \"#d62728\""});
+    base.series.push_back({"chosen: " + names.name(at(result.chosen).suite),
+                           {at(result.chosen).total_cost},
+                           {at(result.chosen).horizontal.mean},
+                           "points pt 6 ps 2.8 lw 2 lc rgb \"#d62728\""});
 
   // Labels on the front (and on the chosen suite), the chosen one first so that it gets its
   // preferred place: the suites' names where they all fit, else numbers listed beside the plot.
@@ -553,8 +580,10 @@ void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result,
       l.text = numbers ? std::to_string(number) : names.name(at(index).suite);
       l.bold = index == result.chosen;
       l.color = l.bold ? "#d62728" : "black";
-      if (l.bold) out.insert(out.begin(), l);
-      else out.push_back(l);
+      if (l.bold)
+        out.insert(out.begin(), l);
+      else
+        out.push_back(l);
     };
     bool chosen_on_front = false;
     for (const FrontPoint& fp : front) {
@@ -605,13 +634,15 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
   const std::string cur = currency_of(spec, result);
   const auto& at = [&](int i) -> const SuiteOutcome& { return result.suites[static_cast<std::size_t>(i)]; };
   const int count = static_cast<int>(result.suites.size());
-  const bool horizontal_line = spec.target.horizontal_mse && std::isfinite(*spec.target.horizontal_mse) &&
-                               *spec.target.horizontal_mse > 0;
+  const bool horizontal_line =
+      spec.target.horizontal_mse && std::isfinite(*spec.target.horizontal_mse) && *spec.target.horizontal_mse > 0;
   const std::size_t validation = spec.validation_seeds.size();
 
   std::string md = "# Sensor-suite selection: " + result.name + "\n\n";
-  md += "The cheapest combination of sensors from the catalog whose tuned filter meets the accuracy target, and the "
-        "trade-off between cost and accuracy over every suite. Inputs hash " + code(result.input_hash) + ".\n";
+  md +=
+      "The cheapest combination of sensors from the catalog whose tuned filter meets the accuracy target, and the "
+      "trade-off between cost and accuracy over every suite. Inputs hash " +
+      code(result.input_hash) + ".\n";
 
   // ---- What was searched.
   md += "\n## What was searched\n\n";
@@ -619,11 +650,14 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
   md += "- **Scenario:** " + code(spec.scenario.name) + ": " + mission_summary(spec.scenario) + ".\n";
   md += "- **Catalog:** " + code(shown_path(spec.catalog.file)) + ", " + std::to_string(spec.catalog.options.size()) +
         " options (see [the catalog](#catalog) below); prices in " + cur + ".\n";
-  md += "- **Target:** " + target_text(spec.target) + ", met when the upper bound of the 95 % confidence interval of "
-        "the mean (Student t) over the " + std::to_string(validation) +
-        " held-out validation seeds is at or below every bound.\n";
-  md += "- **Budget:** " + (spec.budget ? money(*spec.budget) + " " + cur + " total cost; dearer suites are not evaluated"
-                                        : std::string("none")) + ".\n";
+  md += "- **Target:** " + target_text(spec.target) +
+        ", met when the upper bound of the 95 % confidence interval of "
+        "the mean (Student t) over the " +
+        std::to_string(validation) + " held-out validation seeds is at or below every bound.\n";
+  md += "- **Budget:** " +
+        (spec.budget ? money(*spec.budget) + " " + cur + " total cost; dearer suites are not evaluated"
+                     : std::string("none")) +
+        ".\n";
   std::string required;
   for (SensorKind k : spec.required) required += (required.empty() ? "" : ", ") + std::string(selection::kind_name(k));
   md += "- **Required kinds:** " + (required.empty() ? std::string("none") : required) +
@@ -634,18 +668,18 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
         sig(spec.catalog.operations.planned_hours) +
         " planned mission hours, plus a surface option's own hourly cost over those hours. A shorter resurfacing "
         "period is therefore dearer.\n";
-  md += "- **Tuning of every suite:** free parameters " + free_groups(spec.free) + "; objective: " +
-        objective_text(spec.objective) + "; optimiser " + code(spec.optimizer.optimizer) + " (at most " +
-        std::to_string(spec.optimizer.max_iterations) + " iterations and " +
+  md += "- **Tuning of every suite:** free parameters " + free_groups(spec.free) +
+        "; objective: " + objective_text(spec.objective) + "; optimiser " + code(spec.optimizer.optimizer) +
+        " (at most " + std::to_string(spec.optimizer.max_iterations) + " iterations and " +
         std::to_string(spec.optimizer.max_evaluations) + " evaluations, relative tolerance " +
         shortest(spec.optimizer.relative_tolerance) +
-        (spec.optimizer.max_seconds > 0 ? ", at most " + shortest(spec.optimizer.max_seconds) + " s" : std::string()) + "); " +
-        std::to_string(spec.training_seeds.size()) + " training seeds (" + seed_list(spec.training_seeds) + "), " +
-        std::to_string(validation) + " validation seeds (" + seed_list(spec.validation_seeds) + ").\n";
-  md += "- **Resurfacing period** (suites with a surface fix): the longest period in [" + shortest(spec.period.lower) + ", " +
-        shortest(spec.period.upper) + "] s whose tuned filter meets the target (method " + code(spec.period.method) +
-        ", tolerance " + shortest(spec.period.tolerance) + " s, at most " + std::to_string(spec.period.max_candidates) +
-        " periods tuned, each tuned on its own).\n";
+        (spec.optimizer.max_seconds > 0 ? ", at most " + shortest(spec.optimizer.max_seconds) + " s" : std::string()) +
+        "); " + std::to_string(spec.training_seeds.size()) + " training seeds (" + seed_list(spec.training_seeds) +
+        "), " + std::to_string(validation) + " validation seeds (" + seed_list(spec.validation_seeds) + ").\n";
+  md += "- **Resurfacing period** (suites with a surface fix): the longest period in [" + shortest(spec.period.lower) +
+        ", " + shortest(spec.period.upper) + "] s whose tuned filter meets the target (method " +
+        code(spec.period.method) + ", tolerance " + shortest(spec.period.tolerance) + " s, at most " +
+        std::to_string(spec.period.max_candidates) + " periods tuned, each tuned on its own).\n";
   md += "- **Search:** " + std::to_string(count) + " suites (one option per kind). " +
         (spec.prune ? "Suites whose cost lower bound exceeds the cheapest feasible total found are pruned: they cannot "
                       "be the answer."
@@ -659,32 +693,33 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
   md += "\n## The answer\n\n";
   if (result.chosen >= 0) {
     const SuiteOutcome& c = at(result.chosen);
-    md += "**" + names.name(c.suite) + "** (" + code(c.suite.id) + ") is the cheapest suite that meets the target: " +
-          money(c.total_cost) + " " + cur + " in total, " + money(c.suite.hardware_cost) + " " + cur +
-          " of hardware and " + money(c.operations_cost) + " " + cur + " of operations" +
-          (c.period > 0 ? " (resurfacing every " + sig(c.period) + " s)" : std::string()) + ".\n\n";
+    md += "**" + names.name(c.suite) + "** (" + code(c.suite.id) +
+          ") is the cheapest suite that meets the target: " + money(c.total_cost) + " " + cur + " in total, " +
+          money(c.suite.hardware_cost) + " " + cur + " of hardware and " + money(c.operations_cost) + " " + cur +
+          " of operations" + (c.period > 0 ? " (resurfacing every " + sig(c.period) + " s)" : std::string()) + ".\n\n";
     md += "| kind | option | device | price (" + cur + ") | price source |\n|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < kKindCount; ++k) {
       const SensorOption* o = c.suite.options[k];
       if (!o) continue;
       md += "| " + std::string(selection::kKindNames[k]) + " | " + cell(o->id) + " | " +
             (o->none ? std::string("—") : cell(o->label)) + " | " + money(o->price.amount) + " | " +
-            (o->none ? std::string("—") : source_text(o->price.verified, o->price.source, true)) +
-            " |\n";
+            (o->none ? std::string("—") : source_text(o->price.verified, o->price.source, true)) + " |\n";
     }
     md += "\nValidation MSE of its tuned filter (mean ± 95 % CI half-width over " + std::to_string(validation) +
           " seeds):\n\n| quantity | mean ± CI (m²) | upper 95 % bound (m²) | target (m²) |\n|---|---|---|---|\n";
     const std::optional<double> axis_targets[3] = {spec.target.x_mse, spec.target.y_mse, spec.target.z_mse};
     for (std::size_t k = 0; k < 3; ++k)
-      md += "| mse_" + std::string(eval::kPoseAxes[k]) + " | " + mean_pm(c.mse[k]) + " | " + sig(eval::upper_bound(c.mse[k])) + " | " +
+      md += "| mse_" + std::string(eval::kPoseAxes[k]) + " | " + mean_pm(c.mse[k]) + " | " +
+            sig(eval::upper_bound(c.mse[k])) + " | " +
             (axis_targets[k] ? "≤ " + sig(*axis_targets[k]) : std::string("—")) + " |\n";
     md += "| horizontal (mse_x + mse_y) | " + mean_pm(c.horizontal) + " | " + sig(c.horizontal_upper) + " | " +
           (spec.target.horizontal_mse ? "≤ " + sig(*spec.target.horizontal_mse) : std::string("—")) + " |\n";
     md += "\nOptimiser: " + c.optimizer_status + "; " + std::to_string(c.candidates) +
           (c.candidates == 1 ? " period" : " periods") + " tuned, " + std::to_string(c.evaluations) +
-          " objective evaluations. Files: [tuned parameters](" + (c.directory.empty() ? "suites/" + c.suite.id : c.directory) +
-          "/tuned.yaml), [robot_localization export](" + (c.directory.empty() ? "suites/" + c.suite.id : c.directory) +
-          "/ekf.yaml), [tuning report](" + (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n";
+          " objective evaluations. Files: [tuned parameters](" +
+          (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/tuned.yaml), [robot_localization export](" +
+          (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/ekf.yaml), [tuning report](" +
+          (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n";
     // Why: every cheaper suite misses the target.
     std::vector<int> cheaper;
     for (int i = 0; i < count; ++i) {
@@ -701,10 +736,11 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
     int tuned_cheaper = 0, inferred_cheaper = 0;
     for (int i : cheaper) (is_tuned(at(i)) ? tuned_cheaper : inferred_cheaper)++;
     md += "\n**Why:** it meets the target, and every cheaper suite misses it: " + std::to_string(cheaper.size()) +
-          (cheaper.size() == 1 ? " suite costs" : " suites cost") + " less (" + std::to_string(tuned_cheaper) + " tuned and missing the target, " +
-          std::to_string(inferred_cheaper) + " inferred infeasible)";
+          (cheaper.size() == 1 ? " suite costs" : " suites cost") + " less (" + std::to_string(tuned_cheaper) +
+          " tuned and missing the target, " + std::to_string(inferred_cheaper) + " inferred infeasible)";
     if (result.pruned > 0)
-      md += "; the " + std::to_string(result.pruned) + (result.pruned == 1 ? " pruned suite costs" : " pruned suites cost") +
+      md += "; the " + std::to_string(result.pruned) +
+            (result.pruned == 1 ? " pruned suite costs" : " pruned suites cost") +
             " more than it at any period, so it was not tuned";
     md += ".";
     if (!cheaper.empty()) {
@@ -757,10 +793,11 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
   // ---- The plot.
   write_pareto_plot(spec, result, out_dir / "pareto");
   md += "\n## Cost versus accuracy\n\n![Total cost versus horizontal MSE of every tuned suite](pareto.png)\n\n";
-  md += "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the mean horizontal MSE of its tuned "
-        "filter on the validation seeds (log axis); filled points meet the target, open ones miss it (the target "
-        "is judged on the upper 95 % bound, so a mean below the line can still miss it). The staircase joins the "
-        "Pareto front (no other tuned suite is both cheaper and more accurate), whose points are labelled";
+  md +=
+      "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the mean horizontal MSE of its tuned "
+      "filter on the validation seeds (log axis); filled points meet the target, open ones miss it (the target "
+      "is judged on the upper 95 % bound, so a mean below the line can still miss it). The staircase joins the "
+      "Pareto front (no other tuned suite is both cheaper and more accurate), whose points are labelled";
   md += result.chosen >= 0 ? "; the chosen suite is circled in red." : ".";
   md += horizontal_line ? " The dashed line is the horizontal target."
                         : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
@@ -773,25 +810,29 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
   if (result.pareto.empty()) {
     md += "No suite was tuned.\n";
   } else {
-    md += "In ascending cost; # is the number of the point in the plot where names do not fit there.\n\n"
-          "| # | suite | hardware (" + cur + ") | operations (" + cur + ") | total (" + cur +
-          ") | horizontal MSE (m²) | upper 95 % (m²) | period (s) | meets target |\n|---|---|---|---|---|---|---|---|---|\n";
+    md +=
+        "In ascending cost; # is the number of the point in the plot where names do not fit there.\n\n"
+        "| # | suite | hardware (" +
+        cur + ") | operations (" + cur + ") | total (" + cur +
+        ") | horizontal MSE (m²) | upper 95 % (m²) | period (s) | meets target "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t j = 0; j < result.pareto.size(); ++j) {
       const int i = result.pareto[j];
       if (i < 0 || i >= count) continue;
       const SuiteOutcome& o = at(i);
       const std::string name = cell(names.name(o.suite));
       md += "| " + std::to_string(j + 1) + " | " + (i == result.chosen ? "**" + name + "** (chosen)" : name) + " | " +
-            money(o.suite.hardware_cost) +
-            " | " + money(o.operations_cost) + " | " + money(o.total_cost) + " | " + mean_pm(o.horizontal) + " | " +
-            sig(o.horizontal_upper) + " | " + period_text(o) + " | " + yes_no(o.status == SuiteStatus::Feasible) + " |\n";
+            money(o.suite.hardware_cost) + " | " + money(o.operations_cost) + " | " + money(o.total_cost) + " | " +
+            mean_pm(o.horizontal) + " | " + sig(o.horizontal_upper) + " | " + period_text(o) + " | " +
+            yes_no(o.status == SuiteStatus::Feasible) + " |\n";
     }
   }
 
   // ---- Every suite.
   const bool z_column = spec.target.z_mse.has_value();
   md += "\n## Every suite\n\nIn ascending cost lower bound (the total cost at the longest period allowed). Costs in " +
-        cur + "; MSE as mean ± 95 % CI half-width over the validation seeds, in m²; \"≥\" marks the lower bound of a "
+        cur +
+        "; MSE as mean ± 95 % CI half-width over the validation seeds, in m²; \"≥\" marks the lower bound of a "
         "suite that was not tuned.\n\n| # | suite |";
   for (const char* k : selection::kKindNames) md += std::string(" ") + k + " |";
   md += " total cost | mse_x | mse_y |" + std::string(z_column ? " mse_z |" : "") +
@@ -807,7 +848,9 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
     md += " " + (tuned ? mean_pm(o.mse[0]) : "—") + " | " + (tuned ? mean_pm(o.mse[1]) : "—") + " |";
     if (z_column) md += " " + (tuned ? mean_pm(o.mse[2]) : "—") + " |";
     md += " " + (tuned ? sig(o.horizontal_upper) : "—") + " | " + (tuned ? period_text(o) : "—") + " | ";
-    md += tuned ? yes_no(o.status == SuiteStatus::Feasible) : o.status == SuiteStatus::InferredInfeasible ? "no (inferred)" : "—";
+    md += tuned                                         ? yes_no(o.status == SuiteStatus::Feasible)
+          : o.status == SuiteStatus::InferredInfeasible ? "no (inferred)"
+                                                        : "—";
     md += " | " + status_words(spec, result, names, i) + " |\n";
   }
 
@@ -818,11 +861,13 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
       evaluations += o.evaluations;
       candidates += o.candidates;
     }
-  md += "\n## Counts\n\n| suites | tuned | of them from a previous run | pruned | inferred infeasible | over budget | "
-        "periods tuned | objective evaluations |\n|---|---|---|---|---|---|---|---|\n";
-  md += "| " + std::to_string(count) + " | " + std::to_string(result.tuned) + " | " + std::to_string(result.tuned_from_log) +
-        " | " + std::to_string(result.pruned) + " | " + std::to_string(result.inferred) + " | " +
-        std::to_string(result.over_budget) + " | " + std::to_string(candidates) + " | " + std::to_string(evaluations) + " |\n";
+  md +=
+      "\n## Counts\n\n| suites | tuned | of them from a previous run | pruned | inferred infeasible | over budget | "
+      "periods tuned | objective evaluations |\n|---|---|---|---|---|---|---|---|\n";
+  md += "| " + std::to_string(count) + " | " + std::to_string(result.tuned) + " | " +
+        std::to_string(result.tuned_from_log) + " | " + std::to_string(result.pruned) + " | " +
+        std::to_string(result.inferred) + " | " + std::to_string(result.over_budget) + " | " +
+        std::to_string(candidates) + " | " + std::to_string(evaluations) + " |\n";
 
   // ---- The catalog.
   md += "\n## Catalog\n\n| kind | option | device | price (" + cur +
@@ -844,16 +889,18 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
           (o.none ? std::string("no sensor") : cell(o.label)) + " | " + money(o.price.amount) + " | " + price_source +
           " | " + accuracy + " |\n";
   }
-  md += estimates ? "\n**Prices marked estimate were not read in a public source: check them before relying on the "
-                    "answer** (a different price can change the chosen suite; the costs of every suite are in the CSV).\n\n"
-                  : "\nEvery price was read in a public source.\n";
+  md += estimates
+            ? "\n**Prices marked estimate were not read in a public source: check them before relying on the "
+              "answer** (a different price can change the chosen suite; the costs of every suite are in the CSV).\n\n"
+            : "\nEvery price was read in a public source.\n";
   if (spec.catalog.operations.source == "estimate" || spec.catalog.operations.source.empty())
     md += "The operations cost per hour (" + money(spec.catalog.operations.cost_per_hour) + " " + cur +
           ") is an estimate as well.\n";
 
   // ---- Files.
-  md += "\n## Files\n\nEvery suite with its costs, MSE and status: [suites.csv](suites.csv). Per tuned suite: the tuned "
-        "parameters, the filter as a robot_localization configuration, and its tuning report.\n\n";
+  md +=
+      "\n## Files\n\nEvery suite with its costs, MSE and status: [suites.csv](suites.csv). Per tuned suite: the tuned "
+      "parameters, the filter as a robot_localization configuration, and its tuning report.\n\n";
   bool any = false;
   for (int i = 0; i < count; ++i) {
     const SuiteOutcome& o = at(i);

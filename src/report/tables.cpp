@@ -2,10 +2,10 @@
 
 #include "navtune/core/number_text.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <map>
 
 namespace navtune::report {
@@ -24,14 +24,14 @@ std::string sig(double v, int digits) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
   char buf[40];
   const double a = std::abs(v);
-  if (a != 0.0 && (a < 1e-3 || a >= 1e5)) std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
-  else std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  if (a != 0.0 && (a < 1e-3 || a >= 1e5))
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
+  else
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
-std::string mean_pm(const eval::MeanCi& v, int digits) {
-  return sig(v.mean, digits) + " ± " + sig(v.half_width, 2);
-}
+std::string mean_pm(const eval::MeanCi& v, int digits) { return sig(v.mean, digits) + " ± " + sig(v.half_width, 2); }
 
 std::string per_seed_csv(const eval::ExperimentResult& result) {
   std::string out = "label,group,seed,mse_x,mse_y,mse_z,mse_roll,mse_pitch,mse_yaw,final_position_error,nees\n";
@@ -68,7 +68,9 @@ std::string summary_markdown(const eval::ExperimentResult& result) {
     if (std::find(groups.begin(), groups.end(), run.group) == groups.end()) groups.push_back(run.group);
   for (const auto& group : groups) {
     if (!group.empty()) out += "\n## " + group + "\n";
-    out += "\n| configuration | X (m²) | Y (m²) | Z (m²) | roll (rad²) | pitch (rad²) | yaw (rad²) | final position error (m) | NEES (6 dof) |\n";
+    out +=
+        "\n| configuration | X (m²) | Y (m²) | Z (m²) | roll (rad²) | pitch (rad²) | yaw (rad²) | final position error "
+        "(m) | NEES (6 dof) |\n";
     out += "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& run : result.runs) {
       if (run.group != group) continue;

@@ -65,43 +65,48 @@ std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entr
 }
 
 std::string tuned_summary(const std::vector<TunedEntry>& entries) {
-  std::string md = "# Tuned filters against the paper's hand-set filter\n\n"
-                   "Each row is a study under `tuning/studies/` (as-run preset), tuned on its training seeds and "
-                   "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
-                   "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "
-                   "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
-                   "| study | period (s) | seeds (train / valid.) | X configured | X tuned | Y configured | Y tuned | tuned ≤ configured | optimiser |\n"
-                   "|---|---|---|---|---|---|---|---|---|\n";
+  std::string md =
+      "# Tuned filters against the paper's hand-set filter\n\n"
+      "Each row is a study under `tuning/studies/` (as-run preset), tuned on its training seeds and "
+      "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
+      "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "
+      "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
+      "| study | period (s) | seeds (train / valid.) | X configured | X tuned | Y configured | Y tuned | tuned ≤ "
+      "configured | optimiser |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : entries) {
     const tuning::TunedRecord& r = e.record;
-    const bool better = r.validation_tuned[0] <= r.validation_configured[0] && r.validation_tuned[1] <= r.validation_configured[1];
+    const bool better =
+        r.validation_tuned[0] <= r.validation_configured[0] && r.validation_tuned[1] <= r.validation_configured[1];
     md += "| [" + r.name + "](" + e.dir + "/report.md) | " + (r.period > 0 ? sig(r.period) : std::string("—")) + " | " +
           std::to_string(r.training_seeds.size()) + " / " + std::to_string(r.validation_seeds.size()) + " | " +
-          sig(r.validation_configured[0]) + " | " + sig(r.validation_tuned[0]) + " ± " + sig(r.validation_tuned_ci[0], 2) +
-          " | " + sig(r.validation_configured[1]) + " | " + sig(r.validation_tuned[1]) + " ± " +
-          sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " + r.status + " (" +
-          std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) + " ev.) |\n";
+          sig(r.validation_configured[0]) + " | " + sig(r.validation_tuned[0]) + " ± " +
+          sig(r.validation_tuned_ci[0], 2) + " | " + sig(r.validation_configured[1]) + " | " +
+          sig(r.validation_tuned[1]) + " ± " + sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") +
+          " | " + r.status + " (" + std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) +
+          " ev.) |\n";
   }
   const std::vector<SensorAddition> additions = sensor_additions(entries);
   if (additions.empty()) return md;
-  md += "\n## Does adding a sensor help, once both filters are tuned?\n\n"
-        "For every pair of studies on the same scenario, period and validation seeds where one filter fuses "
-        "everything the other does and more: the difference of the tuned filters' MSE (with − without), "
-        "seed by seed, as mean ± the 95 % CI half-width of the paired difference (Student t). Pairing removes "
-        "the variation the seeds share, so these intervals are much narrower than those of the two means. "
-        "Negative: the added sensor helps.\n\n"
-        "| without | with | added | X without | X with | ΔX | Y without | Y with | ΔY |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "\n## Does adding a sensor help, once both filters are tuned?\n\n"
+      "For every pair of studies on the same scenario, period and validation seeds where one filter fuses "
+      "everything the other does and more: the difference of the tuned filters' MSE (with − without), "
+      "seed by seed, as mean ± the 95 % CI half-width of the paired difference (Student t). Pairing removes "
+      "the variation the seeds share, so these intervals are much narrower than those of the two means. "
+      "Negative: the added sensor helps.\n\n"
+      "| without | with | added | X without | X with | ΔX | Y without | Y with | ΔY |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const SensorAddition& a : additions) {
     const tuning::TunedRecord& b = entries[a.base].record;
     const tuning::TunedRecord& x = entries[a.extended].record;
     std::string added;
     for (const auto& s : a.added) added += (added.empty() ? "" : ", ") + s;
     md += "| " + b.name + " | " + x.name + " | " + added + " | " + sig(b.validation_tuned[0]) + " | " +
-          sig(x.validation_tuned[0]) + " | " + signed_sig(a.difference[0].mean) + " ± " + sig(a.difference[0].half_width, 2) +
-          ": " + verdict(a.difference[0]) + " | " + sig(b.validation_tuned[1]) + " | " + sig(x.validation_tuned[1]) + " | " +
-          signed_sig(a.difference[1].mean) + " ± " + sig(a.difference[1].half_width, 2) + ": " + verdict(a.difference[1]) +
-          " |\n";
+          sig(x.validation_tuned[0]) + " | " + signed_sig(a.difference[0].mean) + " ± " +
+          sig(a.difference[0].half_width, 2) + ": " + verdict(a.difference[0]) + " | " + sig(b.validation_tuned[1]) +
+          " | " + sig(x.validation_tuned[1]) + " | " + signed_sig(a.difference[1].mean) + " ± " +
+          sig(a.difference[1].half_width, 2) + ": " + verdict(a.difference[1]) + " |\n";
   }
   return md;
 }

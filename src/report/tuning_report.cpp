@@ -9,13 +9,15 @@
 
 namespace navtune::report {
 
-std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result, const std::filesystem::path& dir) {
+std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
+                          const std::filesystem::path& dir) {
   std::string md = "# Tuning study: " + spec.name + "\n\n";
   md += "Inputs hash `" + result.input_hash + "`; optimiser `" + spec.optimizer.optimizer + "`; " +
-        std::to_string(spec.training_seeds.size()) + " training seeds, " + std::to_string(spec.validation_seeds.size()) +
-        " held-out validation seeds. Objective: " +
-        (spec.objective.kind == tuning::ObjectiveOptions::Kind::Mse ? "weighted per-axis MSE against truth"
-                                                                    : "negative log-likelihood of the innovations (no truth)") +
+        std::to_string(spec.training_seeds.size()) + " training seeds, " +
+        std::to_string(spec.validation_seeds.size()) + " held-out validation seeds. Objective: " +
+        (spec.objective.kind == tuning::ObjectiveOptions::Kind::Mse
+             ? "weighted per-axis MSE against truth"
+             : "negative log-likelihood of the innovations (no truth)") +
         ".\n";
   if (result.chosen < 0) {
     md += "\n**No candidate period met the target** (upper 95 % bound of the horizontal MSE <= " +
@@ -23,14 +25,18 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
   }
   const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(std::max(0, result.chosen))];
   if (result.chosen >= 0) {
-    md += "\n## Result" + std::string(c.period > 0 ? " at a resurfacing period of " + sig(c.period) + " s" : "") + "\n\n";
+    md +=
+        "\n## Result" + std::string(c.period > 0 ? " at a resurfacing period of " + sig(c.period) + " s" : "") + "\n\n";
     md += "Optimiser: " + c.optimizer.status + " after " + std::to_string(c.optimizer.iterations) + " iterations and " +
           std::to_string(c.optimizer.evaluations) + " evaluations. Training objective " + sig(c.training_before, 4) +
           " → " + sig(c.training_after, 4) + ".\n\n";
-    md += "Validation seeds, MSE per axis (mean ± 95 % CI half-width):\n\n| axis | configured filter | tuned filter | ratio |\n|---|---|---|---|\n";
+    md +=
+        "Validation seeds, MSE per axis (mean ± 95 % CI half-width):\n\n| axis | configured filter | tuned filter | "
+        "ratio |\n|---|---|---|---|\n";
     for (int k = 0; k < 6; ++k)
       md += std::string("| ") + eval::kPoseAxes[k] + " | " + mean_pm(c.validation_before.mse[k]) + " | " +
-            mean_pm(c.validation_after.mse[k]) + " | " + sig(c.validation_after.mse[k].mean / c.validation_before.mse[k].mean, 2) + "× |\n";
+            mean_pm(c.validation_after.mse[k]) + " | " +
+            sig(c.validation_after.mse[k].mean / c.validation_before.mse[k].mean, 2) + "× |\n";
     md += "\nFree parameters (start → tuned):\n\n| parameter | start | tuned |\n|---|---|---|\n";
     const std::vector<double> a = tuning::to_vector(c.initial), b = tuning::to_vector(c.tuned);
     for (const auto& p : result.parameters)
@@ -61,9 +67,13 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
   render(conv, dir / "convergence");
   md += "\n![convergence](convergence.png)\n";
   if (result.period_searched) {
-    md += "\n## Resurfacing period (" + result.period_method + ")\n\nTarget: upper 95 % bound of the horizontal MSE "
-          "(mse_x + mse_y) on the validation seeds <= " + sig(result.target_horizontal_mse) + " m². Each period was "
-          "tuned on its own.\n\n| period (s) | horizontal MSE, mean | upper 95 % bound | meets the target |\n|---|---|---|---|\n";
+    md += "\n## Resurfacing period (" + result.period_method +
+          ")\n\nTarget: upper 95 % bound of the horizontal MSE "
+          "(mse_x + mse_y) on the validation seeds <= " +
+          sig(result.target_horizontal_mse) +
+          " m². Each period was "
+          "tuned on its own.\n\n| period (s) | horizontal MSE, mean | upper 95 % bound | meets the target "
+          "|\n|---|---|---|---|\n";
     std::vector<const tuning::TuneResult*> sorted;
     for (const auto& k : result.candidates) sorted.push_back(&k);
     std::sort(sorted.begin(), sorted.end(), [](auto* x, auto* y) { return x->period < y->period; });
@@ -79,14 +89,17 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
     Series upper{"upper 95 % bound", {}, {}, "linespoints pt 6 lc rgb \"#ff7f0e\""};
     for (const auto* k : sorted) {
       const double m = k->validation_after.mse[0].mean + k->validation_after.mse[1].mean;
-      md += "| " + sig(k->period) + " | " + sig(m) + " | " + sig(k->horizontal_upper) + " | " + (k->feasible ? "yes" : "no") + " |\n";
+      md += "| " + sig(k->period) + " | " + sig(m) + " | " + sig(k->horizontal_upper) + " | " +
+            (k->feasible ? "yes" : "no") + " |\n";
       mean.x.push_back(k->period);
       mean.y.push_back(m);
       upper.x.push_back(k->period);
       upper.y.push_back(k->horizontal_upper);
     }
-    Series target{"target", {sorted.front()->period, sorted.back()->period},
-                  {result.target_horizontal_mse, result.target_horizontal_mse}, "lines dt 2 lw 2 lc rgb \"black\""};
+    Series target{"target",
+                  {sorted.front()->period, sorted.back()->period},
+                  {result.target_horizontal_mse, result.target_horizontal_mse},
+                  "lines dt 2 lw 2 lc rgb \"black\""};
     q.series = {mean, upper, target};
     f.panels = {q};
     render(f, dir / "mse_vs_period");

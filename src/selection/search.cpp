@@ -62,26 +62,29 @@ std::string outcome_line(const SuiteOutcome& o) {
   return line + '"' + status + '"';  // last, quoted: it may contain commas, and a cut line lacks the closing quote
 }
 
-// Reads the recorded outcomes (the tuned fields and the status of each suite, by id); `kept` receives the complete lines (header included), so that the
-// file can be rewritten without a line an interruption cut short.
+// Reads the recorded outcomes (the tuned fields and the status of each suite, by id); `kept` receives the complete
+// lines (header included), so that the file can be rewritten without a line an interruption cut short.
 std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const std::string& hash, std::string& kept) {
   std::map<std::string, SuiteOutcome> out;
   std::ifstream in(file);
   if (!in) throw IoError("cannot read " + file.string());
   std::string line;
   int number = 0;
-  const std::size_t columns = std::count(kOutcomeHeader, kOutcomeHeader + std::char_traits<char>::length(kOutcomeHeader), ',') + 1;
+  const std::size_t columns =
+      std::count(kOutcomeHeader, kOutcomeHeader + std::char_traits<char>::length(kOutcomeHeader), ',') + 1;
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
       if (line.find("inputs " + hash) == std::string::npos)
-        throw DataError(file.string(), 1,
-                        "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
+        throw DataError(
+            file.string(), 1,
+            "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
       kept += line + "\n";
       continue;
     }
     if (number == 2) {
-      if (line != kOutcomeHeader) throw DataError(file.string(), 2, "unexpected header; expected " + std::string(kOutcomeHeader));
+      if (line != kOutcomeHeader)
+        throw DataError(file.string(), 2, "unexpected header; expected " + std::string(kOutcomeHeader));
       kept += line + "\n";
       continue;
     }
@@ -105,14 +108,20 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
         if (used != f[i].size()) throw std::invalid_argument("trailing");
         return v;
       } catch (const std::exception&) {
-        throw DataError(file.string(), number, "column " + std::to_string(i + 1) + ": expected a number, found '" + f[i] + "'");
+        throw DataError(file.string(), number,
+                        "column " + std::to_string(i + 1) + ": expected a number, found '" + f[i] + "'");
       }
     };
     SuiteOutcome r;
-    if (f[1] == status_name(SuiteStatus::Feasible)) r.status = SuiteStatus::Feasible;
-    else if (f[1] == status_name(SuiteStatus::Infeasible)) r.status = SuiteStatus::Infeasible;
-    else if (f[1] == status_name(SuiteStatus::OverBudget)) r.status = SuiteStatus::OverBudget;
-    else throw DataError(file.string(), number, "column 2: expected feasible, infeasible or over-budget, found '" + f[1] + "'");
+    if (f[1] == status_name(SuiteStatus::Feasible))
+      r.status = SuiteStatus::Feasible;
+    else if (f[1] == status_name(SuiteStatus::Infeasible))
+      r.status = SuiteStatus::Infeasible;
+    else if (f[1] == status_name(SuiteStatus::OverBudget))
+      r.status = SuiteStatus::OverBudget;
+    else
+      throw DataError(file.string(), number,
+                      "column 2: expected feasible, infeasible or over-budget, found '" + f[1] + "'");
     r.period = number_at(2);
     r.operations_cost = number_at(3);
     r.total_cost = number_at(4);
@@ -141,11 +150,16 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
 
 const char* status_name(SuiteStatus s) {
   switch (s) {
-    case SuiteStatus::Feasible: return "feasible";
-    case SuiteStatus::Infeasible: return "infeasible";
-    case SuiteStatus::InferredInfeasible: return "inferred-infeasible";
-    case SuiteStatus::Pruned: return "pruned";
-    case SuiteStatus::OverBudget: return "over-budget";
+    case SuiteStatus::Feasible:
+      return "feasible";
+    case SuiteStatus::Infeasible:
+      return "infeasible";
+    case SuiteStatus::InferredInfeasible:
+      return "inferred-infeasible";
+    case SuiteStatus::Pruned:
+      return "pruned";
+    case SuiteStatus::OverBudget:
+      return "over-budget";
   }
   return "?";
 }
@@ -196,8 +210,9 @@ tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite) {
   const SensorOption& surface = suite.option(SensorKind::SurfaceFix);
   s.scenario.surface_fix = surface.surface_fix;
   s.scenario.resurfacing.mode = surface.none ? sim::ResurfacingMode::None
-                                : surface.surface_method == SurfaceFixMethod::VehicleGps ? sim::ResurfacingMode::Manoeuvre
-                                                                                          : sim::ResurfacingMode::Periodic;
+                                : surface.surface_method == SurfaceFixMethod::VehicleGps
+                                    ? sim::ResurfacingMode::Manoeuvre
+                                    : sim::ResurfacingMode::Periodic;
   // The filter: the template's inputs whose sensor the suite has.
   std::set<std::string> names;
   if (s.scenario.imu) names.insert(s.scenario.imu->name);
@@ -293,7 +308,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   for (const Suite& s : suites) {
     SuiteOutcome o;
     o.suite = s;
-    o.cost_lower_bound = s.hardware_cost + operations_cost(spec, s, s.has(SensorKind::SurfaceFix) ? spec.period.upper : 0.0);
+    o.cost_lower_bound =
+        s.hardware_cost + operations_cost(spec, s, s.has(SensorKind::SurfaceFix) ? spec.period.upper : 0.0);
     o.directory = "suites/" + s.id;
     result.suites.push_back(std::move(o));
   }
@@ -339,7 +355,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
     decided[i] = 1;
     ++done;
     if (status == SuiteStatus::Feasible) best = std::min(best, result.suites[i].total_cost);
-    if (options.progress) options.progress({static_cast<int>(done), static_cast<int>(n), result.suites[i].suite.id, status, best});
+    if (options.progress)
+      options.progress({static_cast<int>(done), static_cast<int>(n), result.suites[i].suite.id, status, best});
     changed.notify_all();
   };
 
@@ -371,7 +388,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
     const bool feasible = pick >= 0;
     if (!feasible)
       for (std::size_t c = 0; c < r.candidates.size(); ++c)
-        if (pick < 0 || r.candidates[c].horizontal_upper < r.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
+        if (pick < 0 ||
+            r.candidates[c].horizontal_upper < r.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
           pick = static_cast<int>(c);
     tuning::StudyResult reported = r;
     reported.chosen = pick;
@@ -389,8 +407,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
     // A feasible suite whose total (operations at the chosen period included) exceeds the budget
     // is not a candidate answer.
     const SuiteStatus status = spec.budget && o.total_cost > *spec.budget ? SuiteStatus::OverBudget
-                               : feasible                                   ? SuiteStatus::Feasible
-                                                                            : SuiteStatus::Infeasible;
+                               : feasible                                 ? SuiteStatus::Feasible
+                                                                          : SuiteStatus::Infeasible;
     if (options.write_suite) {
       static std::mutex write_mutex;
       const std::lock_guard lock(write_mutex);
@@ -428,7 +446,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
         const SuiteOutcome* by = nullptr;
         for (std::size_t j = 0; j < i && !by; ++j) {
           const SuiteStatus sj = result.suites[j].status;
-          if ((sj == SuiteStatus::Infeasible || sj == SuiteStatus::InferredInfeasible) && dominating(j)) by = &result.suites[j];
+          if ((sj == SuiteStatus::Infeasible || sj == SuiteStatus::InferredInfeasible) && dominating(j))
+            by = &result.suites[j];
         }
         if (by) {
           o.inferred_from = by->status == SuiteStatus::Infeasible ? by->suite.id : by->inferred_from;
@@ -472,7 +491,8 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
         (result.chosen < 0 || o.total_cost < result.suites[static_cast<std::size_t>(result.chosen)].total_cost))
       result.chosen = static_cast<int>(i);
   }
-  const double chosen_cost = result.chosen >= 0 ? result.suites[static_cast<std::size_t>(result.chosen)].total_cost : kInf;
+  const double chosen_cost =
+      result.chosen >= 0 ? result.suites[static_cast<std::size_t>(result.chosen)].total_cost : kInf;
   result.tuned_from_log = 0;
   for (auto& o : result.suites) {
     const bool decided_by_search = is_tuned(o.status) || o.status == SuiteStatus::InferredInfeasible;

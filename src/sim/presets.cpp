@@ -8,7 +8,8 @@ namespace navtune::sim {
 // "as-intended" preset applies every listed noise.
 void apply_preset(ScenarioSpec& spec, const std::string& preset) {
   const bool as_run = preset == "as-run";
-  if (!as_run && preset != "as-intended") throw InvalidArgument("unknown preset '" + preset + "' (expected as-intended or as-run)");
+  if (!as_run && preset != "as-intended")
+    throw InvalidArgument("unknown preset '" + preset + "' (expected as-intended or as-run)");
   spec.preset = preset;
   if (spec.imu) {
     spec.imu->noise_amplitude = as_run ? 0.0 : 1.0;

@@ -16,18 +16,16 @@ GaussMarkov GaussMarkov::discretise(double random_walk, double correlation_time,
 
 ImuModel::ImuModel(const ImuSpec& spec, double gravity, RngStream rng)
     : spec_(spec), gravity_(gravity), rng_(std::move(rng)), dt_(1.0 / spec.rate) {
-  const GaussMarkov g = GaussMarkov::discretise(spec.gyroscope_random_walk,
-                                                spec.gyroscope_bias_correlation_time, dt_);
-  const GaussMarkov a = GaussMarkov::discretise(spec.accelerometer_random_walk,
-                                                spec.accelerometer_bias_correlation_time, dt_);
+  const GaussMarkov g = GaussMarkov::discretise(spec.gyroscope_random_walk, spec.gyroscope_bias_correlation_time, dt_);
+  const GaussMarkov a =
+      GaussMarkov::discretise(spec.accelerometer_random_walk, spec.accelerometer_bias_correlation_time, dt_);
   gyro_phi_ = g.phi;
   gyro_step_std_ = g.step_std;
   accel_phi_ = a.phi;
   accel_step_std_ = a.step_std;
   const double amp = spec.noise_amplitude;
   for (int i = 0; i < 3; ++i) gyro_turn_on_[i] = amp * rng_.normal(spec.gyroscope_turn_on_bias_sigma);
-  for (int i = 0; i < 3; ++i)
-    accel_turn_on_[i] = amp * rng_.normal(spec.accelerometer_turn_on_bias_sigma);
+  for (int i = 0; i < 3; ++i) accel_turn_on_[i] = amp * rng_.normal(spec.accelerometer_turn_on_bias_sigma);
 }
 
 double ImuModel::gyro_white_std() const {
@@ -49,8 +47,7 @@ std::array<double, 9> ImuModel::sample(const StateVector& truth) {
   Vec3 gyro_noise, accel_noise;
   for (int i = 0; i < 3; ++i) gyro_bias_[i] = gyro_phi_ * gyro_bias_[i] + amp * rng_.normal(gyro_step_std_);
   for (int i = 0; i < 3; ++i) gyro_noise[i] = rng_.normal(gyro_white);
-  for (int i = 0; i < 3; ++i)
-    accel_bias_[i] = accel_phi_ * accel_bias_[i] + amp * rng_.normal(accel_step_std_);
+  for (int i = 0; i < 3; ++i) accel_bias_[i] = accel_phi_ * accel_bias_[i] + amp * rng_.normal(accel_step_std_);
   for (int i = 0; i < 3; ++i) accel_noise[i] = rng_.normal(accel_white);
   Vec3 attitude_error;
   for (int i = 0; i < 3; ++i) attitude_error[i] = rng_.normal(attitude_std());
@@ -90,8 +87,8 @@ DepthModel::DepthModel(const DepthSpec& spec, RngStream rng) : spec_(spec), rng_
 
 double DepthModel::sample(const StateVector& truth) {
   const double depth = std::max(0.0, -truth[kZ]);
-  const double pressure = spec_.standard_pressure + spec_.kpa_per_meter * depth +
-                          spec_.noise_amplitude * rng_.normal(spec_.noise_sigma);
+  const double pressure =
+      spec_.standard_pressure + spec_.kpa_per_meter * depth + spec_.noise_amplitude * rng_.normal(spec_.noise_sigma);
   return -(pressure - spec_.standard_pressure) / spec_.kpa_per_meter;
 }
 
@@ -129,8 +126,7 @@ UsblModel::Output UsblModel::sample(const StateVector& truth) {
   return out;
 }
 
-SurfaceFixModel::SurfaceFixModel(const SurfaceFixSpec& spec, RngStream rng)
-    : spec_(spec), rng_(std::move(rng)) {}
+SurfaceFixModel::SurfaceFixModel(const SurfaceFixSpec& spec, RngStream rng) : spec_(spec), rng_(std::move(rng)) {}
 
 std::array<double, 2> SurfaceFixModel::sample(const StateVector& truth) {
   const double nx = rng_.normal(spec_.noise_sigma), ny = rng_.normal(spec_.noise_sigma);

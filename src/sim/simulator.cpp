@@ -14,8 +14,7 @@
 namespace navtune::sim {
 namespace {
 
-log::SensorSeries make_series(const std::string& name, log::SensorKind kind, double rate,
-                              std::string frame) {
+log::SensorSeries make_series(const std::string& name, log::SensorKind kind, double rate, std::string frame) {
   log::SensorSeries s;
   s.info.name = name;
   s.info.kind = kind;
@@ -28,9 +27,12 @@ log::SensorSeries make_series(const std::string& name, log::SensorKind kind, dou
 
 std::string_view mode_name(ResurfacingMode m) {
   switch (m) {
-    case ResurfacingMode::None: return "none";
-    case ResurfacingMode::Manoeuvre: return "manoeuvre";
-    case ResurfacingMode::Periodic: return "periodic";
+    case ResurfacingMode::None:
+      return "none";
+    case ResurfacingMode::Manoeuvre:
+      return "manoeuvre";
+    case ResurfacingMode::Periodic:
+      return "periodic";
   }
   return "none";
 }
@@ -127,23 +129,27 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
     const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
     series.info.noise_std = {a, a, a, g, g, g, f, f, f};
     const double o = s.orientation_noise;
-    series.info.reported_std = {o, o, o,
-                                s.gyroscope_noise_density, s.gyroscope_noise_density, s.gyroscope_noise_density,
-                                s.accelerometer_noise_density, s.accelerometer_noise_density,
+    series.info.reported_std = {o,
+                                o,
+                                o,
+                                s.gyroscope_noise_density,
+                                s.gyroscope_noise_density,
+                                s.gyroscope_noise_density,
+                                s.accelerometer_noise_density,
+                                s.accelerometer_noise_density,
                                 s.accelerometer_noise_density};
-    series.info.parameters = {
-        {"noise_amplitude", s.noise_amplitude},
-        {"gyroscope_noise_density", s.gyroscope_noise_density},
-        {"gyroscope_random_walk", s.gyroscope_random_walk},
-        {"gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time},
-        {"gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma},
-        {"accelerometer_noise_density", s.accelerometer_noise_density},
-        {"accelerometer_random_walk", s.accelerometer_random_walk},
-        {"accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time},
-        {"accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma},
-        {"orientation_noise", s.orientation_noise},
-        {"orientation_noise_uuv_quirk", s.orientation_noise_uuv_quirk ? 1.0 : 0.0},
-        {"gravity", spec.mission.gravity}};
+    series.info.parameters = {{"noise_amplitude", s.noise_amplitude},
+                              {"gyroscope_noise_density", s.gyroscope_noise_density},
+                              {"gyroscope_random_walk", s.gyroscope_random_walk},
+                              {"gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time},
+                              {"gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma},
+                              {"accelerometer_noise_density", s.accelerometer_noise_density},
+                              {"accelerometer_random_walk", s.accelerometer_random_walk},
+                              {"accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time},
+                              {"accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma},
+                              {"orientation_noise", s.orientation_noise},
+                              {"orientation_noise_uuv_quirk", s.orientation_noise_uuv_quirk ? 1.0 : 0.0},
+                              {"gravity", spec.mission.gravity}};
     out.sensors.push_back(std::move(series));
   }
 
@@ -201,12 +207,9 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
     const double n = s.noise_sigma;
     series.info.noise_std = {n, n, n};
     series.info.reported_std = {n, n, n};
-    series.info.parameters = {{"noise_sigma", s.noise_sigma},
-                              {"stuck_probability", s.stuck_probability},
-                              {"stuck_duration", s.stuck_duration},
-                              {"outlier_probability", s.outlier_probability},
-                              {"outlier_sigma", s.outlier_sigma},
-                              {"dropout_probability", s.dropout_probability}};
+    series.info.parameters = {{"noise_sigma", s.noise_sigma},       {"stuck_probability", s.stuck_probability},
+                              {"stuck_duration", s.stuck_duration}, {"outlier_probability", s.outlier_probability},
+                              {"outlier_sigma", s.outlier_sigma},   {"dropout_probability", s.dropout_probability}};
     out.sensors.push_back(std::move(series));
   }
 
@@ -253,7 +256,8 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   const double overhead = duration - trajectory.nominal_duration();
   m.mission = {{"preset", spec.preset.empty() ? "none" : spec.preset},
                {"resurfacing_mode", std::string(mode_name(spec.resurfacing.mode))},
-               {"resurfacing_period_s", spec.resurfacing.mode == ResurfacingMode::None ? "none" : shortest(spec.resurfacing.period)},
+               {"resurfacing_period_s",
+                spec.resurfacing.mode == ResurfacingMode::None ? "none" : shortest(spec.resurfacing.period)},
                {"surfacings", std::to_string(trajectory.surfacings().size())},
                {"path_length_m", shortest(trajectory.path_length())},
                {"turns", std::to_string(trajectory.turn_count())},

@@ -11,8 +11,7 @@ Motion1d ramp_up(double tau, double peak, double ramp) {
   if (ramp <= 0.0) return {0.0, 0.0, 0.0};
   const double x = tau / ramp;
   const double x2 = x * x;
-  return {peak * ramp * (x2 * x - 0.5 * x2 * x2), peak * (3.0 * x2 - 2.0 * x2 * x),
-          peak / ramp * 6.0 * x * (1.0 - x)};
+  return {peak * ramp * (x2 * x - 0.5 * x2 * x2), peak * (3.0 * x2 - 2.0 * x2 * x), peak / ramp * 6.0 * x * (1.0 - x)};
 }
 
 }  // namespace

@@ -15,12 +15,12 @@ namespace {
 // 8-point Gauss-Legendre rule on [-1, 1]: exact for polynomials of degree 15. Over a knot
 // interval of 0.5 m the heading changes by at most a few tenths of a radian, so the position
 // integral is accurate to rounding.
-constexpr std::array<double, 8> kGlNodes = {
-    -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-    0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> kGlWeights = {
-    0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-    0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+constexpr std::array<double, 8> kGlNodes = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                            -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                            0.7966664774136267,  0.9602898564975363};
+constexpr std::array<double, 8> kGlWeights = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                              0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                              0.2223810344533745, 0.1012285362903763};
 
 std::string fmt(double v) {
   char buf[32];
@@ -30,8 +30,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-Path::Path(const std::vector<Waypoint>& wp, double cruise_speed, double max_yaw_rate,
-           double max_yaw_acceleration) {
+Path::Path(const std::vector<Waypoint>& wp, double cruise_speed, double max_yaw_rate, double max_yaw_acceleration) {
   if (wp.size() < 2) throw InvalidArgument("a mission needs at least two waypoints");
   const std::size_t legs = wp.size() - 1;
   std::vector<double> heading(legs), leg_length(legs);
@@ -39,8 +38,7 @@ Path::Path(const std::vector<Waypoint>& wp, double cruise_speed, double max_yaw_
     const double dx = wp[i + 1].x - wp[i].x, dy = wp[i + 1].y - wp[i].y;
     leg_length[i] = std::hypot(dx, dy);
     if (leg_length[i] < 1e-6)
-      throw InvalidArgument("waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) +
-                            " coincide");
+      throw InvalidArgument("waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide");
     heading[i] = std::atan2(dy, dx);
   }
   // Curvature limits that keep yaw rate and yaw acceleration within bounds at cruise speed.
@@ -74,14 +72,13 @@ Path::Path(const std::vector<Waypoint>& wp, double cruise_speed, double max_yaw_
   }
   double x = wp[0].x, y = wp[0].y;
   for (std::size_t i = 0; i < legs; ++i) {
-    const double before = turns[i].offset;  // consumed at the start of this leg by turn i
+    const double before = turns[i].offset;     // consumed at the start of this leg by turn i
     const double after = turns[i + 1].offset;  // consumed at its end by turn i + 1
     const double straight = leg_length[i] - before - after;
     if (straight < -1e-9)
-      throw InvalidArgument("leg " + std::to_string(i) + " (waypoint " + std::to_string(i) +
-                            " to " + std::to_string(i + 1) + ") is " + fmt(leg_length[i]) +
-                            " m long but its turns need " + fmt(before + after) +
-                            " m; lower the speed or raise max_yaw_rate / max_yaw_acceleration");
+      throw InvalidArgument("leg " + std::to_string(i) + " (waypoint " + std::to_string(i) + " to " +
+                            std::to_string(i + 1) + ") is " + fmt(leg_length[i]) + " m long but its turns need " +
+                            fmt(before + after) + " m; lower the speed or raise max_yaw_rate / max_yaw_acceleration");
     const double c = std::cos(heading[i]), s = std::sin(heading[i]);
     x = wp[i].x + before * c;
     y = wp[i].y + before * s;
@@ -126,14 +123,12 @@ void Path::add_turn(double x0, double y0, double heading, double sign, const Smo
 }
 
 int Path::turn_count() const {
-  return static_cast<int>(std::count_if(pieces_.begin(), pieces_.end(),
-                                        [](const Piece& p) { return p.is_turn; }));
+  return static_cast<int>(std::count_if(pieces_.begin(), pieces_.end(), [](const Piece& p) { return p.is_turn; }));
 }
 
 Path::Point Path::turn_at(const Piece& p, double sigma) const {
   const Motion1d k = p.curvature.at(sigma);
-  const int knot = std::min(static_cast<int>(sigma / kKnotSpacing),
-                            static_cast<int>(p.knot_x.size()) - 1);
+  const int knot = std::min(static_cast<int>(sigma / kKnotSpacing), static_cast<int>(p.knot_x.size()) - 1);
   const double a = knot * kKnotSpacing;
   double x = p.knot_x[knot], y = p.knot_y[knot];
   if (sigma > a) {
@@ -153,13 +148,12 @@ Path::Point Path::turn_at(const Piece& p, double sigma) const {
 Path::Point Path::at(double s) const {
   s = std::clamp(s, 0.0, length_);
   // Last piece starting at or before s.
-  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s,
-                             [](double value, const Piece& p) { return value < p.s0; });
+  auto it =
+      std::upper_bound(pieces_.begin(), pieces_.end(), s, [](double value, const Piece& p) { return value < p.s0; });
   const Piece& p = *(it == pieces_.begin() ? it : std::prev(it));
   const double sigma = std::min(s - p.s0, p.length);
   if (p.is_turn) return turn_at(p, sigma);
-  return {p.x0 + sigma * std::cos(p.heading0), p.y0 + sigma * std::sin(p.heading0), p.heading0,
-          0.0};
+  return {p.x0 + sigma * std::cos(p.heading0), p.y0 + sigma * std::sin(p.heading0), p.heading0, 0.0};
 }
 
 Trajectory::Trajectory(const MissionSpec& m, const ResurfacingSpec& r)
@@ -181,8 +175,7 @@ Trajectory::Trajectory(const MissionSpec& m, const ResurfacingSpec& r)
   } else {
     // Submerged for `period` seconds (rest to rest), then ascend, dwell, descend, repeat.
     const SmoothMove ascent = SmoothMove::over_distance(m.depth, r.ascent_rate, m.max_acceleration);
-    const SmoothMove descent =
-        SmoothMove::over_distance(m.depth, r.descent_rate, m.max_acceleration);
+    const SmoothMove descent = SmoothMove::over_distance(m.depth, r.descent_rate, m.max_acceleration);
     while (true) {
       const SmoothMove leg = SmoothMove::over_duration(r.period, m.speed, m.max_acceleration);
       if (leg.distance() >= length - s - 1e-9) {
@@ -206,8 +199,8 @@ Trajectory::Trajectory(const MissionSpec& m, const ResurfacingSpec& r)
 
 StateVector Trajectory::state_at(double t) const {
   t = std::clamp(t, 0.0, duration_);
-  auto it = std::upper_bound(phases_.begin(), phases_.end(), t,
-                             [](double value, const Phase& p) { return value < p.t0; });
+  auto it =
+      std::upper_bound(phases_.begin(), phases_.end(), t, [](double value, const Phase& p) { return value < p.t0; });
   const Phase& ph = *(it == phases_.begin() ? it : std::prev(it));
   const double tau = t - ph.t0;
   StateVector x = StateVector::Zero();

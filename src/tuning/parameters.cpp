@@ -29,8 +29,8 @@ std::vector<double> to_vector(const FilterParameters& parameters) {
 
 FilterParameters from_vector(const std::vector<double>& values, const FilterParameters& layout) {
   if (values.size() != parameter_count(layout))
-    throw InvalidArgument("filter parameters: expected " + std::to_string(parameter_count(layout)) +
-                          " values, found " + std::to_string(values.size()));
+    throw InvalidArgument("filter parameters: expected " + std::to_string(parameter_count(layout)) + " values, found " +
+                          std::to_string(values.size()));
   FilterParameters p;
   for (int i = 0; i < kStateSize; ++i) {
     p.process_noise_diagonal[i] = values[static_cast<std::size_t>(i)];

@@ -53,8 +53,7 @@ namespace {
 
 // Bounded-size types (m <= 15), as in the filter: no allocation per correction.
 using SubMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateSize, kStateSize>;
-using RowsMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, kStateSize, Eigen::RowMajor, kStateSize, kStateSize>;
+using RowsMatrix = Eigen::Matrix<double, Eigen::Dynamic, kStateSize, Eigen::RowMajor, kStateSize, kStateSize>;
 using ColumnsMatrix = Eigen::Matrix<double, kStateSize, Eigen::Dynamic, 0, kStateSize, kStateSize>;
 using Lu = Eigen::PartialPivLU<SubMatrix>;
 using filter::MeasurementVector;
@@ -136,8 +135,9 @@ StateVector truth_at(const log::Table& truth, double t) {
   const auto it = std::lower_bound(times.begin(), times.end(), t);
   if (it != times.end() && *it == t) return row(static_cast<std::size_t>(it - times.begin()));
   if (it == times.begin() || it == times.end())
-    throw DataError("truth", 0, "no truth around t = " + std::to_string(t) + " (truth covers [" +
-                                    std::to_string(times.front()) + ", " + std::to_string(times.back()) + "])");
+    throw DataError("truth", 0,
+                    "no truth around t = " + std::to_string(t) + " (truth covers [" + std::to_string(times.front()) +
+                        ", " + std::to_string(times.back()) + "])");
   const std::size_t hi = static_cast<std::size_t>(it - times.begin()), lo = hi - 1;
   const StateVector a = row(lo), b = row(hi);
   const double h = times[hi] - times[lo], s = (t - times[lo]) / h;
@@ -167,19 +167,19 @@ struct ObjectiveModel {
   ObjectiveOptions options;
   std::vector<Op> ops;
   std::vector<Layout> layouts;
-  std::vector<double> z;                     // finite measured values, per Initialize/Correct op
-  std::vector<StateVector> part_variance;    // diag R per part, before scaling
+  std::vector<double> z;                   // finite measured values, per Initialize/Correct op
+  std::vector<StateVector> part_variance;  // diag R per part, before scaling
   std::vector<double> part_threshold_squared;
-  std::vector<Pose> truth_pose;              // per estimate row
+  std::vector<Pose> truth_pose;  // per estimate row
   StateVector initial_state;
-  StateMatrix initial_covariance;            // its off-diagonal entries are used as they are
+  StateMatrix initial_covariance;  // its off-diagonal entries are used as they are
   bool dynamic_process_noise = false;
-  bool uses_errors = false;                  // rows need e (Mse or NEES)
+  bool uses_errors = false;  // rows need e (Mse or NEES)
   bool uses_nees = false;
   bool uses_nll = false;
   std::size_t measurements = 0;
   std::size_t rows = 0;
-  std::size_t tape_doubles = 0;              // upper bound of one tape
+  std::size_t tape_doubles = 0;  // upper bound of one tape
 
   ResolvedParameters resolve(const FilterParameters& p) const;
   std::size_t row_record() const { return (uses_errors ? 6 : 0) + (uses_nees ? 6 : 0); }
@@ -325,9 +325,9 @@ ForwardResult forward(const Model& model, const ResolvedParameters& rp, double* 
         const Layout& layout = model.layouts[op.layout];
         const std::size_t part = static_cast<std::size_t>(layout.part);
         double nll_term = 0.0;
-        const bool accepted = correct<kRecord>(layout, model.z.data() + op.index, rp.r[part],
-                                               model.part_threshold_squared[part], model.uses_nll, x, p,
-                                               nll_term, result.defined, tape);
+        const bool accepted =
+            correct<kRecord>(layout, model.z.data() + op.index, rp.r[part], model.part_threshold_squared[part],
+                             model.uses_nll, x, p, nll_term, result.defined, tape);
         if constexpr (kRecord) accepted_flags[i] = accepted;
         if (decisions) decisions->push_back(accepted);
         if (accepted) {
@@ -435,7 +435,7 @@ void correction_adjoint(const Layout& layout, const double* record, bool with_nl
   const double* w = record + m * kStateSize;    // S^-1 nu
   const double* inverse = w + m;                // S^-1 (with_nll)
 
-  MeasurementVector a(m);  // K^T xbar+
+  MeasurementVector a(m);           // K^T xbar+
   ColumnsMatrix gk(kStateSize, m);  // M = G+ K
   for (int k = 0; k < m; ++k) {
     a[k] = gain_t.row(k).dot(xbar.transpose());
@@ -517,8 +517,7 @@ void backward(const Model& model, const ResolvedParameters& rp, const ForwardRes
         if (!accepted_flags[i] || layout.size == 0) break;
         const std::size_t part = static_cast<std::size_t>(layout.part);
         tape -= correction_record(layout.size, model.uses_nll);
-        correction_adjoint(layout, tape, model.uses_nll, fr.nll_weight, rp.r_slope[part], xbar, g,
-                           scale_bar[part]);
+        correction_adjoint(layout, tape, model.uses_nll, fr.nll_weight, rp.r_slope[part], xbar, g, scale_bar[part]);
         break;
       }
       case OpKind::Initialize: {

@@ -222,14 +222,16 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
   for (int k = 0; k < kStateSize; ++k) cfg.ekf.initial_estimate_covariance(k, k) = tuned.initial_covariance_diagonal[k];
   for (std::size_t i = 0; i < cfg.inputs.size(); ++i) {
     filter::InputConfig& in = cfg.inputs[i];
-    const auto s = std::find_if(sensors.begin(), sensors.end(), [&](const auto& x) { return x.info.name == in.sensor; });
+    const auto s =
+        std::find_if(sensors.begin(), sensors.end(), [&](const auto& x) { return x.info.name == in.sensor; });
     if (s == sensors.end()) throw InvalidArgument(in.parameter + ": the log has no sensor '" + in.sensor + "'");
     const std::vector<int> states = filter::column_states(s->info.kind);
     // Base variances per column, as prepare_measurements derived them...
     std::vector<double> var(states.size(), 0.0);
     const std::vector<double>* stds = in.covariance_source == filter::CovarianceSource::NoiseStd ? &s->info.noise_std
-                                      : in.covariance_source == filter::CovarianceSource::ReportedStd ? &s->info.reported_std
-                                                                                                      : nullptr;
+                                      : in.covariance_source == filter::CovarianceSource::ReportedStd
+                                          ? &s->info.reported_std
+                                          : nullptr;
     for (std::size_t c = 0; c < var.size(); ++c)
       var[c] = (stds ? (*stds)[c] * (*stds)[c] : in.variances[c]) * in.covariance_scale;
     // ... then each part's tuned scale on the columns it measures.
@@ -238,7 +240,8 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
       if (part.input != static_cast<int>(i)) continue;
       for (int k : part.indices) {
         const auto c = std::find(states.begin(), states.end(), k);
-        if (c != states.end()) var[static_cast<std::size_t>(c - states.begin())] = part.variance[k] * tuned.measurement_scale[p];
+        if (c != states.end())
+          var[static_cast<std::size_t>(c - states.begin())] = part.variance[k] * tuned.measurement_scale[p];
       }
     }
     in.covariance_source = filter::CovarianceSource::Variances;
@@ -268,7 +271,8 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
     for (const auto& c : result.candidates)
       if (c.period == period) return c;
     if (static_cast<int>(result.candidates.size()) >= ps.max_candidates)
-      throw InvalidArgument("period search: more than " + std::to_string(ps.max_candidates) + " candidates (raise max_candidates)");
+      throw InvalidArgument("period search: more than " + std::to_string(ps.max_candidates) +
+                            " candidates (raise max_candidates)");
     // Every period tuned so far offers its optimum as a start, the nearest first (ties: the
     // shorter); the tuner screens them at this period and optimises from the best.
     std::vector<const TuneResult*> order;
@@ -332,7 +336,8 @@ StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
   result.chosen = -1;
   for (std::size_t i = 0; i < result.candidates.size(); ++i) {
     const auto& c = result.candidates[i];
-    if (c.feasible && (result.chosen < 0 || c.period > result.candidates[result.chosen].period)) result.chosen = static_cast<int>(i);
+    if (c.feasible && (result.chosen < 0 || c.period > result.candidates[result.chosen].period))
+      result.chosen = static_cast<int>(i);
   }
   return result;
 }

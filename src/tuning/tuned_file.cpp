@@ -83,18 +83,19 @@ std::string to_yaml(const TunedRecord& r) {
   o += "filter: " + double_quoted(r.filter_file) + "\n";
   o += "period: " + (r.period > 0 ? shortest(r.period) : std::string("none")) + "\n";
   o += "seeds:\n  training: " + seeds(r.training_seeds) + "\n  validation: " + seeds(r.validation_seeds) + "\n";
-  o += "optimizer:\n  name: " + r.optimizer + "\n  status: " + double_quoted(r.status) + "\n  success: " +
-       (r.success ? "true" : "false") + "\n  iterations: " + std::to_string(r.iterations) +
+  o += "optimizer:\n  name: " + r.optimizer + "\n  status: " + double_quoted(r.status) +
+       "\n  success: " + (r.success ? "true" : "false") + "\n  iterations: " + std::to_string(r.iterations) +
        "\n  evaluations: " + std::to_string(r.evaluations) + "\n";
-  o += "objective:\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) + "\n";
+  o += "objective:\n  training_before: " + shortest(r.training_before) +
+       "\n  training_after: " + shortest(r.training_after) + "\n";
   o += "validation_mse:\n  configured: " + axes(r.validation_configured) + "\n  tuned: " + axes(r.validation_tuned) +
        "\n  tuned_ci95: " + axes(r.validation_tuned_ci) + "\n";
   if (!r.validation_tuned_per_seed[0].empty())
     o += "validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order\n  x: " +
          numbers(r.validation_tuned_per_seed[0]) + "\n  y: " + numbers(r.validation_tuned_per_seed[1]) + "\n";
   if (!r.period_method.empty()) {
-    o += "period_search:\n  method: " + r.period_method + "\n  target_horizontal_mse: " + shortest(r.target_horizontal_mse) +
-         "\n  candidates:\n";
+    o += "period_search:\n  method: " + r.period_method +
+         "\n  target_horizontal_mse: " + shortest(r.target_horizontal_mse) + "\n  candidates:\n";
     for (const auto& c : r.candidates)
       o += "    - {period: " + shortest(c.period) + ", horizontal_upper: " + shortest(c.horizontal_upper) +
            ", feasible: " + (c.feasible ? "true" : "false") + "}\n";

@@ -35,7 +35,8 @@ std::string format_line(const Evaluation& e, std::size_t names) {
 // --- ParameterSpace ---
 
 ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<FreeGroup>& groups,
-                               const filter::MeasurementStream& stream, const std::map<std::string, double>& start_values)
+                               const filter::MeasurementStream& stream,
+                               const std::map<std::string, double>& start_values)
     : base_(base) {
   const std::vector<double> flat = to_vector(base);
   auto add = [&](const std::string& name, std::size_t index, const FreeGroup& g, double unit = 1.0) {
@@ -68,7 +69,8 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
       }
       for (const auto& n : g.names) {
         if (all) break;
-        const bool known = std::any_of(stream.parts.begin(), stream.parts.end(), [&](const auto& p) { return p.name == n; });
+        const bool known =
+            std::any_of(stream.parts.begin(), stream.parts.end(), [&](const auto& p) { return p.name == n; });
         if (!known) {
           std::string list;
           for (const auto& p : stream.parts) list += (list.empty() ? "" : ", ") + p.name;
@@ -97,8 +99,8 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
     for (int k = 0; k < kStateSize; ++k)
       exists = exists || name == "Q." + std::string(kStateNames[k]) || name == "P0." + std::string(kStateNames[k]);
     for (const auto& part : stream.parts) exists = exists || name == "R." + part.name || name == "Rvar." + part.name;
-    throw InvalidArgument("start value for '" + name + "': " +
-                          (exists ? "that parameter is not free in this study" : "no such parameter") +
+    throw InvalidArgument("start value for '" + name +
+                          "': " + (exists ? "that parameter is not free in this study" : "no such parameter") +
                           " (the free parameters are " + list + ")");
   }
   std::vector<double> v = flat;
@@ -138,12 +140,13 @@ FilterParameters ParameterSpace::from_x(const std::vector<double>& x) const {
   return from_vector(flat, base_);
 }
 
-std::vector<double> ParameterSpace::gradient_in_x(const std::vector<double>& x, const FilterParameters& gradient) const {
+std::vector<double> ParameterSpace::gradient_in_x(const std::vector<double>& x,
+                                                  const FilterParameters& gradient) const {
   const std::vector<double> g = to_vector(gradient);
   std::vector<double> out(free_.size());
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const double d = g[free_[i].flat_index] / free_[i].unit;  // d f / d v, v = unit * flat value
-    out[i] = free_[i].log_scale ? d * std::exp(x[i]) : d;    // d f / d log v = v d f / d v
+    out[i] = free_[i].log_scale ? d * std::exp(x[i]) : d;     // d f / d log v = v d f / d v
   }
   return out;
 }
@@ -213,11 +216,14 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
       ++number;
       if (number == 1) {
         if (line.rfind("# navtune", 0) != 0 || line.find("inputs " + hash) == std::string::npos)
-          throw DataError(file.string(), 1, "this evaluation log belongs to other inputs (study, scenario or filter changed); start a new run");
+          throw DataError(
+              file.string(), 1,
+              "this evaluation log belongs to other inputs (study, scenario or filter changed); start a new run");
         continue;
       }
       if (number == 2) {
-        if (line != header) throw DataError(file.string(), 2, "the free parameters differ from this study's; start a new run");
+        if (line != header)
+          throw DataError(file.string(), 2, "the free parameters differ from this study's; start a new run");
         continue;
       }
       if (line.empty()) continue;

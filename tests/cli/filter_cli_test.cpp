@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
-#include <sys/wait.h>
 
 namespace navtune {
 namespace {
@@ -36,8 +36,9 @@ class FilterCli : public ::testing::Test {
 };
 
 TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
-  const Result r = run("run configs/filters/paper-imu-dvl-usbl.yaml --log " + log_dir() + " --trace " +
-                           (dir / "trace.csv").string(), dir);
+  const Result r =
+      run("run configs/filters/paper-imu-dvl-usbl.yaml --log " + log_dir() + " --trace " + (dir / "trace.csv").string(),
+          dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "log" / "estimate.csv"));
   EXPECT_TRUE(fs::exists(dir / "log" / "estimate.parts.csv"));
@@ -50,13 +51,17 @@ TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
   // bit-exactly); NEES differs only in using the diagonal of P.
   ASSERT_EQ(run("evaluate --log " + log_dir() + " --json " + (dir / "file.json").string(), dir).exit_code, 0);
   ASSERT_EQ(run("evaluate --log " + log_dir() + " --filter configs/filters/paper-imu-dvl-usbl.yaml --json " +
-                    (dir / "mem.json").string(), dir).exit_code, 0);
+                    (dir / "mem.json").string(),
+                dir)
+                .exit_code,
+            0);
   const std::string a = testing::read_file(dir / "file.json"), b = testing::read_file(dir / "mem.json");
   for (const char* key : {"x", "y", "z", "yaw", "final_position_error"}) {
     EXPECT_EQ(json_number(a, key), json_number(b, key)) << key;
     EXPECT_GT(json_number(a, key), 0.0) << key;
   }
-  for (const char* key : {"\"mse\"", "\"rmse\"", "\"max_abs\"", "\"nees\"", "\"nis\"", "\"rejected_fraction\"", "\"pose1\""})
+  for (const char* key :
+       {"\"mse\"", "\"rmse\"", "\"max_abs\"", "\"nees\"", "\"nis\"", "\"rejected_fraction\"", "\"pose1\""})
     EXPECT_NE(a.find(key), std::string::npos) << key;
   EXPECT_NE(a.find("\"from_diagonal\": true"), std::string::npos);
   EXPECT_NE(b.find("\"from_diagonal\": false"), std::string::npos);
@@ -85,14 +90,21 @@ TEST_F(FilterCli, EvaluateWithoutTruthIsBadInput) {
 
 TEST(ExperimentCli, SummaryDoesNotDependOnTheThreadCount) {
   TempDir dir("expcli");
-  const std::string yaml = "name: small\nseeds: {first: 4, count: 3}\nruns:\n"
-                           "  - {label: IMU+DVL, scenario: " + testing::source_path("configs/scenarios/paper.yaml").string() +
-                           ", filter: " + testing::source_path("configs/filters/paper-imu-dvl.yaml").string() + "}\n"
-                           "  - {label: IMU+USBL as-run, scenario: " + testing::source_path("configs/scenarios/paper.yaml").string() +
-                           ", filter: " + testing::source_path("configs/filters/paper-imu-usbl.yaml").string() + ", preset: as-run}\n";
+  const std::string yaml =
+      "name: small\nseeds: {first: 4, count: 3}\nruns:\n"
+      "  - {label: IMU+DVL, scenario: " +
+      testing::source_path("configs/scenarios/paper.yaml").string() +
+      ", filter: " + testing::source_path("configs/filters/paper-imu-dvl.yaml").string() +
+      "}\n"
+      "  - {label: IMU+USBL as-run, scenario: " +
+      testing::source_path("configs/scenarios/paper.yaml").string() +
+      ", filter: " + testing::source_path("configs/filters/paper-imu-usbl.yaml").string() + ", preset: as-run}\n";
   testing::write_file(dir / "e.yaml", yaml);
-  ASSERT_EQ(run("experiment " + (dir / "e.yaml").string() + " -q --threads 1 --out " + (dir / "one").string(), dir).exit_code, 0);
-  const Result r = run("experiment " + (dir / "e.yaml").string() + " -q --threads 2 --out " + (dir / "two").string(), dir);
+  ASSERT_EQ(
+      run("experiment " + (dir / "e.yaml").string() + " -q --threads 1 --out " + (dir / "one").string(), dir).exit_code,
+      0);
+  const Result r =
+      run("experiment " + (dir / "e.yaml").string() + " -q --threads 2 --out " + (dir / "two").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"summary.csv", "per_seed.csv", "summary.md"})
     EXPECT_EQ(testing::read_file(dir / "one" / f), testing::read_file(dir / "two" / f)) << f;
@@ -107,10 +119,12 @@ TEST(ReproduceCli, WritesTheReportWithEveryPaperCellAndTheFigures) {
   const Result r = run("reproduce -q --seeds 2 --out " + (dir / "paper").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = testing::read_file(dir / "paper" / "README.md");
-  for (const char* s : {"## Table II", "## Table III", "## Table IV", "| IMU | x | 18.384 |", "| IMU+DVL+USBL | y | 0.28376 |",
-                        "surface fix every 30 s | y | 0.96057 |", "fig3_imu.png", "fig8_imu_surface.png"})
+  for (const char* s :
+       {"## Table II", "## Table III", "## Table IV", "| IMU | x | 18.384 |", "| IMU+DVL+USBL | y | 0.28376 |",
+        "surface fix every 30 s | y | 0.96057 |", "fig3_imu.png", "fig8_imu_surface.png"})
     EXPECT_NE(md.find(s), std::string::npos) << s;
-  for (const char* fig : {"fig3_imu", "fig4_imu_dvl", "fig5_imu_usbl", "fig6_imu_dvl_usbl", "fig7_usbl_surface", "fig8_imu_surface"}) {
+  for (const char* fig :
+       {"fig3_imu", "fig4_imu_dvl", "fig5_imu_usbl", "fig6_imu_dvl_usbl", "fig7_usbl_surface", "fig8_imu_surface"}) {
     const std::string png = testing::read_file(dir / "paper" / (std::string(fig) + ".png"));
     ASSERT_GT(png.size(), 8u) << fig;
     EXPECT_EQ(png.substr(1, 3), "PNG") << fig;

@@ -52,7 +52,8 @@ sensors:
 )";
 
 std::string selection_text() {
-  return "name: cli\nscenario: scenario.yaml\nfilter: " + source_path("configs/filters/selection-template.yaml").string() +
+  return "name: cli\nscenario: scenario.yaml\nfilter: " +
+         source_path("configs/filters/selection-template.yaml").string() +
          "\ncatalog: catalog.yaml\ntarget: {horizontal_mse: 1.0}\nrequired: [imu, depth]\n"
          "free:\n  process_noise: {entries: [x, y, vx, vy]}\n  measurement_scale: {entries: all}\n"
          "optimizer: {name: ipopt, max_iterations: 4, max_evaluations: 12}\n"
@@ -76,7 +77,8 @@ TEST(SelectCli, ChoosesTheCheapestFeasibleSuiteWritesTheReportAndResumes) {
     EXPECT_TRUE(fs::exists(dir / "out" / "suites" / chosen / f)) << f;
   const std::string report = read_file(dir / "out" / "README.md");
   EXPECT_NE(report.find("## The answer"), std::string::npos);
-  EXPECT_NE(report.find("**d1**"), std::string::npos);  // the chosen suite, by its short name (kinds common to all suites left out)
+  EXPECT_NE(report.find("**d1**"),
+            std::string::npos);  // the chosen suite, by its short name (kinds common to all suites left out)
   EXPECT_NE(report.find("suites/" + chosen + "/ekf.yaml"), std::string::npos);
   const std::string csv = read_file(dir / "out" / "suites.csv");
 

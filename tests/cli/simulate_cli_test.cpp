@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
-#include <sys/wait.h>
 
 namespace navtune {
 namespace {
@@ -23,9 +23,11 @@ TEST(SimulateCli, WritesEveryFileOfTheLogDirectory) {
   TempDir dir("cli");
   const Result r = run("simulate " + paper() + " --seed 1 --out " + (dir / "log").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"manifest.yaml", "truth.csv", "truth_events.csv", "imu.csv", "dvl.csv", "depth.csv", "usbl.csv"})
+  for (const char* f :
+       {"manifest.yaml", "truth.csv", "truth_events.csv", "imu.csv", "dvl.csv", "depth.csv", "usbl.csv"})
     EXPECT_TRUE(fs::is_regular_file(dir / "log" / f)) << f;
-  EXPECT_NE(testing::read_file(dir / "log" / "imu.csv").rfind("t,roll,pitch,yaw,wx,wy,wz,ax,ay,az\n", 0), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "log" / "imu.csv").rfind("t,roll,pitch,yaw,wx,wy,wz,ax,ay,az\n", 0),
+            std::string::npos);
 }
 
 TEST(SimulateCli, SameSeedGivesIdenticalBytesDifferentSeedDoesNot) {

@@ -35,10 +35,14 @@ TEST(FilterLoader, RosTwoParameterFileNestingAndFullMatrices) {
   std::string q = "[";
   for (int i = 0; i < 225; ++i) q += (i ? ", " : "") + std::string(i % 16 == 0 ? "0.5" : "0");
   q += "]";
-  testing::write_file(dir / "f.yaml", "ekf_filter_node:\n  ros__parameters:\n    frequency: 10\n    world_frame: odom\n"
-                                      "    process_noise_covariance: " + q + "\n    pose0: usbl\n"
-                                      "    pose0_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]\n"
-                                      "    pose0_rejection_threshold: 3\n");
+  testing::write_file(dir / "f.yaml",
+                      "ekf_filter_node:\n  ros__parameters:\n    frequency: 10\n    world_frame: odom\n"
+                      "    process_noise_covariance: " +
+                          q +
+                          "\n    pose0: usbl\n"
+                          "    pose0_config: [true, true, false, false, false, false, false, false, false, false, "
+                          "false, false, false, false, false]\n"
+                          "    pose0_rejection_threshold: 3\n");
   const auto cfg = load_filter(dir / "f.yaml");
   EXPECT_DOUBLE_EQ(cfg.frequency, 10.0);
   EXPECT_DOUBLE_EQ(cfg.sensor_timeout, 0.1);  // robot_localization's default 1 / frequency
@@ -58,7 +62,8 @@ struct Case {
 const std::string kBase =
     "frequency: 20\n"
     "pose0: usbl\n"
-    "pose0_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]\n";
+    "pose0_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, "
+    "false]\n";
 
 class FilterErrors : public ::testing::TestWithParam<Case> {};
 
@@ -83,22 +88,29 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, FilterErrors,
     ::testing::Values(
         Case{"unknown parameter", kBase + "frequncy: 30\n", 4, 1, "frequncy", "unknown robot_localization parameter"},
-        Case{"unknown input key", kBase + "pose0_rejection: 3\n", 4, 1, "pose0_rejection", "unknown parameter for input pose0"},
+        Case{"unknown input key", kBase + "pose0_rejection: 3\n", 4, 1, "pose0_rejection",
+             "unknown parameter for input pose0"},
         Case{"short config", "pose0: usbl\npose0_config: [true, true]\n", 2, 15, "pose0_config", "15 booleans"},
-        Case{"bad boolean", "pose0: usbl\npose0_config: [yes, true, false, false, false, false, false, false, false, false, false, false, false, false, false]\n",
+        Case{"bad boolean",
+             "pose0: usbl\npose0_config: [yes, true, false, false, false, false, false, false, false, false, false, "
+             "false, false, false, false]\n",
              2, 16, "pose0_config[0]", "true or false"},
         Case{"odometry", kBase + "odom0: wheels\n", 4, 1, "odom0", "not supported"},
         Case{"differential", kBase + "pose0_differential: true\n", 4, 21, "pose0_differential", "only false"},
-        Case{"Q length", kBase + "process_noise_covariance: [1, 2, 3]\n", 4, 27, "process_noise_covariance", "15 (diagonal) or 225"},
-        Case{"negative threshold", kBase + "pose0_rejection_threshold: -1\n", 4, 28, "pose0_rejection_threshold", "> 0"},
+        Case{"Q length", kBase + "process_noise_covariance: [1, 2, 3]\n", 4, 27, "process_noise_covariance",
+             "15 (diagonal) or 225"},
+        Case{"negative threshold", kBase + "pose0_rejection_threshold: -1\n", 4, 28, "pose0_rejection_threshold",
+             "> 0"},
         Case{"covariance source", kBase + "pose0_covariance_source: datasheet\n", 4, 26, "pose0_covariance_source",
              "noise_std, reported_std or variances"},
-        Case{"variances without source", kBase + "pose0_variances: [1, 2, 3]\n", 4, 18, "pose0_variances", "is not 'variances'"},
+        Case{"variances without source", kBase + "pose0_variances: [1, 2, 3]\n", 4, 18, "pose0_variances",
+             "is not 'variances'"},
         Case{"missing config", "frequency: 20\npose0: usbl\n", 2, 8, "pose0_config", "missing"},
         Case{"no inputs", "frequency: 20\n", 1, 1, "(inputs)", "no inputs"}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string n = info.param.label;
-      for (char& ch : n) if (ch == ' ') ch = '_';
+      for (char& ch : n)
+        if (ch == ' ') ch = '_';
       return n;
     });
 

@@ -75,7 +75,9 @@ TEST_P(ScenarioErrors, NameFileLineColumnKeyAndExpectation) {
     EXPECT_EQ(e.line(), c.line) << msg;
     EXPECT_EQ(e.column(), c.column) << msg;
     EXPECT_EQ(e.key(), c.key) << msg;
-    EXPECT_NE(msg.find(file.string() + ":" + std::to_string(c.line) + ":" + std::to_string(c.column)), std::string::npos) << msg;
+    EXPECT_NE(msg.find(file.string() + ":" + std::to_string(c.line) + ":" + std::to_string(c.column)),
+              std::string::npos)
+        << msg;
     EXPECT_NE(msg.find(c.says), std::string::npos) << msg;
   }
 }
@@ -88,28 +90,29 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioErrors,
     ::testing::Values(
-        ErrorCase{"unknown key", replace(kMinimal, "  speed: 0.5\n", "  speed: 0.5\n  sped: 1\n"), 6, 3,
-                  "mission.sped", "unknown key"},
+        ErrorCase{"unknown key", replace(kMinimal, "  speed: 0.5\n", "  speed: 0.5\n  sped: 1\n"), 6, 3, "mission.sped",
+                  "unknown key"},
         ErrorCase{"wrong type", replace(kMinimal, "depth: 5", "depth: deep"), 4, 10, "mission.depth",
                   "expected a number > 0, found 'deep'"},
         ErrorCase{"out of range", replace(kMinimal, "speed: 0.5", "speed: -1"), 5, 10, "mission.speed",
                   "expected a number > 0"},
         ErrorCase{"probability", std::string(kMinimal) + "  usbl:\n    stuck_probability: 1.5\n", 9, 24,
                   "sensors.usbl.stuck_probability", "[0, 1]"},
-        ErrorCase{"bad waypoint", replace(kMinimal, "[20, 0]]", "[20]]"), 3, 23, "mission.waypoints[1]",
-                  "[x, y] pair"},
+        ErrorCase{"bad waypoint", replace(kMinimal, "[20, 0]]", "[20]]"), 3, 23, "mission.waypoints[1]", "[x, y] pair"},
         ErrorCase{"unknown sensor", std::string(kMinimal) + "  sonar: {}\n", 8, 3, "sensors.sonar", "unknown key"},
-        ErrorCase{"bad preset", "preset: as-designed\n" + std::string(kMinimal), 1, 9, "preset", "as-intended or as-run"},
-        ErrorCase{"bad mode", std::string(kMinimal) + "resurfacing:\n  mode: sometimes\n", 9, 9,
-                  "resurfacing.mode", "none, manoeuvre or periodic"},
+        ErrorCase{"bad preset", "preset: as-designed\n" + std::string(kMinimal), 1, 9, "preset",
+                  "as-intended or as-run"},
+        ErrorCase{"bad mode", std::string(kMinimal) + "resurfacing:\n  mode: sometimes\n", 9, 9, "resurfacing.mode",
+                  "none, manoeuvre or periodic"},
         ErrorCase{"missing period", std::string(kMinimal) + "resurfacing:\n  mode: manoeuvre\n", 9, 3,
                   "resurfacing.period", "missing"},
         ErrorCase{"yaml syntax", "mission: [1, 2\n", 2, 1, "", "invalid YAML"},
-        ErrorCase{"unflyable", replace(kMinimal, "[[0, 0], [20, 0]]", "[[0, 0], [20, 0], [0, 0.2]]"), 3, 3,
-                  "mission", "turn at waypoint 1"}),
+        ErrorCase{"unflyable", replace(kMinimal, "[[0, 0], [20, 0]]", "[[0, 0], [20, 0], [0, 0.2]]"), 3, 3, "mission",
+                  "turn at waypoint 1"}),
     [](const ::testing::TestParamInfo<ErrorCase>& info) {
       std::string name = info.param.label;
-      for (char& ch : name) if (ch == ' ') ch = '_';
+      for (char& ch : name)
+        if (ch == ' ') ch = '_';
       return name;
     });
 
@@ -128,7 +131,7 @@ TEST(ScenarioLoader, ExplicitKeysOverrideThePreset) {
   const auto file = dir / "s.yaml";
   testing::write_file(file, "preset: as-run\n" + std::string(kMinimal) + "  depth:\n    noise_amplitude: 0.5\n");
   const auto s = load_scenario(file);
-  EXPECT_DOUBLE_EQ(s.imu->noise_amplitude, 0.0);  // from the preset
+  EXPECT_DOUBLE_EQ(s.imu->noise_amplitude, 0.0);    // from the preset
   EXPECT_DOUBLE_EQ(s.depth->noise_amplitude, 0.5);  // explicit
 }
 

@@ -1,7 +1,7 @@
 // The sensor catalog and selection-study loaders: the shipped files, and one bad input of each
 // class reported with file, line:column and key.
-#include "navtune/config/catalog_loader.hpp"
 #include "navtune/config/selection_loader.hpp"
+#include "navtune/config/catalog_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "support/test_paths.hpp"
 
@@ -74,7 +74,7 @@ TEST(CatalogLoader, ShippedCatalogHasTheIssuesOptions) {
   // Grades improve the noise: better IMUs have lower noise densities and orientation noise.
   const auto& mti = option(c, SensorKind::Imu, "mems-xsens-mti");
   const auto& fog = option(c, SensorKind::Imu, "fog-kvh1775");
-  EXPECT_NEAR(mti.imu->gyroscope_noise_density, 0.007 * M_PI / 180.0, 1e-8);  // 0.007 deg/s/sqrt(Hz)
+  EXPECT_NEAR(mti.imu->gyroscope_noise_density, 0.007 * M_PI / 180.0, 1e-8);         // 0.007 deg/s/sqrt(Hz)
   EXPECT_NEAR(fog.imu->gyroscope_noise_density, 0.012 / 60.0 * M_PI / 180.0, 1e-9);  // ARW 0.012 deg/sqrt(h)
   EXPECT_LT(fog.imu->gyroscope_noise_density, mti.imu->gyroscope_noise_density);
   EXPECT_LT(mti.imu->gyroscope_noise_density, adis.imu->gyroscope_noise_density);
@@ -208,8 +208,11 @@ surface_fix:
 )";
 
 std::string selection_text(const std::string& dir_of_sources) {
-  return "name: t\nscenario: " + dir_of_sources + "/configs/scenarios/paper.yaml\n"
-         "filter: " + dir_of_sources + "/configs/filters/selection-template.yaml\n"
+  return "name: t\nscenario: " + dir_of_sources +
+         "/configs/scenarios/paper.yaml\n"
+         "filter: " +
+         dir_of_sources +
+         "/configs/filters/selection-template.yaml\n"
          "catalog: catalog.yaml\n"
          "target: {x: 0.2, z: 0.1}\n"
          "budget: 1000\n"
@@ -229,7 +232,7 @@ TEST(SelectionLoader, SmallFilesLoadWithTheirValues) {
   EXPECT_EQ(s.catalog.options.size(), 7u);
   EXPECT_EQ(s.inputs[3], dir / "catalog.yaml");
   const auto& imu = *s.catalog.options_of(SensorKind::Imu)[0];
-  EXPECT_EQ(imu.label, "cheap");  // label defaults to the id
+  EXPECT_EQ(imu.label, "cheap");                                                        // label defaults to the id
   EXPECT_EQ(imu.imu->gyroscope_noise_density, sim::ImuSpec{}.gyroscope_noise_density);  // omitted: default
   const auto& gps = *s.catalog.options_of(SensorKind::SurfaceFix)[1];
   EXPECT_EQ(gps.time_lost_per_fix, -1.0);  // vehicle_gps defaults to auto
@@ -249,7 +252,8 @@ TEST(SelectionLoader, PeriodSearchTakesTheStudyMethodsIncludingGrid) {
   TempDir dir("selection");
   testing::write_file(dir / "catalog.yaml", kCatalog);
   const std::string sources = testing::source_path("").string();
-  testing::write_file(dir / "s.yaml", selection_text(sources) + "period_search: {method: grid, candidates: [10, 20, 40], refine: true}\n");
+  testing::write_file(dir / "s.yaml", selection_text(sources) +
+                                          "period_search: {method: grid, candidates: [10, 20, 40], refine: true}\n");
   const selection::SelectionSpec s = load_selection(dir / "s.yaml");
   EXPECT_EQ(s.period.mode, tuning::PeriodSearch::Mode::LongestFeasible);
   EXPECT_EQ(s.period.method, "grid");
@@ -287,7 +291,8 @@ TEST_P(SelectionErrors, NameFileLineColumnKeyAndExpectation) {
   TempDir dir("selection");
   const std::string sources = testing::source_path("").string();
   testing::write_file(dir / "catalog.yaml", c.in_catalog ? edit(kCatalog, c.from, c.to) : kCatalog);
-  testing::write_file(dir / "s.yaml", c.in_catalog ? selection_text(sources) : edit(selection_text(sources), c.from, c.to));
+  testing::write_file(dir / "s.yaml",
+                      c.in_catalog ? selection_text(sources) : edit(selection_text(sources), c.from, c.to));
   const auto broken = dir / (c.in_catalog ? "catalog.yaml" : "s.yaml");
   try {
     load_selection(dir / "s.yaml");
@@ -298,7 +303,9 @@ TEST_P(SelectionErrors, NameFileLineColumnKeyAndExpectation) {
     EXPECT_EQ(e.line(), c.line) << msg;
     EXPECT_EQ(e.column(), c.column) << msg;
     EXPECT_EQ(e.key(), c.key) << msg;
-    EXPECT_NE(msg.find(broken.string() + ":" + std::to_string(c.line) + ":" + std::to_string(c.column)), std::string::npos) << msg;
+    EXPECT_NE(msg.find(broken.string() + ":" + std::to_string(c.line) + ":" + std::to_string(c.column)),
+              std::string::npos)
+        << msg;
     EXPECT_NE(msg.find(c.key), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.says), std::string::npos) << msg;
   }
@@ -308,54 +315,64 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, SelectionErrors,
     ::testing::Values(
         // catalog
-        ErrorCase{"unknown catalog key", true, "currency: EUR\n", "currency: EUR\nsonar: []\n", 2, 1, "sonar", "unknown key"},
-        ErrorCase{"unknown option key", true, "  - id: d1\n    grade: 1\n", "  - id: d1\n    grade: 1\n    colour: red\n", 13, 5,
-                  "dvl[1].colour", "unknown key"},
+        ErrorCase{"unknown catalog key", true, "currency: EUR\n", "currency: EUR\nsonar: []\n", 2, 1, "sonar",
+                  "unknown key"},
+        ErrorCase{"unknown option key", true, "  - id: d1\n    grade: 1\n",
+                  "  - id: d1\n    grade: 1\n    colour: red\n", 13, 5, "dvl[1].colour", "unknown key"},
         ErrorCase{"unknown model key", true, "noise_sigma: 0.01}", "noise_sigma: 0.01, name: dvl2}", 15, 52,
                   "dvl[1].model.name", "unknown key"},
-        ErrorCase{"duplicate none", true, "usbl:\n  - {id: none}\n", "usbl:\n  - {id: none}\n  - {id: none}\n", 18, 10, "usbl[1].id",
-                  "'none' may appear only once per kind (first at usbl[0])"},
-        ErrorCase{"duplicate device id", true, "  - id: p\n", "  - id: p\n    grade: 1\n    price: {amount: 5, source: e, verified: true}\n"
-                  "    accuracy: {source: e, verified: true}\n    model: {noise_amplitude: 1}\n  - id: p\n", 24, 9, "depth[1].id",
-                  "duplicate id 'p' (first at depth[0])"},
-        ErrorCase{"negative price", true, "{amount: 100,", "{amount: -100,", 13, 21, "dvl[1].price.amount", "expected a number >= 0"},
+        ErrorCase{"duplicate none", true, "usbl:\n  - {id: none}\n", "usbl:\n  - {id: none}\n  - {id: none}\n", 18, 10,
+                  "usbl[1].id", "'none' may appear only once per kind (first at usbl[0])"},
+        ErrorCase{"duplicate device id", true, "  - id: p\n",
+                  "  - id: p\n    grade: 1\n    price: {amount: 5, source: e, verified: true}\n"
+                  "    accuracy: {source: e, verified: true}\n    model: {noise_amplitude: 1}\n  - id: p\n",
+                  24, 9, "depth[1].id", "duplicate id 'p' (first at depth[0])"},
+        ErrorCase{"negative price", true, "{amount: 100,", "{amount: -100,", 13, 21, "dvl[1].price.amount",
+                  "expected a number >= 0"},
         ErrorCase{"zero sigma", true, "noise_sigma: 0.01}", "noise_sigma: 0}", 15, 46, "dvl[1].model.noise_sigma",
                   "expected a number > 0"},
-        ErrorCase{"missing amplitude", true, "model: {noise_amplitude: 1, noise_sigma: 0.2}", "model: {noise_sigma: 0.2}", 23, 12,
-                  "depth[0].model.noise_amplitude", "missing"},
-        ErrorCase{"fractional grade", true, "  - id: cheap\n    grade: 1\n", "  - id: cheap\n    grade: 1.5\n", 5, 12, "imu[0].grade",
-                  "expected an integer >= 1"},
-        ErrorCase{"unverified marker", true, "{amount: 10, source: estimate, verified: false}", "{amount: 10, source: estimate}", 6, 12,
-                  "imu[0].price.verified", "missing; expected true or false"},
+        ErrorCase{"missing amplitude", true, "model: {noise_amplitude: 1, noise_sigma: 0.2}",
+                  "model: {noise_sigma: 0.2}", 23, 12, "depth[0].model.noise_amplitude", "missing"},
+        ErrorCase{"fractional grade", true, "  - id: cheap\n    grade: 1\n", "  - id: cheap\n    grade: 1.5\n", 5, 12,
+                  "imu[0].grade", "expected an integer >= 1"},
+        ErrorCase{"unverified marker", true, "{amount: 10, source: estimate, verified: false}",
+                  "{amount: 10, source: estimate}", 6, 12, "imu[0].price.verified", "missing; expected true or false"},
         ErrorCase{"bad method", true, "method: vehicle_gps", "method: carrier_pigeon", 28, 13, "surface_fix[1].method",
                   "expected vehicle_gps or drone_camera"},
-        ErrorCase{"auto for a drone", true, "method: vehicle_gps", "method: drone_camera\n    time_lost_per_fix: auto", 29, 24,
-                  "surface_fix[1].time_lost_per_fix", "applies to vehicle_gps only"},
-        ErrorCase{"none with extras", true, "usbl:\n  - {id: none}", "usbl:\n  - {id: none, grade: 2}", 17, 16, "usbl[0].grade",
-                  "unknown key"},
-        ErrorCase{"no depth device", true, "  - id: p\n    grade: 1\n    price: {amount: 5, source: estimate, verified: true}\n"
-                  "    accuracy: {source: estimate, verified: false}\n    model: {noise_amplitude: 1, noise_sigma: 0.2}\n",
-                  "  - {id: none}\n", 19, 3, "depth", "at least one depth sensor besides none"},
-        ErrorCase{"missing kind", true, "usbl:\n  - {id: none}\n", "", 1, 1, "usbl", "missing; expected a list of options"},
+        ErrorCase{"auto for a drone", true, "method: vehicle_gps", "method: drone_camera\n    time_lost_per_fix: auto",
+                  29, 24, "surface_fix[1].time_lost_per_fix", "applies to vehicle_gps only"},
+        ErrorCase{"none with extras", true, "usbl:\n  - {id: none}", "usbl:\n  - {id: none, grade: 2}", 17, 16,
+                  "usbl[0].grade", "unknown key"},
+        ErrorCase{
+            "no depth device", true,
+            "  - id: p\n    grade: 1\n    price: {amount: 5, source: estimate, verified: true}\n"
+            "    accuracy: {source: estimate, verified: false}\n    model: {noise_amplitude: 1, noise_sigma: 0.2}\n",
+            "  - {id: none}\n", 19, 3, "depth", "at least one depth sensor besides none"},
+        ErrorCase{"missing kind", true, "usbl:\n  - {id: none}\n", "", 1, 1, "usbl",
+                  "missing; expected a list of options"},
         // selection
-        ErrorCase{"unknown selection key", false, "budget: 1000\n", "budget: 1000\nbudjet: 5\n", 7, 1, "budjet", "unknown key"},
+        ErrorCase{"unknown selection key", false, "budget: 1000\n", "budget: 1000\nbudjet: 5\n", 7, 1, "budjet",
+                  "unknown key"},
         ErrorCase{"missing target", false, "target: {x: 0.2, z: 0.1}\n", "", 1, 1, "target", "missing"},
-        ErrorCase{"empty target", false, "target: {x: 0.2, z: 0.1}\n", "target: {}\n", 5, 9, "target", "no bound given"},
-        ErrorCase{"unknown kind in required", false, "required: [depth, imu]", "required: [depth, sonar]", 7, 19, "required[1]",
-                  "expected a sensor kind (imu, dvl, usbl, depth, surface_fix), found 'sonar'"},
-        ErrorCase{"required kind without device", false, "required: [depth, imu]", "required: [usbl]", 7, 12, "required[0]",
-                  "no usbl option besides none"},
+        ErrorCase{"empty target", false, "target: {x: 0.2, z: 0.1}\n", "target: {}\n", 5, 9, "target",
+                  "no bound given"},
+        ErrorCase{"unknown kind in required", false, "required: [depth, imu]", "required: [depth, sonar]", 7, 19,
+                  "required[1]", "expected a sensor kind (imu, dvl, usbl, depth, surface_fix), found 'sonar'"},
+        ErrorCase{"required kind without device", false, "required: [depth, imu]", "required: [usbl]", 7, 12,
+                  "required[0]", "no usbl option besides none"},
         ErrorCase{"bad period method", false, "", "period_search: {bounds: [10, 80], method: golden}\n", 12, 43,
                   "period_search.method", "expected bisection, grid, nlopt:LN_COBYLA or nlopt:GN_ISRES"},
         ErrorCase{"target in period search", false, "", "period_search: {target_horizontal_mse: 1}\n", 12, 40,
                   "period_search.target_horizontal_mse", "the selection's target"},
         ErrorCase{"negative budget", false, "budget: 1000", "budget: -1", 6, 9, "budget", "expected a number > 0"},
-        ErrorCase{"bad search option", false, "", "search: {prune: maybe}\n", 12, 17, "search.prune", "expected true or false"},
-        ErrorCase{"shared study field", false, "validation_seeds: [3]", "validation_seeds: [2]", 11, 19, "validation_seeds",
-                  "also a training seed"}),
+        ErrorCase{"bad search option", false, "", "search: {prune: maybe}\n", 12, 17, "search.prune",
+                  "expected true or false"},
+        ErrorCase{"shared study field", false, "validation_seeds: [3]", "validation_seeds: [2]", 11, 19,
+                  "validation_seeds", "also a training seed"}),
     [](const ::testing::TestParamInfo<ErrorCase>& info) {
       std::string name = info.param.label;
-      for (char& ch : name) if (ch == ' ') ch = '_';
+      for (char& ch : name)
+        if (ch == ' ') ch = '_';
       return name;
     });
 

@@ -1,6 +1,6 @@
+#include "navtune/eval/experiment.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
-#include "navtune/eval/experiment.hpp"
 #include "support/test_paths.hpp"
 
 #include <gtest/gtest.h>

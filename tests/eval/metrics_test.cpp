@@ -1,5 +1,5 @@
-#include "navtune/core/error.hpp"
 #include "navtune/eval/metrics.hpp"
+#include "navtune/core/error.hpp"
 #include "navtune/eval/statistics.hpp"
 
 #include <gtest/gtest.h>

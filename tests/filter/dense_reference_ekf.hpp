@@ -36,8 +36,8 @@ class DenseReferenceEkf {
     return process(z.time, z.mask, z.values, z.covariance, z.rejection_threshold);
   }
 
-  DenseResult process(double t, const std::array<bool, kStateSize>& mask, const StateVector& z,
-                      const StateMatrix& r, double threshold) {
+  DenseResult process(double t, const std::array<bool, kStateSize>& mask, const StateVector& z, const StateMatrix& r,
+                      double threshold) {
     DenseResult result;
     if (!initialized_) {
       // First measurement: copy measured values and the measured block of R; no update.
@@ -95,15 +95,13 @@ class DenseReferenceEkf {
 
     // J = F plus the derivatives of F with respect to the angles, applied to x.
     StateMatrix j = f;
-    const double d[3] = {x_(kVx) * dt + 0.5 * x_(kAx) * dt * dt,
-                         x_(kVy) * dt + 0.5 * x_(kAy) * dt * dt,
+    const double d[3] = {x_(kVx) * dt + 0.5 * x_(kAx) * dt * dt, x_(kVy) * dt + 0.5 * x_(kAy) * dt * dt,
                          x_(kVz) * dt + 0.5 * x_(kAz) * dt * dt};
     const double drot_droll[3][3] = {{0, cy * sp * cr + sy * sr, -cy * sp * sr + sy * cr},
                                      {0, sy * sp * cr - cy * sr, -sy * sp * sr - cy * cr},
                                      {0, cp * cr, -cp * sr}};
-    const double drot_dpitch[3][3] = {{-cy * sp, cy * cp * sr, cy * cp * cr},
-                                      {-sy * sp, sy * cp * sr, sy * cp * cr},
-                                      {-cp, -sp * sr, -sp * cr}};
+    const double drot_dpitch[3][3] = {
+        {-cy * sp, cy * cp * sr, cy * cp * cr}, {-sy * sp, sy * cp * sr, sy * cp * cr}, {-cp, -sp * sr, -sp * cr}};
     const double drot_dyaw[3][3] = {{-sy * cp, -sy * sp * sr - cy * cr, -sy * sp * cr + cy * sr},
                                     {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
                                     {0, 0, 0}};
@@ -146,8 +144,8 @@ class DenseReferenceEkf {
   double last_time() const { return t_last_; }
 
  private:
-  void correct(const std::array<bool, kStateSize>& mask, const StateVector& z, const StateMatrix& r,
-               double threshold, DenseResult& result) {
+  void correct(const std::array<bool, kStateSize>& mask, const StateVector& z, const StateMatrix& r, double threshold,
+               DenseResult& result) {
     std::vector<int> used;
     for (int i = 0; i < kStateSize; ++i) {
       if (mask[i] && std::isfinite(z(i))) used.push_back(i);

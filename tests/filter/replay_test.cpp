@@ -1,6 +1,6 @@
 // Measurement preparation and the node-style replay (robot_localization's RosFilter loop).
-#include "navtune/core/error.hpp"
 #include "navtune/filter/replay.hpp"
+#include "navtune/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,7 +73,8 @@ TEST(PrepareMeasurements, GravityFollowsTheImusOwnOrientation) {
   cfg.inputs = {imu_input()};
   // Rolled by 0.5 rad at rest: specific force (0, g sin r, g cos r) minus R^T g gives zero.
   const double r = 0.5;
-  const auto imu = series("imu", log::SensorKind::Imu, 50, 1, {r, 0, 0, 0, 0, 0, 0, 9.8 * std::sin(r), 9.8 * std::cos(r)});
+  const auto imu =
+      series("imu", log::SensorKind::Imu, 50, 1, {r, 0, 0, 0, 0, 0, 0, 9.8 * std::sin(r), 9.8 * std::cos(r)});
   const MeasurementStream s = prepare_measurements(cfg, {imu});
   const double* acc = s.values.data() + s.offset[2];
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(acc[i], 0.0, 1e-14);

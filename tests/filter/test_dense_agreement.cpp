@@ -5,9 +5,9 @@
 
 #include "navtune/filter/ekf15.hpp"
 
+#include <gtest/gtest.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <ostream>
@@ -81,8 +81,7 @@ TEST_P(DenseAgreement, StatesCovariancesAndDecisionsMatchAtEveryStep) {
     predicted += r.predicted;
     negative_dt += r.dt < 0.0;
 
-    const auto d = filter_test::relative_difference(fast.state(), fast.covariance(), dense.state(),
-                                                    dense.covariance());
+    const auto d = filter_test::relative_difference(fast.state(), fast.covariance(), dense.state(), dense.covariance());
     worst_state = std::max(worst_state, d.state);
     worst_covariance = std::max(worst_covariance, d.covariance);
     ASSERT_LE(d.state, kTolerance) << "state differs at step " << step;
@@ -101,12 +100,11 @@ TEST_P(DenseAgreement, StatesCovariancesAndDecisionsMatchAtEveryStep) {
   RecordProperty("full_size", full_size);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    RandomStreams, DenseAgreement,
-    ::testing::Values(StreamCase{"DiagonalQ", 11, false, false},
-                      StreamCase{"DynamicProcessNoise", 12, true, false},
-                      StreamCase{"FullQDynamic", 13, true, true}),
-    [](const ::testing::TestParamInfo<StreamCase>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(RandomStreams, DenseAgreement,
+                         ::testing::Values(StreamCase{"DiagonalQ", 11, false, false},
+                                           StreamCase{"DynamicProcessNoise", 12, true, false},
+                                           StreamCase{"FullQDynamic", 13, true, true}),
+                         [](const ::testing::TestParamInfo<StreamCase>& info) { return info.param.name; });
 
 TEST(Ekf15LongRun, CovarianceStaysSymmetricAndPositiveDefinite) {
   Ekf15Params params;
@@ -120,8 +118,7 @@ TEST(Ekf15LongRun, CovarianceStaysSymmetricAndPositiveDefinite) {
     const StateMatrix& p = filter.covariance();
     for (int i = 0; i < kStateSize; ++i) {
       for (int j = 0; j < i; ++j) {
-        worst_asymmetry = std::max(worst_asymmetry,
-                                   std::fabs(p(i, j) - p(j, i)) / std::sqrt(p(i, i) * p(j, j)));
+        worst_asymmetry = std::max(worst_asymmetry, std::fabs(p(i, j) - p(j, i)) / std::sqrt(p(i, i) * p(j, j)));
       }
     }
     const StateMatrix symmetric = 0.5 * (p + p.transpose());

@@ -61,7 +61,7 @@ TEST(Ekf15, FirstMeasurementInitialisesOnlyTheMeasuredEntries) {
   m.covariance(kYaw, kYaw) = -0.5;  // stored as is: no |.| or floor when initialising
   for (int i : {kX, kYaw, kVy}) m.mask[i] = true;
   m.values.setConstant(7.0);
-  m.values[kYaw] = 4.0;  // not wrapped either, as robot_localization
+  m.values[kYaw] = 4.0;          // not wrapped either, as robot_localization
   m.rejection_threshold = 1e-3;  // no gate applies to the initialising measurement
 
   const ProcessResult result = filter.process(m);
@@ -158,7 +158,7 @@ TEST(Ekf15Gate, OneDimensionalThresholdIsStrict) {
     EXPECT_EQ(r.correction.innovation_variance[0], 4.0);
     if (r.correction.accepted) {
       EXPECT_NEAR(filter.state()[kX], 0.75 * 6.0 * factor, 1e-12);  // K = 3/4
-      EXPECT_NEAR(filter.covariance()(kX, kX), 0.75, 1e-12);       // (1-K)^2 3 + K^2 1
+      EXPECT_NEAR(filter.covariance()(kX, kX), 0.75, 1e-12);        // (1-K)^2 3 + K^2 1
     } else {
       EXPECT_EQ(filter.state(), StateVector::Zero());
     }
@@ -332,8 +332,7 @@ TEST(Ekf15Predict, DynamicProcessNoiseScalesOnlyThePoseBlock) {
   moving[kVx] = 3.0;
   moving[kVyaw] = 4.0;
   const StateMatrix scaled = predicted_covariance(moving, true);
-  EXPECT_LE((scaled.topLeftCorner<6, 6>() - 0.5 * 25.0 * q.topLeftCorner<6, 6>()).cwiseAbs().maxCoeff(),
-            1e-14);
+  EXPECT_LE((scaled.topLeftCorner<6, 6>() - 0.5 * 25.0 * q.topLeftCorner<6, 6>()).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_TRUE((scaled.bottomRows<9>() - 0.5 * q.bottomRows<9>()).isZero(0.0));
 }
 

@@ -7,8 +7,8 @@
 
 #include "navtune/filter/ekf15.hpp"
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include <cmath>
 #include <string>

@@ -209,12 +209,12 @@ TEST(Ekf15Predict, OneStepMatchesTheDenseReference) {
       params.process_noise_covariance = filter_test::random_spd(rng, kStateSize, 0.1, 0.5);
       params.dynamic_process_noise_covariance = dynamic;
       Ekf15 fast(params);
-      reference::DenseReferenceEkf dense(params.process_noise_covariance,
-                                         params.initial_estimate_covariance, s.x, dynamic);
+      reference::DenseReferenceEkf dense(params.process_noise_covariance, params.initial_estimate_covariance, s.x,
+                                         dynamic);
       fast.predict(s.dt);
       dense.predict(s.dt);
-      const auto d = filter_test::relative_difference(fast.state(), fast.covariance(), dense.state(),
-                                                      dense.covariance());
+      const auto d =
+          filter_test::relative_difference(fast.state(), fast.covariance(), dense.state(), dense.covariance());
       EXPECT_LE(d.state, 1e-12) << s.name;
       EXPECT_LE(d.covariance, 1e-12) << s.name;
     }

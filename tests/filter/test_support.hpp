@@ -191,8 +191,8 @@ struct EstimateDifference {
   double covariance = 0.0;
 };
 
-inline EstimateDifference relative_difference(const StateVector& x, const StateMatrix& p,
-                                              const StateVector& x_ref, const StateMatrix& p_ref) {
+inline EstimateDifference relative_difference(const StateVector& x, const StateMatrix& p, const StateVector& x_ref,
+                                              const StateMatrix& p_ref) {
   EstimateDifference d;
   for (int i = 0; i < kStateSize; ++i) {
     const double scale = std::max({std::fabs(x_ref[i]), std::sqrt(std::fabs(p_ref(i, i))), 1e-300});

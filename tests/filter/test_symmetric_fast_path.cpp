@@ -33,8 +33,7 @@ using filter_test::RandomStream;
 using filter_test::TestRng;
 
 constexpr int kSteps = 20000;
-constexpr double kCovarianceTolerance =
-    kSteps * 4.0 * kStateSize * std::numeric_limits<double>::epsilon();  // 2.7e-10
+constexpr double kCovarianceTolerance = kSteps * 4.0 * kStateSize * std::numeric_limits<double>::epsilon();  // 2.7e-10
 constexpr double kStateTolerance = 10.0 * kCovarianceTolerance;
 
 bool bitwise_symmetric(const StateMatrix& p) {
@@ -127,12 +126,11 @@ TEST_P(SymmetricFastPath, StaysExactlySymmetricAndMatchesTheDenseReference) {
   RecordProperty("correlated_corrections", correlated);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ExactlySymmetricR, SymmetricFastPath,
-    ::testing::Values(SymmetricCase{"DiagonalQ", 31, false, false},
-                      SymmetricCase{"DynamicProcessNoise", 32, true, false},
-                      SymmetricCase{"FullQDynamic", 33, true, true}),
-    [](const ::testing::TestParamInfo<SymmetricCase>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(ExactlySymmetricR, SymmetricFastPath,
+                         ::testing::Values(SymmetricCase{"DiagonalQ", 31, false, false},
+                                           SymmetricCase{"DynamicProcessNoise", 32, true, false},
+                                           SymmetricCase{"FullQDynamic", 33, true, true}),
+                         [](const ::testing::TestParamInfo<SymmetricCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace navtune::filter

@@ -83,8 +83,8 @@ inline std::vector<std::string> partial_leftovers(const fs::path& dir) {
 
 inline std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
 
-inline void expect_bit_identical(const std::vector<double>& expected,
-                                 const std::vector<double>& actual, const std::string& what) {
+inline void expect_bit_identical(const std::vector<double>& expected, const std::vector<double>& actual,
+                                 const std::string& what) {
   ASSERT_EQ(expected.size(), actual.size()) << what;
   for (std::size_t i = 0; i < expected.size(); ++i) {
     ASSERT_EQ(bits(expected[i]), bits(actual[i]))
@@ -92,8 +92,7 @@ inline void expect_bit_identical(const std::vector<double>& expected,
   }
 }
 
-inline void expect_tables_bit_identical(const Table& expected, const Table& actual,
-                                        const std::string& what) {
+inline void expect_tables_bit_identical(const Table& expected, const Table& actual, const std::string& what) {
   EXPECT_EQ(expected.columns, actual.columns) << what;
   expect_bit_identical(expected.t, actual.t, what + ".t");
   expect_bit_identical(expected.data, actual.data, what + ".data");
@@ -101,8 +100,7 @@ inline void expect_tables_bit_identical(const Table& expected, const Table& actu
 
 /// Runs `action`, expects a DataError whose file ends with `file_name` and whose line is
 /// `line`, and whose message names both and contains every fragment. Returns the message.
-inline std::string expect_data_error(const std::function<void()>& action,
-                                     const std::string& file_name, int line,
+inline std::string expect_data_error(const std::function<void()>& action, const std::string& file_name, int line,
                                      const std::vector<std::string>& fragments = {}) {
   try {
     action();
@@ -112,12 +110,10 @@ inline std::string expect_data_error(const std::function<void()>& action,
     EXPECT_EQ(error.line(), line) << message;
     EXPECT_NE(message.find(file_name), std::string::npos) << message;
     if (line > 0) {
-      EXPECT_NE(message.find(file_name + ":" + std::to_string(line) + ":"), std::string::npos)
-          << message;
+      EXPECT_NE(message.find(file_name + ":" + std::to_string(line) + ":"), std::string::npos) << message;
     }
     for (const auto& fragment : fragments) {
-      EXPECT_NE(message.find(fragment), std::string::npos)
-          << "missing '" << fragment << "' in: " << message;
+      EXPECT_NE(message.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << message;
     }
     return message;
   } catch (const std::exception& error) {
@@ -128,8 +124,8 @@ inline std::string expect_data_error(const std::function<void()>& action,
   return {};
 }
 
-inline SensorSeries make_series(const std::string& name, SensorKind kind, double rate,
-                                const std::string& frame, std::size_t rows, double phase) {
+inline SensorSeries make_series(const std::string& name, SensorKind kind, double rate, const std::string& frame,
+                                std::size_t rows, double phase) {
   SensorSeries series;
   series.info.name = name;
   series.info.kind = kind;
@@ -164,8 +160,7 @@ inline MeasurementLog make_sample_log() {
   log.manifest.mission = {{"surfacings", "3"}, {"overhead_s", "80"}, {"note", "a: b # c \"q\""}};
 
   SensorSeries imu = make_series("imu", SensorKind::Imu, 50, "base_link", 40, 0.0);
-  imu.info.parameters = {{"gyroscope_noise_density", 0.0003394},
-                         {"accelerometer_random_walk", 1e-300}};
+  imu.info.parameters = {{"gyroscope_noise_density", 0.0003394}, {"accelerometer_random_walk", 1e-300}};
   // Awkward values: shortest forms needing 17 digits, subnormals, extremes, negative zero.
   const std::vector<double> awkward = {0.1,
                                        1e-300,
@@ -201,7 +196,8 @@ inline MeasurementLog make_sample_log() {
   truth.append(0.05 * 20, state.data());
   log.truth = truth;
 
-  log.events = {{"usbl_stuck", "usbl", 10.0, 25.5}, {"surfacing", "vehicle", 100.1, 100.1},
+  log.events = {{"usbl_stuck", "usbl", 10.0, 25.5},
+                {"surfacing", "vehicle", 100.1, 100.1},
                 {"dvl_lock_lost", "dvl", 0.30000000000000004, 1e21}};
   for (const auto& sensor : log.sensors) log.manifest.sensors.push_back(sensor.info);
   return log;

@@ -7,15 +7,15 @@ namespace {
 
 // Line numbers of the base manifest, used by the expectations below.
 const std::string kBaseManifest =
-    "format: navtune-log/1\n"       // 1
-    "scenario: pool test\n"         // 2
-    "sensors:\n"                    // 3
-    "  - name: dvl\n"               // 4
-    "    kind: dvl\n"               // 5
-    "    rate: 5\n"                 // 6
+    "format: navtune-log/1\n"              // 1
+    "scenario: pool test\n"                // 2
+    "sensors:\n"                           // 3
+    "  - name: dvl\n"                      // 4
+    "    kind: dvl\n"                      // 5
+    "    rate: 5\n"                        // 6
     "    noise_std: [0.01, 0.01, 0.02]\n"  // 7
-    "  - name: depth\n"             // 8
-    "    kind: depth\n";            // 9
+    "  - name: depth\n"                    // 8
+    "    kind: depth\n";                   // 9
 
 const std::string kBaseDvl =
     "t,vx,vy,vz\n"        // 1
@@ -43,8 +43,7 @@ class ReadLogTest : public ::testing::Test {
     write_text(dir() / "manifest.yaml", manifest);
   }
 
-  std::string read_error(const std::string& file, int line,
-                         const std::vector<std::string>& fragments = {}) {
+  std::string read_error(const std::string& file, int line, const std::vector<std::string>& fragments = {}) {
     return expect_data_error([&] { read_log(dir()); }, file, line, fragments);
   }
 
@@ -319,8 +318,7 @@ TEST_F(ReadLogTest, YamlSyntaxErrorIsReportedWithItsLine) {
 // --- truth and events -------------------------------------------------------------------------
 
 TEST_F(ReadLogTest, TruthWithAWrongHeaderIsReported) {
-  write_text(dir() / "truth.csv",
-             "t,x,y,z,roll,pitch,yaw,vx,vy,vz,vroll,vpitch,vyaw,ax,ay\n");
+  write_text(dir() / "truth.csv", "t,x,y,z,roll,pitch,yaw,vx,vy,vz,vroll,vpitch,vyaw,ax,ay\n");
   read_error("truth.csv", 1, {"missing column 'az'"});
 }
 
@@ -328,8 +326,7 @@ TEST_F(ReadLogTest, TruthAndEventsAreReadWhenPresent) {
   write_text(dir() / "truth.csv",
              "t,x,y,z,roll,pitch,yaw,vx,vy,vz,vroll,vpitch,vyaw,ax,ay,az\n"
              "0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15\n");
-  write_text(dir() / "truth_events.csv",
-             "kind,sensor,t_start,t_end\nusbl_dropout, usbl ,3,4\nsurfacing,vehicle,5,5\n");
+  write_text(dir() / "truth_events.csv", "kind,sensor,t_start,t_end\nusbl_dropout, usbl ,3,4\nsurfacing,vehicle,5,5\n");
   const MeasurementLog log = read_log(dir());
   ASSERT_TRUE(log.truth.has_value());
   EXPECT_EQ(log.truth->rows(), 1u);

@@ -9,8 +9,8 @@ namespace navtune::log::testing {
 namespace {
 
 TEST(SensorKindTest, NamesRoundTripAndUnknownNamesAreRejected) {
-  for (SensorKind kind : {SensorKind::Imu, SensorKind::Dvl, SensorKind::Depth, SensorKind::Usbl,
-                          SensorKind::SurfaceFix}) {
+  for (SensorKind kind :
+       {SensorKind::Imu, SensorKind::Dvl, SensorKind::Depth, SensorKind::Usbl, SensorKind::SurfaceFix}) {
     const auto parsed = sensor_kind_from_string(to_string(kind));
     ASSERT_TRUE(parsed.has_value()) << to_string(kind);
     EXPECT_EQ(*parsed, kind);
@@ -23,8 +23,7 @@ TEST(SensorKindTest, NamesRoundTripAndUnknownNamesAreRejected) {
 
 TEST(SensorKindTest, ColumnsMatchTheDocumentedLayout) {
   using Columns = std::vector<std::string>;
-  EXPECT_EQ(columns_for(SensorKind::Imu),
-            (Columns{"roll", "pitch", "yaw", "wx", "wy", "wz", "ax", "ay", "az"}));
+  EXPECT_EQ(columns_for(SensorKind::Imu), (Columns{"roll", "pitch", "yaw", "wx", "wy", "wz", "ax", "ay", "az"}));
   EXPECT_EQ(columns_for(SensorKind::Dvl), (Columns{"vx", "vy", "vz"}));
   EXPECT_EQ(columns_for(SensorKind::Depth), (Columns{"z"}));
   EXPECT_EQ(columns_for(SensorKind::Usbl), (Columns{"x", "y", "z"}));
@@ -130,9 +129,8 @@ TEST(RoundTripTest, WritingTheSameLogTwiceGivesByteIdenticalFiles) {
   write_log(read_log(temp / "first"), temp / "third");
 
   const auto files = list_files(temp / "first");
-  EXPECT_EQ(files, (std::vector<std::string>{"depth.csv", "dvl_bottom_track.csv", "gps_fix.csv",
-                                             "imu.csv", "manifest.yaml", "truth.csv",
-                                             "truth_events.csv", "usbl.csv"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"depth.csv", "dvl_bottom_track.csv", "gps_fix.csv", "imu.csv",
+                                             "manifest.yaml", "truth.csv", "truth_events.csv", "usbl.csv"}));
   EXPECT_EQ(list_files(temp / "second"), files);
   EXPECT_EQ(list_files(temp / "third"), files);
   for (const auto& file : files) {
@@ -156,8 +154,7 @@ TEST(RoundTripTest, FilesUseTheDocumentedHeadersAndShortestNumbers) {
   EXPECT_EQ(imu.back(), '\n');
 
   const std::string truth = read_text(temp / "log" / "truth.csv");
-  EXPECT_EQ(truth.substr(0, truth.find('\n')),
-            "t,x,y,z,roll,pitch,yaw,vx,vy,vz,vroll,vpitch,vyaw,ax,ay,az");
+  EXPECT_EQ(truth.substr(0, truth.find('\n')), "t,x,y,z,roll,pitch,yaw,vx,vy,vz,vroll,vpitch,vyaw,ax,ay,az");
   const std::string events = read_text(temp / "log" / "truth_events.csv");
   EXPECT_EQ(events,
             "kind,sensor,t_start,t_end\nusbl_stuck,usbl,10,25.5\nsurfacing,vehicle,100.1,100.1\n"

@@ -81,8 +81,7 @@ TEST(WriteLogTest, OverwriteRefusesADirectoryThatIsNotALog) {
   const fs::path target = temp / "home";
   fs::create_directories(target);
   write_text(target / "thesis.tex", "years of work\n");
-  const std::string message =
-      io_error_message([&] { write_log(make_sample_log(), target, /*overwrite=*/true); });
+  const std::string message = io_error_message([&] { write_log(make_sample_log(), target, /*overwrite=*/true); });
   EXPECT_NE(message.find("manifest.yaml"), std::string::npos) << message;
   EXPECT_EQ(read_text(target / "thesis.tex"), "years of work\n");
   EXPECT_TRUE(partial_leftovers(temp.path()).empty());

@@ -1,5 +1,5 @@
-#include "navtune/core/error.hpp"
 #include "navtune/optim/optimizer.hpp"
+#include "navtune/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +44,8 @@ TEST_P(EveryOptimizer, FindsTheBowlMinimum) {
 INSTANTIATE_TEST_SUITE_P(All, EveryOptimizer, ::testing::ValuesIn(supported_optimizers()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string n = info.param;
-                           for (char& c : n) if (c == ':') c = '_';
+                           for (char& c : n)
+                             if (c == ':') c = '_';
                            return n;
                          });
 

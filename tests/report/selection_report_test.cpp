@@ -144,8 +144,7 @@ struct Fixture {
     result.name = spec.name;
     result.input_hash = "0123456789abcdef";
     result.currency = "USD";
-    result.suites = {tuned(s0, false, 0, 0, 30, 4, 20, 3, 10),
-                     tuned(s1, false, 60, 400, 0.9, 0.3, 0.6, 0.2, 0.4),
+    result.suites = {tuned(s0, false, 0, 0, 30, 4, 20, 3, 10), tuned(s1, false, 60, 400, 0.9, 0.3, 0.6, 0.2, 0.4),
                      untuned(s2, SuiteStatus::InferredInfeasible, s2.hardware_cost, s3.id),
                      tuned(s3, false, 0, 0, 1.75, 0.3, 1.25, 0.2, 0.5),
                      // 0.1 + 0.2 is 0.30000000000000004: only a shortest round-trip form keeps it.
@@ -181,8 +180,10 @@ struct Fixture {
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out(1);
   for (char c : s) {
-    if (c == sep) out.emplace_back();
-    else out.back() += c;
+    if (c == sep)
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -218,11 +219,34 @@ double parse(const std::string& text) {
   return v;
 }
 
-const std::vector<std::string> kHeader = {
-    "id", "imu", "dvl", "usbl", "depth", "surface_fix", "hardware_cost", "operations_cost", "total_cost",
-    "cost_lower_bound", "period", "mse_x", "ci95_x", "mse_y", "ci95_y", "mse_z", "ci95_z", "horizontal_mse",
-    "ci95_horizontal", "horizontal_upper95", "status", "meets_target", "pareto", "chosen", "optimizer_status",
-    "candidates", "evaluations", "directory"};
+const std::vector<std::string> kHeader = {"id",
+                                          "imu",
+                                          "dvl",
+                                          "usbl",
+                                          "depth",
+                                          "surface_fix",
+                                          "hardware_cost",
+                                          "operations_cost",
+                                          "total_cost",
+                                          "cost_lower_bound",
+                                          "period",
+                                          "mse_x",
+                                          "ci95_x",
+                                          "mse_y",
+                                          "ci95_y",
+                                          "mse_z",
+                                          "ci95_z",
+                                          "horizontal_mse",
+                                          "ci95_horizontal",
+                                          "horizontal_upper95",
+                                          "status",
+                                          "meets_target",
+                                          "pareto",
+                                          "chosen",
+                                          "optimizer_status",
+                                          "candidates",
+                                          "evaluations",
+                                          "directory"};
 
 std::size_t column(const std::string& name) {
   const auto it = std::find(kHeader.begin(), kHeader.end(), name);
@@ -247,7 +271,8 @@ TEST(SelectionCsv, HeaderAndOneRowPerSuiteWithFlags) {
     ASSERT_EQ(rows.back().size(), kHeader.size()) << lines[i];
     EXPECT_EQ(rows.back()[0], f.ids[i - 1]);
   }
-  const char* status[] = {"infeasible", "infeasible", "inferred-infeasible", "infeasible", "feasible", "pruned", "over-budget"};
+  const char* status[] = {"infeasible", "infeasible", "inferred-infeasible", "infeasible",
+                          "feasible",   "pruned",     "over-budget"};
   const char* meets[] = {"no", "no", "", "no", "yes", "", ""};
   const char* pareto[] = {"yes", "yes", "no", "no", "yes", "no", "no"};
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -263,9 +288,9 @@ TEST(SelectionCsv, HeaderAndOneRowPerSuiteWithFlags) {
   EXPECT_EQ(rows[2][column("usbl")], "nano_usbl");
   // Not evaluated: empty numeric cells, but the hardware cost and the lower bound are known.
   for (std::size_t r : {2u, 5u, 6u}) {
-    for (const char* c : {"operations_cost", "total_cost", "period", "mse_x", "ci95_x", "mse_y", "mse_z",
-                          "horizontal_mse", "horizontal_upper95", "optimizer_status", "candidates", "evaluations",
-                          "directory"})
+    for (const char* c :
+         {"operations_cost", "total_cost", "period", "mse_x", "ci95_x", "mse_y", "mse_z", "horizontal_mse",
+          "horizontal_upper95", "optimizer_status", "candidates", "evaluations", "directory"})
       EXPECT_EQ(rows[r][column(c)], "") << r << " " << c;
     EXPECT_EQ(parse(rows[r][column("hardware_cost")]), f.result.suites[r].suite.hardware_cost);
     EXPECT_EQ(parse(rows[r][column("cost_lower_bound")]), f.result.suites[r].cost_lower_bound);
@@ -301,8 +326,8 @@ TEST(SelectionReport, SectionsAnswerAndTables) {
   std::cout << md.substr(0, md.find("\n## Pareto front")) << "\n[...]\n";
 
   EXPECT_EQ(md.rfind("# Sensor-suite selection: unit-selection\n", 0), 0u);
-  for (const char* s : {"What was searched", "The answer", "Cost versus accuracy", "Pareto front", "Every suite", "Counts",
-                        "Catalog", "Files"})
+  for (const char* s : {"What was searched", "The answer", "Cost versus accuracy", "Pareto front", "Every suite",
+                        "Counts", "Catalog", "Files"})
     EXPECT_FALSE(section(md, s).empty()) << s;
 
   const std::string searched = section(md, "What was searched");
@@ -314,14 +339,18 @@ TEST(SelectionReport, SectionsAnswerAndTables) {
 
   // The answer names the chosen suite, splits its cost, and says what the cheaper ones missed by.
   const std::string answer = section(md, "The answer");
-  EXPECT_NE(answer.find("**mems+a50** (`" + f.ids[4] + "`) is the cheapest suite that meets the target: 5,170 USD in "
+  EXPECT_NE(answer.find("**mems+a50** (`" + f.ids[4] +
+                        "`) is the cheapest suite that meets the target: 5,170 USD in "
                         "total, 5,170 USD of hardware and 0 USD of operations"),
             std::string::npos)
       << answer;
   EXPECT_NE(answer.find("| dvl | a50 | Water Linked DVL A50 class | 5,000 | verified: https://example.org/a50 |"),
             std::string::npos);
   EXPECT_NE(answer.find("| horizontal (mse_x + mse_y) | 0.4 ± 0.2 | 0.6 | ≤ 1 |"), std::string::npos);
-  EXPECT_NE(answer.find("4 suites cost less (3 tuned and missing the target, 1 inferred infeasible); the 1 pruned suite costs more"), std::string::npos);
+  EXPECT_NE(
+      answer.find(
+          "4 suites cost less (3 tuned and missing the target, 1 inferred infeasible); the 1 pruned suite costs more"),
+      std::string::npos);
   // The next cheaper ones, nearest first: mems+seatrac, then the inferred one, then mems+gps.
   const auto seatrac = answer.find("| mems+seatrac | 3,170 | horizontal 3.5 m² > 1 m² (3.5×) |");
   const auto nano = answer.find("| mems+nano_usbl | ≥ 1,170 | inferred infeasible, not tuned |");
@@ -353,26 +382,29 @@ TEST(SelectionReport, SectionsAnswerAndTables) {
   // Every suite: one row each, in the result's order, with its status.
   const auto rows = suite_rows(md);
   ASSERT_EQ(rows.size(), f.result.suites.size());
-  const char* names[] = {"mems", "mems+gps", "mems+nano_usbl", "mems+seatrac", "mems+a50", "mems+a50+seatrac", "fog+a50+seatrac+gps"};
+  const char* names[] = {"mems",     "mems+gps",         "mems+nano_usbl",     "mems+seatrac",
+                         "mems+a50", "mems+a50+seatrac", "fog+a50+seatrac+gps"};
   for (std::size_t i = 0; i < rows.size(); ++i)
     EXPECT_EQ(rows[i].rfind("| " + std::to_string(i + 1) + " | " + names[i] + " | ", 0), 0u) << rows[i];
   EXPECT_NE(rows[0].find("| mems | none | none | bar30 | none | 170 |"), std::string::npos) << rows[0];
-  EXPECT_NE(rows[2].find("inferred infeasible (every option at or below those of mems+seatrac"), std::string::npos) << rows[2];
+  EXPECT_NE(rows[2].find("inferred infeasible (every option at or below those of mems+seatrac"), std::string::npos)
+      << rows[2];
   EXPECT_NE(rows[2].find("| no (inferred) |"), std::string::npos);
   EXPECT_NE(rows[4].find("tuned, **chosen**"), std::string::npos) << rows[4];
   EXPECT_NE(rows[4].find("| yes |"), std::string::npos);
-  EXPECT_NE(rows[5].find("pruned: costs at least 8,170 USD, more than the chosen suite's 5,170"), std::string::npos) << rows[5];
+  EXPECT_NE(rows[5].find("pruned: costs at least 8,170 USD, more than the chosen suite's 5,170"), std::string::npos)
+      << rows[5];
   EXPECT_NE(rows[5].find("| ≥ 8,170 |"), std::string::npos) << rows[5];
   EXPECT_NE(rows[6].find("over budget: costs at least 28,770 USD > 25,000"), std::string::npos) << rows[6];
   for (std::size_t i : {0u, 1u, 3u}) EXPECT_NE(rows[i].find("| no | tuned |"), std::string::npos) << rows[i];
 
   // Counts.
-  EXPECT_NE(section(md, "Counts").find("| 7 | 4 | 2 | 1 | 1 | 1 | 7 | 210 |"), std::string::npos) << section(md, "Counts");
+  EXPECT_NE(section(md, "Counts").find("| 7 | 4 | 2 | 1 | 1 | 1 | 7 | 210 |"), std::string::npos)
+      << section(md, "Counts");
 
   // The catalog, with its estimates flagged and the '|' of a label escaped.
   const std::string catalog = section(md, "Catalog");
-  EXPECT_NE(catalog.find("| imu | fog | tactical FOG | 20,000 | **estimate** | estimate |"),
-            std::string::npos);
+  EXPECT_NE(catalog.find("| imu | fog | tactical FOG | 20,000 | **estimate** | estimate |"), std::string::npos);
   EXPECT_NE(catalog.find("| usbl | nano_usbl | low-cost USBL \\| nano |"), std::string::npos);
   EXPECT_NE(catalog.find("Prices marked estimate were not read in a public source: check them"), std::string::npos);
   int catalog_rows = 0;
@@ -464,10 +496,10 @@ TEST(ParetoPlot, WritesSvgAndPngWithFrontLabelsOnly) {
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
   ASSERT_NE(svg.find("<svg"), std::string::npos);
-  EXPECT_NE(svg.find("mems+gps"), std::string::npos);             // a front point's label
-  EXPECT_NE(svg.find("chosen: mems+a50"), std::string::npos);     // the chosen one in the key
-  EXPECT_EQ(svg.find("mems+seatrac"), std::string::npos);         // dominated: no label
-  EXPECT_EQ(svg.find("mems+nano"), std::string::npos);            // not tuned: not drawn
+  EXPECT_NE(svg.find("mems+gps"), std::string::npos);          // a front point's label
+  EXPECT_NE(svg.find("chosen: mems+a50"), std::string::npos);  // the chosen one in the key
+  EXPECT_EQ(svg.find("mems+seatrac"), std::string::npos);      // dominated: no label
+  EXPECT_EQ(svg.find("mems+nano"), std::string::npos);         // not tuned: not drawn
   EXPECT_NE(svg.find("target: upper 95 % bound"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "front.svg.partial"));
   keep(dir.path(), {"front.png"});
@@ -495,8 +527,11 @@ TEST(ParetoPlot, ManySuitesAndNoTunedSuite) {
           const double quality = 1.0 + 1.5 * a + 4.0 * b + 1.2 * c + 2.0 * d + 0.3 * ((a * 7 + b * 5 + c * 3 + d) % 4);
           const double h = 60.0 / (quality * quality);
           const double ops = d == 1 ? 800.0 : d == 2 ? 2500.0 : 0.0;
-          f.result.suites.push_back(tuned(s, h * 1.2 <= 1.0, d == 1 ? 90.0 : d == 2 ? 30.0 : 0.0, ops, h / 2, 0.1 * h,
-                                          h / 2, 0.1 * h, 0.2 * h));
+          f.result.suites.push_back(tuned(s, h * 1.2 <= 1.0,
+                                          d == 1   ? 90.0
+                                          : d == 2 ? 30.0
+                                                   : 0.0,
+                                          ops, h / 2, 0.1 * h, h / 2, 0.1 * h, 0.2 * h));
         }
   std::vector<std::array<double, 2>> points;
   for (const auto& o : f.result.suites) points.push_back({o.total_cost, o.horizontal.mean});

@@ -1,10 +1,10 @@
 // The sensor-suite search: enumeration, costs, the Pareto front against its definition, and whole
 // searches on a small synthetic catalog whose answer is known by construction (pruned,
 // exhaustive, monotonicity shortcut, parallel jobs, resumed).
+#include "navtune/selection/search.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/core/rng.hpp"
-#include "navtune/selection/search.hpp"
 #include "navtune/sim/trajectory.hpp"
 #include "support/test_paths.hpp"
 
@@ -187,7 +187,8 @@ TEST(Costs, ManoeuvreTimeLostAndOperationsCostFollowTheirDefinitions) {
   spec.catalog.options.push_back(drone);
   const std::vector<Suite> suites = enumerate_suites(spec);
   auto find = [&](const std::string& surface) {
-    return *std::find_if(suites.begin(), suites.end(), [&](const Suite& x) { return x.option(SensorKind::SurfaceFix).id == surface; });
+    return *std::find_if(suites.begin(), suites.end(),
+                         [&](const Suite& x) { return x.option(SensorKind::SurfaceFix).id == surface; });
   };
   const Suite with_gps = find("gps"), with_drone = find("drone"), without = find("none");
   // At least the vertical travel at the rates plus the dwell; the stop and the restart add a
@@ -197,7 +198,8 @@ TEST(Costs, ManoeuvreTimeLostAndOperationsCostFollowTheirDefinitions) {
   EXPECT_GT(lost, vertical);
   EXPECT_LT(lost, vertical + 30.0);
   EXPECT_DOUBLE_EQ(operations_cost(spec, with_gps, 45.0), 100.0 * lost / 45.0 * 200.0);
-  EXPECT_GT(operations_cost(spec, with_gps, 30.0), operations_cost(spec, with_gps, 60.0));  // a short period is not free
+  EXPECT_GT(operations_cost(spec, with_gps, 30.0),
+            operations_cost(spec, with_gps, 60.0));  // a short period is not free
   EXPECT_DOUBLE_EQ(operations_cost(spec, with_drone, 45.0), 100.0 * 7.0);
   EXPECT_EQ(operations_cost(spec, without, 45.0), 0.0);
   const tuning::StudySpec study = suite_study(spec, with_gps);
@@ -262,7 +264,9 @@ const SuiteOutcome& outcome(const SelectionResult& r, const std::string& imu, co
 
 const SuiteOutcome& outcome_of(const SelectionResult& r, const std::string& suffix) {
   for (const auto& o : r.suites)
-    if (o.suite.id.size() >= suffix.size() && o.suite.id.compare(o.suite.id.size() - suffix.size(), suffix.size(), suffix) == 0) return o;
+    if (o.suite.id.size() >= suffix.size() &&
+        o.suite.id.compare(o.suite.id.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return o;
   throw std::runtime_error("no suite ending in " + suffix);
 }
 
@@ -375,7 +379,6 @@ TEST(SyntheticSearch, MonotonicityShortcutInfersAndKeepsTheAnswer) {
   // Parallel jobs wait for the dominating suites, so the inference does not depend on timing.
   expect_same_outcomes(run(spec, dir / "monotone2", 2, 1), m);
 }
-
 
 TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
   TempDir dir("selection");

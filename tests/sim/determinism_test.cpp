@@ -9,7 +9,9 @@ namespace {
 
 ScenarioSpec paper() { return config::load_scenario(testing::source_path("configs/scenarios/paper.yaml")); }
 
-bool same_table(const log::Table& a, const log::Table& b) { return a.columns == b.columns && a.t == b.t && a.data == b.data; }
+bool same_table(const log::Table& a, const log::Table& b) {
+  return a.columns == b.columns && a.t == b.t && a.data == b.data;
+}
 
 TEST(SimulatorDeterminism, SameSeedSameSamplesDifferentSeedDifferentNoise) {
   const ScenarioSpec spec = paper();

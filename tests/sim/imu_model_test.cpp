@@ -24,7 +24,7 @@ double allan_variance(const std::vector<double>& y, std::size_t n) {
 }
 
 TEST(ImuModel, AllanDeviationAtOneSecondMatchesNoiseDensity) {
-  ImuSpec spec;                      // the paper's Table I values, amplitude 1
+  ImuSpec spec;                          // the paper's Table I values, amplitude 1
   spec.accelerometer_random_walk = 0.0;  // the accel walk (K^2/3 ~ 0.75 N^2) would dominate at 1 s
   ImuModel imu(spec, 9.8, RngStream(11, "imu"));
   const double hours = 1.0;
@@ -70,8 +70,14 @@ TEST(ImuModel, BiasVarianceConvergesToStationaryValue) {
     for (int s = 1; s <= late_steps; ++s) {
       imu.sample(rest);
       const double b = imu.accel_bias()[0];
-      if (s == early_steps) { sum_early += b; sq_early += b * b; }
-      if (s == late_steps) { sum_late += b; sq_late += b * b; }
+      if (s == early_steps) {
+        sum_early += b;
+        sq_early += b * b;
+      }
+      if (s == late_steps) {
+        sum_late += b;
+        sq_late += b * b;
+      }
     }
   }
   const auto variance = [&](double sum, double sq) { return (sq - sum * sum / chains) / (chains - 1); };
@@ -88,11 +94,17 @@ TEST(ImuModel, AmplitudeZeroGivesTruthExactly) {
   spec.orientation_noise = 0.0;
   ImuModel imu(spec, 9.8, RngStream(3, "imu"));
   StateVector x = StateVector::Zero();
-  x[kRoll] = 0.1; x[kPitch] = -0.2; x[kYaw] = 2.5;
-  x[kVroll] = 0.01; x[kVpitch] = -0.03; x[kVyaw] = 0.2;
-  x[kAx] = 0.3; x[kAy] = -0.1; x[kAz] = 0.05;
-  const Vec3 f = Vec3(x[kAx], x[kAy], x[kAz]) +
-                 rotation_from_rpy(x[kRoll], x[kPitch], x[kYaw]).transpose() * Vec3(0, 0, 9.8);
+  x[kRoll] = 0.1;
+  x[kPitch] = -0.2;
+  x[kYaw] = 2.5;
+  x[kVroll] = 0.01;
+  x[kVpitch] = -0.03;
+  x[kVyaw] = 0.2;
+  x[kAx] = 0.3;
+  x[kAy] = -0.1;
+  x[kAz] = 0.05;
+  const Vec3 f =
+      Vec3(x[kAx], x[kAy], x[kAz]) + rotation_from_rpy(x[kRoll], x[kPitch], x[kYaw]).transpose() * Vec3(0, 0, 9.8);
   for (int k = 0; k < 100; ++k) {
     const auto y = imu.sample(x);
     for (int i = 0; i < 3; ++i) {

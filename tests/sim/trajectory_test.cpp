@@ -1,7 +1,7 @@
+#include "navtune/sim/trajectory.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/core/rotation.hpp"
-#include "navtune/sim/trajectory.hpp"
 #include "support/test_paths.hpp"
 
 #include <gtest/gtest.h>

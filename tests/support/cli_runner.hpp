@@ -3,9 +3,9 @@
 // code, stdout and stderr.
 #include "support/test_paths.hpp"
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <string>
-#include <sys/wait.h>
 
 namespace navtune::testing {
 

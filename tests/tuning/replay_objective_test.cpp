@@ -7,8 +7,8 @@
 #include "navtune/eval/metrics.hpp"
 #include "navtune/filter/ekf15.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <cstdio>
@@ -58,8 +58,10 @@ double centre_thresholds_in_gaps(LogFixture& f, const std::vector<std::size_t>& 
     for (const filter::TraceRow& row : r.trace) {
       if (row.part != static_cast<int>(p) || row.initialized_filter) continue;
       const double d2 = row.mahalanobis_squared;
-      if (d2 < t2) below = std::max(below, d2);
-      else above = std::min(above, d2);
+      if (d2 < t2)
+        below = std::max(below, d2);
+      else
+        above = std::min(above, d2);
     }
     const double centre = std::sqrt(below * above);
     f.stream.parts[p].rejection_threshold = std::sqrt(centre);
@@ -142,7 +144,8 @@ TEST(ReplayObjective, MseEqualsReplayAndScoreOnThePaperLog) {
   const filter::ReplayResult r = filter::replay(f.config, f.stream);
   const eval::Metrics m = eval::score(r.estimate, f.truth);
   const FilterParameters own = tuning::parameters_of(f.config, f.stream);
-  for (const std::array<double, 6>& w : {std::array<double, 6>{1, 1, 0, 0, 0, 0}, std::array<double, 6>{1, 2, 3, 4, 5, 6}}) {
+  for (const std::array<double, 6>& w :
+       {std::array<double, 6>{1, 1, 0, 0, 0, 0}, std::array<double, 6>{1, 2, 3, 4, 5, 6}}) {
     ObjectiveOptions options;
     options.axis_weights = w;
     const ReplayObjective objective(f.config, f.stream, f.truth, options);
@@ -168,7 +171,8 @@ TEST(ReplayObjective, MseEqualsReplayWithGatesAndOtherParameters) {
   FilterParameters p = tuning::parameters_of(f.config, f.stream);
   p.process_noise_diagonal *= 3.0;
   p.initial_covariance_diagonal.setConstant(0.2);
-  for (std::size_t i = 0; i < p.measurement_scale.size(); ++i) p.measurement_scale[i] = 0.5 + 0.3 * static_cast<double>(i);
+  for (std::size_t i = 0; i < p.measurement_scale.size(); ++i)
+    p.measurement_scale[i] = 0.5 + 0.3 * static_cast<double>(i);
 
   filter::FilterConfig config = f.config;
   config.ekf.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
@@ -213,7 +217,8 @@ double reference_innovation_nll(const filter::FilterConfig& config, const filter
       const filter::MeasurementPart& part = stream.parts[stream.part[next]];
       filter::Measurement& m = templates[stream.part[next]];
       m.time = stream.time[next];
-      for (std::size_t j = 0; j < part.indices.size(); ++j) m.values[part.indices[j]] = stream.values[stream.offset[next] + j];
+      for (std::size_t j = 0; j < part.indices.size(); ++j)
+        m.values[part.indices[j]] = stream.values[stream.offset[next] + j];
       processed = true;
       if (!ekf.initialized()) {
         ekf.process(m);
@@ -224,7 +229,8 @@ double reference_innovation_nll(const filter::FilterConfig& config, const filter
       const int size = static_cast<int>(part.indices.size());
       Eigen::MatrixXd s(size, size);
       for (int a = 0; a < size; ++a) {
-        for (int b = 0; b < size; ++b) s(a, b) = ekf.covariance()(part.indices[a], part.indices[b]) + m.covariance(part.indices[a], part.indices[b]);
+        for (int b = 0; b < size; ++b)
+          s(a, b) = ekf.covariance()(part.indices[a], part.indices[b]) + m.covariance(part.indices[a], part.indices[b]);
       }
       const filter::CorrectionResult c = ekf.correct(m);
       if (c.accepted) {
@@ -285,7 +291,8 @@ TEST(ReplayObjective, InnovationNllGradientMatchesCentralDifferences) {
   {
     const LogFixture& f = short_log();
     const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
-    for (const NamedPoint& point : parameter_points(f)) expect_gradient_matches(objective, point, f.stream, false, "nll");
+    for (const NamedPoint& point : parameter_points(f))
+      expect_gradient_matches(objective, point, f.stream, false, "nll");
   }
   {
     const LogFixture& f = gated_short_log();

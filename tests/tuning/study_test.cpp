@@ -124,7 +124,7 @@ TEST(ParameterSpace, VariancesThemselvesAreTheDeclaredVarianceTimesTheScale) {
   const ParameterSpace space(base, groups, stream);
   ASSERT_EQ(space.size(), 1u);
   EXPECT_EQ(space.parameters()[0].name, "Rvar.pose1");
-  EXPECT_DOUBLE_EQ(space.start()[0], std::log(0.5));  // scale 2 on 0.25 m^2
+  EXPECT_DOUBLE_EQ(space.start()[0], std::log(0.5));   // scale 2 on 0.25 m^2
   EXPECT_DOUBLE_EQ(space.lower()[0], std::log(1e-2));  // bounds in m^2
   EXPECT_NEAR(space.from_x({std::log(4.0)}).measurement_scale[1], 16.0, 1e-14);
   // d f / d log v = v (d f / d s) / 0.25 = s d f / d s, the same as for the log scale.
@@ -192,7 +192,9 @@ struct SmallStudy {
                                   testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml").string() +
                                   "\nfree:\n  process_noise: {entries: [x, y, vx, vy]}\n"
                                   "  measurement_scale: {entries: [pose1, twist0], bounds: [1.0e-2, 1.0e4]}\n"
-                                  "optimizer: {name: " + optimizer + ", max_iterations: 6, max_evaluations: 10}\n"
+                                  "optimizer: {name: " +
+                                  optimizer +
+                                  ", max_iterations: 6, max_evaluations: 10}\n"
                                   "training_seeds: {first: 11, count: 2}\nvalidation_seeds: {first: 21, count: 3}\n");
   }
 };
@@ -207,7 +209,8 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   EXPECT_EQ(rec.values.size(), 6u);
   EXPECT_LE(rec.training_after, rec.training_before);
   EXPECT_EQ(rec.validation_seeds, (std::vector<std::uint64_t>{21, 22, 23}));
-  EXPECT_NE(testing::read_file(s.dir / "a" / "tuned.yaml").find("validation: {first: 21, count: 3}"), std::string::npos);
+  EXPECT_NE(testing::read_file(s.dir / "a" / "tuned.yaml").find("validation: {first: 21, count: 3}"),
+            std::string::npos);
   EXPECT_FALSE(rec.status.empty());
   EXPECT_EQ(rec.scenario, "paper (as-run)");
   // The per-seed record is what the means were taken over.
@@ -229,7 +232,8 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   testing::write_file(s.dir / "b" / "evaluations.csv", log.substr(0, keep + 1) + "0,0,0.5");
   const auto again = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "b").string(), s.dir);
   EXPECT_NE(again.exit_code, 0);  // an existing log without --resume is refused
-  const auto resumed = testing::run_cli("tune " + s.file.string() + " -q --resume --out " + (s.dir / "b").string(), s.dir);
+  const auto resumed =
+      testing::run_cli("tune " + s.file.string() + " -q --resume --out " + (s.dir / "b").string(), s.dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(testing::read_file(s.dir / "b" / "tuned.yaml"), testing::read_file(s.dir / "a" / "tuned.yaml"));
   EXPECT_EQ(testing::read_file(s.dir / "b" / "evaluations.csv"), log);
@@ -240,7 +244,8 @@ TEST(TuneCli, ATunedVarianceIsTheVarianceTheTunedFilterDeclares) {
   std::string study = testing::read_file(s.file);
   const std::string scales = "  measurement_scale: {entries: [pose1, twist0], bounds: [1.0e-2, 1.0e4]}";
   ASSERT_NE(study.find(scales), std::string::npos);
-  study.replace(study.find(scales), scales.size(), "  measurement_variance: {entries: [pose1], bounds: [1.0e-2, 1.0e3]}");
+  study.replace(study.find(scales), scales.size(),
+                "  measurement_variance: {entries: [pose1], bounds: [1.0e-2, 1.0e3]}");
   testing::write_file(s.file, study);
   const auto r = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "v").string(), s.dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -287,7 +292,8 @@ TEST(RunStudy, ProgressReportsIterationsEvaluationsAndAnEta) {
 TEST(ExportRl, ReadsBackToTheSameNumbers) {
   SmallStudy s("ipopt");
   ASSERT_EQ(testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "t").string(), s.dir).exit_code, 0);
-  const auto r = testing::run_cli("export-rl " + (s.dir / "t" / "tuned.yaml").string() + " --out " + (s.dir / "rl.yaml").string(), s.dir);
+  const auto r = testing::run_cli(
+      "export-rl " + (s.dir / "t" / "tuned.yaml").string() + " --out " + (s.dir / "rl.yaml").string(), s.dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = testing::read_file(s.dir / "rl.yaml");
   EXPECT_NE(text.find("ekf_filter_node:\n  ros__parameters:\n"), std::string::npos);
@@ -305,7 +311,9 @@ TEST(ExportRl, ReadsBackToTheSameNumbers) {
   // 225 values for Q, as robot_localization's node reads it.
   const std::size_t start = text.find("process_noise_covariance: [");
   const std::size_t end = text.find(']', start);
-  EXPECT_EQ(std::count(text.begin() + static_cast<std::ptrdiff_t>(start), text.begin() + static_cast<std::ptrdiff_t>(end), ','), 224);
+  EXPECT_EQ(std::count(text.begin() + static_cast<std::ptrdiff_t>(start),
+                       text.begin() + static_cast<std::ptrdiff_t>(end), ','),
+            224);
 }
 
 TEST(StudyLoader, ErrorsNameTheKey) {
@@ -340,9 +348,10 @@ TEST(StudyLoader, ErrorsNameTheKey) {
 
 TEST(StudyLoader, PeriodSearchGridKeys) {
   TempDir dir("study-grid");
-  const std::string base = "name: s\nscenario: " + testing::source_path("configs/scenarios/paper-surface.yaml").string() +
-                           "\nfilter: " + testing::source_path("configs/filters/paper-imu-usbl-surface.yaml").string() +
-                           "\nfree:\n  process_noise: {entries: all}\ntraining_seeds: [1, 2]\nvalidation_seeds: [3]\n";
+  const std::string base =
+      "name: s\nscenario: " + testing::source_path("configs/scenarios/paper-surface.yaml").string() +
+      "\nfilter: " + testing::source_path("configs/filters/paper-imu-usbl-surface.yaml").string() +
+      "\nfree:\n  process_noise: {entries: all}\ntraining_seeds: [1, 2]\nvalidation_seeds: [3]\n";
   const auto load = [&](const std::string& period_search) {
     testing::write_file(dir / "s.yaml", base + "period_search: " + period_search + "\n");
     return config::load_study(dir / "s.yaml");
@@ -355,7 +364,8 @@ TEST(StudyLoader, PeriodSearchGridKeys) {
       EXPECT_EQ(e.key(), key) << e.what();
     }
   };
-  const StudySpec listed = load("{target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10], refine: true, tolerance: 0.5}");
+  const StudySpec listed =
+      load("{target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10], refine: true, tolerance: 0.5}");
   EXPECT_EQ(listed.period.method, "grid");
   EXPECT_EQ(grid_periods(listed.period), (std::vector<double>{2, 5, 10}));
   EXPECT_TRUE(listed.period.refine);
@@ -368,8 +378,10 @@ TEST(StudyLoader, PeriodSearchGridKeys) {
   expect_error("{target_horizontal_mse: 0.05, method: grid}", "period_search.candidates");
   expect_error("{target_horizontal_mse: 0.05, method: grid, candidates: [5, 2]}", "period_search.candidates[1]");
   expect_error("{target_horizontal_mse: 0.05, method: grid, step: 2}", "period_search.bounds");
-  expect_error("{target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10], max_candidates: 2}", "period_search.max_candidates");
-  expect_error("{target_horizontal_mse: 0.05, method: bisection, bounds: [2, 10], refine: true}", "period_search.refine");
+  expect_error("{target_horizontal_mse: 0.05, method: grid, candidates: [2, 5, 10], max_candidates: 2}",
+               "period_search.max_candidates");
+  expect_error("{target_horizontal_mse: 0.05, method: bisection, bounds: [2, 10], refine: true}",
+               "period_search.refine");
   expect_error("{target_horizontal_mse: 0.05, method: golden}", "period_search.method");
 }
 
@@ -400,11 +412,13 @@ TEST(TunedRegression, EveryCommittedFilterReproducesItsValidationMse) {
     // Simulation and filter are deterministic: only the summation order could differ, so the
     // recorded mean is reproduced to a few ulps.
     for (int k = 0; k < 2; ++k) {
-      EXPECT_NEAR(res.runs[0].mse[k].mean, r.validation_tuned[k], 1e-9 * r.validation_tuned[k]) << r.name << " axis " << k;
+      EXPECT_NEAR(res.runs[0].mse[k].mean, r.validation_tuned[k], 1e-9 * r.validation_tuned[k])
+          << r.name << " axis " << k;
       // Each seed's MSE is one deterministic replay: reproduced to rounding.
       ASSERT_EQ(r.validation_tuned_per_seed[k].size(), r.validation_seeds.size()) << r.name;
       for (std::size_t i = 0; i < r.validation_seeds.size(); ++i)
-        EXPECT_NEAR(res.runs[0].per_seed[i].mse[k], r.validation_tuned_per_seed[k][i], 1e-12 * r.validation_tuned_per_seed[k][i])
+        EXPECT_NEAR(res.runs[0].per_seed[i].mse[k], r.validation_tuned_per_seed[k][i],
+                    1e-12 * r.validation_tuned_per_seed[k][i])
             << r.name << " seed " << r.validation_seeds[i] << " axis " << k;
     }
     // The tuned filter is at least as good as the paper's on both horizontal axes.
@@ -427,7 +441,8 @@ TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnEveryHorizont
 }
 
 TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
-  const TunedRecord r = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-usbl-surface-longest/tuned.yaml"));
+  const TunedRecord r =
+      config::load_tuned(testing::source_path("tuning/tuned/paper-imu-usbl-surface-longest/tuned.yaml"));
   ASSERT_FALSE(r.candidates.empty());
   bool found = false;
   for (const auto& c : r.candidates) {
@@ -445,7 +460,8 @@ TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
   // filter already meets the target proves that period feasible, so the search must not answer
   // a shorter one (the old bisection answered 3.94 s while the 10 s study met the target).
   for (const char* fixed : {"paper-imu-usbl-surface-5s", "paper-imu-usbl-surface-10s"}) {
-    const TunedRecord f = config::load_tuned(testing::source_path(std::string("tuning/tuned/") + fixed + "/tuned.yaml"));
+    const TunedRecord f =
+        config::load_tuned(testing::source_path(std::string("tuning/tuned/") + fixed + "/tuned.yaml"));
     const double upper_bound_x = f.validation_tuned[0] + f.validation_tuned_ci[0];
     const double upper_bound_y = f.validation_tuned[1] + f.validation_tuned_ci[1];
     // The sum of the per-axis upper bounds bounds that of the sum (sd(x + y) <= sd(x) + sd(y)).
@@ -465,7 +481,8 @@ TEST(TunedRegression, AShortReTuningFromThePapersQReachesTheRecordedOptimum) {
   options.out = dir.path();
   const StudyResult result = run_study(study, options);
   const double reached = result.candidates[0].training_after;
-  EXPECT_LE(reached, r.training_after * 1.05) << "re-tuning reached " << reached << ", recorded optimum " << r.training_after;
+  EXPECT_LE(reached, r.training_after * 1.05)
+      << "re-tuning reached " << reached << ", recorded optimum " << r.training_after;
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ inline LogFixture make_log(std::vector<sim::Waypoint> waypoints, std::uint64_t s
   f.truth = *log.truth;
   if (duration > 0.0) {
     filter::MeasurementStream& s = f.stream;
-    const std::size_t keep = static_cast<std::size_t>(
-        std::upper_bound(s.time.begin(), s.time.end(), duration) - s.time.begin());
+    const std::size_t keep =
+        static_cast<std::size_t>(std::upper_bound(s.time.begin(), s.time.end(), duration) - s.time.begin());
     if (keep < s.size()) {
       s.values.resize(s.offset[keep]);
       s.time.resize(keep);
@@ -68,11 +68,11 @@ inline std::string parameter_name(const tuning::FilterParameters& p, const filte
 }
 
 struct GradientCheck {
-  double worst_error = 0.0;   // max over checked parameters of the error measure below
+  double worst_error = 0.0;  // max over checked parameters of the error measure below
   std::string worst_parameter;
   int checked = 0;
-  int skipped = 0;            // a gate decision flipped at every step tried
-  int below_floor = 0;        // checked in absolute terms (elasticity < 1e-6)
+  int skipped = 0;                    // a gate decision flipped at every step tried
+  int below_floor = 0;                // checked in absolute terms (elasticity < 1e-6)
   double worst_relative_error = 0.0;  // max |g - fd| / max(|g|, |fd|) over the others
   std::vector<double> analytic, numeric, error;
 };

@@ -11,16 +11,25 @@ namespace navtune {
 inline constexpr int kStateSize = 15;
 
 enum StateIndex : int {
-  kX = 0, kY, kZ,            // world position (m)
-  kRoll, kPitch, kYaw,       // world fixed-axis RPY, R = Rz(yaw) Ry(pitch) Rx(roll) (rad)
-  kVx, kVy, kVz,             // body-frame linear velocity (m/s)
-  kVroll, kVpitch, kVyaw,    // body-frame angular velocity (rad/s)
-  kAx, kAy, kAz              // body-frame linear acceleration, gravity excluded (m/s^2)
+  kX = 0,
+  kY,
+  kZ,  // world position (m)
+  kRoll,
+  kPitch,
+  kYaw,  // world fixed-axis RPY, R = Rz(yaw) Ry(pitch) Rx(roll) (rad)
+  kVx,
+  kVy,
+  kVz,  // body-frame linear velocity (m/s)
+  kVroll,
+  kVpitch,
+  kVyaw,  // body-frame angular velocity (rad/s)
+  kAx,
+  kAy,
+  kAz  // body-frame linear acceleration, gravity excluded (m/s^2)
 };
 
 inline constexpr std::array<std::string_view, kStateSize> kStateNames = {
-    "x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz",
-    "vroll", "vpitch", "vyaw", "ax", "ay", "az"};
+    "x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz", "vroll", "vpitch", "vyaw", "ax", "ay", "az"};
 
 /// True for the three angle states, whose differences must be wrapped.
 constexpr bool is_angle_state(int i) { return i == kRoll || i == kPitch || i == kYaw; }

@@ -17,19 +17,19 @@ inline constexpr std::array<const char*, 6> kPoseAxes = {"x", "y", "z", "roll", 
 struct PartScore {
   std::string name;
   std::uint64_t updates = 0;
-  double nis_mean = 0.0;        // mean d^2 over attempted updates
-  double nis_dof = 0.0;         // mean number of measured entries (the NIS's expected value)
+  double nis_mean = 0.0;  // mean d^2 over attempted updates
+  double nis_dof = 0.0;   // mean number of measured entries (the NIS's expected value)
   double rejected_fraction = 0.0;
 };
 
 struct Metrics {
-  std::size_t samples = 0;        // estimate rows scored
-  std::size_t interpolated = 0;   // of which truth had no exact row (Hermite-interpolated)
-  std::array<double, 6> mse{};    // x y z (m^2), roll pitch yaw (rad^2)
+  std::size_t samples = 0;       // estimate rows scored
+  std::size_t interpolated = 0;  // of which truth had no exact row (Hermite-interpolated)
+  std::array<double, 6> mse{};   // x y z (m^2), roll pitch yaw (rad^2)
   std::array<double, 6> rmse{};
   std::array<double, 6> max_abs{};
   double final_position_error = 0.0;  // |p_est - p_true| at the last estimate (m)
-  double nees_mean = 0.0;         // mean over rows of e^T P^-1 e on the 6-dof pose
+  double nees_mean = 0.0;             // mean over rows of e^T P^-1 e on the 6-dof pose
   int nees_dof = 6;
   bool nees_from_diagonal = false;  // P's off-diagonal pose terms were not available
   std::vector<PartScore> parts;     // empty when no filter statistics were available

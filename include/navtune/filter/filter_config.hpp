@@ -26,8 +26,8 @@ enum class CovarianceSource {
 struct InputConfig {
   std::string parameter;  // "imu0", "twist0", "pose1", ...
   InputType type = InputType::Pose;
-  std::string sensor;     // the log sensor it reads (robot_localization: the topic)
-  StateMask config{};     // <in>_config
+  std::string sensor;  // the log sensor it reads (robot_localization: the topic)
+  StateMask config{};  // <in>_config
   // Mahalanobis thresholds in sigmas (robot_localization's *_rejection_threshold). Pose and
   // twist inputs use `rejection`; an IMU has one per part.
   double rejection = kNoRejection;                      // poseN / twistN
@@ -42,11 +42,11 @@ struct InputConfig {
 
 struct FilterConfig {
   std::string name;
-  double frequency = 30.0;       // Hz, the node's timer and the estimate's output rate
+  double frequency = 30.0;             // Hz, the node's timer and the estimate's output rate
   double sensor_timeout = 1.0 / 30.0;  // s without measurements before a timer predict
   bool two_d_mode = false;
   double gravitational_acceleration = 9.80665;
-  Ekf15Params ekf;               // Q, P0, initial state, dynamic_process_noise_covariance
+  Ekf15Params ekf;  // Q, P0, initial state, dynamic_process_noise_covariance
   std::vector<InputConfig> inputs;
 };
 

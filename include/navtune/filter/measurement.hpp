@@ -17,9 +17,9 @@ using StateMask = std::array<bool, kStateSize>;
 inline constexpr double kNoRejection = std::numeric_limits<double>::infinity();
 
 struct Measurement {
-  double time = 0.0;                               ///< stamp, s
-  StateMask mask{};                                ///< entries this measurement observes
-  StateVector values = StateVector::Zero();        ///< z in state units; unmasked entries unused
+  double time = 0.0;                         ///< stamp, s
+  StateMask mask{};                          ///< entries this measurement observes
+  StateVector values = StateVector::Zero();  ///< z in state units; unmasked entries unused
   /// R in state coordinates (variances, state units squared). Only the masked block is read,
   /// off-diagonal entries included.
   StateMatrix covariance = StateMatrix::Zero();

@@ -15,10 +15,10 @@ namespace navtune::filter {
 /// One message part as the node splits it: an IMU gives orientation, angular velocity and
 /// linear acceleration parts, each with its own mask and threshold; a twist or pose input one.
 struct MeasurementPart {
-  int input = 0;                 // index into FilterConfig::inputs
-  std::string name;              // e.g. "imu0.orientation", "twist0", "pose1"
-  StateMask mask{};              // enabled state entries (after robot_localization's zeroing)
-  std::vector<int> indices;      // the enabled entries, increasing
+  int input = 0;                               // index into FilterConfig::inputs
+  std::string name;                            // e.g. "imu0.orientation", "twist0", "pose1"
+  StateMask mask{};                            // enabled state entries (after robot_localization's zeroing)
+  std::vector<int> indices;                    // the enabled entries, increasing
   StateVector variance = StateVector::Zero();  // diagonal of R on the enabled entries
   double rejection_threshold = kNoRejection;
 };
@@ -28,10 +28,10 @@ struct MeasurementPart {
 /// order unspecified; navtune fixes it).
 struct MeasurementStream {
   std::vector<MeasurementPart> parts;
-  std::vector<double> time;            // per measurement
-  std::vector<std::uint16_t> part;     // per measurement
-  std::vector<std::uint32_t> offset;   // per measurement, into values
-  std::vector<double> values;          // the enabled entries' values, part.indices order
+  std::vector<double> time;           // per measurement
+  std::vector<std::uint16_t> part;    // per measurement
+  std::vector<std::uint32_t> offset;  // per measurement, into values
+  std::vector<double> values;         // the enabled entries' values, part.indices order
 
   std::size_t size() const { return time.size(); }
 };
@@ -48,7 +48,7 @@ MeasurementStream prepare_measurements(const FilterConfig& config, const std::ve
 struct EstimateRow {
   double t = 0.0;  // the estimate's stamp (the filter's last measurement or predict time)
   StateVector state;
-  StateVector variance;  // diagonal of P
+  StateVector variance;                         // diagonal of P
   Eigen::Matrix<double, 6, 6> pose_covariance;  // P[0:6, 0:6]
 };
 
@@ -59,22 +59,22 @@ struct TraceRow {
   bool accepted = false;
   double mahalanobis_squared = 0.0;
   int measured = 0;
-  StateVector values = StateVector::Zero();      // on the part's mask
+  StateVector values = StateVector::Zero();  // on the part's mask
   StateVector variances = StateVector::Zero();
-  StateVector innovation = StateVector::Zero();  // on the part's mask, angles wrapped
+  StateVector innovation = StateVector::Zero();           // on the part's mask, angles wrapped
   StateVector innovation_variance = StateVector::Zero();  // diag(S)
 };
 
 struct PartStatistics {
-  std::uint64_t updates = 0;    // corrections attempted (initialisation excluded)
-  std::uint64_t rejected = 0;   // failed the gate
-  double nis_sum = 0.0;         // sum of d^2 over attempted corrections
-  std::uint64_t dof_sum = 0;    // sum of m over attempted corrections
+  std::uint64_t updates = 0;   // corrections attempted (initialisation excluded)
+  std::uint64_t rejected = 0;  // failed the gate
+  double nis_sum = 0.0;        // sum of d^2 over attempted corrections
+  std::uint64_t dof_sum = 0;   // sum of m over attempted corrections
 };
 
 struct ReplayResult {
   std::vector<EstimateRow> estimate;
-  std::vector<TraceRow> trace;  // filled when requested
+  std::vector<TraceRow> trace;             // filled when requested
   std::vector<PartStatistics> statistics;  // per MeasurementStream::parts entry
 };
 

@@ -41,7 +41,7 @@ const std::vector<std::string>& columns_for(SensorKind kind);
 struct Table {
   std::vector<std::string> columns;  // data columns, without "t"
   std::vector<double> t;
-  std::vector<double> data;          // row-major
+  std::vector<double> data;  // row-major
 
   std::size_t rows() const { return t.size(); }
   std::size_t cols() const { return columns.size(); }
@@ -59,11 +59,11 @@ struct Table {
 
 /// What a sensor declares about itself; read by filters to build R.
 struct SensorInfo {
-  std::string name;           // unique in the log; the file is "<name>.csv" unless given
+  std::string name;  // unique in the log; the file is "<name>.csv" unless given
   SensorKind kind = SensorKind::Imu;
-  std::string file;           // relative to the log directory
-  double rate_hz = 0.0;       // nominal rate
-  std::string frame;          // "base_link" for body-frame data, "world" (ENU) for positions
+  std::string file;      // relative to the log directory
+  double rate_hz = 0.0;  // nominal rate
+  std::string frame;     // "base_link" for body-frame data, "world" (ENU) for positions
   // Per data column, the standard deviation of the white noise each sample carries, as the
   // simulator actually applied it (amplitude included). Real data: the datasheet figure.
   std::vector<double> noise_std;
@@ -84,10 +84,10 @@ struct TruthEvent {
 
 struct Manifest {
   std::string format = "navtune-log/1";
-  std::string scenario;           // scenario name (free text for real data)
+  std::string scenario;  // scenario name (free text for real data)
   std::optional<std::uint64_t> seed;
   std::string navtune_version;
-  double duration = 0.0;          // s
+  double duration = 0.0;                       // s
   std::map<std::string, std::string> mission;  // summary facts (overhead, surfacings, ...)
   std::vector<SensorInfo> sensors;
 };
@@ -100,7 +100,7 @@ struct SensorSeries {
 struct MeasurementLog {
   Manifest manifest;
   std::vector<SensorSeries> sensors;
-  std::optional<Table> truth;       // columns: the 15 state names
+  std::optional<Table> truth;  // columns: the 15 state names
   std::vector<TruthEvent> events;
 
   const SensorSeries* find(std::string_view name) const;

@@ -19,19 +19,19 @@ struct Problem {
 };
 
 struct Settings {
-  std::string optimizer = "ipopt";  // "ipopt" or "nlopt:<ALGORITHM>", e.g. nlopt:LD_LBFGS, nlopt:LN_BOBYQA
-  int max_iterations = 100;         // Ipopt iterations (NLopt: not separate from evaluations)
-  int max_evaluations = 500;        // objective evaluations (Ipopt: checked after each iteration,
-                                    // so its line search may go a few past)
-  double relative_tolerance = 1e-6; // on the objective
-  double max_seconds = 0.0;         // 0: no limit
+  std::string optimizer = "ipopt";   // "ipopt" or "nlopt:<ALGORITHM>", e.g. nlopt:LD_LBFGS, nlopt:LN_BOBYQA
+  int max_iterations = 100;          // Ipopt iterations (NLopt: not separate from evaluations)
+  int max_evaluations = 500;         // objective evaluations (Ipopt: checked after each iteration,
+                                     // so its line search may go a few past)
+  double relative_tolerance = 1e-6;  // on the objective
+  double max_seconds = 0.0;          // 0: no limit
 };
 
 struct Result {
-  std::vector<double> x;       // the best point found
-  double value = 0.0;          // objective there
-  bool success = false;        // the optimiser reports convergence (or an accepted stop)
-  std::string status;          // the optimiser's own status in words
+  std::vector<double> x;  // the best point found
+  double value = 0.0;     // objective there
+  bool success = false;   // the optimiser reports convergence (or an accepted stop)
+  std::string status;     // the optimiser's own status in words
   int iterations = 0;
   int evaluations = 0;
 };

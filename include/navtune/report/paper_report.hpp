@@ -13,8 +13,8 @@ namespace navtune::report {
 /// One cell group of the paper: a configuration with its published MSE per axis (NaN where the
 /// paper omits the axis).
 struct PaperRow {
-  std::string table;   // "II", "III", "IV"
-  std::string label;   // configuration as the paper names it
+  std::string table;  // "II", "III", "IV"
+  std::string label;  // configuration as the paper names it
   std::array<double, 6> mse;
 };
 
@@ -25,16 +25,16 @@ const std::vector<PaperRow>& paper_rows();
 std::string run_label(const PaperRow& row, const std::string& preset);
 
 struct FigureRef {
-  std::string file;     // relative to the report
+  std::string file;  // relative to the report
   std::string caption;
 };
 
 struct PaperReportInput {
   eval::ExperimentResult result;  // runs labelled by run_label()
   std::vector<FigureRef> figures;
-  std::string command;            // how to regenerate
-  std::string setup;              // Markdown paragraph on scenario, filters, seeds
-  std::string discussion;         // Markdown, from reports/templates/paper_discussion.md
+  std::string command;     // how to regenerate
+  std::string setup;       // Markdown paragraph on scenario, filters, seeds
+  std::string discussion;  // Markdown, from reports/templates/paper_discussion.md
 };
 
 /// The report as Markdown.

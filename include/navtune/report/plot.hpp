@@ -17,13 +17,13 @@ struct Series {
 /// so that labels can be laid out away from each other whatever the axes' scales.
 struct Label {
   double x = 0.0, y = 0.0;
-  std::string text;             // enhanced text; _ and ^ are escaped like every label
-  double dx = 0.0, dy = 0.0;    // offset in pixels
-  std::string align = "left";   // left, center or right (the text's anchor at the offset point)
+  std::string text;            // enhanced text; _ and ^ are escaped like every label
+  double dx = 0.0, dy = 0.0;   // offset in pixels
+  std::string align = "left";  // left, center or right (the text's anchor at the offset point)
   bool bold = false;
   std::string color = "black";  // a gnuplot colour name or "#rrggbb"
   int font_size = 9;
-  bool screen = false;          // x, y are fractions of the figure instead of data coordinates
+  bool screen = false;  // x, y are fractions of the figure instead of data coordinates
 };
 
 /// A horizontal line across the whole panel at y, listed in the key.
@@ -59,7 +59,7 @@ struct Panel {
 
 struct Figure {
   std::string title;
-  int columns = 1;             // panels are laid out in a grid with this many columns
+  int columns = 1;  // panels are laid out in a grid with this many columns
   int width = 1200, height = 800;
   std::vector<Panel> panels;
 };

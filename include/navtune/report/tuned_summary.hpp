@@ -14,7 +14,7 @@
 namespace navtune::report {
 
 struct TunedEntry {
-  std::string dir;              // folder name, for links
+  std::string dir;  // folder name, for links
   tuning::TunedRecord record;
   filter::FilterConfig filter;  // the tuned filter (its inputs decide which study nests in which)
 };

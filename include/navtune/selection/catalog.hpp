@@ -31,10 +31,10 @@ enum class SurfaceFixMethod { VehicleGps, DroneCamera };
 
 struct SensorOption {
   SensorKind kind = SensorKind::Imu;
-  std::string id;             // unique within its kind; used in suite names and directories
-  std::string label;          // a device or class, e.g. "Water Linked DVL A50 class"
-  bool none = false;          // "no sensor of this kind"
-  int grade = 0;              // rank within the kind (none = 0, higher = better); monotonicity shortcut only
+  std::string id;     // unique within its kind; used in suite names and directories
+  std::string label;  // a device or class, e.g. "Water Linked DVL A50 class"
+  bool none = false;  // "no sensor of this kind"
+  int grade = 0;      // rank within the kind (none = 0, higher = better); monotonicity shortcut only
   Price price;
   std::string accuracy_source;  // where the noise parameters come from
   bool accuracy_verified = false;
@@ -54,9 +54,9 @@ struct SensorOption {
 /// What resurfacing costs: mission time lost is paid at cost_per_hour, over the planned
 /// submerged mission hours of the suite's service life (so a short period is not free).
 struct Operations {
-  double cost_per_hour = 0.0;   // vessel and crew, in the catalog's currency per hour
-  double planned_hours = 0.0;   // submerged mission hours the suite will be used for
-  std::string source;           // where cost_per_hour comes from ("estimate" if so)
+  double cost_per_hour = 0.0;  // vessel and crew, in the catalog's currency per hour
+  double planned_hours = 0.0;  // submerged mission hours the suite will be used for
+  std::string source;          // where cost_per_hour comes from ("estimate" if so)
 };
 
 struct Catalog {

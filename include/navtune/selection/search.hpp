@@ -37,17 +37,17 @@ struct SuiteOutcome {
   SuiteStatus status = SuiteStatus::Pruned;
   double cost_lower_bound = 0.0;  // hardware + operations at the longest period allowed
   // Tuned suites (Feasible, Infeasible) only:
-  double period = 0.0;            // resurfacing period (s) of the reported candidate; 0: no surface fix
-  double operations_cost = 0.0;   // resurfacing cost at that period over the planned hours
-  double total_cost = 0.0;        // hardware + operations
+  double period = 0.0;                // resurfacing period (s) of the reported candidate; 0: no surface fix
+  double operations_cost = 0.0;       // resurfacing cost at that period over the planned hours
+  double total_cost = 0.0;            // hardware + operations
   std::array<eval::MeanCi, 3> mse{};  // validation MSE of the tuned filter, x y z (m^2)
-  eval::MeanCi horizontal;        // of mse_x + mse_y per seed (m^2)
-  double horizontal_upper = 0.0;  // horizontal.mean + horizontal.half_width
+  eval::MeanCi horizontal;            // of mse_x + mse_y per seed (m^2)
+  double horizontal_upper = 0.0;      // horizontal.mean + horizontal.half_width
   std::string optimizer_status;
-  int candidates = 0;             // periods tuned (1 without a surface fix)
-  int evaluations = 0;            // objective evaluations over all candidates
-  std::string directory;          // relative to the output directory: "suites/<id>"
-  std::string inferred_from;      // InferredInfeasible: the id of the dominating infeasible suite
+  int candidates = 0;         // periods tuned (1 without a surface fix)
+  int evaluations = 0;        // objective evaluations over all candidates
+  std::string directory;      // relative to the output directory: "suites/<id>"
+  std::string inferred_from;  // InferredInfeasible: the id of the dominating infeasible suite
 };
 
 struct SelectionResult {
@@ -58,26 +58,27 @@ struct SelectionResult {
   int chosen = -1;                   // index of the cheapest feasible suite; -1: none meets the target
   std::vector<int> pareto;           // Pareto-optimal tuned suites (total cost, horizontal MSE), ascending cost
   int tuned = 0, pruned = 0, inferred = 0, over_budget = 0;
-  int tuned_from_log = 0;            // of the tuned ones, read back from a previous run (--resume)
+  int tuned_from_log = 0;  // of the tuned ones, read back from a previous run (--resume)
 };
 
 struct SearchProgress {
-  int done = 0, total = 0;   // suites decided so far, of all
-  std::string suite;         // the suite just decided
+  int done = 0, total = 0;  // suites decided so far, of all
+  std::string suite;        // the suite just decided
   SuiteStatus status = SuiteStatus::Pruned;
-  double best_cost = 0.0;    // cheapest feasible total so far (infinity: none yet)
+  double best_cost = 0.0;  // cheapest feasible total so far (infinity: none yet)
 };
 
 struct SearchOptions {
-  std::filesystem::path out;  // suites/<id>/ and outcomes.csv go here
-  bool resume = false;        // reuse recorded outcomes and per-suite evaluation logs
-  unsigned jobs = 1;          // suites tuned at once (threads; Ipopt solves stay serialised)
-  unsigned threads = 0;       // per suite, for the seeds (0: hardware concurrency / jobs)
-  std::function<void(const SearchProgress&)> progress;        // serialised
-  tuning::ProgressCallback tuning_progress;                   // per evaluation, serialised
+  std::filesystem::path out;                            // suites/<id>/ and outcomes.csv go here
+  bool resume = false;                                  // reuse recorded outcomes and per-suite evaluation logs
+  unsigned jobs = 1;                                    // suites tuned at once (threads; Ipopt solves stay serialised)
+  unsigned threads = 0;                                 // per suite, for the seeds (0: hardware concurrency / jobs)
+  std::function<void(const SearchProgress&)> progress;  // serialised
+  tuning::ProgressCallback tuning_progress;             // per evaluation, serialised
   // Writes a tuned suite's files (tuned parameters, filter, robot_localization export, report)
   // into `dir` before its outcome is recorded; serialised.
-  std::function<void(const Suite&, const tuning::StudySpec&, const tuning::StudyResult&, const std::filesystem::path& dir)>
+  std::function<void(const Suite&, const tuning::StudySpec&, const tuning::StudyResult&,
+                     const std::filesystem::path& dir)>
       write_suite;
 };
 

@@ -19,7 +19,7 @@ namespace navtune::selection {
 /// Met on the validation seeds when the upper 95 % confidence bound (Student t) of the mean MSE is
 /// at or below every bound given.
 struct AccuracyTarget {
-  std::optional<double> horizontal_mse;  // m^2, on mse_x + mse_y
+  std::optional<double> horizontal_mse;       // m^2, on mse_x + mse_y
   std::optional<double> x_mse, y_mse, z_mse;  // m^2, per axis
 };
 
@@ -35,8 +35,8 @@ struct SelectionSpec {
   filter::FilterConfig filter_template;
   Catalog catalog;
   AccuracyTarget target;
-  std::optional<double> budget;          // total cost ceiling; dearer suites are not evaluated
-  std::vector<SensorKind> required;      // kinds whose "none" option is excluded
+  std::optional<double> budget;      // total cost ceiling; dearer suites are not evaluated
+  std::vector<SensorKind> required;  // kinds whose "none" option is excluded
   // How every suite is tuned (the tuning study's fields).
   std::vector<tuning::FreeGroup> free;
   tuning::ObjectiveOptions objective;

@@ -27,8 +27,7 @@ class Path {
 
   /// Throws InvalidArgument when the waypoints cannot be flown with these limits (two
   /// waypoints coincide, a turn is too sharp, a leg is too short for its turns).
-  Path(const std::vector<Waypoint>& waypoints, double cruise_speed, double max_yaw_rate,
-       double max_yaw_acceleration);
+  Path(const std::vector<Waypoint>& waypoints, double cruise_speed, double max_yaw_rate, double max_yaw_acceleration);
 
   double length() const { return length_; }
   Point at(double s) const;
@@ -39,11 +38,11 @@ class Path {
     double s0, length;
     double x0, y0, heading0;
     bool is_turn;
-    double turn_sign;      // +1 left (counter-clockwise), -1 right
-    SmoothMove curvature;  // |heading change| as a function of arclength
+    double turn_sign;                    // +1 left (counter-clockwise), -1 right
+    SmoothMove curvature;                // |heading change| as a function of arclength
     std::vector<double> knot_x, knot_y;  // turn positions every kKnotSpacing
   };
-  Path() = default;  // an empty path, for probing a turn's shape
+  Path() = default;                            // an empty path, for probing a turn's shape
   static constexpr double kKnotSpacing = 0.5;  // m between quadrature restart points
   void add_straight(double x0, double y0, double heading, double length);
   void add_turn(double x0, double y0, double heading, double sign, const SmoothMove& profile);

@@ -48,8 +48,8 @@ class ReplayObjective {
   /// when truth does not cover an estimate stamp (as eval::score). P0's off-diagonal entries, if
   /// any, are kept fixed; only its diagonal is a parameter. `truth` may be empty for
   /// InnovationNll without the NEES term.
-  ReplayObjective(const filter::FilterConfig& config, const filter::MeasurementStream& stream,
-                  const log::Table& truth, ObjectiveOptions options);
+  ReplayObjective(const filter::FilterConfig& config, const filter::MeasurementStream& stream, const log::Table& truth,
+                  ObjectiveOptions options);
   ~ReplayObjective();
   ReplayObjective(ReplayObjective&&) noexcept;
   ReplayObjective& operator=(ReplayObjective&&) noexcept;

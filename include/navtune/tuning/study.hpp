@@ -8,9 +8,9 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +24,7 @@ struct FreeGroup {
   enum class Kind { ProcessNoise, InitialCovariance, MeasurementScale, MeasurementVariance } kind = Kind::ProcessNoise;
   std::vector<std::string> names;  // "all" expands to every entry
   double lower = 1e-8, upper = 1e3;
-  bool log_scale = true;           // search log(value): variances span decades
+  bool log_scale = true;  // search log(value): variances span decades
 };
 
 struct PeriodSearch {
@@ -35,16 +35,16 @@ struct PeriodSearch {
   double target_horizontal_mse = 1.0;  // m^2 (infinity: per-axis targets only)
   // Optional per-axis bounds on the upper 95 % bound of mse_x, mse_y, mse_z, met as well.
   std::array<std::optional<double>, 3> target_axis_mse;
-  double lower = 1.0, upper = 120.0;   // s
-  double tolerance = 1.0;              // s, bracket width at which the search stops
+  double lower = 1.0, upper = 120.0;  // s
+  double tolerance = 1.0;             // s, bracket width at which the search stops
   // bisection, grid, or nlopt:LN_COBYLA / nlopt:GN_ISRES. The tuned MSE is neither smooth nor
   // monotone in the period (see the README), so `grid` is the robust choice: it tunes every grid
   // period, shortest first, and answers the longest feasible one.
   std::string method = "bisection";
-  std::vector<double> grid;            // grid: the periods (s), ascending; empty: lower, lower + step, ..., upper
-  double step = 0.0;                   // grid: spacing over [lower, upper] when `grid` is empty
-  bool refine = false;                 // grid: then bisect between the longest feasible grid period and the next
-  int max_candidates = 12;             // periods tuned at most
+  std::vector<double> grid;  // grid: the periods (s), ascending; empty: lower, lower + step, ..., upper
+  double step = 0.0;         // grid: spacing over [lower, upper] when `grid` is empty
+  bool refine = false;       // grid: then bisect between the longest feasible grid period and the next
+  int max_candidates = 12;   // periods tuned at most
 };
 
 /// The grid periods of a grid search (the explicit list, or the bounds stepped; always ascending).
@@ -52,7 +52,7 @@ std::vector<double> grid_periods(const PeriodSearch& search);
 
 struct StudySpec {
   std::string name;
-  std::filesystem::path file;           // the study file (for the input hash)
+  std::filesystem::path file;                 // the study file (for the input hash)
   std::vector<std::filesystem::path> inputs;  // every file the study read (hash)
   sim::ScenarioSpec scenario;
   filter::FilterConfig filter;

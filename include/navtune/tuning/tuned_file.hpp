@@ -17,9 +17,9 @@ struct TunedRecord {
   std::string name;
   std::string navtune_version;
   std::string input_hash;
-  std::string study;          // the study file as given
-  std::string filter_file;    // the tuned filter configuration, relative to tuned.yaml
-  double period = 0.0;        // 0: no resurfacing
+  std::string study;        // the study file as given
+  std::string filter_file;  // the tuned filter configuration, relative to tuned.yaml
+  double period = 0.0;      // 0: no resurfacing
   std::vector<std::uint64_t> training_seeds, validation_seeds;
   std::string optimizer, status;
   bool success = false;
@@ -31,14 +31,14 @@ struct TunedRecord {
   // studies on the same scenario and seeds can be compared seed by seed (paired). Empty in
   // records written before navtune recorded them.
   std::array<std::vector<double>, 2> validation_tuned_per_seed;
-  std::string scenario;       // the scenario's name and preset, e.g. "paper (as-run)"; empty in older records
+  std::string scenario;  // the scenario's name and preset, e.g. "paper (as-run)"; empty in older records
   std::map<std::string, double> values;  // free parameter -> tuned value
   struct Candidate {
     double period;
     double horizontal_upper;  // upper 95 % bound of mse_x + mse_y on the validation seeds
     bool feasible;
   };
-  std::string period_method;          // empty when the period was not searched
+  std::string period_method;  // empty when the period was not searched
   double target_horizontal_mse = 0.0;
   std::vector<Candidate> candidates;  // every period tuned, in search order
 };

@@ -22,11 +22,11 @@
 namespace navtune::tuning {
 
 struct FreeParameter {
-  std::string name;         // "Q.x", "P0.yaw", "R.pose1" (a scale), "Rvar.pose1" (a variance)
-  std::size_t flat_index;   // index into to_vector(FilterParameters)
-  double lower, upper;      // in natural units
+  std::string name;        // "Q.x", "P0.yaw", "R.pose1" (a scale), "Rvar.pose1" (a variance)
+  std::size_t flat_index;  // index into to_vector(FilterParameters)
+  double lower, upper;     // in natural units
   bool log_scale;
-  double unit = 1.0;        // natural value = unit * flat value (a part's declared variance for Rvar)
+  double unit = 1.0;  // natural value = unit * flat value (a part's declared variance for Rvar)
   double value_in(const std::vector<double>& flat) const { return unit * flat[flat_index]; }
 };
 
@@ -77,8 +77,8 @@ class TrainingObjective {
 
 /// One evaluation, as logged.
 struct Evaluation {
-  int candidate = 0;   // index of the period candidate (0 for a fixed period)
-  double period = 0.0; // resurfacing period it was evaluated at (0: none)
+  int candidate = 0;    // index of the period candidate (0 for a fixed period)
+  double period = 0.0;  // resurfacing period it was evaluated at (0: none)
   std::vector<double> x;
   double value = 0.0;
   std::vector<double> gradient;  // empty when not computed
@@ -114,12 +114,12 @@ class EvaluationLog {
 struct ProgressReport {
   int candidate;
   double period;
-  int evaluation;         // evaluations so far in this candidate
-  int budget;             // max evaluations
+  int evaluation;  // evaluations so far in this candidate
+  int budget;      // max evaluations
   double value, best;
   double evaluations_per_second;
-  double eta_seconds;     // to the first limit reached at the current pace: evaluations or iterations
-  int iteration = 0;      // optimiser iterations completed in the current run (NLopt: evaluations)
+  double eta_seconds;  // to the first limit reached at the current pace: evaluations or iterations
+  int iteration = 0;   // optimiser iterations completed in the current run (NLopt: evaluations)
   int max_iterations = 0;
 };
 using ProgressCallback = std::function<void(const ProgressReport&)>;
@@ -140,8 +140,8 @@ struct StudyResult {
   std::string name;
   std::string input_hash;
   std::vector<FreeParameter> parameters;  // the free parameters, in the optimiser's order
-  std::vector<TuneResult> candidates;  // in the order they were tuned
-  int chosen = 0;                      // the answer; -1 when no candidate met the target
+  std::vector<TuneResult> candidates;     // in the order they were tuned
+  int chosen = 0;                         // the answer; -1 when no candidate met the target
   bool period_searched = false;
   std::string period_method;
   double target_horizontal_mse = 0.0;

@@ -24,9 +24,9 @@
 namespace {
 
 using namespace navtune;  // state layout and indices
-using filter::Ekf15;
-using filter::Ekf15Params;
+using filter::FilterBaseParams;
 using filter::Measurement;
+using filter_test::ClockedEkf;
 
 enum Part { kImuOrientation, kImuRate, kImuAccel, kDvl, kDepth, kUsbl, kPartCount };
 
@@ -108,8 +108,8 @@ const Stream& stream() {
   return s;
 }
 
-Ekf15Params bench_params() {
-  Ekf15Params params;
+FilterBaseParams bench_params() {
+  FilterBaseParams params;
   params.initial_state[kZ] = -20.0;
   return params;
 }
@@ -127,7 +127,7 @@ int replay(Filter& filter, const Stream& s) {
     m.time = r.time;
     for (int k = 0; k < sizes[r.part]; ++k) m.values[first_index[r.part] + k] = r.values[k];
     const auto result = filter.process(m);
-    if constexpr (std::is_same_v<Filter, Ekf15>) {
+    if constexpr (std::is_same_v<Filter, ClockedEkf>) {
       accepted += result.correction.accepted;
     } else {
       accepted += result.accepted;
@@ -143,7 +143,7 @@ struct FinalEstimate {
 };
 
 FinalEstimate run_fast() {
-  Ekf15 filter(bench_params());
+  ClockedEkf filter(bench_params());
   FinalEstimate e;
   e.accepted = replay(filter, stream());
   e.state = filter.state();
@@ -157,7 +157,7 @@ void BM_Ekf15(benchmark::State& state) {
   const Stream& s = stream();
   FinalEstimate e;
   for (auto _ : state) {
-    Ekf15 filter(bench_params());
+    ClockedEkf filter(bench_params());
     e.accepted = replay(filter, s);
     benchmark::DoNotOptimize(filter.state().data());
     e.state = filter.state();
@@ -171,7 +171,7 @@ void BM_Ekf15(benchmark::State& state) {
 
 void BM_DenseReference(benchmark::State& state) {
   const Stream& s = stream();
-  const Ekf15Params params = bench_params();
+  const FilterBaseParams params = bench_params();
   FinalEstimate e;
   for (auto _ : state) {
     reference::DenseReferenceEkf filter(params.process_noise_covariance, params.initial_estimate_covariance,

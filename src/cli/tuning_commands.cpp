@@ -34,11 +34,13 @@ struct TuneOptions {
 };
 
 std::string rl_export(const filter::FilterConfig& cfg, const std::string& source) {
+  const bool ukf = cfg.type == filter::FilterType::Ukf;
   return config::filter_to_yaml(cfg,
-                                "robot_localization ekf_localization_node parameters exported by navtune " +
-                                    std::string(kVersion) + " from " + source +
+                                std::string("robot_localization ") + (ukf ? "ukf" : "ekf") +
+                                    "_localization_node parameters exported by navtune " + std::string(kVersion) +
+                                    " from " + source +
                                     ".\nThe sensor names stand for the topics; remap them to yours.",
-                                "ekf_filter_node");
+                                ukf ? "ukf_filter_node" : "ekf_filter_node");
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "navtune/config/filter_loader.hpp"
 
+#include "navtune/filter/ukf15.hpp"
+
 #include "yaml_reader.hpp"
 
 #include <regex>
@@ -64,9 +66,13 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
   YAML::Node root = r.root();
   if (!root.IsMap()) r.fail(root, "(document)", "expected a mapping of robot_localization parameters");
   // ROS 2 parameter files nest the parameters as <node>: ros__parameters: {...}.
+  std::string node_name;
   if (root.size() == 1) {
     const YAML::Node inner = root.begin()->second;
-    if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root = inner["ros__parameters"];
+    if (inner.IsMap() && inner["ros__parameters"].IsDefined()) {
+      node_name = root.begin()->first.Scalar();
+      root = inner["ros__parameters"];
+    }
   }
   if (!root.IsMap()) r.fail(root, "ros__parameters", "expected a mapping");
 
@@ -74,6 +80,10 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
   cfg.name = file.stem().string();
   const std::regex input_key(R"(^(imu|twist|pose|odom)([0-9]+)(_.*)?$)");
   std::vector<std::string> allowed = {"name",
+                                      "node",
+                                      "alpha",
+                                      "kappa",
+                                      "beta",
                                       "frequency",
                                       "sensor_timeout",
                                       "two_d_mode",
@@ -102,20 +112,40 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
       r.fail(kv.first, key, "unknown robot_localization parameter");
   }
   cfg.name = r.get_string(root, "", "name", cfg.name);
+  // Which of robot_localization's nodes the file configures: `node` (navtune's key, the node's
+  // executable name), else a ROS 2 file nested under a node named ukf_*, else the EKF.
+  const std::string node = r.get_string(
+      root, "", "node", node_name.rfind("ukf", 0) == 0 ? "ukf_localization_node" : "ekf_localization_node");
+  if (node == "ukf_localization_node" || node == "ukf_node")
+    cfg.type = filter::FilterType::Ukf;
+  else if (node != "ekf_localization_node" && node != "ekf_node")
+    r.fail(root["node"], "node", "expected ekf_localization_node or ukf_localization_node, found '" + node + "'");
+  for (const char* key : {"alpha", "kappa", "beta"}) {
+    if (cfg.type == filter::FilterType::Ekf && root[key].IsDefined())
+      r.fail(root[key], key,
+             "a ukf_localization_node parameter, but this file configures the EKF (set node: ukf_localization_node)");
+  }
+  cfg.ukf.alpha = r.get_double(root, "", "alpha", cfg.ukf.alpha, Range::positive());
+  cfg.ukf.kappa = r.get_double(root, "", "kappa", cfg.ukf.kappa);
+  cfg.ukf.beta = r.get_double(root, "", "beta", cfg.ukf.beta);
+  if (cfg.type == filter::FilterType::Ukf && !(kStateSize + filter::UkfWeights(cfg.ukf).lambda > 0.0))
+    r.fail(root["kappa"].IsDefined() ? root["kappa"] : root, "kappa",
+           "alpha^2 (15 + kappa) must be positive (the sigma points' scale n + lambda)");
   cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive());
   cfg.sensor_timeout = r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::non_negative());
   cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
-  cfg.ekf.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
+  cfg.base.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
   cfg.gravitational_acceleration = r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive());
   if (root["process_noise_covariance"].IsDefined())
-    cfg.ekf.process_noise_covariance = read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
+    cfg.base.process_noise_covariance =
+        read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
   if (root["initial_estimate_covariance"].IsDefined())
-    cfg.ekf.initial_estimate_covariance =
+    cfg.base.initial_estimate_covariance =
         read_covariance(r, root["initial_estimate_covariance"], "initial_estimate_covariance");
   if (const YAML::Node s = root["initial_state"]; s.IsDefined()) {
     if (!s.IsSequence() || s.size() != 15) r.fail(s, "initial_state", "expected 15 numbers in state order");
     for (int i = 0; i < 15; ++i)
-      cfg.ekf.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
+      cfg.base.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
   }
   for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
     if (r.get_bool(root, "", unsupported, false))

@@ -46,16 +46,22 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
   if (nested) out += ros2_node + ":\n  ros__parameters:\n";
   const auto line = [&](const std::string& key, const std::string& value) { out += in + key + ": " + value + "\n"; };
   const auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
+  if (c.type == filter::FilterType::Ukf) {
+    if (!nested) line("node", "ukf_localization_node");
+    line("alpha", shortest(c.ukf.alpha));
+    line("kappa", shortest(c.ukf.kappa));
+    line("beta", shortest(c.ukf.beta));
+  }
   line("frequency", shortest(c.frequency));
   line("sensor_timeout", shortest(c.sensor_timeout));
   line("two_d_mode", flag(c.two_d_mode));
-  line("dynamic_process_noise_covariance", flag(c.ekf.dynamic_process_noise_covariance));
+  line("dynamic_process_noise_covariance", flag(c.base.dynamic_process_noise_covariance));
   line("gravitational_acceleration", shortest(c.gravitational_acceleration));
-  line("process_noise_covariance", matrix(c.ekf.process_noise_covariance, nested));
-  line("initial_estimate_covariance", matrix(c.ekf.initial_estimate_covariance, nested));
-  if (!c.ekf.initial_state.isZero(0.0))
+  line("process_noise_covariance", matrix(c.base.process_noise_covariance, nested));
+  line("initial_estimate_covariance", matrix(c.base.initial_estimate_covariance, nested));
+  if (!c.base.initial_state.isZero(0.0))
     line("initial_state",
-         list(std::vector<double>(c.ekf.initial_state.data(), c.ekf.initial_state.data() + kStateSize)));
+         list(std::vector<double>(c.base.initial_state.data(), c.base.initial_state.data() + kStateSize)));
   for (const filter::InputConfig& i : c.inputs) {
     const std::string& p = i.parameter;
     out += "\n";

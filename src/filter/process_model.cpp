@@ -4,24 +4,17 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
+
 #include <cmath>
 #include <numbers>
 
 namespace navtune::filter {
+
 namespace {
 
-// wrap_angle with a fast path for angles already in range; bitwise the same result (for
-// 0 < a + pi < 2 pi, fmod(a + pi, 2 pi) is exactly a + pi).
-inline double wrap(double a) {
-  constexpr double pi = std::numbers::pi, two_pi = 2.0 * std::numbers::pi;
-  const double shifted = a + pi;
-  if (shifted > 0.0 && shifted < two_pi) return shifted - pi;
-  return wrap_angle(a);
-}
-
-}  // namespace
-
-ProcessStep process_step(const StateVector& x, double dt) {
+// The model's step; the UKF propagates sigma points without wrapping and without J.
+ProcessStep model_step(const StateVector& x, double dt, bool wrap, bool with_jacobian) {
   // One sin/cos per angle (the compiler fuses each pair into sincos) and tan = sin / cos; R is
   // written out exactly as rotation_from_rpy writes it, so it is bitwise the same matrix.
   const double sr = std::sin(x[kRoll]), cr = std::cos(x[kRoll]);
@@ -54,7 +47,10 @@ ProcessStep process_step(const StateVector& x, double dt) {
   next.segment<3>(kX) += d_world;
   next.segment<3>(kRoll) += euler_rate * (rates * dt);
   next.segment<3>(kVx) += accel * dt;
-  for (int i = kRoll; i <= kYaw; ++i) next[i] = wrap(next[i]);
+  if (wrap) {
+    for (int i = kRoll; i <= kYaw; ++i) next[i] = wrap_angle(next[i]);
+  }
+  if (!with_jacobian) return step;
 
   ProcessJacobianBlocks& j = step.jacobian;
   // Derivatives of R d through the factors of R = Rz Ry Rx:
@@ -81,7 +77,13 @@ ProcessStep process_step(const StateVector& x, double dt) {
   return step;
 }
 
-StateVector process_model(const StateVector& x, double dt) { return process_step(x, dt).next_state; }
+}  // namespace
+
+ProcessStep process_step(const StateVector& x, double dt) { return model_step(x, dt, true, true); }
+
+StateVector process_model(const StateVector& x, double dt) { return model_step(x, dt, true, false).next_state; }
+
+StateVector transition(const StateVector& x, double dt) { return model_step(x, dt, false, false).next_state; }
 
 StateMatrix to_dense(const ProcessJacobianBlocks& jacobian) {
   StateMatrix j = StateMatrix::Identity();
@@ -96,99 +98,172 @@ StateMatrix to_dense(const ProcessJacobianBlocks& jacobian) {
 
 StateMatrix process_jacobian(const StateVector& x, double dt) { return to_dense(process_step(x, dt).jacobian); }
 
+StateVector jacobian_times(const ProcessJacobianBlocks& jacobian, const StateVector& v) {
+  // J = I + B with B's non-zero rows 0..8 (position, angles, velocity), each from entries 3..14.
+  StateVector r = v;
+  r.segment<3>(kX) += jacobian.position_angles * v.segment<3>(kRoll) + jacobian.position_velocity * v.segment<3>(kVx) +
+                      jacobian.position_accel * v.segment<3>(kAx);
+  r.segment<3>(kRoll) +=
+      jacobian.angles_angles.leftCols<2>() * v.segment<2>(kRoll) + jacobian.angles_rates * v.segment<3>(kVroll);
+  r.segment<3>(kVx) += jacobian.velocity_accel * v.segment<3>(kAx);
+  return r;
+}
+
 void multiply_by_jacobian(const ProcessJacobianBlocks& jacobian, StateMatrix& m) {
-  using RowBlock = Eigen::Matrix<double, 3, kStateSize>;
-  // Only the position, angle and velocity rows of J differ from the identity. The new rows are
-  // built from the old ones before any of them is overwritten.
-  // (lazyProduct: coefficient-wise evaluation; Eigen would otherwise send these 3 x 15 products
-  // through its blocked GEMM, which costs more than the arithmetic.)
-  RowBlock position = m.middleRows<3>(kX);
-  position.noalias() += jacobian.position_angles.lazyProduct(m.middleRows<3>(kRoll));
-  position.noalias() += jacobian.position_velocity.lazyProduct(m.middleRows<3>(kVx));
-  position.noalias() += jacobian.position_accel.lazyProduct(m.middleRows<3>(kAx));
+  for (int j = 0; j < kStateSize; ++j) m.col(j) = jacobian_times(jacobian, m.col(j));
+}
 
-  RowBlock angles = m.middleRows<3>(kRoll);
-  angles.noalias() += jacobian.angles_angles.leftCols<2>().lazyProduct(m.middleRows<2>(kRoll));
-  angles.noalias() += jacobian.angles_rates.lazyProduct(m.middleRows<3>(kVroll));
+void multiply_by_jacobian_transpose_on_right(const ProcessJacobianBlocks& jacobian, StateMatrix& m) {
+  using ColumnBlock = Eigen::Matrix<double, kStateSize, 3>;
+  // The column analogue of multiply_by_jacobian: m J^T changes columns 0..8, each from the old
+  // columns 3..14; every column is contiguous, so each block product runs down whole columns.
+  ColumnBlock position = m.middleCols<3>(kX);
+  position.noalias() += m.middleCols<3>(kRoll).lazyProduct(jacobian.position_angles.transpose());
+  position.noalias() += m.middleCols<3>(kVx).lazyProduct(jacobian.position_velocity.transpose());
+  position.noalias() += m.middleCols<3>(kAx).lazyProduct(jacobian.position_accel.transpose());
 
-  m.middleRows<3>(kVx) += jacobian.velocity_accel * m.middleRows<3>(kAx);
-  m.middleRows<3>(kX) = position;
-  m.middleRows<3>(kRoll) = angles;
+  ColumnBlock angles = m.middleCols<3>(kRoll);
+  angles.noalias() += m.middleCols<2>(kRoll).lazyProduct(jacobian.angles_angles.leftCols<2>().transpose());
+  angles.noalias() += m.middleCols<3>(kVroll).lazyProduct(jacobian.angles_rates.transpose());
+
+  m.middleCols<3>(kVx) += jacobian.velocity_accel * m.middleCols<3>(kAx);
+  m.middleCols<3>(kX) = position;
+  m.middleCols<3>(kRoll) = angles;
 }
 
 void propagate_covariance(const ProcessJacobianBlocks& jacobian, StateMatrix& p) {
-  // J P J^T = (J P) J^T for any P, symmetric or not (Joseph updates leave P only nearly
-  // symmetric and robot_localization never re-symmetrises). Both factors are applied in place
-  // on the column-major storage, without transposing:
-  //   J P   changes rows 0..8: for each column, 9 new entries from entries 3..14 of that column;
-  //   . J^T changes columns 0..8: for each row i, 9 new entries from entries (i, 3..14), i.e.
-  //         the same arithmetic on contiguous columns, so the loop over i vectorises.
-  // Every entry is grouped as in multiply_by_jacobian (a 3-term dot product per block, the
-  // blocks added in the order angles, velocity, acceleration).
-  const Mat3& pa = jacobian.position_angles;
-  const Mat3& pv = jacobian.position_velocity;
-  const Mat3& pc = jacobian.position_accel;
-  const Mat3& aa = jacobian.angles_angles;
-  const Mat3& ar = jacobian.angles_rates;
-  const double va = jacobian.velocity_accel;
-  double* const m = p.data();
-  constexpr int n = kStateSize;
+  // (J P) J^T for any P, symmetric or not: Joseph updates leave P only nearly symmetric, and
+  // robot_localization never re-symmetrises.
+  multiply_by_jacobian(jacobian, p);
+  multiply_by_jacobian_transpose_on_right(jacobian, p);
+}
 
-  for (int j = 0; j < n; ++j) {  // rows 0..8 of J P, column j
-    double* c = m + n * j;
-    const double e0 = c[3], e1 = c[4], e2 = c[5];
-    const double v0 = c[6], v1 = c[7], v2 = c[8];
-    const double w0 = c[9], w1 = c[10], w2 = c[11];
-    const double a0 = c[12], a1 = c[13], a2 = c[14];
-    for (int r = 0; r < 3; ++r) {
-      c[r] =
-          ((c[r] + (pa(r, 0) * e0 + pa(r, 1) * e1 + pa(r, 2) * e2)) + (pv(r, 0) * v0 + pv(r, 1) * v1 + pv(r, 2) * v2)) +
-          (pc(r, 0) * a0 + pc(r, 1) * a1 + pc(r, 2) * a2);
+// ---- Derivatives for the adjoint (reverse mode) ---------------------------------------------
+
+namespace {
+
+// A rotation about one axis and its first two derivatives with respect to the angle.
+struct AxisRotation {
+  std::array<Mat3, 3> derivative;  // R, R', R''
+};
+
+// Rx(a) = [1 0 0; 0 c -s; 0 s c], Ry(a) = [c 0 s; 0 1 0; -s 0 c], Rz(a) = [c -s 0; s c 0; 0 0 1].
+// Each derivative rotates the 2x2 block by a further 90 degrees and clears the axis entry.
+AxisRotation axis_rotation(int axis, double s, double c) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;  // the plane the rotation acts on
+  AxisRotation r;
+  const double block[3][4] = {{c, -s, s, c}, {-s, -c, c, -s}, {-c, s, -s, -c}};
+  for (int n = 0; n < 3; ++n) {
+    Mat3& m = r.derivative[n];
+    m.setZero();
+    if (n == 0) m(axis, axis) = 1.0;
+    m(u, u) = block[n][0];
+    m(u, v) = block[n][1];
+    m(v, u) = block[n][2];
+    m(v, v) = block[n][3];
+  }
+  return r;
+}
+
+double contract(const Mat3& a, const Mat3& b) { return a.cwiseProduct(b).sum(); }
+
+}  // namespace
+
+void multiply_by_jacobian_transpose(const ProcessJacobianBlocks& j, StateMatrix& m) {
+  using RowBlock = Eigen::Matrix<double, 3, kStateSize>;
+  // J = I + E with E's non-zero blocks in rows 0..8, so J^T m = m + E^T m changes rows 3..14:
+  //   rows 3..5   += PA^T m[0:3] + AA^T m[3:6]     rows 6..8   += PV^T m[0:3]
+  //   rows 9..11  += AR^T m[3:6]                   rows 12..14 += PAcc^T m[0:3] + dt m[6:9]
+  // Each new block reads only old rows 0..8, so they are written from the last to the first.
+  const auto position = m.middleRows<3>(kX);
+  m.middleRows<3>(kAx).noalias() += j.position_accel.transpose().lazyProduct(position);
+  m.middleRows<3>(kAx) += j.velocity_accel * m.middleRows<3>(kVx);
+  m.middleRows<3>(kVroll).noalias() += j.angles_rates.transpose().lazyProduct(m.middleRows<3>(kRoll));
+  m.middleRows<3>(kVx).noalias() += j.position_velocity.transpose().lazyProduct(position);
+  RowBlock angles = m.middleRows<3>(kRoll);
+  angles.noalias() += j.position_angles.transpose().lazyProduct(position);
+  // AA's yaw column is zero, so only the roll and pitch rows of AA^T m[3:6] are non-zero.
+  angles.topRows<2>().noalias() += j.angles_angles.leftCols<2>().transpose().lazyProduct(m.middleRows<3>(kRoll));
+  m.middleRows<3>(kRoll) = angles;
+}
+
+StateVector jacobian_transpose_times(const ProcessJacobianBlocks& j, const StateVector& v) {
+  StateVector r = v;
+  const Vec3 position = v.segment<3>(kX), angles = v.segment<3>(kRoll);
+  r.segment<3>(kRoll) += j.position_angles.transpose() * position;
+  r.segment<2>(kRoll) += j.angles_angles.leftCols<2>().transpose() * angles;
+  r.segment<3>(kVx) += j.position_velocity.transpose() * position;
+  r.segment<3>(kVroll) += j.angles_rates.transpose() * angles;
+  r.segment<3>(kAx) += j.position_accel.transpose() * position + j.velocity_accel * v.segment<3>(kVx);
+  return r;
+}
+
+StateVector jacobian_contraction_gradient(const StateVector& x, double dt, const PoseRows& w) {
+  // The x-dependent blocks of J (process_model.hpp), with R = Rz(yaw) Ry(pitch) Rx(roll),
+  // d = v dt + a dt^2/2 and T(roll, pitch) the Euler-rate map:
+  //   PA = [R_r d, R_p d, R_y d],  PV = R dt,  PAcc = R dt^2/2,
+  //   AA = [T_r w dt, T_p w dt, 0],  AR = T dt.
+  // Their contraction with W and its gradient:
+  //   <W_pv, PV> + <W_pacc, PAcc> = <Omega, R>,  Omega = dt W_pv + dt^2/2 W_pacc
+  //     -> d/d(angle k) = <Omega, R_k>
+  //   <W_pa, PA> = sum_j W_pa[:, j] . R_j d
+  //     -> d/d(angle k) = sum_j W_pa[:, j] . R_jk d,  d/dv = dt sum_j R_j^T W_pa[:, j],  d/da = dt^2/2 (same)
+  //   <W_ar, AR> + <W_aa, AA> = dt (<W_ar, T> + W_aa[:, 0] . T_r w + W_aa[:, 1] . T_p w)
+  //     -> d/droll = dt (<W_ar, T_r> + W_aa[:, 0] . T_rr w + W_aa[:, 1] . T_rp w), pitch alike,
+  //        d/dw = dt (T_r^T W_aa[:, 0] + T_p^T W_aa[:, 1]).
+  const double half_dt2 = 0.5 * dt * dt;
+  const double sr = std::sin(x[kRoll]), cr = std::cos(x[kRoll]);
+  const double sp = std::sin(x[kPitch]), cp = std::cos(x[kPitch]);
+  const double sy = std::sin(x[kYaw]), cy = std::cos(x[kYaw]);
+  const AxisRotation rx = axis_rotation(0, sr, cr), ry = axis_rotation(1, sp, cp), rz = axis_rotation(2, sy, cy);
+  // d^(n_r + n_p + n_y) R / droll^n_r dpitch^n_p dyaw^n_y
+  auto rotation_derivative = [&](int nr, int np, int ny) -> Mat3 {
+    return rz.derivative[ny] * (ry.derivative[np] * rx.derivative[nr]);
+  };
+  const std::array<Mat3, 3> first = {rotation_derivative(1, 0, 0), rotation_derivative(0, 1, 0),
+                                     rotation_derivative(0, 0, 1)};
+  std::array<std::array<Mat3, 3>, 3> second;
+  for (int j = 0; j < 3; ++j) {
+    for (int k = j; k < 3; ++k) {
+      const int n[3] = {(j == 0) + (k == 0), (j == 1) + (k == 1), (j == 2) + (k == 2)};
+      second[j][k] = rotation_derivative(n[0], n[1], n[2]);
+      second[k][j] = second[j][k];
     }
-    const double e[3] = {e0, e1, e2};
-    for (int r = 0; r < 3; ++r) {
-      c[3 + r] = (e[r] + (aa(r, 0) * e0 + aa(r, 1) * e1)) + (ar(r, 0) * w0 + ar(r, 1) * w1 + ar(r, 2) * w2);
-    }
-    c[6] = v0 + va * a0;
-    c[7] = v1 + va * a1;
-    c[8] = v2 + va * a2;
   }
 
-  // Columns 0..8 of (J P) J^T. The coefficients are copied to locals so the compiler knows they
-  // do not alias the matrix.
-  double cpa[3][3], cpv[3][3], cpc[3][3], caa[3][2], car[3][3];
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      cpa[r][k] = pa(r, k);
-      cpv[r][k] = pv(r, k);
-      cpc[r][k] = pc(r, k);
-      car[r][k] = ar(r, k);
-    }
-    caa[r][0] = aa(r, 0);
-    caa[r][1] = aa(r, 1);
+  const Vec3 d = x.segment<3>(kVx) * dt + x.segment<3>(kAx) * half_dt2;
+  const Mat3 w_pa = w.block<3, 3>(kX, kRoll);
+  const Mat3 omega = dt * w.block<3, 3>(kX, kVx) + half_dt2 * w.block<3, 3>(kX, kAx);
+
+  StateVector grad = StateVector::Zero();
+  Vec3 velocity_weight = Vec3::Zero();
+  for (int k = 0; k < 3; ++k) {
+    double g = contract(omega, first[k]);
+    for (int j = 0; j < 3; ++j) g += w_pa.col(j).dot(second[j][k] * d);
+    grad[kRoll + k] = g;
+    velocity_weight += first[k].transpose() * w_pa.col(k);
   }
-  double* const col[n] = {m,         m + n,     m + 2 * n,  m + 3 * n,  m + 4 * n,  m + 5 * n,  m + 6 * n, m + 7 * n,
-                          m + 8 * n, m + 9 * n, m + 10 * n, m + 11 * n, m + 12 * n, m + 13 * n, m + 14 * n};
-  for (int i = 0; i < n; ++i) {
-    const double e0 = col[3][i], e1 = col[4][i], e2 = col[5][i];
-    const double v0 = col[6][i], v1 = col[7][i], v2 = col[8][i];
-    const double w0 = col[9][i], w1 = col[10][i], w2 = col[11][i];
-    const double a0 = col[12][i], a1 = col[13][i], a2 = col[14][i];
-    double out[9];
-    for (int r = 0; r < 3; ++r) {
-      out[r] = ((col[r][i] + (cpa[r][0] * e0 + cpa[r][1] * e1 + cpa[r][2] * e2)) +
-                (cpv[r][0] * v0 + cpv[r][1] * v1 + cpv[r][2] * v2)) +
-               (cpc[r][0] * a0 + cpc[r][1] * a1 + cpc[r][2] * a2);
-    }
-    const double e[3] = {e0, e1, e2};
-    for (int r = 0; r < 3; ++r) {
-      out[3 + r] = (e[r] + (caa[r][0] * e0 + caa[r][1] * e1)) + (car[r][0] * w0 + car[r][1] * w1 + car[r][2] * w2);
-    }
-    out[6] = v0 + va * a0;
-    out[7] = v1 + va * a1;
-    out[8] = v2 + va * a2;
-    for (int c = 0; c < 9; ++c) col[c][i] = out[c];
-  }
+  grad.segment<3>(kVx) = dt * velocity_weight;
+  grad.segment<3>(kAx) = half_dt2 * velocity_weight;
+
+  // T = [1 s tp, c tp; 0 c -s; 0 s sec, c sec] (s, c of roll; tp = tan, sec = 1/cos of pitch).
+  const double tp = std::tan(x[kPitch]), sec = 1.0 / cp;
+  const double sec2 = sec * sec;
+  Mat3 t_r, t_p, t_rr, t_rp, t_pp;
+  t_r << 0, cr * tp, -sr * tp, 0, -sr, -cr, 0, cr * sec, -sr * sec;
+  t_rr << 0, -sr * tp, -cr * tp, 0, -cr, sr, 0, -sr * sec, -cr * sec;
+  t_p << 0, sr * sec2, cr * sec2, 0, 0, 0, 0, sr * sec * tp, cr * sec * tp;
+  t_rp << 0, cr * sec2, -sr * sec2, 0, 0, 0, 0, cr * sec * tp, -sr * sec * tp;
+  const double d_sec_tp = sec * (tp * tp + sec2);  // d(sec tan)/dp
+  t_pp << 0, 2 * sr * sec2 * tp, 2 * cr * sec2 * tp, 0, 0, 0, 0, sr * d_sec_tp, cr * d_sec_tp;
+
+  const Vec3 rates = x.segment<3>(kVroll);
+  const Vec3 w_aa_roll = w.block<3, 1>(kRoll, kRoll), w_aa_pitch = w.block<3, 1>(kRoll, kPitch);
+  const Mat3 w_ar = w.block<3, 3>(kRoll, kVroll);
+  grad[kRoll] += dt * (contract(w_ar, t_r) + w_aa_roll.dot(t_rr * rates) + w_aa_pitch.dot(t_rp * rates));
+  grad[kPitch] += dt * (contract(w_ar, t_p) + w_aa_roll.dot(t_rp * rates) + w_aa_pitch.dot(t_pp * rates));
+  grad.segment<3>(kVroll) = dt * (t_r.transpose() * w_aa_roll + t_p.transpose() * w_aa_pitch);
+  return grad;
 }
 
 }  // namespace navtune::filter

@@ -1,270 +1,101 @@
 #include "navtune/filter/replay.hpp"
 
-#include "navtune/core/error.hpp"
-#include "navtune/core/rotation.hpp"
-
-#include <algorithm>
-#include <cmath>
-#include <numeric>
-
 namespace navtune::filter {
 namespace {
 
-using log::SensorKind;
+// Keeps what replay() returns: the published estimate, per-part statistics, the trace.
+class ReplayRecorder final : public ScheduleObserver {
+ public:
+  ReplayRecorder(const MeasurementStream& stream, MeasurementFeed& feed, ReplayResult& result, bool keep_trace)
+      : stream_(stream), feed_(feed), result_(result), keep_trace_(keep_trace) {}
 
-bool kind_fits(InputType type, SensorKind kind) {
-  switch (type) {
-    case InputType::Imu:
-      return kind == SensorKind::Imu;
-    case InputType::Twist:
-      return kind == SensorKind::Dvl;
-    case InputType::Pose:
-      return kind == SensorKind::Depth || kind == SensorKind::Usbl || kind == SensorKind::SurfaceFix;
+  void initialized(std::size_t i) override {
+    if (keep_trace_) result_.trace.push_back(trace_row(i, nullptr));
   }
-  return false;
-}
 
-std::string state_name(int i) { return std::string(kStateNames[i]); }
-
-// Per data column of the sensor, the variance R uses.
-std::vector<double> column_variances(const InputConfig& in, const log::SensorSeries& s) {
-  std::vector<double> var(s.table.cols());
-  const std::vector<double>* stds = nullptr;
-  if (in.covariance_source == CovarianceSource::NoiseStd) stds = &s.info.noise_std;
-  if (in.covariance_source == CovarianceSource::ReportedStd) stds = &s.info.reported_std;
-  if (stds) {
-    if (stds->size() != var.size())
-      throw InvalidArgument(in.parameter + ": sensor '" + s.info.name + "' declares no " +
-                            (in.covariance_source == CovarianceSource::NoiseStd ? "noise_std" : "reported_std") +
-                            " for its columns; give " + in.parameter + "_variances instead");
-    for (std::size_t c = 0; c < var.size(); ++c) var[c] = (*stds)[c] * (*stds)[c];
-  } else {
-    if (in.variances.size() != var.size())
-      throw InvalidArgument(in.parameter + "_variances: expected " + std::to_string(var.size()) +
-                            " values (one per column of '" + s.info.name + "'), found " +
-                            std::to_string(in.variances.size()));
-    var = in.variances;
+  void corrected(std::size_t i, const CorrectionResult& r) override {
+    PartStatistics& s = result_.statistics[stream_.part[i]];
+    ++s.updates;
+    s.rejected += !r.accepted;
+    s.nis_sum += r.mahalanobis_squared;
+    s.dof_sum += static_cast<std::uint64_t>(r.measured_count);
+    if (keep_trace_) result_.trace.push_back(trace_row(i, &r));
   }
-  for (double& v : var) v *= in.covariance_scale;
-  return var;
-}
 
-struct PartSource {
-  std::size_t sensor;        // index into sensors
-  std::vector<int> columns;  // data column per enabled state (part.indices order)
-  bool remove_gravity = false;
-  int gravity_part = -1;  // for linear acceleration: columns of orientation used for gravity
+  void published(std::size_t row, const StateFilter& filter) override {
+    EstimateRow e;
+    e.t = result_.schedule.publish_times[row];
+    e.state = filter.state();
+    e.variance = filter.covariance().diagonal();
+    e.pose_covariance = filter.covariance().topLeftCorner<6, 6>();
+    result_.estimate.push_back(e);
+  }
+
+ private:
+  // The measurement as fed (the feed still holds it: the trace row is taken right after its step).
+  TraceRow trace_row(std::size_t i, const CorrectionResult* r) {
+    const MeasurementPart& part = stream_.parts[stream_.part[i]];
+    const Measurement& m = feed_.at(i);
+    TraceRow row;
+    row.time = m.time;
+    row.part = stream_.part[i];
+    row.initialized_filter = r == nullptr;
+    row.accepted = r == nullptr || r->accepted;
+    row.mahalanobis_squared = r ? r->mahalanobis_squared : 0.0;
+    row.measured = r ? r->measured_count : static_cast<int>(part.indices.size());
+    for (int k : part.indices) {
+      row.values[k] = m.values[k];
+      row.variances[k] = m.covariance(k, k);
+    }
+    if (r) {
+      for (int j = 0; j < r->measured_count; ++j) {
+        const int idx = r->measured_indices[j];
+        row.innovation[idx] = r->innovation[j];
+        row.innovation_variance[idx] = r->innovation_variance[j];
+      }
+    }
+    return row;
+  }
+
+  const MeasurementStream& stream_;
+  MeasurementFeed& feed_;
+  ReplayResult& result_;
+  bool keep_trace_;
 };
 
 }  // namespace
 
-std::vector<int> column_states(SensorKind kind) {
-  switch (kind) {
-    case SensorKind::Imu:
-      return {kRoll, kPitch, kYaw, kVroll, kVpitch, kVyaw, kAx, kAy, kAz};
-    case SensorKind::Dvl:
-      return {kVx, kVy, kVz};
-    case SensorKind::Depth:
-      return {kZ};
-    case SensorKind::Usbl:
-      return {kX, kY, kZ};
-    case SensorKind::SurfaceFix:
-      return {kX, kY};
-  }
-  return {};
-}
-
-MeasurementStream prepare_measurements(const FilterConfig& config, const std::vector<log::SensorSeries>& sensors) {
-  MeasurementStream stream;
-  std::vector<PartSource> sources;
-  for (std::size_t i = 0; i < config.inputs.size(); ++i) {
-    const InputConfig& in = config.inputs[i];
-    const auto it =
-        std::find_if(sensors.begin(), sensors.end(), [&](const auto& s) { return s.info.name == in.sensor; });
-    if (it == sensors.end()) throw InvalidArgument(in.parameter + ": the log has no sensor '" + in.sensor + "'");
-    const log::SensorSeries& s = *it;
-    if (!kind_fits(in.type, s.info.kind))
-      throw InvalidArgument(in.parameter + ": sensor '" + in.sensor + "' is a " +
-                            std::string(log::to_string(s.info.kind)) + ", which does not fit this input type");
-    const std::vector<int> states = column_states(s.info.kind);
-    const std::vector<double> var = column_variances(in, s);
-    // robot_localization ignores config entries outside the message's fields (an IMU never
-    // gives position or velocity); navtune's logs carry only some fields, so a config entry
-    // for a field the file lacks is an error rather than a silent zero measurement.
-    for (int k = 0; k < kStateSize; ++k) {
-      if (!in.config[k]) continue;
-      const bool outside_imu = in.type == InputType::Imu && (k < kRoll || (k >= kVx && k <= kVz));
-      if (outside_imu) continue;
-      if (std::find(states.begin(), states.end(), k) == states.end())
-        throw InvalidArgument(in.parameter + "_config enables " + state_name(k) + " but sensor '" + in.sensor +
-                              "' does not measure it");
-    }
-    struct Group {
-      const char* suffix;
-      int first, last;
-      double threshold;
-    };
-    std::vector<Group> groups;
-    if (in.type == InputType::Imu)
-      groups = {{".orientation", kRoll, kYaw, in.pose_rejection},
-                {".angular_velocity", kVroll, kVyaw, in.twist_rejection},
-                {".linear_acceleration", kAx, kAz, in.linear_acceleration_rejection}};
-    else
-      groups = {{"", 0, kStateSize - 1, in.rejection}};
-    for (const Group& g : groups) {
-      MeasurementPart part;
-      part.input = static_cast<int>(i);
-      part.name = in.parameter + g.suffix;
-      part.rejection_threshold = g.threshold;
-      PartSource src{static_cast<std::size_t>(it - sensors.begin()), {}, false, -1};
-      for (std::size_t c = 0; c < states.size(); ++c) {
-        const int k = states[c];
-        if (k < g.first || k > g.last || !in.config[k]) continue;
-        part.mask[k] = true;
-        part.indices.push_back(k);
-        part.variance[k] = var[c];
-        src.columns.push_back(static_cast<int>(c));
-      }
-      if (config.two_d_mode) {
-        // robot_localization forces z, roll, pitch, vz, vroll, vpitch, az to 0 with variance 1e-6.
-        for (int k : {kZ, kRoll, kPitch, kVz, kVroll, kVpitch, kAz}) {
-          if (part.mask[k] || k < g.first || k > g.last) continue;
-          part.mask[k] = true;
-          part.variance[k] = 1e-6;
-        }
-        part.indices.clear();
-        for (int k = 0; k < kStateSize; ++k)
-          if (part.mask[k]) part.indices.push_back(k);
-        src.columns.clear();
-        for (int k : part.indices) {
-          const auto pos = std::find(states.begin(), states.end(), k);
-          src.columns.push_back(pos != states.end() && in.config[k] ? static_cast<int>(pos - states.begin()) : -1);
-        }
-      }
-      if (part.indices.empty()) continue;
-      src.remove_gravity = in.type == InputType::Imu && g.first == kAx && in.remove_gravitational_acceleration;
-      stream.parts.push_back(std::move(part));
-      sources.push_back(std::move(src));
+void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& filter, ScheduleObserver& observer,
+                  Tape* tape) {
+  for (const Step& step : schedule.steps) {
+    switch (step.kind) {
+      case StepKind::Initialize:
+        filter.initialize(feed.at(step.index), tape);
+        observer.initialized(step.index);
+        break;
+      case StepKind::Predict:
+        filter.predict(step.dt, tape);
+        break;
+      case StepKind::Correct:
+        observer.corrected(step.index, filter.correct(feed.at(step.index), tape));
+        break;
+      case StepKind::Publish:
+        observer.published(step.index, filter);
+        break;
     }
   }
-  if (stream.parts.size() > 65535) throw InvalidArgument("too many measurement parts");
-
-  // Merge all parts' samples by (time, part order): a stable sort over the concatenation.
-  struct Entry {
-    double time;
-    std::uint16_t part;
-    std::uint32_t row;
-  };
-  std::vector<Entry> entries;
-  for (std::size_t p = 0; p < stream.parts.size(); ++p) {
-    const auto& t = sensors[sources[p].sensor].table.t;
-    for (std::size_t r = 0; r < t.size(); ++r)
-      entries.push_back({t[r], static_cast<std::uint16_t>(p), static_cast<std::uint32_t>(r)});
-  }
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
-  stream.time.reserve(entries.size());
-  stream.part.reserve(entries.size());
-  stream.offset.reserve(entries.size());
-  for (const Entry& e : entries) {
-    const MeasurementPart& part = stream.parts[e.part];
-    const PartSource& src = sources[e.part];
-    const log::Table& table = sensors[src.sensor].table;
-    const double* row = table.row(e.row);
-    stream.time.push_back(e.time);
-    stream.part.push_back(e.part);
-    stream.offset.push_back(static_cast<std::uint32_t>(stream.values.size()));
-    Vec3 gravity_in_sensor = Vec3::Zero();
-    if (src.remove_gravity) {
-      // robot_localization subtracts R(q_imu)^T [0, 0, g] using the IMU's own orientation.
-      const Mat3 r = rotation_from_rpy(row[0], row[1], row[2]);
-      gravity_in_sensor = r.transpose() * Vec3(0.0, 0.0, config.gravitational_acceleration);
-    }
-    for (std::size_t j = 0; j < part.indices.size(); ++j) {
-      const int k = part.indices[j];
-      const int c = src.columns[j];
-      double v = c >= 0 ? row[c] : 0.0;  // two_d_mode entries are 0
-      if (src.remove_gravity && k >= kAx) v -= gravity_in_sensor[k - kAx];
-      stream.values.push_back(v);
-    }
-  }
-  return stream;
 }
 
 ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace) {
   ReplayResult result;
   result.statistics.resize(stream.parts.size());
-  Ekf15 ekf(config.ekf);
-  // One reusable Measurement per part: mask, R and threshold never change, only the values.
-  std::vector<Measurement> templates(stream.parts.size());
-  for (std::size_t p = 0; p < stream.parts.size(); ++p) {
-    const MeasurementPart& part = stream.parts[p];
-    Measurement& m = templates[p];
-    for (int k : part.indices) m.set(k, 0.0, part.variance[k]);
-    m.rejection_threshold = part.rejection_threshold;
-    m.source_id = static_cast<int>(p);
-  }
-  const std::size_t n = stream.size();
-  if (n == 0) return result;
-  const double last_stamp = stream.time.back();
-  result.estimate.reserve(static_cast<std::size_t>(last_stamp * config.frequency) + 2);
-  if (keep_trace) result.trace.reserve(n);
-  std::size_t next = 0;
-  double previous_stamp = -std::numeric_limits<double>::infinity();
-  for (std::int64_t k = 1; next < n; ++k) {
-    const double now = static_cast<double>(k) / config.frequency;
-    bool processed = false;
-    while (next < n && stream.time[next] <= now) {
-      const int p = stream.part[next];
-      Measurement& m = templates[p];
-      const MeasurementPart& part = stream.parts[p];
-      m.time = stream.time[next];
-      const double* v = stream.values.data() + stream.offset[next];
-      for (std::size_t j = 0; j < part.indices.size(); ++j) m.values[part.indices[j]] = v[j];
-      const ProcessResult r = ekf.process(m);
-      if (!r.initialized_filter) {
-        PartStatistics& s = result.statistics[p];
-        ++s.updates;
-        s.rejected += !r.correction.accepted;
-        s.nis_sum += r.correction.mahalanobis_squared;
-        s.dof_sum += static_cast<std::uint64_t>(r.correction.measured_count);
-      }
-      if (keep_trace) {
-        TraceRow row;
-        row.time = m.time;
-        row.part = p;
-        row.initialized_filter = r.initialized_filter;
-        row.accepted = r.initialized_filter || r.correction.accepted;
-        row.mahalanobis_squared = r.correction.mahalanobis_squared;
-        row.measured = r.initialized_filter ? static_cast<int>(part.indices.size()) : r.correction.measured_count;
-        for (int k : part.indices) {
-          row.values[k] = m.values[k];
-          row.variances[k] = m.covariance(k, k);
-        }
-        if (!r.initialized_filter) {
-          for (int j = 0; j < r.correction.measured_count; ++j) {
-            const int idx = r.correction.measured_indices[j];
-            row.innovation[idx] = r.correction.innovation[j];
-            row.innovation_variance[idx] = r.correction.innovation_variance[j];
-          }
-        }
-        result.trace.push_back(row);
-      }
-      ++next;
-      processed = true;
-    }
-    // The node compares now - t_last >= sensor_timeout; ticks at k / frequency make that
-    // difference land a rounding error below a timeout of 1 / frequency, hence the tolerance.
-    if (!processed && ekf.initialized() && now - ekf.last_time() >= config.sensor_timeout - 1e-9) ekf.predict_to(now);
-    if (ekf.initialized() && ekf.last_time() != previous_stamp) {
-      previous_stamp = ekf.last_time();
-      EstimateRow row;
-      row.t = ekf.last_time();
-      row.state = ekf.state();
-      row.variance = ekf.covariance().diagonal();
-      row.pose_covariance = ekf.covariance().topLeftCorner<6, 6>();
-      result.estimate.push_back(row);
-    }
-  }
+  result.schedule = make_schedule(stream.time, config.frequency, config.sensor_timeout);
+  result.estimate.reserve(result.schedule.publish_times.size());
+  if (keep_trace) result.trace.reserve(stream.size());
+  MeasurementFeed feed(stream);
+  const std::unique_ptr<StateFilter> filter = make_filter(config);
+  ReplayRecorder recorder(stream, feed, result, keep_trace);
+  run_schedule(result.schedule, feed, *filter, recorder);
   return result;
 }
 

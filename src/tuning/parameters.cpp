@@ -8,8 +8,8 @@ namespace navtune::tuning {
 
 FilterParameters parameters_of(const filter::FilterConfig& config, const filter::MeasurementStream& stream) {
   FilterParameters p;
-  p.process_noise_diagonal = config.ekf.process_noise_covariance.diagonal();
-  p.initial_covariance_diagonal = config.ekf.initial_estimate_covariance.diagonal();
+  p.process_noise_diagonal = config.base.process_noise_covariance.diagonal();
+  p.initial_covariance_diagonal = config.base.initial_estimate_covariance.diagonal();
   p.measurement_scale.assign(stream.parts.size(), 1.0);
   return p;
 }

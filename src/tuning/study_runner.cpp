@@ -218,8 +218,9 @@ std::string input_hash(const StudySpec& spec) {
 filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter::MeasurementStream& stream,
                                   const std::vector<log::SensorSeries>& sensors, const FilterParameters& tuned) {
   filter::FilterConfig cfg = base;
-  cfg.ekf.process_noise_covariance = tuned.process_noise_diagonal.asDiagonal();
-  for (int k = 0; k < kStateSize; ++k) cfg.ekf.initial_estimate_covariance(k, k) = tuned.initial_covariance_diagonal[k];
+  cfg.base.process_noise_covariance = tuned.process_noise_diagonal.asDiagonal();
+  for (int k = 0; k < kStateSize; ++k)
+    cfg.base.initial_estimate_covariance(k, k) = tuned.initial_covariance_diagonal[k];
   for (std::size_t i = 0; i < cfg.inputs.size(); ++i) {
     filter::InputConfig& in = cfg.inputs[i];
     const auto s =

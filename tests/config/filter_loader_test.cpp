@@ -13,8 +13,8 @@ TEST(FilterLoader, PaperFilterHasEquationTwelveAndTwentyHertz) {
   const auto cfg = load_filter(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));
   EXPECT_DOUBLE_EQ(cfg.frequency, 20.0);
   const double q[15] = {1e-3, 1e-3, 1e-3, 0.3, 0.3, 0.3, 0.5, 0.5, 0.1, 0.3, 0.3, 0.3, 0.3, 0.3, 0.3};
-  for (int i = 0; i < 15; ++i) EXPECT_DOUBLE_EQ(cfg.ekf.process_noise_covariance(i, i), q[i]);
-  EXPECT_DOUBLE_EQ(cfg.ekf.process_noise_covariance(0, 1), 0.0);
+  for (int i = 0; i < 15; ++i) EXPECT_DOUBLE_EQ(cfg.base.process_noise_covariance(i, i), q[i]);
+  EXPECT_DOUBLE_EQ(cfg.base.process_noise_covariance(0, 1), 0.0);
   ASSERT_EQ(cfg.inputs.size(), 4u);
   EXPECT_EQ(cfg.inputs[0].parameter, "imu0");
   EXPECT_TRUE(cfg.inputs[0].remove_gravitational_acceleration);
@@ -46,7 +46,7 @@ TEST(FilterLoader, RosTwoParameterFileNestingAndFullMatrices) {
   const auto cfg = load_filter(dir / "f.yaml");
   EXPECT_DOUBLE_EQ(cfg.frequency, 10.0);
   EXPECT_DOUBLE_EQ(cfg.sensor_timeout, 0.1);  // robot_localization's default 1 / frequency
-  EXPECT_DOUBLE_EQ(cfg.ekf.process_noise_covariance(14, 14), 0.5);
+  EXPECT_DOUBLE_EQ(cfg.base.process_noise_covariance(14, 14), 0.5);
   EXPECT_DOUBLE_EQ(cfg.inputs[0].rejection, 3.0);
 }
 

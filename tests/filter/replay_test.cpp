@@ -130,25 +130,65 @@ TEST(PrepareMeasurements, CovarianceSourcesAndScale) {
 }
 
 TEST(Replay, TimerPredictsWhenMeasurementsAreSparse) {
-  // A 1 Hz position source and a 20 Hz node with sensor_timeout 0.05 s: between fixes the
-  // timer predicts to each tick, so the estimate advances at the node's rate.
+  // A 1 Hz position source and a 20 Hz node with sensor_timeout 0.05 s: between fixes the timer
+  // predicts on idle ticks (schedule_test.cpp checks on which ones, exactly), so the estimate
+  // advances between the fixes, one row per predicting tick.
   FilterConfig cfg;
   cfg.frequency = 20;
   cfg.sensor_timeout = 0.05;
   cfg.inputs = {pose_input("pose0", "usbl", mask_of({kX, kY, kZ}))};
   const auto usbl = series("usbl", log::SensorKind::Usbl, 1, 5, {1, 2, 3});
   const ReplayResult r = replay(cfg, prepare_measurements(cfg, {usbl}));
-  // Rows: t = 0 (the tick at 0.05 fused the fix at 0, so it did not predict), then every tick
-  // from 0.1 to 4.0 (80 - 1 ticks, the fixes at 1, 2, 3 and 4 s landing on ticks).
-  ASSERT_EQ(r.estimate.size(), 1u + 79u);
-  EXPECT_NEAR(r.estimate[1].t, 0.1, 1e-12);
-  for (std::size_t i = 2; i < r.estimate.size(); ++i) {
-    EXPECT_LT(r.estimate[i - 1].t, r.estimate[i].t);  // no row repeats a stamp
-    EXPECT_NEAR(r.estimate[i].t - r.estimate[i - 1].t, 0.05, 1e-12);
+  EXPECT_EQ(r.estimate.size(), r.schedule.publish_times.size());
+  EXPECT_EQ(r.estimate.size(), 1u + r.schedule.timer_predicts + 4u);  // the first fix, each predict, 4 more fixes
+  EXPECT_GT(r.schedule.timer_predicts, 20u);
+  for (std::size_t i = 1; i < r.estimate.size(); ++i) {
+    EXPECT_LT(r.estimate[i - 1].t, r.estimate[i].t);                // no row repeats a stamp
+    EXPECT_LE(r.estimate[i].t - r.estimate[i - 1].t, 0.1 + 1e-12);  // at most one tick skipped in a row
   }
   EXPECT_DOUBLE_EQ(r.estimate.front().t, 0.0);  // the first fix initialised the filter at t = 0
   EXPECT_DOUBLE_EQ(r.estimate.front().state[kX], 1.0);
   EXPECT_EQ(r.statistics[0].updates, 4u);  // the first of 5 fixes initialised, 4 corrected
+}
+
+TEST(PrepareMeasurements, TwoDModeForcesSevenEntriesOnEveryPart) {
+  // robot_localization's forceTwoD on every measurement, each IMU part included: z, roll, pitch,
+  // vz, vroll, vpitch and az fused as 0 at variance 1e-6, over whatever the sensor measured.
+  FilterConfig cfg;
+  cfg.two_d_mode = true;
+  cfg.gravitational_acceleration = 9.8;
+  cfg.inputs = {imu_input(), pose_input("pose0", "usbl", mask_of({kX, kY, kZ}))};
+  const auto imu = series("imu", log::SensorKind::Imu, 50, 2, {0.1, 0.2, 0.3, 0.01, 0.02, 0.03, 0.1, 0.2, 9.8});
+  const auto usbl = series("usbl", log::SensorKind::Usbl, 1, 1, {1, 2, 3});
+  const MeasurementStream s = prepare_measurements(cfg, {imu, usbl});
+  ASSERT_EQ(s.parts.size(), 4u);
+  const std::vector<int> forced = {kZ, kRoll, kPitch, kVz, kVroll, kVpitch, kAz};
+  for (const MeasurementPart& part : s.parts) {
+    for (int k : forced) {
+      EXPECT_TRUE(part.mask[k]) << part.name << " " << kStateNames[k];
+      EXPECT_TRUE(part.forced[k]) << part.name << " " << kStateNames[k];
+      EXPECT_EQ(part.variance[k], 1e-6) << part.name << " " << kStateNames[k];
+    }
+  }
+  // The orientation part keeps its measured yaw and fuses roll = pitch = 0 (not 0.1, 0.2); the
+  // angular velocity part adds the seven to its own vyaw; the USBL's z of 3 m is fused as 0.
+  MeasurementFeed feed(s);
+  const Measurement& orientation = feed.at(0);
+  EXPECT_EQ(orientation.values[kRoll], 0.0);
+  EXPECT_EQ(orientation.values[kPitch], 0.0);
+  EXPECT_EQ(orientation.values[kYaw], 0.3);
+  EXPECT_EQ(orientation.values[kZ], 0.0);
+  EXPECT_EQ(orientation.covariance(kRoll, kRoll), 1e-6);
+  EXPECT_EQ(s.parts[1].indices, (std::vector<int>{kZ, kRoll, kPitch, kVz, kVroll, kVpitch, kVyaw, kAz}));
+  const Measurement& fix = feed.at(3);
+  EXPECT_EQ(fix.values[kX], 1.0);
+  EXPECT_EQ(fix.values[kZ], 0.0);
+  EXPECT_EQ(fix.covariance(kZ, kZ), 1e-6);
+  EXPECT_EQ(fix.covariance(kX, kX), 0.1 * 0.1);
+  // Scaling a part's R leaves the forced entries at 1e-6.
+  MeasurementFeed scaled(s, {1.0, 1.0, 1.0, 4.0});
+  EXPECT_EQ(scaled.at(3).covariance(kZ, kZ), 1e-6);
+  EXPECT_DOUBLE_EQ(scaled.at(3).covariance(kX, kX), 4.0 * 0.1 * 0.1);
 }
 
 TEST(Replay, DenseMeasurementsSetTheStampsAndNoTimerPredictRuns) {

@@ -20,14 +20,14 @@ using filter_test::TestRng;
 constexpr double kPi = std::numbers::pi;
 
 // A filter initialised at t = 0 with a known diagonal P and state.
-Ekf15 filter_with(const StateVector& x, const StateVector& p_diag, double t = 0.0) {
-  Ekf15 filter;
+filter_test::ClockedEkf filter_with(const StateVector& x, const StateVector& p_diag, double t = 0.0) {
+  filter_test::ClockedEkf filter;
   filter.initialize(x, p_diag.asDiagonal(), t);
   return filter;
 }
 
 TEST(Ekf15, DefaultsFollowRobotLocalization) {
-  const Ekf15Params params;
+  const FilterBaseParams params;
   EXPECT_EQ(params.initial_estimate_covariance, 1e-9 * StateMatrix::Identity());
   EXPECT_EQ(params.initial_state, StateVector::Zero());
   EXPECT_FALSE(params.dynamic_process_noise_covariance);
@@ -35,13 +35,13 @@ TEST(Ekf15, DefaultsFollowRobotLocalization) {
   EXPECT_DOUBLE_EQ(params.process_noise_covariance(kAz, kAz), 0.015);
   EXPECT_EQ(params.process_noise_covariance(kX, kY), 0.0);
   EXPECT_TRUE(std::isinf(Measurement{}.rejection_threshold));
-  const Ekf15 filter(params);
+  const filter_test::ClockedEkf filter(params);
   EXPECT_FALSE(filter.initialized());
 }
 
 TEST(Ekf15, FirstMeasurementInitialisesOnlyTheMeasuredEntries) {
   TestRng rng(1);
-  Ekf15Params params;
+  FilterBaseParams params;
   StateVector x0, p0;
   for (int i = 0; i < kStateSize; ++i) {
     x0[i] = rng.uniform(-1.0, 1.0);
@@ -49,7 +49,7 @@ TEST(Ekf15, FirstMeasurementInitialisesOnlyTheMeasuredEntries) {
   }
   params.initial_state = x0;
   params.initial_estimate_covariance = p0.asDiagonal();
-  Ekf15 filter(params);
+  filter_test::ClockedEkf filter(params);
 
   Measurement m;
   m.time = 12.5;
@@ -64,7 +64,7 @@ TEST(Ekf15, FirstMeasurementInitialisesOnlyTheMeasuredEntries) {
   m.values[kYaw] = 4.0;          // not wrapped either, as robot_localization
   m.rejection_threshold = 1e-3;  // no gate applies to the initialising measurement
 
-  const ProcessResult result = filter.process(m);
+  const filter::ProcessResult result = filter.process(m);
   EXPECT_TRUE(result.initialized_filter);
   EXPECT_FALSE(result.predicted);
   EXPECT_TRUE(filter.initialized());
@@ -80,7 +80,7 @@ TEST(Ekf15, FirstMeasurementInitialisesOnlyTheMeasuredEntries) {
 }
 
 TEST(Ekf15, FirstMeasurementSkipsNonFiniteValues) {
-  Ekf15 filter;
+  filter_test::ClockedEkf filter;
   Measurement m;
   m.set(kX, 3.0, 0.25).set(kY, std::nan(""), 0.25);
   filter.process(m);
@@ -90,14 +90,14 @@ TEST(Ekf15, FirstMeasurementSkipsNonFiniteValues) {
 }
 
 TEST(Ekf15, TimeBookkeepingFollowsProcessMeasurement) {
-  Ekf15 filter;
+  filter_test::ClockedEkf filter;
   Measurement m;
   m.set(kX, 0.0, 1.0);
   m.time = 10.0;
   filter.process(m);
 
   m.time = 10.5;  // dt > 0: predict then correct
-  ProcessResult r = filter.process(m);
+  filter::ProcessResult r = filter.process(m);
   EXPECT_TRUE(r.predicted);
   EXPECT_DOUBLE_EQ(r.dt, 0.5);
   EXPECT_EQ(filter.last_time(), 10.5);
@@ -119,10 +119,10 @@ TEST(Ekf15, TimeBookkeepingFollowsProcessMeasurement) {
 }
 
 TEST(Ekf15, PredictToIsTheTimerPath) {
-  Ekf15 filter;
+  filter_test::ClockedEkf filter;
   EXPECT_FALSE(filter.predict_to(5.0));  // not initialised: nothing happens
   EXPECT_EQ(filter.last_time(), 0.0);
-  EXPECT_EQ(filter.covariance(), Ekf15Params{}.initial_estimate_covariance);
+  EXPECT_EQ(filter.covariance(), FilterBaseParams{}.initial_estimate_covariance);
 
   StateVector x = StateVector::Zero();
   x[kVx] = 2.0;
@@ -131,7 +131,7 @@ TEST(Ekf15, PredictToIsTheTimerPath) {
   EXPECT_FALSE(filter.predict_to(0.5));
   EXPECT_EQ(filter.state(), x);
 
-  Ekf15 manual;
+  filter_test::ClockedEkf manual;
   manual.initialize(x, StateMatrix::Identity(), 1.0);
   manual.predict(0.75);
   EXPECT_TRUE(filter.predict_to(1.75));
@@ -147,12 +147,12 @@ TEST(Ekf15Gate, OneDimensionalThresholdIsStrict) {
   StateVector p = StateVector::Constant(1.0);
   p[kX] = 3.0;
   for (double factor : {1.0 - 1e-9, 1.0, 1.0 + 1e-9}) {
-    Ekf15 filter = filter_with(StateVector::Zero(), p, 5.0);
+    filter_test::ClockedEkf filter = filter_with(StateVector::Zero(), p, 5.0);
     Measurement m;
     m.time = 5.0;  // same stamp: no prediction, S is exactly 4
     m.set(kX, 6.0 * factor, 1.0);
     m.rejection_threshold = 3.0;
-    const ProcessResult r = filter.process(m);
+    const filter::ProcessResult r = filter.process(m);
     EXPECT_NEAR(r.correction.mahalanobis_squared, 9.0 * factor * factor, 1e-14);
     EXPECT_EQ(r.correction.accepted, factor < 1.0) << factor;
     EXPECT_EQ(r.correction.innovation_variance[0], 4.0);
@@ -173,7 +173,7 @@ TEST(Ekf15Gate, CorrelatedTwoDimensionalCase) {
   p(kY, kY) = 1.0;
   p(kX, kY) = p(kY, kX) = 0.5;
   for (double factor : {1.0 - 1e-7, 1.0 + 1e-7}) {
-    Ekf15 filter;
+    filter_test::ClockedEkf filter;
     filter.initialize(StateVector::Zero(), p, 0.0);
     Measurement m;
     const double c = std::sqrt(7.0) * factor;
@@ -190,14 +190,14 @@ TEST(Ekf15Gate, CorrelatedTwoDimensionalCase) {
 TEST(Ekf15Gate, RejectedMeasurementStillAdvancesTime) {
   StateVector x = StateVector::Zero();
   x[kVx] = 1.0;
-  Ekf15 filter = filter_with(x, StateVector::Constant(0.1), 2.0);
-  Ekf15 predicted_only = filter_with(x, StateVector::Constant(0.1), 2.0);
+  filter_test::ClockedEkf filter = filter_with(x, StateVector::Constant(0.1), 2.0);
+  filter_test::ClockedEkf predicted_only = filter_with(x, StateVector::Constant(0.1), 2.0);
 
   Measurement outlier;
   outlier.time = 3.0;
   outlier.set(kY, 50.0, 0.01);
   outlier.rejection_threshold = 3.0;
-  const ProcessResult r = filter.process(outlier);
+  const filter::ProcessResult r = filter.process(outlier);
   ASSERT_TRUE(r.predicted);
   EXPECT_FALSE(r.correction.accepted);
   EXPECT_GT(r.correction.mahalanobis_squared, 9.0);
@@ -216,7 +216,7 @@ TEST(Ekf15Wrap, YawInnovationIsTakenTheShortWayRound) {
     x[kYaw] = -3.1;
     StateVector p = StateVector::Constant(1.0);
     p[kYaw] = p_yaw;
-    Ekf15 filter = filter_with(x, p);
+    filter_test::ClockedEkf filter = filter_with(x, p);
     Measurement m;
     m.set(kYaw, 3.1, 1.0);
     const CorrectionResult r = filter.process(m).correction;
@@ -237,8 +237,8 @@ TEST(Ekf15Wrap, YawInnovationIsTakenTheShortWayRound) {
 
 TEST(Ekf15Correct, NonFiniteEntriesAreDropped) {
   const StateVector p = StateVector::Constant(2.0);
-  Ekf15 with_nan = filter_with(StateVector::Zero(), p);
-  Ekf15 x_only = filter_with(StateVector::Zero(), p);
+  filter_test::ClockedEkf with_nan = filter_with(StateVector::Zero(), p);
+  filter_test::ClockedEkf x_only = filter_with(StateVector::Zero(), p);
   Measurement m;
   m.set(kX, 1.0, 0.5).set(kY, std::nan(""), 0.5).set(kZ, std::numeric_limits<double>::infinity(), 0.5);
   const CorrectionResult r = with_nan.process(m).correction;
@@ -255,16 +255,16 @@ TEST(Ekf15Correct, NonFiniteEntriesAreDropped) {
 TEST(Ekf15Correct, VarianceIsMadePositiveAndFloored) {
   const StateVector p = StateVector::Constant(1e-12);  // tiny P, so the floor decides the gain
   auto run = [&](double variance) {
-    Ekf15 filter = filter_with(StateVector::Zero(), p);
+    filter_test::ClockedEkf filter = filter_with(StateVector::Zero(), p);
     Measurement m;
     m.set(kZ, 1e-6, variance);
     filter.process(m);
     return filter;
   };
-  const Ekf15 negative = run(-2.0), positive = run(2.0);
+  const filter_test::ClockedEkf negative = run(-2.0), positive = run(2.0);
   EXPECT_EQ(negative.state(), positive.state());
   EXPECT_EQ(negative.covariance(), positive.covariance());
-  const Ekf15 zero = run(0.0), floor = run(1e-9), tiny = run(1e-15);
+  const filter_test::ClockedEkf zero = run(0.0), floor = run(1e-9), tiny = run(1e-15);
   EXPECT_EQ(zero.state(), floor.state());
   EXPECT_EQ(zero.covariance(), floor.covariance());
   EXPECT_EQ(tiny.state(), floor.state());
@@ -272,7 +272,7 @@ TEST(Ekf15Correct, VarianceIsMadePositiveAndFloored) {
 }
 
 TEST(Ekf15Correct, EmptyMeasurementChangesNothing) {
-  Ekf15 filter = filter_with(StateVector::Constant(0.3), StateVector::Constant(2.0));
+  filter_test::ClockedEkf filter = filter_with(StateVector::Constant(0.3), StateVector::Constant(2.0));
   const StateVector x = filter.state();
   const StateMatrix p = filter.covariance();
   Measurement m;
@@ -294,7 +294,7 @@ TEST(Ekf15Correct, FullMeasurementWithKnownGain) {
   // (I/2) P (I/2) + (I/2) P (I/2) = P/2).
   TestRng rng(3);
   const StateMatrix p = filter_test::random_spd(rng, kStateSize, 1.0, 1.0);
-  Ekf15 filter;
+  filter_test::ClockedEkf filter;
   filter.initialize(StateVector::Zero(), p, 0.0);
   Measurement m;
   m.mask.fill(true);
@@ -310,12 +310,12 @@ TEST(Ekf15Predict, DynamicProcessNoiseScalesOnlyThePoseBlock) {
   TestRng rng(4);
   const StateMatrix q = filter_test::random_spd(rng, kStateSize, 0.1, 0.3);
   auto predicted_covariance = [&](const StateVector& x, bool dynamic) {
-    Ekf15Params params;
+    FilterBaseParams params;
     params.process_noise_covariance = q;
     params.initial_state = x;
     params.initial_estimate_covariance = StateMatrix::Zero();
     params.dynamic_process_noise_covariance = dynamic;
-    Ekf15 filter(params);
+    filter_test::ClockedEkf filter(params);
     filter.predict(0.5);
     return filter.covariance();
   };
@@ -341,10 +341,10 @@ TEST(Ekf15Predict, CovarianceFollowsJacobianAndRateNoise) {
   StateVector x;
   for (int i = 0; i < kStateSize; ++i) x[i] = rng.uniform(-1.0, 1.0);
   const StateMatrix p0 = filter_test::random_spd(rng, kStateSize, 1.0, 1.0);
-  Ekf15Params params;
+  FilterBaseParams params;
   params.initial_state = x;
   params.initial_estimate_covariance = p0;
-  Ekf15 filter(params);
+  filter_test::ClockedEkf filter(params);
   filter.predict(0.2);
   const StateMatrix j = process_jacobian(x, 0.2);
   const StateMatrix expected = j * p0 * j.transpose() + 0.2 * params.process_noise_covariance;
@@ -353,7 +353,7 @@ TEST(Ekf15Predict, CovarianceFollowsJacobianAndRateNoise) {
 }
 
 TEST(Ekf15, ResetReturnsToTheInitialEstimate) {
-  Ekf15 filter;
+  filter_test::ClockedEkf filter;
   Measurement m;
   m.set(kX, 4.0, 1.0);
   m.time = 3.0;

@@ -39,7 +39,7 @@ NeesResult run_monte_carlo(int runs, int steps, double filter_q_scale) {
   constexpr double r_x = 1.0, r_v = 0.04;              // measurement variances
   constexpr double p0_v = 1.0, p0_a = 0.1;             // prior variances of vx and ax
 
-  Ekf15Params params;
+  FilterBaseParams params;
   params.process_noise_covariance(kX, kX) = filter_q_scale * q_x;
   params.process_noise_covariance(kVx, kVx) = filter_q_scale * q_v;
   params.process_noise_covariance(kAx, kAx) = filter_q_scale * q_a;
@@ -52,7 +52,7 @@ NeesResult run_monte_carlo(int runs, int steps, double filter_q_scale) {
     TestRng rng(1000 + run);
     // The filter starts at vx = ax = 0 with variances p0, so the truth is drawn from that prior.
     double x = 50.0, v = rng.normal(std::sqrt(p0_v)), a = rng.normal(std::sqrt(p0_a));
-    Ekf15 filter(params);
+    filter_test::ClockedEkf filter(params);
     Measurement position, velocity;
     position.set(kX, 0.0, r_x);
     velocity.set(kVx, 0.0, r_v);

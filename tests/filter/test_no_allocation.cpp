@@ -71,13 +71,13 @@ TEST(Ekf15, ProcessPredictAndCorrectDoNotAllocate) {
   filter_test::RandomStream stream(31);
   std::vector<Measurement> measurements;
   for (int i = 0; i < 3000; ++i) measurements.push_back(stream.next());
-  Ekf15Params params;
+  FilterBaseParams params;
   params.dynamic_process_noise_covariance = true;
-  Ekf15 filter(params);
+  filter_test::ClockedEkf filter(params);
   int sizes_seen = 0;
   counting_allocations = true;
   for (const Measurement& m : measurements) {
-    const ProcessResult r = filter.process(m);
+    const filter::ProcessResult r = filter.process(m);
     sizes_seen = std::max(sizes_seen, r.correction.measured_count);
     filter.predict_to(m.time + 0.01);
   }

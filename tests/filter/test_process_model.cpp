@@ -203,12 +203,12 @@ TEST(Ekf15Predict, OneStepMatchesTheDenseReference) {
   TestRng rng(9);
   for (const AwkwardState& s : awkward_states()) {
     for (bool dynamic : {false, true}) {
-      Ekf15Params params;
+      FilterBaseParams params;
       params.initial_state = s.x;
       params.initial_estimate_covariance = filter_test::random_spd(rng, kStateSize, 0.5, 1.0);
       params.process_noise_covariance = filter_test::random_spd(rng, kStateSize, 0.1, 0.5);
       params.dynamic_process_noise_covariance = dynamic;
-      Ekf15 fast(params);
+      filter_test::ClockedEkf fast(params);
       reference::DenseReferenceEkf dense(params.process_noise_covariance, params.initial_estimate_covariance, s.x,
                                          dynamic);
       fast.predict(s.dt);

@@ -7,8 +7,11 @@
 // exactly).
 #include "navtune/core/rotation.hpp"
 #include "navtune/core/state.hpp"
+#include "navtune/filter/ekf15.hpp"
 #include "navtune/filter/measurement.hpp"
 #include "navtune/filter/process_model.hpp"
+#include "navtune/filter/schedule.hpp"
+#include "navtune/filter/ukf15.hpp"
 
 #include <Eigen/Core>
 
@@ -18,12 +21,47 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 
 namespace navtune::filter_test {
 
 using filter::Measurement;
 using filter::process_model;
 using filter::StateMask;
+
+/// A filter with robot_localization's clock (FilterBase::processMeasurement and the timer path),
+/// as the tests drive it one measurement at a time.
+template <class Filter>
+class Clocked {
+ public:
+  template <class... Args>
+  explicit Clocked(Args&&... args) : filter_(std::forward<Args>(args)...) {}
+
+  filter::ProcessResult process(const Measurement& m) { return clock_.process(filter_, m); }
+  bool predict_to(double time) { return clock_.predict_to(filter_, time); }
+  void predict(double dt) { filter_.predict(dt); }
+  filter::CorrectionResult correct(const Measurement& m) { return filter_.correct(m); }
+  /// Sets the whole estimate and marks the filter initialised at `time`.
+  void initialize(const StateVector& state, const StateMatrix& covariance, double time) {
+    filter_.set_estimate(state, covariance);
+    clock_.start(time);
+  }
+  void reset() {
+    filter_.reset();
+    clock_.reset();
+  }
+  const StateVector& state() const { return filter_.state(); }
+  const StateMatrix& covariance() const { return filter_.covariance(); }
+  double last_time() const { return clock_.last_time(); }
+  bool initialized() const { return clock_.initialized(); }
+  Filter& filter() { return filter_; }
+
+ private:
+  Filter filter_;
+  filter::FilterClock clock_;
+};
+using ClockedEkf = Clocked<filter::Ekf15>;
+using ClockedUkf = Clocked<filter::Ukf15>;
 
 class TestRng {
  public:

@@ -151,15 +151,15 @@ TEST(ReplayObjective, MseEqualsReplayAndScoreOnThePaperLog) {
     const ReplayObjective objective(f.config, f.stream, f.truth, options);
     EXPECT_EQ(objective.estimate_row_count(), r.estimate.size());
     EXPECT_EQ(objective.measurement_count(), f.stream.size());
-    const double expected = weighted_mse(m, w);
-    EXPECT_NEAR(objective.value(own), expected, 1e-12 * expected);
+    // The same steps through the same filter, the same error sums: bitwise equal.
+    EXPECT_EQ(objective.value(own), weighted_mse(m, w));
   }
   // The NEES penalty against eval::score's mean NEES.
   ObjectiveOptions options;
   options.nees_weight = 0.7;
   const ReplayObjective objective(f.config, f.stream, f.truth, options);
-  const double expected = weighted_mse(m, options.axis_weights) + 0.7 * std::pow(std::log(m.nees_mean / 6.0), 2);
-  EXPECT_NEAR(objective.value(own), expected, 1e-12 * expected);
+  EXPECT_EQ(objective.value(own),
+            weighted_mse(m, options.axis_weights) + 0.7 * std::pow(std::log(m.nees_mean / 6.0), 2));
 }
 
 TEST(ReplayObjective, MseEqualsReplayWithGatesAndOtherParameters) {
@@ -175,8 +175,8 @@ TEST(ReplayObjective, MseEqualsReplayWithGatesAndOtherParameters) {
     p.measurement_scale[i] = 0.5 + 0.3 * static_cast<double>(i);
 
   filter::FilterConfig config = f.config;
-  config.ekf.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
-  config.ekf.initial_estimate_covariance = p.initial_covariance_diagonal.asDiagonal();
+  config.base.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
+  config.base.initial_estimate_covariance = p.initial_covariance_diagonal.asDiagonal();
   filter::MeasurementStream scaled = f.stream;
   for (std::size_t i = 0; i < scaled.parts.size(); ++i) scaled.parts[i].variance *= p.measurement_scale[i];
   const filter::ReplayResult r = filter::replay(config, scaled, true);
@@ -185,8 +185,7 @@ TEST(ReplayObjective, MseEqualsReplayWithGatesAndOtherParameters) {
   ObjectiveOptions options;
   options.axis_weights = {1, 1, 1, 1, 1, 1};
   const ReplayObjective objective(f.config, f.stream, f.truth, options);
-  const double expected = weighted_mse(m, options.axis_weights);
-  EXPECT_NEAR(objective.value(p), expected, 1e-12 * expected);
+  EXPECT_EQ(objective.value(p), weighted_mse(m, options.axis_weights));
 
   // Same decisions as the filter's trace.
   std::vector<bool> trace_decisions;
@@ -197,49 +196,31 @@ TEST(ReplayObjective, MseEqualsReplayWithGatesAndOtherParameters) {
   EXPECT_GT(rejected_count(trace_decisions), 0u);
 }
 
-// The innovation NLL computed independently: filter::Ekf15 driven through the node's loop (as
-// filter::replay does), with S = H P H^T + R_S taken from the filter's covariance between its
-// predict and its correct.
+// The innovation NLL computed independently of the objective's sums: the schedule's steps through
+// a plain Ekf15, with S = H P H^T + R_S formed densely from the filter's covariance before each
+// correction and log det S from Eigen's determinant.
 double reference_innovation_nll(const filter::FilterConfig& config, const filter::MeasurementStream& stream) {
-  filter::Ekf15 ekf(config.ekf);
-  std::vector<filter::Measurement> templates(stream.parts.size());
-  for (std::size_t p = 0; p < stream.parts.size(); ++p) {
-    for (int k : stream.parts[p].indices) templates[p].set(k, 0.0, stream.parts[p].variance[k]);
-    templates[p].rejection_threshold = stream.parts[p].rejection_threshold;
-  }
+  filter::Ekf15 ekf(config.base);
+  filter::MeasurementFeed feed(stream);
+  const filter::Schedule schedule = filter::make_schedule(stream.time, config.frequency, config.sensor_timeout);
   double sum = 0.0;
-  std::size_t accepted = 0, next = 0;
-  const std::size_t n = stream.size();
-  for (std::int64_t k = 1; next < n; ++k) {
-    const double now = static_cast<double>(k) / config.frequency;
-    bool processed = false;
-    for (; next < n && stream.time[next] <= now; ++next) {
-      const filter::MeasurementPart& part = stream.parts[stream.part[next]];
-      filter::Measurement& m = templates[stream.part[next]];
-      m.time = stream.time[next];
-      for (std::size_t j = 0; j < part.indices.size(); ++j)
-        m.values[part.indices[j]] = stream.values[stream.offset[next] + j];
-      processed = true;
-      if (!ekf.initialized()) {
-        ekf.process(m);
-        continue;
-      }
-      const double dt = m.time - ekf.last_time();
-      if (dt > 0.0) ekf.predict(dt);
-      const int size = static_cast<int>(part.indices.size());
-      Eigen::MatrixXd s(size, size);
-      for (int a = 0; a < size; ++a) {
-        for (int b = 0; b < size; ++b)
-          s(a, b) = ekf.covariance()(part.indices[a], part.indices[b]) + m.covariance(part.indices[a], part.indices[b]);
-      }
-      const filter::CorrectionResult c = ekf.correct(m);
-      if (c.accepted) {
-        sum += 0.5 * (std::log(s.determinant()) + c.mahalanobis_squared);
-        ++accepted;
-      }
-      if (dt >= 0.0) ekf.initialize(ekf.state(), ekf.covariance(), m.time);
+  std::size_t accepted = 0;
+  for (const filter::Step& step : schedule.steps) {
+    if (step.kind == filter::StepKind::Initialize) ekf.initialize(feed.at(step.index));
+    if (step.kind == filter::StepKind::Predict) ekf.predict(step.dt);
+    if (step.kind != filter::StepKind::Correct) continue;
+    const filter::Measurement& m = feed.at(step.index);
+    const std::vector<int>& idx = stream.parts[stream.part[step.index]].indices;
+    const int size = static_cast<int>(idx.size());
+    Eigen::MatrixXd s(size, size);
+    for (int a = 0; a < size; ++a) {
+      for (int b = 0; b < size; ++b) s(a, b) = ekf.covariance()(idx[a], idx[b]) + m.covariance(idx[a], idx[b]);
     }
-    if (!processed && ekf.initialized() && now - ekf.last_time() >= config.sensor_timeout - 1e-9) ekf.predict_to(now);
+    const filter::CorrectionResult c = ekf.correct(m);
+    if (c.accepted) {
+      sum += 0.5 * (std::log(s.determinant()) + c.mahalanobis_squared);
+      ++accepted;
+    }
   }
   return sum / static_cast<double>(accepted);
 }
@@ -321,7 +302,7 @@ TEST(ReplayObjective, NeesPenaltyGradientMatchesCentralDifferences) {
 
 TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {
   LogFixture f = short_log();
-  f.config.ekf.dynamic_process_noise_covariance = true;
+  f.config.base.dynamic_process_noise_covariance = true;
   ObjectiveOptions options;
   options.axis_weights = {1, 1, 1, 10, 10, 10};
   const ReplayObjective objective(f.config, f.stream, f.truth, options);
@@ -330,8 +311,8 @@ TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {
 
   // And its value against the filter.
   filter::FilterConfig config = f.config;
-  config.ekf.process_noise_covariance = points[2].parameters.process_noise_diagonal.asDiagonal();
-  config.ekf.initial_estimate_covariance = points[2].parameters.initial_covariance_diagonal.asDiagonal();
+  config.base.process_noise_covariance = points[2].parameters.process_noise_diagonal.asDiagonal();
+  config.base.initial_estimate_covariance = points[2].parameters.initial_covariance_diagonal.asDiagonal();
   const eval::Metrics m = eval::score(filter::replay(config, f.stream).estimate, f.truth);
   const double expected = weighted_mse(m, options.axis_weights);
   EXPECT_NEAR(objective.value(points[2].parameters), expected, 1e-12 * expected);
@@ -398,8 +379,8 @@ TEST(ReplayObjective, ParameterVectorRoundTrip) {
 TEST(ReplayObjective, RejectsWhatItCannotTune) {
   const LogFixture& f = short_log();
   filter::FilterConfig correlated = f.config;
-  correlated.ekf.process_noise_covariance(kX, kY) = 1e-4;
-  correlated.ekf.process_noise_covariance(kY, kX) = 1e-4;
+  correlated.base.process_noise_covariance(kX, kY) = 1e-4;
+  correlated.base.process_noise_covariance(kY, kX) = 1e-4;
   EXPECT_THROW(ReplayObjective(correlated, f.stream, f.truth, ObjectiveOptions{}), InvalidArgument);
   EXPECT_THROW(ReplayObjective(f.config, f.stream, log::Table{}, ObjectiveOptions{}), InvalidArgument);
   ObjectiveOptions nees;

@@ -299,8 +299,8 @@ TEST(ExportRl, ReadsBackToTheSameNumbers) {
   EXPECT_NE(text.find("ekf_filter_node:\n  ros__parameters:\n"), std::string::npos);
   const filter::FilterConfig tuned = config::load_filter(s.dir / "t" / "filter.yaml");
   const filter::FilterConfig rl = config::load_filter(s.dir / "rl.yaml");
-  EXPECT_EQ(rl.ekf.process_noise_covariance, tuned.ekf.process_noise_covariance);
-  EXPECT_EQ(rl.ekf.initial_estimate_covariance, tuned.ekf.initial_estimate_covariance);
+  EXPECT_EQ(rl.base.process_noise_covariance, tuned.base.process_noise_covariance);
+  EXPECT_EQ(rl.base.initial_estimate_covariance, tuned.base.initial_estimate_covariance);
   EXPECT_EQ(rl.frequency, tuned.frequency);
   ASSERT_EQ(rl.inputs.size(), tuned.inputs.size());
   for (std::size_t i = 0; i < rl.inputs.size(); ++i) {

@@ -12,6 +12,10 @@ namespace navtune {
 /// Wraps an angle to (-pi, pi], as angles::normalize_angle does.
 inline double wrap_angle(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
+  // Fast path for angles already in range, bitwise the same result (for 0 < a + pi < 2 pi,
+  // fmod(a + pi, 2 pi) is exactly a + pi).
+  const double shifted = a + std::numbers::pi;
+  if (shifted > 0.0 && shifted < two_pi) return shifted - std::numbers::pi;
   double r = std::fmod(a + std::numbers::pi, two_pi);
   if (r <= 0.0) r += two_pi;
   return r - std::numbers::pi;

@@ -1,16 +1,39 @@
 #pragma once
 // A filter configuration with robot_localization's parameter names and meaning (so a tuned
-// result drops into an ekf_localization_node launch), plus navtune's own keys: which log sensor
-// each input reads and where its R comes from.
+// result drops into an ekf_localization_node or ukf_localization_node launch), plus navtune's
+// own keys: which log sensor each input reads and where its R comes from.
 #include "navtune/core/state.hpp"
-#include "navtune/filter/ekf15.hpp"
 #include "navtune/filter/measurement.hpp"
 
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace navtune::filter {
+
+/// robot_localization's FilterBase default Q (per-second variance rates).
+StateMatrix default_process_noise_covariance();
+
+/// What robot_localization's FilterBase holds for both of its filters: Q, P0, x0, dynamic Q.
+struct FilterBaseParams {
+  /// Q, added as dt * Q at every predict (a rate, not a per-step variance).
+  StateMatrix process_noise_covariance = default_process_noise_covariance();
+  /// P before the first measurement; only the measured block is replaced by it.
+  StateMatrix initial_estimate_covariance = 1e-9 * StateMatrix::Identity();
+  StateVector initial_state = StateVector::Zero();
+  /// Scale the pose block (x..yaw) of Q by s^2, s = |(vx, vy, vz, vroll, vpitch, vyaw)| (the EKF
+  /// takes s from the state before the predict, the UKF from the predicted mean).
+  bool dynamic_process_noise_covariance = false;
+};
+
+/// ekf_localization_node or ukf_localization_node.
+enum class FilterType { Ekf, Ukf };
+
+/// ukf_localization_node's sigma-point parameters (its defaults).
+struct UkfParams {
+  double alpha = 0.001;
+  double kappa = 0.0;
+  double beta = 2.0;
+};
 
 /// robot_localization's input families (imuN, twistN, poseN). odomN is not offered: the logs
 /// carry no odometry messages.
@@ -42,11 +65,13 @@ struct InputConfig {
 
 struct FilterConfig {
   std::string name;
+  FilterType type = FilterType::Ekf;
   double frequency = 30.0;             // Hz, the node's timer and the estimate's output rate
   double sensor_timeout = 1.0 / 30.0;  // s without measurements before a timer predict
   bool two_d_mode = false;
   double gravitational_acceleration = 9.80665;
-  Ekf15Params ekf;  // Q, P0, initial state, dynamic_process_noise_covariance
+  FilterBaseParams base;  // Q, P0, initial state, dynamic_process_noise_covariance
+  UkfParams ukf;          // used when type == Ukf
   std::vector<InputConfig> inputs;
 };
 

@@ -39,14 +39,38 @@ ProcessStep process_step(const StateVector& x, double dt);
 /// f(x, dt), angles wrapped to (-pi, pi].
 StateVector process_model(const StateVector& x, double dt);
 
+/// f(x, dt) without wrapping the angles (the UKF's projection of a sigma point, F(x) x).
+StateVector transition(const StateVector& x, double dt);
+
 /// J(x, dt) as a dense 15x15 matrix (for tests and callers that need it explicitly).
 StateMatrix process_jacobian(const StateVector& x, double dt);
 StateMatrix to_dense(const ProcessJacobianBlocks& jacobian);
 
+/// J v.
+StateVector jacobian_times(const ProcessJacobianBlocks& jacobian, const StateVector& v);
+
 /// m <- J m, in place, touching only the rows J changes.
 void multiply_by_jacobian(const ProcessJacobianBlocks& jacobian, StateMatrix& m);
 
+/// m <- m J^T, in place, touching only the columns J^T changes.
+void multiply_by_jacobian_transpose_on_right(const ProcessJacobianBlocks& jacobian, StateMatrix& m);
+
 /// p <- J p J^T, in place, in O(n^2) using the block structure of J.
 void propagate_covariance(const ProcessJacobianBlocks& jacobian, StateMatrix& p);
+
+// ---- Derivatives for the adjoint ------------------------------------------------------------
+
+/// The rows of J = df/dx that depend on x are the position and angle rows (0..5).
+using PoseRows = Eigen::Matrix<double, 6, kStateSize>;
+
+/// m <- J^T m, in place.
+void multiply_by_jacobian_transpose(const ProcessJacobianBlocks& jacobian, StateMatrix& m);
+
+/// J^T v.
+StateVector jacobian_transpose_times(const ProcessJacobianBlocks& jacobian, const StateVector& v);
+
+/// d/dx of sum_ab W_ab J_ab(x, dt), where W holds rows 0..5 of a 15x15 weight (the other rows of
+/// J are constant): the second derivatives of the kinematic model.
+StateVector jacobian_contraction_gradient(const StateVector& x, double dt, const PoseRows& weight);
 
 }  // namespace navtune::filter

@@ -1,49 +1,30 @@
 #pragma once
-// Turning a measurement log into the measurements robot_localization's node would fuse, and
-// replaying them through Ekf15 with the node's timer semantics. Only sensor data goes in: the
-// filter never sees truth.
-#include "navtune/filter/ekf15.hpp"
+// Running a filter over a measurement stream with the node's timer semantics: the schedule's
+// steps through the one filter core, with observers for what a caller keeps (estimate rows,
+// traces, statistics, or an objective's sums).
 #include "navtune/filter/filter_config.hpp"
-#include "navtune/log/measurement_log.hpp"
+#include "navtune/filter/measurement_stream.hpp"
+#include "navtune/filter/schedule.hpp"
+#include "navtune/filter/state_filter.hpp"
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 namespace navtune::filter {
 
-/// One message part as the node splits it: an IMU gives orientation, angular velocity and
-/// linear acceleration parts, each with its own mask and threshold; a twist or pose input one.
-struct MeasurementPart {
-  int input = 0;                               // index into FilterConfig::inputs
-  std::string name;                            // e.g. "imu0.orientation", "twist0", "pose1"
-  StateMask mask{};                            // enabled state entries (after robot_localization's zeroing)
-  std::vector<int> indices;                    // the enabled entries, increasing
-  StateVector variance = StateVector::Zero();  // diagonal of R on the enabled entries
-  double rejection_threshold = kNoRejection;
+/// What a run over a schedule reports, step by step.
+class ScheduleObserver {
+ public:
+  virtual ~ScheduleObserver() = default;
+  virtual void initialized(std::size_t /*measurement*/) {}
+  virtual void corrected(std::size_t /*measurement*/, const CorrectionResult& /*result*/) {}
+  virtual void published(std::size_t /*row*/, const StateFilter& /*filter*/) {}
 };
 
-/// The measurements of a log, in the order the node would process them: by stamp, and for equal
-/// stamps by input order in the configuration, then part order (robot_localization leaves that
-/// order unspecified; navtune fixes it).
-struct MeasurementStream {
-  std::vector<MeasurementPart> parts;
-  std::vector<double> time;           // per measurement
-  std::vector<std::uint16_t> part;    // per measurement
-  std::vector<std::uint32_t> offset;  // per measurement, into values
-  std::vector<double> values;         // the enabled entries' values, part.indices order
-
-  std::size_t size() const { return time.size(); }
-};
-
-/// The state each data column of a sensor kind measures (robot_localization's message fields),
-/// in file column order.
-std::vector<int> column_states(log::SensorKind kind);
-
-/// Builds the stream. Throws InvalidArgument naming the input parameter when the log lacks the
-/// sensor, the sensor's kind does not fit the input type, or the config enables a state the
-/// sensor does not provide.
-MeasurementStream prepare_measurements(const FilterConfig& config, const std::vector<log::SensorSeries>& sensors);
+/// Runs the steps through `filter` (from its current estimate), feeding measurement i from
+/// `feed`, recording on `tape` when given.
+void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& filter, ScheduleObserver& observer,
+                  Tape* tape = nullptr);
 
 struct EstimateRow {
   double t = 0.0;  // the estimate's stamp (the filter's last measurement or predict time)
@@ -76,12 +57,12 @@ struct ReplayResult {
   std::vector<EstimateRow> estimate;
   std::vector<TraceRow> trace;             // filled when requested
   std::vector<PartStatistics> statistics;  // per MeasurementStream::parts entry
+  Schedule schedule;
 };
 
-/// The node's loop: a timer at `frequency` processes every queued measurement with stamp <= now
-/// (ticks at k / frequency, k >= 1, until every measurement is processed); when a tick found
-/// none and now - t_last >= sensor_timeout, it predicts to now. After each tick the estimate is
-/// recorded, stamped t_last; a tick that left t_last unchanged adds no row.
+/// The node over the whole stream (see schedule.hpp): the configured filter, the estimate
+/// published after every tick that advanced t_last, per-part statistics and, when asked, every
+/// measurement as fused.
 ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace = false);
 
 }  // namespace navtune::filter

@@ -3,7 +3,7 @@
 // P0 and one multiplier per measurement part on that part's R. Plain data, no optimiser types.
 #include "navtune/core/state.hpp"
 #include "navtune/filter/filter_config.hpp"
-#include "navtune/filter/replay.hpp"
+#include "navtune/filter/measurement_stream.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
 // A tuning objective over one measurement stream, and its exact gradient by reverse mode.
 //
-// The evaluator replays the stream through the 15-state EKF with the node's timer semantics
-// (filter::replay) for given FilterParameters and returns
+// The objective runs the stream through the configured filter (EKF or UKF) on the node's
+// schedule, exactly as filter::replay does, for given FilterParameters, and returns
 //   Mse:            (1/N) sum over estimate rows of sum_k w_k e_k^2, e = estimate - truth at
 //                   the row's stamp on x y z roll pitch yaw (angle errors wrapped), N = rows;
 //   InnovationNll:  mean over accepted corrections (the initialising measurement and rejected
@@ -11,20 +11,17 @@
 // plus, when nees_weight > 0, nees_weight * (log(mean NEES / 6))^2 with the NEES of each row
 // e^T P_pose^-1 e on the 6-dof pose block (needs truth).
 //
-// value_and_gradient() differentiates the replay exactly (to rounding) with respect to every
-// parameter in natural units: a forward pass records a tape (pre-predict state and covariance,
-// per accepted correction the gain and the weighted innovation), then an adjoint pass runs the
-// replay backwards. Gate decisions are held fixed (the objective is piecewise smooth; the gradient
-// is that of the branch taken) and angle wrapping has derivative 1. Cost: about 3 value() calls,
-// whatever the number of parameters.
+// value_and_gradient() differentiates the run exactly (to rounding) with respect to every
+// parameter in natural units: the filter records its steps on a tape as it runs them, then the
+// steps are taken back (filter/adjoint.hpp). Cost: a few value() calls whatever the number of
+// parameters.
 //
-// Everything that does not depend on the parameters (the tick and estimate-row timeline, the
-// truth at every row stamp, the measurement values and masks) is prepared once in the constructor.
-// Deterministic: the same inputs give bit-identical outputs. value() and value_and_gradient() may
-// be called concurrently on one object; the gradient reuses one tape buffer, and a call that
-// finds it busy uses its own.
+// Everything that does not depend on the parameters (the schedule, the truth at every estimate
+// stamp) is prepared once in the constructor. Deterministic: the same inputs give bit-identical
+// outputs. value() and value_and_gradient() may be called concurrently on one object; the
+// gradient reuses one tape, and a call that finds it busy records its own.
 #include "navtune/filter/filter_config.hpp"
-#include "navtune/filter/replay.hpp"
+#include "navtune/filter/measurement_stream.hpp"
 #include "navtune/log/measurement_log.hpp"
 #include "navtune/tuning/parameters.hpp"
 
@@ -71,12 +68,12 @@ class ReplayObjective {
   std::size_t measurement_count() const;
   std::size_t estimate_row_count() const;
   std::size_t part_count() const;
-  /// Size of the tape value_and_gradient() records (an upper bound: rejected updates record
-  /// nothing), bytes.
+  /// Bytes of the tape the last value_and_gradient() call recorded (0 before the first).
   std::size_t tape_bytes() const;
 
+  struct Model;  // what the constructor prepares (private to the implementation)
+
  private:
-  struct Model;
   struct TapeBuffer;
   std::unique_ptr<const Model> model_;
   std::unique_ptr<TapeBuffer> tape_;

@@ -1,5 +1,4 @@
 // The predict adjoint's building blocks against dense matrices and finite differences.
-#include "tuning/process_adjoint.hpp"
 
 #include "navtune/filter/process_model.hpp"
 
@@ -8,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-namespace navtune::tuning {
+namespace navtune::filter {
 namespace {
 
 StateVector some_state(std::mt19937_64& rng) {
@@ -35,9 +34,9 @@ TEST(ProcessAdjoint, JacobianTransposeProductsMatchDense) {
       for (int k = 0; k < kStateSize; ++k) m(i, k) = u(rng);
     }
     const StateMatrix expected = j.transpose() * m;
-    detail::multiply_by_jacobian_transpose(blocks, m);
+    filter::multiply_by_jacobian_transpose(blocks, m);
     EXPECT_LT((m - expected).cwiseAbs().maxCoeff(), 1e-14);
-    EXPECT_LT((detail::jacobian_transpose_times(blocks, v) - j.transpose() * v).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((filter::jacobian_transpose_times(blocks, v) - j.transpose() * v).cwiseAbs().maxCoeff(), 1e-14);
   }
 }
 
@@ -49,14 +48,14 @@ TEST(ProcessAdjoint, ContractionGradientMatchesCentralDifferences) {
   for (int trial = 0; trial < 5; ++trial) {
     const StateVector x = some_state(rng);
     const double dt = 0.05 + 0.2 * trial;
-    detail::PoseRows w;
+    filter::PoseRows w;
     for (int a = 0; a < 6; ++a) {
       for (int b = 0; b < kStateSize; ++b) w(a, b) = u(rng);
     }
     auto phi = [&](const StateVector& y) {
       return (w.cwiseProduct(filter::process_jacobian(y, dt).topRows<6>())).sum();
     };
-    const StateVector analytic = detail::jacobian_contraction_gradient(x, dt, w);
+    const StateVector analytic = filter::jacobian_contraction_gradient(x, dt, w);
     for (int i = 0; i < kStateSize; ++i) {
       const double h = 1e-6;
       StateVector plus = x, minus = x;
@@ -70,4 +69,4 @@ TEST(ProcessAdjoint, ContractionGradientMatchesCentralDifferences) {
 }
 
 }  // namespace
-}  // namespace navtune::tuning
+}  // namespace navtune::filter

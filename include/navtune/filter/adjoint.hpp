@@ -1,0 +1,71 @@
+#pragma once
+// Reverse mode through the steps a filter recorded on a Tape: the exact gradient of anything
+// computed from the estimates of a run (an MSE against truth, an innovation likelihood) with
+// respect to Q, P0 and every measurement's R, at about the cost of a few runs whatever the number
+// of parameters. Each filter's step adjoints sit here beside the filter they differentiate; the
+// tape was written by the filter's own predict, correct and initialise.
+//
+// Conventions: for a forward quantity y, ybar = d objective / d y. P is symmetric in exact
+// arithmetic and every perturbation the parameters cause in it is symmetric, so only the
+// symmetric part of Pbar matters: the adjoints keep Pbar symmetric. Gate decisions are held fixed
+// (the objective is piecewise smooth; the gradient is that of the branch taken) and angle
+// wrapping has derivative 1.
+#include "navtune/filter/filter_config.hpp"
+#include "navtune/filter/schedule.hpp"
+#include "navtune/filter/tape.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace navtune::filter {
+
+using MeasurementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateSize, kStateSize>;
+
+class FilterAdjoint {
+ public:
+  virtual ~FilterAdjoint() = default;
+
+  /// Cotangents of the current x and P; objective terms are added to them where they arise.
+  StateVector& state_bar() { return state_bar_; }
+  StateMatrix& covariance_bar() { return covariance_bar_; }
+  /// d objective / d Q accumulated over the predicts taken back so far.
+  const StateMatrix& process_noise_bar() const { return process_noise_bar_; }
+
+  /// Takes back one predict.
+  virtual void predict(const Tape& tape, const TapeRecord& record) = 0;
+  /// Takes back an accepted correction whose log-likelihood term 0.5 (log det S + d^2) has
+  /// weight `likelihood_weight` in the objective; r_bar (m x m, in the record's measured order)
+  /// gets d objective / d R_S as given to the filter (before the repair of its diagonal).
+  virtual void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight,
+                       MeasurementMatrix& r_bar) = 0;
+  /// Takes back the initialisation; r_bar as for correct().
+  void initialize(const TapeRecord& record, MeasurementMatrix& r_bar);
+
+ protected:
+  StateVector state_bar_ = StateVector::Zero();
+  StateMatrix covariance_bar_ = StateMatrix::Zero();
+  StateMatrix process_noise_bar_ = StateMatrix::Zero();
+};
+
+/// The adjoint of the filter `config` selects (its Q and dynamic setting; the UKF's weights).
+std::unique_ptr<FilterAdjoint> make_adjoint(const FilterConfig& config);
+
+/// What the backward sweep asks of the objective, and hands it.
+class AdjointObserver {
+ public:
+  virtual ~AdjointObserver() = default;
+  /// Add d objective / d (x, P) at estimate row `row` to the cotangents.
+  virtual void published(std::size_t /*row*/, StateVector& /*x_bar*/, StateMatrix& /*p_bar*/) {}
+  /// The weight of measurement i's log-likelihood term in the objective (0: none).
+  virtual double likelihood_weight(std::size_t /*measurement*/) { return 0.0; }
+  /// d objective / d R of measurement i (its measured entries `record.measured`, R as given).
+  virtual void measurement_covariance(std::size_t /*measurement*/, const TapeRecord& /*record*/,
+                                      const MeasurementMatrix& /*r_bar*/) {}
+};
+
+/// The schedule backwards, in step with the tape a run of it recorded. On return the adjoint's
+/// state_bar() and covariance_bar() are the cotangents of the initial state and covariance.
+void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer);
+
+}  // namespace navtune::filter

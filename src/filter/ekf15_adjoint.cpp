@@ -1,0 +1,108 @@
+#include "ekf15_adjoint.hpp"
+
+#include "navtune/filter/ekf15.hpp"
+#include "navtune/filter/process_model.hpp"
+
+namespace navtune::filter {
+namespace {
+
+constexpr int kN = kStateSize;
+
+// Only the symmetric part of Pbar matters. The correction's update below is B^T G B only for a
+// symmetric G; on an antisymmetric part it acts like (I + H^T K^T) A (I - K H), which grows, so
+// rounding's antisymmetric residue would blow up over thousands of corrections.
+void symmetrize(StateMatrix& g) {
+  for (int c = 0; c < kN; ++c) {
+    for (int r = c + 1; r < kN; ++r) {
+      const double mean = 0.5 * (g(r, c) + g(c, r));
+      g(r, c) = mean;
+      g(c, r) = mean;
+    }
+  }
+}
+
+}  // namespace
+
+void Ekf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
+  const double* data = tape.payload(record);
+  const double dt = data[0];
+  const Eigen::Map<const StateVector> x(data + 1);
+  const Eigen::Map<const StateMatrix> p(data + 1 + kN);
+  StateVector& xbar = state_bar_;
+  StateMatrix& g = covariance_bar_;
+  const ProcessStep step = process_step(x, dt);
+  const ProcessJacobianBlocks& jacobian = step.jacobian;
+
+  // dt Q', its pose block scaled by |v|^2 with the dynamic Q.
+  const StateMatrix& q = params_.process_noise_covariance;
+  const bool dynamic = params_.dynamic_process_noise_covariance;
+  const double pose_rate = dynamic ? dt * x.segment<6>(kVx).squaredNorm() : dt;
+  process_noise_bar_.topLeftCorner<6, 6>() += pose_rate * g.topLeftCorner<6, 6>();
+  process_noise_bar_.topRightCorner<6, 9>() += dt * g.topRightCorner<6, 9>();
+  process_noise_bar_.bottomRows<9>() += dt * g.bottomRows<9>();
+  const double pose_noise_weight = dynamic ? q.topLeftCorner<6, 6>().cwiseProduct(g.topLeftCorner<6, 6>()).sum() : 0.0;
+
+  // Jbar = 2 G+ J P; only J's position and angle rows depend on x.
+  StateMatrix jp = p;
+  multiply_by_jacobian(jacobian, jp);
+  const PoseRows weight = g.topRows<6>().lazyProduct(jp);
+  StateVector xbar_before = jacobian_transpose_times(jacobian, xbar);
+  xbar_before += 2.0 * jacobian_contraction_gradient(x, dt, weight);
+  if (dynamic) xbar_before.segment<6>(kVx) += (2.0 * dt * pose_noise_weight) * x.segment<6>(kVx);
+  xbar = xbar_before;
+
+  // G = J^T G+ J = (J^T (J^T G+)^T)^T; with G+ symmetric the last transpose is not needed.
+  multiply_by_jacobian_transpose(jacobian, g);
+  g.transposeInPlace();
+  multiply_by_jacobian_transpose(jacobian, g);
+}
+
+void Ekf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double likelihood_weight,
+                           MeasurementMatrix& r_bar) {
+  std::array<int, kN> idx;
+  const int m = indices_of(record.measured, idx);
+  const double* data = tape.payload(record);
+  using GainRows = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kN, Eigen::RowMajor>>;
+  const GainRows gain_t(data, m, kN);  // K^T: K is stored column-major
+  const double* w = data + kN * m;     // S^-1 nu
+  const Eigen::Map<const Eigen::MatrixXd> s_inv(w + m, m, m);
+  const double* slope = w + m + m * m;
+  StateVector& xbar = state_bar_;
+  StateMatrix& g = covariance_bar_;
+  const double c = likelihood_weight;
+
+  using Columns = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kN>;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kN, 1> a(m);  // K^T xbar+
+  Columns gk(kN, m);                                        // M = G+ K
+  for (int k = 0; k < m; ++k) {
+    a[k] = gain_t.row(k).dot(xbar.transpose());
+    gk.col(k).noalias() = g.lazyProduct(gain_t.row(k).transpose());
+  }
+  MeasurementMatrix kt_gk(m, m);  // K^T G+ K
+  for (int k = 0; k < m; ++k) {
+    for (int l = 0; l < m; ++l) kt_gk(k, l) = gain_t.row(k).dot(gk.col(l).transpose());
+  }
+
+  // Joseph: G = B^T G+ B.
+  for (int k = 0; k < m; ++k) g.col(idx[k]) -= gk.col(k);
+  for (int k = 0; k < m; ++k) g.row(idx[k]) -= gk.col(k).transpose();
+  // x+ = x + K nu through K's dependence on P: sym(xbar+ w^T) on the measured columns.
+  for (int k = 0; k < m; ++k) {
+    g.col(idx[k]) += (0.5 * w[k]) * xbar;
+    g.row(idx[k]) += (0.5 * w[k]) * xbar.transpose();
+  }
+  r_bar.resize(m, m);
+  for (int k = 0; k < m; ++k) {
+    for (int l = 0; l < m; ++l) {
+      double s_bar = -0.5 * (a[k] * w[l] + w[k] * a[l]);
+      if (c != 0.0) s_bar += 0.5 * c * (0.5 * (s_inv(k, l) + s_inv(l, k)) - w[k] * w[l]);
+      g(idx[k], idx[l]) += kt_gk(k, l) + s_bar;
+      r_bar(k, l) = kt_gk(k, l) + s_bar;
+    }
+    r_bar(k, k) *= slope[k];
+  }
+  for (int k = 0; k < m; ++k) xbar[idx[k]] -= a[k] + c * w[k];
+  symmetrize(g);
+}
+
+}  // namespace navtune::filter

@@ -1,0 +1,55 @@
+#pragma once
+// The UKF's weighted means over sigma points, and their adjoint (private to the filter module).
+#include "navtune/filter/ukf15.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace navtune::filter {
+
+template <int Rows>
+using SigmaMean = Eigen::Matrix<double, Rows, 1, 0, kStateSize, 1>;
+
+inline constexpr std::array<bool, kStateSize> kStateAngles = {false, false, false, true,  true,  true,  false, false,
+                                                              false, false, false, false, false, false, false};
+
+/// sum_i w_i v_i over the columns of `points`, with the rows in `angle_rows` replaced by the
+/// circular mean atan2(sum w_i sin v_i, sum w_i cos v_i) (robot_localization's mean of angles).
+template <class Points>
+SigmaMean<Points::RowsAtCompileTime> weighted_mean(const Points& points, const std::array<double, kSigmaPoints>& w,
+                                                   const std::array<bool, kStateSize>& angle_rows) {
+  SigmaMean<Points::RowsAtCompileTime> mean = SigmaMean<Points::RowsAtCompileTime>::Zero(points.rows());
+  for (int i = 0; i < kSigmaPoints; ++i) mean.noalias() += w[i] * points.col(i);
+  for (int k = 0; k < points.rows(); ++k) {
+    if (!angle_rows[k]) continue;
+    double s = 0.0, c = 0.0;
+    for (int i = 0; i < kSigmaPoints; ++i) {
+      s += w[i] * std::sin(points(k, i));
+      c += w[i] * std::cos(points(k, i));
+    }
+    mean[k] = std::atan2(s, c);
+  }
+  return mean;
+}
+
+/// points_bar += d mean / d points ^T mean_bar, for the mean above.
+template <class Points, class Bar, class MeanBar>
+void weighted_mean_adjoint(const Points& points, const std::array<double, kSigmaPoints>& w,
+                           const std::array<bool, kStateSize>& angle_rows, const MeanBar& mean_bar, Bar& points_bar) {
+  for (int k = 0; k < points.rows(); ++k) {
+    if (!angle_rows[k]) {
+      for (int i = 0; i < kSigmaPoints; ++i) points_bar(k, i) += w[i] * mean_bar[k];
+      continue;
+    }
+    double s = 0.0, c = 0.0;
+    for (int i = 0; i < kSigmaPoints; ++i) {
+      s += w[i] * std::sin(points(k, i));
+      c += w[i] * std::cos(points(k, i));
+    }
+    const double scale = mean_bar[k] / (s * s + c * c);
+    for (int i = 0; i < kSigmaPoints; ++i)
+      points_bar(k, i) += scale * w[i] * (c * std::cos(points(k, i)) + s * std::sin(points(k, i)));
+  }
+}
+
+}  // namespace navtune::filter

@@ -1,0 +1,179 @@
+#include "ukf15_adjoint.hpp"
+
+#include "navtune/core/rotation.hpp"
+#include "navtune/filter/process_model.hpp"
+
+#include "filter_base.hpp"
+#include "sigma_means.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace navtune::filter {
+namespace {
+
+constexpr int kN = kStateSize;
+using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kN, kN>;
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kN, 1>;
+using Columns = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kN>;
+using MeasuredPoints = Eigen::Matrix<double, Eigen::Dynamic, kSigmaPoints, 0, kN, kSigmaPoints>;
+
+// d/dA (A = L L^T, read as symmetric) of an objective with cotangent Lbar of the lower factor:
+// sym(L^-T Phi(L^T tril(Lbar)) L^-1), Phi = lower triangle with the diagonal halved.
+StateMatrix cholesky_adjoint(const StateMatrix& factor, const StateMatrix& factor_bar) {
+  const auto lower = factor.triangularView<Eigen::Lower>();
+  StateMatrix phi = factor.transpose() * StateMatrix(factor_bar.triangularView<Eigen::Lower>());
+  phi.triangularView<Eigen::StrictlyUpper>().setZero();
+  phi.diagonal() *= 0.5;
+  lower.solveInPlace<Eigen::OnTheRight>(phi);             // Phi L^-1
+  lower.transpose().solveInPlace<Eigen::OnTheLeft>(phi);  // L^-T Phi L^-1
+  return 0.5 * (phi + phi.transpose());
+}
+
+}  // namespace
+
+void Ukf15Adjoint::sigma_points_adjoint(const StateMatrix& factor, const SigmaPoints& sigma_bar) {
+  state_bar_ += sigma_bar.rowwise().sum();
+  StateMatrix factor_bar;
+  for (int j = 0; j < kN; ++j) factor_bar.col(j) = sigma_bar.col(1 + j) - sigma_bar.col(1 + kN + j);
+  covariance_bar_ += weights_.scale * cholesky_adjoint(factor, factor_bar);
+}
+
+void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
+  const double* data = tape.payload(record);
+  const double dt = data[0];
+  const Eigen::Map<const StateVector> x(data + 1);
+  const Eigen::Map<const StateMatrix> p(data + 1 + kN);
+
+  // The forward step again: fresh points, projected, their mean.
+  SigmaPoints sigma, projected;
+  StateMatrix factor;
+  sigma_points(x, p, weights_.scale, sigma, factor);
+  for (int i = 0; i < kSigmaPoints; ++i) projected.col(i) = transition(sigma.col(i), dt);
+  const StateVector mean = weighted_mean(projected, weights_.mean, kStateAngles);
+
+  // Cotangents of the projected points (those the next correction used, if it did) and of the
+  // mean before wrapping (wrapping has derivative 1).
+  SigmaPoints projected_bar = kept_points_bar_;
+  kept_points_bar_.setZero();
+  StateVector mean_bar = state_bar_;
+  const StateMatrix& g = covariance_bar_;
+
+  // + dt Q', the pose block scaled by the predicted mean's speed squared when dynamic.
+  const StateMatrix& q = params_.process_noise_covariance;
+  const bool dynamic = params_.dynamic_process_noise_covariance;
+  const double pose_rate = dynamic ? dt * mean.segment<6>(kVx).squaredNorm() : dt;
+  process_noise_bar_.topLeftCorner<6, 6>() += pose_rate * g.topLeftCorner<6, 6>();
+  process_noise_bar_.topRightCorner<6, 9>() += dt * g.topRightCorner<6, 9>();
+  process_noise_bar_.bottomRows<9>() += dt * g.bottomRows<9>();
+  if (dynamic) {
+    const double pose_noise_weight = q.topLeftCorner<6, 6>().cwiseProduct(g.topLeftCorner<6, 6>()).sum();
+    mean_bar.segment<6>(kVx) += (2.0 * dt * pose_noise_weight) * mean.segment<6>(kVx);
+  }
+  // P = sum Wc d d^T.
+  for (int i = 0; i < kSigmaPoints; ++i) {
+    StateVector d = projected.col(i) - mean;
+    wrap_state_angles(d);
+    const StateVector d_bar = (2.0 * weights_.covariance[i]) * (g * d);
+    projected_bar.col(i) += d_bar;
+    mean_bar -= d_bar;
+  }
+  weighted_mean_adjoint(projected, weights_.mean, kStateAngles, mean_bar, projected_bar);
+
+  // Back through the projection, then the sigma points: P enters only through L.
+  SigmaPoints sigma_bar;
+  for (int i = 0; i < kSigmaPoints; ++i) {
+    const ProcessStep step = process_step(sigma.col(i), dt);
+    sigma_bar.col(i) = jacobian_transpose_times(step.jacobian, projected_bar.col(i));
+  }
+  state_bar_.setZero();
+  covariance_bar_.setZero();
+  sigma_points_adjoint(factor, sigma_bar);
+}
+
+void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double likelihood_weight,
+                           MeasurementMatrix& r_bar) {
+  std::array<int, kN> idx;
+  const int m = indices_of(record.measured, idx);
+  const double* data = tape.payload(record);
+  const bool kept = data[0] != 0.0;
+  const Eigen::Map<const StateVector> x(data + 1);
+  const Eigen::Map<const SigmaPoints> sigma(data + 1 + kN);
+  const double* rest = data + 1 + kN + kN * kSigmaPoints;
+  const Eigen::Map<const Vector> z(rest, m);
+  const Eigen::Map<const Eigen::MatrixXd> r(rest + m, m, m);
+  const double* slope = rest + m + m * m;
+  const Eigen::Map<const StateMatrix> factor(slope + m);  // valid for fresh points only
+  const double c = likelihood_weight;
+
+  // The forward correction again.
+  std::array<bool, kN> angle_rows{};
+  MeasuredPoints points(m, kSigmaPoints);
+  for (int k = 0; k < m; ++k) {
+    angle_rows[k] = is_angle_state(idx[k]);
+    points.row(k) = sigma.row(idx[k]);
+  }
+  const Vector predicted = weighted_mean(points, weights_.mean, angle_rows);
+  MeasuredPoints dz(m, kSigmaPoints);
+  SigmaPoints dx;
+  Square pzz = Square::Zero(m, m);
+  Columns pxz = Columns::Zero(kN, m);
+  for (int i = 0; i < kSigmaPoints; ++i) {
+    dz.col(i) = points.col(i) - predicted;
+    dx.col(i) = sigma.col(i) - x;
+    for (int k = 0; k < m; ++k) {
+      if (!angle_rows[k]) continue;
+      dz(k, i) = wrap_angle(dz(k, i));
+      dx(k, i) = wrap_angle(dx(k, i));  // robot_localization's index quirk (ukf15.hpp)
+    }
+    pzz.noalias() += weights_.covariance[i] * (dz.col(i) * dz.col(i).transpose());
+    pxz.noalias() += weights_.covariance[i] * (dx.col(i) * dz.col(i).transpose());
+  }
+  const Square s_inv = (pzz + Square(r)).partialPivLu().inverse();
+  const Columns gain = pxz * s_inv;
+  Vector nu = z - predicted;
+  for (int k = 0; k < m; ++k) {
+    if (angle_rows[k]) nu[k] = wrap_angle(nu[k]);
+  }
+  const Vector w = s_inv * nu;
+
+  // x+ = x + K nu, P+ = P - K Pzz K^T (and the likelihood term).
+  const StateVector a = state_bar_;
+  const StateMatrix& g = covariance_bar_;
+  const Columns g_gain = g * gain;
+  const Columns gain_bar = a * nu.transpose() - 2.0 * g_gain * pzz;
+  const Vector nu_bar = gain.transpose() * a + c * w;
+  Square pzz_bar = -gain.transpose() * g_gain;
+  const Columns pxz_bar = gain_bar * s_inv.transpose();
+  Square s_bar = -s_inv.transpose() * (pxz.transpose() * gain_bar) * s_inv.transpose();
+  if (c != 0.0) s_bar += 0.5 * c * (s_inv - w * w.transpose());
+  s_bar = 0.5 * (s_bar + s_bar.transpose()).eval();
+  pzz_bar += s_bar;
+  r_bar = s_bar;
+  for (int k = 0; k < m; ++k) r_bar(k, k) *= slope[k];
+
+  // Back through the sums over the sigma points.
+  Vector predicted_bar = -nu_bar;
+  SigmaPoints sigma_bar = SigmaPoints::Zero();
+  MeasuredPoints points_bar(m, kSigmaPoints);
+  const Square pzz_bar_sym = pzz_bar + pzz_bar.transpose();
+  for (int i = 0; i < kSigmaPoints; ++i) {
+    const double wc = weights_.covariance[i];
+    const Vector dz_bar = wc * (pzz_bar_sym * dz.col(i) + pxz_bar.transpose() * dx.col(i));
+    const StateVector dx_bar = wc * (pxz_bar * dz.col(i));
+    sigma_bar.col(i) += dx_bar;
+    state_bar_ -= dx_bar;
+    points_bar.col(i) = dz_bar;
+    predicted_bar -= dz_bar;
+  }
+  weighted_mean_adjoint(points, weights_.mean, angle_rows, predicted_bar, points_bar);
+  for (int k = 0; k < m; ++k) sigma_bar.row(idx[k]) += points_bar.row(k);
+
+  if (kept) {
+    kept_points_bar_ += sigma_bar;
+  } else {
+    sigma_points_adjoint(factor, sigma_bar);
+  }
+}
+
+}  // namespace navtune::filter

@@ -1,0 +1,39 @@
+#pragma once
+// The adjoint of Ukf15's steps (private to the filter module; see adjoint.hpp and ukf15.hpp for
+// the forward formulas). Each step is recomputed from its tape record, then taken back:
+//
+//   sigma points chi = x +- columns of L, L L^T = c P:  xbar += sum chibar_i;
+//     Lbar_j = tril(chibar_{1+j} - chibar_{1+n+j});  Pbar += c sym(L^-T Phi(L^T Lbar) L^-1),
+//     Phi = the lower triangle with its diagonal halved (Murray 2016, the Cholesky adjoint);
+//   weighted mean m = sum w_i v_i:  vbar_i += w_i mbar; an angle's circular mean
+//     m = atan2(S, C), S = sum w_i sin v_i, C = sum w_i cos v_i:
+//     vbar_i += mbar w_i (C cos v_i + S sin v_i) / (S^2 + C^2);
+//   P = sum Wc d_i d_i^T, d_i = chi_i - m:  dbar_i = 2 Wc_i Pbar d_i, chibar_i += dbar_i, mbar -= sum dbar_i;
+//   the projection chi'_i = f(chi_i):  chibar_i = J(chi_i)^T chibar'_i;
+//   correction: Kbar = a nu^T - 2 G+ K Pzz, nubar = K^T a (+ c w), Pzzbar = -K^T G+ K,
+//     Pxzbar = Kbar S^-1, Sbar = -S^-1 Pxz^T Kbar S^-1 (+ 0.5 c (S^-1 - w w^T)), Pzzbar += Sbar,
+//     Rbar = Sbar, zhatbar = -nubar, then back through the sums over the sigma points.
+//
+// A correction that used the points a predict kept hands their cotangent to that predict's
+// adjoint (points kept before the first predict are constants: theirs is dropped).
+#include "navtune/filter/adjoint.hpp"
+#include "navtune/filter/ukf15.hpp"
+
+namespace navtune::filter {
+
+class Ukf15Adjoint final : public FilterAdjoint {
+ public:
+  Ukf15Adjoint(const FilterBaseParams& params, const UkfParams& ukf) : params_(params), weights_(ukf) {}
+  void predict(const Tape& tape, const TapeRecord& record) override;
+  void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight, MeasurementMatrix& r_bar) override;
+
+ private:
+  // xbar and Pbar of chi = x +- L_j, given chibar.
+  void sigma_points_adjoint(const StateMatrix& factor, const SigmaPoints& sigma_bar);
+
+  FilterBaseParams params_;
+  UkfWeights weights_;
+  SigmaPoints kept_points_bar_ = SigmaPoints::Zero();  // of the points the last predict kept
+};
+
+}  // namespace navtune::filter

@@ -28,6 +28,29 @@ target_include_directories(navtune_ipopt SYSTEM INTERFACE ${IPOPT_INCLUDE_DIRS})
 target_compile_definitions(navtune_ipopt INTERFACE HAVE_CSTDDEF)
 target_link_libraries(navtune_ipopt INTERFACE ${IPOPT_LIBRARY})
 
+# Recordings (src/recording): ROS 1 bags through Debian's rosbag_storage, whose headers pull in
+# ROS 2-era pluginlib/class_loader/rcpputils/rcutils/ament_index_cpp headers, each nested one
+# folder down; rosbag2 sqlite3 storage; MCAP chunks compressed with zstd or lz4.
+set(NAVTUNE_ROS1_INCLUDE_DIRS)
+foreach(probe IN ITEMS pluginlib/class_loader.hpp class_loader/class_loader.hpp rcpputils/shared_library.hpp
+                       rcutils/types.h ament_index_cpp/get_package_prefix.hpp)
+  string(REPLACE "/" ";" parts ${probe})
+  list(GET parts 0 package)
+  find_path(NAVTUNE_${package}_INCLUDE_DIR ${probe} PATH_SUFFIXES ${package} REQUIRED)
+  list(APPEND NAVTUNE_ROS1_INCLUDE_DIRS ${NAVTUNE_${package}_INCLUDE_DIR})
+endforeach()
+set(NAVTUNE_ROS1_LIBRARIES)
+foreach(lib IN ITEMS rosbag_storage rostime cpp_common roscpp_serialization console_bridge roslz4 class_loader)
+  find_library(NAVTUNE_${lib}_LIBRARY ${lib} REQUIRED)
+  list(APPEND NAVTUNE_ROS1_LIBRARIES ${NAVTUNE_${lib}_LIBRARY})
+endforeach()
+add_library(navtune_ros1 INTERFACE)
+target_include_directories(navtune_ros1 SYSTEM INTERFACE ${NAVTUNE_ROS1_INCLUDE_DIRS})
+target_link_libraries(navtune_ros1 INTERFACE ${NAVTUNE_ROS1_LIBRARIES})
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
 # Bit-identical results are a requirement: keep the compiler from contracting a*b+c into FMAs
 # differently in different translation units or builds.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
@@ -69,6 +92,10 @@ navtune_module(core)
 target_include_directories(navtune_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(navtune_core PUBLIC Eigen3::Eigen Threads::Threads)
 navtune_module(log DEPENDS core PRIVATE_LIBS yaml-cpp)
+navtune_module(recording DEPENDS core
+               PRIVATE_LIBS navtune_ros1 PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::LZ4 yaml-cpp)
+# ROS 1's message headers use std::allocator<void>::rebind, which C++20 removed.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/recording/ros1_bag.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 navtune_module(optim DEPENDS core PRIVATE_LIBS NLopt::nlopt navtune_ipopt)
 navtune_module(sim DEPENDS core log)
 navtune_module(filter DEPENDS core log)

@@ -9,6 +9,9 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev libnlopt-cxx-dev
+  librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
+  pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev
+  libsqlite3-dev libzstd-dev liblz4-dev libfastcdr-dev
   gnuplot-nox
 )
 

@@ -21,6 +21,13 @@ foreach(dir IN LISTS test_dirs)
   endif()
 endforeach()
 
+# The recording tests write ROS 1 bags with rosbag_storage and CDR with Fast CDR, as writers
+# independent of navtune's readers.
+if(TARGET test_recording)
+  find_package(fastcdr REQUIRED CONFIG)
+  target_link_libraries(test_recording PRIVATE navtune_ros1 fastcdr)
+endif()
+
 # Style is not a matter of review: every C++ file must be as clang-format leaves it.
 add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 set_tests_properties(format PROPERTIES LABELS style)

@@ -113,6 +113,10 @@ async function readBag(file) {
     const conn = bag.connections.get(ev.connectionId);
     messages.push({ topic: ev.topic, type: conn.type, time: ev.timestamp, message: ev.message });
   }
+  // The iterator's order of messages received at the same instant is not the file's; within a
+  // topic the recorder's order is the publisher's, the header's seq (test2.bag has such ties).
+  const seq = (m) => m.message?.header?.seq ?? 0;
+  messages.sort((a, b) => Number(ns(a.time) - ns(b.time)) || (a.topic === b.topic ? seq(a) - seq(b) : 0));
   return { bag, messages };
 }
 

@@ -2,6 +2,8 @@
 // messages (id, topic_id, timestamp, data), the payloads CDR-encoded.
 #include <sqlite3.h>
 
+#include <array>
+#include <fstream>
 #include <map>
 #include <unordered_map>
 
@@ -13,6 +15,7 @@ namespace {
 class Db3 final : public Backend {
  public:
   explicit Db3(const std::filesystem::path& path) : file_(path.string()) {
+    check_size();
     // Read-only; a database left in WAL mode by a recorder that crashed still reads.
     if (sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
       const std::string problem = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -35,8 +38,12 @@ class Db3 final : public Backend {
   const std::vector<TopicInfo>& topics() const override { return topics_; }
 
   bool next(RawMessage& out) override {
+    if (done_) return false;
     const int rc = sqlite3_step(messages_);
-    if (rc == SQLITE_DONE) return false;
+    if (rc == SQLITE_DONE) {
+      done_ = true;  // stepping on would start the query again
+      return false;
+    }
     if (rc != SQLITE_ROW) fail("cannot read table 'messages': " + std::string(sqlite3_errmsg(db_)));
     const auto id = sqlite3_column_int64(messages_, 0);
     const auto found = by_id_.find(id);
@@ -57,6 +64,31 @@ class Db3 final : public Backend {
 
  private:
   [[noreturn]] void fail(const std::string& problem) const { throw RecordingError(file_, "", std::nullopt, problem); }
+
+  // sqlite reads a database cut short without complaint as long as the pages it visits are
+  // there; the header says how long the file is (when that field is valid and the database is
+  // not in WAL mode, where pages may still be in the -wal file).
+  void check_size() const {
+    std::ifstream in(file_, std::ios::binary);
+    std::array<unsigned char, 100> h{};
+    if (!in.read(reinterpret_cast<char*>(h.data()), h.size())) {
+      fail("truncated: " + std::to_string(in.gcount()) + " bytes, fewer than the 100 of a sqlite3 header");
+    }
+    const auto be32 = [&](std::size_t at) {
+      return std::uint32_t{h[at]} << 24 | std::uint32_t{h[at + 1]} << 16 | std::uint32_t{h[at + 2]} << 8 | h[at + 3];
+    };
+    const std::uint32_t raw_page = std::uint32_t{h[16]} << 8 | h[17];
+    const std::uint64_t page_size = raw_page == 1 ? 65536 : raw_page;
+    const bool wal = h[18] == 2 || h[19] == 2;
+    const bool size_valid = be32(24) == be32(92) && be32(28) != 0;
+    if (wal || !size_valid || page_size < 512) return;
+    const std::uint64_t expected = page_size * be32(28);
+    const std::uint64_t actual = std::filesystem::file_size(file_);
+    if (actual < expected) {
+      fail("truncated: the sqlite3 header says " + std::to_string(be32(28)) + " pages of " + std::to_string(page_size) +
+           " bytes (" + std::to_string(expected) + " bytes), the file has " + std::to_string(actual));
+    }
+  }
 
   void prepare(sqlite3_stmt*& stmt, const char* sql, const std::string& expected) {
     if (sqlite3_prepare_v2(db_, sql, -1, &stmt, nullptr) != SQLITE_OK) {
@@ -120,6 +152,7 @@ class Db3 final : public Backend {
   std::string file_;
   sqlite3* db_ = nullptr;
   sqlite3_stmt* messages_ = nullptr;
+  bool done_ = false;
   std::vector<TopicInfo> topics_;
   std::unordered_map<sqlite3_int64, std::size_t> by_id_;
 };

@@ -238,6 +238,7 @@ class Mcap final : public Backend {
     if (n < 8 || std::memcmp(d, kMagic, 8) != 0) fail("expected the MCAP magic \\x89MCAP0\\r\\n at the start");
     std::uint64_t pos = 8;
     bool footer = false;
+    bool data_end = false;
     while (pos < n) {
       if (n - pos < 9) {
         fail("truncated: " + std::to_string(n - pos) + " bytes at offset " + std::to_string(pos) +
@@ -257,11 +258,19 @@ class Mcap final : public Backend {
         switch (op) {
           case kFooter: {
             const std::uint64_t summary_start = c.u64("summary_start");
-            c.u64("summary_offset_start");
+            const std::uint64_t summary_offset_start = c.u64("summary_offset_start");
             const std::uint32_t summary_crc = c.u32("summary_crc");
-            if (summary_start != 0 && summary_crc != 0) {
-              if (summary_start > pos) fail_record(op, pos, "summary_start lies after the footer");
-              const std::uint32_t actual = crc32()(d + summary_start, pos + 9 + 16 - summary_start);
+            if (summary_start > pos || summary_offset_start > pos ||
+                (summary_offset_start != 0 && summary_offset_start < summary_start)) {
+              fail_record(op, pos,
+                          "summary_start " + std::to_string(summary_start) + " or summary_offset_start " +
+                              std::to_string(summary_offset_start) + " does not lie in the summary section");
+            }
+            if (summary_crc != 0) {
+              // From the summary section's start (the footer's, when there is none) through the
+              // footer's summary_offset_start field.
+              const std::uint64_t from = summary_start != 0 ? summary_start : pos;
+              const std::uint32_t actual = crc32()(d + from, pos + 9 + 16 - from);
               if (actual != summary_crc) {
                 fail_record(op, pos, "summary CRC is " + hex32(actual) + ", the footer says " + hex32(summary_crc));
               }
@@ -282,6 +291,7 @@ class Mcap final : public Backend {
             read_chunk(c, pos);
             break;
           case kDataEnd: {
+            data_end = true;
             const std::uint32_t data_crc = c.u32("data_section_crc");
             if (data_crc != 0) {
               const std::uint32_t actual = crc32()(d, pos);
@@ -301,6 +311,7 @@ class Mcap final : public Backend {
       if (footer) break;
     }
     if (!footer) fail("truncated: no Footer record (expected a Footer record and the closing magic)");
+    if (!data_end) fail("no Data End record before the Footer (expected one at the end of the data section)");
     if (n - pos != 8 || std::memcmp(d + pos, kMagic, 8) != 0) {
       fail("expected the closing MCAP magic right after the Footer record, at offset " + std::to_string(pos) +
            " (the file has " + std::to_string(n) + " bytes)");

@@ -1,5 +1,6 @@
 // ROS 1 bags through Debian's rosbag_storage and the ROS 1 message packages. The only
 // translation unit of navtune that includes ROS (and so boost) headers.
+#include <console_bridge/console.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <geometry_msgs/TwistWithCovarianceStamped.h>
@@ -155,6 +156,9 @@ void decode_ros1(Bytes data, RosMsg& scratch, Payload& out) {
 class Ros1Bag final : public Backend {
  public:
   explicit Ros1Bag(const std::filesystem::path& path) : file_(path.string()) {
+    // rosbag_storage reports some problems through console_bridge (to stderr) before it throws;
+    // navtune's library does not print, and the exception says it all.
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
     try {
       bag_.open(file_, rosbag::bagmode::Read);
       view_ = std::make_unique<rosbag::View>(bag_);

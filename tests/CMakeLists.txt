@@ -26,6 +26,7 @@ endforeach()
 if(TARGET test_recording)
   find_package(fastcdr REQUIRED CONFIG)
   target_link_libraries(test_recording PRIVATE navtune_ros1 fastcdr)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/recording/ros1_writer.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 endif()
 
 # Style is not a matter of review: every C++ file must be as clang-format leaves it.

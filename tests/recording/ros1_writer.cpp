@@ -27,9 +27,7 @@ struct RawImu {
 namespace ros::message_traits {
 template <bool ImuMd5>
 struct MD5Sum<RawImu<ImuMd5>> {
-  static const char* value() {
-    return ImuMd5 ? MD5Sum<sensor_msgs::Imu>::value() : "0123456789abcdef0123456789abcdef";
-  }
+  static const char* value() { return ImuMd5 ? MD5Sum<sensor_msgs::Imu>::value() : "0123456789abcdef0123456789abcdef"; }
   static const char* value(const RawImu<ImuMd5>&) { return value(); }
 };
 template <bool ImuMd5>
@@ -49,7 +47,8 @@ template <bool ImuMd5>
 struct Serializer<RawImu<ImuMd5>> {
   template <typename Stream>
   static void write(Stream& stream, const RawImu<ImuMd5>& m) {
-    if (!m.bytes.empty()) std::memcpy(stream.advance(static_cast<std::uint32_t>(m.bytes.size())), m.bytes.data(), m.bytes.size());
+    if (!m.bytes.empty())
+      std::memcpy(stream.advance(static_cast<std::uint32_t>(m.bytes.size())), m.bytes.data(), m.bytes.size());
   }
   template <typename Stream>
   static void read(Stream&, RawImu<ImuMd5>&) {}

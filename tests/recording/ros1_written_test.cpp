@@ -42,14 +42,18 @@ class Sampler {
         return m;
       }
       case MessageType::Odometry:
-        return Odometry{header(ns, "odom"), "base_link_" + std::to_string(step), {{vec(), quat()}, cov<36>()},
+        return Odometry{header(ns, "odom"),
+                        "base_link_" + std::to_string(step),
+                        {{vec(), quat()}, cov<36>()},
                         {{vec(), vec()}, cov<36>()}};
       case MessageType::TwistWithCovarianceStamped:
         return TwistWithCovarianceStamped{header(ns, frame), {{vec(), vec()}, cov<36>()}};
-      case MessageType::TwistStamped: return TwistStamped{header(ns, frame), {vec(), vec()}};
+      case MessageType::TwistStamped:
+        return TwistStamped{header(ns, frame), {vec(), vec()}};
       case MessageType::PoseWithCovarianceStamped:
         return PoseWithCovarianceStamped{header(ns, frame), {{vec(), quat()}, cov<36>()}};
-      case MessageType::FluidPressure: return FluidPressure{header(ns, frame), value(), value()};
+      case MessageType::FluidPressure:
+        return FluidPressure{header(ns, frame), value(), value()};
       case MessageType::NavSatFix:
         return NavSatFix{header(ns, "gps"),
                          {static_cast<std::int8_t>(step % 4 - 1), static_cast<std::uint16_t>(1 << (step % 4))},
@@ -65,7 +69,8 @@ class Sampler {
         }
         return tf;
       }
-      case MessageType::Unknown: break;
+      case MessageType::Unknown:
+        break;
     }
     return {};
   }
@@ -115,7 +120,7 @@ TEST_P(WrittenBags, EveryTypeReadsBackFieldForField) {
 
   // The chunks really are compressed as asked.
   const std::string bytes = navtune::testing::read_file(path);
-  const char* kind = GetParam() == BagCompression::Bz2 ? "compression=bz2"
+  const char* kind = GetParam() == BagCompression::Bz2   ? "compression=bz2"
                      : GetParam() == BagCompression::Lz4 ? "compression=lz4"
                                                          : "compression=none";
   EXPECT_NE(bytes.find(kind), std::string::npos);

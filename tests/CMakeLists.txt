@@ -21,11 +21,11 @@ foreach(dir IN LISTS test_dirs)
   endif()
 endforeach()
 
-# The recording tests write ROS 1 bags with rosbag_storage and CDR with Fast CDR, as writers
-# independent of navtune's readers.
+# The recording tests write ROS 1 bags with rosbag_storage, CDR with Fast CDR and edit rosbag2
+# databases with sqlite, as writers independent of navtune's readers.
 if(TARGET test_recording)
   find_package(fastcdr REQUIRED CONFIG)
-  target_link_libraries(test_recording PRIVATE navtune_ros1 fastcdr)
+  target_link_libraries(test_recording PRIVATE navtune_ros1 fastcdr PkgConfig::SQLITE3)
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/recording/ros1_writer.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 endif()
 

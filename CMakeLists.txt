@@ -40,7 +40,7 @@ foreach(probe IN ITEMS pluginlib/class_loader.hpp class_loader/class_loader.hpp 
   list(APPEND NAVTUNE_ROS1_INCLUDE_DIRS ${NAVTUNE_${package}_INCLUDE_DIR})
 endforeach()
 set(NAVTUNE_ROS1_LIBRARIES)
-foreach(lib IN ITEMS rosbag_storage rostime cpp_common roscpp_serialization console_bridge roslz4 class_loader)
+foreach(lib IN ITEMS rosbag_storage rostime cpp_common roscpp_serialization console_bridge roslz4 class_loader bz2)
   find_library(NAVTUNE_${lib}_LIBRARY ${lib} REQUIRED)
   list(APPEND NAVTUNE_ROS1_LIBRARIES ${NAVTUNE_${lib}_LIBRARY})
 endforeach()

@@ -4,11 +4,7 @@
 // record (message indexes and the summary are not needed, and may be absent), checks the CRCs
 // that are present (chunks, data section, summary), and keeps a small index of the messages;
 // next() yields them in log-time order, decompressing each chunk again when it is reached.
-#include <fcntl.h>
 #include <lz4frame.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -20,6 +16,7 @@
 #include <unordered_map>
 
 #include "backend.hpp"
+#include "mapped_file.hpp"
 
 namespace navtune::recording {
 namespace {
@@ -132,41 +129,6 @@ class Cursor {
   const std::uint8_t* p_;
   std::uint64_t n_;
   std::uint64_t pos_ = 0;
-};
-
-// A read-only mapping of the whole file.
-class MappedFile {
- public:
-  explicit MappedFile(const std::string& file) {
-    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw IoError(file + ": cannot open for reading");
-    struct stat st {};
-    if (::fstat(fd, &st) != 0) {
-      ::close(fd);
-      throw IoError(file + ": cannot read its size");
-    }
-    size_ = static_cast<std::uint64_t>(st.st_size);
-    if (size_ > 0) {
-      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
-      if (p == MAP_FAILED) {
-        ::close(fd);
-        throw IoError(file + ": cannot map it into memory");
-      }
-      data_ = static_cast<const std::uint8_t*>(p);
-    }
-    ::close(fd);
-  }
-  ~MappedFile() {
-    if (data_) ::munmap(const_cast<std::uint8_t*>(data_), size_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-  const std::uint8_t* data() const { return data_; }
-  std::uint64_t size() const { return size_; }
-
- private:
-  const std::uint8_t* data_ = nullptr;
-  std::uint64_t size_ = 0;
 };
 
 enum class Compression { None, Zstd, Lz4 };

@@ -1,5 +1,6 @@
 // ROS 1 bags through Debian's rosbag_storage and the ROS 1 message packages. The only
 // translation unit of navtune that includes ROS (and so boost) headers.
+#include <bzlib.h>
 #include <console_bridge/console.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TwistStamped.h>
@@ -7,6 +8,7 @@
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <roslz4/lz4s.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -14,9 +16,11 @@
 
 #include <cstring>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "backend.hpp"
+#include "mapped_file.hpp"
 
 namespace navtune::recording {
 namespace {
@@ -153,12 +157,206 @@ void decode_ros1(Bytes data, RosMsg& scratch, Payload& out) {
   convert(scratch, std::get<Out>(out));
 }
 
+// rosbag_storage trusts the offsets of its index into a decompressed chunk, and the lengths of the
+// records there: a corrupt bag makes it read out of bounds. So before rosbag opens a bag, this
+// reads what rosbag will read (the bag header, the connection and chunk info records at
+// index_pos, each chunk and the index records after it), decompresses each chunk, walks its
+// records, and requires every index entry to point at a message data record that fits.
+class BagStructure {
+ public:
+  explicit BagStructure(const std::string& file) : file_(file), map_(file) {}
+
+  void check() {
+    static const char kMagic[] = "#ROSBAG V2.0\n";
+    if (map_.size() < 13 || std::memcmp(map_.data(), kMagic, 13) != 0) fail(0, "expected the magic #ROSBAG V2.0");
+    Record header = record(13, "the bag header");
+    expect_op(header, 0x03, "bag header");
+    const std::uint64_t index_pos = u64(header, "index_pos");
+    const std::uint32_t conn_count = u32(header, "conn_count");
+    const std::uint32_t chunk_count = u32(header, "chunk_count");
+    if (index_pos == 0) return;  // not indexed: rosbag says so
+    std::uint64_t pos = index_pos;
+    std::set<std::uint32_t> connections;
+    for (std::uint32_t i = 0; i < conn_count; ++i) {
+      Record c = record(pos, "a connection record at index_pos");
+      expect_op(c, 0x07, "connection");
+      connections.insert(u32(c, "conn"));
+      pos = c.end;
+    }
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> chunks;  // position, index records
+    for (std::uint32_t i = 0; i < chunk_count; ++i) {
+      Record c = record(pos, "a chunk info record at index_pos");
+      expect_op(c, 0x06, "chunk info");
+      if (u32(c, "ver") != 1) fail(c.pos, "chunk info version is not 1");
+      const std::uint32_t count = u32(c, "count");
+      if (c.data_len != 8ull * count)
+        fail(c.pos, "chunk info data does not hold its " + std::to_string(count) + " entries");
+      chunks.emplace_back(u64(c, "chunk_pos"), count);
+      pos = c.end;
+    }
+    for (const auto& [chunk_pos, index_records] : chunks) check_chunk(chunk_pos, index_records, connections);
+  }
+
+ private:
+  struct Record {
+    std::uint64_t pos = 0;
+    std::uint64_t end = 0;
+    std::map<std::string, std::string> fields;
+    const std::uint8_t* data = nullptr;
+    std::uint64_t data_len = 0;
+  };
+
+  [[noreturn]] void fail(std::uint64_t pos, const std::string& problem) const {
+    throw RecordingError(file_, "", std::nullopt,
+                         "corrupt ROS 1 bag: record at offset " + std::to_string(pos) + ": " + problem);
+  }
+
+  static std::uint32_t le32(const std::uint8_t* p) {
+    std::uint32_t v;
+    std::memcpy(&v, p, 4);
+    return v;
+  }
+
+  // The header fields (name=value, each with a 4-byte length) of a header of `len` bytes.
+  static bool parse_fields(const std::uint8_t* p, std::uint64_t len, std::map<std::string, std::string>* out) {
+    std::uint64_t at = 0;
+    while (at < len) {
+      if (len - at < 4) return false;
+      const std::uint32_t n = le32(p + at);
+      at += 4;
+      if (n > len - at) return false;
+      const auto* f = reinterpret_cast<const char*>(p + at);
+      const auto eq = static_cast<const char*>(std::memchr(f, '=', n));
+      if (!eq) return false;
+      if (out) out->emplace(std::string(f, eq), std::string(eq + 1, f + n));
+      at += n;
+    }
+    return true;
+  }
+
+  // A record (header length, header, data length, data) of the file at pos.
+  Record record(std::uint64_t pos, const char* what) const {
+    Record r;
+    r.pos = pos;
+    if (!read_record(map_.data(), map_.size(), pos, r, true)) {
+      fail(pos, std::string("expected ") + what + " within the file's " + std::to_string(map_.size()) +
+                    " bytes: the bag is truncated or corrupt");
+    }
+    return r;
+  }
+
+  static bool read_record(const std::uint8_t* base, std::uint64_t size, std::uint64_t pos, Record& r, bool fields) {
+    if (pos > size || size - pos < 4) return false;
+    const std::uint32_t header_len = le32(base + pos);
+    std::uint64_t at = pos + 4;
+    if (header_len > size - at) return false;
+    if (!parse_fields(base + at, header_len, fields ? &r.fields : nullptr)) return false;
+    at += header_len;
+    if (size - at < 4) return false;
+    r.data_len = le32(base + at);
+    at += 4;
+    if (r.data_len > size - at) return false;
+    r.data = base + at;
+    r.end = at + r.data_len;
+    return true;
+  }
+
+  void expect_op(const Record& r, std::uint8_t op, const char* what) const {
+    const auto f = r.fields.find("op");
+    if (f == r.fields.end() || f->second.size() != 1 || static_cast<std::uint8_t>(f->second[0]) != op) {
+      fail(r.pos, std::string("expected a ") + what + " record");
+    }
+  }
+
+  const std::string& field(const Record& r, const char* name) const {
+    const auto f = r.fields.find(name);
+    if (f == r.fields.end()) fail(r.pos, std::string("has no field '") + name + "'");
+    return f->second;
+  }
+
+  std::uint32_t u32(const Record& r, const char* name) const {
+    const std::string& v = field(r, name);
+    if (v.size() != 4) fail(r.pos, std::string("field '") + name + "' is not 4 bytes");
+    return le32(reinterpret_cast<const std::uint8_t*>(v.data()));
+  }
+
+  std::uint64_t u64(const Record& r, const char* name) const {
+    const std::string& v = field(r, name);
+    if (v.size() != 8) fail(r.pos, std::string("field '") + name + "' is not 8 bytes");
+    std::uint64_t x;
+    std::memcpy(&x, v.data(), 8);
+    return x;
+  }
+
+  void check_chunk(std::uint64_t chunk_pos, std::uint32_t index_records, const std::set<std::uint32_t>& connections) {
+    Record chunk = record(chunk_pos, "a chunk record at a chunk info's chunk_pos");
+    expect_op(chunk, 0x05, "chunk");
+    const std::string compression = field(chunk, "compression");
+    const std::uint32_t size = u32(chunk, "size");
+    const std::uint8_t* records = chunk.data;
+    if (compression == "none") {
+      if (chunk.data_len != size) fail(chunk.pos, "uncompressed chunk's size differs from its data length");
+    } else if (compression == "bz2" || compression == "lz4") {
+      buffer_.resize(size);
+      unsigned int out = size;
+      const bool ok = compression == "bz2"
+                          ? BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(buffer_.data()), &out,
+                                                       const_cast<char*>(reinterpret_cast<const char*>(chunk.data)),
+                                                       static_cast<unsigned int>(chunk.data_len), 0, 0) == BZ_OK
+                          : roslz4_buffToBuffDecompress(const_cast<char*>(reinterpret_cast<const char*>(chunk.data)),
+                                                        static_cast<unsigned int>(chunk.data_len),
+                                                        reinterpret_cast<char*>(buffer_.data()), &out) == ROSLZ4_OK;
+      if (!ok || out != size) {
+        fail(chunk.pos, compression + " chunk does not decompress to its " + std::to_string(size) + " bytes");
+      }
+      records = buffer_.data();
+    } else {
+      fail(chunk.pos, "unsupported chunk compression '" + compression + "' (expected none, bz2 or lz4)");
+    }
+    // The records of the chunk: where the message data records start.
+    std::set<std::uint64_t> messages;
+    for (std::uint64_t at = 0; at < size;) {
+      Record r;
+      if (!read_record(records, size, at, r, true)) {
+        fail(chunk.pos, "a record inside the chunk, at offset " + std::to_string(at) + ", runs past its end");
+      }
+      const auto op = r.fields.find("op");
+      if (op != r.fields.end() && op->second == std::string(1, '\x02')) messages.insert(at);
+      at = r.end;
+    }
+    // The index records after the chunk: every entry must point at one of them.
+    std::uint64_t pos = chunk.end;
+    for (std::uint32_t i = 0; i < index_records; ++i) {
+      Record index = record(pos, "an index data record after its chunk");
+      expect_op(index, 0x04, "index data");
+      if (u32(index, "ver") != 1) fail(index.pos, "index data version is not 1");
+      if (!connections.count(u32(index, "conn"))) fail(index.pos, "index data of an unlisted connection");
+      const std::uint32_t count = u32(index, "count");
+      if (index.data_len != 12ull * count)
+        fail(index.pos, "index data does not hold its " + std::to_string(count) + " entries");
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t offset = le32(index.data + 12 * k + 8);
+        if (!messages.count(offset)) {
+          fail(index.pos, "index entry " + std::to_string(k) + " points at offset " + std::to_string(offset) +
+                              " of its chunk, where no message data record starts");
+        }
+      }
+      pos = index.end;
+    }
+  }
+
+  std::string file_;
+  MappedFile map_;
+  std::vector<std::uint8_t> buffer_;
+};
+
 class Ros1Bag final : public Backend {
  public:
   explicit Ros1Bag(const std::filesystem::path& path) : file_(path.string()) {
     // rosbag_storage reports some problems through console_bridge (to stderr) before it throws;
     // navtune's library does not print, and the exception says it all.
     console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+    BagStructure(file_).check();
     try {
       bag_.open(file_, rosbag::bagmode::Read);
       view_ = std::make_unique<rosbag::View>(bag_);

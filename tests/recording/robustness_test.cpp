@@ -3,6 +3,7 @@
 // reported, and so must any flipped byte of an MCAP file whose CRCs cover it. (These tests were
 // also run under -fsanitize=address,undefined.)
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 
 #include "recording/recording_test_support.hpp"
@@ -62,6 +63,13 @@ const std::vector<std::string> kFiles = {
     "test2.bag",           "x15_2017-11-18-22-17-01.bag", "ros2_test2/ros2_test2_0.db3", "ros2_test2_zstd.mcap",
     "ros2_test2_lz4.mcap", "ros2_test2_none.mcap"};
 
+// 60 damaged copies per file; NAVTUNE_ROBUSTNESS_TRIALS=N for a longer run (by hand, under the
+// sanitizers).
+int trials_per_file() {
+  const char* env = std::getenv("NAVTUNE_ROBUSTNESS_TRIALS");
+  return env ? std::max(1, std::atoi(env)) : 60;
+}
+
 std::string extension_of(const std::string& file) { return std::filesystem::path(file).extension().string(); }
 
 TEST(Robustness, EveryCutShortCopyIsReported) {
@@ -85,7 +93,7 @@ TEST(Robustness, FlippedBytesNeverCrash) {
   for (const auto& file : kFiles) {
     const std::size_t size = std::filesystem::file_size(fixture(file));
     int failed = 0;
-    const int trials = 60;
+    const int trials = trials_per_file();
     for (int trial = 0; trial < trials; ++trial) {
       std::vector<std::size_t> at(1 + trial % 3);
       for (auto& a : at) a = std::uniform_int_distribution<std::size_t>(0, size - 1)(rng);

@@ -173,7 +173,12 @@ class Mcap final : public Backend {
     if (e.chunk == kTopLevel) {
       out.data = Bytes{map_.data() + e.offset, e.size};
     } else {
-      const std::uint8_t* records = chunk_records(e.chunk);
+      const std::uint8_t* records = nullptr;
+      try {
+        records = chunk_records(e.chunk);
+      } catch (const DecodeFailure& failure) {  // it decompressed when opened: the file changed
+        fail_record(kChunk, chunks_[e.chunk].offset, failure.what());
+      }
       out.data = Bytes{records + e.offset, e.size};
     }
     return true;

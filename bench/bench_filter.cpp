@@ -1,12 +1,16 @@
-// Ekf15 against the plain dense reference on a one-hour mixed stream:
-//   IMU 50 Hz as three measurements (orientation, angular velocity, linear acceleration),
-//   DVL 7 Hz (twist vx vy vz), depth 10 Hz (pose z), USBL 1 Hz (pose x y, with outliers and a
-//   gate). items_per_second = measurements processed per second.
+// Filter updates per second, each fast filter against its plain reference in one run, on a mixed
+// stream: IMU 50 Hz as three measurements (orientation, angular velocity, linear acceleration),
+// DVL 7 Hz (twist vx vy vz), depth 10 Hz (pose z), USBL 1 Hz (pose x y, with outliers and a
+// gate). items_per_second = measurements processed per second; the EKFs run the whole hour, the
+// UKFs (31 sigma points, 10-30 times the work) its first 6 minutes. Each reference run also checks
+// that both filters end in the same place.
 #include "../tests/filter/dense_reference_ekf.hpp"
+#include "../tests/filter/plain_reference_ukf.hpp"
 #include "../tests/filter/test_support.hpp"
 
 #include "navtune/filter/ekf15.hpp"
 #include "navtune/filter/process_model.hpp"
+#include "navtune/filter/ukf15.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -27,6 +31,7 @@ using namespace navtune;  // state layout and indices
 using filter::FilterBaseParams;
 using filter::Measurement;
 using filter_test::ClockedEkf;
+using filter_test::ClockedUkf;
 
 enum Part { kImuOrientation, kImuRate, kImuAccel, kDvl, kDepth, kUsbl, kPartCount };
 
@@ -114,20 +119,21 @@ FilterBaseParams bench_params() {
   return params;
 }
 
-// Replays the stream through any filter with process(Measurement), reusing one Measurement per
-// part (as a log replay would) so only the filter is timed.
+// Replays the first `count` records of the stream through any filter with process(Measurement),
+// reusing one Measurement per part (as a log replay would) so only the filter is timed.
 template <class Filter>
-int replay(Filter& filter, const Stream& s) {
+int replay(Filter& filter, const Stream& s, std::size_t count) {
   std::array<Measurement, kPartCount> parts = s.templates;
   const int first_index[kPartCount] = {kRoll, kVroll, kAx, kVx, kZ, kX};
   const int sizes[kPartCount] = {3, 3, 3, 3, 1, 2};
   int accepted = 0;
-  for (const Record& r : s.records) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Record& r = s.records[i];
     Measurement& m = parts[r.part];
     m.time = r.time;
     for (int k = 0; k < sizes[r.part]; ++k) m.values[first_index[r.part] + k] = r.values[k];
     const auto result = filter.process(m);
-    if constexpr (std::is_same_v<Filter, ClockedEkf>) {
+    if constexpr (requires { result.correction; }) {
       accepted += result.correction.accepted;
     } else {
       accepted += result.accepted;
@@ -142,63 +148,92 @@ struct FinalEstimate {
   int accepted = 0;
 };
 
-FinalEstimate run_fast() {
-  ClockedEkf filter(bench_params());
+template <class Filter>
+FinalEstimate run(Filter&& filter, std::size_t count) {
   FinalEstimate e;
-  e.accepted = replay(filter, stream());
+  e.accepted = replay(filter, stream(), count);
   e.state = filter.state();
   e.covariance = filter.covariance();
   return e;
 }
 
-std::optional<FinalEstimate> fast_result;
+constexpr std::size_t kUkfRecords = 60000;  // about 6 minutes of the stream
 
-void BM_Ekf15(benchmark::State& state) {
-  const Stream& s = stream();
-  FinalEstimate e;
-  for (auto _ : state) {
-    ClockedEkf filter(bench_params());
-    e.accepted = replay(filter, s);
-    benchmark::DoNotOptimize(filter.state().data());
-    e.state = filter.state();
-    e.covariance = filter.covariance();
-  }
-  fast_result = e;
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.records.size()));
-  state.counters["measurements"] = static_cast<double>(s.records.size());
-  state.counters["rejected"] = static_cast<double>(s.records.size() - 1 - e.accepted);
+ClockedEkf fast_ekf() { return ClockedEkf(bench_params()); }
+reference::DenseReferenceEkf dense_ekf() {
+  const FilterBaseParams p = bench_params();
+  return {p.process_noise_covariance, p.initial_estimate_covariance, p.initial_state,
+          p.dynamic_process_noise_covariance};
+}
+ClockedUkf fast_ukf() { return ClockedUkf(bench_params(), filter::UkfParams{}); }
+reference::PlainReferenceUkf plain_ukf() {
+  const FilterBaseParams p = bench_params();
+  const filter::UkfParams u;
+  return {p.process_noise_covariance,
+          p.initial_estimate_covariance,
+          p.initial_state,
+          p.dynamic_process_noise_covariance,
+          u.alpha,
+          u.kappa,
+          u.beta};
 }
 
-void BM_DenseReference(benchmark::State& state) {
-  const Stream& s = stream();
-  const FilterBaseParams params = bench_params();
-  FinalEstimate e;
+template <class MakeFilter>
+void time_filter(benchmark::State& state, MakeFilter make, std::size_t count, FinalEstimate& e) {
   for (auto _ : state) {
-    reference::DenseReferenceEkf filter(params.process_noise_covariance, params.initial_estimate_covariance,
-                                        params.initial_state, params.dynamic_process_noise_covariance);
-    e.accepted = replay(filter, s);
-    benchmark::DoNotOptimize(filter.state().data());
-    e.state = filter.state();
-    e.covariance = filter.covariance();
+    auto filter = make();
+    e = run(filter, count);
+    benchmark::DoNotOptimize(e.state.data());
   }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.records.size()));
-  state.counters["measurements"] = static_cast<double>(s.records.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(count));
+  state.counters["measurements"] = static_cast<double>(count);
+}
 
-  // Outside the timed loop: the two implementations must end in the same place.
-  if (!fast_result) fast_result = run_fast();
-  const auto d = filter_test::relative_difference(fast_result->state, fast_result->covariance, e.state, e.covariance);
+// Outside the timed loop: the reference must end where the fast filter does, to `tolerance`, with
+// at most `decision_slack` gate decisions taken the other way (rounding can flip a d^2 that sits on
+// the threshold).
+void compare(benchmark::State& state, const FinalEstimate& fast, const FinalEstimate& reference, double tolerance,
+             int decision_slack = 0) {
+  const auto d = filter_test::relative_difference(fast.state, fast.covariance, reference.state, reference.covariance);
   state.counters["state_diff"] = d.state;
   state.counters["covariance_diff"] = d.covariance;
-  if (d.state > 1e-9 || d.covariance > 1e-9 || fast_result->accepted != e.accepted) {
-    state.SkipWithError(("fast and dense filters disagree: state " + std::to_string(d.state) + ", covariance " +
-                         std::to_string(d.covariance) + ", accepted " + std::to_string(fast_result->accepted) + " vs " +
-                         std::to_string(e.accepted))
+  state.counters["accepted_diff"] = std::abs(fast.accepted - reference.accepted);
+  if (d.state > tolerance || d.covariance > tolerance || std::abs(fast.accepted - reference.accepted) > decision_slack)
+    state.SkipWithError(("fast and reference filters disagree: state " + std::to_string(d.state) + ", covariance " +
+                         std::to_string(d.covariance) + ", accepted " + std::to_string(fast.accepted) + " vs " +
+                         std::to_string(reference.accepted))
                             .c_str());
-  }
+}
+
+void BM_Ekf15(benchmark::State& state) {
+  FinalEstimate e;
+  time_filter(state, fast_ekf, stream().records.size(), e);
+}
+
+void BM_DenseReferenceEkf(benchmark::State& state) {
+  FinalEstimate e;
+  time_filter(state, dense_ekf, stream().records.size(), e);
+  compare(state, run(fast_ekf(), stream().records.size()), e, 1e-9);
+}
+
+void BM_Ukf15(benchmark::State& state) {
+  FinalEstimate e;
+  time_filter(state, fast_ukf, kUkfRecords, e);
+}
+
+void BM_PlainReferenceUkf(benchmark::State& state) {
+  FinalEstimate e;
+  time_filter(state, plain_ukf, kUkfRecords, e);
+  // At ukf_localization_node's alpha = 1e-3 the sums cancel weights of 1e6: the two agree to
+  // about 1e-8 relative, not the EKFs' 1e-13 (tests/filter/test_ukf15.cpp derives the bound), and
+  // a USBL fix on the gate's edge can go either way.
+  compare(state, run(fast_ukf(), kUkfRecords), e, 1e-5, 2);
 }
 
 BENCHMARK(BM_Ekf15)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DenseReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseReferenceEkf)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ukf15)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlainReferenceUkf)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,9 +1,11 @@
 // The tuning objective's cost: value() (a forward replay) against value_and_gradient() (forward
 // with tape + adjoint pass) on the paper scenario (seed 1, IMU+DVL+USBL paper filter), for the
-// full parameter set (15 Q + 15 P0 + one scale per measurement part).
+// full parameter set (15 Q + 15 P0 + one scale per measurement part), with the EKF and with the
+// UKF (the same configuration as ukf_localization_node, its default alpha, kappa, beta).
 //   BM_Value, BM_ValueAndGradient: each on its own (items = measurements replayed).
 //   BM_GradientRatio: both, alternately in every iteration, timed with a steady clock; counter
-//   "ratio" = gradient time / value time (the target is <= 5), plus the tape size.
+//   "ratio" = gradient time / value time (the target is <= 5 for either filter), plus the tape size.
+// The argument selects the filter: 0 = EKF, 1 = UKF.
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/filter/replay.hpp"
@@ -29,20 +31,24 @@ struct Problem {
   tuning::FilterParameters parameters;
 };
 
-const Problem& problem() {
-  static const Problem p = [] {
-    const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
-    Problem p;
-    const sim::ScenarioSpec spec = config::load_scenario(root / "configs/scenarios/paper.yaml");
-    const log::MeasurementLog log = sim::simulate(spec, 1);
-    p.config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
-    p.stream = filter::prepare_measurements(p.config, log.sensors);
-    p.truth = *log.truth;
-    p.objective = std::make_unique<tuning::ReplayObjective>(p.config, p.stream, p.truth, tuning::ObjectiveOptions{});
-    p.parameters = tuning::parameters_of(p.config, p.stream);
-    return p;
-  }();
+Problem make_problem(filter::FilterType type) {
+  const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+  Problem p;
+  const sim::ScenarioSpec spec = config::load_scenario(root / "configs/scenarios/paper.yaml");
+  const log::MeasurementLog log = sim::simulate(spec, 1);
+  p.config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
+  p.config.type = type;
+  p.stream = filter::prepare_measurements(p.config, log.sensors);
+  p.truth = *log.truth;
+  p.objective = std::make_unique<tuning::ReplayObjective>(p.config, p.stream, p.truth, tuning::ObjectiveOptions{});
+  p.parameters = tuning::parameters_of(p.config, p.stream);
   return p;
+}
+
+const Problem& problem(const benchmark::State& state) {
+  static const Problem ekf = make_problem(filter::FilterType::Ekf);
+  static const Problem ukf = make_problem(filter::FilterType::Ukf);
+  return state.range(0) == 0 ? ekf : ukf;
 }
 
 void set_common_counters(benchmark::State& state, const Problem& p) {
@@ -52,13 +58,13 @@ void set_common_counters(benchmark::State& state, const Problem& p) {
 }
 
 void BM_Value(benchmark::State& state) {
-  const Problem& p = problem();
+  const Problem& p = problem(state);
   for (auto _ : state) benchmark::DoNotOptimize(p.objective->value(p.parameters));
   set_common_counters(state, p);
 }
 
 void BM_ValueAndGradient(benchmark::State& state) {
-  const Problem& p = problem();
+  const Problem& p = problem(state);
   tuning::FilterParameters gradient;
   for (auto _ : state) {
     benchmark::DoNotOptimize(p.objective->value_and_gradient(p.parameters, gradient));
@@ -68,7 +74,7 @@ void BM_ValueAndGradient(benchmark::State& state) {
 }
 
 void BM_GradientRatio(benchmark::State& state) {
-  const Problem& p = problem();
+  const Problem& p = problem(state);
   tuning::FilterParameters gradient;
   using Clock = std::chrono::steady_clock;
   Clock::duration value_time{}, gradient_time{};
@@ -93,9 +99,9 @@ void BM_GradientRatio(benchmark::State& state) {
       static_cast<double>(p.objective->tape_bytes()) / static_cast<double>(p.stream.size());
 }
 
-BENCHMARK(BM_Value)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ValueAndGradient)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_GradientRatio)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Value)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ValueAndGradient)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GradientRatio)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

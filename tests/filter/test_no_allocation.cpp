@@ -4,6 +4,7 @@
 #include "test_support.hpp"
 
 #include "navtune/filter/ekf15.hpp"
+#include "navtune/filter/ukf15.hpp"
 
 #include <Eigen/Core>
 
@@ -84,6 +85,32 @@ TEST(Ekf15, ProcessPredictAndCorrectDoNotAllocate) {
   counting_allocations = false;
   EXPECT_EQ(allocation_count, 0);
   EXPECT_EQ(sizes_seen, kStateSize);  // every size up to m = 15 went through
+#endif
+}
+
+TEST(Ukf15, PredictAndCorrectDoNotAllocate) {
+#ifndef NAVTUNE_COUNT_MALLOC
+  GTEST_SKIP() << "malloc interposition needs glibc";
+#else
+  filter_test::RandomStream stream(32);
+  std::vector<Measurement> measurements;
+  for (int i = 0; i < 2000; ++i) measurements.push_back(stream.next());
+  UkfParams ukf;
+  ukf.alpha = 0.3;
+  filter_test::ClockedUkf filter(FilterBaseParams{}, ukf);
+  Tape tape;
+  tape.reserve(20000, 20000 * 1000);
+  int sizes_seen = 0;
+  allocation_count = 0;
+  counting_allocations = true;
+  for (const Measurement& m : measurements) {
+    const filter::ProcessResult r = filter.process(m);
+    sizes_seen = std::max(sizes_seen, r.correction.measured_count);
+    filter.predict_to(m.time + 0.01);
+  }
+  counting_allocations = false;
+  EXPECT_EQ(allocation_count, 0);
+  EXPECT_EQ(sizes_seen, kStateSize);
 #endif
 }
 

@@ -126,8 +126,9 @@ std::vector<NamedPoint> parameter_points(const LogFixture& f) {
 }
 
 void expect_gradient_matches(const ReplayObjective& objective, const NamedPoint& point,
-                             const filter::MeasurementStream& stream, bool hold_decisions, const std::string& what) {
-  const GradientCheck c = check_gradient(objective, point.parameters, stream, hold_decisions);
+                             const filter::MeasurementStream& stream, bool hold_decisions, const std::string& what,
+                             double evaluation_noise = kEvaluationNoise) {
+  const GradientCheck c = check_gradient(objective, point.parameters, stream, hold_decisions, evaluation_noise);
   std::printf("  [%s | %s] worst error %.3g (%s), worst relative %.3g; %d checked, %d of them absolutely; %d skipped\n",
               what.c_str(), point.name.c_str(), c.worst_error, c.worst_parameter.c_str(), c.worst_relative_error,
               c.checked, c.below_floor, c.skipped);
@@ -316,6 +317,56 @@ TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {
   const eval::Metrics m = eval::score(filter::replay(config, f.stream).estimate, f.truth);
   const double expected = weighted_mse(m, options.axis_weights);
   EXPECT_NEAR(objective.value(points[2].parameters), expected, 1e-12 * expected);
+}
+
+// The UKF through the same objective: value against its replay, gradient (reverse mode through
+// the sigma points, their Cholesky factor, the circular means and the kept points) against central
+// differences. ukf_localization_node's default alpha = 1e-3 makes the weights about 1e6 in size,
+// so every evaluation carries rounding noise of about 1e6 eps relative; alpha = 0.3 keeps them of
+// order 1 and the check as tight as the EKF's.
+LogFixture ukf_log(double alpha) {
+  LogFixture f = short_log();
+  f.config.type = filter::FilterType::Ukf;
+  f.config.ukf.alpha = alpha;
+  return f;
+}
+
+TEST(ReplayObjective, UkfValueEqualsItsReplay) {
+  const LogFixture f = ukf_log(1e-3);
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  const eval::Metrics m = eval::score(filter::replay(f.config, f.stream).estimate, f.truth);
+  EXPECT_EQ(objective.value(tuning::parameters_of(f.config, f.stream)),
+            weighted_mse(m, ObjectiveOptions{}.axis_weights));
+}
+
+TEST(ReplayObjective, UkfMseGradientMatchesCentralDifferences) {
+  const LogFixture f = ukf_log(0.3);
+  ObjectiveOptions options;
+  options.axis_weights = {1, 1, 1, 10, 10, 10};
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  const std::vector<NamedPoint> points = parameter_points(f);
+  expect_gradient_matches(objective, points[1], f.stream, false, "ukf mse");
+  expect_gradient_matches(objective, points[4], f.stream, false, "ukf mse");
+}
+
+TEST(ReplayObjective, UkfDefaultAlphaGradientMatchesWhereDifferencesCanTell) {
+  // At alpha = 1e-3 one evaluation's rounding noise is about 7e-9 relative (measured: the
+  // departure of f from its tangent over steps of 1e-13 relative), so finite differences resolve
+  // only the stronger parameters to 1e-5; the weaker ones are checked absolutely (see
+  // check_gradient). The tight checks are those at alpha = 0.3, through the same code.
+  const LogFixture f = ukf_log(1e-3);
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  const std::vector<NamedPoint> points = parameter_points(f);
+  expect_gradient_matches(objective, points[1], f.stream, false, "ukf mse alpha 1e-3", 1e-8);
+}
+
+TEST(ReplayObjective, UkfInnovationNllGradientMatchesCentralDifferences) {
+  const LogFixture f = ukf_log(0.3);
+  ObjectiveOptions options;
+  options.kind = ObjectiveOptions::Kind::InnovationNll;
+  const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
+  const std::vector<NamedPoint> points = parameter_points(f);
+  expect_gradient_matches(objective, points[2], f.stream, false, "ukf nll");
 }
 
 TEST(ReplayObjective, DirectionalDerivativeAlongAllParametersAtOnce) {

@@ -102,8 +102,15 @@ inline constexpr double kEvaluationNoise = 1e-14;
 ///
 /// With `hold_decisions`, the gate's decisions at all four points must equal those at p;
 /// otherwise the step is halved (up to 6 times) and the parameter skipped if they still differ.
+///
+/// `evaluation_noise` is eps_f; an objective noisier than the EKF's (the UKF at its default alpha)
+/// passes its own, and the floor of the relative measure rises with it: the rounding error of the
+/// quotient at the largest step is about 50 eps_f |f| / |p_i|, so elasticities below
+/// max(1e-6, 50 eps_f / 1e-5) are checked absolutely, against 1e-5 of that floor.
 inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, const tuning::FilterParameters& p,
-                                    const filter::MeasurementStream& stream, bool hold_decisions) {
+                                    const filter::MeasurementStream& stream, bool hold_decisions,
+                                    double evaluation_noise = kEvaluationNoise) {
+  const double floor_elasticity = std::max(1e-6, 50.0 * evaluation_noise / 1e-5);
   GradientCheck result;
   tuning::FilterParameters gradient;
   const double f = objective.value_and_gradient(p, gradient);
@@ -112,7 +119,7 @@ inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, co
   const std::vector<bool> decisions = hold_decisions ? objective.gate_decisions(p) : std::vector<bool>{};
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double elasticity = std::max(std::fabs(g[i] * x[i] / f), 1e-300);
-    double relative_step = std::clamp(std::pow(kEvaluationNoise / elasticity, 0.2), 1e-5, 2e-2);
+    double relative_step = std::clamp(std::pow(evaluation_noise / elasticity, 0.2), 1e-5, 2e-2);
     bool ok = false;
     double fd = 0.0;
     for (int attempt = 0; attempt < 7 && !ok; ++attempt, relative_step /= 2.0) {
@@ -141,7 +148,7 @@ inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, co
       continue;
     }
     ++result.checked;
-    const double floor = 1e-6 * std::fabs(f) / std::fabs(x[i]);
+    const double floor = floor_elasticity * std::fabs(f) / std::fabs(x[i]);
     if (std::fabs(g[i]) < floor) {
       ++result.below_floor;
     } else {

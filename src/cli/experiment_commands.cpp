@@ -88,12 +88,14 @@ std::vector<PaperJob> paper_jobs() {
   };
 }
 
-eval::ExperimentRun make_run(const PaperJob& job, const std::string& preset, const fs::path& configs) {
+eval::ExperimentRun make_run(const PaperJob& job, const std::string& preset, const fs::path& configs,
+                             filter::FilterType type = filter::FilterType::Ekf) {
   eval::ExperimentRun run;
-  run.label = report::run_label(*job.row, preset);
+  run.label = report::run_label(*job.row, preset, type);
   run.group = "Table " + job.row->table;
   run.scenario = config::load_scenario(configs / "scenarios" / job.scenario);
   run.filter = config::load_filter(configs / "filters" / job.filter);
+  run.filter.type = type;  // the same parameters in ukf_localization_node (its alpha, kappa, beta)
   config::override_scenario(run.scenario, preset, job.period);
   return run;
 }
@@ -185,6 +187,11 @@ int reproduce(const ReproduceOptions& o) {
   const std::vector<PaperJob> jobs = paper_jobs();
   for (const char* preset : {"as-intended", "as-run"})
     for (const PaperJob& job : jobs) spec.runs.push_back(make_run(job, preset, configs));
+  // Table II with robot_localization's UKF, the paper's proposed next step.
+  for (const char* preset : {"as-intended", "as-run"})
+    for (const PaperJob& job : jobs) {
+      if (job.row->table == "II") spec.runs.push_back(make_run(job, preset, configs, filter::FilterType::Ukf));
+    }
   if (!o.quiet)
     std::fprintf(stderr, "reproduce: %zu configurations x %zu seeds\n", spec.runs.size(), spec.seeds.size());
   const eval::ExperimentResult result = eval::run_experiment(spec, o.threads, progress_line(o.quiet));

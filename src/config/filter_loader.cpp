@@ -2,6 +2,7 @@
 
 #include "navtune/filter/ukf15.hpp"
 
+#include "filter_fields.hpp"
 #include "yaml_reader.hpp"
 
 #include <regex>
@@ -61,6 +62,16 @@ filter::StateMask read_mask(const YamlReader& r, const YAML::Node& n, const std:
 
 }  // namespace
 
+filter::FilterType read_node_type(const YamlReader& r, const YAML::Node& map, const std::string& path,
+                                  filter::FilterType fallback) {
+  if (!map["node"].IsDefined()) return fallback;
+  const std::string node = r.get_string(map, path, "node", "");
+  if (node == "ukf_localization_node" || node == "ukf_node") return filter::FilterType::Ukf;
+  if (node == "ekf_localization_node" || node == "ekf_node") return filter::FilterType::Ekf;
+  r.fail(map["node"], YamlReader::join(path, "node"),
+         "expected ekf_localization_node or ukf_localization_node, found '" + node + "'");
+}
+
 filter::FilterConfig load_filter(const std::filesystem::path& file) {
   const YamlReader r(file);
   YAML::Node root = r.root();
@@ -114,12 +125,8 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
   cfg.name = r.get_string(root, "", "name", cfg.name);
   // Which of robot_localization's nodes the file configures: `node` (navtune's key, the node's
   // executable name), else a ROS 2 file nested under a node named ukf_*, else the EKF.
-  const std::string node = r.get_string(
-      root, "", "node", node_name.rfind("ukf", 0) == 0 ? "ukf_localization_node" : "ekf_localization_node");
-  if (node == "ukf_localization_node" || node == "ukf_node")
-    cfg.type = filter::FilterType::Ukf;
-  else if (node != "ekf_localization_node" && node != "ekf_node")
-    r.fail(root["node"], "node", "expected ekf_localization_node or ukf_localization_node, found '" + node + "'");
+  cfg.type =
+      read_node_type(r, root, "", node_name.rfind("ukf", 0) == 0 ? filter::FilterType::Ukf : filter::FilterType::Ekf);
   for (const char* key : {"alpha", "kappa", "beta"}) {
     if (cfg.type == filter::FilterType::Ekf && root[key].IsDefined())
       r.fail(root[key], key,

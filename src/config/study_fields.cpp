@@ -42,6 +42,34 @@ void read_group(const YamlReader& r, const YAML::Node& n, const std::string& key
   out.push_back(g);
 }
 
+// free.ukf: {alpha: {bounds: [a, b]}, kappa: ..., beta: ...}, each searched on a linear scale by
+// default (kappa may be zero or negative). alpha > 0, alpha^2 (15 + kappa) > 0 and beta >= 0 are
+// checked for the start and every bound.
+void read_sigma_point_groups(const YamlReader& r, const YAML::Node& n, std::vector<FreeGroup>& out) {
+  r.expect_map(n, "free.ukf", {"alpha", "kappa", "beta"});
+  for (const char* name : {"alpha", "kappa", "beta"}) {
+    const YAML::Node p = n[name];
+    if (!p.IsDefined()) continue;
+    const std::string key = std::string("free.ukf.") + name;
+    r.expect_map(p, key, {"bounds", "log_scale"});
+    FreeGroup g;
+    g.kind = FreeGroup::Kind::SigmaPoints;
+    g.names = {name};
+    const YAML::Node b = p["bounds"];
+    if (!b.IsDefined() || !b.IsSequence() || b.size() != 2) r.fail(p, key + ".bounds", "expected [lower, upper]");
+    const std::string which(name);
+    const Range range = which == "alpha"   ? Range::positive()
+                        : which == "kappa" ? Range{-15.0, 1e6, true, false}
+                                           : Range::non_negative();
+    g.lower = r.as_double(b[0], key + ".bounds[0]", range);
+    g.upper = r.as_double(b[1], key + ".bounds[1]", range);
+    if (!(g.lower < g.upper)) r.fail(b, key + ".bounds", "the lower bound must be below the upper one");
+    g.log_scale = r.get_bool(p, key, "log_scale", false);
+    if (g.log_scale && !(g.lower > 0.0)) r.fail(p, key + ".log_scale", "a log scale needs a positive lower bound");
+    out.push_back(g);
+  }
+}
+
 }  // namespace
 
 std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& root) {
@@ -50,7 +78,8 @@ std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& r
   if (!free.IsDefined())
     r.fail(root, "free",
            "missing; expected process_noise, measurement_scale, measurement_variance and/or initial_covariance");
-  r.expect_map(free, "free", {"process_noise", "measurement_scale", "measurement_variance", "initial_covariance"});
+  r.expect_map(free, "free",
+               {"process_noise", "measurement_scale", "measurement_variance", "initial_covariance", "ukf"});
   if (free["process_noise"].IsDefined())
     read_group(r, free["process_noise"], "free.process_noise", FreeGroup::Kind::ProcessNoise, groups);
   if (free["measurement_scale"].IsDefined())
@@ -60,6 +89,7 @@ std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& r
                groups);
   if (free["initial_covariance"].IsDefined())
     read_group(r, free["initial_covariance"], "free.initial_covariance", FreeGroup::Kind::InitialCovariance, groups);
+  if (const YAML::Node ukf = free["ukf"]; ukf.IsDefined()) read_sigma_point_groups(r, ukf, groups);
   if (groups.empty()) r.fail(free, "free", "nothing is free");
   return groups;
 }

@@ -1,5 +1,6 @@
 #include "navtune/config/study_loader.hpp"
 
+#include "filter_fields.hpp"
 #include "navtune/config/experiment_loader.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
@@ -13,7 +14,7 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node& root = r.root();
   r.expect_map(root, "",
-               {"name", "scenario", "preset", "resurfacing_period", "filter", "free", "objective", "optimizer",
+               {"name", "scenario", "preset", "resurfacing_period", "filter", "node", "free", "objective", "optimizer",
                 "training_seeds", "validation_seeds", "period_search", "start_from", "start_values"});
   tuning::StudySpec s;
   s.file = file;
@@ -26,6 +27,8 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   if (filter.empty()) r.fail(root, "filter", "missing; expected a filter YAML path");
   s.scenario = load_scenario(base / scenario);
   s.filter = load_filter(base / filter);
+  // The same configuration in the other robot_localization node (ekf_ or ukf_localization_node).
+  s.filter.type = read_node_type(r, root, "", s.filter.type);
   s.inputs.push_back(base / scenario);
   s.inputs.push_back(base / filter);
   const std::string preset = r.get_string(root, "", "preset", "");
@@ -34,6 +37,11 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   override_scenario(s.scenario, preset, r.get_double(root, "", "resurfacing_period", 0.0, Range::positive()));
 
   s.free = read_free_groups(r, root);
+  for (const tuning::FreeGroup& g : s.free) {
+    if (g.kind == tuning::FreeGroup::Kind::SigmaPoints && s.filter.type != filter::FilterType::Ukf)
+      r.fail(root["free"]["ukf"], "free.ukf",
+             "alpha, kappa and beta are the UKF's; this study's filter is the EKF (set node: ukf_localization_node)");
+  }
   if (root["start_from"].IsDefined()) {
     const std::filesystem::path from = base / r.get_string(root, "", "start_from", "");
     s.start_values = load_tuned(from).values;

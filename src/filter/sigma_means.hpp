@@ -32,13 +32,18 @@ SigmaMean<Points::RowsAtCompileTime> weighted_mean(const Points& points, const s
   return mean;
 }
 
-/// points_bar += d mean / d points ^T mean_bar, for the mean above.
+/// points_bar += (d mean / d points)^T mean_bar for the mean above, and, when given,
+/// weights_bar += (d mean / d w)^T mean_bar.
 template <class Points, class Bar, class MeanBar>
 void weighted_mean_adjoint(const Points& points, const std::array<double, kSigmaPoints>& w,
-                           const std::array<bool, kStateSize>& angle_rows, const MeanBar& mean_bar, Bar& points_bar) {
+                           const std::array<bool, kStateSize>& angle_rows, const MeanBar& mean_bar, Bar& points_bar,
+                           std::array<double, kSigmaPoints>* weights_bar = nullptr) {
   for (int k = 0; k < points.rows(); ++k) {
     if (!angle_rows[k]) {
       for (int i = 0; i < kSigmaPoints; ++i) points_bar(k, i) += w[i] * mean_bar[k];
+      if (weights_bar) {
+        for (int i = 0; i < kSigmaPoints; ++i) (*weights_bar)[i] += mean_bar[k] * points(k, i);
+      }
       continue;
     }
     double s = 0.0, c = 0.0;
@@ -47,8 +52,11 @@ void weighted_mean_adjoint(const Points& points, const std::array<double, kSigma
       c += w[i] * std::cos(points(k, i));
     }
     const double scale = mean_bar[k] / (s * s + c * c);
-    for (int i = 0; i < kSigmaPoints; ++i)
-      points_bar(k, i) += scale * w[i] * (c * std::cos(points(k, i)) + s * std::sin(points(k, i)));
+    for (int i = 0; i < kSigmaPoints; ++i) {
+      const double sin_i = std::sin(points(k, i)), cos_i = std::cos(points(k, i));
+      points_bar(k, i) += scale * w[i] * (c * cos_i + s * sin_i);
+      if (weights_bar) (*weights_bar)[i] += scale * (c * sin_i - s * cos_i);
+    }
   }
 }
 

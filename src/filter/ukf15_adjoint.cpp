@@ -36,7 +36,22 @@ void Ukf15Adjoint::sigma_points_adjoint(const StateMatrix& factor, const SigmaPo
   state_bar_ += sigma_bar.rowwise().sum();
   StateMatrix factor_bar;
   for (int j = 0; j < kN; ++j) factor_bar.col(j) = sigma_bar.col(1 + j) - sigma_bar.col(1 + kN + j);
-  covariance_bar_ += weights_.scale * cholesky_adjoint(factor, factor_bar);
+  const StateMatrix a_bar = cholesky_adjoint(factor, factor_bar);  // d / d (c P)
+  covariance_bar_ += weights_.scale * a_bar;
+  // <Abar, P> with P = L L^T / c.
+  scale_bar_ += a_bar.cwiseProduct(factor.triangularView<Eigen::Lower>() * factor.transpose()).sum() / weights_.scale;
+}
+
+std::array<double, 3> Ukf15Adjoint::sigma_point_bar() const {
+  const double n = kStateSize, alpha = ukf_.alpha, kappa = ukf_.kappa, c = weights_.scale;
+  double rest = 0.0;  // the points 1..2n share one weight, in both sums
+  for (int i = 1; i < kSigmaPoints; ++i) rest += mean_weights_bar_[i] + covariance_weights_bar_[i];
+  // d/dc of Wm_0 = 1 - n / c, Wc_0 = Wm_0 + 1 - alpha^2 + beta and W_i = 1 / (2 c).
+  const double c_bar =
+      scale_bar_ + (mean_weights_bar_[0] + covariance_weights_bar_[0]) * n / (c * c) - rest / (2.0 * c * c);
+  // c = alpha^2 (n + kappa); Wc_0 also holds -alpha^2 + beta.
+  return {c_bar * 2.0 * alpha * (n + kappa) - 2.0 * alpha * covariance_weights_bar_[0], c_bar * alpha * alpha,
+          covariance_weights_bar_[0]};
 }
 
 void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
@@ -74,11 +89,13 @@ void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   for (int i = 0; i < kSigmaPoints; ++i) {
     StateVector d = projected.col(i) - mean;
     wrap_state_angles(d);
-    const StateVector d_bar = (2.0 * weights_.covariance[i]) * (g * d);
+    const StateVector g_d = g * d;
+    covariance_weights_bar_[i] += d.dot(g_d);
+    const StateVector d_bar = (2.0 * weights_.covariance[i]) * g_d;
     projected_bar.col(i) += d_bar;
     mean_bar -= d_bar;
   }
-  weighted_mean_adjoint(projected, weights_.mean, kStateAngles, mean_bar, projected_bar);
+  weighted_mean_adjoint(projected, weights_.mean, kStateAngles, mean_bar, projected_bar, &mean_weights_bar_);
 
   // Back through the projection, then the sigma points: P enters only through L.
   SigmaPoints sigma_bar;
@@ -159,14 +176,16 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
   const Square pzz_bar_sym = pzz_bar + pzz_bar.transpose();
   for (int i = 0; i < kSigmaPoints; ++i) {
     const double wc = weights_.covariance[i];
+    const StateVector pxz_bar_dz = pxz_bar * dz.col(i);
+    covariance_weights_bar_[i] += dz.col(i).dot(pzz_bar * dz.col(i)) + dx.col(i).dot(pxz_bar_dz);
     const Vector dz_bar = wc * (pzz_bar_sym * dz.col(i) + pxz_bar.transpose() * dx.col(i));
-    const StateVector dx_bar = wc * (pxz_bar * dz.col(i));
+    const StateVector dx_bar = wc * pxz_bar_dz;
     sigma_bar.col(i) += dx_bar;
     state_bar_ -= dx_bar;
     points_bar.col(i) = dz_bar;
     predicted_bar -= dz_bar;
   }
-  weighted_mean_adjoint(points, weights_.mean, angle_rows, predicted_bar, points_bar);
+  weighted_mean_adjoint(points, weights_.mean, angle_rows, predicted_bar, points_bar, &mean_weights_bar_);
   for (int k = 0; k < m; ++k) sigma_bar.row(idx[k]) += points_bar.row(k);
 
   if (kept) {

@@ -23,17 +23,24 @@ namespace navtune::filter {
 
 class Ukf15Adjoint final : public FilterAdjoint {
  public:
-  Ukf15Adjoint(const FilterBaseParams& params, const UkfParams& ukf) : params_(params), weights_(ukf) {}
+  Ukf15Adjoint(const FilterBaseParams& params, const UkfParams& ukf) : params_(params), ukf_(ukf), weights_(ukf) {}
   void predict(const Tape& tape, const TapeRecord& record) override;
   void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight, MeasurementMatrix& r_bar) override;
+  /// Through the weights and the scale n + lambda: lambda = alpha^2 (n + kappa) - n,
+  /// Wm_0 = lambda / (n + lambda), Wc_0 = Wm_0 + 1 - alpha^2 + beta, W_i = 1 / (2 (n + lambda)).
+  std::array<double, 3> sigma_point_bar() const override;
 
  private:
-  // xbar and Pbar of chi = x +- L_j, given chibar.
+  // xbar and Pbar of chi = x +- L_j, L L^T = c P, given chibar (and cbar += <Abar, P>).
   void sigma_points_adjoint(const StateMatrix& factor, const SigmaPoints& sigma_bar);
 
   FilterBaseParams params_;
+  UkfParams ukf_;
   UkfWeights weights_;
   SigmaPoints kept_points_bar_ = SigmaPoints::Zero();  // of the points the last predict kept
+  // Cotangents of the weights (mean and covariance, each point) and of the scale n + lambda.
+  std::array<double, kSigmaPoints> mean_weights_bar_{}, covariance_weights_bar_{};
+  double scale_bar_ = 0.0;
 };
 
 }  // namespace navtune::filter

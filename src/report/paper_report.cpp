@@ -23,6 +23,42 @@ std::string ratio(double ours, double paper) {
 
 }  // namespace
 
+const std::vector<PaperRow>& paper_rows();
+
+namespace {
+
+// Table II again with robot_localization's UKF beside the EKF, when the experiment ran it.
+std::string ukf_section(const eval::ExperimentResult& result) {
+  std::string out;
+  for (const PaperRow& row : paper_rows()) {
+    if (row.table != "II") continue;
+    const eval::RunSummary* ekf[2] = {find_run(result, run_label(row, "as-intended")),
+                                      find_run(result, run_label(row, "as-run"))};
+    const eval::RunSummary* ukf[2] = {find_run(result, run_label(row, "as-intended", filter::FilterType::Ukf)),
+                                      find_run(result, run_label(row, "as-run", filter::FilterType::Ukf))};
+    if (!ukf[0] && !ukf[1]) continue;
+    if (out.empty())
+      out =
+          "\n## Table II with the UKF (not in the paper)\n\nThe paper names the UKF as the next step. The same "
+          "configurations (the paper's Q, R, 20 Hz) in robot_localization's `ukf_localization_node` with its "
+          "defaults alpha = 0.001, kappa = 0, beta = 2, and its quirks (`docs/filter.md`), beside the EKF on "
+          "the same seeds. Neither filter is tuned here; `tuning/tuned/README.md` compares the tuned ones.\n\n"
+          "| configuration | axis | paper (EKF) | EKF, as-intended | UKF, as-intended | EKF, as-run | UKF, as-run "
+          "|\n|---|---|---|---|---|---|---|\n";
+    for (int k = 0; k < 6; ++k) {
+      out += "| " + row.label + " | " + eval::kPoseAxes[k] + " | " + sig(row.mse[k], 5);
+      for (int p = 0; p < 2; ++p) {
+        out += " | " + (ekf[p] ? mean_pm(ekf[p]->mse[k]) : std::string("—"));
+        out += " | " + (ukf[p] ? mean_pm(ukf[p]->mse[k]) : std::string("—"));
+      }
+      out += " |\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 const std::vector<PaperRow>& paper_rows() {
   static const std::vector<PaperRow> rows = {
       {"II", "IMU", {18.384, 15.963, 0.031155, 9.72e-09, 9.1397e-09, 0.0090529}},
@@ -39,8 +75,9 @@ const std::vector<PaperRow>& paper_rows() {
   return rows;
 }
 
-std::string run_label(const PaperRow& row, const std::string& preset) {
-  return "Table " + row.table + ": " + row.label + " [" + preset + "]";
+std::string run_label(const PaperRow& row, const std::string& preset, filter::FilterType type) {
+  return "Table " + row.table + ": " + row.label + " [" + preset + (type == filter::FilterType::Ukf ? ", UKF" : "") +
+         "]";
 }
 
 std::string paper_report_markdown(const PaperReportInput& in) {
@@ -79,6 +116,7 @@ std::string paper_report_markdown(const PaperReportInput& in) {
       }
     }
   }
+  out += ukf_section(in.result);
   out +=
       "\n## Consistency (not in the paper)\n\nMean NEES of the 6-dof pose over the run (a consistent filter gives 6) "
       "and "

@@ -36,6 +36,28 @@ std::string verdict(const eval::MeanCi& d) {
 
 std::string signed_sig(double v, int digits = 3) { return (v > 0 ? "+" : "") + sig(v, digits); }
 
+// Extended minus base, seed by seed, per horizontal axis.
+std::array<eval::MeanCi, 2> paired_difference(const tuning::TunedRecord& base, const tuning::TunedRecord& extended) {
+  std::array<eval::MeanCi, 2> difference;
+  for (int k = 0; k < 2; ++k) {
+    const auto& vb = base.validation_tuned_per_seed[k];
+    const auto& vx = extended.validation_tuned_per_seed[k];
+    std::vector<double> d(vb.size());
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = vx[i] - vb[i];
+    difference[k] = eval::mean_ci95(d);
+  }
+  return difference;
+}
+
+std::string paired_cells(const tuning::TunedRecord& b, const tuning::TunedRecord& x,
+                         const std::array<eval::MeanCi, 2>& d) {
+  std::string cells;
+  for (int k = 0; k < 2; ++k)
+    cells += " | " + sig(b.validation_tuned[k]) + " | " + sig(x.validation_tuned[k]) + " | " + signed_sig(d[k].mean) +
+             " ± " + sig(d[k].half_width, 2) + ": " + verdict(d[k]);
+  return cells + " |\n";
+}
+
 }  // namespace
 
 std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entries) {
@@ -45,6 +67,7 @@ std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entr
   for (std::size_t b = 0; b < entries.size(); ++b)
     for (std::size_t x = 0; x < entries.size(); ++x) {
       if (b == x || !comparable(entries[b].record, entries[x].record)) continue;
+      if (entries[b].filter.type != entries[x].filter.type) continue;
       if (ids[x].size() <= ids[b].size() || !std::includes(ids[x].begin(), ids[x].end(), ids[b].begin(), ids[b].end()))
         continue;
       SensorAddition a;
@@ -52,15 +75,23 @@ std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entr
       a.extended = x;
       for (const auto& in : entries[x].filter.inputs)
         if (!std::binary_search(ids[b].begin(), ids[b].end(), input_identity(in))) a.added.push_back(in.sensor);
-      for (int k = 0; k < 2; ++k) {
-        const auto& vb = entries[b].record.validation_tuned_per_seed[k];
-        const auto& vx = entries[x].record.validation_tuned_per_seed[k];
-        std::vector<double> d(vb.size());
-        for (std::size_t i = 0; i < d.size(); ++i) d[i] = vx[i] - vb[i];
-        a.difference[k] = eval::mean_ci95(d);
-      }
+      a.difference = paired_difference(entries[b].record, entries[x].record);
       out.push_back(std::move(a));
     }
+  return out;
+}
+
+std::vector<FilterComparison> ukf_against_ekf(const std::vector<TunedEntry>& entries) {
+  std::vector<FilterComparison> out;
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    if (entries[e].filter.type != filter::FilterType::Ekf) continue;
+    for (std::size_t u = 0; u < entries.size(); ++u) {
+      if (entries[u].filter.type != filter::FilterType::Ukf || !comparable(entries[e].record, entries[u].record) ||
+          identities(entries[e].filter) != identities(entries[u].filter))
+        continue;
+      out.push_back({e, u, paired_difference(entries[e].record, entries[u].record)});
+    }
+  }
   return out;
 }
 
@@ -71,22 +102,40 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
       "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
       "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "
       "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
-      "| study | period (s) | seeds (train / valid.) | X configured | X tuned | Y configured | Y tuned | tuned ≤ "
+      "| study | filter | period (s) | seeds (train / valid.) | X configured | X tuned | Y configured | Y tuned | "
+      "tuned ≤ "
       "configured | optimiser |\n"
-      "|---|---|---|---|---|---|---|---|---|\n";
+      "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : entries) {
     const tuning::TunedRecord& r = e.record;
     const bool better =
         r.validation_tuned[0] <= r.validation_configured[0] && r.validation_tuned[1] <= r.validation_configured[1];
-    md += "| [" + r.name + "](" + e.dir + "/report.md) | " + (r.period > 0 ? sig(r.period) : std::string("—")) + " | " +
-          std::to_string(r.training_seeds.size()) + " / " + std::to_string(r.validation_seeds.size()) + " | " +
-          sig(r.validation_configured[0]) + " | " + sig(r.validation_tuned[0]) + " ± " +
-          sig(r.validation_tuned_ci[0], 2) + " | " + sig(r.validation_configured[1]) + " | " +
-          sig(r.validation_tuned[1]) + " ± " + sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") +
-          " | " + r.status + " (" + std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) +
-          " ev.) |\n";
+    md += "| [" + r.name + "](" + e.dir + "/report.md) | " +
+          (e.filter.type == filter::FilterType::Ukf ? "UKF" : "EKF") + " | " +
+          (r.period > 0 ? sig(r.period) : std::string("—")) + " | " + std::to_string(r.training_seeds.size()) + " / " +
+          std::to_string(r.validation_seeds.size()) + " | " + sig(r.validation_configured[0]) + " | " +
+          sig(r.validation_tuned[0]) + " ± " + sig(r.validation_tuned_ci[0], 2) + " | " +
+          sig(r.validation_configured[1]) + " | " + sig(r.validation_tuned[1]) + " ± " +
+          sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " + r.status + " (" +
+          std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) + " ev.) |\n";
   }
   const std::vector<SensorAddition> additions = sensor_additions(entries);
+  const std::vector<FilterComparison> filters = ukf_against_ekf(entries);
+  if (!filters.empty()) {
+    md +=
+        "\n## The UKF against the EKF, both tuned\n\n"
+        "Pairs of studies that fuse the same inputs on the same scenario, period and validation seeds, one in "
+        "robot_localization's EKF and one in its UKF (`ukf_localization_node`, alpha = 0.001, kappa = 0, beta = 2), "
+        "each tuned: the difference of their MSE (UKF − EKF), seed by seed, as mean ± the 95 % CI half-width of the "
+        "paired difference. Negative: the UKF is better.\n\n"
+        "| EKF study | UKF study | X EKF | X UKF | ΔX | Y EKF | Y UKF | ΔY |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+    for (const FilterComparison& c : filters) {
+      const tuning::TunedRecord& e = entries[c.ekf].record;
+      const tuning::TunedRecord& u = entries[c.ukf].record;
+      md += "| " + e.name + " | " + u.name + paired_cells(e, u, c.difference);
+    }
+  }
   if (additions.empty()) return md;
   md +=
       "\n## Does adding a sensor help, once both filters are tuned?\n\n"
@@ -102,11 +151,7 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
     const tuning::TunedRecord& x = entries[a.extended].record;
     std::string added;
     for (const auto& s : a.added) added += (added.empty() ? "" : ", ") + s;
-    md += "| " + b.name + " | " + x.name + " | " + added + " | " + sig(b.validation_tuned[0]) + " | " +
-          sig(x.validation_tuned[0]) + " | " + signed_sig(a.difference[0].mean) + " ± " +
-          sig(a.difference[0].half_width, 2) + ": " + verdict(a.difference[0]) + " | " + sig(b.validation_tuned[1]) +
-          " | " + sig(x.validation_tuned[1]) + " | " + signed_sig(a.difference[1].mean) + " ± " +
-          sig(a.difference[1].half_width, 2) + ": " + verdict(a.difference[1]) + " |\n";
+    md += "| " + b.name + " | " + x.name + " | " + added + paired_cells(b, x, a.difference);
   }
   return md;
 }

@@ -57,6 +57,11 @@ void check_parameters(const Model& model, const FilterParameters& p) {
   if (!p.process_noise_diagonal.allFinite() || !p.initial_covariance_diagonal.allFinite() ||
       !std::all_of(p.measurement_scale.begin(), p.measurement_scale.end(), [](double s) { return std::isfinite(s); }))
     throw InvalidArgument("filter parameters: every value must be finite");
+  if (model.config.type == filter::FilterType::Ukf) {
+    const double alpha = p.sigma_points[0], kappa = p.sigma_points[1];
+    if (!(alpha > 0.0) || !(alpha * alpha * (kStateSize + kappa) > 0.0) || !std::isfinite(p.sigma_points[2]))
+      throw InvalidArgument("filter parameters: the UKF needs alpha > 0 and alpha^2 (15 + kappa) > 0");
+  }
 }
 
 // The sums of one forward run; with `record`, also each row's e and u for the backward pass.
@@ -205,6 +210,7 @@ filter::FilterConfig ReplayObjective::Model::configured(const FilterParameters& 
   filter::FilterConfig c = config;
   c.base.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
   c.base.initial_estimate_covariance.diagonal() = p.initial_covariance_diagonal;
+  c.ukf = {p.sigma_points[0], p.sigma_points[1], p.sigma_points[2]};
   return c;
 }
 
@@ -276,6 +282,7 @@ double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterPara
     gradient.process_noise_diagonal.setConstant(nan);
     gradient.initial_covariance_diagonal.setConstant(nan);
     gradient.measurement_scale.assign(p.measurement_scale.size(), nan);
+    gradient.sigma_points = {nan, nan, nan};
     return value;
   }
   const std::unique_ptr<filter::FilterAdjoint> adjoint = filter::make_adjoint(model_->configured(p));
@@ -284,6 +291,7 @@ double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterPara
   gradient.process_noise_diagonal = adjoint->process_noise_bar().diagonal();
   gradient.initial_covariance_diagonal = adjoint->covariance_bar().diagonal();
   gradient.measurement_scale = std::move(terms.scale_bar());
+  gradient.sigma_points = adjoint->sigma_point_bar();
   return value;
 }
 

@@ -77,6 +77,12 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
           throw InvalidArgument(std::string(key) + ": no measurement part '" + n + "' (the filter has " + list + ")");
         }
       }
+    } else if (g.kind == FreeGroup::Kind::SigmaPoints) {
+      for (std::size_t j = 0; j < kSigmaPointParameters.size(); ++j) {
+        const std::string name = kSigmaPointParameters[j];
+        if (all || std::find(g.names.begin(), g.names.end(), name) != g.names.end())
+          add("ukf." + name, kScale + stream.parts.size() + j, g);
+      }
     } else {
       const std::size_t offset = g.kind == FreeGroup::Kind::ProcessNoise ? kQ : kP0;
       const std::string prefix = g.kind == FreeGroup::Kind::ProcessNoise ? "Q." : "P0.";
@@ -99,6 +105,7 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
     for (int k = 0; k < kStateSize; ++k)
       exists = exists || name == "Q." + std::string(kStateNames[k]) || name == "P0." + std::string(kStateNames[k]);
     for (const auto& part : stream.parts) exists = exists || name == "R." + part.name || name == "Rvar." + part.name;
+    for (const char* p : kSigmaPointParameters) exists = exists || name == "ukf." + std::string(p);
     throw InvalidArgument("start value for '" + name +
                           "': " + (exists ? "that parameter is not free in this study" : "no such parameter") +
                           " (the free parameters are " + list + ")");

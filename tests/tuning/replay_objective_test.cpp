@@ -321,9 +321,9 @@ TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {
 
 // The UKF through the same objective: value against its replay, gradient (reverse mode through
 // the sigma points, their Cholesky factor, the circular means and the kept points) against central
-// differences. ukf_localization_node's default alpha = 1e-3 makes the weights about 1e6 in size,
-// so every evaluation carries rounding noise of about 1e6 eps relative; alpha = 0.3 keeps them of
-// order 1 and the check as tight as the EKF's.
+// differences, alpha, kappa and beta included. ukf_localization_node's default alpha = 1e-3 makes
+// the weights about 1e6 in size, so every evaluation carries rounding noise of about 1e6 eps
+// relative; alpha = 0.3 keeps them of order 1 and the check nearly as tight as the EKF's.
 LogFixture ukf_log(double alpha) {
   LogFixture f = short_log();
   f.config.type = filter::FilterType::Ukf;
@@ -345,19 +345,24 @@ TEST(ReplayObjective, UkfMseGradientMatchesCentralDifferences) {
   options.axis_weights = {1, 1, 1, 10, 10, 10};
   const ReplayObjective objective(f.config, f.stream, f.truth, options);
   const std::vector<NamedPoint> points = parameter_points(f);
-  expect_gradient_matches(objective, points[1], f.stream, false, "ukf mse");
-  expect_gradient_matches(objective, points[4], f.stream, false, "ukf mse");
+  for (const int k : {1, 4}) {
+    const double noise = measured_noise(objective, points[k].parameters);
+    std::printf("  ukf at alpha 0.3: measured evaluation noise %.3g\n", noise);
+    expect_gradient_matches(objective, points[k], f.stream, false, "ukf mse", 2.0 * noise);
+  }
 }
 
 TEST(ReplayObjective, UkfDefaultAlphaGradientMatchesWhereDifferencesCanTell) {
-  // At alpha = 1e-3 one evaluation's rounding noise is about 7e-9 relative (measured: the
-  // departure of f from its tangent over steps of 1e-13 relative), so finite differences resolve
-  // only the stronger parameters to 1e-5; the weaker ones are checked absolutely (see
-  // check_gradient). The tight checks are those at alpha = 0.3, through the same code.
+  // At alpha = 1e-3 one evaluation's rounding noise is about 1e-8 relative (measured_noise: the
+  // departure of f from its tangent over tiny steps), so finite differences resolve only the
+  // strongest parameters to 1e-5; the others are checked absolutely (see check_gradient). The
+  // tight checks are those at alpha = 0.3, through the same code; both take twice the noise measured.
   const LogFixture f = ukf_log(1e-3);
   const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
   const std::vector<NamedPoint> points = parameter_points(f);
-  expect_gradient_matches(objective, points[1], f.stream, false, "ukf mse alpha 1e-3", 1e-8);
+  const double noise = measured_noise(objective, points[1].parameters);
+  std::printf("  ukf at alpha 1e-3: measured evaluation noise %.3g\n", noise);
+  expect_gradient_matches(objective, points[1], f.stream, false, "ukf mse alpha 1e-3", 2.0 * noise);
 }
 
 TEST(ReplayObjective, UkfInnovationNllGradientMatchesCentralDifferences) {
@@ -366,7 +371,8 @@ TEST(ReplayObjective, UkfInnovationNllGradientMatchesCentralDifferences) {
   options.kind = ObjectiveOptions::Kind::InnovationNll;
   const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
   const std::vector<NamedPoint> points = parameter_points(f);
-  expect_gradient_matches(objective, points[2], f.stream, false, "ukf nll");
+  expect_gradient_matches(objective, points[2], f.stream, false, "ukf nll",
+                          2.0 * measured_noise(objective, points[2].parameters));
 }
 
 TEST(ReplayObjective, DirectionalDerivativeAlongAllParametersAtOnce) {
@@ -422,7 +428,7 @@ TEST(ReplayObjective, ParameterVectorRoundTrip) {
   const FilterParameters p = parameter_points(f)[4].parameters;
   const std::vector<double> v = tuning::to_vector(p);
   EXPECT_EQ(v.size(), tuning::parameter_count(p));
-  EXPECT_EQ(v.size(), 30 + f.stream.parts.size());
+  EXPECT_EQ(v.size(), 30 + f.stream.parts.size() + 3);  // Q, P0, scales, alpha kappa beta
   EXPECT_EQ(tuning::to_vector(tuning::from_vector(v, p)), v);
   EXPECT_THROW(tuning::from_vector(std::vector<double>(3, 1.0), p), InvalidArgument);
 }

@@ -64,7 +64,8 @@ inline std::string parameter_name(const tuning::FilterParameters& p, const filte
   if (i < 15) return "Q." + std::string(kStateNames[i]);
   if (i < 30) return "P0." + std::string(kStateNames[i - 15]);
   (void)p;
-  return "scale." + stream.parts[i - 30].name;
+  if (i < 30 + stream.parts.size()) return "scale." + stream.parts[i - 30].name;
+  return "ukf." + std::string(tuning::kSigmaPointParameters[i - 30 - stream.parts.size()]);
 }
 
 struct GradientCheck {
@@ -80,6 +81,29 @@ struct GradientCheck {
 /// Relative noise of one objective evaluation (rounding through thousands of filter steps):
 /// measured at about 4e-15 on the test logs, taken as 1e-14.
 inline constexpr double kEvaluationNoise = 1e-14;
+
+/// One evaluation's rounding noise, measured: the largest departure of f, relative to f, from its
+/// tangent f + t g.u along u_i = max(|p_i|, 1) (every parameter at once), over t = k 1e-11,
+/// k = 1..20. The curvature term is (2e-10)^2 relative, far below any noise measured.
+inline double measured_noise(const tuning::ReplayObjective& objective, const tuning::FilterParameters& p) {
+  tuning::FilterParameters gradient;
+  const double f = objective.value_and_gradient(p, gradient);
+  const std::vector<double> x = tuning::to_vector(p), g = tuning::to_vector(gradient);
+  double slope = 0.0;
+  std::vector<double> u(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    u[i] = std::max(std::fabs(x[i]), 1.0) * (x[i] < 0 ? -1.0 : 1.0);
+    slope += g[i] * u[i];
+  }
+  double worst = 0.0;
+  for (int k = 1; k <= 20; ++k) {
+    const double t = k * 1e-11;
+    std::vector<double> moved = x;
+    for (std::size_t i = 0; i < x.size(); ++i) moved[i] += t * u[i];
+    worst = std::max(worst, std::fabs(objective.value(tuning::from_vector(moved, p)) - (f + t * slope)) / std::fabs(f));
+  }
+  return worst;
+}
 
 /// Finite differences on every parameter against value_and_gradient().
 ///
@@ -118,7 +142,9 @@ inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, co
   const std::vector<double> x = tuning::to_vector(p);
   const std::vector<bool> decisions = hold_decisions ? objective.gate_decisions(p) : std::vector<bool>{};
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const double elasticity = std::max(std::fabs(g[i] * x[i] / f), 1e-300);
+    // A parameter at zero (kappa) moves on the scale of 1.
+    const double magnitude = x[i] != 0.0 ? std::fabs(x[i]) : 1.0;
+    const double elasticity = std::max(std::fabs(g[i] * magnitude / f), 1e-300);
     double relative_step = std::clamp(std::pow(evaluation_noise / elasticity, 0.2), 1e-5, 2e-2);
     bool ok = false;
     double fd = 0.0;
@@ -126,7 +152,7 @@ inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, co
       double quotient[2];
       bool same = true;
       for (int k = 0; k < 2 && same; ++k) {
-        const double h = (k + 1) * relative_step * std::fabs(x[i]);
+        const double h = (k + 1) * relative_step * magnitude;
         std::vector<double> plus = x, minus = x;
         plus[i] += h;
         minus[i] -= h;
@@ -148,7 +174,7 @@ inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, co
       continue;
     }
     ++result.checked;
-    const double floor = floor_elasticity * std::fabs(f) / std::fabs(x[i]);
+    const double floor = floor_elasticity * std::fabs(f) / magnitude;
     if (std::fabs(g[i]) < floor) {
       ++result.below_floor;
     } else {

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
 
 namespace navtune::filter {
@@ -31,6 +32,8 @@ class FilterAdjoint {
   StateMatrix& covariance_bar() { return covariance_bar_; }
   /// d objective / d Q accumulated over the predicts taken back so far.
   const StateMatrix& process_noise_bar() const { return process_noise_bar_; }
+  /// d objective / d (alpha, kappa, beta), the UKF's sigma-point parameters (zero for the EKF).
+  virtual std::array<double, 3> sigma_point_bar() const { return {0.0, 0.0, 0.0}; }
 
   /// Takes back one predict.
   virtual void predict(const Tape& tape, const TapeRecord& record) = 0;

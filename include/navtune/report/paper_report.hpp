@@ -2,6 +2,7 @@
 // The paper-reproduction report: the paper's Tables II-IV beside navtune's Monte Carlo means for
 // both presets, figures like the paper's Figs. 3-8, and a discussion of the differences.
 #include "navtune/eval/experiment.hpp"
+#include "navtune/filter/filter_config.hpp"
 
 #include <array>
 #include <filesystem>
@@ -21,8 +22,10 @@ struct PaperRow {
 /// The values published in the paper (Tables II, III and IV).
 const std::vector<PaperRow>& paper_rows();
 
-/// Label of the experiment run that reproduces a paper row under a preset.
-std::string run_label(const PaperRow& row, const std::string& preset);
+/// Label of the experiment run that reproduces a paper row under a preset (with the EKF, as the
+/// paper ran it, or the UKF).
+std::string run_label(const PaperRow& row, const std::string& preset,
+                      filter::FilterType type = filter::FilterType::Ekf);
 
 struct FigureRef {
   std::string file;  // relative to the report

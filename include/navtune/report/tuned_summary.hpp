@@ -31,6 +31,15 @@ struct SensorAddition {
 /// validation seeds, with per-seed validation MSE recorded for both. Base order, then extended.
 std::vector<SensorAddition> sensor_additions(const std::vector<TunedEntry>& entries);
 
+struct FilterComparison {
+  std::size_t ekf = 0, ukf = 0;            // indices into the entries
+  std::array<eval::MeanCi, 2> difference;  // UKF - EKF, per horizontal axis, seed by seed
+};
+
+/// Every (EKF, UKF) pair of studies fusing the same inputs on the same scenario and preset,
+/// period and validation seeds. Sensor additions pair studies of the same filter only.
+std::vector<FilterComparison> ukf_against_ekf(const std::vector<TunedEntry>& entries);
+
 /// The Markdown of tuning/tuned/README.md.
 std::string tuned_summary(const std::vector<TunedEntry>& entries);
 

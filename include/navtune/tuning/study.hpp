@@ -18,10 +18,17 @@ namespace navtune::tuning {
 
 /// One family of free parameters: Q diagonal entries (by state name), P0 diagonal entries,
 /// measurement-part scales on the declared R (by part name, e.g. "pose1", "imu0.orientation"),
-/// or measurement-part variances themselves (same names; in the sensor's units squared, for parts
-/// whose fused entries share one declared variance).
+/// measurement-part variances themselves (same names; in the sensor's units squared, for parts
+/// whose fused entries share one declared variance), or the UKF's sigma-point parameters (alpha,
+/// kappa, beta).
 struct FreeGroup {
-  enum class Kind { ProcessNoise, InitialCovariance, MeasurementScale, MeasurementVariance } kind = Kind::ProcessNoise;
+  enum class Kind {
+    ProcessNoise,
+    InitialCovariance,
+    MeasurementScale,
+    MeasurementVariance,
+    SigmaPoints
+  } kind = Kind::ProcessNoise;
   std::vector<std::string> names;  // "all" expands to every entry
   double lower = 1e-8, upper = 1e3;
   bool log_scale = true;  // search log(value): variances span decades

@@ -44,7 +44,12 @@ ExperimentResult run_experiment(const ExperimentSpec& spec, unsigned threads, co
   parallel_for(total, threads, [&](std::size_t job) {
     const ExperimentRun& run = spec.runs[job / seeds];
     const log::MeasurementLog log = sim::simulate(run.scenario, spec.seeds[job % seeds]);
-    FilterRun fr = run_filter(run.filter, log);
+    FilterRun fr;
+    try {
+      fr = run_filter(run.filter, log);
+    } catch (const filter::FilterDivergence& e) {
+      throw filter::FilterDivergence(run.label + ", seed " + std::to_string(spec.seeds[job % seeds]) + ": " + e.what());
+    }
     if (!fr.metrics) throw InvalidArgument(run.label + ": the filter produced no estimate");
     results[job] = std::move(*fr.metrics);
     std::lock_guard<std::mutex> lock(mutex);

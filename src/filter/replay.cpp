@@ -1,5 +1,10 @@
 #include "navtune/filter/replay.hpp"
 
+#include "navtune/core/number_text.hpp"
+
+#include <cmath>
+#include <string>
+
 namespace navtune::filter {
 namespace {
 
@@ -10,10 +15,12 @@ class ReplayRecorder final : public ScheduleObserver {
       : stream_(stream), feed_(feed), result_(result), keep_trace_(keep_trace) {}
 
   void initialized(std::size_t i) override {
+    last_measurement_ = i;
     if (keep_trace_) result_.trace.push_back(trace_row(i, nullptr));
   }
 
   void corrected(std::size_t i, const CorrectionResult& r) override {
+    last_measurement_ = i;
     PartStatistics& s = result_.statistics[stream_.part[i]];
     ++s.updates;
     s.rejected += !r.accepted;
@@ -23,6 +30,7 @@ class ReplayRecorder final : public ScheduleObserver {
   }
 
   void published(std::size_t row, const StateFilter& filter) override {
+    if (!healthy(filter)) throw divergence(result_.schedule.publish_times[row], filter);
     EstimateRow e;
     e.t = result_.schedule.publish_times[row];
     e.state = filter.state();
@@ -57,13 +65,37 @@ class ReplayRecorder final : public ScheduleObserver {
     return row;
   }
 
+  FilterDivergence divergence(double t, const StateFilter& filter) const {
+    std::string what;
+    for (int k = 0; k < kStateSize && what.empty(); ++k) {
+      const std::string name(kStateNames[k]);
+      if (!std::isfinite(filter.state()[k])) what = name + " = " + shortest(filter.state()[k]);
+      const double v = filter.covariance()(k, k);
+      if (!std::isfinite(v) || v < 0.0) what = "the variance of " + name + " = " + shortest(v);
+    }
+    const std::size_t i = last_measurement_;
+    return FilterDivergence("the filter diverged by t = " + shortest(t) + " s (" + what + ") after measurement " +
+                            std::to_string(i) + " (" + stream_.parts[stream_.part[i]].name +
+                            " at t = " + shortest(stream_.time[i]) + " s); no estimate was written past it");
+  }
+
   const MeasurementStream& stream_;
   MeasurementFeed& feed_;
   ReplayResult& result_;
   bool keep_trace_;
+  std::size_t last_measurement_ = 0;
 };
 
 }  // namespace
+
+bool healthy(const StateFilter& filter) {
+  const StateVector& x = filter.state();
+  const StateMatrix& p = filter.covariance();
+  for (int k = 0; k < kStateSize; ++k) {
+    if (!std::isfinite(x[k]) || !std::isfinite(p(k, k)) || p(k, k) < 0.0) return false;
+  }
+  return true;
+}
 
 void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& filter, ScheduleObserver& observer,
                   Tape* tape) {

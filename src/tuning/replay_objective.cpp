@@ -86,6 +86,7 @@ class ForwardSums final : public filter::ScheduleObserver {
   }
 
   void published(std::size_t row, const filter::StateFilter& filter) override {
+    if (!filter::healthy(filter)) defined_ = false;  // diverged: the objective is +inf there
     if (!model_.uses_errors) return;
     const eval::Pose& truth = model_.truth_pose[row];
     const eval::Pose e = eval::pose_error(filter.state().head<6>(), truth);

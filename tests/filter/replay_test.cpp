@@ -225,3 +225,32 @@ TEST(Replay, GateRejectsAnOutlierAndCountsIt) {
 
 }  // namespace
 }  // namespace navtune::filter
+
+namespace navtune::filter {
+namespace {
+
+TEST(Replay, ADivergingFilterStopsWithTheTimeAndMeasurementInsteadOfWritingNaN) {
+  // Q = 1e307 overflows P within a few ticks: the replay must not publish an infinite or NaN
+  // estimate, and its error names when and after which measurement.
+  FilterConfig cfg;
+  cfg.frequency = 20;
+  cfg.sensor_timeout = 0.05;
+  cfg.base.process_noise_covariance = 1e307 * StateMatrix::Identity();
+  cfg.inputs = {pose_input("pose0", "usbl", mask_of({kX, kY, kZ}))};
+  const auto usbl = series("usbl", log::SensorKind::Usbl, 1, 5, {1, 2, 3});
+  const MeasurementStream stream = prepare_measurements(cfg, {usbl});
+  try {
+    replay(cfg, stream);
+    FAIL() << "expected FilterDivergence";
+  } catch (const FilterDivergence& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("diverged by t = "), std::string::npos) << what;
+    EXPECT_NE(what.find("pose0 at t = "), std::string::npos) << what;
+  }
+  // The same configuration with a sane Q publishes only healthy estimates.
+  cfg.base.process_noise_covariance = default_process_noise_covariance();
+  for (const EstimateRow& row : replay(cfg, stream).estimate) EXPECT_TRUE(row.state.allFinite());
+}
+
+}  // namespace
+}  // namespace navtune::filter

@@ -423,6 +423,18 @@ TEST(ReplayObjective, DeterministicAndConsistentWithValue) {
   EXPECT_EQ(std::memcmp(x1.data(), x3.data(), x1.size() * sizeof(double)), 0);
 }
 
+TEST(ReplayObjective, ADivergingFilterIsInfinitelyBadNotAnError) {
+  // The optimiser must be able to step into a region where the filter diverges and back out.
+  const LogFixture& f = short_log();
+  const ReplayObjective objective(f.config, f.stream, f.truth, ObjectiveOptions{});
+  FilterParameters p = tuning::parameters_of(f.config, f.stream);
+  p.process_noise_diagonal.setConstant(1e300);
+  EXPECT_EQ(objective.value(p), std::numeric_limits<double>::infinity());
+  FilterParameters gradient;
+  EXPECT_EQ(objective.value_and_gradient(p, gradient), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(gradient.process_noise_diagonal[0]));
+}
+
 TEST(ReplayObjective, ParameterVectorRoundTrip) {
   const LogFixture& f = short_log();
   const FilterParameters p = parameter_points(f)[4].parameters;

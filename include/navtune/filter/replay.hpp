@@ -2,6 +2,7 @@
 // Running a filter over a measurement stream with the node's timer semantics: the schedule's
 // steps through the one filter core, with observers for what a caller keeps (estimate rows,
 // traces, statistics, or an objective's sums).
+#include "navtune/core/error.hpp"
 #include "navtune/filter/filter_config.hpp"
 #include "navtune/filter/measurement_stream.hpp"
 #include "navtune/filter/schedule.hpp"
@@ -11,6 +12,16 @@
 #include <vector>
 
 namespace navtune::filter {
+
+/// The estimate went non-finite or a variance negative: a run-time failure of the filter (the
+/// input was valid), named by the estimate's stamp and the last measurement fused before it.
+class FilterDivergence : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Whether an estimate may be written: every state and variance finite, no variance negative.
+bool healthy(const StateFilter& filter);
 
 /// What a run over a schedule reports, step by step.
 class ScheduleObserver {
@@ -62,7 +73,7 @@ struct ReplayResult {
 
 /// The node over the whole stream (see schedule.hpp): the configured filter, the estimate
 /// published after every tick that advanced t_last, per-part statistics and, when asked, every
-/// measurement as fused.
+/// measurement as fused. Throws FilterDivergence rather than publish an unhealthy estimate.
 ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace = false);
 
 }  // namespace navtune::filter

@@ -443,142 +443,184 @@ std::string selection_csv(const SelectionSpec& spec, const SelectionResult& resu
   return out;
 }
 
-void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result, const fs::path& stem) {
-  const Names names(result);
-  const std::string cur = currency_of(spec, result);
-  const auto& at = [&](int i) -> const SuiteOutcome& { return result.suites[static_cast<std::size_t>(i)]; };
-  auto plottable = [&](int i) {
-    if (i < 0 || i >= static_cast<int>(result.suites.size())) return false;
+namespace {
+
+// The Pareto plot: every tuned suite at its total cost and horizontal MSE (log axis), the front's
+// staircase, the chosen suite circled, the target line, and labels on the front (names where they
+// fit, else numbers listed beside the plot).
+class ParetoPlot {
+ public:
+  ParetoPlot(const SelectionSpec& spec, const SelectionResult& result)
+      : spec_(spec),
+        result_(result),
+        names_(result),
+        has_target_(spec.target.horizontal_mse && *spec.target.horizontal_mse > 0 &&
+                    std::isfinite(*spec.target.horizontal_mse)),
+        target_(has_target_ ? *spec.target.horizontal_mse : 1.0) {
+    for (int i = 0; i < static_cast<int>(result.suites.size()); ++i)
+      if (plottable(i)) shown_.push_back(i);
+    for (std::size_t j = 0; j < result.pareto.size(); ++j)
+      if (plottable(result.pareto[j])) front_.push_back({result.pareto[j], static_cast<int>(j) + 1});
+  }
+
+  void write(const fs::path& stem) {
+    Figure fig;
+    fig.title = "Sensor suites: cost versus accuracy (" + result_.name + ")";
+    fig.width = 1200;
+    fig.height = 800;
+    layout_.width = fig.width;
+    layout_.height = fig.height;
+    Panel base = base_panel();
+    if (shown_.empty()) {
+      fig.panels = {empty_panel(base)};
+      render(fig, stem);
+      return;
+    }
+    fit_axes(base);
+    std::vector<std::array<double, 2>> points = add_series(base);
+    std::optional<std::array<double, 2>> circled;
+    if (plottable(result_.chosen))
+      circled = std::array<double, 2>{at(result_.chosen).total_cost, at(result_.chosen).horizontal.mean};
+    Panel p = base;
+    if (!place_labels(layout_, points, labels(false), p, circled)) {
+      p = base;
+      layout_.right = 0.72;
+      p.margin_right = layout_.right;
+      place_labels(layout_, points, labels(true), p, circled);
+      add_numbered_list(p, fig.height);
+    }
+    fig.panels = {p};
+    render(fig, stem);
+  }
+
+ private:
+  struct FrontPoint {
+    int index;
+    int number;  // 1-based position in result.pareto
+  };
+
+  const SuiteOutcome& at(int i) const { return result_.suites[static_cast<std::size_t>(i)]; }
+
+  bool plottable(int i) const {
+    if (i < 0 || i >= static_cast<int>(result_.suites.size())) return false;
     const SuiteOutcome& o = at(i);
     return is_tuned(o) && std::isfinite(o.total_cost) && std::isfinite(o.horizontal.mean) && o.horizontal.mean > 0;
-  };
-  std::vector<int> shown;
-  for (int i = 0; i < static_cast<int>(result.suites.size()); ++i)
-    if (plottable(i)) shown.push_back(i);
-  const bool has_target =
-      spec.target.horizontal_mse && *spec.target.horizontal_mse > 0 && std::isfinite(*spec.target.horizontal_mse);
-  const double target = has_target ? *spec.target.horizontal_mse : 1.0;
+  }
 
-  Figure fig;
-  fig.title = "Sensor suites: cost versus accuracy (" + result.name + ")";
-  fig.width = 1200;
-  fig.height = 800;
-  Panel base;
-  base.xlabel = "total cost, hardware + operations (" + cur + ")";
-  base.ylabel = "horizontal MSE mse_x + mse_y, mean over validation seeds (m²)";
-  base.log_y = true;
-  base.key = "below center horizontal box";
-  if (has_target)
-    base.lines.push_back(
-        {target, "target: upper 95 % bound ≤ " + sig(target) + " m²", "lines dt 2 lw 2 lc rgb \"black\""});
+  // Axis titles, the key, the target line and the margins.
+  Panel base_panel() const {
+    Panel base;
+    base.xlabel = "total cost, hardware + operations (" + currency_of(spec_, result_) + ")";
+    base.ylabel = "horizontal MSE mse_x + mse_y, mean over validation seeds (m²)";
+    base.log_y = true;
+    base.key = "below center horizontal box";
+    if (has_target_)
+      base.lines.push_back(
+          {target_, "target: upper 95 % bound ≤ " + sig(target_) + " m²", "lines dt 2 lw 2 lc rgb \"black\""});
+    base.margin_left = layout_.left;
+    base.margin_right = layout_.right;
+    base.margin_bottom = layout_.bottom;
+    base.margin_top = layout_.top;
+    return base;
+  }
 
-  Layout layout;
-  layout.width = fig.width;
-  layout.height = fig.height;
-  base.margin_left = layout.left;
-  base.margin_right = layout.right;
-  base.margin_bottom = layout.bottom;
-  base.margin_top = layout.top;
-  if (shown.empty()) {
+  Panel empty_panel(Panel base) const {
     base.x_min = 0;
     base.x_max = 1;
-    base.y_min = target / 10;
-    base.y_max = target * 10;
+    base.y_min = target_ / 10;
+    base.y_max = target_ * 10;
     Label none;
     none.x = 0.5;
-    none.y = target * 3;
+    none.y = target_ * 3;
     none.text = "no tuned suite to show";
     none.align = "center";
     none.font_size = 12;
     base.labels.push_back(none);
-    fig.panels = {base};
-    render(fig, stem);
-    return;
+    return base;
   }
 
-  // Axis ranges, with room on the left for the labels of the cheapest suites.
-  double cmin = kInf, cmax = -kInf, ymin = kInf, ymax = -kInf;
-  for (int i : shown) {
-    cmin = std::min(cmin, at(i).total_cost);
-    cmax = std::max(cmax, at(i).total_cost);
-    ymin = std::min(ymin, at(i).horizontal.mean);
-    ymax = std::max(ymax, at(i).horizontal.mean);
+  // Axis ranges over the suites shown (and the target), with room on the left for the labels of
+  // the cheapest suites; a log cost axis when the costs span more than a factor of 50.
+  void fit_axes(Panel& base) {
+    double cmin = kInf, cmax = -kInf, ymin = kInf, ymax = -kInf;
+    for (int i : shown_) {
+      cmin = std::min(cmin, at(i).total_cost);
+      cmax = std::max(cmax, at(i).total_cost);
+      ymin = std::min(ymin, at(i).horizontal.mean);
+      ymax = std::max(ymax, at(i).horizontal.mean);
+    }
+    if (has_target_) {
+      ymin = std::min(ymin, target_);
+      ymax = std::max(ymax, target_);
+    }
+    layout_.log_x = cmin > 0 && cmax / cmin > 50;
+    double f0 = layout_.log_x ? std::log10(cmin) : cmin, f1 = layout_.log_x ? std::log10(cmax) : cmax;
+    if (f1 - f0 <= 0) {
+      const double pad = layout_.log_x ? 0.5 : std::max(1.0, std::abs(f0) * 0.5);
+      f0 -= pad;
+      f1 += pad;
+    }
+    const double span = f1 - f0;
+    f0 -= 0.12 * span;
+    f1 += 0.06 * span;
+    if (!layout_.log_x && cmin >= 0) f0 = std::max(f0, 0.0);
+    double l0 = std::log10(ymin), l1 = std::log10(ymax);
+    if (l1 - l0 <= 0) {
+      l0 -= 0.5;
+      l1 += 0.5;
+    }
+    const double lspan = l1 - l0;
+    l0 -= 0.08 * lspan;
+    l1 += 0.08 * lspan;
+    layout_.x0 = f0;
+    layout_.x1 = f1;
+    layout_.ly0 = l0;
+    layout_.ly1 = l1;
+    base.log_x = layout_.log_x;
+    base.x_min = layout_.log_x ? std::pow(10.0, f0) : f0;
+    base.x_max = layout_.log_x ? std::pow(10.0, f1) : f1;
+    base.y_min = std::pow(10.0, l0);
+    base.y_max = std::pow(10.0, l1);
   }
-  if (has_target) {
-    ymin = std::min(ymin, target);
-    ymax = std::max(ymax, target);
-  }
-  layout.log_x = cmin > 0 && cmax / cmin > 50;
-  double f0 = layout.log_x ? std::log10(cmin) : cmin, f1 = layout.log_x ? std::log10(cmax) : cmax;
-  if (f1 - f0 <= 0) {
-    const double pad = layout.log_x ? 0.5 : std::max(1.0, std::abs(f0) * 0.5);
-    f0 -= pad;
-    f1 += pad;
-  }
-  const double span = f1 - f0;
-  f0 -= 0.12 * span;
-  f1 += 0.06 * span;
-  if (!layout.log_x && cmin >= 0) f0 = std::max(f0, 0.0);
-  double l0 = std::log10(ymin), l1 = std::log10(ymax);
-  if (l1 - l0 <= 0) {
-    l0 -= 0.5;
-    l1 += 0.5;
-  }
-  const double lspan = l1 - l0;
-  l0 -= 0.08 * lspan;
-  l1 += 0.08 * lspan;
-  layout.x0 = f0;
-  layout.x1 = f1;
-  layout.ly0 = l0;
-  layout.ly1 = l1;
-  base.log_x = layout.log_x;
-  base.x_min = layout.log_x ? std::pow(10.0, f0) : f0;
-  base.x_max = layout.log_x ? std::pow(10.0, f1) : f1;
-  base.y_min = std::pow(10.0, l0);
-  base.y_max = std::pow(10.0, l1);
 
-  // The points: feasible, infeasible, the front's staircase and the chosen suite circled.
-  Series feasible{"tuned, meets the target", {}, {}, "points pt 7 ps 1.1 lc rgb \"#1f77b4\""};
-  Series infeasible{"tuned, misses the target", {}, {}, "points pt 6 ps 1.1 lc rgb \"#7f7f7f\""};
-  std::vector<std::array<double, 2>> points;
-  for (int i : shown) {
-    Series& s = at(i).status == SuiteStatus::Feasible ? feasible : infeasible;
-    s.x.push_back(at(i).total_cost);
-    s.y.push_back(at(i).horizontal.mean);
-    points.push_back({at(i).total_cost, at(i).horizontal.mean});
+  // The points: feasible, infeasible, the front's staircase and the chosen suite circled; returns
+  // every point's position (the labels avoid them).
+  std::vector<std::array<double, 2>> add_series(Panel& base) const {
+    Series feasible{"tuned, meets the target", {}, {}, "points pt 7 ps 1.1 lc rgb \"#1f77b4\""};
+    Series infeasible{"tuned, misses the target", {}, {}, "points pt 6 ps 1.1 lc rgb \"#7f7f7f\""};
+    std::vector<std::array<double, 2>> points;
+    for (int i : shown_) {
+      Series& s = at(i).status == SuiteStatus::Feasible ? feasible : infeasible;
+      s.x.push_back(at(i).total_cost);
+      s.y.push_back(at(i).horizontal.mean);
+      points.push_back({at(i).total_cost, at(i).horizontal.mean});
+    }
+    Series line{"Pareto front", {}, {}, "steps lw 2 lc rgb \"#2ca02c\""};
+    for (const FrontPoint& fp : front_) {
+      line.x.push_back(at(fp.index).total_cost);
+      line.y.push_back(at(fp.index).horizontal.mean);
+    }
+    if (!feasible.x.empty()) base.series.push_back(feasible);
+    if (!infeasible.x.empty()) base.series.push_back(infeasible);
+    if (!line.x.empty()) base.series.push_back(line);
+    if (plottable(result_.chosen))
+      base.series.push_back({"chosen: " + names_.name(at(result_.chosen).suite),
+                             {at(result_.chosen).total_cost},
+                             {at(result_.chosen).horizontal.mean},
+                             "points pt 6 ps 2.8 lw 2 lc rgb \"#d62728\""});
+    return points;
   }
-  Series line{"Pareto front", {}, {}, "steps lw 2 lc rgb \"#2ca02c\""};
-  struct FrontPoint {
-    int index;
-    int number;
-  };  // number: 1-based position in result.pareto
-  std::vector<FrontPoint> front;
-  for (std::size_t j = 0; j < result.pareto.size(); ++j)
-    if (plottable(result.pareto[j])) front.push_back({result.pareto[j], static_cast<int>(j) + 1});
-  for (const FrontPoint& fp : front) {
-    line.x.push_back(at(fp.index).total_cost);
-    line.y.push_back(at(fp.index).horizontal.mean);
-  }
-  if (!feasible.x.empty()) base.series.push_back(feasible);
-  if (!infeasible.x.empty()) base.series.push_back(infeasible);
-  if (!line.x.empty()) base.series.push_back(line);
-  const bool chosen_shown = plottable(result.chosen);
-  if (chosen_shown)
-    base.series.push_back({"chosen: " + names.name(at(result.chosen).suite),
-                           {at(result.chosen).total_cost},
-                           {at(result.chosen).horizontal.mean},
-                           "points pt 6 ps 2.8 lw 2 lc rgb \"#d62728\""});
 
   // Labels on the front (and on the chosen suite), the chosen one first so that it gets its
-  // preferred place: the suites' names where they all fit, else numbers listed beside the plot.
-  auto labels = [&](bool numbers) {
+  // preferred place: the suites' names, or their numbers in the front.
+  std::vector<Label> labels(bool numbers) const {
     std::vector<Label> out;
     auto add = [&](int index, int number) {
       Label l;
       l.x = at(index).total_cost;
       l.y = at(index).horizontal.mean;
-      l.text = numbers ? std::to_string(number) : names.name(at(index).suite);
-      l.bold = index == result.chosen;
+      l.text = numbers ? std::to_string(number) : names_.name(at(index).suite);
+      l.bold = index == result_.chosen;
       l.color = l.bold ? "#d62728" : "black";
       if (l.bold)
         out.insert(out.begin(), l);
@@ -586,89 +628,113 @@ void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result,
         out.push_back(l);
     };
     bool chosen_on_front = false;
-    for (const FrontPoint& fp : front) {
+    for (const FrontPoint& fp : front_) {
       add(fp.index, fp.number);
-      chosen_on_front = chosen_on_front || fp.index == result.chosen;
+      chosen_on_front = chosen_on_front || fp.index == result_.chosen;
     }
-    if (chosen_shown && !chosen_on_front) add(result.chosen, 0);
+    const bool chosen_shown = plottable(result_.chosen);
+    if (chosen_shown && !chosen_on_front) add(result_.chosen, 0);
     if (numbers && chosen_shown && !chosen_on_front) out.front().text = "*";
     return out;
-  };
-  std::optional<std::array<double, 2>> circled;
-  if (chosen_shown) circled = std::array<double, 2>{at(result.chosen).total_cost, at(result.chosen).horizontal.mean};
-  Panel p = base;
-  if (!place_labels(layout, points, labels(false), p, circled)) {
-    p = base;
-    layout.right = 0.72;
-    p.margin_right = layout.right;
-    place_labels(layout, points, labels(true), p, circled);
-    // The list of numbered suites beside the plot.
-    const int font = front.size() > 44 ? 7 : 9;
-    const double step = (font == 7 ? 11.0 : 14.0) / fig.height;
-    double y = layout.top;
+  }
+
+  // The numbered suites of the front, listed beside the plot.
+  void add_numbered_list(Panel& p, int height) const {
+    const int font = front_.size() > 44 ? 7 : 9;
+    const double step = (font == 7 ? 11.0 : 14.0) / height;
+    double y = layout_.top;
     Label head;
     head.screen = true;
-    head.x = layout.right + 0.015;
+    head.x = layout_.right + 0.015;
     head.y = y;
     head.text = "Pareto front (cost ascending):";
     head.bold = true;
     head.font_size = font;
     p.labels.push_back(head);
-    for (const FrontPoint& fp : front) {
+    for (const FrontPoint& fp : front_) {
       y -= step;
-      if (y < layout.bottom) break;
+      if (y < layout_.bottom) break;
       Label l = head;
       l.y = y;
-      l.bold = fp.index == result.chosen;
+      l.bold = fp.index == result_.chosen;
       l.color = l.bold ? "#d62728" : "black";
-      l.text = std::to_string(fp.number) + "  " + names.name(at(fp.index).suite) + (l.bold ? " (chosen)" : "");
+      l.text = std::to_string(fp.number) + "  " + names_.name(at(fp.index).suite) + (l.bold ? " (chosen)" : "");
       p.labels.push_back(l);
     }
   }
-  fig.panels = {p};
-  render(fig, stem);
+
+  const SelectionSpec& spec_;
+  const SelectionResult& result_;
+  const Names names_;
+  const bool has_target_;
+  const double target_;
+  Layout layout_;
+  std::vector<int> shown_;
+  std::vector<FrontPoint> front_;
+};
+
+}  // namespace
+
+void write_pareto_plot(const SelectionSpec& spec, const SelectionResult& result, const fs::path& stem) {
+  ParetoPlot(spec, result).write(stem);
 }
 
-std::string selection_report(const SelectionSpec& spec, const SelectionResult& result, const fs::path& out_dir) {
-  const Names names(result);
-  const std::string cur = currency_of(spec, result);
-  const auto& at = [&](int i) -> const SuiteOutcome& { return result.suites[static_cast<std::size_t>(i)]; };
-  const int count = static_cast<int>(result.suites.size());
-  const bool horizontal_line =
-      spec.target.horizontal_mse && std::isfinite(*spec.target.horizontal_mse) && *spec.target.horizontal_mse > 0;
-  const std::size_t validation = spec.validation_seeds.size();
+namespace {
 
-  std::string md = "# Sensor-suite selection: " + result.name + "\n\n";
-  md +=
-      "The cheapest combination of sensors from the catalog whose tuned filter meets the accuracy target, and the "
-      "trade-off between cost and accuracy over every suite. Inputs hash " +
-      code(result.input_hash) + ".\n";
+// The selection report, one member function per section.
+class SelectionReport {
+ public:
+  SelectionReport(const SelectionSpec& spec, const SelectionResult& result)
+      : spec(spec),
+        result(result),
+        names(result),
+        cur(currency_of(spec, result)),
+        count(static_cast<int>(result.suites.size())),
+        horizontal_line(spec.target.horizontal_mse && std::isfinite(*spec.target.horizontal_mse) &&
+                        *spec.target.horizontal_mse > 0),
+        validation(spec.validation_seeds.size()) {}
 
-  // ---- What was searched.
-  md += "\n## What was searched\n\n";
-  md += "- **Selection study:** " + code(shown_path(spec.file)) + ".\n";
-  md += "- **Scenario:** " + code(spec.scenario.name) + ": " + mission_summary(spec.scenario) + ".\n";
-  md += "- **Catalog:** " + code(shown_path(spec.catalog.file)) + ", " + std::to_string(spec.catalog.options.size()) +
-        " options (see [the catalog](#catalog) below); prices in " + cur + ".\n";
-  md += "- **Target:** " + target_text(spec.target) +
-        ", met when the upper bound of the 95 % confidence interval of "
-        "the mean (Student t) over the " +
-        std::to_string(validation) + " held-out validation seeds is at or below every bound.\n";
-  md += "- **Budget:** " +
-        (spec.budget ? money(*spec.budget) + " " + cur + " total cost; dearer suites are not evaluated"
-                     : std::string("none")) +
-        ".\n";
-  std::string required;
-  for (SensorKind k : spec.required) required += (required.empty() ? "" : ", ") + std::string(selection::kind_name(k));
-  md += "- **Required kinds:** " + (required.empty() ? std::string("none") : required) +
-        " (every other kind may also be left out).\n";
-  md += "- **Cost:** hardware (the options' prices) plus operations: the mission time each surface fix costs, " +
-        std::string("at ") + money(spec.catalog.operations.cost_per_hour) + " " + cur + " per hour" +
-        (spec.catalog.operations.source.empty() ? "" : " (" + spec.catalog.operations.source + ")") + " over " +
-        sig(spec.catalog.operations.planned_hours) +
-        " planned mission hours, plus a surface option's own hourly cost over those hours. A shorter resurfacing "
-        "period is therefore dearer.\n";
-  md += "- **Tuning of every suite:** free parameters " + free_groups(spec.free) +
+  std::string markdown(const fs::path& out_dir) const {
+    std::string md = "# Sensor-suite selection: " + result.name + "\n\n";
+    md +=
+        "The cheapest combination of sensors from the catalog whose tuned filter meets the accuracy target, and the "
+        "trade-off between cost and accuracy over every suite. Inputs hash " +
+        code(result.input_hash) + ".\n";
+    return md + searched() + answer() + plot(out_dir) + pareto_front() + every_suite() + counts() + catalog() + files();
+  }
+
+ private:
+  const SuiteOutcome& at(int i) const { return result.suites[static_cast<std::size_t>(i)]; }
+
+  // What was searched: the study, scenario, catalog, target, budget, cost model, tuning and search.
+  std::string searched() const {
+    std::string md;
+    md += "\n## What was searched\n\n";
+    md += "- **Selection study:** " + code(shown_path(spec.file)) + ".\n";
+    md += "- **Scenario:** " + code(spec.scenario.name) + ": " + mission_summary(spec.scenario) + ".\n";
+    md += "- **Catalog:** " + code(shown_path(spec.catalog.file)) + ", " + std::to_string(spec.catalog.options.size()) +
+          " options (see [the catalog](#catalog) below); prices in " + cur + ".\n";
+    md += "- **Target:** " + target_text(spec.target) +
+          ", met when the upper bound of the 95 % confidence interval of "
+          "the mean (Student t) over the " +
+          std::to_string(validation) + " held-out validation seeds is at or below every bound.\n";
+    md += "- **Budget:** " +
+          (spec.budget ? money(*spec.budget) + " " + cur + " total cost; dearer suites are not evaluated"
+                       : std::string("none")) +
+          ".\n";
+    std::string required;
+    for (SensorKind k : spec.required)
+      required += (required.empty() ? "" : ", ") + std::string(selection::kind_name(k));
+    md += "- **Required kinds:** " + (required.empty() ? std::string("none") : required) +
+          " (every other kind may also be left out).\n";
+    md += "- **Cost:** hardware (the options' prices) plus operations: the mission time each surface fix costs, " +
+          std::string("at ") + money(spec.catalog.operations.cost_per_hour) + " " + cur + " per hour" +
+          (spec.catalog.operations.source.empty() ? "" : " (" + spec.catalog.operations.source + ")") + " over " +
+          sig(spec.catalog.operations.planned_hours) +
+          " planned mission hours, plus a surface option's own hourly cost over those hours. A shorter resurfacing "
+          "period is therefore dearer.\n";
+    md +=
+        "- **Tuning of every suite:** free parameters " + free_groups(spec.free) +
         "; objective: " + objective_text(spec.objective) + "; optimiser " + code(spec.optimizer.optimizer) +
         " (at most " + std::to_string(spec.optimizer.max_iterations) + " iterations and " +
         std::to_string(spec.optimizer.max_evaluations) + " evaluations, relative tolerance " +
@@ -676,11 +742,13 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
         (spec.optimizer.max_seconds > 0 ? ", at most " + shortest(spec.optimizer.max_seconds) + " s" : std::string()) +
         "); " + std::to_string(spec.training_seeds.size()) + " training seeds (" + seed_list(spec.training_seeds) +
         "), " + std::to_string(validation) + " validation seeds (" + seed_list(spec.validation_seeds) + ").\n";
-  md += "- **Resurfacing period** (suites with a surface fix): the longest period in [" + shortest(spec.period.lower) +
-        ", " + shortest(spec.period.upper) + "] s whose tuned filter meets the target (method " +
-        code(spec.period.method) + ", tolerance " + shortest(spec.period.tolerance) + " s, at most " +
-        std::to_string(spec.period.max_candidates) + " periods tuned, each tuned on its own).\n";
-  md += "- **Search:** " + std::to_string(count) + " suites (one option per kind). " +
+    md += "- **Resurfacing period** (suites with a surface fix): the longest period in [" +
+          shortest(spec.period.lower) + ", " + shortest(spec.period.upper) +
+          "] s whose tuned filter meets the target (method " + code(spec.period.method) + ", tolerance " +
+          shortest(spec.period.tolerance) + " s, at most " + std::to_string(spec.period.max_candidates) +
+          " periods tuned, each tuned on its own).\n";
+    md +=
+        "- **Search:** " + std::to_string(count) + " suites (one option per kind). " +
         (spec.prune ? "Suites whose cost lower bound exceeds the cheapest feasible total found are pruned: they cannot "
                       "be the answer."
                     : "No pruning: every suite within the budget is tuned.") +
@@ -688,11 +756,18 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
                                   "of a tuned infeasible suite is inferred infeasible without tuning (an assumption)."
                                 : "") +
         "\n";
+    return md;
+  }
 
-  // ---- The answer.
-  md += "\n## The answer\n\n";
-  if (result.chosen >= 0) {
-    const SuiteOutcome& c = at(result.chosen);
+  // The chosen suite and why it wins, or, with no feasible suite, the most accurate ones.
+  std::string answer() const {
+    if (result.chosen < 0) return "\n## The answer\n\n" + no_feasible_suite();
+    return "\n## The answer\n\n" + chosen_suite(at(result.chosen)) + cheaper_suites(at(result.chosen));
+  }
+
+  // The chosen suite: its parts and prices, its validation MSE, the optimiser, its files.
+  std::string chosen_suite(const SuiteOutcome& c) const {
+    std::string md;
     md += "**" + names.name(c.suite) + "** (" + code(c.suite.id) +
           ") is the cheapest suite that meets the target: " + money(c.total_cost) + " " + cur + " in total, " +
           money(c.suite.hardware_cost) + " " + cur + " of hardware and " + money(c.operations_cost) + " " + cur +
@@ -720,7 +795,12 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/tuned.yaml), [robot_localization export](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/ekf.yaml), [tuning report](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n";
-    // Why: every cheaper suite misses the target.
+    return md;
+  }
+
+  // Why it wins: every cheaper suite misses the target, and by how much.
+  std::string cheaper_suites(const SuiteOutcome& c) const {
+    std::string md;
     std::vector<int> cheaper;
     for (int i = 0; i < count; ++i) {
       if (i == result.chosen) continue;
@@ -754,7 +834,12 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
     } else {
       md += "\n";
     }
-  } else {
+    return md;
+  }
+
+  // No suite meets the target: the most accurate tuned ones and what they missed by.
+  std::string no_feasible_suite() const {
+    std::string md;
     md += "**No suite meets the target.** ";
     int tuned = 0;
     for (const auto& o : result.suites) tuned += is_tuned(o) ? 1 : 0;
@@ -788,130 +873,170 @@ std::string selection_report(const SelectionSpec& spec, const SelectionResult& r
     } else {
       md += "\n";
     }
+    return md;
   }
 
-  // ---- The plot.
-  write_pareto_plot(spec, result, out_dir / "pareto");
-  md += "\n## Cost versus accuracy\n\n![Total cost versus horizontal MSE of every tuned suite](pareto.png)\n\n";
-  md +=
-      "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the mean horizontal MSE of its tuned "
-      "filter on the validation seeds (log axis); filled points meet the target, open ones miss it (the target "
-      "is judged on the upper 95 % bound, so a mean below the line can still miss it). The staircase joins the "
-      "Pareto front (no other tuned suite is both cheaper and more accurate), whose points are labelled";
-  md += result.chosen >= 0 ? "; the chosen suite is circled in red." : ".";
-  md += horizontal_line ? " The dashed line is the horizontal target."
-                        : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
-  if (spec.prune && result.pruned > 0)
-    md += " Pruned suites were not tuned, so the front is complete only up to the chosen suite's cost.";
-  md += "\n";
-
-  // ---- The Pareto front.
-  md += "\n## Pareto front\n\n";
-  if (result.pareto.empty()) {
-    md += "No suite was tuned.\n";
-  } else {
+  // The Pareto plot (written beside the report) and how to read it.
+  std::string plot(const fs::path& out_dir) const {
+    std::string md;
+    write_pareto_plot(spec, result, out_dir / "pareto");
+    md += "\n## Cost versus accuracy\n\n![Total cost versus horizontal MSE of every tuned suite](pareto.png)\n\n";
     md +=
-        "In ascending cost; # is the number of the point in the plot where names do not fit there.\n\n"
-        "| # | suite | hardware (" +
-        cur + ") | operations (" + cur + ") | total (" + cur +
-        ") | horizontal MSE (m²) | upper 95 % (m²) | period (s) | meets target "
-        "|\n|---|---|---|---|---|---|---|---|---|\n";
-    for (std::size_t j = 0; j < result.pareto.size(); ++j) {
-      const int i = result.pareto[j];
-      if (i < 0 || i >= count) continue;
-      const SuiteOutcome& o = at(i);
-      const std::string name = cell(names.name(o.suite));
-      md += "| " + std::to_string(j + 1) + " | " + (i == result.chosen ? "**" + name + "** (chosen)" : name) + " | " +
-            money(o.suite.hardware_cost) + " | " + money(o.operations_cost) + " | " + money(o.total_cost) + " | " +
-            mean_pm(o.horizontal) + " | " + sig(o.horizontal_upper) + " | " + period_text(o) + " | " +
-            yes_no(o.status == SuiteStatus::Feasible) + " |\n";
-    }
+        "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the mean horizontal MSE of its tuned "
+        "filter on the validation seeds (log axis); filled points meet the target, open ones miss it (the target "
+        "is judged on the upper 95 % bound, so a mean below the line can still miss it). The staircase joins the "
+        "Pareto front (no other tuned suite is both cheaper and more accurate), whose points are labelled";
+    md += result.chosen >= 0 ? "; the chosen suite is circled in red." : ".";
+    md += horizontal_line ? " The dashed line is the horizontal target."
+                          : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
+    if (spec.prune && result.pruned > 0)
+      md += " Pruned suites were not tuned, so the front is complete only up to the chosen suite's cost.";
+    md += "\n";
+    return md;
   }
 
-  // ---- Every suite.
-  const bool z_column = spec.target.z_mse.has_value();
-  md += "\n## Every suite\n\nIn ascending cost lower bound (the total cost at the longest period allowed). Costs in " +
+  // The Pareto front as a table.
+  std::string pareto_front() const {
+    std::string md;
+    md += "\n## Pareto front\n\n";
+    if (result.pareto.empty()) {
+      md += "No suite was tuned.\n";
+    } else {
+      md +=
+          "In ascending cost; # is the number of the point in the plot where names do not fit there.\n\n"
+          "| # | suite | hardware (" +
+          cur + ") | operations (" + cur + ") | total (" + cur +
+          ") | horizontal MSE (m²) | upper 95 % (m²) | period (s) | meets target "
+          "|\n|---|---|---|---|---|---|---|---|---|\n";
+      for (std::size_t j = 0; j < result.pareto.size(); ++j) {
+        const int i = result.pareto[j];
+        if (i < 0 || i >= count) continue;
+        const SuiteOutcome& o = at(i);
+        const std::string name = cell(names.name(o.suite));
+        md += "| " + std::to_string(j + 1) + " | " + (i == result.chosen ? "**" + name + "** (chosen)" : name) + " | " +
+              money(o.suite.hardware_cost) + " | " + money(o.operations_cost) + " | " + money(o.total_cost) + " | " +
+              mean_pm(o.horizontal) + " | " + sig(o.horizontal_upper) + " | " + period_text(o) + " | " +
+              yes_no(o.status == SuiteStatus::Feasible) + " |\n";
+      }
+    }
+    return md;
+  }
+
+  // Every suite: options, cost, MSE, period, status.
+  std::string every_suite() const {
+    std::string md;
+    const bool z_column = spec.target.z_mse.has_value();
+    md +=
+        "\n## Every suite\n\nIn ascending cost lower bound (the total cost at the longest period allowed). Costs in " +
         cur +
         "; MSE as mean ± 95 % CI half-width over the validation seeds, in m²; \"≥\" marks the lower bound of a "
         "suite that was not tuned.\n\n| # | suite |";
-  for (const char* k : selection::kKindNames) md += std::string(" ") + k + " |";
-  md += " total cost | mse_x | mse_y |" + std::string(z_column ? " mse_z |" : "") +
-        " horizontal upper 95 % | period (s) | meets target | status |\n|";
-  for (std::size_t k = 0; k < kKindCount + 9 + (z_column ? 1 : 0); ++k) md += "---|";
-  md += "\n";
-  for (int i = 0; i < count; ++i) {
-    const SuiteOutcome& o = at(i);
-    const bool tuned = is_tuned(o);
-    md += "| " + std::to_string(i + 1) + " | " + cell(names.name(o.suite)) + " |";
-    for (std::size_t k = 0; k < kKindCount; ++k) md += " " + cell(option_id(o.suite, k)) + " |";
-    md += " " + (tuned ? money(o.total_cost) : "≥ " + money(o.cost_lower_bound)) + " |";
-    md += " " + (tuned ? mean_pm(o.mse[0]) : "—") + " | " + (tuned ? mean_pm(o.mse[1]) : "—") + " |";
-    if (z_column) md += " " + (tuned ? mean_pm(o.mse[2]) : "—") + " |";
-    md += " " + (tuned ? sig(o.horizontal_upper) : "—") + " | " + (tuned ? period_text(o) : "—") + " | ";
-    md += tuned                                         ? yes_no(o.status == SuiteStatus::Feasible)
-          : o.status == SuiteStatus::InferredInfeasible ? "no (inferred)"
-                                                        : "—";
-    md += " | " + status_words(spec, result, names, i) + " |\n";
-  }
-
-  // ---- Counts.
-  int evaluations = 0, candidates = 0;
-  for (const auto& o : result.suites)
-    if (is_tuned(o)) {
-      evaluations += o.evaluations;
-      candidates += o.candidates;
+    for (const char* k : selection::kKindNames) md += std::string(" ") + k + " |";
+    md += " total cost | mse_x | mse_y |" + std::string(z_column ? " mse_z |" : "") +
+          " horizontal upper 95 % | period (s) | meets target | status |\n|";
+    for (std::size_t k = 0; k < kKindCount + 9 + (z_column ? 1 : 0); ++k) md += "---|";
+    md += "\n";
+    for (int i = 0; i < count; ++i) {
+      const SuiteOutcome& o = at(i);
+      const bool tuned = is_tuned(o);
+      md += "| " + std::to_string(i + 1) + " | " + cell(names.name(o.suite)) + " |";
+      for (std::size_t k = 0; k < kKindCount; ++k) md += " " + cell(option_id(o.suite, k)) + " |";
+      md += " " + (tuned ? money(o.total_cost) : "≥ " + money(o.cost_lower_bound)) + " |";
+      md += " " + (tuned ? mean_pm(o.mse[0]) : "—") + " | " + (tuned ? mean_pm(o.mse[1]) : "—") + " |";
+      if (z_column) md += " " + (tuned ? mean_pm(o.mse[2]) : "—") + " |";
+      md += " " + (tuned ? sig(o.horizontal_upper) : "—") + " | " + (tuned ? period_text(o) : "—") + " | ";
+      md += tuned                                         ? yes_no(o.status == SuiteStatus::Feasible)
+            : o.status == SuiteStatus::InferredInfeasible ? "no (inferred)"
+                                                          : "—";
+      md += " | " + status_words(spec, result, names, i) + " |\n";
     }
-  md +=
-      "\n## Counts\n\n| suites | tuned | of them from a previous run | pruned | inferred infeasible | over budget | "
-      "periods tuned | objective evaluations |\n|---|---|---|---|---|---|---|---|\n";
-  md += "| " + std::to_string(count) + " | " + std::to_string(result.tuned) + " | " +
-        std::to_string(result.tuned_from_log) + " | " + std::to_string(result.pruned) + " | " +
-        std::to_string(result.inferred) + " | " + std::to_string(result.over_budget) + " | " +
-        std::to_string(candidates) + " | " + std::to_string(evaluations) + " |\n";
+    return md;
+  }
 
-  // ---- The catalog.
-  md += "\n## Catalog\n\n| kind | option | device | price (" + cur +
-        ") | price source | accuracy source |\n|---|---|---|---|---|---|\n";
-  bool estimates = false;
-  for (const SensorOption& o : spec.catalog.options) {
-    if (!o.none && !o.price.verified) estimates = true;
-    std::string price_source = o.none ? "—" : source_text(o.price.verified, o.price.source, true);
-    std::string accuracy = o.none ? "—" : source_text(o.accuracy_verified, o.accuracy_source, false);
-    if (o.kind == SensorKind::SurfaceFix && !o.none) {
-      price_source += o.cost_per_hour > 0 ? "; plus " + money(o.cost_per_hour) + " " + cur + " per mission hour" : "";
-      price_source += o.time_lost_per_fix >= 0 ? "; " + sig(o.time_lost_per_fix) + " s of mission time per fix"
-                                               : "; mission time per fix from the resurfacing manoeuvre";
-      accuracy += o.surface_method == selection::SurfaceFixMethod::VehicleGps
-                      ? "; vehicle GPS after a resurfacing manoeuvre"
-                      : "; a drone's camera, no manoeuvre";
+  // How many suites were tuned, pruned, inferred, over budget.
+  std::string counts() const {
+    std::string md;
+    int evaluations = 0, candidates = 0;
+    for (const auto& o : result.suites)
+      if (is_tuned(o)) {
+        evaluations += o.evaluations;
+        candidates += o.candidates;
+      }
+    md +=
+        "\n## Counts\n\n| suites | tuned | of them from a previous run | pruned | inferred infeasible | over budget | "
+        "periods tuned | objective evaluations |\n|---|---|---|---|---|---|---|---|\n";
+    md += "| " + std::to_string(count) + " | " + std::to_string(result.tuned) + " | " +
+          std::to_string(result.tuned_from_log) + " | " + std::to_string(result.pruned) + " | " +
+          std::to_string(result.inferred) + " | " + std::to_string(result.over_budget) + " | " +
+          std::to_string(candidates) + " | " + std::to_string(evaluations) + " |\n";
+    return md;
+  }
+
+  // The catalog, with each price's source and whether it is verified.
+  std::string catalog() const {
+    std::string md;
+    md += "\n## Catalog\n\n| kind | option | device | price (" + cur +
+          ") | price source | accuracy source |\n|---|---|---|---|---|---|\n";
+    bool estimates = false;
+    for (const SensorOption& o : spec.catalog.options) {
+      if (!o.none && !o.price.verified) estimates = true;
+      std::string price_source = o.none ? "—" : source_text(o.price.verified, o.price.source, true);
+      std::string accuracy = o.none ? "—" : source_text(o.accuracy_verified, o.accuracy_source, false);
+      if (o.kind == SensorKind::SurfaceFix && !o.none) {
+        price_source += o.cost_per_hour > 0 ? "; plus " + money(o.cost_per_hour) + " " + cur + " per mission hour" : "";
+        price_source += o.time_lost_per_fix >= 0 ? "; " + sig(o.time_lost_per_fix) + " s of mission time per fix"
+                                                 : "; mission time per fix from the resurfacing manoeuvre";
+        accuracy += o.surface_method == selection::SurfaceFixMethod::VehicleGps
+                        ? "; vehicle GPS after a resurfacing manoeuvre"
+                        : "; a drone's camera, no manoeuvre";
+      }
+      md += "| " + std::string(selection::kind_name(o.kind)) + " | " + cell(o.id) + " | " +
+            (o.none ? std::string("no sensor") : cell(o.label)) + " | " + money(o.price.amount) + " | " + price_source +
+            " | " + accuracy + " |\n";
     }
-    md += "| " + std::string(selection::kind_name(o.kind)) + " | " + cell(o.id) + " | " +
-          (o.none ? std::string("no sensor") : cell(o.label)) + " | " + money(o.price.amount) + " | " + price_source +
-          " | " + accuracy + " |\n";
+    md += estimates
+              ? "\n**Prices marked estimate were not read in a public source: check them before relying on the "
+                "answer** (a different price can change the chosen suite; the costs of every suite are in the CSV).\n\n"
+              : "\nEvery price was read in a public source.\n";
+    if (spec.catalog.operations.source == "estimate" || spec.catalog.operations.source.empty())
+      md += "The operations cost per hour (" + money(spec.catalog.operations.cost_per_hour) + " " + cur +
+            ") is an estimate as well.\n";
+    return md;
   }
-  md += estimates
-            ? "\n**Prices marked estimate were not read in a public source: check them before relying on the "
-              "answer** (a different price can change the chosen suite; the costs of every suite are in the CSV).\n\n"
-            : "\nEvery price was read in a public source.\n";
-  if (spec.catalog.operations.source == "estimate" || spec.catalog.operations.source.empty())
-    md += "The operations cost per hour (" + money(spec.catalog.operations.cost_per_hour) + " " + cur +
-          ") is an estimate as well.\n";
 
-  // ---- Files.
-  md +=
-      "\n## Files\n\nEvery suite with its costs, MSE and status: [suites.csv](suites.csv). Per tuned suite: the tuned "
-      "parameters, the filter as a robot_localization configuration, and its tuning report.\n\n";
-  bool any = false;
-  for (int i = 0; i < count; ++i) {
-    const SuiteOutcome& o = at(i);
-    if (!is_tuned(o)) continue;
-    any = true;
-    const std::string dir = o.directory.empty() ? "suites/" + o.suite.id : o.directory;
-    md += "- " + names.name(o.suite) + (i == result.chosen ? " (chosen)" : "") + ": [tuned.yaml](" + dir +
-          "/tuned.yaml) · [ekf.yaml](" + dir + "/ekf.yaml) · [report.md](" + dir + "/report.md)\n";
+  // Links to every tuned suite's files.
+  std::string files() const {
+    std::string md;
+    md +=
+        "\n## Files\n\nEvery suite with its costs, MSE and status: [suites.csv](suites.csv). Per tuned suite: the "
+        "tuned "
+        "parameters, the filter as a robot_localization configuration, and its tuning report.\n\n";
+    bool any = false;
+    for (int i = 0; i < count; ++i) {
+      const SuiteOutcome& o = at(i);
+      if (!is_tuned(o)) continue;
+      any = true;
+      const std::string dir = o.directory.empty() ? "suites/" + o.suite.id : o.directory;
+      md += "- " + names.name(o.suite) + (i == result.chosen ? " (chosen)" : "") + ": [tuned.yaml](" + dir +
+            "/tuned.yaml) · [ekf.yaml](" + dir + "/ekf.yaml) · [report.md](" + dir + "/report.md)\n";
+    }
+    if (!any) md += "No suite was tuned.\n";
+    return md;
   }
-  if (!any) md += "No suite was tuned.\n";
-  return md;
+
+  const SelectionSpec& spec;
+  const SelectionResult& result;
+  const Names names;
+  const std::string cur;
+  const int count;
+  const bool horizontal_line;
+  const std::size_t validation;
+};
+
+}  // namespace
+
+std::string selection_report(const SelectionSpec& spec, const SelectionResult& result, const fs::path& out_dir) {
+  return SelectionReport(spec, result).markdown(out_dir);
 }
 
 }  // namespace navtune::report

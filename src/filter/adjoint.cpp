@@ -22,6 +22,17 @@ void FilterAdjoint::initialize(const TapeRecord& record, MeasurementMatrix& r_ba
   }
 }
 
+double FilterAdjoint::add_process_noise_bar(double dt, double speed_squared) {
+  const StateMatrix& g = covariance_bar_;
+  const bool dynamic = params_.dynamic_process_noise_covariance;
+  const double pose_rate = dynamic ? dt * speed_squared : dt;
+  process_noise_bar_.topLeftCorner<6, 6>() += pose_rate * g.topLeftCorner<6, 6>();
+  process_noise_bar_.topRightCorner<6, 9>() += dt * g.topRightCorner<6, 9>();
+  process_noise_bar_.bottomRows<9>() += dt * g.bottomRows<9>();
+  if (!dynamic) return 0.0;
+  return dt * params_.process_noise_covariance.topLeftCorner<6, 6>().cwiseProduct(g.topLeftCorner<6, 6>()).sum();
+}
+
 std::unique_ptr<FilterAdjoint> make_adjoint(const FilterConfig& config) {
   if (config.type == FilterType::Ukf) return std::make_unique<Ukf15Adjoint>(config.base, config.ukf);
   return std::make_unique<Ekf15Adjoint>(config.base);

@@ -33,14 +33,8 @@ void Ekf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   const ProcessStep step = process_step(x, dt);
   const ProcessJacobianBlocks& jacobian = step.jacobian;
 
-  // dt Q', its pose block scaled by |v|^2 with the dynamic Q.
-  const StateMatrix& q = params_.process_noise_covariance;
-  const bool dynamic = params_.dynamic_process_noise_covariance;
-  const double pose_rate = dynamic ? dt * x.segment<6>(kVx).squaredNorm() : dt;
-  process_noise_bar_.topLeftCorner<6, 6>() += pose_rate * g.topLeftCorner<6, 6>();
-  process_noise_bar_.topRightCorner<6, 9>() += dt * g.topRightCorner<6, 9>();
-  process_noise_bar_.bottomRows<9>() += dt * g.bottomRows<9>();
-  const double pose_noise_weight = dynamic ? q.topLeftCorner<6, 6>().cwiseProduct(g.topLeftCorner<6, 6>()).sum() : 0.0;
+  // dt Q', its pose block scaled by |v|^2 with the dynamic Q (|v| before the predict).
+  const double speed_squared_bar = add_process_noise_bar(dt, x.segment<6>(kVx).squaredNorm());
 
   // Jbar = 2 G+ J P; only J's position and angle rows depend on x.
   StateMatrix jp = p;
@@ -48,7 +42,7 @@ void Ekf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   const PoseRows weight = g.topRows<6>().lazyProduct(jp);
   StateVector xbar_before = jacobian_transpose_times(jacobian, xbar);
   xbar_before += 2.0 * jacobian_contraction_gradient(x, dt, weight);
-  if (dynamic) xbar_before.segment<6>(kVx) += (2.0 * dt * pose_noise_weight) * x.segment<6>(kVx);
+  xbar_before.segment<6>(kVx) += (2.0 * speed_squared_bar) * x.segment<6>(kVx);
   xbar = xbar_before;
 
   // G = J^T G+ J = (J^T (J^T G+)^T)^T; with G+ symmetric the last transpose is not needed.

@@ -20,12 +20,9 @@ namespace navtune::filter {
 
 class Ekf15Adjoint final : public FilterAdjoint {
  public:
-  explicit Ekf15Adjoint(const FilterBaseParams& params) : params_(params) {}
+  explicit Ekf15Adjoint(const FilterBaseParams& params) : FilterAdjoint(params) {}
   void predict(const Tape& tape, const TapeRecord& record) override;
   void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight, MeasurementMatrix& r_bar) override;
-
- private:
-  FilterBaseParams params_;
 };
 
 }  // namespace navtune::filter

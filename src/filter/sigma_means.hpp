@@ -7,6 +7,12 @@
 
 namespace navtune::filter {
 
+// The UKF's working sizes: m x m, m, 15 x m, m x 31 (m <= 15 measured entries).
+using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateSize, kStateSize>;
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kStateSize, 1>;
+using Columns = Eigen::Matrix<double, kStateSize, Eigen::Dynamic, 0, kStateSize, kStateSize>;
+using MeasuredPoints = Eigen::Matrix<double, Eigen::Dynamic, kSigmaPoints, 0, kStateSize, kSigmaPoints>;
+
 template <int Rows>
 using SigmaMean = Eigen::Matrix<double, Rows, 1, 0, kStateSize, 1>;
 

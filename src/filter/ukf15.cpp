@@ -16,10 +16,6 @@ namespace navtune::filter {
 namespace {
 
 constexpr int kN = kStateSize;
-using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kN, kN>;
-using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kN, 1>;
-using Columns = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kN>;
-using MeasuredPoints = Eigen::Matrix<double, Eigen::Dynamic, kSigmaPoints, 0, kN, kSigmaPoints>;
 
 }  // namespace
 

@@ -13,10 +13,6 @@ namespace navtune::filter {
 namespace {
 
 constexpr int kN = kStateSize;
-using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kN, kN>;
-using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kN, 1>;
-using Columns = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kN>;
-using MeasuredPoints = Eigen::Matrix<double, Eigen::Dynamic, kSigmaPoints, 0, kN, kSigmaPoints>;
 
 // d/dA (A = L L^T, read as symmetric) of an objective with cotangent Lbar of the lower factor:
 // sym(L^-T Phi(L^T tril(Lbar)) L^-1), Phi = lower triangle with the diagonal halved.
@@ -72,19 +68,11 @@ void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   SigmaPoints projected_bar = kept_points_bar_;
   kept_points_bar_.setZero();
   StateVector mean_bar = state_bar_;
-  const StateMatrix& g = covariance_bar_;
 
   // + dt Q', the pose block scaled by the predicted mean's speed squared when dynamic.
-  const StateMatrix& q = params_.process_noise_covariance;
-  const bool dynamic = params_.dynamic_process_noise_covariance;
-  const double pose_rate = dynamic ? dt * mean.segment<6>(kVx).squaredNorm() : dt;
-  process_noise_bar_.topLeftCorner<6, 6>() += pose_rate * g.topLeftCorner<6, 6>();
-  process_noise_bar_.topRightCorner<6, 9>() += dt * g.topRightCorner<6, 9>();
-  process_noise_bar_.bottomRows<9>() += dt * g.bottomRows<9>();
-  if (dynamic) {
-    const double pose_noise_weight = q.topLeftCorner<6, 6>().cwiseProduct(g.topLeftCorner<6, 6>()).sum();
-    mean_bar.segment<6>(kVx) += (2.0 * dt * pose_noise_weight) * mean.segment<6>(kVx);
-  }
+  const StateMatrix& g = covariance_bar_;
+  const double speed_squared_bar = add_process_noise_bar(dt, mean.segment<6>(kVx).squaredNorm());
+  mean_bar.segment<6>(kVx) += (2.0 * speed_squared_bar) * mean.segment<6>(kVx);
   // P = sum Wc d d^T.
   for (int i = 0; i < kSigmaPoints; ++i) {
     StateVector d = projected.col(i) - mean;

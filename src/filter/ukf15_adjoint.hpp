@@ -23,7 +23,8 @@ namespace navtune::filter {
 
 class Ukf15Adjoint final : public FilterAdjoint {
  public:
-  Ukf15Adjoint(const FilterBaseParams& params, const UkfParams& ukf) : params_(params), ukf_(ukf), weights_(ukf) {}
+  Ukf15Adjoint(const FilterBaseParams& params, const UkfParams& ukf)
+      : FilterAdjoint(params), ukf_(ukf), weights_(ukf) {}
   void predict(const Tape& tape, const TapeRecord& record) override;
   void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight, MeasurementMatrix& r_bar) override;
   /// Through the weights and the scale n + lambda: lambda = alpha^2 (n + kappa) - n,
@@ -34,7 +35,6 @@ class Ukf15Adjoint final : public FilterAdjoint {
   // xbar and Pbar of chi = x +- L_j, L L^T = c P, given chibar (and cbar += <Abar, P>).
   void sigma_points_adjoint(const StateMatrix& factor, const SigmaPoints& sigma_bar);
 
-  FilterBaseParams params_;
   UkfParams ukf_;
   UkfWeights weights_;
   SigmaPoints kept_points_bar_ = SigmaPoints::Zero();  // of the points the last predict kept

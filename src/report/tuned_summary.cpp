@@ -125,7 +125,7 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
     md +=
         "\n## The UKF against the EKF, both tuned\n\n"
         "Pairs of studies that fuse the same inputs on the same scenario, period and validation seeds, one in "
-        "robot_localization's EKF and one in its UKF (`ukf_localization_node`, alpha = 0.001, kappa = 0, beta = 2), "
+        "robot_localization's EKF and one in its UKF (`ukf_localization_node`), "
         "each tuned: the difference of their MSE (UKF − EKF), seed by seed, as mean ± the 95 % CI half-width of the "
         "paired difference. Negative: the UKF is better.\n\n"
         "| EKF study | UKF study | X EKF | X UKF | ΔX | Y EKF | Y UKF | ΔY |\n"

@@ -365,6 +365,17 @@ TEST(ReplayObjective, UkfDefaultAlphaGradientMatchesWhereDifferencesCanTell) {
   expect_gradient_matches(objective, points[1], f.stream, false, "ukf mse alpha 1e-3", 2.0 * noise);
 }
 
+TEST(ReplayObjective, UkfDynamicProcessNoiseGradientMatchesCentralDifferences) {
+  LogFixture f = ukf_log(0.3);
+  f.config.base.dynamic_process_noise_covariance = true;
+  ObjectiveOptions options;
+  options.axis_weights = {1, 1, 1, 10, 10, 10};
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  const std::vector<NamedPoint> points = parameter_points(f);
+  expect_gradient_matches(objective, points[2], f.stream, false, "ukf dynamic Q",
+                          2.0 * measured_noise(objective, points[2].parameters));
+}
+
 TEST(ReplayObjective, UkfInnovationNllGradientMatchesCentralDifferences) {
   const LogFixture f = ukf_log(0.3);
   ObjectiveOptions options;

@@ -25,6 +25,7 @@ using MeasurementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 
 
 class FilterAdjoint {
  public:
+  explicit FilterAdjoint(const FilterBaseParams& params) : params_(params) {}
   virtual ~FilterAdjoint() = default;
 
   /// Cotangents of the current x and P; objective terms are added to them where they arise.
@@ -46,6 +47,11 @@ class FilterAdjoint {
   void initialize(const TapeRecord& record, MeasurementMatrix& r_bar);
 
  protected:
+  /// The cotangent of + dt Q' (covariance_bar() holding that of the predicted P): adds to Qbar and
+  /// returns d/d speed^2 of the dynamic Q's pose block (0 without it).
+  double add_process_noise_bar(double dt, double speed_squared);
+
+  FilterBaseParams params_;
   StateVector state_bar_ = StateVector::Zero();
   StateMatrix covariance_bar_ = StateMatrix::Zero();
   StateMatrix process_noise_bar_ = StateMatrix::Zero();

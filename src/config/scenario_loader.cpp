@@ -75,7 +75,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& file) {
   r.expect_map(root, "", {"name", "preset", "seed", "truth_rate", "mission", "resurfacing", "sensors"});
   ScenarioSpec spec;
   spec.name = r.get_string(root, "", "name", file.stem().string());
-  spec.seed = r.get_uint(root, "", "seed", spec.seed);
+  spec.seed = r.get_uint(root, "", "seed", spec.seed, 0, std::numeric_limits<std::uint64_t>::max());
   spec.truth_rate = r.get_double(root, "", "truth_rate", spec.truth_rate, kPositive);
   if (!root["mission"].IsDefined()) r.fail(root, "mission", "missing; expected the mission (waypoints, depth, speed)");
   read_mission(r, root["mission"], spec.mission);

@@ -1,5 +1,6 @@
 #include "study_fields.hpp"
 
+#include "navtune/core/limits.hpp"
 #include "navtune/core/state.hpp"
 
 #include <algorithm>
@@ -91,8 +92,9 @@ void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& o
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     r.fail(o["name"], "optimizer.name", "expected one of " + list + ", found '" + out.optimizer + "'");
   }
-  out.max_iterations = static_cast<int>(r.get_uint(o, "optimizer", "max_iterations", 60));
-  out.max_evaluations = static_cast<int>(r.get_uint(o, "optimizer", "max_evaluations", 400));
+  out.max_iterations = static_cast<int>(r.get_uint(o, "optimizer", "max_iterations", 60, 1, limits::kMaxIterations));
+  out.max_evaluations =
+      static_cast<int>(r.get_uint(o, "optimizer", "max_evaluations", 400, 1, limits::kMaxEvaluations));
   out.relative_tolerance = r.get_double(o, "optimizer", "relative_tolerance", 1e-6, Range::positive());
   out.max_seconds = r.get_double(o, "optimizer", "max_seconds", 0.0, Range::non_negative());
 }
@@ -146,8 +148,8 @@ void read_period_grid(const YamlReader& r, const YAML::Node& p, tuning::PeriodSe
            "missing; method grid needs candidates (a list of periods) or a step over the bounds");
   }
   const std::size_t points = tuning::grid_periods(out).size();
-  out.max_candidates =
-      static_cast<int>(r.get_uint(p, "period_search", "max_candidates", points + (out.refine ? 12 : 0)));
+  out.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", points + (out.refine ? 12 : 0),
+                                                   1, limits::kMaxPeriodCandidates));
   if (points > static_cast<std::size_t>(out.max_candidates))
     r.fail(p, "period_search.max_candidates",
            "the grid has " + std::to_string(points) + " periods, more than max_candidates (" +
@@ -160,7 +162,8 @@ void read_period_bracket(const YamlReader& r, const YAML::Node& p, tuning::Perio
   out.method = r.get_string(p, "period_search", "method", "bisection");
   if (out.method != "bisection" && out.method != "nlopt:LN_COBYLA" && out.method != "nlopt:GN_ISRES")
     r.fail(p["method"], "period_search.method", "expected bisection, grid, nlopt:LN_COBYLA or nlopt:GN_ISRES");
-  out.max_candidates = static_cast<int>(r.get_uint(p, "period_search", "max_candidates", 12));
+  out.max_candidates =
+      static_cast<int>(r.get_uint(p, "period_search", "max_candidates", 12, 1, limits::kMaxPeriodCandidates));
 }
 
 }  // namespace

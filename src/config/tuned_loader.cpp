@@ -1,5 +1,6 @@
 #include "navtune/config/tuned_loader.hpp"
 
+#include "navtune/core/limits.hpp"
 #include "yaml_reader.hpp"
 
 namespace navtune::config {
@@ -43,8 +44,8 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   t.optimizer = r.get_string(opt, "optimizer", "name", "");
   t.status = r.get_string(opt, "optimizer", "status", "");
   t.success = r.get_bool(opt, "optimizer", "success", false);
-  t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0));
-  t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0));
+  t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
+  t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
   const YAML::Node obj = root["objective"];
   r.expect_map(obj, "objective", {"training_before", "training_after"});
   t.training_before = r.require_double(obj, "objective", "training_before");

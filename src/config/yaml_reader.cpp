@@ -1,10 +1,15 @@
 #include "yaml_reader.hpp"
 
+#include "navtune/core/limits.hpp"
 #include "navtune/core/number_text.hpp"
+#include "navtune/log/yaml_document.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 namespace navtune::config {
 namespace {
@@ -47,12 +52,29 @@ YamlReader::YamlReader(const std::filesystem::path& file) : file_(file.string())
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw ConfigError(file_, 0, 0, "", "cannot open the file (it does not exist or is not a regular file)");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (!ec && size > limits::kMaxYamlBytes)
+    throw ConfigError(file_, 0, 0, "",
+                      "the file has " + std::to_string(size) + " bytes; a configuration has at most " +
+                          std::to_string(limits::kMaxYamlBytes));
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf()) || in.bad()) throw ConfigError(file_, 0, 0, "", "cannot read the file");
+  parse(text.str());
+}
+
+YamlReader::YamlReader(const std::string& text, const std::string& file) : file_(file) {
+  if (text.size() > limits::kMaxYamlBytes)
+    throw ConfigError(file_, 0, 0, "",
+                      "a configuration has at most " + std::to_string(limits::kMaxYamlBytes) + " bytes");
+  parse(text);
+}
+
+void YamlReader::parse(const std::string& text) {
   try {
-    root_ = YAML::LoadFile(file_);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, "", "invalid YAML: " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file_, 0, 0, "", "cannot read the file");
+    root_ = log::load_yaml_document(text);
+  } catch (const log::YamlError& e) {
+    throw ConfigError(file_, e.line(), e.column(), e.key(), e.problem());
   }
 }
 
@@ -132,32 +154,55 @@ std::string YamlReader::get_string(const YAML::Node& map, const std::string& pat
   return n.Scalar();
 }
 
-std::uint64_t YamlReader::get_uint(const YAML::Node& map, const std::string& path, const char* key,
-                                   std::uint64_t fallback) const {
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) return fallback;
-  const std::string s = n.IsScalar() ? n.Scalar() : "";
+std::uint64_t YamlReader::as_uint(const YAML::Node& n, const std::string& path, std::uint64_t min,
+                                  std::uint64_t max) const {
+  const std::string range = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (!n.IsScalar()) fail(n, path, "expected " + range + ", found " + node_type(n));
+  const std::string& s = n.Scalar();
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;
   std::uint64_t v = 0;
-  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size())
-    fail(n, join(path, key), "expected a non-negative integer, found " + node_type(n));
+  const auto res = std::from_chars(first, last, v);
+  if (res.ec == std::errc::result_out_of_range)
+    fail(n, path, "expected " + range + ", found " + s + " (beyond 64 bits)");
+  if (s.empty() || res.ec != std::errc() || res.ptr != last) fail(n, path, "expected " + range + ", found '" + s + "'");
+  if (v < min || v > max) fail(n, path, "expected " + range + ", found " + s);
   return v;
 }
 
+std::uint64_t YamlReader::get_uint(const YAML::Node& map, const std::string& path, const char* key,
+                                   std::uint64_t fallback, std::uint64_t min, std::uint64_t max) const {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return fallback;
+  return as_uint(n, join(path, key), min, max);
+}
+
 std::vector<std::uint64_t> YamlReader::seed_list(const YAML::Node& node, const std::string& key) const {
+  constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
   std::vector<std::uint64_t> seeds;
   if (!node.IsDefined()) fail(node, key, "missing; expected {first: N, count: M} or a list of seeds");
   if (node.IsSequence()) {
+    if (node.size() > limits::kMaxSeeds)
+      fail(node, key,
+           "lists " + std::to_string(node.size()) + " seeds; at most " + std::to_string(limits::kMaxSeeds) +
+               " (each is a simulation and a filter run)");
+    std::set<std::uint64_t> seen;
     for (std::size_t i = 0; i < node.size(); ++i) {
-      const double v = as_double(node[i], key + "[" + std::to_string(i) + "]", Range::non_negative());
-      if (v != std::floor(v)) fail(node[i], key + "[" + std::to_string(i) + "]", "expected a whole number");
-      seeds.push_back(static_cast<std::uint64_t>(v));
+      const std::string at = key + "[" + std::to_string(i) + "]";
+      const std::uint64_t seed = as_uint(node[i], at, 0, kMaxSeed);
+      if (!seen.insert(seed).second) fail(node[i], at, "seed " + std::to_string(seed) + " is listed twice");
+      seeds.push_back(seed);
     }
   } else {
     expect_map(node, key, {"first", "count"});
-    const std::uint64_t first = get_uint(node, key, "first", 1);
-    const std::uint64_t count = get_uint(node, key, "count", 0);
-    if (count == 0) fail(node, key + ".count", "expected a positive number of seeds");
+    const std::uint64_t first = get_uint(node, key, "first", 1, 0, kMaxSeed);
+    if (!node["count"].IsDefined()) fail(node, key + ".count", "missing; expected the number of seeds");
+    const std::uint64_t count = get_uint(node, key, "count", 0, 1, limits::kMaxSeeds);
+    if (count - 1 > kMaxSeed - first)
+      fail(node["count"], key + ".count",
+           std::to_string(count) + " seeds from " + std::to_string(first) + " run past the largest seed " +
+               std::to_string(kMaxSeed));
     for (std::uint64_t i = 0; i < count; ++i) seeds.push_back(first + i);
   }
   if (seeds.empty()) fail(node, key, "expected at least one seed");

@@ -28,8 +28,11 @@ struct Range {
 
 class YamlReader {
  public:
-  /// Parses the file; throws ConfigError if it is missing or is not valid YAML.
+  /// Parses the file strictly (log::load_yaml_document: no duplicate keys, bounded nesting);
+  /// throws ConfigError if it is missing, too large, not valid YAML or breaks those rules.
   explicit YamlReader(const std::filesystem::path& file);
+  /// The same for text already in memory; `file` names it in errors.
+  YamlReader(const std::string& text, const std::string& file);
 
   const YAML::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
@@ -48,11 +51,16 @@ class YamlReader {
   bool get_bool(const YAML::Node& map, const std::string& path, const char* key, bool fallback) const;
   std::string get_string(const YAML::Node& map, const std::string& path, const char* key,
                          const std::string& fallback) const;
-  std::uint64_t get_uint(const YAML::Node& map, const std::string& path, const char* key, std::uint64_t fallback) const;
+  /// A whole number in [min, max], parsed with overflow checks ("4294967296" for a count of at
+  /// most 10^6 is an error, never a wrap-around).
+  std::uint64_t get_uint(const YAML::Node& map, const std::string& path, const char* key, std::uint64_t fallback,
+                         std::uint64_t min, std::uint64_t max) const;
+  std::uint64_t as_uint(const YAML::Node& node, const std::string& path, std::uint64_t min, std::uint64_t max) const;
   /// A scalar interpreted as a double, with the key path for errors.
   double as_double(const YAML::Node& node, const std::string& path, Range range = {}) const;
 
-  /// Seeds as {first: N, count: M} or an explicit list; at least one.
+  /// Seeds as {first: N, count: M} or an explicit list of distinct seeds; at least one, at most
+  /// limits::kMaxSeeds, every seed a 64-bit unsigned integer (first + count - 1 included).
   std::vector<std::uint64_t> seed_list(const YAML::Node& node, const std::string& key) const;
 
   static std::string join(const std::string& path, const std::string& key) {
@@ -60,6 +68,8 @@ class YamlReader {
   }
 
  private:
+  void parse(const std::string& text);
+
   std::string file_;
   YAML::Node root_;
 };

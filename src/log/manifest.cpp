@@ -2,6 +2,7 @@
 
 #include "csv.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/log/yaml_document.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -144,9 +145,10 @@ class ManifestReader {
   ParsedManifest read(const std::string& text) {
     YAML::Node root;
     try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& error) {
-      throw DataError(file_, error.mark.is_null() ? 0 : error.mark.line + 1, "invalid YAML: " + error.msg);
+      root = load_yaml_document(text);  // duplicate keys, non-name keys, depth: refused there
+    } catch (const YamlError& error) {
+      throw DataError(file_, error.line(),
+                      error.key().empty() ? error.problem() : "'" + error.key() + "': " + error.problem());
     }
     if (!root.IsDefined() || root.IsNull()) {
       throw DataError(file_, 1, "empty manifest; expected at least 'format' and 'sensors'");
@@ -173,23 +175,18 @@ class ManifestReader {
     return context.empty() ? quoted : context + ": " + quoted;
   }
 
-  /// All keys of a mapping; unknown, duplicate and non-scalar keys are errors.
+  /// All keys of a mapping; unknown keys are errors (load_yaml_document has already refused
+  /// duplicate and non-scalar keys).
   Entries collect(const YAML::Node& map, const std::string& context,
                   const std::vector<std::string_view>& allowed) const {
     Entries entries;
     for (auto it = map.begin(); it != map.end(); ++it) {
       const YAML::Node key = it->first;
-      if (!key.IsScalar()) fail(key, context, "keys must be plain names");
       const std::string& name = key.Scalar();
       if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), std::string_view(name)) == allowed.end()) {
         fail(key, context, "unknown key '" + name + "' (allowed keys: " + join(allowed) + ")");
       }
-      const auto [previous, inserted] = entries.emplace(name, Entry{key, it->second});
-      if (!inserted) {
-        fail(
-            key, context,
-            "duplicate key '" + name + "' (first given on line " + std::to_string(line_of(previous->second.key)) + ")");
-      }
+      entries.emplace(name, Entry{key, it->second});
     }
     return entries;
   }

@@ -2,6 +2,8 @@
 
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
+#include "navtune/core/limits.hpp"
+#include "study_fields.hpp"
 #include "yaml_reader.hpp"
 
 namespace navtune::config {
@@ -37,8 +39,10 @@ eval::ExperimentSpec load_experiment(const std::filesystem::path& file) {
     const std::string preset = r.get_string(n, p, "preset", "");
     if (!preset.empty() && preset != "as-intended" && preset != "as-run")
       r.fail(n["preset"], p + ".preset", "expected as-intended or as-run, found '" + preset + "'");
-    const double period = r.get_double(n, p, "resurfacing_period", 0.0, Range::positive());
+    const double period = r.get_double(n, p, "resurfacing_period", 0.0, Range::positive_up_to(limits::kMaxDuration));
     override_scenario(run.scenario, preset, period);
+    check_run_fits(r, run.scenario, n["scenario"], p + ".scenario", n["resurfacing_period"], p + ".resurfacing_period",
+                   base / filter, run.filter, 1, root["seeds"], "seeds");
     spec.runs.push_back(std::move(run));
   }
   return spec;

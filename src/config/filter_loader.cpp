@@ -1,6 +1,11 @@
 #include "navtune/config/filter_loader.hpp"
 
+#include "navtune/core/limits.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/filter/replay.hpp"
 #include "yaml_reader.hpp"
+
+#include <Eigen/Eigenvalues>
 
 #include <regex>
 
@@ -29,6 +34,31 @@ const std::vector<std::string> kPlumbingKeys = {"map_frame",
                                                 "disabled_at_startup",
                                                 "reset_on_time_jump"};
 
+}  // namespace
+
+std::optional<std::string> covariance_problem(const StateMatrix& m) {
+  for (int i = 0; i < kStateSize; ++i)
+    for (int j = 0; j < kStateSize; ++j)
+      if (!std::isfinite(m(i, j))) return "entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not finite";
+  for (int i = 0; i < kStateSize; ++i)
+    if (m(i, i) < 0.0)
+      return "the diagonal entry for " + std::string(kStateNames[i]) + " is " + shortest(m(i, i)) +
+             "; a variance must not be negative";
+  if (!m.isApprox(m.transpose(), 1e-12)) return "the matrix is not symmetric";
+  if (m.isDiagonal(0.0)) return std::nullopt;
+  // Positive semi-definite, to rounding: the smallest eigenvalue may not fall below -1e-12 of
+  // the largest in magnitude.
+  const Eigen::SelfAdjointEigenSolver<StateMatrix> eigen(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
+  const double smallest = eigen.eigenvalues().minCoeff();
+  const double largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
+  if (smallest < -1e-12 * largest)
+    return "the matrix is not positive semi-definite (its smallest eigenvalue is " + shortest(smallest) +
+           "); a covariance must be";
+  return std::nullopt;
+}
+
+namespace {
+
 StateMatrix read_covariance(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || (n.size() != 15 && n.size() != 225))
     r.fail(n, key, "expected a list of 15 (diagonal) or 225 (row-major) numbers");
@@ -38,8 +68,14 @@ StateMatrix read_covariance(const YamlReader& r, const YAML::Node& n, const std:
       m(i, i) = r.as_double(n[i], key + "[" + std::to_string(i) + "]", Range::non_negative());
   } else {
     for (int i = 0; i < 225; ++i) m(i / 15, i % 15) = r.as_double(n[i], key + "[" + std::to_string(i) + "]");
+    for (int i = 0; i < 15; ++i)
+      if (m(i, i) < 0.0)
+        r.fail(n[16 * i], key + "[" + std::to_string(16 * i) + "]",
+               "the diagonal entry for " + std::string(kStateNames[i]) + " is " + n[16 * i].Scalar() +
+                   "; a variance must not be negative");
     if (!m.isApprox(m.transpose(), 1e-12)) r.fail(n, key, "the 225 values must form a symmetric matrix");
   }
+  if (const auto problem = covariance_problem(m)) r.fail(n, key, *problem);
   return m;
 }
 
@@ -102,11 +138,13 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
       r.fail(kv.first, key, "unknown robot_localization parameter");
   }
   cfg.name = r.get_string(root, "", "name", cfg.name);
-  cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive());
-  cfg.sensor_timeout = r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::non_negative());
+  cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive_up_to(limits::kMaxRate));
+  cfg.sensor_timeout =
+      r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::up_to(limits::kMaxDuration));
   cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
   cfg.ekf.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
-  cfg.gravitational_acceleration = r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive());
+  cfg.gravitational_acceleration =
+      r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive_up_to(limits::kMaxSpeed));
   if (root["process_noise_covariance"].IsDefined())
     cfg.ekf.process_noise_covariance = read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
   if (root["initial_estimate_covariance"].IsDefined())
@@ -173,14 +211,15 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
       if (!v.IsSequence())
         r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
       for (std::size_t i = 0; i < v.size(); ++i)
-        in.variances.push_back(
-            r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]", Range::non_negative()));
+        in.variances.push_back(r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]",
+                                           Range::up_to(limits::kMaxNoise * limits::kMaxNoise)));
       if (in.covariance_source != filter::CovarianceSource::Variances)
         r.fail(v, base + "_variances", "given, but " + base + "_covariance_source is not 'variances'");
     } else if (in.covariance_source == filter::CovarianceSource::Variances) {
       r.fail(root[base], base + "_variances", "missing; " + base + "_covariance_source is 'variances'");
     }
-    in.covariance_scale = r.get_double(root, "", (base + "_covariance_scale").c_str(), 1.0, Range::positive());
+    in.covariance_scale =
+        r.get_double(root, "", (base + "_covariance_scale").c_str(), 1.0, Range::positive_up_to(1e12));
     // Keys of this input that robot_localization would not know either.
     for (const auto& kv : root) {
       const std::string key = kv.first.Scalar();
@@ -191,6 +230,65 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
   }
   if (cfg.inputs.empty()) r.fail(root, "(inputs)", "no inputs: expected imu0, twist0, pose0, ... naming log sensors");
   return cfg;
+}
+
+namespace {
+
+// The parameter a filter::prepare_measurements message is about: it starts with the input's
+// parameter ("pose1: ...") or one of its keys ("pose1_config enables ...").
+std::string message_key(const std::string& message, const filter::FilterConfig& cfg) {
+  const std::size_t end = message.find_first_of(": ");
+  const std::string key = message.substr(0, end);
+  for (const filter::InputConfig& in : cfg.inputs)
+    if (key == in.parameter || key.rfind(in.parameter + "_", 0) == 0) return key;
+  return "";
+}
+
+}  // namespace
+
+void check_filter_fits(const std::filesystem::path& file, const filter::FilterConfig& cfg,
+                       const std::vector<log::SensorSeries>& sensors, double time_span,
+                       const std::string& span_source) {
+  const YamlReader r(file);
+  YAML::Node root;
+  root.reset(r.root());
+  if (root.IsMap() && root.size() == 1) {
+    const YAML::Node inner = root.begin()->second;
+    if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root.reset(inner["ros__parameters"]);
+  }
+  const auto at = [&](const std::string& key) {
+    YAML::Node n;
+    n.reset(root);
+    if (root.IsMap() && std::as_const(root)[key].IsDefined()) n.reset(std::as_const(root)[key]);
+    return n;
+  };
+  // The structure only: the sensors' names, kinds and declared noise, without their rows.
+  std::vector<log::SensorSeries> shapes;
+  for (const log::SensorSeries& s : sensors) {
+    log::SensorSeries shape;
+    shape.info = s.info;
+    shape.table.columns = s.table.columns;
+    shapes.push_back(std::move(shape));
+  }
+  try {
+    (void)filter::prepare_measurements(cfg, shapes);
+  } catch (const InvalidArgument& e) {
+    const std::string key = message_key(e.what(), cfg);
+    if (key.empty()) throw;
+    std::string problem = e.what();
+    if (problem.rfind(key + ": ", 0) == 0) problem = problem.substr(key.size() + 2);
+    // A missing <in>_variances is reported at its input.
+    YAML::Node n = at(key);
+    if (n.IsDefined() && !(root.IsMap() && std::as_const(root)[key].IsDefined()))
+      n.reset(at(key.substr(0, key.find('_'))));
+    r.fail(n, key, problem + " (" + span_source + ")");
+  }
+  const double rows = cfg.frequency * time_span;
+  if (!(rows <= static_cast<double>(limits::kMaxRows)))
+    r.fail(at("frequency"), "frequency",
+           shortest(cfg.frequency) + " Hz over " + span_source + "'s " + shortest(time_span) + " s gives " +
+               shortest(rows) + " estimate rows; an estimate holds at most " + std::to_string(limits::kMaxRows) +
+               " rows (4 GiB at 512 B a row)");
 }
 
 }  // namespace navtune::config

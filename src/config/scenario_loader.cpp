@@ -1,9 +1,12 @@
 #include "navtune/config/scenario_loader.hpp"
 
+#include "navtune/core/limits.hpp"
+#include "navtune/sim/scenario_limits.hpp"
 #include "navtune/sim/trajectory.hpp"
 #include "sensor_fields.hpp"
 #include "yaml_reader.hpp"
 
+#include <limits>
 #include <set>
 
 namespace navtune::config {
@@ -11,8 +14,11 @@ namespace {
 
 using sim::ScenarioSpec;
 
-const Range kPositive = Range::positive();
-const Range kNonNegative = Range::non_negative();
+const Range kCoordinate = Range::within(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+const Range kDepth = Range::positive_up_to(limits::kMaxDepth);
+const Range kSpeed = Range::positive_up_to(limits::kMaxSpeed);
+const Range kDuration = Range::positive_up_to(limits::kMaxDuration);
+const Range kRate = Range::positive_up_to(limits::kMaxRate);
 
 void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m) {
   const std::string p = "mission";
@@ -27,17 +33,17 @@ void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m)
     const std::string key = "mission.waypoints[" + std::to_string(i) + "]";
     const YAML::Node w = wps[i];
     if (!w.IsSequence() || w.size() != 2) r.fail(w, key, "expected an [x, y] pair in metres");
-    m.waypoints.push_back({r.as_double(w[0], key + ".x"), r.as_double(w[1], key + ".y")});
+    m.waypoints.push_back({r.as_double(w[0], key + ".x", kCoordinate), r.as_double(w[1], key + ".y", kCoordinate)});
   }
-  m.depth = r.require_double(n, p, "depth", kPositive);
+  m.depth = r.require_double(n, p, "depth", kDepth);
   m.start_at_surface = r.get_bool(n, p, "start_at_surface", m.start_at_surface);
-  m.descent_rate = r.get_double(n, p, "descent_rate", m.descent_rate, kPositive);
-  m.speed = r.require_double(n, p, "speed", kPositive);
-  m.max_acceleration = r.get_double(n, p, "max_acceleration", m.max_acceleration, kPositive);
-  m.max_yaw_rate = r.get_double(n, p, "max_yaw_rate", m.max_yaw_rate, kPositive);
-  m.max_yaw_acceleration = r.get_double(n, p, "max_yaw_acceleration", m.max_yaw_acceleration, kPositive);
-  m.seabed_depth = r.get_double(n, p, "seabed_depth", m.seabed_depth, kPositive);
-  m.gravity = r.get_double(n, p, "gravity", m.gravity, kPositive);
+  m.descent_rate = r.get_double(n, p, "descent_rate", m.descent_rate, kSpeed);
+  m.speed = r.require_double(n, p, "speed", kSpeed);
+  m.max_acceleration = r.get_double(n, p, "max_acceleration", m.max_acceleration, kSpeed);
+  m.max_yaw_rate = r.get_double(n, p, "max_yaw_rate", m.max_yaw_rate, kSpeed);
+  m.max_yaw_acceleration = r.get_double(n, p, "max_yaw_acceleration", m.max_yaw_acceleration, kSpeed);
+  m.seabed_depth = r.get_double(n, p, "seabed_depth", m.seabed_depth, kDepth);
+  m.gravity = r.get_double(n, p, "gravity", m.gravity, kSpeed);
   if (m.seabed_depth <= m.depth)
     r.fail(n["seabed_depth"].IsDefined() ? n["seabed_depth"] : n, "mission.seabed_depth",
            "must be deeper than mission.depth");
@@ -56,12 +62,12 @@ void read_resurfacing(const YamlReader& r, const YAML::Node& n, sim::Resurfacing
   else
     r.fail(n["mode"], "resurfacing.mode", "expected none, manoeuvre or periodic, found '" + mode + "'");
   if (s.mode != sim::ResurfacingMode::None)
-    s.period = r.require_double(n, p, "period", kPositive);
+    s.period = r.require_double(n, p, "period", kDuration);
   else
-    s.period = r.get_double(n, p, "period", s.period, kPositive);
-  s.ascent_rate = r.get_double(n, p, "ascent_rate", s.ascent_rate, kPositive);
-  s.descent_rate = r.get_double(n, p, "descent_rate", s.descent_rate, kPositive);
-  s.dwell = r.get_double(n, p, "dwell", s.dwell, kNonNegative);
+    s.period = r.get_double(n, p, "period", s.period, kDuration);
+  s.ascent_rate = r.get_double(n, p, "ascent_rate", s.ascent_rate, kSpeed);
+  s.descent_rate = r.get_double(n, p, "descent_rate", s.descent_rate, kSpeed);
+  s.dwell = r.get_double(n, p, "dwell", s.dwell, Range::up_to(limits::kMaxDuration));
 }
 
 // A sensor section is a mapping; `imu: {}` or `imu:` (null) enables the sensor with defaults.
@@ -76,7 +82,7 @@ ScenarioSpec load_scenario(const std::filesystem::path& file) {
   ScenarioSpec spec;
   spec.name = r.get_string(root, "", "name", file.stem().string());
   spec.seed = r.get_uint(root, "", "seed", spec.seed, 0, std::numeric_limits<std::uint64_t>::max());
-  spec.truth_rate = r.get_double(root, "", "truth_rate", spec.truth_rate, kPositive);
+  spec.truth_rate = r.get_double(root, "", "truth_rate", spec.truth_rate, kRate);
   if (!root["mission"].IsDefined()) r.fail(root, "mission", "missing; expected the mission (waypoints, depth, speed)");
   read_mission(r, root["mission"], spec.mission);
   if (root["resurfacing"].IsDefined()) read_resurfacing(r, root["resurfacing"], spec.resurfacing);
@@ -133,7 +139,10 @@ ScenarioSpec load_scenario(const std::filesystem::path& file) {
   if (spec.resurfacing.mode == sim::ResurfacingMode::Periodic && !spec.surface_fix)
     r.fail(root["resurfacing"], "resurfacing.mode", "periodic surface fixes need a sensors.surface_fix section");
 
-  // A mission that cannot be flown is a configuration error too: report it against the mission.
+  // What the simulation would allocate, before the trajectory is built (a tiny speed or yaw rate
+  // would make it huge), then a mission that cannot be flown: configuration errors too.
+  if (const auto problem = sim::check_scenario_size(spec))
+    r.fail(r.locate(problem->key), problem->key, problem->problem);
   try {
     const sim::Trajectory probe(spec.mission, spec.resurfacing);
   } catch (const InvalidArgument& e) {

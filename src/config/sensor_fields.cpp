@@ -1,5 +1,7 @@
 #include "sensor_fields.hpp"
 
+#include "navtune/core/limits.hpp"
+
 #include <algorithm>
 #include <initializer_list>
 #include <vector>
@@ -7,8 +9,12 @@
 namespace navtune::config {
 namespace {
 
-const Range kPositive = Range::positive();
-const Range kNonNegative = Range::non_negative();
+const Range kRate = Range::positive_up_to(limits::kMaxRate);
+// Noise standard deviations, densities and amplitudes: finite variances and samples.
+const Range kNoise = Range::up_to(limits::kMaxNoise);
+const Range kTime = Range::positive_up_to(1e12);  // correlation times (s): exp(-dt/tau) stays exact
+const Range kDuration = Range::up_to(limits::kMaxDuration);
+const Range kAltitude = Range::up_to(limits::kMaxDepth);
 const Range kProbability = Range::probability();
 
 std::vector<std::string> keys(Naming naming, std::initializer_list<const char*> all) {
@@ -27,23 +33,22 @@ void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, si
                     "accelerometer_random_walk", "accelerometer_bias_correlation_time",
                     "accelerometer_turn_on_bias_sigma", "orientation_noise", "orientation_noise_model"}));
   s.name = r.get_string(n, p, "name", s.name);
-  s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
-  s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNonNegative);
-  s.gyroscope_noise_density = r.get_double(n, p, "gyroscope_noise_density", s.gyroscope_noise_density, kNonNegative);
-  s.gyroscope_random_walk = r.get_double(n, p, "gyroscope_random_walk", s.gyroscope_random_walk, kNonNegative);
+  s.rate = r.get_double(n, p, "rate", s.rate, kRate);
+  s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNoise);
+  s.gyroscope_noise_density = r.get_double(n, p, "gyroscope_noise_density", s.gyroscope_noise_density, kNoise);
+  s.gyroscope_random_walk = r.get_double(n, p, "gyroscope_random_walk", s.gyroscope_random_walk, kNoise);
   s.gyroscope_bias_correlation_time =
-      r.get_double(n, p, "gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time, kPositive);
+      r.get_double(n, p, "gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time, kTime);
   s.gyroscope_turn_on_bias_sigma =
-      r.get_double(n, p, "gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma, kNonNegative);
+      r.get_double(n, p, "gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma, kNoise);
   s.accelerometer_noise_density =
-      r.get_double(n, p, "accelerometer_noise_density", s.accelerometer_noise_density, kNonNegative);
-  s.accelerometer_random_walk =
-      r.get_double(n, p, "accelerometer_random_walk", s.accelerometer_random_walk, kNonNegative);
+      r.get_double(n, p, "accelerometer_noise_density", s.accelerometer_noise_density, kNoise);
+  s.accelerometer_random_walk = r.get_double(n, p, "accelerometer_random_walk", s.accelerometer_random_walk, kNoise);
   s.accelerometer_bias_correlation_time =
-      r.get_double(n, p, "accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time, kPositive);
+      r.get_double(n, p, "accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time, kTime);
   s.accelerometer_turn_on_bias_sigma =
-      r.get_double(n, p, "accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma, kNonNegative);
-  s.orientation_noise = r.get_double(n, p, "orientation_noise", s.orientation_noise, kNonNegative);
+      r.get_double(n, p, "accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma, kNoise);
+  s.orientation_noise = r.get_double(n, p, "orientation_noise", s.orientation_noise, kNoise);
   if (n["orientation_noise_model"].IsDefined()) {
     const std::string model = r.get_string(n, p, "orientation_noise_model", "");
     if (model == "uuv")
@@ -59,11 +64,11 @@ void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, si
 void read_dvl(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::DvlSpec& s, Naming naming) {
   r.expect_map(n, p, keys(naming, {"name", "rate", "noise_sigma", "noise_amplitude", "min_altitude", "max_altitude"}));
   s.name = r.get_string(n, p, "name", s.name);
-  s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
-  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNonNegative);
-  s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNonNegative);
-  s.min_altitude = r.get_double(n, p, "min_altitude", s.min_altitude, kNonNegative);
-  s.max_altitude = r.get_double(n, p, "max_altitude", s.max_altitude, kPositive);
+  s.rate = r.get_double(n, p, "rate", s.rate, kRate);
+  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNoise);
+  s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNoise);
+  s.min_altitude = r.get_double(n, p, "min_altitude", s.min_altitude, kAltitude);
+  s.max_altitude = r.get_double(n, p, "max_altitude", s.max_altitude, Range::positive_up_to(limits::kMaxDepth));
   if (s.max_altitude <= s.min_altitude)
     r.fail(n["max_altitude"].IsDefined() ? n["max_altitude"] : n, p + ".max_altitude", "must exceed min_altitude");
 }
@@ -72,11 +77,11 @@ void read_depth(const YamlReader& r, const YAML::Node& n, const std::string& p, 
   r.expect_map(n, p,
                keys(naming, {"name", "rate", "noise_sigma", "noise_amplitude", "standard_pressure", "kpa_per_meter"}));
   s.name = r.get_string(n, p, "name", s.name);
-  s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
-  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNonNegative);
-  s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNonNegative);
-  s.standard_pressure = r.get_double(n, p, "standard_pressure", s.standard_pressure, kNonNegative);
-  s.kpa_per_meter = r.get_double(n, p, "kpa_per_meter", s.kpa_per_meter, kPositive);
+  s.rate = r.get_double(n, p, "rate", s.rate, kRate);
+  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNoise);
+  s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNoise);
+  s.standard_pressure = r.get_double(n, p, "standard_pressure", s.standard_pressure, Range::up_to(1e6));
+  s.kpa_per_meter = r.get_double(n, p, "kpa_per_meter", s.kpa_per_meter, Range::positive_up_to(1e3));
 }
 
 void read_usbl(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::UsblSpec& s, Naming naming) {
@@ -84,12 +89,12 @@ void read_usbl(const YamlReader& r, const YAML::Node& n, const std::string& p, s
                keys(naming, {"name", "rate", "noise_sigma", "stuck_probability", "stuck_duration",
                              "outlier_probability", "outlier_sigma", "dropout_probability"}));
   s.name = r.get_string(n, p, "name", s.name);
-  s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
-  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNonNegative);
+  s.rate = r.get_double(n, p, "rate", s.rate, kRate);
+  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNoise);
   s.stuck_probability = r.get_double(n, p, "stuck_probability", s.stuck_probability, kProbability);
-  s.stuck_duration = r.get_double(n, p, "stuck_duration", s.stuck_duration, kNonNegative);
+  s.stuck_duration = r.get_double(n, p, "stuck_duration", s.stuck_duration, kDuration);
   s.outlier_probability = r.get_double(n, p, "outlier_probability", s.outlier_probability, kProbability);
-  s.outlier_sigma = r.get_double(n, p, "outlier_sigma", s.outlier_sigma, kNonNegative);
+  s.outlier_sigma = r.get_double(n, p, "outlier_sigma", s.outlier_sigma, kNoise);
   s.dropout_probability = r.get_double(n, p, "dropout_probability", s.dropout_probability, kProbability);
 }
 
@@ -97,9 +102,10 @@ void read_surface_fix(const YamlReader& r, const YAML::Node& n, const std::strin
                       Naming naming) {
   r.expect_map(n, p, keys(naming, {"name", "rate", "noise_sigma", "depth_threshold"}));
   s.name = r.get_string(n, p, "name", s.name);
-  s.rate = r.get_double(n, p, "rate", s.rate, kPositive);
-  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNonNegative);
-  s.depth_threshold = r.get_double(n, p, "depth_threshold", s.depth_threshold, kPositive);
+  s.rate = r.get_double(n, p, "rate", s.rate, kRate);
+  s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNoise);
+  s.depth_threshold =
+      r.get_double(n, p, "depth_threshold", s.depth_threshold, Range::positive_up_to(limits::kMaxDepth));
 }
 
 }  // namespace navtune::config

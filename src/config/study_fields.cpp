@@ -1,7 +1,11 @@
 #include "study_fields.hpp"
 
+#include "navtune/config/filter_loader.hpp"
 #include "navtune/core/limits.hpp"
+#include "navtune/core/number_text.hpp"
 #include "navtune/core/state.hpp"
+#include "navtune/sim/scenario_limits.hpp"
+#include "navtune/sim/trajectory.hpp"
 
 #include <algorithm>
 
@@ -81,6 +85,37 @@ void read_objective(const YamlReader& r, const YAML::Node& o, tuning::ObjectiveO
       out.axis_weights[k] = r.get_double(w, "objective.weights", axes[k], 0.0, Range::non_negative());
   }
   out.nees_weight = r.get_double(o, "objective", "nees_weight", 0.0, Range::non_negative());
+  // An MSE objective with every weight zero is constant: the optimiser would run to its limits
+  // for nothing (and the convergence plot of a zero objective cannot be drawn on a log axis).
+  if (out.kind == tuning::ObjectiveOptions::Kind::Mse &&
+      std::all_of(out.axis_weights.begin(), out.axis_weights.end(), [](double w) { return w == 0.0; }))
+    r.fail(o["weights"].IsDefined() ? o["weights"] : o, "objective.weights",
+           "every weight is zero, so the MSE objective is constant; give at least one axis (x, y, z, roll, pitch, "
+           "yaw) a positive weight");
+}
+
+void check_run_fits(const YamlReader& r, const sim::ScenarioSpec& scenario, const YAML::Node& scenario_at,
+                    const std::string& scenario_key, const YAML::Node& period_at, const std::string& period_key,
+                    const std::filesystem::path& filter_file, const filter::FilterConfig& filter, std::size_t logs_held,
+                    const YAML::Node& seeds_at, const std::string& seeds_key) {
+  if (const auto problem = sim::check_scenario_size(scenario)) {
+    if (problem->key == "resurfacing.period" && period_at.IsDefined()) r.fail(period_at, period_key, problem->problem);
+    r.fail(scenario_at, scenario_key, "scenario '" + scenario.name + "': " + problem->key + ": " + problem->problem);
+  }
+  double duration = 0.0;
+  try {
+    duration = sim::Trajectory(scenario.mission, scenario.resurfacing).duration();
+  } catch (const InvalidArgument& e) {
+    r.fail(period_at.IsDefined() ? period_at : scenario_at, period_at.IsDefined() ? period_key : scenario_key,
+           e.what());
+  }
+  const double rows = sim::log_rows(scenario, duration);
+  if (!(rows * static_cast<double>(logs_held) <= static_cast<double>(limits::kMaxRows)))
+    r.fail(seeds_at, seeds_key,
+           std::to_string(logs_held) + " logs of " + shortest(rows) + " rows are held at once; at most " +
+               std::to_string(limits::kMaxRows) + " rows in all (4 GiB at 512 B a row)");
+  check_filter_fits(filter_file, filter, sim::sensor_layout(scenario), duration,
+                    "the scenario '" + scenario.name + "'");
 }
 
 void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& out) {
@@ -131,6 +166,8 @@ void read_period_grid(const YamlReader& r, const YAML::Node& p, tuning::PeriodSe
   if (c.IsDefined()) {
     if (!c.IsSequence() || c.size() == 0)
       r.fail(c, "period_search.candidates", "expected a list of periods in seconds");
+    if (c.size() > limits::kMaxPeriodCandidates)
+      r.fail(c, "period_search.candidates", "at most " + std::to_string(limits::kMaxPeriodCandidates) + " periods");
     for (std::size_t i = 0; i < c.size(); ++i) {
       const std::string key = "period_search.candidates[" + std::to_string(i) + "]";
       out.grid.push_back(r.as_double(c[i], key, Range::positive()));
@@ -143,6 +180,11 @@ void read_period_grid(const YamlReader& r, const YAML::Node& p, tuning::PeriodSe
   } else if (p["step"].IsDefined()) {
     if (!p["bounds"].IsDefined()) r.fail(p, "period_search.bounds", "missing; a grid step needs [shortest, longest]");
     out.step = r.get_double(p, "period_search", "step", 1.0, Range::positive());
+    const double points = (out.upper - out.lower) / out.step + 2.0;
+    if (!(points <= static_cast<double>(limits::kMaxPeriodCandidates)))
+      r.fail(p["step"], "period_search.step",
+             "a step of " + shortest(out.step) + " s over [" + shortest(out.lower) + ", " + shortest(out.upper) +
+                 "] gives " + shortest(points) + " periods; at most " + std::to_string(limits::kMaxPeriodCandidates));
   } else {
     r.fail(p, "period_search.candidates",
            "missing; method grid needs candidates (a list of periods) or a step over the bounds");

@@ -2,12 +2,16 @@
 // The tuning-study fields shared by the study loader and the selection loader: free parameter
 // groups, objective, optimiser, training and validation seeds, and the period search's method
 // and bracket. Private to the library; errors are ConfigError through the YamlReader.
+#include "navtune/filter/filter_config.hpp"
 #include "navtune/optim/optimizer.hpp"
+#include "navtune/sim/scenario_spec.hpp"
 #include "navtune/tuning/replay_objective.hpp"
 #include "navtune/tuning/study.hpp"
 #include "yaml_reader.hpp"
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 namespace navtune::config {
@@ -33,5 +37,15 @@ void read_seed_lists(const YamlReader& r, const YAML::Node& root, std::vector<st
 /// `tolerance`, `max_candidates`, and for grid `candidates` or `step`, and `refine`. The mode and
 /// the target are the caller's.
 void read_period_method(const YamlReader& r, const YAML::Node& node, tuning::PeriodSearch& out);
+
+/// Before a scenario (with a study's or experiment's overrides) is simulated and a filter run
+/// over it: the scenario's size (sim::check_scenario_size, reported at `period_at` for the
+/// resurfacing period, else at `scenario_at`), `logs_held` logs of it held at once within the
+/// rows budget (reported at `seeds_at`, `seeds_key`), and the filter's fit with its sensors
+/// (check_filter_fits, reported in the filter file).
+void check_run_fits(const YamlReader& r, const sim::ScenarioSpec& scenario, const YAML::Node& scenario_at,
+                    const std::string& scenario_key, const YAML::Node& period_at, const std::string& period_key,
+                    const std::filesystem::path& filter_file, const filter::FilterConfig& filter, std::size_t logs_held,
+                    const YAML::Node& seeds_at, const std::string& seeds_key);
 
 }  // namespace navtune::config

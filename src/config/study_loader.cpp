@@ -4,6 +4,7 @@
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/config/tuned_loader.hpp"
+#include "navtune/core/limits.hpp"
 #include "study_fields.hpp"
 #include "yaml_reader.hpp"
 
@@ -31,7 +32,8 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   const std::string preset = r.get_string(root, "", "preset", "");
   if (!preset.empty() && preset != "as-intended" && preset != "as-run")
     r.fail(root["preset"], "preset", "expected as-intended or as-run, found '" + preset + "'");
-  override_scenario(s.scenario, preset, r.get_double(root, "", "resurfacing_period", 0.0, Range::positive()));
+  override_scenario(s.scenario, preset,
+                    r.get_double(root, "", "resurfacing_period", 0.0, Range::positive_up_to(limits::kMaxDuration)));
 
   s.free = read_free_groups(r, root);
   if (root["start_from"].IsDefined()) {
@@ -49,6 +51,9 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
   if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
   read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
+  // Tuning simulates every training seed and keeps their logs while it prepares them.
+  check_run_fits(r, s.scenario, root["scenario"], "scenario", root["resurfacing_period"], "resurfacing_period",
+                 base / filter, s.filter, s.training_seeds.size(), root["training_seeds"], "training_seeds");
   if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
     r.expect_map(
         p, "period_search",

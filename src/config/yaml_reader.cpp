@@ -10,6 +10,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace navtune::config {
 namespace {
@@ -176,6 +177,34 @@ std::uint64_t YamlReader::get_uint(const YAML::Node& map, const std::string& pat
   const YAML::Node n = map[key];
   if (!n.IsDefined()) return fallback;
   return as_uint(n, join(path, key), min, max);
+}
+
+YAML::Node YamlReader::locate(const std::string& key_path) const {
+  // Node::operator= assigns through the reference (it would edit the document): rebind with reset().
+  YAML::Node at;
+  at.reset(root_);
+  std::size_t i = 0;
+  while (i < key_path.size()) {
+    YAML::Node next;  // bound once below
+    if (key_path[i] == '[') {
+      const std::size_t close = key_path.find(']', i);
+      if (close == std::string::npos) break;
+      std::size_t index = 0;
+      const auto res = std::from_chars(key_path.data() + i + 1, key_path.data() + close, index);
+      if (res.ec != std::errc() || !at.IsSequence() || index >= at.size()) break;
+      next.reset(std::as_const(at)[index]);
+      i = close + 1;
+    } else {
+      if (key_path[i] == '.') ++i;
+      const std::size_t end = key_path.find_first_of(".[", i);
+      const std::string key = key_path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+      if (!at.IsMap() || !std::as_const(at)[key].IsDefined()) break;
+      next.reset(std::as_const(at)[key]);
+      i = end == std::string::npos ? key_path.size() : end;
+    }
+    at.reset(next);
+  }
+  return at;
 }
 
 std::vector<std::uint64_t> YamlReader::seed_list(const YAML::Node& node, const std::string& key) const {

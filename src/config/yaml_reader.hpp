@@ -22,6 +22,10 @@ struct Range {
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
   static Range probability() { return {0.0, 1.0, false, false}; }
+  /// (0, max] and [0, max].
+  static Range positive_up_to(double max) { return {0.0, max, true, false}; }
+  static Range up_to(double max) { return {0.0, max, false, false}; }
+  static Range within(double min, double max) { return {min, max, false, false}; }
   std::string describe() const;
   bool contains(double v) const;
 };
@@ -62,6 +66,10 @@ class YamlReader {
   /// Seeds as {first: N, count: M} or an explicit list of distinct seeds; at least one, at most
   /// limits::kMaxSeeds, every seed a 64-bit unsigned integer (first + count - 1 included).
   std::vector<std::uint64_t> seed_list(const YAML::Node& node, const std::string& key) const;
+
+  /// The node at a key path ("sensors.usbl[1].rate"), or the deepest one on the way that
+  /// exists (for a location to report); the root for an empty path.
+  YAML::Node locate(const std::string& key_path) const;
 
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;

@@ -3,6 +3,7 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
 #include "navtune/core/version.hpp"
+#include "navtune/sim/scenario_limits.hpp"
 #include "navtune/sim/sensor_models.hpp"
 #include "navtune/sim/trajectory.hpp"
 
@@ -90,6 +91,10 @@ std::vector<double> sample_times(double rate, double duration) {
 }
 
 log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
+  // The loaders report this against the file; a spec built in code (a selection's suite, a
+  // study's override) still must not allocate without bound.
+  if (const auto problem = check_scenario_size(spec))
+    throw InvalidArgument("scenario '" + spec.name + "': " + problem->key + ": " + problem->problem);
   const Trajectory trajectory(spec.mission, spec.resurfacing);
   const double duration = trajectory.duration();
   log::MeasurementLog out;

@@ -1,7 +1,9 @@
 #include "commands.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/limits.hpp"
 
+#include <charconv>
 #include <iostream>
 #include <map>
 
@@ -14,6 +16,59 @@ std::map<const CLI::App*, std::function<int()>>& actions() {
 }  // namespace
 
 void set_action(CLI::App* sub, std::function<int()> action) { actions()[sub] = std::move(action); }
+
+std::uint64_t integer_option(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max) {
+  std::uint64_t value = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto result = std::from_chars(first, last, value);
+  const std::string expected = "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (text.empty() || result.ec == std::errc::invalid_argument || result.ptr != last)
+    throw InvalidArgument(option + ": " + expected + ", found '" + text + "'");
+  if (result.ec == std::errc::result_out_of_range || value < min || value > max)
+    throw InvalidArgument(option + ": " + expected + ", found " + text);
+  return value;
+}
+
+unsigned threads_option(const std::string& option, const std::string& text) {
+  if (text.empty()) return 0;
+  return static_cast<unsigned>(integer_option(option, text, 0, limits::kMaxThreads));
+}
+
+void check_output_directory(const std::string& option, const std::filesystem::path& dir, bool must_be_empty) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);
+  if (!fs::exists(status)) return;
+  if (!fs::is_directory(status))
+    throw InvalidArgument(option + " '" + dir.string() + "': it exists and is not a directory");
+  if (must_be_empty && !fs::is_empty(dir, ec))
+    throw InvalidArgument(
+        option + " '" + dir.string() +
+        "': the directory exists and is not empty; choose another, or replace a log with --overwrite");
+}
+
+void check_output_file(const std::string& option, const std::filesystem::path& file,
+                       const std::vector<std::filesystem::path>& protected_files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw InvalidArgument(option + " '" + file.string() + "': it is a directory; expected a file name");
+  if (file.empty() || !file.has_filename())
+    throw InvalidArgument(option + " '" + file.string() + "': expected a file name");
+  for (const fs::path& input : protected_files)
+    if (fs::exists(input, ec) && fs::exists(file, ec) && fs::equivalent(input, file, ec))
+      throw InvalidArgument(option + " '" + file.string() + "': it is an input of this command (" + input.string() +
+                            "); choose another file");
+}
+
+void check_input_directory(const std::string& what, const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) throw InvalidArgument(what + " '" + dir.string() + "': it does not exist");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InvalidArgument(what + " '" + dir.string() + "': it is not a directory");
+}
 
 int run_selected(CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands()) {

@@ -4,9 +4,11 @@
 
 #include "navtune/tuning/tuner.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace navtune::cli {
 
@@ -33,5 +35,23 @@ int run_selected(CLI::App& app);
 
 /// Registry used by register_* to attach the action of a sub-command.
 void set_action(CLI::App* sub, std::function<int()> action);
+
+// --- Usage checks (InvalidArgument: exit 2 with the option, the path and the reason) ---
+
+/// An integer option given as text, parsed with full consumption and overflow checks: "-1",
+/// "18446744073709551616", "3x" and values outside [min, max] are usage errors.
+std::uint64_t integer_option(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max);
+/// A thread count option: 0 (all cores) to limits::kMaxThreads.
+unsigned threads_option(const std::string& option, const std::string& text);
+
+/// An output directory: must not be an existing non-directory. With `must_be_empty`, an
+/// existing directory must also be empty.
+void check_output_directory(const std::string& option, const std::filesystem::path& dir, bool must_be_empty = false);
+/// An output file: must not be an existing directory, nor one of `protected_files` (inputs it
+/// would overwrite).
+void check_output_file(const std::string& option, const std::filesystem::path& file,
+                       const std::vector<std::filesystem::path>& protected_files = {});
+/// An input directory that must exist.
+void check_input_directory(const std::string& what, const std::filesystem::path& dir);
 
 }  // namespace navtune::cli

@@ -6,6 +6,7 @@
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/core/limits.hpp"
 #include "navtune/core/rotation.hpp"
 #include "navtune/eval/experiment.hpp"
 #include "navtune/eval/run_filter.hpp"
@@ -50,7 +51,7 @@ void write_experiment(const eval::ExperimentResult& result, const fs::path& dir)
 
 struct ExperimentOptions {
   std::string file, out;
-  unsigned threads = 0;
+  std::string threads;
   bool quiet = false;
 };
 
@@ -58,8 +59,8 @@ struct ReproduceOptions {
   std::string out = "reports/paper";
   std::string configs = "configs";
   std::string templates = "reports/templates";
-  std::size_t seeds = 50;
-  unsigned threads = 0;
+  std::string seeds = "50";
+  std::string threads;
   bool quiet = false;
 };
 
@@ -178,16 +179,20 @@ std::string read_optional(const fs::path& p) {
 
 int reproduce(const ReproduceOptions& o) {
   const fs::path configs = o.configs, out = o.out;
-  if (o.seeds < 2) throw InvalidArgument("--seeds must be at least 2 for a confidence interval");
+  // At least 2 for a confidence interval.
+  const std::uint64_t seeds = integer_option("--seeds", o.seeds, 2, limits::kMaxSeeds);
+  const unsigned threads = threads_option("--threads", o.threads);
+  check_output_directory("--out", out);
+  check_input_directory("--configs", configs);
   eval::ExperimentSpec spec;
   spec.name = "paper reproduction";
-  for (std::size_t i = 0; i < o.seeds; ++i) spec.seeds.push_back(i + 1);
+  for (std::size_t i = 0; i < seeds; ++i) spec.seeds.push_back(i + 1);
   const std::vector<PaperJob> jobs = paper_jobs();
   for (const char* preset : {"as-intended", "as-run"})
     for (const PaperJob& job : jobs) spec.runs.push_back(make_run(job, preset, configs));
   if (!o.quiet)
     std::fprintf(stderr, "reproduce: %zu configurations x %zu seeds\n", spec.runs.size(), spec.seeds.size());
-  const eval::ExperimentResult result = eval::run_experiment(spec, o.threads, progress_line(o.quiet));
+  const eval::ExperimentResult result = eval::run_experiment(spec, threads, progress_line(o.quiet));
 
   // Figures from seed 1 of the as-run preset (whose attitude errors match the paper's), in the
   // paper's order.
@@ -226,14 +231,14 @@ int reproduce(const ReproduceOptions& o) {
   report::PaperReportInput input;
   input.result = result;
   input.figures = figures;
-  input.command = "navtune reproduce --out " + o.out + " --seeds " + std::to_string(o.seeds);
+  input.command = "navtune reproduce --out " + o.out + " --seeds " + std::to_string(seeds);
   input.setup =
       "**Setup.** Scenario `configs/scenarios/paper.yaml` (the rectangular mission launched at the surface) and "
       "`paper-surface.yaml` (the same with the surface sensor every T s, no manoeuvre); filters "
       "`configs/filters/paper-*.yaml`: 20 Hz, the paper's Q (equation 12), R from the covariances the sensors "
       "report (Table I), depth always fused. Presets: **as-intended** (every noise Table I lists applies) and "
       "**as-run** (uuv_simulator as shipped: no IMU noise, DVL amplitude 2, exact depth). Seeds 1.." +
-      std::to_string(o.seeds) + "; per-seed numbers in `per_seed.csv`, summary in `summary.csv`.";
+      std::to_string(seeds) + "; per-seed numbers in `per_seed.csv`, summary in `summary.csv`.";
   input.discussion = read_optional(fs::path(o.templates) / "paper_discussion.md");
   write_experiment(result, out);
   log::write_text_file_atomically(out / "README.md", report::paper_report_markdown(input));
@@ -251,9 +256,12 @@ void register_experiment_commands(CLI::App& app) {
   sub->add_option("--threads", ex->threads, "Worker threads (default: all cores); results do not depend on it");
   sub->add_flag("-q,--quiet", ex->quiet, "No progress line");
   set_action(sub, [ex]() {
+    const unsigned threads = threads_option("--threads", ex->threads);
+    if (!ex->out.empty()) check_output_directory("--out", ex->out);
     const eval::ExperimentSpec spec = config::load_experiment(ex->file);
-    const eval::ExperimentResult result = eval::run_experiment(spec, ex->threads, progress_line(ex->quiet));
     const fs::path out = ex->out.empty() ? fs::path("out") / spec.name : fs::path(ex->out);
+    check_output_directory("--out", out);
+    const eval::ExperimentResult result = eval::run_experiment(spec, threads, progress_line(ex->quiet));
     write_experiment(result, out);
     std::cout << report::summary_markdown(result) << "\nwrote " << out.string()
               << "/{summary.md,summary.csv,per_seed.csv}\n";

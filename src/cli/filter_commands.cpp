@@ -8,10 +8,19 @@
 #include "navtune/eval/run_filter.hpp"
 #include "navtune/log/table_file.hpp"
 
+#include "navtune/core/number_text.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
 
 namespace navtune::cli {
 namespace {
@@ -39,6 +48,76 @@ void print_metrics(const eval::Metrics& m) {
   }
 }
 
+// The first score that is not finite ("mse.x", "nees", "nis.pose1"), or nothing: evaluate never
+// prints NaN or infinity as a score.
+std::optional<std::string> non_finite_score(const eval::Metrics& m) {
+  for (int k = 0; k < 6; ++k) {
+    if (!std::isfinite(m.mse[k])) return std::string("mse.") + eval::kPoseAxes[k];
+    if (!std::isfinite(m.rmse[k])) return std::string("rmse.") + eval::kPoseAxes[k];
+    if (!std::isfinite(m.max_abs[k])) return std::string("max_abs.") + eval::kPoseAxes[k];
+  }
+  if (!std::isfinite(m.final_position_error)) return std::string("final_position_error");
+  if (!std::isfinite(m.nees_mean)) return std::string("nees");
+  for (const auto& p : m.parts)
+    if (!std::isfinite(p.nis_mean) || !std::isfinite(p.nis_dof) || !std::isfinite(p.rejected_fraction))
+      return "nis." + p.name;
+  return std::nullopt;
+}
+
+// The first estimate row holding a non-finite value, as "t = ...".
+std::optional<double> first_non_finite_row(const std::vector<filter::EstimateRow>& rows) {
+  for (const auto& row : rows)
+    if (!std::isfinite(row.t) || !row.state.allFinite() || !row.variance.allFinite() ||
+        !row.pose_covariance.allFinite())
+      return row.t;
+  return std::nullopt;
+}
+
+// The log's time span (first to last stamp over its sensors), for the estimate's size.
+double time_span(const log::MeasurementLog& log) {
+  double first = std::numeric_limits<double>::infinity(), last = -first;
+  for (const auto& s : log.sensors) {
+    if (s.table.rows() == 0) continue;
+    first = std::min(first, s.table.t.front());
+    last = std::max(last, s.table.t.back());
+  }
+  return last >= first ? last - first : 0.0;
+}
+
+// Every file of a log directory: an estimate or trace written over one would destroy the data.
+std::vector<fs::path> log_files(const fs::path& dir, const log::MeasurementLog& log) {
+  std::vector<fs::path> files = {dir / "manifest.yaml", dir / "truth.csv", dir / "truth_events.csv"};
+  for (const auto& s : log.sensors) files.push_back(dir / s.info.file);
+  return files;
+}
+
+// Writes a set of paired files (estimate, part statistics, trace) as a unit: each to a temporary
+// sibling first, renamed into place only once all of them are written, so that a failure (a
+// full disk) leaves none of them half-written or out of step with the others.
+class PairedFiles {
+ public:
+  ~PairedFiles() {
+    std::error_code ignored;
+    for (const auto& [tmp, target] : files_) fs::remove(tmp, ignored);
+  }
+  fs::path add(const fs::path& target) {
+    const fs::path tmp = target.string() + ".partial-" + std::to_string(::getpid());
+    files_.emplace_back(tmp, target);
+    return tmp;
+  }
+  void commit() {
+    for (const auto& [tmp, target] : files_) {
+      std::error_code ec;
+      fs::rename(tmp, target, ec);
+      if (ec) throw IoError("cannot write " + target.string() + ": " + ec.message());
+    }
+    files_.clear();
+  }
+
+ private:
+  std::vector<std::pair<fs::path, fs::path>> files_;
+};
+
 struct RunOptions {
   std::string filter, log_dir, out, trace;
   bool quiet = false;
@@ -60,13 +139,27 @@ void register_filter_commands(CLI::App& app) {
                   "Also write every measurement as fed to the filter, with innovation, d^2 and the gate's decision");
   sub->add_flag("-q,--quiet", run->quiet, "Print nothing on success");
   set_action(sub, [run]() {
+    const fs::path out = run->out.empty() ? fs::path(run->log_dir) / "estimate.csv" : fs::path(run->out);
+    check_input_directory("--log", run->log_dir);
     const filter::FilterConfig config = config::load_filter(run->filter);
     const log::MeasurementLog log = log::read_log(run->log_dir);
+    std::vector<fs::path> inputs = log_files(run->log_dir, log);
+    inputs.push_back(run->filter);
+    check_output_file("--out", out, inputs);
+    check_output_file("--out", stats_path_for(out), inputs);
+    if (!run->trace.empty()) {
+      check_output_file("--trace", run->trace, inputs);
+      if (fs::path(run->trace).lexically_normal() == out.lexically_normal() ||
+          fs::path(run->trace).lexically_normal() == stats_path_for(out).lexically_normal())
+        throw InvalidArgument("--trace '" + run->trace + "': it is also the estimate's file; choose another");
+    }
+    config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir);
     const eval::FilterRun result = eval::run_filter(config, log, !run->trace.empty());
-    const fs::path out = run->out.empty() ? fs::path(run->log_dir) / "estimate.csv" : fs::path(run->out);
-    log::write_table_file(out, eval::estimate_table(result.replay.estimate));
-    eval::write_part_statistics(stats_path_for(out), result.stream, result.replay.statistics);
-    if (!run->trace.empty()) eval::write_trace(run->trace, result.stream, result.replay.trace);
+    PairedFiles files;
+    log::write_table_file(files.add(out), eval::estimate_table(result.replay.estimate));
+    eval::write_part_statistics(files.add(stats_path_for(out)), result.stream, result.replay.statistics);
+    if (!run->trace.empty()) eval::write_trace(files.add(run->trace), result.stream, result.replay.trace);
+    files.commit();
     if (!run->quiet) {
       std::cout << "filter '" << config.name << "' over " << result.stream.size()
                 << " measurements: " << result.replay.estimate.size() << " estimates at " << config.frequency
@@ -84,12 +177,19 @@ void register_filter_commands(CLI::App& app) {
   esub->add_option("--estimate", ev->estimate, "Estimate CSV to score (default: <log>/estimate.csv)")->excludes(f);
   esub->add_option("--json", ev->json, "Also write the metrics as JSON");
   set_action(esub, [ev]() {
+    check_input_directory("--log", ev->log_dir);
     const log::MeasurementLog log = log::read_log(ev->log_dir);
+    if (!ev->json.empty()) check_output_file("--json", ev->json, log_files(ev->log_dir, log));
     if (!log.truth)
       throw DataError((fs::path(ev->log_dir) / "truth.csv").string(), 0, "the log has no truth to evaluate against");
     eval::Metrics metrics;
     if (!ev->filter.empty()) {
-      const eval::FilterRun result = eval::run_filter(config::load_filter(ev->filter), log);
+      const filter::FilterConfig config = config::load_filter(ev->filter);
+      config::check_filter_fits(ev->filter, config, log.sensors, time_span(log), "the log " + ev->log_dir);
+      const eval::FilterRun result = eval::run_filter(config, log);
+      if (const auto t = first_non_finite_row(result.replay.estimate))
+        throw Error("filter '" + config.name + "' over " + ev->log_dir + ": the estimate is not finite from t = " +
+                    shortest(*t) + " s on (the filter diverged); there is nothing to score");
       if (!result.metrics) throw DataError(ev->log_dir, 0, "the filter produced no estimate");
       metrics = *result.metrics;
     } else {
@@ -100,6 +200,9 @@ void register_filter_commands(CLI::App& app) {
       if (fs::exists(stats_path_for(est))) eval::read_part_statistics(stats_path_for(est), parts, stats);
       metrics = eval::score(eval::estimate_rows_from_table(table), *log.truth, parts, stats);
     }
+    if (const auto name = non_finite_score(metrics))
+      throw Error("evaluate over " + ev->log_dir + ": the score " + *name +
+                  " is not finite (a singular or diverged estimate); nothing is printed rather than NaN");
     print_metrics(metrics);
     if (!ev->json.empty()) log::write_text_file_atomically(ev->json, eval::to_json(metrics));
     return kExitOk;

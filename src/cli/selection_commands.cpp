@@ -3,6 +3,7 @@
 
 #include "navtune/config/selection_loader.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/core/limits.hpp"
 #include "navtune/log/table_file.hpp"
 #include "navtune/report/selection_report.hpp"
 #include "navtune/report/tables.hpp"
@@ -25,17 +26,23 @@ using Clock = std::chrono::steady_clock;
 struct SelectOptions {
   std::string selection, out;
   bool resume = false, quiet = false;
-  unsigned jobs = 1, threads = 0;
+  std::string jobs = "1", threads;
 };
 
 int select(const SelectOptions& o) {
+  const auto jobs = static_cast<unsigned>(integer_option("--jobs", o.jobs, 1, limits::kMaxJobs));
+  const unsigned threads = threads_option("--threads", o.threads);
+  check_output_directory("--out", o.out);
+  if (!o.resume && fs::exists(fs::path(o.out) / "outcomes.csv"))
+    throw InvalidArgument((fs::path(o.out) / "outcomes.csv").string() +
+                          " exists: continue the search with --resume, or choose another --out");
   const selection::SelectionSpec spec = config::load_selection(o.selection);
   const fs::path out = o.out;
   selection::SearchOptions run;
   run.out = out;
   run.resume = o.resume;
-  run.jobs = o.jobs;
-  run.threads = o.threads;
+  run.jobs = jobs;
+  run.threads = threads;
   const auto started = Clock::now();
   auto elapsed = [started] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   if (!o.quiet) {
@@ -98,8 +105,8 @@ void register_selection_commands(CLI::App& app) {
   sub->add_flag("--resume", s->resume,
                 "Continue an interrupted search: recorded suites are reused, a half-tuned one continues");
   sub->add_flag("-q,--quiet", s->quiet, "No progress lines");
-  sub->add_option("--jobs", s->jobs, "Suites tuned at once (Ipopt solves stay serialised); results do not depend on it")
-      ->check(CLI::Range(1u, 64u));
+  sub->add_option("--jobs", s->jobs,
+                  "Suites tuned at once (Ipopt solves stay serialised); results do not depend on it");
   sub->add_option("--threads", s->threads,
                   "Threads per suite for the seeds (default: all cores with Ipopt, whose solves are serialised; cores "
                   "/ jobs otherwise); results do not depend on it");

@@ -2,11 +2,15 @@
 #include "commands.hpp"
 
 #include "navtune/config/scenario_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/log/csv_reader.hpp"
 #include "navtune/log/measurement_log.hpp"
 #include "navtune/sim/simulator.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,7 +21,7 @@ namespace {
 
 struct SimulateOptions {
   std::string scenario;
-  std::optional<std::uint64_t> seed;
+  std::string seed;  // text: parsed with overflow checks (integer_option)
   std::string out;
   bool overwrite = false;
   bool quiet = false;
@@ -35,12 +39,16 @@ void print_summary(const log::MeasurementLog& log, const std::string& dir) {
     const auto it = m.mission.find(key);
     return it == m.mission.end() ? std::string("?") : it->second;
   };
+  // Mission facts are numbers written by the simulator; a missing or odd one prints as NaN-free "?".
+  const auto number = [&](const char* key, double scale = 1.0) {
+    double v = 0.0;
+    return log::parse_number(fact(key), v) ? format("%.1f", scale * v) : std::string("?");
+  };
   std::cout << "scenario '" << m.scenario << "' (preset " << fact("preset") << "), seed " << *m.seed << "\n";
-  std::cout << "mission: " << format("%.1f", std::stod(fact("path_length_m"))) << " m path, " << fact("turns")
-            << " turns, " << format("%.1f", m.duration) << " s (nominal "
-            << format("%.1f", std::stod(fact("nominal_duration_s"))) << " s; resurfacing " << fact("resurfacing_mode")
-            << ", " << fact("surfacings") << " surfacings, overhead " << format("%.1f", std::stod(fact("overhead_s")))
-            << " s = " << format("%.1f", 100.0 * std::stod(fact("overhead_fraction"))) << " %)\n";
+  std::cout << "mission: " << number("path_length_m") << " m path, " << fact("turns") << " turns, "
+            << format("%.1f", m.duration) << " s (nominal " << number("nominal_duration_s") << " s; resurfacing "
+            << fact("resurfacing_mode") << ", " << fact("surfacings") << " surfacings, overhead "
+            << number("overhead_s") << " s = " << number("overhead_fraction", 100.0) << " %)\n";
   std::printf("  %-12s %-12s %8s %8s  %s\n", "sensor", "kind", "rate Hz", "samples", "noise std per sample (columns)");
   for (const auto& s : log.sensors) {
     std::string noise;
@@ -74,8 +82,18 @@ void register_simulate(CLI::App& app) {
   sub->add_flag("--overwrite", opts->overwrite, "Replace an existing output directory");
   sub->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
   set_action(sub, [opts]() {
+    const std::optional<std::uint64_t> seed =
+        opts->seed.empty()
+            ? std::nullopt
+            : std::optional(integer_option("--seed", opts->seed, 0, std::numeric_limits<std::uint64_t>::max()));
+    check_output_directory("--out", opts->out, !opts->overwrite);
+    if (opts->overwrite && std::filesystem::is_directory(opts->out) && !std::filesystem::is_empty(opts->out) &&
+        !std::filesystem::exists(std::filesystem::path(opts->out) / "manifest.yaml"))
+      throw InvalidArgument("--out '" + opts->out +
+                            "': --overwrite replaces a measurement log only, and this non-empty directory has no "
+                            "manifest.yaml");
     const sim::ScenarioSpec spec = config::load_scenario(opts->scenario);
-    const log::MeasurementLog log = sim::simulate(spec, opts->seed.value_or(spec.seed));
+    const log::MeasurementLog log = sim::simulate(spec, seed.value_or(spec.seed));
     log::write_log(log, opts->out, opts->overwrite);
     if (!opts->quiet) print_summary(log, opts->out);
     return kExitOk;

@@ -6,6 +6,7 @@
 #include "navtune/config/filter_writer.hpp"
 #include "navtune/config/study_loader.hpp"
 #include "navtune/config/tuned_loader.hpp"
+#include "navtune/config/tuned_writer.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/log/table_file.hpp"
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 struct TuneOptions {
   std::string study, out;
   bool resume = false, quiet = false;
-  unsigned threads = 0;
+  std::string threads;
 };
 
 std::string rl_export(const filter::FilterConfig& cfg, const std::string& source) {
@@ -53,21 +54,23 @@ void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResul
                                                                       spec.name + "' (navtune " + kVersion + ")"));
   log::write_text_file_atomically(out / "ekf.yaml", rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
   const tuning::TunedRecord record = tuning::make_record(spec, result, study_source, "filter.yaml");
-  log::write_text_file_atomically(out / "tuned.yaml", tuning::to_yaml(record));
+  log::write_text_file_atomically(out / "tuned.yaml", config::tuned_to_yaml(record));
 }
 
 namespace {
 
 int tune(const TuneOptions& o) {
+  const unsigned threads = threads_option("--threads", o.threads);
+  check_output_directory("--out", o.out);
   const tuning::StudySpec spec = config::load_study(o.study);
   const fs::path out = o.out;
   if (!o.resume && fs::exists(out / "evaluations.csv"))
-    throw IoError((out / "evaluations.csv").string() +
-                  " exists: continue the run with --resume, or choose another --out");
+    throw InvalidArgument((out / "evaluations.csv").string() +
+                          " exists: continue the run with --resume, or choose another --out");
   tuning::RunOptions run;
   run.out = out;
   run.resume = o.resume;
-  run.threads = o.threads;
+  run.threads = threads;
   if (!o.quiet) {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>();
     run.progress = [last](const tuning::ProgressReport& p) {
@@ -100,6 +103,8 @@ int tune(const TuneOptions& o) {
 // The comparison of every tuned study under a directory against the configured (hand-set) filter
 // and, where one study adds sensors to another, against each other.
 int summarise_tuned(const std::string& dir, const std::string& out_file) {
+  check_input_directory("summarise-tuned: the directory", dir);
+  check_output_file("--out", out_file);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && fs::exists(e.path() / "tuned.yaml")) files.push_back(e.path() / "tuned.yaml");
@@ -148,7 +153,9 @@ void register_tuning_commands(CLI::App& app) {
   set_action(ex, [in, out]() {
     const tuning::TunedRecord record = config::load_tuned(*in);
     const fs::path filter_file = fs::path(*in).parent_path() / record.filter_file;
+    check_output_file("--out", *out, {*in, filter_file});
     const filter::FilterConfig cfg = config::load_filter(filter_file);
+    config::check_tuned_against_filter(*in, record, cfg, filter_file);
     log::write_text_file_atomically(*out, rl_export(cfg, *in));
     std::cout << "wrote " << *out << "\n";
     return kExitOk;

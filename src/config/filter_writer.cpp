@@ -1,6 +1,7 @@
 #include "navtune/config/filter_writer.hpp"
 
 #include "navtune/core/number_text.hpp"
+#include "navtune/log/yaml_text.hpp"
 
 #include <cmath>
 
@@ -59,7 +60,7 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
   for (const filter::InputConfig& i : c.inputs) {
     const std::string& p = i.parameter;
     out += "\n";
-    line(p, i.sensor);
+    line(p, log::yaml_scalar(i.sensor));
     line(p + "_config", mask(i.config));
     const auto threshold = [&](const std::string& key, double v) {
       if (std::isfinite(v)) line(key, shortest(v));

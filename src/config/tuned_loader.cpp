@@ -1,10 +1,32 @@
 #include "navtune/config/tuned_loader.hpp"
 
 #include "navtune/core/limits.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/core/state.hpp"
 #include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <regex>
 
 namespace navtune::config {
 namespace {
+
+// A free parameter's name as `navtune tune` writes it: Q.<state>, P0.<state>, R.<part> or
+// Rvar.<part>, a part being an input (pose1) or an IMU input's part (imu0.orientation).
+bool known_parameter(const std::string& name) {
+  for (const char* prefix : {"Q.", "P0."})
+    if (name.rfind(prefix, 0) == 0)
+      return std::find(kStateNames.begin(), kStateNames.end(), name.substr(std::strlen(prefix))) != kStateNames.end();
+  for (const char* prefix : {"R.", "Rvar."}) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    static const std::regex part(
+        R"(^(imu[0-9]+\.(orientation|angular_velocity|linear_acceleration)|(twist|pose)[0-9]+)$)");
+    return std::regex_match(name.substr(std::strlen(prefix)), part);
+  }
+  return false;
+}
 
 std::array<double, 6> read_axes(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   r.expect_map(n, key, {"x", "y", "z", "roll", "pitch", "yaw"});
@@ -70,8 +92,21 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
             r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
     }
   }
-  if (const YAML::Node vals = root["values"]; vals.IsMap())
-    for (const auto& kv : vals) t.values[kv.first.Scalar()] = r.as_double(kv.second, "values." + kv.first.Scalar());
+  const YAML::Node vals = root["values"];
+  if (!vals.IsDefined()) r.fail(root, "values", "missing; expected the tuned value of every free parameter");
+  if (!vals.IsMap()) r.fail(vals, "values", "expected a mapping of parameter names (Q.x, R.pose1, ...) to values");
+  for (const auto& kv : vals) {
+    const std::string name = kv.first.Scalar();
+    const std::string key = "values." + name;
+    if (!known_parameter(name))
+      r.fail(kv.first, key,
+             "unknown parameter; expected Q.<state>, P0.<state>, R.<part> or Rvar.<part> (state x ... az, part "
+             "pose1, twist0, imu0.orientation, ...)");
+    // Q and P0 entries are variances (0 switches one off); R scales and R variances must be > 0.
+    const bool variance = name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0;
+    t.values[name] = r.as_double(kv.second, key, variance ? Range::non_negative() : Range::positive());
+  }
+  if (t.values.empty()) r.fail(vals, "values", "no values; expected the tuned value of every free parameter");
   if (const YAML::Node ps = root["period_search"]; ps.IsDefined()) {
     r.expect_map(ps, "period_search", {"method", "target_horizontal_mse", "candidates"});
     t.period_method = r.get_string(ps, "period_search", "method", "");
@@ -85,6 +120,38 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
     }
   }
   return t;
+}
+
+void check_tuned_against_filter(const std::filesystem::path& file, const tuning::TunedRecord& record,
+                                const filter::FilterConfig& filter, const std::filesystem::path& filter_file) {
+  const YamlReader r(file);
+  const YAML::Node values = r.root()["values"];
+  for (const auto& [name, value] : record.values) {
+    const std::string key = "values." + name;
+    const YAML::Node at = values[name];
+    const auto state_of = [&](const char* prefix) {
+      return static_cast<int>(std::find(kStateNames.begin(), kStateNames.end(), name.substr(std::strlen(prefix))) -
+                              kStateNames.begin());
+    };
+    const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+    if (name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0) {
+      const bool q = name[0] == 'Q';
+      const int k = state_of(q ? "Q." : "P0.");
+      const double in_filter =
+          q ? filter.ekf.process_noise_covariance(k, k) : filter.ekf.initial_estimate_covariance(k, k);
+      if (!same(value, in_filter))
+        r.fail(at, key,
+               shortest(value) + ", but " + filter_file.string() + " has " + shortest(in_filter) + " in its " +
+                   (q ? "process_noise_covariance" : "initial_estimate_covariance") +
+                   ": the two files disagree (edited by hand?)");
+    } else {
+      const std::string part = name.substr(name.find('.') + 1);
+      const std::string input = part.substr(0, part.find('.'));
+      if (std::none_of(filter.inputs.begin(), filter.inputs.end(),
+                       [&](const filter::InputConfig& in) { return in.parameter == input; }))
+        r.fail(at, key, "the filter " + filter_file.string() + " has no input " + input);
+    }
+  }
 }
 
 }  // namespace navtune::config

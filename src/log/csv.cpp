@@ -1,6 +1,7 @@
 #include "csv.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/limits.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -202,6 +203,9 @@ std::string read_text_file(const std::filesystem::path& path) {
   std::string content;
   std::error_code size_error;
   const auto size = std::filesystem::file_size(path, size_error);
+  if (!size_error && static_cast<double>(size) > limits::kMemoryCapBytes)
+    throw DataError(path.string(), 0,
+                    "the file has " + std::to_string(size) + " bytes; navtune reads at most 4 GiB (core/limits.hpp)");
   if (!size_error) content.reserve(static_cast<std::size_t>(size));
   char buffer[1 << 16];
   while (true) {
@@ -279,7 +283,12 @@ Table read_table_csv(const std::filesystem::path& path, const std::vector<std::s
 
   Table table;
   table.columns = columns;
-  table.reserve(lines.count_remaining_lines());
+  const std::size_t rows = lines.count_remaining_lines();
+  if (rows > limits::kMaxRows)
+    throw DataError(file, 0,
+                    "the file has " + std::to_string(rows) + " lines; a log table holds at most " +
+                        std::to_string(limits::kMaxRows) + " rows (4 GiB at 512 B a row, see core/limits.hpp)");
+  table.reserve(rows);
 
   const std::size_t fields_per_row = header.size();
   std::vector<double> values(columns.size());
@@ -305,6 +314,12 @@ Table read_table_csv(const std::filesystem::path& path, const std::vector<std::s
         values[field - 1] = value;
       }
       start = comma + 1;
+    }
+    if (have_previous && !(t - table.t.front() <= limits::kMaxDuration)) {
+      throw DataError(file, line_number,
+                      "t = " + format_number(t) + " is " + format_number(t - table.t.front()) +
+                          " s after the first row's t = " + format_number(table.t.front()) + "; a log spans at most " +
+                          format_number(limits::kMaxDuration) + " s (a time-stamp error?)");
     }
     if (have_previous && t < previous_t) {
       throw DataError(file, line_number,

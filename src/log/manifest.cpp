@@ -3,6 +3,7 @@
 #include "csv.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/log/yaml_document.hpp"
+#include "navtune/log/yaml_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,76 +20,6 @@ namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Writing
-
-bool is_plain_safe_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '/';
-}
-
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
-// Words some YAML readers (YAML 1.1: PyYAML, ROS tools) turn into bools or null.
-bool is_yaml_keyword(std::string_view text) {
-  static constexpr std::array<std::string_view, 11> keywords = {"true", "false", "yes", "no",  "on", "off",
-                                                                "null", "y",     "n",   "nan", "inf"};
-  return std::any_of(keywords.begin(), keywords.end(),
-                     [&](std::string_view word) { return equals_ignoring_case(text, word); });
-}
-
-// "0.1.0", "1.2.3.4": digits and at least two dots read as a string in every YAML dialect.
-bool is_dotted_version(std::string_view text) {
-  int dots = 0;
-  bool digit_before = false;
-  for (char c : text) {
-    if (c == '.') {
-      if (!digit_before) return false;
-      ++dots;
-      digit_before = false;
-    } else if (std::isdigit(static_cast<unsigned char>(c))) {
-      digit_before = true;
-    } else {
-      return false;
-    }
-  }
-  return dots >= 2 && digit_before;
-}
-
-void append_double_quoted(std::string& out, std::string_view text) {
-  static constexpr char hex[] = "0123456789ABCDEF";
-  out += '"';
-  for (char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (byte < 0x20 || byte == 0x7F) {
-          out += "\\x";
-          out += hex[byte >> 4];
-          out += hex[byte & 0xF];
-        } else {
-          out += c;  // UTF-8 passes through unchanged
-        }
-    }
-  }
-  out += '"';
-}
 
 void append_number_list(std::string& out, const std::vector<double>& values) {
   out += '[';
@@ -462,19 +393,6 @@ bool is_safe_relative_file(std::string_view file) {
   return !normal.empty() && normal != ".";
 }
 
-std::string yaml_scalar(std::string_view text) {
-  const bool starts_safely = !text.empty() && (std::isalpha(static_cast<unsigned char>(text.front())) ||
-                                               text.front() == '_' || text.front() == '/');
-  const bool plain_chars = std::all_of(text.begin(), text.end(), is_plain_safe_char);
-  std::string out;
-  if (plain_chars && ((starts_safely && !is_yaml_keyword(text)) || is_dotted_version(text))) {
-    out = text;
-  } else {
-    append_double_quoted(out, text);
-  }
-  return out;
-}
-
 std::string format_manifest(const Manifest& manifest, std::string_view navtune_version,
                             const std::optional<std::string>& truth_file,
                             const std::optional<std::string>& events_file) {
@@ -504,7 +422,7 @@ std::string format_manifest(const Manifest& manifest, std::string_view navtune_v
     for (const auto& [key, value] : manifest.mission) {
       // Mission facts are strings by contract: always quoted so "3" stays "3" everywhere.
       line("  ", yaml_scalar(key));
-      append_double_quoted(out, value);
+      out += yaml_quoted(value);
       out += '\n';
     }
   }

@@ -2,6 +2,7 @@
 // Private to the log module: manifest.yaml, written by hand for a stable layout and read with
 // yaml-cpp with strict validation (unknown keys, wrong types and missing files are errors).
 #include "navtune/log/measurement_log.hpp"
+#include "navtune/log/yaml_text.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -14,9 +15,7 @@ namespace navtune::log::detail {
 /// ending in a separator.
 bool is_safe_relative_file(std::string_view file);
 
-/// A string as a YAML scalar: plain when that cannot be misread (as a number, bool, null,
-/// indicator, ...), double-quoted with escapes otherwise.
-std::string yaml_scalar(std::string_view text);
+using navtune::log::yaml_scalar;  // navtune/log/yaml_text.hpp
 
 /// The manifest text. `truth_file` / `events_file` are listed only when given.
 std::string format_manifest(const Manifest& manifest, std::string_view navtune_version,

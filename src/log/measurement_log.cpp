@@ -3,8 +3,10 @@
 #include "csv.hpp"
 #include "manifest.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/core/limits.hpp"
 #include "navtune/core/state.hpp"
 #include "navtune/core/version.hpp"
+#include "navtune/log/table_file.hpp"
 
 #include <unistd.h>
 
@@ -176,11 +178,7 @@ class TemporaryDirectory {
 };
 
 /// `<parent>/<name>.partial-<pid>-<n>`: unique across processes (pid) and threads (n).
-fs::path sibling_name(const fs::path& target, const std::string& suffix) {
-  static std::atomic<unsigned> counter{0};
-  return target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(::getpid()) + "-" +
-                                 std::to_string(counter.fetch_add(1)) + suffix);
-}
+fs::path sibling_name(const fs::path& target, const std::string& suffix) { return partial_sibling(target, suffix); }
 
 fs::path make_temporary_directory(const fs::path& target) {
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -253,6 +251,9 @@ void write_log_unchecked(const MeasurementLog& log, const fs::path& dir, bool ov
     }
   }
   fs::create_directories(target.parent_path());
+  // A simulation killed while writing leaves its temporary directory (tens of MB): clean up
+  // after dead processes before adding one.
+  remove_stale_partials(target);
 
   TemporaryDirectory temporary(make_temporary_directory(target));
   try {
@@ -366,6 +367,22 @@ MeasurementLog read_log(const std::filesystem::path& dir) {
   for (const SensorInfo& info : log.manifest.sensors) {
     log.sensors.push_back({info, detail::read_table_csv(dir / info.file, columns_for(info.kind))});
   }
+  // The log's time span over all its sensors (each file's own span is checked as it is read):
+  // a filter's estimate holds frequency x span rows.
+  const SensorSeries* earliest = nullptr;
+  const SensorSeries* latest = nullptr;
+  for (const SensorSeries& s : log.sensors) {
+    if (s.table.rows() == 0) continue;
+    if (!earliest || s.table.t.front() < earliest->table.t.front()) earliest = &s;
+    if (!latest || s.table.t.back() > latest->table.t.back()) latest = &s;
+  }
+  if (earliest && !(latest->table.t.back() - earliest->table.t.front() <= limits::kMaxDuration))
+    throw DataError((dir / latest->info.file).string(), static_cast<int>(latest->table.rows()) + 1,
+                    "its last row's t = " + detail::format_number(latest->table.t.back()) + " is " +
+                        detail::format_number(latest->table.t.back() - earliest->table.t.front()) + " s after " +
+                        earliest->info.file + " starts (t = " + detail::format_number(earliest->table.t.front()) +
+                        "); a log spans at most " + detail::format_number(limits::kMaxDuration) +
+                        " s (a time-stamp error?)");
   if (parsed.truth_required || fs::is_regular_file(dir / parsed.truth_file)) {
     log.truth = detail::read_table_csv(dir / parsed.truth_file, truth_columns());
   }

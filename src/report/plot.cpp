@@ -2,13 +2,16 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
+#include "navtune/log/table_file.hpp"
 
 #include <sys/wait.h>
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <utility>
+#include <vector>
 
 namespace navtune::report {
 namespace {
@@ -46,7 +49,21 @@ void write_series(const fs::path& path, const Series& s) {
   }
   std::ofstream f(path, std::ios::binary);
   f << out;
+  f.close();
   if (!f) throw IoError("cannot write plot data " + path.string());
+}
+
+// Whether gnuplot finished the file: a full disk leaves it empty or cut short, with gnuplot
+// possibly still exiting 0. A PNG ends with its IEND chunk, an SVG with its closing tag.
+bool complete_figure(const fs::path& file, const std::string& ext) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (ext == ".png") {
+    static const std::string iend("IEND\xAE\x42\x60\x82", 8);
+    return content.size() > 16 && content.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 &&
+           content.compare(content.size() - 8, 8, iend) == 0;
+  }
+  return content.find("</svg>") != std::string::npos;
 }
 
 std::string script_for(const Figure& fig, const std::vector<std::vector<fs::path>>& data, const std::string& terminal,
@@ -130,22 +147,44 @@ void render(const Figure& figure, const fs::path& stem) {
     const char* terminal;
     const char* ext;
   } outputs[] = {{"svg dynamic enhanced", ".svg"}, {"pngcairo enhanced", ".png"}};
+  // Both files are drawn to temporary siblings and renamed into place only when both are
+  // complete, so a failure (gnuplot missing, a full disk) leaves neither a 0-byte figure nor an
+  // SVG out of step with its PNG.
+  struct Partial {
+    fs::path partial, target;
+  };
+  std::vector<Partial> drawn;
+  struct RemovePartials {
+    std::vector<Partial>& files;
+    ~RemovePartials() {
+      std::error_code e;
+      for (const auto& f : files) fs::remove(f.partial, e);
+    }
+  } remove_partials{drawn};
   for (const auto& o : outputs) {
-    const fs::path target = stem.string() + o.ext, partial = stem.string() + o.ext + ".partial";
+    const fs::path target = stem.string() + o.ext;
+    log::remove_stale_partials(target);
+    const fs::path partial = log::partial_sibling(target);
+    drawn.push_back({partial, target});
     const fs::path script = work / (std::string("plot") + o.ext + ".gp");
     std::ofstream(script) << script_for(figure, data, o.terminal, partial);
     const std::string cmd = "gnuplot \"" + script.string() + "\" 2>\"" + (work / "gnuplot.err").string() + "\"";
     const int status = std::system(cmd.c_str());
-    if (status != 0 || !fs::exists(partial)) {
+    if (status != 0 || !fs::exists(partial) || !complete_figure(partial, o.ext)) {
       std::ifstream err(work / "gnuplot.err");
       std::string why((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-      fs::remove(partial, ec);
-      throw IoError("gnuplot failed drawing " + target.string() +
-                    (why.empty() ? " (is gnuplot installed?)" : ": " + why));
+      if (why.empty())
+        why = status != 0 ? " (is gnuplot installed?)" : ": the file is incomplete (is the disk full?)";
+      else
+        why = ": " + why;
+      throw IoError("gnuplot failed drawing " + target.string() + why);
     }
-    fs::rename(partial, target, ec);
-    if (ec) throw IoError("cannot write " + target.string() + ": " + ec.message());
   }
+  for (const auto& f : drawn) {
+    fs::rename(f.partial, f.target, ec);
+    if (ec) throw IoError("cannot write " + f.target.string() + ": " + ec.message());
+  }
+  drawn.clear();
 }
 
 }  // namespace navtune::report

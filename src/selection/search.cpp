@@ -2,6 +2,7 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
+#include "navtune/log/csv_reader.hpp"
 #include "navtune/log/table_file.hpp"
 #include "navtune/sim/trajectory.hpp"
 
@@ -66,51 +67,32 @@ std::string outcome_line(const SuiteOutcome& o) {
 // lines (header included), so that the file can be rewritten without a line an interruption cut short.
 std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const std::string& hash, std::string& kept) {
   std::map<std::string, SuiteOutcome> out;
-  std::ifstream in(file);
-  if (!in) throw IoError("cannot read " + file.string());
-  std::string line;
-  int number = 0;
-  const std::size_t columns =
-      std::count(kOutcomeHeader, kOutcomeHeader + std::char_traits<char>::length(kOutcomeHeader), ',') + 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (number == 1) {
-      if (line.find("inputs " + hash) == std::string::npos)
-        throw DataError(
-            file.string(), 1,
-            "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
-      kept += line + "\n";
-      continue;
-    }
-    if (number == 2) {
-      if (line != kOutcomeHeader)
-        throw DataError(file.string(), 2, "unexpected header; expected " + std::string(kOutcomeHeader));
-      kept += line + "\n";
-      continue;
-    }
-    if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::size_t start = 0;
-    while (f.size() + 1 < columns) {
-      const std::size_t comma = line.find(',', start);
-      if (comma == std::string::npos) break;
-      f.push_back(line.substr(start, comma - start));
-      start = comma + 1;
-    }
-    f.push_back(line.substr(start));
-    // A line cut short by an interruption is dropped: that suite is tuned again (from its own
-    // evaluation log, so at no cost).
-    if (f.size() != columns || f.back().size() < 2 || f.back().front() != '"' || f.back().back() != '"') continue;
-    auto number_at = [&](std::size_t i) {
-      try {
-        std::size_t used = 0;
-        const double v = std::stod(f[i], &used);
-        if (used != f[i].size()) throw std::invalid_argument("trailing");
-        return v;
-      } catch (const std::exception&) {
-        throw DataError(file.string(), number,
-                        "column " + std::to_string(i + 1) + ": expected a number, found '" + f[i] + "'");
-      }
+  // Only complete lines count (a last line without its '\n' was cut short by an interruption and
+  // that suite is tuned again, from its own evaluation log, at no cost); every complete line
+  // must parse in full.
+  log::CsvOptions options;
+  options.preamble_lines = 1;
+  options.quoted_fields = true;
+  options.complete_lines_only = true;
+  for (std::size_t start = 0, end = 0; end != std::string::npos; start = end + 1) {
+    end = std::string_view(kOutcomeHeader).find(',', start);
+    options.header.emplace_back(
+        std::string_view(kOutcomeHeader).substr(start, end == std::string::npos ? end : end - start));
+  }
+  const log::CsvFile csv = log::read_csv_file(file, options);
+  if (csv.preamble.empty() || csv.preamble.front().find("inputs " + hash) == std::string::npos)
+    throw DataError(
+        file.string(), 1,
+        "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
+  kept += csv.preamble.front() + "\n" + kOutcomeHeader + "\n";
+  for (const log::CsvRecord& rec : csv.records) {
+    const auto& f = rec.fields;
+    auto number_at = [&](std::size_t i) { return csv.value(rec, i); };
+    auto count_at = [&](std::size_t i) {
+      const std::uint64_t v = csv.count(rec, i);
+      if (v > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+        csv.fail(rec, "column '" + csv.header[i] + "': " + f[i] + " is out of range");
+      return v;
     };
     SuiteOutcome r;
     if (f[1] == status_name(SuiteStatus::Feasible))
@@ -120,8 +102,7 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
     else if (f[1] == status_name(SuiteStatus::OverBudget))
       r.status = SuiteStatus::OverBudget;
     else
-      throw DataError(file.string(), number,
-                      "column 2: expected feasible, infeasible or over-budget, found '" + f[1] + "'");
+      csv.fail(rec, "column 'status': expected feasible, infeasible or over-budget, found '" + f[1] + "'");
     r.period = number_at(2);
     r.operations_cost = number_at(3);
     r.total_cost = number_at(4);
@@ -131,17 +112,19 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
       m.mean = number_at(c++);
       m.half_width = number_at(c++);
       m.stddev = number_at(c++);
-      m.n = static_cast<std::size_t>(number_at(c++));
+      m.n = static_cast<std::size_t>(count_at(c++));
       return m;
     };
     for (auto& m : r.mse) m = ci();
     r.horizontal = ci();
     r.horizontal_upper = number_at(c++);
-    r.candidates = static_cast<int>(number_at(c++));
-    r.evaluations = static_cast<int>(number_at(c++));
-    r.optimizer_status = f[c].substr(1, f[c].size() - 2);
+    r.candidates = static_cast<int>(count_at(c++));
+    r.evaluations = static_cast<int>(count_at(c++));
+    r.optimizer_status = f[c];
     out[f[0]] = r;
-    kept += line + "\n";
+    std::string line;
+    for (std::size_t i = 0; i + 1 < f.size(); ++i) line += f[i] + ",";
+    kept += line + '"' + f.back() + "\"\n";
   }
   return out;
 }

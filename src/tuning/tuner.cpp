@@ -6,6 +6,8 @@
 #include "navtune/core/rng.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/eval/statistics.hpp"
+#include "navtune/log/csv_reader.hpp"
+#include "navtune/log/table_file.hpp"
 #include "navtune/sim/simulator.hpp"
 
 #include <algorithm>
@@ -21,6 +23,12 @@ namespace navtune::tuning {
 namespace {
 
 constexpr std::size_t kQ = 0, kP0 = kStateSize, kScale = 2 * kStateSize;
+
+std::string line_of(const std::vector<std::string>& fields) {
+  std::string line;
+  for (const auto& f : fields) line.append(line.empty() ? "" : ",").append(f);
+  return line;
+}
 
 std::string format_line(const Evaluation& e, std::size_t names) {
   std::string line = std::to_string(e.candidate) + "," + shortest(e.period) + "," + shortest(e.value) + "," +
@@ -209,60 +217,52 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
   if (exists && !resume)
     throw IoError(file.string() + " exists: resume the run with --resume, or choose another --out");
   if (exists) {
-    std::ifstream in(file);
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      if (number == 1) {
-        if (line.rfind("# navtune", 0) != 0 || line.find("inputs " + hash) == std::string::npos)
-          throw DataError(
-              file.string(), 1,
-              "this evaluation log belongs to other inputs (study, scenario or filter changed); start a new run");
-        continue;
-      }
-      if (number == 2) {
-        if (line != header)
-          throw DataError(file.string(), 2, "the free parameters differ from this study's; start a new run");
-        continue;
-      }
-      if (line.empty()) continue;
-      // Split on every comma, keeping empty trailing fields (a value-only row ends in ",,").
-      std::vector<double> f;
-      std::size_t start = 0;
-      bool ok = true;
-      while (ok) {
-        const std::size_t comma = line.find(',', start);
-        const std::string cell = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        try {
-          f.push_back(cell.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(cell));
-        } catch (const std::exception&) {
-          ok = false;
-          f.clear();
-        }
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
-      const std::size_t n = names_.size();
-      // A line cut short by an interruption is the last one: drop it.
-      if (f.size() != 4 + 2 * n) break;
+    // Only complete lines count: a last line without its '\n' was cut short by an interruption
+    // (a torn number that still parses would otherwise make the resumed run diverge). Every
+    // complete line must parse in full; one that does not is corruption, not a tear.
+    log::CsvOptions options;
+    options.preamble_lines = 1;
+    options.complete_lines_only = true;
+    const log::CsvFile csv = log::read_csv_file(file, options);
+    if (csv.preamble.empty() && csv.torn_line == 1) {
+      // Not even the first line was written: an empty log.
+    } else {
+      const std::string& first = csv.preamble.front();
+      if (first.rfind("# navtune", 0) != 0 || first.find("inputs " + hash) == std::string::npos)
+        throw DataError(
+            file.string(), 1,
+            "this evaluation log belongs to other inputs (study, scenario or filter changed); start a new run");
+      const std::string found = csv.header.empty() ? std::string() : line_of(csv.header);
+      if (!csv.header.empty() && found != header)
+        throw DataError(file.string(), 2, "the free parameters differ from this study's; start a new run");
+    }
+    const std::size_t n = names_.size();
+    // An objective may be infinite or NaN where the filter diverged: shortest() writes those as
+    // inf and nan, and they are read back as such (every other field must be a finite number).
+    const auto value_at = [&](const log::CsvRecord& r, std::size_t column) { return csv.value(r, column); };
+    for (const log::CsvRecord& r : csv.records) {
       Evaluation e;
-      e.candidate = static_cast<int>(f[0]);
-      e.period = f[1];
-      e.value = f[2];
-      e.x.assign(f.begin() + 4, f.begin() + 4 + static_cast<std::ptrdiff_t>(n));
-      if (f[3] != 0.0) e.gradient.assign(f.begin() + 4 + static_cast<std::ptrdiff_t>(n), f.end());
+      const std::uint64_t candidate = csv.count(r, 0);
+      if (candidate > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+        csv.fail(r, "column 'candidate': " + r.fields[0] + " is out of range");
+      e.candidate = static_cast<int>(candidate);
+      e.period = csv.number(r, 1);
+      e.value = value_at(r, 2);
+      const std::uint64_t has_gradient = csv.count(r, 3);
+      if (has_gradient > 1) csv.fail(r, "column 'has_gradient': expected 0 or 1, found '" + r.fields[3] + "'");
+      for (std::size_t i = 0; i < n; ++i) e.x.push_back(csv.number(r, 4 + i));
+      if (has_gradient)
+        for (std::size_t i = 0; i < n; ++i) e.gradient.push_back(value_at(r, 4 + n + i));
+      else
+        for (std::size_t i = 0; i < n; ++i)
+          if (!r.fields[4 + n + i].empty()) csv.fail(r, "a gradient entry on a row without a gradient");
       index_[{e.candidate, e.x}] = records_.size();
       records_.push_back(std::move(e));
     }
-    // Rewrite the complete records so that a torn last line does not stay behind.
-    const std::string tmp = file.string() + ".rewrite";
-    {
-      std::ofstream o(tmp);
-      o << comment << "\n" << header << "\n";
-      for (const auto& e : records_) o << format_line(e, names_.size());
-    }
-    fs::rename(tmp, file);
+    // Rewrite the complete records (atomically) so that a torn last line does not stay behind.
+    std::string text = comment + "\n" + header + "\n";
+    for (const auto& e : records_) text += format_line(e, names_.size());
+    log::write_text_file_atomically(file, text);
   }
   if (!exists) {
     if (file.has_parent_path()) fs::create_directories(file.parent_path());

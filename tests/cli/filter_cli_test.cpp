@@ -74,7 +74,8 @@ TEST_F(FilterCli, AFilterInputMissingFromTheLogIsBadInput) {
   testing::write_file(scratch / "f.yaml", text);
   const Result r = run("run " + (scratch / "f.yaml").string() + " --log " + log_dir(), dir);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("pose1: the log has no sensor 'gps0'"), std::string::npos) << r.err;
+  // Named at the key in the filter file (line 31 of paper-imu-usbl.yaml).
+  EXPECT_NE(r.err.find("f.yaml:31:8: 'pose1': the log has no sensor 'gps0'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "log" / "estimate.csv"));
 }
 

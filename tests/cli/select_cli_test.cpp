@@ -82,9 +82,9 @@ TEST(SelectCli, ChoosesTheCheapestFeasibleSuiteWritesTheReportAndResumes) {
   EXPECT_NE(report.find("suites/" + chosen + "/ekf.yaml"), std::string::npos);
   const std::string csv = read_file(dir / "out" / "suites.csv");
 
-  // The same directory again: refused without --resume, nothing overwritten.
+  // The same directory again: refused without --resume (a usage error), nothing overwritten.
   const CliResult again = run_cli("select " + (dir / "s.yaml").string() + " --out " + out + " -q", dir);
-  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("--resume"), std::string::npos) << again.err;
   EXPECT_EQ(read_file(dir / "out" / "suites.csv"), csv);
 

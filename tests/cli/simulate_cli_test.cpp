@@ -61,7 +61,8 @@ TEST(SimulateCli, RefusesToOverwriteAnExistingLog) {
   fs::create_directories(dir / "log");
   testing::write_file(dir / "log" / "keep.txt", "mine");
   const Result r = run("simulate " + paper() + " --out " + (dir / "log").string(), dir);
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);  // a usage error, naming the path and the reason
+  EXPECT_NE(r.err.find("is not empty"), std::string::npos) << r.err;
   EXPECT_EQ(testing::read_file(dir / "log" / "keep.txt"), "mine");
   EXPECT_FALSE(fs::exists(dir / "log" / "manifest.yaml"));
 }

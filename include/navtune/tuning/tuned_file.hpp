@@ -48,6 +48,6 @@ struct TunedRecord {
 TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const std::string& study_path,
                         const std::string& filter_file);
 
-std::string to_yaml(const TunedRecord& record);
+// The YAML text is written by config::tuned_to_yaml (config owns every YAML reader and writer).
 
 }  // namespace navtune::tuning

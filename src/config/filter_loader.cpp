@@ -7,10 +7,17 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cstdio>
 #include <regex>
 
 namespace navtune::config {
 namespace {
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 using filter::InputConfig;
 using filter::InputType;
@@ -52,7 +59,7 @@ std::optional<std::string> covariance_problem(const StateMatrix& m) {
   const double smallest = eigen.eigenvalues().minCoeff();
   const double largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
   if (smallest < -1e-12 * largest)
-    return "the matrix is not positive semi-definite (its smallest eigenvalue is " + shortest(smallest) +
+    return "the matrix is not positive semi-definite (its smallest eigenvalue is " + g(smallest) +
            "); a covariance must be";
   return std::nullopt;
 }
@@ -286,8 +293,8 @@ void check_filter_fits(const std::filesystem::path& file, const filter::FilterCo
   const double rows = cfg.frequency * time_span;
   if (!(rows <= static_cast<double>(limits::kMaxRows)))
     r.fail(at("frequency"), "frequency",
-           shortest(cfg.frequency) + " Hz over " + span_source + "'s " + shortest(time_span) + " s gives " +
-               shortest(rows) + " estimate rows; an estimate holds at most " + std::to_string(limits::kMaxRows) +
+           g(cfg.frequency) + " Hz over " + span_source + "'s " + g(time_span) + " s gives " + g(rows) +
+               " estimate rows; an estimate holds at most " + std::to_string(limits::kMaxRows) +
                " rows (4 GiB at 512 B a row)");
 }
 

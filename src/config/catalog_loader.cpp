@@ -200,42 +200,45 @@ SensorOption read_option(const YamlReader& r, const YAML::Node& n, SensorKind ki
 
 selection::Catalog load_catalog(const std::filesystem::path& file) {
   const YamlReader r(file);
-  const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"currency", "operations", "imu", "dvl", "usbl", "depth", "surface_fix"});
-  selection::Catalog c;
-  c.file = file;
-  c.currency = r.get_string(root, "", "currency", c.currency);
-  if (c.currency.empty()) r.fail(root["currency"], "currency", "expected a currency code such as USD or EUR");
-  if (const YAML::Node ops = root["operations"]; ops.IsDefined()) {
-    r.expect_map(ops, "operations", {"cost_per_hour", "planned_hours", "source"});
-    c.operations.cost_per_hour = r.require_double(ops, "operations", "cost_per_hour", kNonNegative);
-    c.operations.planned_hours = r.require_double(ops, "operations", "planned_hours", kNonNegative);
-    c.operations.source =
-        require_string(r, ops, "operations", "source", "where cost_per_hour comes from, or 'estimate: ...'");
-  }
-  for (std::size_t k = 0; k < selection::kKindCount; ++k) {
-    const auto kind = static_cast<SensorKind>(k);
-    const std::string name = selection::kind_name(kind);
-    const YAML::Node list = root[name];
-    if (!list.IsDefined()) r.fail(root, name, "missing; expected a list of options (one may be {id: none})");
-    if (!list.IsSequence() || list.size() == 0) r.fail(list, name, "expected a non-empty list of options");
-    std::map<std::string, std::size_t> seen;
-    bool device = false;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string path = index_path(name, i);
-      SensorOption o = read_option(r, list[i], kind, path);
-      if (const auto it = seen.find(o.id); it != seen.end())
-        r.fail(list[i]["id"], path + ".id",
-               o.none ? "'none' may appear only once per kind (first at " + index_path(name, it->second) + ")"
-                      : "duplicate id '" + o.id + "' (first at " + index_path(name, it->second) + ")");
-      seen.emplace(o.id, i);
-      device = device || !o.none;
-      c.options.push_back(std::move(o));
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    const YAML::Node& root = r.root();
+    r.expect_map(root, "", {"currency", "operations", "imu", "dvl", "usbl", "depth", "surface_fix"});
+    selection::Catalog c;
+    c.file = file;
+    c.currency = r.get_string(root, "", "currency", c.currency);
+    if (c.currency.empty()) r.fail(root["currency"], "currency", "expected a currency code such as USD or EUR");
+    if (const YAML::Node ops = root["operations"]; ops.IsDefined()) {
+      r.expect_map(ops, "operations", {"cost_per_hour", "planned_hours", "source"});
+      c.operations.cost_per_hour = r.require_double(ops, "operations", "cost_per_hour", kNonNegative);
+      c.operations.planned_hours = r.require_double(ops, "operations", "planned_hours", kNonNegative);
+      c.operations.source =
+          require_string(r, ops, "operations", "source", "where cost_per_hour comes from, or 'estimate: ...'");
     }
-    if (kind == SensorKind::Depth && !device)
-      r.fail(list, name, "expected at least one depth sensor besides none: every suite has one");
-  }
-  return c;
+    for (std::size_t k = 0; k < selection::kKindCount; ++k) {
+      const auto kind = static_cast<SensorKind>(k);
+      const std::string name = selection::kind_name(kind);
+      const YAML::Node list = root[name];
+      if (!list.IsDefined()) r.fail(root, name, "missing; expected a list of options (one may be {id: none})");
+      if (!list.IsSequence() || list.size() == 0) r.fail(list, name, "expected a non-empty list of options");
+      std::map<std::string, std::size_t> seen;
+      bool device = false;
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string path = index_path(name, i);
+        SensorOption o = read_option(r, list[i], kind, path);
+        if (const auto it = seen.find(o.id); it != seen.end())
+          r.fail(list[i]["id"], path + ".id",
+                 o.none ? "'none' may appear only once per kind (first at " + index_path(name, it->second) + ")"
+                        : "duplicate id '" + o.id + "' (first at " + index_path(name, it->second) + ")");
+        seen.emplace(o.id, i);
+        device = device || !o.none;
+        c.options.push_back(std::move(o));
+      }
+      if (kind == SensorKind::Depth && !device)
+        r.fail(list, name, "expected at least one depth sensor besides none: every suite has one");
+    }
+    return c;
+  });
 }
 
 }  // namespace navtune::config

@@ -104,139 +104,143 @@ filter::StateMask read_mask(const YamlReader& r, const YAML::Node& n, const std:
 
 filter::FilterConfig load_filter(const std::filesystem::path& file) {
   const YamlReader r(file);
-  YAML::Node root = r.root();
-  if (!root.IsMap()) r.fail(root, "(document)", "expected a mapping of robot_localization parameters");
-  // ROS 2 parameter files nest the parameters as <node>: ros__parameters: {...}.
-  if (root.size() == 1) {
-    const YAML::Node inner = root.begin()->second;
-    if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root = inner["ros__parameters"];
-  }
-  if (!root.IsMap()) r.fail(root, "ros__parameters", "expected a mapping");
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    YAML::Node root = r.root();
+    if (!root.IsMap()) r.fail(root, "(document)", "expected a mapping of robot_localization parameters");
+    // ROS 2 parameter files nest the parameters as <node>: ros__parameters: {...}.
+    if (root.size() == 1) {
+      const YAML::Node inner = root.begin()->second;
+      if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root = inner["ros__parameters"];
+    }
+    if (!root.IsMap()) r.fail(root, "ros__parameters", "expected a mapping");
 
-  filter::FilterConfig cfg;
-  cfg.name = file.stem().string();
-  const std::regex input_key(R"(^(imu|twist|pose|odom)([0-9]+)(_.*)?$)");
-  std::vector<std::string> allowed = {"name",
-                                      "frequency",
-                                      "sensor_timeout",
-                                      "two_d_mode",
-                                      "dynamic_process_noise_covariance",
-                                      "gravitational_acceleration",
-                                      "process_noise_covariance",
-                                      "initial_estimate_covariance",
-                                      "initial_state",
-                                      "smooth_lagged_data",
-                                      "history_length",
-                                      "predict_to_current_time",
-                                      "use_control"};
-  allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
-  std::vector<std::string> input_names;
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    std::smatch m;
-    if (std::regex_match(key, m, input_key)) {
-      if (m[1] == "odom")
-        r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
-      const std::string base = std::string(m[1]) + std::string(m[2]);
-      if (!m[3].matched) input_names.push_back(base);
-      continue;
-    }
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      r.fail(kv.first, key, "unknown robot_localization parameter");
-  }
-  cfg.name = r.get_string(root, "", "name", cfg.name);
-  cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive_up_to(limits::kMaxRate));
-  cfg.sensor_timeout =
-      r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::up_to(limits::kMaxDuration));
-  cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
-  cfg.ekf.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
-  cfg.gravitational_acceleration =
-      r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive_up_to(limits::kMaxSpeed));
-  if (root["process_noise_covariance"].IsDefined())
-    cfg.ekf.process_noise_covariance = read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
-  if (root["initial_estimate_covariance"].IsDefined())
-    cfg.ekf.initial_estimate_covariance =
-        read_covariance(r, root["initial_estimate_covariance"], "initial_estimate_covariance");
-  if (const YAML::Node s = root["initial_state"]; s.IsDefined()) {
-    if (!s.IsSequence() || s.size() != 15) r.fail(s, "initial_state", "expected 15 numbers in state order");
-    for (int i = 0; i < 15; ++i)
-      cfg.ekf.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
-  }
-  for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
-    if (r.get_bool(root, "", unsupported, false))
-      r.fail(root[unsupported], unsupported, "only false is supported by navtune's replay");
-
-  for (const std::string& base : input_names) {
-    InputConfig in;
-    in.parameter = base;
-    in.type = base.rfind("imu", 0) == 0     ? InputType::Imu
-              : base.rfind("twist", 0) == 0 ? InputType::Twist
-                                            : InputType::Pose;
-    in.sensor = r.get_string(root, "", base.c_str(), "");
-    if (in.sensor.empty()) r.fail(root[base], base, "expected the name of a sensor in the log");
-    const std::string config_key = base + "_config";
-    if (!root[config_key].IsDefined()) r.fail(root[base], config_key, "missing; expected 15 booleans");
-    in.config = read_mask(r, root[config_key], config_key);
-    std::vector<std::string> keys = {base,
-                                     config_key,
-                                     base + "_covariance_source",
-                                     base + "_variances",
-                                     base + "_covariance_scale",
-                                     base + "_differential",
-                                     base + "_relative",
-                                     base + "_queue_size",
-                                     base + "_nodelay",
-                                     base + "_pose_use_child_frame"};
-    const auto threshold = [&](const std::string& key) {
-      keys.push_back(key);
-      return r.get_double(root, "", key.c_str(), filter::kNoRejection, Range::positive());
-    };
-    if (in.type == InputType::Imu) {
-      in.pose_rejection = threshold(base + "_pose_rejection_threshold");
-      in.twist_rejection = threshold(base + "_twist_rejection_threshold");
-      in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
-      keys.push_back(base + "_remove_gravitational_acceleration");
-      in.remove_gravitational_acceleration =
-          r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
-    } else {
-      in.rejection = threshold(base + "_rejection_threshold");
-    }
-    for (const char* flag : {"_differential", "_relative"})
-      if (r.get_bool(root, "", (base + flag).c_str(), false))
-        r.fail(root[base + flag], base + flag, "only false is supported by navtune's replay");
-    const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "noise_std");
-    if (source == "noise_std")
-      in.covariance_source = filter::CovarianceSource::NoiseStd;
-    else if (source == "reported_std")
-      in.covariance_source = filter::CovarianceSource::ReportedStd;
-    else if (source == "variances")
-      in.covariance_source = filter::CovarianceSource::Variances;
-    else
-      r.fail(root[base + "_covariance_source"], base + "_covariance_source",
-             "expected noise_std, reported_std or variances, found '" + source + "'");
-    if (const YAML::Node v = root[base + "_variances"]; v.IsDefined()) {
-      if (!v.IsSequence())
-        r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
-      for (std::size_t i = 0; i < v.size(); ++i)
-        in.variances.push_back(r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]",
-                                           Range::up_to(limits::kMaxNoise * limits::kMaxNoise)));
-      if (in.covariance_source != filter::CovarianceSource::Variances)
-        r.fail(v, base + "_variances", "given, but " + base + "_covariance_source is not 'variances'");
-    } else if (in.covariance_source == filter::CovarianceSource::Variances) {
-      r.fail(root[base], base + "_variances", "missing; " + base + "_covariance_source is 'variances'");
-    }
-    in.covariance_scale =
-        r.get_double(root, "", (base + "_covariance_scale").c_str(), 1.0, Range::positive_up_to(1e12));
-    // Keys of this input that robot_localization would not know either.
+    filter::FilterConfig cfg;
+    cfg.name = file.stem().string();
+    const std::regex input_key(R"(^(imu|twist|pose|odom)([0-9]+)(_.*)?$)");
+    std::vector<std::string> allowed = {"name",
+                                        "frequency",
+                                        "sensor_timeout",
+                                        "two_d_mode",
+                                        "dynamic_process_noise_covariance",
+                                        "gravitational_acceleration",
+                                        "process_noise_covariance",
+                                        "initial_estimate_covariance",
+                                        "initial_state",
+                                        "smooth_lagged_data",
+                                        "history_length",
+                                        "predict_to_current_time",
+                                        "use_control"};
+    allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
+    std::vector<std::string> input_names;
     for (const auto& kv : root) {
       const std::string key = kv.first.Scalar();
-      if (key.rfind(base + "_", 0) == 0 && std::find(keys.begin(), keys.end(), key) == keys.end())
-        r.fail(kv.first, key, "unknown parameter for input " + base);
+      std::smatch m;
+      if (std::regex_match(key, m, input_key)) {
+        if (m[1] == "odom")
+          r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
+        const std::string base = std::string(m[1]) + std::string(m[2]);
+        if (!m[3].matched) input_names.push_back(base);
+        continue;
+      }
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        r.fail(kv.first, key, "unknown robot_localization parameter");
     }
-    cfg.inputs.push_back(std::move(in));
-  }
-  if (cfg.inputs.empty()) r.fail(root, "(inputs)", "no inputs: expected imu0, twist0, pose0, ... naming log sensors");
-  return cfg;
+    cfg.name = r.get_string(root, "", "name", cfg.name);
+    cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive_up_to(limits::kMaxRate));
+    cfg.sensor_timeout =
+        r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::up_to(limits::kMaxDuration));
+    cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
+    cfg.ekf.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
+    cfg.gravitational_acceleration =
+        r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive_up_to(limits::kMaxSpeed));
+    if (root["process_noise_covariance"].IsDefined())
+      cfg.ekf.process_noise_covariance =
+          read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
+    if (root["initial_estimate_covariance"].IsDefined())
+      cfg.ekf.initial_estimate_covariance =
+          read_covariance(r, root["initial_estimate_covariance"], "initial_estimate_covariance");
+    if (const YAML::Node s = root["initial_state"]; s.IsDefined()) {
+      if (!s.IsSequence() || s.size() != 15) r.fail(s, "initial_state", "expected 15 numbers in state order");
+      for (int i = 0; i < 15; ++i)
+        cfg.ekf.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
+    }
+    for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
+      if (r.get_bool(root, "", unsupported, false))
+        r.fail(root[unsupported], unsupported, "only false is supported by navtune's replay");
+
+    for (const std::string& base : input_names) {
+      InputConfig in;
+      in.parameter = base;
+      in.type = base.rfind("imu", 0) == 0     ? InputType::Imu
+                : base.rfind("twist", 0) == 0 ? InputType::Twist
+                                              : InputType::Pose;
+      in.sensor = r.get_string(root, "", base.c_str(), "");
+      if (in.sensor.empty()) r.fail(root[base], base, "expected the name of a sensor in the log");
+      const std::string config_key = base + "_config";
+      if (!root[config_key].IsDefined()) r.fail(root[base], config_key, "missing; expected 15 booleans");
+      in.config = read_mask(r, root[config_key], config_key);
+      std::vector<std::string> keys = {base,
+                                       config_key,
+                                       base + "_covariance_source",
+                                       base + "_variances",
+                                       base + "_covariance_scale",
+                                       base + "_differential",
+                                       base + "_relative",
+                                       base + "_queue_size",
+                                       base + "_nodelay",
+                                       base + "_pose_use_child_frame"};
+      const auto threshold = [&](const std::string& key) {
+        keys.push_back(key);
+        return r.get_double(root, "", key.c_str(), filter::kNoRejection, Range::positive());
+      };
+      if (in.type == InputType::Imu) {
+        in.pose_rejection = threshold(base + "_pose_rejection_threshold");
+        in.twist_rejection = threshold(base + "_twist_rejection_threshold");
+        in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
+        keys.push_back(base + "_remove_gravitational_acceleration");
+        in.remove_gravitational_acceleration =
+            r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
+      } else {
+        in.rejection = threshold(base + "_rejection_threshold");
+      }
+      for (const char* flag : {"_differential", "_relative"})
+        if (r.get_bool(root, "", (base + flag).c_str(), false))
+          r.fail(root[base + flag], base + flag, "only false is supported by navtune's replay");
+      const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "noise_std");
+      if (source == "noise_std")
+        in.covariance_source = filter::CovarianceSource::NoiseStd;
+      else if (source == "reported_std")
+        in.covariance_source = filter::CovarianceSource::ReportedStd;
+      else if (source == "variances")
+        in.covariance_source = filter::CovarianceSource::Variances;
+      else
+        r.fail(root[base + "_covariance_source"], base + "_covariance_source",
+               "expected noise_std, reported_std or variances, found '" + source + "'");
+      if (const YAML::Node v = root[base + "_variances"]; v.IsDefined()) {
+        if (!v.IsSequence())
+          r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
+        for (std::size_t i = 0; i < v.size(); ++i)
+          in.variances.push_back(r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]",
+                                             Range::up_to(limits::kMaxNoise * limits::kMaxNoise)));
+        if (in.covariance_source != filter::CovarianceSource::Variances)
+          r.fail(v, base + "_variances", "given, but " + base + "_covariance_source is not 'variances'");
+      } else if (in.covariance_source == filter::CovarianceSource::Variances) {
+        r.fail(root[base], base + "_variances", "missing; " + base + "_covariance_source is 'variances'");
+      }
+      in.covariance_scale =
+          r.get_double(root, "", (base + "_covariance_scale").c_str(), 1.0, Range::positive_up_to(1e12));
+      // Keys of this input that robot_localization would not know either.
+      for (const auto& kv : root) {
+        const std::string key = kv.first.Scalar();
+        if (key.rfind(base + "_", 0) == 0 && std::find(keys.begin(), keys.end(), key) == keys.end())
+          r.fail(kv.first, key, "unknown parameter for input " + base);
+      }
+      cfg.inputs.push_back(std::move(in));
+    }
+    if (cfg.inputs.empty()) r.fail(root, "(inputs)", "no inputs: expected imu0, twist0, pose0, ... naming log sensors");
+    return cfg;
+  });
 }
 
 namespace {
@@ -257,45 +261,48 @@ void check_filter_fits(const std::filesystem::path& file, const filter::FilterCo
                        const std::vector<log::SensorSeries>& sensors, double time_span,
                        const std::string& span_source) {
   const YamlReader r(file);
-  YAML::Node root;
-  root.reset(r.root());
-  if (root.IsMap() && root.size() == 1) {
-    const YAML::Node inner = root.begin()->second;
-    if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root.reset(inner["ros__parameters"]);
-  }
-  const auto at = [&](const std::string& key) {
-    YAML::Node n;
-    n.reset(root);
-    if (root.IsMap() && std::as_const(root)[key].IsDefined()) n.reset(std::as_const(root)[key]);
-    return n;
-  };
-  // The structure only: the sensors' names, kinds and declared noise, without their rows.
-  std::vector<log::SensorSeries> shapes;
-  for (const log::SensorSeries& s : sensors) {
-    log::SensorSeries shape;
-    shape.info = s.info;
-    shape.table.columns = s.table.columns;
-    shapes.push_back(std::move(shape));
-  }
-  try {
-    (void)filter::prepare_measurements(cfg, shapes);
-  } catch (const InvalidArgument& e) {
-    const std::string key = message_key(e.what(), cfg);
-    if (key.empty()) throw;
-    std::string problem = e.what();
-    if (problem.rfind(key + ": ", 0) == 0) problem = problem.substr(key.size() + 2);
-    // A missing <in>_variances is reported at its input.
-    YAML::Node n = at(key);
-    if (n.IsDefined() && !(root.IsMap() && std::as_const(root)[key].IsDefined()))
-      n.reset(at(key.substr(0, key.find('_'))));
-    r.fail(n, key, problem + " (" + span_source + ")");
-  }
-  const double rows = cfg.frequency * time_span;
-  if (!(rows <= static_cast<double>(limits::kMaxRows)))
-    r.fail(at("frequency"), "frequency",
-           g(cfg.frequency) + " Hz over " + span_source + "'s " + g(time_span) + " s gives " + g(rows) +
-               " estimate rows; an estimate holds at most " + std::to_string(limits::kMaxRows) +
-               " rows (4 GiB at 512 B a row)");
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    YAML::Node root;
+    root.reset(r.root());
+    if (root.IsMap() && root.size() == 1) {
+      const YAML::Node inner = root.begin()->second;
+      if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root.reset(inner["ros__parameters"]);
+    }
+    const auto at = [&](const std::string& key) {
+      YAML::Node n;
+      n.reset(root);
+      if (root.IsMap() && std::as_const(root)[key].IsDefined()) n.reset(std::as_const(root)[key]);
+      return n;
+    };
+    // The structure only: the sensors' names, kinds and declared noise, without their rows.
+    std::vector<log::SensorSeries> shapes;
+    for (const log::SensorSeries& s : sensors) {
+      log::SensorSeries shape;
+      shape.info = s.info;
+      shape.table.columns = s.table.columns;
+      shapes.push_back(std::move(shape));
+    }
+    try {
+      (void)filter::prepare_measurements(cfg, shapes);
+    } catch (const InvalidArgument& e) {
+      const std::string key = message_key(e.what(), cfg);
+      if (key.empty()) throw;
+      std::string problem = e.what();
+      if (problem.rfind(key + ": ", 0) == 0) problem = problem.substr(key.size() + 2);
+      // A missing <in>_variances is reported at its input.
+      YAML::Node n = at(key);
+      if (n.IsDefined() && !(root.IsMap() && std::as_const(root)[key].IsDefined()))
+        n.reset(at(key.substr(0, key.find('_'))));
+      r.fail(n, key, problem + " (" + span_source + ")");
+    }
+    const double rows = cfg.frequency * time_span;
+    if (!(rows <= static_cast<double>(limits::kMaxRows)))
+      r.fail(at("frequency"), "frequency",
+             g(cfg.frequency) + " Hz over " + span_source + "'s " + g(time_span) + " s gives " + g(rows) +
+                 " estimate rows; an estimate holds at most " + std::to_string(limits::kMaxRows) +
+                 " rows (4 GiB at 512 B a row)");
+  });
 }
 
 }  // namespace navtune::config

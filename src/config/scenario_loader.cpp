@@ -77,78 +77,84 @@ YAML::Node section(const YAML::Node& n) { return n.IsNull() ? YAML::Node(YAML::N
 
 ScenarioSpec load_scenario(const std::filesystem::path& file) {
   const YamlReader r(file);
-  const YAML::Node& root = r.root();
-  r.expect_map(root, "", {"name", "preset", "seed", "truth_rate", "mission", "resurfacing", "sensors"});
-  ScenarioSpec spec;
-  spec.name = r.get_string(root, "", "name", file.stem().string());
-  spec.seed = r.get_uint(root, "", "seed", spec.seed, 0, std::numeric_limits<std::uint64_t>::max());
-  spec.truth_rate = r.get_double(root, "", "truth_rate", spec.truth_rate, kRate);
-  if (!root["mission"].IsDefined()) r.fail(root, "mission", "missing; expected the mission (waypoints, depth, speed)");
-  read_mission(r, root["mission"], spec.mission);
-  if (root["resurfacing"].IsDefined()) read_resurfacing(r, root["resurfacing"], spec.resurfacing);
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    const YAML::Node& root = r.root();
+    r.expect_map(root, "", {"name", "preset", "seed", "truth_rate", "mission", "resurfacing", "sensors"});
+    ScenarioSpec spec;
+    spec.name = r.get_string(root, "", "name", file.stem().string());
+    spec.seed = r.get_uint(root, "", "seed", spec.seed, 0, std::numeric_limits<std::uint64_t>::max());
+    spec.truth_rate = r.get_double(root, "", "truth_rate", spec.truth_rate, kRate);
+    if (!root["mission"].IsDefined())
+      r.fail(root, "mission", "missing; expected the mission (waypoints, depth, speed)");
+    read_mission(r, root["mission"], spec.mission);
+    if (root["resurfacing"].IsDefined()) read_resurfacing(r, root["resurfacing"], spec.resurfacing);
 
-  const YAML::Node sensors = root["sensors"];
-  if (!sensors.IsDefined())
-    r.fail(root, "sensors", "missing; expected a mapping of sensors (imu, dvl, depth, usbl, surface_fix)");
-  r.expect_map(sensors, "sensors", {"imu", "dvl", "depth", "usbl", "surface_fix"});
-  // Presence first, then the preset, then the explicit keys, so that a key overrides the preset.
-  if (sensors["imu"].IsDefined()) spec.imu.emplace();
-  if (sensors["dvl"].IsDefined()) spec.dvl.emplace();
-  if (sensors["depth"].IsDefined()) spec.depth.emplace();
-  if (sensors["surface_fix"].IsDefined()) spec.surface_fix.emplace();
-  if (root["preset"].IsDefined()) {
-    const std::string preset = r.get_string(root, "", "preset", "");
-    if (preset != "as-intended" && preset != "as-run")
-      r.fail(root["preset"], "preset", "expected as-intended or as-run, found '" + preset + "'");
-    sim::apply_preset(spec, preset);
-  }
-  if (spec.imu) read_imu(r, section(sensors["imu"]), "sensors.imu", *spec.imu);
-  if (spec.dvl) read_dvl(r, section(sensors["dvl"]), "sensors.dvl", *spec.dvl);
-  if (spec.depth) read_depth(r, section(sensors["depth"]), "sensors.depth", *spec.depth);
-  if (spec.surface_fix) read_surface_fix(r, section(sensors["surface_fix"]), "sensors.surface_fix", *spec.surface_fix);
-  if (const YAML::Node usbl = sensors["usbl"]; usbl.IsDefined()) {
-    if (usbl.IsSequence()) {
-      for (std::size_t i = 0; i < usbl.size(); ++i) {
+    const YAML::Node sensors = root["sensors"];
+    if (!sensors.IsDefined())
+      r.fail(root, "sensors", "missing; expected a mapping of sensors (imu, dvl, depth, usbl, surface_fix)");
+    r.expect_map(sensors, "sensors", {"imu", "dvl", "depth", "usbl", "surface_fix"});
+    // Presence first, then the preset, then the explicit keys, so that a key overrides the preset.
+    if (sensors["imu"].IsDefined()) spec.imu.emplace();
+    if (sensors["dvl"].IsDefined()) spec.dvl.emplace();
+    if (sensors["depth"].IsDefined()) spec.depth.emplace();
+    if (sensors["surface_fix"].IsDefined()) spec.surface_fix.emplace();
+    if (root["preset"].IsDefined()) {
+      const std::string preset = r.get_string(root, "", "preset", "");
+      if (preset != "as-intended" && preset != "as-run")
+        r.fail(root["preset"], "preset", "expected as-intended or as-run, found '" + preset + "'");
+      sim::apply_preset(spec, preset);
+    }
+    if (spec.imu) read_imu(r, section(sensors["imu"]), "sensors.imu", *spec.imu);
+    if (spec.dvl) read_dvl(r, section(sensors["dvl"]), "sensors.dvl", *spec.dvl);
+    if (spec.depth) read_depth(r, section(sensors["depth"]), "sensors.depth", *spec.depth);
+    if (spec.surface_fix)
+      read_surface_fix(r, section(sensors["surface_fix"]), "sensors.surface_fix", *spec.surface_fix);
+    if (const YAML::Node usbl = sensors["usbl"]; usbl.IsDefined()) {
+      if (usbl.IsSequence()) {
+        for (std::size_t i = 0; i < usbl.size(); ++i) {
+          sim::UsblSpec u;
+          u.name = i == 0 ? "usbl" : "usbl" + std::to_string(i);
+          read_usbl(r, section(usbl[i]), "sensors.usbl[" + std::to_string(i) + "]", u);
+          spec.usbls.push_back(u);
+        }
+      } else {
         sim::UsblSpec u;
-        u.name = i == 0 ? "usbl" : "usbl" + std::to_string(i);
-        read_usbl(r, section(usbl[i]), "sensors.usbl[" + std::to_string(i) + "]", u);
+        read_usbl(r, section(usbl), "sensors.usbl", u);
         spec.usbls.push_back(u);
       }
-    } else {
-      sim::UsblSpec u;
-      read_usbl(r, section(usbl), "sensors.usbl", u);
-      spec.usbls.push_back(u);
     }
-  }
-  // Sensor names become file names and RNG stream names: they must be unique and file-safe.
-  std::set<std::string> names;
-  auto check_name = [&](const std::string& name, const YAML::Node& where, const std::string& key) {
-    const bool safe =
-        !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
-    if (!safe) r.fail(where, key, "a sensor name must be lower-case letters, digits, '_' or '-', found '" + name + "'");
-    if (name == "truth" || name == "truth_events" || name == "manifest" || name == "estimate")
-      r.fail(where, key, "'" + name + "' is reserved for the log's own files");
-    if (!names.insert(name).second) r.fail(where, key, "duplicate sensor name '" + name + "'");
-  };
-  if (spec.imu) check_name(spec.imu->name, sensors["imu"], "sensors.imu.name");
-  if (spec.dvl) check_name(spec.dvl->name, sensors["dvl"], "sensors.dvl.name");
-  if (spec.depth) check_name(spec.depth->name, sensors["depth"], "sensors.depth.name");
-  for (std::size_t i = 0; i < spec.usbls.size(); ++i)
-    check_name(spec.usbls[i].name, sensors["usbl"], "sensors.usbl.name");
-  if (spec.surface_fix) check_name(spec.surface_fix->name, sensors["surface_fix"], "sensors.surface_fix.name");
-  if (spec.resurfacing.mode == sim::ResurfacingMode::Periodic && !spec.surface_fix)
-    r.fail(root["resurfacing"], "resurfacing.mode", "periodic surface fixes need a sensors.surface_fix section");
+    // Sensor names become file names and RNG stream names: they must be unique and file-safe.
+    std::set<std::string> names;
+    auto check_name = [&](const std::string& name, const YAML::Node& where, const std::string& key) {
+      const bool safe =
+          !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+      if (!safe)
+        r.fail(where, key, "a sensor name must be lower-case letters, digits, '_' or '-', found '" + name + "'");
+      if (name == "truth" || name == "truth_events" || name == "manifest" || name == "estimate")
+        r.fail(where, key, "'" + name + "' is reserved for the log's own files");
+      if (!names.insert(name).second) r.fail(where, key, "duplicate sensor name '" + name + "'");
+    };
+    if (spec.imu) check_name(spec.imu->name, sensors["imu"], "sensors.imu.name");
+    if (spec.dvl) check_name(spec.dvl->name, sensors["dvl"], "sensors.dvl.name");
+    if (spec.depth) check_name(spec.depth->name, sensors["depth"], "sensors.depth.name");
+    for (std::size_t i = 0; i < spec.usbls.size(); ++i)
+      check_name(spec.usbls[i].name, sensors["usbl"], "sensors.usbl.name");
+    if (spec.surface_fix) check_name(spec.surface_fix->name, sensors["surface_fix"], "sensors.surface_fix.name");
+    if (spec.resurfacing.mode == sim::ResurfacingMode::Periodic && !spec.surface_fix)
+      r.fail(root["resurfacing"], "resurfacing.mode", "periodic surface fixes need a sensors.surface_fix section");
 
-  // What the simulation would allocate, before the trajectory is built (a tiny speed or yaw rate
-  // would make it huge), then a mission that cannot be flown: configuration errors too.
-  if (const auto problem = sim::check_scenario_size(spec))
-    r.fail(r.locate(problem->key), problem->key, problem->problem);
-  try {
-    const sim::Trajectory probe(spec.mission, spec.resurfacing);
-  } catch (const InvalidArgument& e) {
-    r.fail(root["mission"], "mission", e.what());
-  }
-  return spec;
+    // What the simulation would allocate, before the trajectory is built (a tiny speed or yaw rate
+    // would make it huge), then a mission that cannot be flown: configuration errors too.
+    if (const auto problem = sim::check_scenario_size(spec))
+      r.fail(r.locate(problem->key), problem->key, problem->problem);
+    try {
+      const sim::Trajectory probe(spec.mission, spec.resurfacing);
+    } catch (const InvalidArgument& e) {
+      r.fail(root["mission"], "mission", e.what());
+    }
+    return spec;
+  });
 }
 
 }  // namespace navtune::config

@@ -80,90 +80,93 @@ std::vector<SensorKind> read_required(const YamlReader& r, const YAML::Node& roo
 
 selection::SelectionSpec load_selection(const std::filesystem::path& file) {
   const YamlReader r(file);
-  const YAML::Node& root = r.root();
-  r.expect_map(root, "",
-               {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "search",
-                "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search"});
-  selection::SelectionSpec s;
-  s.file = file;
-  s.inputs.push_back(file);
-  s.name = r.get_string(root, "", "name", file.stem().string());
-  const std::filesystem::path base = file.parent_path();
-  const auto path_of = [&](const char* key, const char* what) {
-    const std::string p = r.get_string(root, "", key, "");
-    if (p.empty()) r.fail(root, key, std::string("missing; expected a ") + what + " YAML path");
-    return base / p;
-  };
-  const auto scenario = path_of("scenario", "scenario");
-  const auto filter = path_of("filter", "filter template");
-  const auto catalog = path_of("catalog", "sensor catalog");
-  s.scenario = load_scenario(scenario);
-  s.filter_template = load_filter(filter);
-  s.catalog = load_catalog(catalog);
-  s.inputs.push_back(scenario);
-  s.inputs.push_back(filter);
-  s.inputs.push_back(catalog);
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    const YAML::Node& root = r.root();
+    r.expect_map(root, "",
+                 {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "search",
+                  "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search"});
+    selection::SelectionSpec s;
+    s.file = file;
+    s.inputs.push_back(file);
+    s.name = r.get_string(root, "", "name", file.stem().string());
+    const std::filesystem::path base = file.parent_path();
+    const auto path_of = [&](const char* key, const char* what) {
+      const std::string p = r.get_string(root, "", key, "");
+      if (p.empty()) r.fail(root, key, std::string("missing; expected a ") + what + " YAML path");
+      return base / p;
+    };
+    const auto scenario = path_of("scenario", "scenario");
+    const auto filter = path_of("filter", "filter template");
+    const auto catalog = path_of("catalog", "sensor catalog");
+    s.scenario = load_scenario(scenario);
+    s.filter_template = load_filter(filter);
+    s.catalog = load_catalog(catalog);
+    s.inputs.push_back(scenario);
+    s.inputs.push_back(filter);
+    s.inputs.push_back(catalog);
 
-  // The scenario gives the mission only: every suite brings its own sensors from the catalog
-  // (physical values, amplitude 1), so the scenario's sensors, its preset (already applied to
-  // those sensors by load_scenario, and only to them) and its resurfacing mode are dropped.
-  s.scenario.preset.clear();
-  s.scenario.imu.reset();
-  s.scenario.dvl.reset();
-  s.scenario.depth.reset();
-  s.scenario.usbls.clear();
-  s.scenario.surface_fix.reset();
-  s.scenario.resurfacing.mode = sim::ResurfacingMode::None;
-  if (const YAML::Node n = root["resurfacing"]; n.IsDefined()) {
-    auto& m = s.scenario.resurfacing;
-    r.expect_map(n, "resurfacing", {"period", "ascent_rate", "descent_rate", "dwell"});
-    m.period = r.get_double(n, "resurfacing", "period", m.period, kPositive);
-    m.ascent_rate = r.get_double(n, "resurfacing", "ascent_rate", m.ascent_rate, kPositive);
-    m.descent_rate = r.get_double(n, "resurfacing", "descent_rate", m.descent_rate, kPositive);
-    m.dwell = r.get_double(n, "resurfacing", "dwell", m.dwell, kNonNegative);
-  }
+    // The scenario gives the mission only: every suite brings its own sensors from the catalog
+    // (physical values, amplitude 1), so the scenario's sensors, its preset (already applied to
+    // those sensors by load_scenario, and only to them) and its resurfacing mode are dropped.
+    s.scenario.preset.clear();
+    s.scenario.imu.reset();
+    s.scenario.dvl.reset();
+    s.scenario.depth.reset();
+    s.scenario.usbls.clear();
+    s.scenario.surface_fix.reset();
+    s.scenario.resurfacing.mode = sim::ResurfacingMode::None;
+    if (const YAML::Node n = root["resurfacing"]; n.IsDefined()) {
+      auto& m = s.scenario.resurfacing;
+      r.expect_map(n, "resurfacing", {"period", "ascent_rate", "descent_rate", "dwell"});
+      m.period = r.get_double(n, "resurfacing", "period", m.period, kPositive);
+      m.ascent_rate = r.get_double(n, "resurfacing", "ascent_rate", m.ascent_rate, kPositive);
+      m.descent_rate = r.get_double(n, "resurfacing", "descent_rate", m.descent_rate, kPositive);
+      m.dwell = r.get_double(n, "resurfacing", "dwell", m.dwell, kNonNegative);
+    }
 
-  // Every sensor the catalog can put in a suite must have an input in the template.
-  for (std::size_t k = 0; k < selection::kKindCount; ++k) {
-    const auto kind = static_cast<SensorKind>(k);
-    const auto options = s.catalog.options_of(kind);
-    if (std::none_of(options.begin(), options.end(), [](const selection::SensorOption* o) { return !o->none; }))
-      continue;
-    const std::string name = sensor_name(kind);
-    const auto& inputs = s.filter_template.inputs;
-    if (std::none_of(inputs.begin(), inputs.end(), [&](const filter::InputConfig& in) { return in.sensor == name; }))
-      r.fail(root["filter"], "filter",
-             "the filter template has no input reading sensor '" + name + "', which the catalog's " +
-                 selection::kind_name(kind) + " options produce");
-  }
+    // Every sensor the catalog can put in a suite must have an input in the template.
+    for (std::size_t k = 0; k < selection::kKindCount; ++k) {
+      const auto kind = static_cast<SensorKind>(k);
+      const auto options = s.catalog.options_of(kind);
+      if (std::none_of(options.begin(), options.end(), [](const selection::SensorOption* o) { return !o->none; }))
+        continue;
+      const std::string name = sensor_name(kind);
+      const auto& inputs = s.filter_template.inputs;
+      if (std::none_of(inputs.begin(), inputs.end(), [&](const filter::InputConfig& in) { return in.sensor == name; }))
+        r.fail(root["filter"], "filter",
+               "the filter template has no input reading sensor '" + name + "', which the catalog's " +
+                   selection::kind_name(kind) + " options produce");
+    }
 
-  read_target(r, root, s.target);
-  if (root["budget"].IsDefined()) s.budget = r.require_double(root, "", "budget", kPositive);
-  s.required = read_required(r, root, s.catalog);
-  if (const YAML::Node n = root["search"]; n.IsDefined()) {
-    r.expect_map(n, "search", {"prune", "monotone_shortcut"});
-    s.prune = r.get_bool(n, "search", "prune", s.prune);
-    s.monotone_shortcut = r.get_bool(n, "search", "monotone_shortcut", s.monotone_shortcut);
-  }
+    read_target(r, root, s.target);
+    if (root["budget"].IsDefined()) s.budget = r.require_double(root, "", "budget", kPositive);
+    s.required = read_required(r, root, s.catalog);
+    if (const YAML::Node n = root["search"]; n.IsDefined()) {
+      r.expect_map(n, "search", {"prune", "monotone_shortcut"});
+      s.prune = r.get_bool(n, "search", "prune", s.prune);
+      s.monotone_shortcut = r.get_bool(n, "search", "monotone_shortcut", s.monotone_shortcut);
+    }
 
-  s.free = read_free_groups(r, root);
-  if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
-  if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
-  read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
+    s.free = read_free_groups(r, root);
+    if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
+    if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+    read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
 
-  // The period search's target is the selection's: its upper 95 % bounds on the validation seeds.
-  s.period.target_horizontal_mse = s.target.horizontal_mse.value_or(std::numeric_limits<double>::infinity());
-  s.period.target_axis_mse = {s.target.x_mse, s.target.y_mse, s.target.z_mse};
-  if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
-    if (p.IsMap() && p["target_horizontal_mse"].IsDefined())
-      r.fail(p["target_horizontal_mse"], "period_search.target_horizontal_mse",
-             "not used in a selection study: the period search meets the selection's target");
-    r.expect_map(p, "period_search",
-                 {"bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
-    s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
-    read_period_method(r, p, s.period);
-  }
-  return s;
+    // The period search's target is the selection's: its upper 95 % bounds on the validation seeds.
+    s.period.target_horizontal_mse = s.target.horizontal_mse.value_or(std::numeric_limits<double>::infinity());
+    s.period.target_axis_mse = {s.target.x_mse, s.target.y_mse, s.target.z_mse};
+    if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
+      if (p.IsMap() && p["target_horizontal_mse"].IsDefined())
+        r.fail(p["target_horizontal_mse"], "period_search.target_horizontal_mse",
+               "not used in a selection study: the period search meets the selection's target");
+      r.expect_map(p, "period_search",
+                   {"bounds", "tolerance", "method", "max_candidates", "candidates", "step", "refine"});
+      s.period.mode = tuning::PeriodSearch::Mode::LongestFeasible;
+      read_period_method(r, p, s.period);
+    }
+    return s;
+  });
 }
 
 }  // namespace navtune::config

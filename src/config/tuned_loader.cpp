@@ -40,118 +40,124 @@ std::array<double, 6> read_axes(const YamlReader& r, const YAML::Node& n, const 
 
 tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   const YamlReader r(file);
-  const YAML::Node& root = r.root();
-  r.expect_map(root, "",
-               {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
-                "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search"});
-  if (r.get_string(root, "", "format", "") != "navtune-tuned/1")
-    r.fail(root["format"], "format", "expected navtune-tuned/1");
-  tuning::TunedRecord t;
-  t.name = r.get_string(root, "", "name", "");
-  t.navtune_version = r.get_string(root, "", "navtune_version", "");
-  t.input_hash = r.get_string(root, "", "input_hash", "");
-  t.study = r.get_string(root, "", "study", "");
-  t.scenario = r.get_string(root, "", "scenario", "");
-  t.filter_file = r.get_string(root, "", "filter", "");
-  if (t.filter_file.empty()) r.fail(root, "filter", "missing; expected the tuned filter configuration's file");
-  t.period = root["period"].IsDefined() && root["period"].Scalar() != "none"
-                 ? r.get_double(root, "", "period", 0.0, Range::positive())
-                 : 0.0;
-  const YAML::Node seeds = root["seeds"];
-  r.expect_map(seeds, "seeds", {"training", "validation"});
-  t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
-  t.validation_seeds = r.seed_list(seeds["validation"], "seeds.validation");
-  const YAML::Node opt = root["optimizer"];
-  r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
-  t.optimizer = r.get_string(opt, "optimizer", "name", "");
-  t.status = r.get_string(opt, "optimizer", "status", "");
-  t.success = r.get_bool(opt, "optimizer", "success", false);
-  t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
-  t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
-  const YAML::Node obj = root["objective"];
-  r.expect_map(obj, "objective", {"training_before", "training_after"});
-  t.training_before = r.require_double(obj, "objective", "training_before");
-  t.training_after = r.require_double(obj, "objective", "training_after");
-  const YAML::Node v = root["validation_mse"];
-  r.expect_map(v, "validation_mse", {"configured", "tuned", "tuned_ci95"});
-  t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");
-  t.validation_tuned = read_axes(r, v["tuned"], "validation_mse.tuned");
-  t.validation_tuned_ci = read_axes(r, v["tuned_ci95"], "validation_mse.tuned_ci95");
-  if (const YAML::Node ps = root["validation_per_seed"]; ps.IsDefined()) {
-    r.expect_map(ps, "validation_per_seed", {"x", "y"});
-    const char* axes[2] = {"x", "y"};
-    for (int k = 0; k < 2; ++k) {
-      const std::string key = std::string("validation_per_seed.") + axes[k];
-      const YAML::Node list = ps[axes[k]];
-      if (!list.IsSequence() || list.size() != t.validation_seeds.size())
-        r.fail(
-            list.IsDefined() ? list : ps, key,
-            "expected a list of " + std::to_string(t.validation_seeds.size()) + " MSE values, one per validation seed");
-      for (std::size_t i = 0; i < list.size(); ++i)
-        t.validation_tuned_per_seed[k].push_back(
-            r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    const YAML::Node& root = r.root();
+    r.expect_map(root, "",
+                 {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
+                  "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search"});
+    if (r.get_string(root, "", "format", "") != "navtune-tuned/1")
+      r.fail(root["format"], "format", "expected navtune-tuned/1");
+    tuning::TunedRecord t;
+    t.name = r.get_string(root, "", "name", "");
+    t.navtune_version = r.get_string(root, "", "navtune_version", "");
+    t.input_hash = r.get_string(root, "", "input_hash", "");
+    t.study = r.get_string(root, "", "study", "");
+    t.scenario = r.get_string(root, "", "scenario", "");
+    t.filter_file = r.get_string(root, "", "filter", "");
+    if (t.filter_file.empty()) r.fail(root, "filter", "missing; expected the tuned filter configuration's file");
+    t.period = root["period"].IsDefined() && root["period"].Scalar() != "none"
+                   ? r.get_double(root, "", "period", 0.0, Range::positive())
+                   : 0.0;
+    const YAML::Node seeds = root["seeds"];
+    r.expect_map(seeds, "seeds", {"training", "validation"});
+    t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
+    t.validation_seeds = r.seed_list(seeds["validation"], "seeds.validation");
+    const YAML::Node opt = root["optimizer"];
+    r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
+    t.optimizer = r.get_string(opt, "optimizer", "name", "");
+    t.status = r.get_string(opt, "optimizer", "status", "");
+    t.success = r.get_bool(opt, "optimizer", "success", false);
+    t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
+    t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
+    const YAML::Node obj = root["objective"];
+    r.expect_map(obj, "objective", {"training_before", "training_after"});
+    t.training_before = r.require_double(obj, "objective", "training_before");
+    t.training_after = r.require_double(obj, "objective", "training_after");
+    const YAML::Node v = root["validation_mse"];
+    r.expect_map(v, "validation_mse", {"configured", "tuned", "tuned_ci95"});
+    t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");
+    t.validation_tuned = read_axes(r, v["tuned"], "validation_mse.tuned");
+    t.validation_tuned_ci = read_axes(r, v["tuned_ci95"], "validation_mse.tuned_ci95");
+    if (const YAML::Node ps = root["validation_per_seed"]; ps.IsDefined()) {
+      r.expect_map(ps, "validation_per_seed", {"x", "y"});
+      const char* axes[2] = {"x", "y"};
+      for (int k = 0; k < 2; ++k) {
+        const std::string key = std::string("validation_per_seed.") + axes[k];
+        const YAML::Node list = ps[axes[k]];
+        if (!list.IsSequence() || list.size() != t.validation_seeds.size())
+          r.fail(list.IsDefined() ? list : ps, key,
+                 "expected a list of " + std::to_string(t.validation_seeds.size()) +
+                     " MSE values, one per validation seed");
+        for (std::size_t i = 0; i < list.size(); ++i)
+          t.validation_tuned_per_seed[k].push_back(
+              r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
+      }
     }
-  }
-  const YAML::Node vals = root["values"];
-  if (!vals.IsDefined()) r.fail(root, "values", "missing; expected the tuned value of every free parameter");
-  if (!vals.IsMap()) r.fail(vals, "values", "expected a mapping of parameter names (Q.x, R.pose1, ...) to values");
-  for (const auto& kv : vals) {
-    const std::string name = kv.first.Scalar();
-    const std::string key = "values." + name;
-    if (!known_parameter(name))
-      r.fail(kv.first, key,
-             "unknown parameter; expected Q.<state>, P0.<state>, R.<part> or Rvar.<part> (state x ... az, part "
-             "pose1, twist0, imu0.orientation, ...)");
-    // Q and P0 entries are variances (0 switches one off); R scales and R variances must be > 0.
-    const bool variance = name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0;
-    t.values[name] = r.as_double(kv.second, key, variance ? Range::non_negative() : Range::positive());
-  }
-  if (t.values.empty()) r.fail(vals, "values", "no values; expected the tuned value of every free parameter");
-  if (const YAML::Node ps = root["period_search"]; ps.IsDefined()) {
-    r.expect_map(ps, "period_search", {"method", "target_horizontal_mse", "candidates"});
-    t.period_method = r.get_string(ps, "period_search", "method", "");
-    t.target_horizontal_mse = r.require_double(ps, "period_search", "target_horizontal_mse", Range::positive());
-    const YAML::Node c = ps["candidates"];
-    for (std::size_t i = 0; c.IsSequence() && i < c.size(); ++i) {
-      const std::string key = "period_search.candidates[" + std::to_string(i) + "]";
-      r.expect_map(c[i], key, {"period", "horizontal_upper", "feasible"});
-      t.candidates.push_back({r.require_double(c[i], key, "period"), r.require_double(c[i], key, "horizontal_upper"),
-                              r.get_bool(c[i], key, "feasible", false)});
+    const YAML::Node vals = root["values"];
+    if (!vals.IsDefined()) r.fail(root, "values", "missing; expected the tuned value of every free parameter");
+    if (!vals.IsMap()) r.fail(vals, "values", "expected a mapping of parameter names (Q.x, R.pose1, ...) to values");
+    for (const auto& kv : vals) {
+      const std::string name = kv.first.Scalar();
+      const std::string key = "values." + name;
+      if (!known_parameter(name))
+        r.fail(kv.first, key,
+               "unknown parameter; expected Q.<state>, P0.<state>, R.<part> or Rvar.<part> (state x ... az, part "
+               "pose1, twist0, imu0.orientation, ...)");
+      // Q and P0 entries are variances (0 switches one off); R scales and R variances must be > 0.
+      const bool variance = name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0;
+      t.values[name] = r.as_double(kv.second, key, variance ? Range::non_negative() : Range::positive());
     }
-  }
-  return t;
+    if (t.values.empty()) r.fail(vals, "values", "no values; expected the tuned value of every free parameter");
+    if (const YAML::Node ps = root["period_search"]; ps.IsDefined()) {
+      r.expect_map(ps, "period_search", {"method", "target_horizontal_mse", "candidates"});
+      t.period_method = r.get_string(ps, "period_search", "method", "");
+      t.target_horizontal_mse = r.require_double(ps, "period_search", "target_horizontal_mse", Range::positive());
+      const YAML::Node c = ps["candidates"];
+      for (std::size_t i = 0; c.IsSequence() && i < c.size(); ++i) {
+        const std::string key = "period_search.candidates[" + std::to_string(i) + "]";
+        r.expect_map(c[i], key, {"period", "horizontal_upper", "feasible"});
+        t.candidates.push_back({r.require_double(c[i], key, "period"), r.require_double(c[i], key, "horizontal_upper"),
+                                r.get_bool(c[i], key, "feasible", false)});
+      }
+    }
+    return t;
+  });
 }
 
 void check_tuned_against_filter(const std::filesystem::path& file, const tuning::TunedRecord& record,
                                 const filter::FilterConfig& filter, const std::filesystem::path& filter_file) {
   const YamlReader r(file);
-  const YAML::Node values = r.root()["values"];
-  for (const auto& [name, value] : record.values) {
-    const std::string key = "values." + name;
-    const YAML::Node at = values[name];
-    const auto state_of = [&](const char* prefix) {
-      return static_cast<int>(std::find(kStateNames.begin(), kStateNames.end(), name.substr(std::strlen(prefix))) -
-                              kStateNames.begin());
-    };
-    const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
-    if (name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0) {
-      const bool q = name[0] == 'Q';
-      const int k = state_of(q ? "Q." : "P0.");
-      const double in_filter =
-          q ? filter.ekf.process_noise_covariance(k, k) : filter.ekf.initial_estimate_covariance(k, k);
-      if (!same(value, in_filter))
-        r.fail(at, key,
-               shortest(value) + ", but " + filter_file.string() + " has " + shortest(in_filter) + " in its " +
-                   (q ? "process_noise_covariance" : "initial_estimate_covariance") +
-                   ": the two files disagree (edited by hand?)");
-    } else {
-      const std::string part = name.substr(name.find('.') + 1);
-      const std::string input = part.substr(0, part.find('.'));
-      if (std::none_of(filter.inputs.begin(), filter.inputs.end(),
-                       [&](const filter::InputConfig& in) { return in.parameter == input; }))
-        r.fail(at, key, "the filter " + filter_file.string() + " has no input " + input);
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    const YAML::Node values = r.root()["values"];
+    for (const auto& [name, value] : record.values) {
+      const std::string key = "values." + name;
+      const YAML::Node at = values[name];
+      const auto state_of = [&](const char* prefix) {
+        return static_cast<int>(std::find(kStateNames.begin(), kStateNames.end(), name.substr(std::strlen(prefix))) -
+                                kStateNames.begin());
+      };
+      const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+      if (name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0) {
+        const bool q = name[0] == 'Q';
+        const int k = state_of(q ? "Q." : "P0.");
+        const double in_filter =
+            q ? filter.ekf.process_noise_covariance(k, k) : filter.ekf.initial_estimate_covariance(k, k);
+        if (!same(value, in_filter))
+          r.fail(at, key,
+                 shortest(value) + ", but " + filter_file.string() + " has " + shortest(in_filter) + " in its " +
+                     (q ? "process_noise_covariance" : "initial_estimate_covariance") +
+                     ": the two files disagree (edited by hand?)");
+      } else {
+        const std::string part = name.substr(name.find('.') + 1);
+        const std::string input = part.substr(0, part.find('.'));
+        if (std::none_of(filter.inputs.begin(), filter.inputs.end(),
+                         [&](const filter::InputConfig& in) { return in.parameter == input; }))
+          r.fail(at, key, "the filter " + filter_file.string() + " has no input " + input);
+      }
     }
-  }
+  });
 }
 
 }  // namespace navtune::config

@@ -179,6 +179,16 @@ std::uint64_t YamlReader::get_uint(const YAML::Node& map, const std::string& pat
   return as_uint(n, join(path, key), min, max);
 }
 
+void YamlReader::translate(const YAML::Exception& e) const {
+  // InvalidNode's message: invalid node; first invalid key: "runs"
+  const std::size_t open = e.msg.find('"'), close = e.msg.rfind('"');
+  const std::string key = open != std::string::npos && close > open ? e.msg.substr(open + 1, close - open - 1) : "";
+  if (dynamic_cast<const YAML::InvalidNode*>(&e))
+    throw ConfigError(file_, 0, 0, key, "missing, or not of the kind expected here");
+  if (e.mark.is_null()) throw ConfigError(file_, 0, 0, key, "unexpected YAML: " + e.msg);
+  throw ConfigError(file_, e.mark.line + 1, e.mark.column + 1, key, "unexpected YAML: " + e.msg);
+}
+
 YAML::Node YamlReader::locate(const std::string& key_path) const {
   // Node::operator= assigns through the reference (it would edit the document): rebind with reset().
   YAML::Node at;

@@ -71,6 +71,18 @@ class YamlReader {
   /// exists (for a location to report); the root for an empty path.
   YAML::Node locate(const std::string& key_path) const;
 
+  /// Runs a loader's body: a yaml-cpp exception escaping it (an access to a missing key's node
+  /// throws InvalidNode) becomes a ConfigError naming this file and the key.
+  template <class F>
+  decltype(auto) guarded(F&& body) const {
+    try {
+      return body();
+    } catch (const YAML::Exception& e) {
+      translate(e);
+    }
+  }
+  [[noreturn]] void translate(const YAML::Exception& e) const;
+
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }

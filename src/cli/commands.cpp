@@ -38,6 +38,7 @@ unsigned threads_option(const std::string& option, const std::string& text) {
 
 void check_output_directory(const std::string& option, const std::filesystem::path& dir, bool must_be_empty) {
   namespace fs = std::filesystem;
+  if (dir.empty()) throw InvalidArgument(option + " '': expected a directory name");
   std::error_code ec;
   const fs::file_status status = fs::status(dir, ec);
   if (!fs::exists(status)) return;

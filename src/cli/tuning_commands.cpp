@@ -116,6 +116,7 @@ int summarise_tuned(const std::string& dir, const std::string& out_file) {
     e.dir = f.parent_path().filename().string();
     e.record = config::load_tuned(f);
     e.filter = config::load_filter(f.parent_path() / e.record.filter_file);
+    config::check_tuned_against_filter(f, e.record, e.filter, f.parent_path() / e.record.filter_file);
     entries.push_back(std::move(e));
   }
   const std::string md = report::tuned_summary(entries);

@@ -21,6 +21,11 @@ eval::ExperimentSpec load_experiment(const std::filesystem::path& file) {
     r.expect_map(root, "", {"name", "seeds", "runs"});
     eval::ExperimentSpec spec;
     spec.name = r.get_string(root, "", "name", file.stem().string());
+    // The name is the default output directory's (out/<name>): a plain name, never a path.
+    if (spec.name.empty() || spec.name == "." || spec.name == ".." ||
+        spec.name.find_first_of("/\\") != std::string::npos)
+      r.fail(root["name"], "name",
+             "expected a plain name (it names the output directory out/<name>), found '" + spec.name + "'");
     spec.seeds = r.seed_list(root["seeds"], "seeds");
     const YAML::Node runs = root["runs"];
     if (!runs.IsDefined() || !runs.IsSequence() || runs.size() == 0)

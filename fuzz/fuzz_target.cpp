@@ -13,8 +13,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path scratch = [] {
-    const auto dir =
-        std::filesystem::temp_directory_path() / ("navtune-fuzz-" + std::to_string(::getpid()));
+    const auto dir = std::filesystem::temp_directory_path() / ("navtune-fuzz-" + std::to_string(::getpid()));
     navtune::fuzz::prepare_workspace(dir, NAVTUNE_SOURCE_DIR);
     return dir;
   }();

@@ -144,11 +144,11 @@ CsvFile parse_csv_text(std::string_view text, const std::string& file, const Csv
                           std::to_string(fields.size()));
     out.records.push_back({line_number, fields});
   }
-  if (static_cast<std::size_t>(line_number) < options.preamble_lines + 1 || (out.header.empty() && !out.torn_line)) {
-    if (out.header.empty())
-      throw DataError(file, line_number + 1,
-                      options.header.empty() ? "no header line" : "expected the header '" + join(options.header) + "'");
-  }
+  // A resumable log cut short before its header was complete holds nothing yet; any other file
+  // needs its header.
+  if (out.header.empty() && !options.complete_lines_only)
+    throw DataError(file, line_number + 1,
+                    options.header.empty() ? "no header line" : "expected the header '" + join(options.header) + "'");
   return out;
 }
 

@@ -80,10 +80,12 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
         std::string_view(kOutcomeHeader).substr(start, end == std::string::npos ? end : end - start));
   }
   const log::CsvFile csv = log::read_csv_file(file, options);
-  if (csv.preamble.empty() || csv.preamble.front().find("inputs " + hash) == std::string::npos)
+  if (csv.preamble.empty()) return out;  // killed before its first line was complete: nothing recorded
+  if (csv.preamble.front().find("inputs " + hash) == std::string::npos)
     throw DataError(
         file.string(), 1,
         "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
+  if (csv.header.empty()) return out;  // the header was cut short: nothing recorded either
   kept += csv.preamble.front() + "\n" + kOutcomeHeader + "\n";
   for (const log::CsvRecord& rec : csv.records) {
     const auto& f = rec.fields;

@@ -224,8 +224,8 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
     options.preamble_lines = 1;
     options.complete_lines_only = true;
     const log::CsvFile csv = log::read_csv_file(file, options);
-    if (csv.preamble.empty() && csv.torn_line == 1) {
-      // Not even the first line was written: an empty log.
+    if (csv.preamble.empty()) {
+      // Killed before its first line was complete: nothing was recorded.
     } else {
       const std::string& first = csv.preamble.front();
       if (first.rfind("# navtune", 0) != 0 || first.find("inputs " + hash) == std::string::npos)

@@ -81,5 +81,17 @@ TEST(EvaluationLogResume, InfiniteAndNanObjectivesReadBack) {
   EXPECT_TRUE(std::isnan(log.find(0, {0.2}, false)->value));
 }
 
+TEST(EvaluationLogResume, ALogCutShortBeforeItsFirstRecordResumesEmpty) {
+  TempDir dir("evalshort");
+  const fs::path f = dir / "evaluations.csv";
+  write_three(f);
+  const std::string whole = testing::read_file(f);
+  for (std::size_t keep : {std::size_t{0}, std::size_t{5}, whole.find('\n') + 1, whole.find('\n') + 8}) {
+    testing::write_file(f, whole.substr(0, keep));
+    EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", true);
+    EXPECT_EQ(log.recorded(), 0u) << keep;
+  }
+}
+
 }  // namespace
 }  // namespace navtune::tuning

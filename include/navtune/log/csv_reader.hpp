@@ -24,7 +24,8 @@ struct CsvOptions {
   /// The header the file must have, field for field (empty: whatever the first line holds).
   std::vector<std::string> header;
   /// A resumable log: its last line, if it lacks its '\n', was cut short by an interruption and
-  /// is dropped (CsvFile::torn_line says so) rather than read.
+  /// is dropped (CsvFile::torn_line says so) rather than read; a file cut short before its header
+  /// (or preamble) was complete reads as holding no records, with `header` (or `preamble`) empty.
   bool complete_lines_only = false;
   /// Fields in double quotes may hold commas ("" inside them is a quote).
   bool quoted_fields = false;

@@ -98,8 +98,8 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
   // Start values given by name, then inside the bounds (a value outside them is moved to the
   // nearest bound). A name that is not a free parameter is an error: ignoring it would silently
   // start from the filter's own value (a typo, or a parameter this study does not free).
-  for (const auto& [name, value] : start_values) {
-    (void)value;
+  for (const auto& start : start_values) {
+    const std::string& name = start.first;  // not a structured binding: clang 14 cannot capture one
     if (std::any_of(free_.begin(), free_.end(), [&](const FreeParameter& f) { return f.name == name; })) continue;
     std::string list;
     for (const auto& f : free_) list += (list.empty() ? "" : ", ") + f.name;

@@ -131,7 +131,9 @@ void check_tuned_against_filter(const std::filesystem::path& file, const tuning:
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
   return r.guarded([&] {
     const YAML::Node values = r.root()["values"];
-    for (const auto& [name, value] : record.values) {
+    for (const auto& entry : record.values) {
+      const std::string& name = entry.first;  // not structured bindings: clang 14 cannot capture them
+      const double value = entry.second;
       const std::string key = "values." + name;
       const YAML::Node at = values[name];
       const auto state_of = [&](const char* prefix) {

@@ -1,14 +1,26 @@
 #include "navtune/config/filter_loader.hpp"
 
+#include "navtune/core/limits.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/filter/replay.hpp"
 #include "navtune/filter/ukf15.hpp"
 
 #include "filter_fields.hpp"
 #include "yaml_reader.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <cstdio>
 #include <regex>
 
 namespace navtune::config {
 namespace {
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
 
 using filter::InputConfig;
 using filter::InputType;
@@ -32,6 +44,31 @@ const std::vector<std::string> kPlumbingKeys = {"map_frame",
                                                 "disabled_at_startup",
                                                 "reset_on_time_jump"};
 
+}  // namespace
+
+std::optional<std::string> covariance_problem(const StateMatrix& m) {
+  for (int i = 0; i < kStateSize; ++i)
+    for (int j = 0; j < kStateSize; ++j)
+      if (!std::isfinite(m(i, j))) return "entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not finite";
+  for (int i = 0; i < kStateSize; ++i)
+    if (m(i, i) < 0.0)
+      return "the diagonal entry for " + std::string(kStateNames[i]) + " is " + shortest(m(i, i)) +
+             "; a variance must not be negative";
+  if (!m.isApprox(m.transpose(), 1e-12)) return "the matrix is not symmetric";
+  if (m.isDiagonal(0.0)) return std::nullopt;
+  // Positive semi-definite, to rounding: the smallest eigenvalue may not fall below -1e-12 of
+  // the largest in magnitude.
+  const Eigen::SelfAdjointEigenSolver<StateMatrix> eigen(0.5 * (m + m.transpose()), Eigen::EigenvaluesOnly);
+  const double smallest = eigen.eigenvalues().minCoeff();
+  const double largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
+  if (smallest < -1e-12 * largest)
+    return "the matrix is not positive semi-definite (its smallest eigenvalue is " + g(smallest) +
+           "); a covariance must be";
+  return std::nullopt;
+}
+
+namespace {
+
 StateMatrix read_covariance(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || (n.size() != 15 && n.size() != 225))
     r.fail(n, key, "expected a list of 15 (diagonal) or 225 (row-major) numbers");
@@ -41,8 +78,14 @@ StateMatrix read_covariance(const YamlReader& r, const YAML::Node& n, const std:
       m(i, i) = r.as_double(n[i], key + "[" + std::to_string(i) + "]", Range::non_negative());
   } else {
     for (int i = 0; i < 225; ++i) m(i / 15, i % 15) = r.as_double(n[i], key + "[" + std::to_string(i) + "]");
+    for (int i = 0; i < 15; ++i)
+      if (m(i, i) < 0.0)
+        r.fail(n[16 * i], key + "[" + std::to_string(16 * i) + "]",
+               "the diagonal entry for " + std::string(kStateNames[i]) + " is " + n[16 * i].Scalar() +
+                   "; a variance must not be negative");
     if (!m.isApprox(m.transpose(), 1e-12)) r.fail(n, key, "the 225 values must form a symmetric matrix");
   }
+  if (const auto problem = covariance_problem(m)) r.fail(n, key, *problem);
   return m;
 }
 
@@ -74,160 +117,228 @@ filter::FilterType read_node_type(const YamlReader& r, const YAML::Node& map, co
 
 filter::FilterConfig load_filter(const std::filesystem::path& file) {
   const YamlReader r(file);
-  YAML::Node root = r.root();
-  if (!root.IsMap()) r.fail(root, "(document)", "expected a mapping of robot_localization parameters");
-  // ROS 2 parameter files nest the parameters as <node>: ros__parameters: {...}.
-  std::string node_name;
-  if (root.size() == 1) {
-    const YAML::Node inner = root.begin()->second;
-    if (inner.IsMap() && inner["ros__parameters"].IsDefined()) {
-      node_name = root.begin()->first.Scalar();
-      root = inner["ros__parameters"];
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    YAML::Node root = r.root();
+    if (!root.IsMap()) r.fail(root, "(document)", "expected a mapping of robot_localization parameters");
+    // ROS 2 parameter files nest the parameters as <node>: ros__parameters: {...}.
+    std::string node_name;
+    if (root.size() == 1) {
+      const YAML::Node inner = root.begin()->second;
+      if (inner.IsMap() && inner["ros__parameters"].IsDefined()) {
+        node_name = root.begin()->first.Scalar();
+        root = inner["ros__parameters"];
+      }
     }
-  }
-  if (!root.IsMap()) r.fail(root, "ros__parameters", "expected a mapping");
+    if (!root.IsMap()) r.fail(root, "ros__parameters", "expected a mapping");
 
-  filter::FilterConfig cfg;
-  cfg.name = file.stem().string();
-  const std::regex input_key(R"(^(imu|twist|pose|odom)([0-9]+)(_.*)?$)");
-  std::vector<std::string> allowed = {"name",
-                                      "node",
-                                      "alpha",
-                                      "kappa",
-                                      "beta",
-                                      "frequency",
-                                      "sensor_timeout",
-                                      "two_d_mode",
-                                      "dynamic_process_noise_covariance",
-                                      "gravitational_acceleration",
-                                      "process_noise_covariance",
-                                      "initial_estimate_covariance",
-                                      "initial_state",
-                                      "smooth_lagged_data",
-                                      "history_length",
-                                      "predict_to_current_time",
-                                      "use_control"};
-  allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
-  std::vector<std::string> input_names;
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    std::smatch m;
-    if (std::regex_match(key, m, input_key)) {
-      if (m[1] == "odom")
-        r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
-      const std::string base = std::string(m[1]) + std::string(m[2]);
-      if (!m[3].matched) input_names.push_back(base);
-      continue;
-    }
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      r.fail(kv.first, key, "unknown robot_localization parameter");
-  }
-  cfg.name = r.get_string(root, "", "name", cfg.name);
-  // Which of robot_localization's nodes the file configures: `node` (navtune's key, the node's
-  // executable name), else a ROS 2 file nested under a node named ukf_*, else the EKF.
-  cfg.type =
-      read_node_type(r, root, "", node_name.rfind("ukf", 0) == 0 ? filter::FilterType::Ukf : filter::FilterType::Ekf);
-  for (const char* key : {"alpha", "kappa", "beta"}) {
-    if (cfg.type == filter::FilterType::Ekf && root[key].IsDefined())
-      r.fail(root[key], key,
-             "a ukf_localization_node parameter, but this file configures the EKF (set node: ukf_localization_node)");
-  }
-  cfg.ukf.alpha = r.get_double(root, "", "alpha", cfg.ukf.alpha, Range::positive());
-  cfg.ukf.kappa = r.get_double(root, "", "kappa", cfg.ukf.kappa);
-  cfg.ukf.beta = r.get_double(root, "", "beta", cfg.ukf.beta);
-  if (cfg.type == filter::FilterType::Ukf && !(kStateSize + filter::UkfWeights(cfg.ukf).lambda > 0.0))
-    r.fail(root["kappa"].IsDefined() ? root["kappa"] : root, "kappa",
-           "alpha^2 (15 + kappa) must be positive (the sigma points' scale n + lambda)");
-  cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive());
-  cfg.sensor_timeout = r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::non_negative());
-  cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
-  cfg.base.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
-  cfg.gravitational_acceleration = r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive());
-  if (root["process_noise_covariance"].IsDefined())
-    cfg.base.process_noise_covariance =
-        read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
-  if (root["initial_estimate_covariance"].IsDefined())
-    cfg.base.initial_estimate_covariance =
-        read_covariance(r, root["initial_estimate_covariance"], "initial_estimate_covariance");
-  if (const YAML::Node s = root["initial_state"]; s.IsDefined()) {
-    if (!s.IsSequence() || s.size() != 15) r.fail(s, "initial_state", "expected 15 numbers in state order");
-    for (int i = 0; i < 15; ++i)
-      cfg.base.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
-  }
-  for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
-    if (r.get_bool(root, "", unsupported, false))
-      r.fail(root[unsupported], unsupported, "only false is supported by navtune's replay");
-
-  for (const std::string& base : input_names) {
-    InputConfig in;
-    in.parameter = base;
-    in.type = base.rfind("imu", 0) == 0     ? InputType::Imu
-              : base.rfind("twist", 0) == 0 ? InputType::Twist
-                                            : InputType::Pose;
-    in.sensor = r.get_string(root, "", base.c_str(), "");
-    if (in.sensor.empty()) r.fail(root[base], base, "expected the name of a sensor in the log");
-    const std::string config_key = base + "_config";
-    if (!root[config_key].IsDefined()) r.fail(root[base], config_key, "missing; expected 15 booleans");
-    in.config = read_mask(r, root[config_key], config_key);
-    std::vector<std::string> keys = {base,
-                                     config_key,
-                                     base + "_covariance_source",
-                                     base + "_variances",
-                                     base + "_covariance_scale",
-                                     base + "_differential",
-                                     base + "_relative",
-                                     base + "_queue_size",
-                                     base + "_nodelay",
-                                     base + "_pose_use_child_frame"};
-    const auto threshold = [&](const std::string& key) {
-      keys.push_back(key);
-      return r.get_double(root, "", key.c_str(), filter::kNoRejection, Range::positive());
-    };
-    if (in.type == InputType::Imu) {
-      in.pose_rejection = threshold(base + "_pose_rejection_threshold");
-      in.twist_rejection = threshold(base + "_twist_rejection_threshold");
-      in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
-      keys.push_back(base + "_remove_gravitational_acceleration");
-      in.remove_gravitational_acceleration =
-          r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
-    } else {
-      in.rejection = threshold(base + "_rejection_threshold");
-    }
-    for (const char* flag : {"_differential", "_relative"})
-      if (r.get_bool(root, "", (base + flag).c_str(), false))
-        r.fail(root[base + flag], base + flag, "only false is supported by navtune's replay");
-    const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "noise_std");
-    if (source == "noise_std")
-      in.covariance_source = filter::CovarianceSource::NoiseStd;
-    else if (source == "reported_std")
-      in.covariance_source = filter::CovarianceSource::ReportedStd;
-    else if (source == "variances")
-      in.covariance_source = filter::CovarianceSource::Variances;
-    else
-      r.fail(root[base + "_covariance_source"], base + "_covariance_source",
-             "expected noise_std, reported_std or variances, found '" + source + "'");
-    if (const YAML::Node v = root[base + "_variances"]; v.IsDefined()) {
-      if (!v.IsSequence())
-        r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
-      for (std::size_t i = 0; i < v.size(); ++i)
-        in.variances.push_back(
-            r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]", Range::non_negative()));
-      if (in.covariance_source != filter::CovarianceSource::Variances)
-        r.fail(v, base + "_variances", "given, but " + base + "_covariance_source is not 'variances'");
-    } else if (in.covariance_source == filter::CovarianceSource::Variances) {
-      r.fail(root[base], base + "_variances", "missing; " + base + "_covariance_source is 'variances'");
-    }
-    in.covariance_scale = r.get_double(root, "", (base + "_covariance_scale").c_str(), 1.0, Range::positive());
-    // Keys of this input that robot_localization would not know either.
+    filter::FilterConfig cfg;
+    cfg.name = file.stem().string();
+    const std::regex input_key(R"(^(imu|twist|pose|odom)([0-9]+)(_.*)?$)");
+    std::vector<std::string> allowed = {"name",
+                                        "node",
+                                        "alpha",
+                                        "kappa",
+                                        "beta",
+                                        "frequency",
+                                        "sensor_timeout",
+                                        "two_d_mode",
+                                        "dynamic_process_noise_covariance",
+                                        "gravitational_acceleration",
+                                        "process_noise_covariance",
+                                        "initial_estimate_covariance",
+                                        "initial_state",
+                                        "smooth_lagged_data",
+                                        "history_length",
+                                        "predict_to_current_time",
+                                        "use_control"};
+    allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
+    std::vector<std::string> input_names;
     for (const auto& kv : root) {
       const std::string key = kv.first.Scalar();
-      if (key.rfind(base + "_", 0) == 0 && std::find(keys.begin(), keys.end(), key) == keys.end())
-        r.fail(kv.first, key, "unknown parameter for input " + base);
+      std::smatch m;
+      if (std::regex_match(key, m, input_key)) {
+        if (m[1] == "odom")
+          r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
+        const std::string base = std::string(m[1]) + std::string(m[2]);
+        if (!m[3].matched) input_names.push_back(base);
+        continue;
+      }
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        r.fail(kv.first, key, "unknown robot_localization parameter");
     }
-    cfg.inputs.push_back(std::move(in));
-  }
-  if (cfg.inputs.empty()) r.fail(root, "(inputs)", "no inputs: expected imu0, twist0, pose0, ... naming log sensors");
-  return cfg;
+    cfg.name = r.get_string(root, "", "name", cfg.name);
+    // Which of robot_localization's nodes the file configures: `node` (navtune's key, the node's
+    // executable name), else a ROS 2 file nested under a node named ukf_*, else the EKF.
+    cfg.type =
+        read_node_type(r, root, "", node_name.rfind("ukf", 0) == 0 ? filter::FilterType::Ukf : filter::FilterType::Ekf);
+    for (const char* key : {"alpha", "kappa", "beta"}) {
+      if (cfg.type == filter::FilterType::Ekf && root[key].IsDefined())
+        r.fail(root[key], key,
+               "a ukf_localization_node parameter, but this file configures the EKF (set node: ukf_localization_node)");
+    }
+    cfg.ukf.alpha = r.get_double(root, "", "alpha", cfg.ukf.alpha, Range::positive_up_to(1e6));
+    cfg.ukf.kappa = r.get_double(root, "", "kappa", cfg.ukf.kappa, Range::within(-1e6, 1e6));
+    cfg.ukf.beta = r.get_double(root, "", "beta", cfg.ukf.beta, Range::within(-1e6, 1e6));
+    if (cfg.type == filter::FilterType::Ukf && !(kStateSize + filter::UkfWeights(cfg.ukf).lambda > 0.0))
+      r.fail(root["kappa"].IsDefined() ? root["kappa"] : root, "kappa",
+             "alpha^2 (15 + kappa) must be positive (the sigma points' scale n + lambda)");
+    cfg.frequency = r.get_double(root, "", "frequency", 30.0, Range::positive_up_to(limits::kMaxRate));
+    cfg.sensor_timeout =
+        r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::up_to(limits::kMaxDuration));
+    cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
+    cfg.base.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
+    cfg.gravitational_acceleration =
+        r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive_up_to(limits::kMaxSpeed));
+    if (root["process_noise_covariance"].IsDefined())
+      cfg.base.process_noise_covariance =
+          read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");
+    if (root["initial_estimate_covariance"].IsDefined())
+      cfg.base.initial_estimate_covariance =
+          read_covariance(r, root["initial_estimate_covariance"], "initial_estimate_covariance");
+    if (const YAML::Node s = root["initial_state"]; s.IsDefined()) {
+      if (!s.IsSequence() || s.size() != 15) r.fail(s, "initial_state", "expected 15 numbers in state order");
+      for (int i = 0; i < 15; ++i)
+        cfg.base.initial_state[i] = r.as_double(s[i], "initial_state[" + std::to_string(i) + "]");
+    }
+    for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
+      if (r.get_bool(root, "", unsupported, false))
+        r.fail(root[unsupported], unsupported, "only false is supported by navtune's replay");
+
+    for (const std::string& base : input_names) {
+      InputConfig in;
+      in.parameter = base;
+      in.type = base.rfind("imu", 0) == 0     ? InputType::Imu
+                : base.rfind("twist", 0) == 0 ? InputType::Twist
+                                              : InputType::Pose;
+      in.sensor = r.get_string(root, "", base.c_str(), "");
+      if (in.sensor.empty()) r.fail(root[base], base, "expected the name of a sensor in the log");
+      const std::string config_key = base + "_config";
+      if (!root[config_key].IsDefined()) r.fail(root[base], config_key, "missing; expected 15 booleans");
+      in.config = read_mask(r, root[config_key], config_key);
+      std::vector<std::string> keys = {base,
+                                       config_key,
+                                       base + "_covariance_source",
+                                       base + "_variances",
+                                       base + "_covariance_scale",
+                                       base + "_differential",
+                                       base + "_relative",
+                                       base + "_queue_size",
+                                       base + "_nodelay",
+                                       base + "_pose_use_child_frame"};
+      const auto threshold = [&](const std::string& key) {
+        keys.push_back(key);
+        return r.get_double(root, "", key.c_str(), filter::kNoRejection, Range::positive());
+      };
+      if (in.type == InputType::Imu) {
+        in.pose_rejection = threshold(base + "_pose_rejection_threshold");
+        in.twist_rejection = threshold(base + "_twist_rejection_threshold");
+        in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
+        keys.push_back(base + "_remove_gravitational_acceleration");
+        in.remove_gravitational_acceleration =
+            r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
+      } else {
+        in.rejection = threshold(base + "_rejection_threshold");
+      }
+      for (const char* flag : {"_differential", "_relative"})
+        if (r.get_bool(root, "", (base + flag).c_str(), false))
+          r.fail(root[base + flag], base + flag, "only false is supported by navtune's replay");
+      const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "noise_std");
+      if (source == "noise_std")
+        in.covariance_source = filter::CovarianceSource::NoiseStd;
+      else if (source == "reported_std")
+        in.covariance_source = filter::CovarianceSource::ReportedStd;
+      else if (source == "variances")
+        in.covariance_source = filter::CovarianceSource::Variances;
+      else
+        r.fail(root[base + "_covariance_source"], base + "_covariance_source",
+               "expected noise_std, reported_std or variances, found '" + source + "'");
+      if (const YAML::Node v = root[base + "_variances"]; v.IsDefined()) {
+        if (!v.IsSequence())
+          r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
+        for (std::size_t i = 0; i < v.size(); ++i)
+          in.variances.push_back(r.as_double(v[i], base + "_variances[" + std::to_string(i) + "]",
+                                             Range::up_to(limits::kMaxNoise * limits::kMaxNoise)));
+        if (in.covariance_source != filter::CovarianceSource::Variances)
+          r.fail(v, base + "_variances", "given, but " + base + "_covariance_source is not 'variances'");
+      } else if (in.covariance_source == filter::CovarianceSource::Variances) {
+        r.fail(root[base], base + "_variances", "missing; " + base + "_covariance_source is 'variances'");
+      }
+      in.covariance_scale =
+          r.get_double(root, "", (base + "_covariance_scale").c_str(), 1.0, Range::positive_up_to(1e12));
+      // Keys of this input that robot_localization would not know either.
+      for (const auto& kv : root) {
+        const std::string key = kv.first.Scalar();
+        if (key.rfind(base + "_", 0) == 0 && std::find(keys.begin(), keys.end(), key) == keys.end())
+          r.fail(kv.first, key, "unknown parameter for input " + base);
+      }
+      cfg.inputs.push_back(std::move(in));
+    }
+    if (cfg.inputs.empty()) r.fail(root, "(inputs)", "no inputs: expected imu0, twist0, pose0, ... naming log sensors");
+    return cfg;
+  });
+}
+
+namespace {
+
+// The parameter a filter::prepare_measurements message is about: it starts with the input's
+// parameter ("pose1: ...") or one of its keys ("pose1_config enables ...").
+std::string message_key(const std::string& message, const filter::FilterConfig& cfg) {
+  const std::size_t end = message.find_first_of(": ");
+  const std::string key = message.substr(0, end);
+  for (const filter::InputConfig& in : cfg.inputs)
+    if (key == in.parameter || key.rfind(in.parameter + "_", 0) == 0) return key;
+  return "";
+}
+
+}  // namespace
+
+void check_filter_fits(const std::filesystem::path& file, const filter::FilterConfig& cfg,
+                       const std::vector<log::SensorSeries>& sensors, double time_span,
+                       const std::string& span_source) {
+  const YamlReader r(file);
+  // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
+  return r.guarded([&] {
+    YAML::Node root;
+    root.reset(r.root());
+    if (root.IsMap() && root.size() == 1) {
+      const YAML::Node inner = root.begin()->second;
+      if (inner.IsMap() && inner["ros__parameters"].IsDefined()) root.reset(inner["ros__parameters"]);
+    }
+    const auto at = [&](const std::string& key) {
+      YAML::Node n;
+      n.reset(root);
+      if (root.IsMap() && std::as_const(root)[key].IsDefined()) n.reset(std::as_const(root)[key]);
+      return n;
+    };
+    // The structure only: the sensors' names, kinds and declared noise, without their rows.
+    std::vector<log::SensorSeries> shapes;
+    for (const log::SensorSeries& s : sensors) {
+      log::SensorSeries shape;
+      shape.info = s.info;
+      shape.table.columns = s.table.columns;
+      shapes.push_back(std::move(shape));
+    }
+    try {
+      (void)filter::prepare_measurements(cfg, shapes);
+    } catch (const InvalidArgument& e) {
+      const std::string key = message_key(e.what(), cfg);
+      if (key.empty()) throw;
+      std::string problem = e.what();
+      if (problem.rfind(key + ": ", 0) == 0) problem = problem.substr(key.size() + 2);
+      // A missing <in>_variances is reported at its input.
+      YAML::Node n = at(key);
+      if (n.IsDefined() && !(root.IsMap() && std::as_const(root)[key].IsDefined()))
+        n.reset(at(key.substr(0, key.find('_'))));
+      r.fail(n, key, problem + " (" + span_source + ")");
+    }
+    const double rows = cfg.frequency * time_span;
+    if (!(rows <= static_cast<double>(limits::kMaxRows)))
+      r.fail(at("frequency"), "frequency",
+             g(cfg.frequency) + " Hz over " + span_source + "'s " + g(time_span) + " s gives " + g(rows) +
+                 " estimate rows; an estimate holds at most " + std::to_string(limits::kMaxRows) +
+                 " rows (4 GiB at 512 B a row)");
+  });
 }
 
 }  // namespace navtune::config

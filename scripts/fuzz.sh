@@ -35,7 +35,7 @@ status=0
 for t in yaml_config manifest csv_log; do
   echo "fuzz: $t for $SECONDS_PER_TARGET s" >&2
   if ! (cd "$BUILD_DIR" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        "./fuzz/fuzz_$t" -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=4096 -max_len=65536 \
+        "./tests/fuzz/libfuzzer/fuzz_$t" -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=4096 -max_len=65536 \
         -timeout=20 -print_final_stats=1 "corpus/$t" 2>"fuzz-$t.log"); then
     echo "fuzz: $t found a problem; see $BUILD_DIR/fuzz-$t.log and $BUILD_DIR/crash-*" >&2
     tail -n 40 "$BUILD_DIR/fuzz-$t.log" >&2

@@ -1,5 +1,5 @@
 #pragma once
-// One entry point per parser family, shared by the libFuzzer targets (fuzz/, scripts/fuzz.sh)
+// One entry point per parser family, shared by the libFuzzer targets (libfuzzer/, scripts/fuzz.sh)
 // and the deterministic mutation run in CTest (tests/fuzz/mutation_test.cpp):
 //   YamlConfig  every configuration loader (scenario, filter, study, experiment, tuned file,
 //               catalog, selection) on the input as a YAML file

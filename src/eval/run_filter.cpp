@@ -2,11 +2,10 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
+#include "navtune/log/csv_reader.hpp"
 #include "navtune/log/table_file.hpp"
 
 #include <charconv>
-#include <fstream>
-#include <sstream>
 
 namespace navtune::eval {
 namespace {}  // namespace
@@ -61,33 +60,17 @@ void write_part_statistics(const std::filesystem::path& path, const filter::Meas
 
 void read_part_statistics(const std::filesystem::path& path, std::vector<filter::MeasurementPart>& parts,
                           std::vector<filter::PartStatistics>& statistics) {
-  std::ifstream in(path);
-  if (!in) throw DataError(path.string(), 0, "cannot open");
-  std::string line;
-  int number = 1;
-  if (!std::getline(in, line) || line != "part,updates,rejected,nis_sum,dof_sum")
-    throw DataError(path.string(), 1, "expected the header part,updates,rejected,nis_sum,dof_sum");
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string name, updates, rejected, nis, dof;
-    std::getline(ss, name, ',');
-    std::getline(ss, updates, ',');
-    std::getline(ss, rejected, ',');
-    std::getline(ss, nis, ',');
-    std::getline(ss, dof, ',');
+  log::CsvOptions options;
+  options.header = {"part", "updates", "rejected", "nis_sum", "dof_sum"};
+  const log::CsvFile csv = log::read_csv_file(path, options);
+  for (const log::CsvRecord& r : csv.records) {
     filter::MeasurementPart part;
-    part.name = name;
+    part.name = r.fields[0];
     filter::PartStatistics s;
-    try {
-      s.updates = std::stoull(updates);
-      s.rejected = std::stoull(rejected);
-      s.nis_sum = std::stod(nis);
-      s.dof_sum = std::stoull(dof);
-    } catch (const std::exception&) {
-      throw DataError(path.string(), number, "expected part,updates,rejected,nis_sum,dof_sum with numbers");
-    }
+    s.updates = csv.count(r, 1);
+    s.rejected = csv.count(r, 2);
+    s.nis_sum = csv.value(r, 3);
+    s.dof_sum = csv.count(r, 4);
     parts.push_back(part);
     statistics.push_back(s);
   }

@@ -1,6 +1,8 @@
 #include "navtune/filter/schedule.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/core/limits.hpp"
+#include "navtune/core/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -65,9 +67,11 @@ Schedule make_schedule(const std::vector<double>& stamps, double frequency, doub
   const double first = stamps.front(), last = stamps.back();
   const double ticks_to_first = std::floor(first * 1e9 / static_cast<double>(period));
   const double span_ticks = (last - first) * 1e9 / static_cast<double>(period) + 2.0;
-  if (std::fabs(ticks_to_first) > 9e18 / static_cast<double>(period) || span_ticks > 2147483648.0)
-    throw InvalidArgument("the stamps span " + std::to_string(last - first) + " s, over 2^31 ticks at " +
-                          std::to_string(frequency) + " Hz");
+  if (std::fabs(ticks_to_first) > 9e18 / static_cast<double>(period) ||
+      span_ticks > static_cast<double>(limits::kMaxRows))
+    throw InvalidArgument("the stamps span " + shortest(last - first) + " s: at " + shortest(frequency) +
+                          " Hz that is over " + std::to_string(limits::kMaxRows) +
+                          " timer ticks (estimate rows), the most navtune holds");
 
   const std::size_t n = stamps.size();
   bool initialized = false;

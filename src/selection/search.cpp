@@ -281,159 +281,153 @@ std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points) 
   return front;
 }
 
-SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& options) {
-  SelectionResult result;
-  result.name = spec.name;
-  result.currency = spec.catalog.currency;
-  const std::vector<Suite> suites = enumerate_suites(spec);
-  if (suites.empty()) throw InvalidArgument("selection " + spec.file.string() + ": no suite to evaluate");
-  result.input_hash = tuning::input_hash(suite_study(spec, suites.front()));
+namespace {
 
-  // Every suite with its cost lower bound (hardware, plus the operations at the longest period).
+// Every suite with its cost lower bound (hardware, plus the operations at the longest period), in
+// ascending order of it (ties by id).
+std::vector<SuiteOutcome> outcomes_by_lower_bound(const SelectionSpec& spec, const std::vector<Suite>& suites) {
+  std::vector<SuiteOutcome> out;
   for (const Suite& s : suites) {
     SuiteOutcome o;
     o.suite = s;
     o.cost_lower_bound =
         s.hardware_cost + operations_cost(spec, s, s.has(SensorKind::SurfaceFix) ? spec.period.upper : 0.0);
     o.directory = "suites/" + s.id;
-    result.suites.push_back(std::move(o));
+    out.push_back(std::move(o));
   }
-  std::stable_sort(result.suites.begin(), result.suites.end(), [](const SuiteOutcome& a, const SuiteOutcome& b) {
+  std::stable_sort(out.begin(), out.end(), [](const SuiteOutcome& a, const SuiteOutcome& b) {
     return a.cost_lower_bound != b.cost_lower_bound ? a.cost_lower_bound < b.cost_lower_bound : a.suite.id < b.suite.id;
   });
+  return out;
+}
 
-  fs::create_directories(options.out);
-  const fs::path outcomes_file = options.out / "outcomes.csv";
-  std::map<std::string, SuiteOutcome> recorded;
-  std::string kept = "# navtune selection outcomes; inputs " + result.input_hash + "\n" + kOutcomeHeader + "\n";
-  if (fs::exists(outcomes_file)) {
-    if (!options.resume)
-      throw IoError(outcomes_file.string() + " exists: continue the search with --resume, or choose another --out");
-    std::string lines;
-    recorded = read_outcomes(outcomes_file, result.input_hash, lines);
-    if (!lines.empty()) kept = lines;
+// <out>/outcomes.csv: the outcomes recorded by an earlier run (with --resume), and each new one
+// appended and flushed as it is decided.
+class OutcomeLog {
+ public:
+  OutcomeLog(const fs::path& file, const std::string& input_hash, bool resume) {
+    std::string kept = "# navtune selection outcomes; inputs " + input_hash + "\n" + kOutcomeHeader + "\n";
+    if (fs::exists(file)) {
+      if (!resume) throw IoError(file.string() + " exists: continue the search with --resume, or choose another --out");
+      std::string lines;
+      recorded_ = read_outcomes(file, input_hash, lines);
+      if (!lines.empty()) kept = lines;
+    }
+    // Rewritten whole (atomically) before appending: a line cut short by an interruption goes.
+    log::write_text_file_atomically(file, kept);
+    stream_.open(file, std::ios::app);
+    if (!stream_) throw IoError("cannot write " + file.string());
   }
-  // Rewritten whole (atomically) before appending: a line cut short by an interruption goes.
-  log::write_text_file_atomically(outcomes_file, kept);
-  std::ofstream outcomes(outcomes_file, std::ios::app);
-  if (!outcomes) throw IoError("cannot write " + outcomes_file.string());
+  const std::map<std::string, SuiteOutcome>& recorded() const { return recorded_; }
+  void append(const SuiteOutcome& o) {
+    stream_ << outcome_line(o) << "\n";
+    stream_.flush();
+  }
 
-  const std::size_t n = result.suites.size();
-  const unsigned jobs = std::max(1u, options.jobs);
+ private:
+  std::map<std::string, SuiteOutcome> recorded_;
+  std::ofstream stream_;
+};
+
+// Threads for one suite's seeds. Ipopt solves are serialised in the process and every objective
+// evaluation happens inside a solve, so with Ipopt the suite that holds the solver should have
+// every core: splitting them across jobs left the solving suite on one core while the others
+// waited (2.4x slower at --jobs 2 on 2 cores). NLopt solves run concurrently and share the cores.
+unsigned threads_per_suite(const SelectionSpec& spec, const SearchOptions& options) {
+  if (options.threads) return options.threads;
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  // Ipopt solves are serialised in the process and every objective evaluation happens inside a
-  // solve, so with Ipopt the suite that holds the solver should have every core: splitting them
-  // across jobs left the solving suite on one core while the others waited (2.4x slower at
-  // --jobs 2 on 2 cores). NLopt solves run concurrently and share the cores.
-  const bool serialised = optim::solves_serialised(spec.optimizer.optimizer);
-  const unsigned threads = options.threads ? options.threads : serialised ? hardware : std::max(1u, hardware / jobs);
+  const unsigned jobs = std::max(1u, options.jobs);
+  return optim::solves_serialised(spec.optimizer.optimizer) ? hardware : std::max(1u, hardware / jobs);
+}
 
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<char> decided(n, 0);
-  std::size_t next = 0, done = 0;
-  double best = kInf;  // cheapest feasible total so far
-  std::exception_ptr failure;
+// Tunes one suite (continuing its evaluation log if interrupted), reports its chosen candidate
+// into `o` and returns its status: the longest feasible period, or else the most accurate one.
+SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, unsigned threads, SuiteOutcome& o) {
+  const tuning::StudySpec study = suite_study(spec, o.suite);
+  tuning::RunOptions run;
+  run.out = options.out / o.directory;
+  run.resume = true;  // an interrupted suite continues from its evaluation log (checked against the inputs)
+  run.threads = threads;
+  run.progress = options.tuning_progress;
+  fs::create_directories(run.out);
+  const tuning::StudyResult r = tuning::run_study(study, run);
+  int pick = -1;
+  for (std::size_t c = 0; c < r.candidates.size(); ++c) {
+    const tuning::TuneResult& k = r.candidates[c];
+    if (tuning::target_violation(study.period, k.validation_after) > 0.0) continue;
+    if (pick < 0 || k.period > r.candidates[static_cast<std::size_t>(pick)].period) pick = static_cast<int>(c);
+  }
+  const bool feasible = pick >= 0;
+  if (!feasible)
+    for (std::size_t c = 0; c < r.candidates.size(); ++c)
+      if (pick < 0 || r.candidates[c].horizontal_upper < r.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
+        pick = static_cast<int>(c);
+  tuning::StudyResult reported = r;
+  reported.chosen = pick;
+  const tuning::TuneResult& k = r.candidates[static_cast<std::size_t>(pick)];
+  o.period = k.period;
+  o.operations_cost = operations_cost(spec, o.suite, k.period);
+  o.total_cost = o.suite.hardware_cost + o.operations_cost;
+  for (std::size_t a = 0; a < 3; ++a) o.mse[a] = k.validation_after.mse[a];
+  o.horizontal = eval::horizontal_mse(k.validation_after);
+  o.horizontal_upper = k.horizontal_upper;
+  o.optimizer_status = k.optimizer.status;
+  o.candidates = static_cast<int>(r.candidates.size());
+  o.evaluations = 0;
+  for (const auto& c : r.candidates) o.evaluations += static_cast<int>(c.history.size());
+  // A feasible suite whose total (operations at the chosen period included) exceeds the budget
+  // is not a candidate answer.
+  o.status = spec.budget && o.total_cost > *spec.budget ? SuiteStatus::OverBudget
+             : feasible                                 ? SuiteStatus::Feasible
+                                                        : SuiteStatus::Infeasible;
+  if (options.write_suite) {
+    static std::mutex write_mutex;
+    const std::lock_guard lock(write_mutex);
+    options.write_suite(o.suite, study, reported, run.out);
+  }
+  return o.status;
+}
 
-  auto decide = [&](std::size_t i, SuiteStatus status) {  // with the mutex held
-    result.suites[i].status = status;
-    decided[i] = 1;
-    ++done;
-    if (status == SuiteStatus::Feasible) best = std::min(best, result.suites[i].total_cost);
-    if (options.progress)
-      options.progress({static_cast<int>(done), static_cast<int>(n), result.suites[i].suite.id, status, best});
-    changed.notify_all();
-  };
+// The parallel search: jobs take suites in ascending lower-bound order, skip those over the
+// budget, prune those dearer than the cheapest feasible total so far, infer infeasible those the
+// monotonicity shortcut covers, and tune the rest (or take their recorded outcome).
+class Search {
+ public:
+  Search(const SelectionSpec& spec, const SearchOptions& options, OutcomeLog& log, SelectionResult& result)
+      : spec_(spec),
+        options_(options),
+        log_(log),
+        result_(result),
+        threads_(threads_per_suite(spec, options)),
+        decided_(result.suites.size(), 0) {}
 
-  auto evaluate = [&](std::size_t i) {  // without the mutex
-    SuiteOutcome& o = result.suites[i];
-    if (const auto r = recorded.find(o.suite.id); r != recorded.end()) {
-      SuiteOutcome x = r->second;  // the tuned fields; the suite's own come from the enumeration
-      x.suite = o.suite;
-      x.cost_lower_bound = o.cost_lower_bound;
-      x.directory = o.directory;
-      o = x;
-      return std::pair{x.status, true};
-    }
-    const tuning::StudySpec study = suite_study(spec, o.suite);
-    tuning::RunOptions run;
-    run.out = options.out / o.directory;
-    run.resume = true;  // an interrupted suite continues from its evaluation log (checked against the inputs)
-    run.threads = threads;
-    run.progress = options.tuning_progress;
-    fs::create_directories(run.out);
-    const tuning::StudyResult r = tuning::run_study(study, run);
-    // The reported candidate: the longest feasible period, or else the most accurate one.
-    int pick = -1;
-    for (std::size_t c = 0; c < r.candidates.size(); ++c) {
-      const tuning::TuneResult& k = r.candidates[c];
-      if (tuning::target_violation(study.period, k.validation_after) > 0.0) continue;
-      if (pick < 0 || k.period > r.candidates[static_cast<std::size_t>(pick)].period) pick = static_cast<int>(c);
-    }
-    const bool feasible = pick >= 0;
-    if (!feasible)
-      for (std::size_t c = 0; c < r.candidates.size(); ++c)
-        if (pick < 0 ||
-            r.candidates[c].horizontal_upper < r.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
-          pick = static_cast<int>(c);
-    tuning::StudyResult reported = r;
-    reported.chosen = pick;
-    const tuning::TuneResult& k = r.candidates[static_cast<std::size_t>(pick)];
-    o.period = k.period;
-    o.operations_cost = operations_cost(spec, o.suite, k.period);
-    o.total_cost = o.suite.hardware_cost + o.operations_cost;
-    for (std::size_t a = 0; a < 3; ++a) o.mse[a] = k.validation_after.mse[a];
-    o.horizontal = eval::horizontal_mse(k.validation_after);
-    o.horizontal_upper = k.horizontal_upper;
-    o.optimizer_status = k.optimizer.status;
-    o.candidates = static_cast<int>(r.candidates.size());
-    o.evaluations = 0;
-    for (const auto& c : r.candidates) o.evaluations += static_cast<int>(c.history.size());
-    // A feasible suite whose total (operations at the chosen period included) exceeds the budget
-    // is not a candidate answer.
-    const SuiteStatus status = spec.budget && o.total_cost > *spec.budget ? SuiteStatus::OverBudget
-                               : feasible                                 ? SuiteStatus::Feasible
-                                                                          : SuiteStatus::Infeasible;
-    if (options.write_suite) {
-      static std::mutex write_mutex;
-      const std::lock_guard lock(write_mutex);
-      options.write_suite(o.suite, study, reported, run.out);
-    }
-    o.status = status;
-    return std::pair{status, false};
-  };
+  void run() {
+    std::vector<std::thread> pool;
+    for (unsigned j = 1; j < std::max(1u, options_.jobs); ++j) pool.emplace_back([this] { work(); });
+    work();
+    for (auto& t : pool) t.join();
+    if (failure_) std::rethrow_exception(failure_);
+  }
 
-  auto worker = [&] {
-    std::unique_lock lock(mutex);
-    while (!failure) {
-      if (next == n) return;
-      const std::size_t i = next++;
-      SuiteOutcome& o = result.suites[i];
-      if (spec.budget && o.cost_lower_bound > *spec.budget) {
+ private:
+  void work() {
+    std::unique_lock lock(mutex_);
+    const std::size_t n = result_.suites.size();
+    while (!failure_) {
+      if (next_ == n) return;
+      const std::size_t i = next_++;
+      SuiteOutcome& o = result_.suites[i];
+      if (spec_.budget && o.cost_lower_bound > *spec_.budget) {
         decide(i, SuiteStatus::OverBudget);
         continue;
       }
-      if (spec.prune && o.cost_lower_bound > best) {
+      if (spec_.prune && o.cost_lower_bound > best_) {
         decide(i, SuiteStatus::Pruned);
         continue;
       }
-      if (spec.monotone_shortcut) {
-        // Wait for every earlier suite graded at or above this one, so that the inference does
-        // not depend on timing; then an infeasible one makes this one infeasible too.
-        const auto dominating = [&](std::size_t j) { return graded_at_or_below(o.suite, result.suites[j].suite); };
-        changed.wait(lock, [&] {
-          if (failure) return true;
-          for (std::size_t j = 0; j < i; ++j)
-            if (!decided[j] && dominating(j)) return false;
-          return true;
-        });
-        if (failure) return;
-        const SuiteOutcome* by = nullptr;
-        for (std::size_t j = 0; j < i && !by; ++j) {
-          const SuiteStatus sj = result.suites[j].status;
-          if ((sj == SuiteStatus::Infeasible || sj == SuiteStatus::InferredInfeasible) && dominating(j))
-            by = &result.suites[j];
-        }
+      if (spec_.monotone_shortcut) {
+        const SuiteOutcome* by = dominating_infeasible(i, lock);
+        if (failure_) return;
         if (by) {
           o.inferred_from = by->status == SuiteStatus::Infeasible ? by->suite.id : by->inferred_from;
           decide(i, SuiteStatus::InferredInfeasible);
@@ -441,36 +435,85 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
         }
       }
       lock.unlock();
-      std::pair<SuiteStatus, bool> r;
+      SuiteStatus status;
+      bool from_log = false;
       try {
-        r = evaluate(i);
+        from_log = take_recorded(o);
+        status = from_log ? o.status : tune_suite(spec_, options_, threads_, o);
       } catch (...) {
         lock.lock();
-        if (!failure) failure = std::current_exception();
-        changed.notify_all();
+        if (!failure_) failure_ = std::current_exception();
+        changed_.notify_all();
         return;
       }
       lock.lock();
-      if (!r.second) {
-        outcomes << outcome_line(o) << "\n";
-        outcomes.flush();
-      } else {
-        ++result.tuned_from_log;
-      }
-      decide(i, r.first);
+      if (!from_log) log_.append(o);
+      decide(i, status);
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  }
 
-  // Final classification, independent of the order in which parallel jobs finished: with
-  // pruning, every suite whose lower bound exceeds the chosen cost is reported as pruned, even
-  // if a job tuned it before the cheaper feasible suite was known (its outcome stays in the log).
+  // Waits (the mutex held) for every earlier suite graded at or above suite i, so that the
+  // inference does not depend on timing; returns a tuned or inferred infeasible one among them.
+  const SuiteOutcome* dominating_infeasible(std::size_t i, std::unique_lock<std::mutex>& lock) {
+    const Suite& suite = result_.suites[i].suite;
+    const auto dominating = [&](std::size_t j) { return graded_at_or_below(suite, result_.suites[j].suite); };
+    changed_.wait(lock, [&] {
+      if (failure_) return true;
+      for (std::size_t j = 0; j < i; ++j)
+        if (!decided_[j] && dominating(j)) return false;
+      return true;
+    });
+    for (std::size_t j = 0; j < i && !failure_; ++j) {
+      const SuiteStatus sj = result_.suites[j].status;
+      if ((sj == SuiteStatus::Infeasible || sj == SuiteStatus::InferredInfeasible) && dominating(j))
+        return &result_.suites[j];
+    }
+    return nullptr;
+  }
+
+  // The outcome an earlier run recorded for this suite, if any (the suite's own fields come from
+  // the enumeration).
+  bool take_recorded(SuiteOutcome& o) const {
+    const auto r = log_.recorded().find(o.suite.id);
+    if (r == log_.recorded().end()) return false;
+    SuiteOutcome x = r->second;
+    x.suite = o.suite;
+    x.cost_lower_bound = o.cost_lower_bound;
+    x.directory = o.directory;
+    o = x;
+    return true;
+  }
+
+  void decide(std::size_t i, SuiteStatus status) {  // with the mutex held
+    result_.suites[i].status = status;
+    decided_[i] = 1;
+    ++done_;
+    if (status == SuiteStatus::Feasible) best_ = std::min(best_, result_.suites[i].total_cost);
+    if (options_.progress)
+      options_.progress({static_cast<int>(done_), static_cast<int>(result_.suites.size()), result_.suites[i].suite.id,
+                         status, best_});
+    changed_.notify_all();
+  }
+
+  const SelectionSpec& spec_;
+  const SearchOptions& options_;
+  OutcomeLog& log_;
+  SelectionResult& result_;
+  const unsigned threads_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<char> decided_;
+  std::size_t next_ = 0, done_ = 0;
+  double best_ = kInf;  // cheapest feasible total so far
+  std::exception_ptr failure_;
+};
+
+// The answer and the counts, independent of the order in which parallel jobs finished: with
+// pruning, every suite whose lower bound exceeds the chosen cost is reported as pruned, even if a
+// job tuned it before the cheaper feasible suite was known (its outcome stays in the log).
+void classify(const SelectionSpec& spec, const std::map<std::string, SuiteOutcome>& recorded, SelectionResult& result) {
   result.chosen = -1;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < result.suites.size(); ++i) {
     const SuiteOutcome& o = result.suites[i];
     if (o.status == SuiteStatus::Feasible &&
         (result.chosen < 0 || o.total_cost < result.suites[static_cast<std::size_t>(result.chosen)].total_cost))
@@ -499,12 +542,28 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   }
   std::vector<std::array<double, 2>> points;
   std::vector<int> index;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < result.suites.size(); ++i)
     if (is_tuned(result.suites[i].status)) {
       points.push_back({result.suites[i].total_cost, result.suites[i].horizontal.mean});
       index.push_back(static_cast<int>(i));
     }
   for (int p : pareto_front(points)) result.pareto.push_back(index[static_cast<std::size_t>(p)]);
+}
+
+}  // namespace
+
+SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& options) {
+  SelectionResult result;
+  result.name = spec.name;
+  result.currency = spec.catalog.currency;
+  const std::vector<Suite> suites = enumerate_suites(spec);
+  if (suites.empty()) throw InvalidArgument("selection " + spec.file.string() + ": no suite to evaluate");
+  result.input_hash = tuning::input_hash(suite_study(spec, suites.front()));
+  result.suites = outcomes_by_lower_bound(spec, suites);
+  fs::create_directories(options.out);
+  OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume);
+  Search(spec, options, log, result).run();
+  classify(spec, log.recorded(), result);
   return result;
 }
 

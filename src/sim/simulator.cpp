@@ -76,6 +76,204 @@ std::vector<double> union_of(std::vector<std::vector<double>> lists) {
   return out;
 }
 
+// The IMU at its rate: attitude, rates and specific force with their noise, biases and declared std.
+log::SensorSeries simulate_imu(const ScenarioSpec& spec, const Trajectory& trajectory, std::uint64_t seed,
+                               double duration) {
+  const ImuSpec& s = *spec.imu;
+  ImuModel imu(s, spec.mission.gravity, RngStream(seed, s.name));
+  auto series = make_series(s.name, log::SensorKind::Imu, s.rate, "base_link");
+  const std::vector<double> times = sample_times(s.rate, duration);
+  series.table.reserve(times.size());
+  for (double t : times) series.table.append(t, imu.sample(trajectory.state_at(t)).data());
+  const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
+  series.info.noise_std = {a, a, a, g, g, g, f, f, f};
+  const double o = s.orientation_noise;
+  series.info.reported_std = {o,
+                              o,
+                              o,
+                              s.gyroscope_noise_density,
+                              s.gyroscope_noise_density,
+                              s.gyroscope_noise_density,
+                              s.accelerometer_noise_density,
+                              s.accelerometer_noise_density,
+                              s.accelerometer_noise_density};
+  series.info.parameters = {{"noise_amplitude", s.noise_amplitude},
+                            {"gyroscope_noise_density", s.gyroscope_noise_density},
+                            {"gyroscope_random_walk", s.gyroscope_random_walk},
+                            {"gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time},
+                            {"gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma},
+                            {"accelerometer_noise_density", s.accelerometer_noise_density},
+                            {"accelerometer_random_walk", s.accelerometer_random_walk},
+                            {"accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time},
+                            {"accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma},
+                            {"orientation_noise", s.orientation_noise},
+                            {"orientation_noise_uuv_quirk", s.orientation_noise_uuv_quirk ? 1.0 : 0.0},
+                            {"gravity", spec.mission.gravity}};
+  return series;
+}
+
+// The DVL at its rate, silent without bottom lock (the lost-lock intervals go to the events).
+log::SensorSeries simulate_dvl(const ScenarioSpec& spec, const Trajectory& trajectory, std::uint64_t seed,
+                               double duration, std::vector<log::TruthEvent>& events) {
+  const DvlSpec& s = *spec.dvl;
+  DvlModel dvl(s, spec.mission.seabed_depth, RngStream(seed, s.name));
+  auto series = make_series(s.name, log::SensorKind::Dvl, s.rate, "base_link");
+  RunRecorder lock_lost("dvl_lock_lost", s.name);
+  for (double t : sample_times(s.rate, duration)) {
+    const auto v = dvl.sample(trajectory.state_at(t));
+    lock_lost.mark(t, !v.has_value(), events);
+    if (v) series.table.append(t, v->data());
+  }
+  lock_lost.close(events);
+  const double e = dvl.velocity_std();
+  series.info.noise_std = {e, e, e};
+  series.info.reported_std = {s.noise_sigma, s.noise_sigma, s.noise_sigma};
+  series.info.parameters = {{"noise_sigma", s.noise_sigma},
+                            {"noise_amplitude", s.noise_amplitude},
+                            {"min_altitude", s.min_altitude},
+                            {"max_altitude", s.max_altitude}};
+  return series;
+}
+
+// The pressure depth sensor at its rate, as depth.
+log::SensorSeries simulate_depth(const ScenarioSpec& spec, const Trajectory& trajectory, std::uint64_t seed,
+                                 double duration) {
+  const DepthSpec& s = *spec.depth;
+  DepthModel depth(s, RngStream(seed, s.name));
+  auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "world");
+  for (double t : sample_times(s.rate, duration)) {
+    const double z = depth.sample(trajectory.state_at(t));
+    series.table.append(t, &z);
+  }
+  series.info.noise_std = {depth.z_std()};
+  series.info.reported_std = {s.noise_sigma / s.kpa_per_meter};
+  series.info.parameters = {{"noise_sigma_kpa", s.noise_sigma},
+                            {"noise_amplitude", s.noise_amplitude},
+                            {"standard_pressure_kpa", s.standard_pressure},
+                            {"kpa_per_meter", s.kpa_per_meter}};
+  return series;
+}
+
+// One USBL at its rate: fixes, stuck fixes, outliers and dropouts (the faults go to the events).
+log::SensorSeries simulate_usbl(const UsblSpec& s, const Trajectory& trajectory, std::uint64_t seed, double duration,
+                                std::vector<log::TruthEvent>& events) {
+  UsblModel usbl(s, RngStream(seed, s.name));
+  auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "world");
+  for (double t : sample_times(s.rate, duration)) {
+    const auto o = usbl.sample(trajectory.state_at(t));
+    if (o.stuck_started) {
+      const double end = std::min(duration, t + usbl.hold_epochs() / s.rate);
+      events.push_back({"usbl_stuck", s.name, t, end});
+    }
+    if (o.outlier) events.push_back({"usbl_outlier", s.name, t, t});
+    if (o.dropout) events.push_back({"usbl_dropout", s.name, t, t});
+    if (o.fix) series.table.append(t, o.fix->data());
+  }
+  const double n = s.noise_sigma;
+  series.info.noise_std = {n, n, n};
+  series.info.reported_std = {n, n, n};
+  series.info.parameters = {{"noise_sigma", s.noise_sigma},       {"stuck_probability", s.stuck_probability},
+                            {"stuck_duration", s.stuck_duration}, {"outlier_probability", s.outlier_probability},
+                            {"outlier_sigma", s.outlier_sigma},   {"dropout_probability", s.dropout_probability}};
+  return series;
+}
+
+// The surface fix at its instants: while shallow, or every period in periodic mode.
+log::SensorSeries simulate_surface_fix(const ScenarioSpec& spec, const Trajectory& trajectory, std::uint64_t seed,
+                                       const std::vector<double>& fix_times) {
+  const SurfaceFixSpec& s = *spec.surface_fix;
+  SurfaceFixModel fix(s, RngStream(seed, s.name));
+  auto series =
+      make_series(s.name, log::SensorKind::SurfaceFix,
+                  spec.resurfacing.mode == ResurfacingMode::Periodic ? 1.0 / spec.resurfacing.period : s.rate, "world");
+  for (double t : fix_times) {
+    const StateVector x = trajectory.state_at(t);
+    const auto xy = fix.sample(x);  // drawn every epoch so the stream does not depend on depth
+    if (spec.resurfacing.mode == ResurfacingMode::Periodic || -x[kZ] < s.depth_threshold)
+      series.table.append(t, xy.data());
+  }
+  series.info.noise_std = {s.noise_sigma, s.noise_sigma};
+  series.info.reported_std = {s.noise_sigma, s.noise_sigma};
+  series.info.parameters = {{"noise_sigma", s.noise_sigma}, {"depth_threshold", s.depth_threshold}};
+  return series;
+}
+
+// The surface fix's instants: every period in periodic mode, else at its rate.
+std::vector<double> surface_fix_times(const ScenarioSpec& spec, double duration) {
+  std::vector<double> fix_times;
+  if (!spec.surface_fix) return fix_times;
+  if (spec.resurfacing.mode == ResurfacingMode::Periodic) {
+    // The drone sees the vehicle every period, wherever it is: t = period, 2 period, ...
+    for (std::int64_t j = 1;; ++j) {
+      const double t = static_cast<double>(j) * spec.resurfacing.period;
+      if (t > duration) break;
+      fix_times.push_back(t);
+    }
+    return fix_times;
+  }
+  return sample_times(spec.surface_fix->rate, duration);
+}
+
+// Truth at the truth rate and at every sensor instant (a sensor that reports nothing at an
+// instant, for lack of bottom lock or a dropout, still has a truth row there).
+log::Table sample_truth(const ScenarioSpec& spec, const Trajectory& trajectory, double duration,
+                        const std::vector<double>& fix_times) {
+  std::vector<std::vector<double>> instants = {sample_times(spec.truth_rate, duration)};
+  if (spec.imu) instants.push_back(sample_times(spec.imu->rate, duration));
+  if (spec.dvl) instants.push_back(sample_times(spec.dvl->rate, duration));
+  if (spec.depth) instants.push_back(sample_times(spec.depth->rate, duration));
+  for (const UsblSpec& u : spec.usbls) instants.push_back(sample_times(u.rate, duration));
+  instants.push_back(fix_times);
+  const std::vector<double> truth_times = union_of(std::move(instants));
+  log::Table truth;
+  truth.columns.assign(kStateNames.begin(), kStateNames.end());
+  truth.reserve(truth_times.size());
+  for (double t : truth_times) {
+    const StateVector x = trajectory.state_at(t);
+    truth.append(t, x.data());
+  }
+  return truth;
+}
+
+// The vehicle's surfacings and stays at the surface join the sensors' fault events, in time order.
+void add_mission_events(const Trajectory& trajectory, std::vector<log::TruthEvent>& events) {
+  for (const Interval& i : trajectory.surfacings()) events.push_back({"surfacing", "vehicle", i.start, i.end});
+  for (const Interval& i : trajectory.surface_stays()) events.push_back({"at_surface", "vehicle", i.start, i.end});
+  std::stable_sort(events.begin(), events.end(), [](const log::TruthEvent& a, const log::TruthEvent& b) {
+    if (a.t_start != b.t_start) return a.t_start < b.t_start;
+    return a.kind < b.kind;
+  });
+}
+
+// The manifest: scenario, seed, version, duration, the sensors and the mission's facts.
+log::Manifest make_manifest(const ScenarioSpec& spec, const Trajectory& trajectory, std::uint64_t seed,
+                            const std::vector<log::SensorSeries>& sensors) {
+  log::Manifest m;
+  const double duration = trajectory.duration();
+  m.scenario = spec.name;
+  m.seed = seed;
+  m.navtune_version = kVersion;
+  m.duration = duration;
+  m.sensors.reserve(sensors.size());
+  for (const auto& s : sensors) m.sensors.push_back(s.info);
+  const double overhead = duration - trajectory.nominal_duration();
+  m.mission = {{"preset", spec.preset.empty() ? "none" : spec.preset},
+               {"resurfacing_mode", std::string(mode_name(spec.resurfacing.mode))},
+               {"resurfacing_period_s",
+                spec.resurfacing.mode == ResurfacingMode::None ? "none" : shortest(spec.resurfacing.period)},
+               {"surfacings", std::to_string(trajectory.surfacings().size())},
+               {"path_length_m", shortest(trajectory.path_length())},
+               {"turns", std::to_string(trajectory.turn_count())},
+               {"nominal_duration_s", shortest(trajectory.nominal_duration())},
+               {"overhead_s", shortest(overhead)},
+               {"overhead_fraction", shortest(overhead / trajectory.nominal_duration())},
+               {"depth_m", shortest(spec.mission.depth)},
+               {"seabed_depth_m", shortest(spec.mission.seabed_depth)},
+               {"gravity", shortest(spec.mission.gravity)},
+               {"truth_rate_hz", shortest(spec.truth_rate)}};
+  return m;
+}
+
 }  // namespace
 
 std::vector<double> sample_times(double rate, double duration) {
@@ -98,181 +296,15 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   const Trajectory trajectory(spec.mission, spec.resurfacing);
   const double duration = trajectory.duration();
   log::MeasurementLog out;
-  auto& events = out.events;
-
-  // Every sensor's instants, fixed before any sampling (a sensor that reports nothing at an
-  // instant, for lack of bottom lock or a dropout, still has a truth row there).
-  const bool periodic_fix = spec.resurfacing.mode == ResurfacingMode::Periodic;
-  std::vector<double> fix_times;
-  if (spec.surface_fix) {
-    if (periodic_fix) {
-      // The drone sees the vehicle every period, wherever it is: t = period, 2 period, ...
-      for (std::int64_t j = 1;; ++j) {
-        const double t = static_cast<double>(j) * spec.resurfacing.period;
-        if (t > duration) break;
-        fix_times.push_back(t);
-      }
-    } else {
-      fix_times = sample_times(spec.surface_fix->rate, duration);
-    }
-  }
-  std::vector<std::vector<double>> instants = {sample_times(spec.truth_rate, duration)};
-  if (spec.imu) instants.push_back(sample_times(spec.imu->rate, duration));
-  if (spec.dvl) instants.push_back(sample_times(spec.dvl->rate, duration));
-  if (spec.depth) instants.push_back(sample_times(spec.depth->rate, duration));
-  for (const UsblSpec& u : spec.usbls) instants.push_back(sample_times(u.rate, duration));
-  instants.push_back(fix_times);
-  const std::vector<double> truth_times = union_of(std::move(instants));
-
-  if (spec.imu) {
-    const ImuSpec& s = *spec.imu;
-    ImuModel imu(s, spec.mission.gravity, RngStream(seed, s.name));
-    auto series = make_series(s.name, log::SensorKind::Imu, s.rate, "base_link");
-    const std::vector<double> times = sample_times(s.rate, duration);
-    series.table.reserve(times.size());
-    for (double t : times) series.table.append(t, imu.sample(trajectory.state_at(t)).data());
-    const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
-    series.info.noise_std = {a, a, a, g, g, g, f, f, f};
-    const double o = s.orientation_noise;
-    series.info.reported_std = {o,
-                                o,
-                                o,
-                                s.gyroscope_noise_density,
-                                s.gyroscope_noise_density,
-                                s.gyroscope_noise_density,
-                                s.accelerometer_noise_density,
-                                s.accelerometer_noise_density,
-                                s.accelerometer_noise_density};
-    series.info.parameters = {{"noise_amplitude", s.noise_amplitude},
-                              {"gyroscope_noise_density", s.gyroscope_noise_density},
-                              {"gyroscope_random_walk", s.gyroscope_random_walk},
-                              {"gyroscope_bias_correlation_time", s.gyroscope_bias_correlation_time},
-                              {"gyroscope_turn_on_bias_sigma", s.gyroscope_turn_on_bias_sigma},
-                              {"accelerometer_noise_density", s.accelerometer_noise_density},
-                              {"accelerometer_random_walk", s.accelerometer_random_walk},
-                              {"accelerometer_bias_correlation_time", s.accelerometer_bias_correlation_time},
-                              {"accelerometer_turn_on_bias_sigma", s.accelerometer_turn_on_bias_sigma},
-                              {"orientation_noise", s.orientation_noise},
-                              {"orientation_noise_uuv_quirk", s.orientation_noise_uuv_quirk ? 1.0 : 0.0},
-                              {"gravity", spec.mission.gravity}};
-    out.sensors.push_back(std::move(series));
-  }
-
-  if (spec.dvl) {
-    const DvlSpec& s = *spec.dvl;
-    DvlModel dvl(s, spec.mission.seabed_depth, RngStream(seed, s.name));
-    auto series = make_series(s.name, log::SensorKind::Dvl, s.rate, "base_link");
-    RunRecorder lock_lost("dvl_lock_lost", s.name);
-    for (double t : sample_times(s.rate, duration)) {
-      const auto v = dvl.sample(trajectory.state_at(t));
-      lock_lost.mark(t, !v.has_value(), events);
-      if (v) series.table.append(t, v->data());
-    }
-    lock_lost.close(events);
-    const double e = dvl.velocity_std();
-    series.info.noise_std = {e, e, e};
-    series.info.reported_std = {s.noise_sigma, s.noise_sigma, s.noise_sigma};
-    series.info.parameters = {{"noise_sigma", s.noise_sigma},
-                              {"noise_amplitude", s.noise_amplitude},
-                              {"min_altitude", s.min_altitude},
-                              {"max_altitude", s.max_altitude}};
-    out.sensors.push_back(std::move(series));
-  }
-
-  if (spec.depth) {
-    const DepthSpec& s = *spec.depth;
-    DepthModel depth(s, RngStream(seed, s.name));
-    auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "world");
-    for (double t : sample_times(s.rate, duration)) {
-      const double z = depth.sample(trajectory.state_at(t));
-      series.table.append(t, &z);
-    }
-    series.info.noise_std = {depth.z_std()};
-    series.info.reported_std = {s.noise_sigma / s.kpa_per_meter};
-    series.info.parameters = {{"noise_sigma_kpa", s.noise_sigma},
-                              {"noise_amplitude", s.noise_amplitude},
-                              {"standard_pressure_kpa", s.standard_pressure},
-                              {"kpa_per_meter", s.kpa_per_meter}};
-    out.sensors.push_back(std::move(series));
-  }
-
-  for (const UsblSpec& s : spec.usbls) {
-    UsblModel usbl(s, RngStream(seed, s.name));
-    auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "world");
-    for (double t : sample_times(s.rate, duration)) {
-      const auto o = usbl.sample(trajectory.state_at(t));
-      if (o.stuck_started) {
-        const double end = std::min(duration, t + usbl.hold_epochs() / s.rate);
-        events.push_back({"usbl_stuck", s.name, t, end});
-      }
-      if (o.outlier) events.push_back({"usbl_outlier", s.name, t, t});
-      if (o.dropout) events.push_back({"usbl_dropout", s.name, t, t});
-      if (o.fix) series.table.append(t, o.fix->data());
-    }
-    const double n = s.noise_sigma;
-    series.info.noise_std = {n, n, n};
-    series.info.reported_std = {n, n, n};
-    series.info.parameters = {{"noise_sigma", s.noise_sigma},       {"stuck_probability", s.stuck_probability},
-                              {"stuck_duration", s.stuck_duration}, {"outlier_probability", s.outlier_probability},
-                              {"outlier_sigma", s.outlier_sigma},   {"dropout_probability", s.dropout_probability}};
-    out.sensors.push_back(std::move(series));
-  }
-
-  if (spec.surface_fix) {
-    const SurfaceFixSpec& s = *spec.surface_fix;
-    SurfaceFixModel fix(s, RngStream(seed, s.name));
-    auto series = make_series(s.name, log::SensorKind::SurfaceFix,
-                              periodic_fix ? 1.0 / spec.resurfacing.period : s.rate, "world");
-    for (double t : fix_times) {
-      const StateVector x = trajectory.state_at(t);
-      const auto xy = fix.sample(x);  // drawn every epoch so the stream does not depend on depth
-      if (periodic_fix || -x[kZ] < s.depth_threshold) series.table.append(t, xy.data());
-    }
-    series.info.noise_std = {s.noise_sigma, s.noise_sigma};
-    series.info.reported_std = {s.noise_sigma, s.noise_sigma};
-    series.info.parameters = {{"noise_sigma", s.noise_sigma}, {"depth_threshold", s.depth_threshold}};
-    out.sensors.push_back(std::move(series));
-  }
-
-  for (const Interval& i : trajectory.surfacings()) events.push_back({"surfacing", "vehicle", i.start, i.end});
-  for (const Interval& i : trajectory.surface_stays()) events.push_back({"at_surface", "vehicle", i.start, i.end});
-  std::stable_sort(events.begin(), events.end(), [](const log::TruthEvent& a, const log::TruthEvent& b) {
-    if (a.t_start != b.t_start) return a.t_start < b.t_start;
-    return a.kind < b.kind;
-  });
-
-  // Truth at the truth rate and at every sensor instant.
-  log::Table truth;
-  truth.columns.assign(kStateNames.begin(), kStateNames.end());
-  truth.reserve(truth_times.size());
-  for (double t : truth_times) {
-    const StateVector x = trajectory.state_at(t);
-    truth.append(t, x.data());
-  }
-  out.truth = std::move(truth);
-
-  log::Manifest& m = out.manifest;
-  m.scenario = spec.name;
-  m.seed = seed;
-  m.navtune_version = kVersion;
-  m.duration = duration;
-  m.sensors.reserve(out.sensors.size());
-  for (const auto& s : out.sensors) m.sensors.push_back(s.info);
-  const double overhead = duration - trajectory.nominal_duration();
-  m.mission = {{"preset", spec.preset.empty() ? "none" : spec.preset},
-               {"resurfacing_mode", std::string(mode_name(spec.resurfacing.mode))},
-               {"resurfacing_period_s",
-                spec.resurfacing.mode == ResurfacingMode::None ? "none" : shortest(spec.resurfacing.period)},
-               {"surfacings", std::to_string(trajectory.surfacings().size())},
-               {"path_length_m", shortest(trajectory.path_length())},
-               {"turns", std::to_string(trajectory.turn_count())},
-               {"nominal_duration_s", shortest(trajectory.nominal_duration())},
-               {"overhead_s", shortest(overhead)},
-               {"overhead_fraction", shortest(overhead / trajectory.nominal_duration())},
-               {"depth_m", shortest(spec.mission.depth)},
-               {"seabed_depth_m", shortest(spec.mission.seabed_depth)},
-               {"gravity", shortest(spec.mission.gravity)},
-               {"truth_rate_hz", shortest(spec.truth_rate)}};
+  const std::vector<double> fix_times = surface_fix_times(spec, duration);
+  if (spec.imu) out.sensors.push_back(simulate_imu(spec, trajectory, seed, duration));
+  if (spec.dvl) out.sensors.push_back(simulate_dvl(spec, trajectory, seed, duration, out.events));
+  if (spec.depth) out.sensors.push_back(simulate_depth(spec, trajectory, seed, duration));
+  for (const UsblSpec& s : spec.usbls) out.sensors.push_back(simulate_usbl(s, trajectory, seed, duration, out.events));
+  if (spec.surface_fix) out.sensors.push_back(simulate_surface_fix(spec, trajectory, seed, fix_times));
+  add_mission_events(trajectory, out.events);
+  out.truth = sample_truth(spec, trajectory, duration, fix_times);
+  out.manifest = make_manifest(spec, trajectory, seed, out.sensors);
   return out;
 }
 

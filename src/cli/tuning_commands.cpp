@@ -34,6 +34,11 @@ struct TuneOptions {
   std::string threads;
 };
 
+// The robot_localization parameter file beside a tuned result: ekf.yaml or ukf.yaml, after the node.
+std::string rl_file_name(const filter::FilterConfig& cfg) {
+  return cfg.type == filter::FilterType::Ukf ? "ukf.yaml" : "ekf.yaml";
+}
+
 std::string rl_export(const filter::FilterConfig& cfg, const std::string& source) {
   const bool ukf = cfg.type == filter::FilterType::Ukf;
   return config::filter_to_yaml(cfg,
@@ -54,7 +59,8 @@ void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResul
   log::write_text_file_atomically(
       out / "filter.yaml", config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
                                                                       spec.name + "' (navtune " + kVersion + ")"));
-  log::write_text_file_atomically(out / "ekf.yaml", rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
+  log::write_text_file_atomically(out / rl_file_name(c.tuned_filter),
+                                  rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
   const tuning::TunedRecord record = tuning::make_record(spec, result, study_source, "filter.yaml");
   log::write_text_file_atomically(out / "tuned.yaml", config::tuned_to_yaml(record));
 }
@@ -98,7 +104,7 @@ int tune(const TuneOptions& o) {
             << ", y " << report::sig(c.validation_before.mse[1].mean) << " -> "
             << report::sig(c.validation_after.mse[1].mean)
             << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string()) << "\nwrote "
-            << (out / "tuned.yaml").string() << ", filter.yaml, ekf.yaml, report.md\n";
+            << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(c.tuned_filter) << ", report.md\n";
   return kExitOk;
 }
 

@@ -3,6 +3,8 @@
 #include "navtune/core/limits.hpp"
 #include "navtune/core/number_text.hpp"
 #include "navtune/core/state.hpp"
+#include "navtune/tuning/parameters.hpp"
+
 #include "yaml_reader.hpp"
 
 #include <algorithm>
@@ -16,6 +18,8 @@ namespace {
 // A free parameter's name as `navtune tune` writes it: Q.<state>, P0.<state>, R.<part> or
 // Rvar.<part>, a part being an input (pose1) or an IMU input's part (imu0.orientation).
 bool known_parameter(const std::string& name) {
+  for (const char* p : tuning::kSigmaPointParameters)
+    if (name == "ukf." + std::string(p)) return true;
   for (const char* prefix : {"Q.", "P0."})
     if (name.rfind(prefix, 0) == 0)
       return std::find(kStateNames.begin(), kStateNames.end(), name.substr(std::strlen(prefix))) != kStateNames.end();
@@ -102,11 +106,15 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       const std::string key = "values." + name;
       if (!known_parameter(name))
         r.fail(kv.first, key,
-               "unknown parameter; expected Q.<state>, P0.<state>, R.<part> or Rvar.<part> (state x ... az, part "
-               "pose1, twist0, imu0.orientation, ...)");
-      // Q and P0 entries are variances (0 switches one off); R scales and R variances must be > 0.
+               "unknown parameter; expected Q.<state>, P0.<state>, R.<part>, Rvar.<part> (state x ... az, part "
+               "pose1, twist0, imu0.orientation, ...) or ukf.alpha, ukf.kappa, ukf.beta");
+      // Q and P0 entries are variances (0 switches one off); R scales and R variances must be > 0;
+      // the UKF's alpha > 0, kappa and beta any finite number.
       const bool variance = name.rfind("Q.", 0) == 0 || name.rfind("P0.", 0) == 0;
-      t.values[name] = r.as_double(kv.second, key, variance ? Range::non_negative() : Range::positive());
+      const Range range = name == "ukf.kappa" || name == "ukf.beta" ? Range::within(-1e6, 1e6)
+                          : variance                                ? Range::non_negative()
+                                                                    : Range::positive();
+      t.values[name] = r.as_double(kv.second, key, range);
     }
     if (t.values.empty()) r.fail(vals, "values", "no values; expected the tuned value of every free parameter");
     if (const YAML::Node ps = root["period_search"]; ps.IsDefined()) {
@@ -150,6 +158,17 @@ void check_tuned_against_filter(const std::filesystem::path& file, const tuning:
           r.fail(at, key,
                  shortest(value) + ", but " + filter_file.string() + " has " + shortest(in_filter) + " in its " +
                      (q ? "process_noise_covariance" : "initial_estimate_covariance") +
+                     ": the two files disagree (edited by hand?)");
+      } else if (name.rfind("ukf.", 0) == 0) {
+        const std::size_t j = static_cast<std::size_t>(
+            std::find_if(tuning::kSigmaPointParameters.begin(), tuning::kSigmaPointParameters.end(),
+                         [&](const char* p) { return name == "ukf." + std::string(p); }) -
+            tuning::kSigmaPointParameters.begin());
+        const double in_filter = j == 0 ? filter.ukf.alpha : j == 1 ? filter.ukf.kappa : filter.ukf.beta;
+        if (filter.type != filter::FilterType::Ukf || !same(value, in_filter))
+          r.fail(at, key,
+                 shortest(value) + ", but " + filter_file.string() +
+                     (filter.type != filter::FilterType::Ukf ? " configures the EKF" : " has " + shortest(in_filter)) +
                      ": the two files disagree (edited by hand?)");
       } else {
         const std::string part = name.substr(name.find('.') + 1);

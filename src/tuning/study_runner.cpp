@@ -219,6 +219,7 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
                                   const std::vector<log::SensorSeries>& sensors, const FilterParameters& tuned) {
   filter::FilterConfig cfg = base;
   cfg.base.process_noise_covariance = tuned.process_noise_diagonal.asDiagonal();
+  cfg.ukf = {tuned.sigma_points[0], tuned.sigma_points[1], tuned.sigma_points[2]};
   for (int k = 0; k < kStateSize; ++k)
     cfg.base.initial_estimate_covariance(k, k) = tuned.initial_covariance_diagonal[k];
   for (std::size_t i = 0; i < cfg.inputs.size(); ++i) {
@@ -240,6 +241,7 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
       const filter::MeasurementPart& part = stream.parts[p];
       if (part.input != static_cast<int>(i)) continue;
       for (int k : part.indices) {
+        if (part.forced[k]) continue;  // two_d_mode's zeros: not the sensor's column
         const auto c = std::find(states.begin(), states.end(), k);
         if (c != states.end())
           var[static_cast<std::size_t>(c - states.begin())] = part.variance[k] * tuned.measurement_scale[p];

@@ -1,10 +1,12 @@
 // Tuning studies end to end: parameter space, evaluation log and resume, the tune and export-rl
 // commands, and regression tests on the committed tuned filters.
 #include "navtune/config/filter_loader.hpp"
+#include "navtune/config/scenario_loader.hpp"
 #include "navtune/config/study_loader.hpp"
 #include "navtune/config/tuned_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/eval/experiment.hpp"
+#include "navtune/sim/simulator.hpp"
 #include "navtune/tuning/tuner.hpp"
 #include "support/cli_runner.hpp"
 
@@ -487,3 +489,34 @@ TEST(TunedRegression, AShortReTuningFromThePapersQReachesTheRecordedOptimum) {
 
 }  // namespace
 }  // namespace navtune::tuning
+
+namespace navtune::tuning_test {
+namespace {
+
+TEST(TunedFilter, CarriesTheUkfsSigmaPointParametersAndLeavesTwoDModesZerosAlone) {
+  // The tuned configuration is what validation runs and export-rl writes: alpha, kappa and beta
+  // must be the tuned ones, and two_d_mode's forced entries must not overwrite a sensor column.
+  sim::ScenarioSpec scenario = config::load_scenario(testing::source_path("configs/scenarios/paper.yaml"));
+  filter::FilterConfig config = config::load_filter(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));
+  config.type = filter::FilterType::Ukf;
+  config.two_d_mode = true;
+  const log::MeasurementLog log = sim::simulate(scenario, 1);
+  const filter::MeasurementStream stream = filter::prepare_measurements(config, log.sensors);
+  tuning::FilterParameters p = tuning::parameters_of(config, stream);
+  p.sigma_points = {0.25, 1.0, 1.5};
+  for (double& s : p.measurement_scale) s = 2.0;
+  const filter::FilterConfig tuned = tuning::tuned_filter(config, stream, log.sensors, p);
+  EXPECT_EQ(tuned.ukf.alpha, 0.25);
+  EXPECT_EQ(tuned.ukf.kappa, 1.0);
+  EXPECT_EQ(tuned.ukf.beta, 1.5);
+  // The depth sensor's z (pose0) is forced to 0 at 1e-6 in two_d_mode; its own variance stays
+  // its declared one, doubled.
+  const auto depth =
+      std::find_if(tuned.inputs.begin(), tuned.inputs.end(), [](const auto& in) { return in.parameter == "pose0"; });
+  ASSERT_NE(depth, tuned.inputs.end());
+  ASSERT_EQ(depth->variances.size(), 1u);
+  EXPECT_GT(depth->variances[0], 1e-3);
+}
+
+}  // namespace
+}  // namespace navtune::tuning_test

@@ -70,6 +70,14 @@ std::vector<int> column_states(SensorKind kind) {
       return {kX, kY, kZ};
     case SensorKind::SurfaceFix:
       return {kX, kY};
+    case SensorKind::Odometry:
+      return {kX, kY, kZ, kRoll, kPitch, kYaw, kVx, kVy, kVz, kVroll, kVpitch, kVyaw};
+    case SensorKind::Pose:
+      return {kX, kY, kZ, kRoll, kPitch, kYaw};
+    case SensorKind::Twist:
+      return {kVx, kVy, kVz, kVroll, kVpitch, kVyaw};
+    case SensorKind::Position:
+      return {kX, kY, kZ};
   }
   return {};
 }

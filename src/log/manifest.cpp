@@ -11,6 +11,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <map>
 #include <set>
 #include <vector>
@@ -190,9 +191,9 @@ class ManifestReader {
   }
 
   ParsedManifest read_root(const YAML::Node& root) {
-    const Entries entries =
-        collect(root, "",
-                {"format", "scenario", "seed", "navtune_version", "duration", "mission", "truth", "events", "sensors"});
+    const Entries entries = collect(root, "",
+                                    {"format", "scenario", "seed", "navtune_version", "duration", "mission", "truth",
+                                     "events", "sensors", "transforms"});
     ParsedManifest parsed;
     Manifest& manifest = parsed.manifest;
 
@@ -225,6 +226,7 @@ class ManifestReader {
     for (std::size_t i = 0; i < sensors.value.size(); ++i) {
       manifest.sensors.push_back(read_sensor(sensors.value[i], i, name_lines));
     }
+    if (const Entry* e = find(entries, "transforms")) manifest.transforms = read_transforms(*e);
     return parsed;
   }
 
@@ -252,6 +254,46 @@ class ManifestReader {
     return seed;
   }
 
+  std::vector<FrameTransform> read_transforms(const Entry& entry) const {
+    std::vector<FrameTransform> transforms;
+    if (entry.value.IsNull()) return transforms;
+    if (!entry.value.IsSequence())
+      fail(entry.value, "'transforms'", std::string("expected a list of transforms, found ") + type_name(entry.value));
+    for (std::size_t i = 0; i < entry.value.size(); ++i) {
+      const YAML::Node node = entry.value[i];
+      const std::string context = "transform " + std::to_string(i + 1);
+      if (!node.IsMap())
+        fail(node, context,
+             std::string("expected a mapping (parent, child, translation, rotation), found ") + type_name(node));
+      const Entries keys = collect(node, context, {"parent", "child", "translation", "rotation"});
+      FrameTransform t;
+      t.parent = as_string(require(keys, "parent", node, context), context);
+      t.child = as_string(require(keys, "child", node, context), context);
+      if (t.parent.empty() || t.child.empty() || t.parent == t.child)
+        fail(node, context, "parent and child must be two different, non-empty frame names");
+      const Entry& translation = require(keys, "translation", node, context);
+      const std::vector<double> xyz = as_number_list(translation, context);
+      if (xyz.size() != 3) fail(translation.value, key_context(context, "translation"), "expected [x, y, z] in m");
+      const Entry& rotation = require(keys, "rotation", node, context);
+      const std::vector<double> q = as_number_list(rotation, context);
+      double norm2 = 0.0;
+      for (double v : q) norm2 += v * v;
+      if (q.size() != 4 || std::fabs(std::sqrt(norm2) - 1.0) > 1e-6)
+        fail(rotation.value, key_context(context, "rotation"), "expected a unit quaternion [x, y, z, w]");
+      std::copy(xyz.begin(), xyz.end(), t.translation.begin());
+      std::copy(q.begin(), q.end(), t.rotation.begin());
+      transforms.push_back(std::move(t));
+    }
+    return transforms;
+  }
+
+  bool as_bool(const Entry& entry, const std::string& context) const {
+    const std::string text = as_string(entry, context);
+    if (text == "true") return true;
+    if (text == "false") return false;
+    fail(entry.value, key_context(context, entry.key.Scalar()), "expected true or false, found '" + text + "'");
+  }
+
   std::map<std::string, std::string> read_mission(const Entry& entry) const {
     std::map<std::string, std::string> mission;
     if (entry.value.IsNull()) return mission;
@@ -274,8 +316,9 @@ class ManifestReader {
     if (const YAML::Node name = node["name"]; name.IsDefined() && name.IsScalar()) {
       context = "sensor '" + name.Scalar() + "'";
     }
-    const Entries entries = collect(
-        node, context, {"name", "kind", "file", "rate", "frame", "columns", "noise_std", "reported_std", "parameters"});
+    const Entries entries = collect(node, context,
+                                    {"name", "kind", "file", "rate", "frame", "child_frame", "covariance",
+                                     "receive_time", "columns", "noise_std", "reported_std", "parameters"});
     SensorInfo info;
 
     const Entry& name = require(entries, "name", node, context);
@@ -293,10 +336,18 @@ class ManifestReader {
     const auto parsed_kind = sensor_kind_from_string(kind_text);
     if (!parsed_kind) {
       fail(kind.value, key_context(context, "kind"),
-           "unknown sensor kind '" + kind_text + "' (expected one of imu, dvl, depth, usbl, surface_fix)");
+           "unknown sensor kind '" + kind_text + "' (expected one of " + sensor_kind_names() + ")");
     }
     info.kind = *parsed_kind;
     const auto& columns = columns_for(info.kind);
+    if (const Entry* e = find(entries, "covariance")) {
+      const std::string text = as_string(*e, context);
+      if (text != "per_sample")
+        fail(e->value, key_context(context, "covariance"),
+             "expected 'per_sample' (the file carries each sample's covariance), found '" + text + "'");
+      info.per_sample_covariance = true;
+    }
+    if (const Entry* e = find(entries, "receive_time")) info.receive_times = as_bool(*e, context);
 
     if (const Entry* e = find(entries, "file")) {
       info.file = as_relative_file(*e, context);
@@ -320,8 +371,9 @@ class ManifestReader {
       }
     }
     if (const Entry* e = find(entries, "frame")) info.frame = as_string(*e, context);
+    if (const Entry* e = find(entries, "child_frame")) info.child_frame = as_string(*e, context);
 
-    if (const Entry* e = find(entries, "columns")) check_columns(*e, columns, context);
+    if (const Entry* e = find(entries, "columns")) check_columns(*e, table_columns(info), context);
     for (auto [key, target] :
          {std::pair{"noise_std", &info.noise_std}, std::pair{"reported_std", &info.reported_std}}) {
       const Entry* e = find(entries, key);
@@ -427,11 +479,7 @@ std::string format_manifest(const Manifest& manifest, std::string_view navtune_v
     }
   }
 
-  if (manifest.sensors.empty()) {
-    out += "sensors: []\n";
-    return out;
-  }
-  out += "sensors:\n";
+  out += manifest.sensors.empty() ? "sensors: []\n" : "sensors:\n";
   for (const auto& sensor : manifest.sensors) {
     line("  - ", "name") += yaml_scalar(sensor.name) + "\n";
     line("    ", "kind") += std::string(to_string(sensor.kind)) + "\n";
@@ -441,8 +489,11 @@ std::string format_manifest(const Manifest& manifest, std::string_view navtune_v
       out += '\n';
     }
     if (!sensor.frame.empty()) line("    ", "frame") += yaml_scalar(sensor.frame) + "\n";
+    if (!sensor.child_frame.empty()) line("    ", "child_frame") += yaml_scalar(sensor.child_frame) + "\n";
+    if (sensor.per_sample_covariance) line("    ", "covariance") += "per_sample\n";
+    if (sensor.receive_times) line("    ", "receive_time") += "true\n";
     line("    ", "columns") += '[';
-    const auto& columns = columns_for(sensor.kind);
+    const auto columns = table_columns(sensor);
     for (std::size_t i = 0; i < columns.size(); ++i) {
       if (i > 0) out += ", ";
       out += columns[i];
@@ -462,6 +513,17 @@ std::string format_manifest(const Manifest& manifest, std::string_view navtune_v
         append_number(line("      ", yaml_scalar(key)), value);
         out += '\n';
       }
+    }
+  }
+  if (!manifest.transforms.empty()) {
+    out += "transforms:\n";
+    for (const FrameTransform& t : manifest.transforms) {
+      line("  - ", "parent") += yaml_scalar(t.parent) + "\n";
+      line("    ", "child") += yaml_scalar(t.child) + "\n";
+      append_number_list(line("    ", "translation"), {t.translation.begin(), t.translation.end()});
+      out += '\n';
+      append_number_list(line("    ", "rotation"), {t.rotation.begin(), t.rotation.end()});
+      out += '\n';
     }
   }
   return out;

@@ -73,7 +73,8 @@ void check_csv_text(const std::string& text, const std::string& what) {
 
 bool same_info(const SensorInfo& a, const SensorInfo& b) {
   return a.name == b.name && a.kind == b.kind && effective_file(a) == effective_file(b) && a.rate_hz == b.rate_hz &&
-         a.frame == b.frame && a.noise_std == b.noise_std && a.reported_std == b.reported_std &&
+         a.frame == b.frame && a.child_frame == b.child_frame && a.per_sample_covariance == b.per_sample_covariance &&
+         a.receive_times == b.receive_times && a.noise_std == b.noise_std && a.reported_std == b.reported_std &&
          a.parameters == b.parameters;
 }
 
@@ -106,7 +107,28 @@ void check_sensor(const SensorSeries& sensor, std::set<std::string>& names, std:
     if (key.empty()) invalid(what + ": a parameter has an empty name");
     check_finite(value, what + " parameter '" + key + "'");
   }
-  check_table(sensor.table, columns_for(info.kind), what);
+  check_table(sensor.table, table_columns(info), what);
+  if (info.receive_times) {
+    const std::size_t c = sensor.table.cols() - 1;
+    for (std::size_t r = 1; r < sensor.table.rows(); ++r) {
+      if (sensor.table.at(r, c) < sensor.table.at(r - 1, c))
+        invalid(what + ": row " + std::to_string(r) + ": t_receive " + detail::format_number(sensor.table.at(r, c)) +
+                " goes backwards");
+    }
+  }
+}
+
+void check_transform(const FrameTransform& transform, std::size_t index) {
+  const std::string what = "transform " + std::to_string(index + 1);
+  if (transform.parent.empty() || transform.child.empty()) invalid(what + ": parent and child frames must be named");
+  if (transform.parent == transform.child) invalid(what + ": parent and child are the same frame");
+  double norm2 = 0.0;
+  for (double v : transform.translation) check_finite(v, what + " translation");
+  for (double v : transform.rotation) {
+    check_finite(v, what + " rotation");
+    norm2 += v * v;
+  }
+  if (std::fabs(std::sqrt(norm2) - 1.0) > 1e-6) invalid(what + ": the rotation quaternion is not of unit length");
 }
 
 void check_for_write(const MeasurementLog& log) {
@@ -138,6 +160,7 @@ void check_for_write(const MeasurementLog& log) {
   std::set<std::string> files = {std::string(kManifestFile), std::string(kTruthFile), std::string(kEventsFile)};
   std::set<std::string> names;
   for (const auto& sensor : log.sensors) check_sensor(sensor, names, files);
+  for (std::size_t i = 0; i < manifest.transforms.size(); ++i) check_transform(manifest.transforms[i], i);
   if (log.truth) check_table(*log.truth, truth_columns(), "truth");
   for (std::size_t i = 0; i < log.events.size(); ++i) {
     const TruthEvent& event = log.events[i];
@@ -288,49 +311,101 @@ void write_log_unchecked(const MeasurementLog& log, const fs::path& dir, bool ov
 
 }  // namespace
 
-std::string_view to_string(SensorKind kind) {
-  switch (kind) {
-    case SensorKind::Imu:
-      return "imu";
-    case SensorKind::Dvl:
-      return "dvl";
-    case SensorKind::Depth:
-      return "depth";
-    case SensorKind::Usbl:
-      return "usbl";
-    case SensorKind::SurfaceFix:
-      return "surface_fix";
-  }
-  return "unknown";
+namespace {
+
+struct KindInfo {
+  SensorKind kind;
+  std::string_view name;
+  std::vector<std::string> columns;
+  std::vector<std::vector<int>> blocks;  // covariance blocks, as column indices
+};
+
+std::vector<int> range(int first, int count) {
+  std::vector<int> columns(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) columns[static_cast<std::size_t>(i)] = first + i;
+  return columns;
 }
 
+const std::vector<KindInfo>& kinds() {
+  static const std::vector<KindInfo> table = {
+      {SensorKind::Imu,
+       "imu",
+       {"roll", "pitch", "yaw", "wx", "wy", "wz", "ax", "ay", "az"},
+       {range(0, 3), range(3, 3), range(6, 3)}},
+      {SensorKind::Dvl, "dvl", {"vx", "vy", "vz"}, {range(0, 3)}},
+      {SensorKind::Depth, "depth", {"z"}, {range(0, 1)}},
+      {SensorKind::Usbl, "usbl", {"x", "y", "z"}, {range(0, 3)}},
+      {SensorKind::SurfaceFix, "surface_fix", {"x", "y"}, {range(0, 2)}},
+      {SensorKind::Odometry,
+       "odometry",
+       {"x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz", "wx", "wy", "wz"},
+       {range(0, 6), range(6, 6)}},
+      {SensorKind::Pose, "pose", {"x", "y", "z", "roll", "pitch", "yaw"}, {range(0, 6)}},
+      {SensorKind::Twist, "twist", {"vx", "vy", "vz", "wx", "wy", "wz"}, {range(0, 6)}},
+      {SensorKind::Position, "position", {"x", "y", "z"}, {range(0, 3)}},
+  };
+  return table;
+}
+
+const KindInfo& kind_info(SensorKind kind) {
+  for (const KindInfo& info : kinds()) {
+    if (info.kind == kind) return info;
+  }
+  return kinds().front();  // unreachable for valid enumerators
+}
+
+}  // namespace
+
+std::string_view to_string(SensorKind kind) { return kind_info(kind).name; }
+
 std::optional<SensorKind> sensor_kind_from_string(std::string_view text) {
-  for (SensorKind kind :
-       {SensorKind::Imu, SensorKind::Dvl, SensorKind::Depth, SensorKind::Usbl, SensorKind::SurfaceFix}) {
-    if (text == to_string(kind)) return kind;
+  for (const KindInfo& info : kinds()) {
+    if (text == info.name) return info.kind;
   }
   return std::nullopt;
 }
 
-const std::vector<std::string>& columns_for(SensorKind kind) {
-  static const std::vector<std::string> imu = {"roll", "pitch", "yaw", "wx", "wy", "wz", "ax", "ay", "az"};
-  static const std::vector<std::string> dvl = {"vx", "vy", "vz"};
-  static const std::vector<std::string> depth = {"z"};
-  static const std::vector<std::string> usbl = {"x", "y", "z"};
-  static const std::vector<std::string> surface_fix = {"x", "y"};
-  switch (kind) {
-    case SensorKind::Imu:
-      return imu;
-    case SensorKind::Dvl:
-      return dvl;
-    case SensorKind::Depth:
-      return depth;
-    case SensorKind::Usbl:
-      return usbl;
-    case SensorKind::SurfaceFix:
-      return surface_fix;
+std::string sensor_kind_names() {
+  std::string names;
+  for (const KindInfo& info : kinds()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  return names;
+}
+
+const std::vector<std::string>& columns_for(SensorKind kind) { return kind_info(kind).columns; }
+
+const std::vector<std::vector<int>>& covariance_blocks(SensorKind kind) { return kind_info(kind).blocks; }
+
+const std::vector<std::string>& covariance_columns_for(SensorKind kind) {
+  static const std::vector<std::vector<std::string>> names = [] {
+    std::vector<std::vector<std::string>> all;
+    for (const KindInfo& info : kinds()) {
+      std::vector<std::string> columns;
+      for (const auto& block : info.blocks) {
+        for (std::size_t a = 0; a < block.size(); ++a) {
+          for (std::size_t b = a; b < block.size(); ++b)
+            columns.push_back("cov_" + info.columns[static_cast<std::size_t>(block[a])] + "_" +
+                              info.columns[static_cast<std::size_t>(block[b])]);
+        }
+      }
+      all.push_back(std::move(columns));
+    }
+    return all;
+  }();
+  const auto& table = kinds();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table[i].kind == kind) return names[i];
   }
-  return imu;  // unreachable for valid enumerators
+  return names.front();
+}
+
+std::vector<std::string> table_columns(const SensorInfo& info) {
+  std::vector<std::string> columns = columns_for(info.kind);
+  if (info.per_sample_covariance) {
+    const auto& cov = covariance_columns_for(info.kind);
+    columns.insert(columns.end(), cov.begin(), cov.end());
+  }
+  if (info.receive_times) columns.emplace_back("t_receive");
+  return columns;
 }
 
 const SensorSeries* MeasurementLog::find(std::string_view name) const {
@@ -365,7 +440,15 @@ MeasurementLog read_log(const std::filesystem::path& dir) {
   log.manifest = parsed.manifest;
   log.sensors.reserve(log.manifest.sensors.size());
   for (const SensorInfo& info : log.manifest.sensors) {
-    log.sensors.push_back({info, detail::read_table_csv(dir / info.file, columns_for(info.kind))});
+    log.sensors.push_back({info, detail::read_table_csv(dir / info.file, table_columns(info))});
+    const Table& table = log.sensors.back().table;
+    if (!info.receive_times) continue;
+    for (std::size_t r = 1; r < table.rows(); ++r) {
+      if (table.at(r, table.cols() - 1) < table.at(r - 1, table.cols() - 1))
+        throw DataError((dir / info.file).string(), static_cast<int>(r) + 2,
+                        "t_receive goes backwards (" + detail::format_number(table.at(r, table.cols() - 1)) +
+                            " after " + detail::format_number(table.at(r - 1, table.cols() - 1)) + ")");
+    }
   }
   // The log's time span over all its sensors (each file's own span is checked as it is read):
   // a filter's estimate holds frequency x span rows.

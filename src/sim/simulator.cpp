@@ -140,7 +140,7 @@ log::SensorSeries simulate_depth(const ScenarioSpec& spec, const Trajectory& tra
                                  double duration) {
   const DepthSpec& s = *spec.depth;
   DepthModel depth(s, RngStream(seed, s.name));
-  auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "world");
+  auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "odom");
   for (double t : sample_times(s.rate, duration)) {
     const double z = depth.sample(trajectory.state_at(t));
     series.table.append(t, &z);
@@ -158,7 +158,7 @@ log::SensorSeries simulate_depth(const ScenarioSpec& spec, const Trajectory& tra
 log::SensorSeries simulate_usbl(const UsblSpec& s, const Trajectory& trajectory, std::uint64_t seed, double duration,
                                 std::vector<log::TruthEvent>& events) {
   UsblModel usbl(s, RngStream(seed, s.name));
-  auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "world");
+  auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "odom");
   for (double t : sample_times(s.rate, duration)) {
     const auto o = usbl.sample(trajectory.state_at(t));
     if (o.stuck_started) {
@@ -185,7 +185,7 @@ log::SensorSeries simulate_surface_fix(const ScenarioSpec& spec, const Trajector
   SurfaceFixModel fix(s, RngStream(seed, s.name));
   auto series =
       make_series(s.name, log::SensorKind::SurfaceFix,
-                  spec.resurfacing.mode == ResurfacingMode::Periodic ? 1.0 / spec.resurfacing.period : s.rate, "world");
+                  spec.resurfacing.mode == ResurfacingMode::Periodic ? 1.0 / spec.resurfacing.period : s.rate, "odom");
   for (double t : fix_times) {
     const StateVector x = trajectory.state_at(t);
     const auto xy = fix.sample(x);  // drawn every epoch so the stream does not depend on depth

@@ -4,9 +4,12 @@
 //   <dir>/manifest.yaml     format, scenario, seed, navtune version, one entry per sensor
 //   <dir>/truth.csv         t + the 15 states (simulation only; optional for real data)
 //   <dir>/truth_events.csv  faults and surfacings known only to the simulator (optional)
-//   <dir>/<sensor>.csv      t + the columns of its kind (see columns_for())
+//   <dir>/<sensor>.csv      t + the columns of its kind (see columns_for()), then, for a
+//                           recording, its per-sample covariance and its receive time
+//                           (see table_columns())
 //
 // Nothing in a sensor file tells a filter about faults: those go to truth_events.csv only.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -24,18 +27,34 @@ inline constexpr std::string_view kManifestFile = "manifest.yaml";
 inline constexpr std::string_view kTruthFile = "truth.csv";
 inline constexpr std::string_view kEventsFile = "truth_events.csv";
 
-enum class SensorKind { Imu, Dvl, Depth, Usbl, SurfaceFix };
+/// The simulator's kinds (imu, dvl, depth, usbl, surface_fix) and the message kinds a
+/// recording adds (odometry, pose, twist, position).
+enum class SensorKind { Imu, Dvl, Depth, Usbl, SurfaceFix, Odometry, Pose, Twist, Position };
 
 std::string_view to_string(SensorKind kind);
-/// Parses "imu", "dvl", "depth", "usbl", "surface_fix"; returns nullopt otherwise.
+/// Parses a kind's name (as to_string writes it); returns nullopt otherwise.
 std::optional<SensorKind> sensor_kind_from_string(std::string_view text);
+/// "imu, dvl, ...": every kind's name, for error messages.
+std::string sensor_kind_names();
 
 /// The data columns (after "t") of a sensor file of this kind, in file order:
 ///   imu: roll pitch yaw wx wy wz ax ay az  (orientation world ENU; body rates; specific force
 ///        including gravity, m/s^2)
 ///   dvl: vx vy vz (body frame, m/s)      depth: z (m, world up)
 ///   usbl: x y z (world ENU, m)           surface_fix: x y (world ENU, m)
+///   odometry: x y z roll pitch yaw (pose in `frame`) vx vy vz wx wy wz (twist in `child_frame`)
+///   pose: x y z roll pitch yaw           twist: vx vy vz wx wy wz
+///   position: x y z (a GNSS fix in a local ENU frame about a datum, m)
+/// Angles are tf2's getRPY of the message's quaternion (rad).
 const std::vector<std::string>& columns_for(SensorKind kind);
+
+/// The blocks of a message's covariance, as data-column indices of the kind: an IMU has three
+/// 3x3 blocks (orientation, angular velocity, linear acceleration), odometry two 6x6 (pose,
+/// twist), pose and twist one 6x6, every other kind one block over all its columns.
+const std::vector<std::vector<int>>& covariance_blocks(SensorKind kind);
+/// The per-sample covariance columns: each block's upper triangle, row by row, named
+/// "cov_<a>_<b>" after the data columns a and b.
+const std::vector<std::string>& covariance_columns_for(SensorKind kind);
 
 /// A time series with named columns: row i is t[i] followed by data[i*cols() .. (i+1)*cols()).
 struct Table {
@@ -61,9 +80,16 @@ struct Table {
 struct SensorInfo {
   std::string name;  // unique in the log; the file is "<name>.csv" unless given
   SensorKind kind = SensorKind::Imu;
-  std::string file;      // relative to the log directory
-  double rate_hz = 0.0;  // nominal rate
-  std::string frame;     // "base_link" for body-frame data, "world" (ENU) for positions
+  std::string file;         // relative to the log directory
+  double rate_hz = 0.0;     // nominal rate
+  std::string frame;        // the data's frame: "base_link" for body-frame data, "odom" (ENU) for positions
+  std::string child_frame;  // odometry: the twist's frame (the message's child_frame_id)
+  // The file carries each sample's covariance (covariance_columns_for(kind), as the message
+  // gave it, the IMU's -1 "not provided" marker included) after the data columns.
+  bool per_sample_covariance = false;
+  // The file's last column is t_receive: when the recorder received the sample (s, same clock as
+  // t, which is the message's header stamp).
+  bool receive_times = false;
   // Per data column, the standard deviation of the white noise each sample carries, as the
   // simulator actually applied it (amplitude included). Real data: the datasheet figure.
   std::vector<double> noise_std;
@@ -82,6 +108,15 @@ struct TruthEvent {
   double t_end = 0.0;
 };
 
+/// A static transform (a launch file's static_transform_publisher, or /tf_static): maps
+/// coordinates in `child` into `parent`.
+struct FrameTransform {
+  std::string parent;
+  std::string child;
+  std::array<double, 3> translation{0.0, 0.0, 0.0};    // m
+  std::array<double, 4> rotation{0.0, 0.0, 0.0, 1.0};  // quaternion x, y, z, w (unit)
+};
+
 struct Manifest {
   std::string format = "navtune-log/1";
   std::string scenario;  // scenario name (free text for real data)
@@ -90,7 +125,12 @@ struct Manifest {
   double duration = 0.0;                       // s
   std::map<std::string, std::string> mission;  // summary facts (overhead, surfacings, ...)
   std::vector<SensorInfo> sensors;
+  std::vector<FrameTransform> transforms;  // a recording's /tf_static
 };
+
+/// The columns of a sensor's file after "t": the kind's data columns, the covariance columns
+/// when per_sample_covariance, then "t_receive" when receive_times.
+std::vector<std::string> table_columns(const SensorInfo& info);
 
 struct SensorSeries {
   SensorInfo info;

@@ -153,7 +153,8 @@ void register_filter_commands(CLI::App& app) {
           fs::path(run->trace).lexically_normal() == stats_path_for(out).lexically_normal())
         throw InvalidArgument("--trace '" + run->trace + "': it is also the estimate's file; choose another");
     }
-    config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir);
+    config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir,
+                              log.manifest.transforms);
     const eval::FilterRun result = eval::run_filter(config, log, !run->trace.empty());
     PairedFiles files;
     log::write_table_file(files.add(out), eval::estimate_table(result.replay.estimate));
@@ -185,7 +186,8 @@ void register_filter_commands(CLI::App& app) {
     eval::Metrics metrics;
     if (!ev->filter.empty()) {
       const filter::FilterConfig config = config::load_filter(ev->filter);
-      config::check_filter_fits(ev->filter, config, log.sensors, time_span(log), "the log " + ev->log_dir);
+      config::check_filter_fits(ev->filter, config, log.sensors, time_span(log), "the log " + ev->log_dir,
+                                log.manifest.transforms);
       const eval::FilterRun result = eval::run_filter(config, log);
       if (const auto t = first_non_finite_row(result.replay.estimate))
         throw Error("filter '" + config.name + "' over " + ev->log_dir + ": the estimate is not finite from t = " +

@@ -2,6 +2,7 @@
 
 #include "navtune/core/limits.hpp"
 #include "navtune/core/number_text.hpp"
+#include "navtune/filter/frames.hpp"
 #include "navtune/filter/replay.hpp"
 #include "navtune/filter/ukf15.hpp"
 
@@ -11,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cstdio>
+#include <numbers>
 #include <regex>
 
 namespace navtune::config {
@@ -25,13 +27,9 @@ std::string g(double v) {
 using filter::InputConfig;
 using filter::InputType;
 
-// robot_localization parameters that describe ROS plumbing (frames, TF, diagnostics) and do not
-// change the estimate: accepted so that a node's parameter file loads, and otherwise ignored.
-const std::vector<std::string> kPlumbingKeys = {"map_frame",
-                                                "odom_frame",
-                                                "base_link_frame",
-                                                "base_link_frame_output",
-                                                "world_frame",
+// robot_localization parameters that describe ROS plumbing (TF publication, diagnostics) and do
+// not change the estimate: accepted so that a node's parameter file loads, and otherwise ignored.
+const std::vector<std::string> kPlumbingKeys = {"base_link_frame_output",
                                                 "publish_tf",
                                                 "publish_acceleration",
                                                 "print_diagnostics",
@@ -103,6 +101,73 @@ filter::StateMask read_mask(const YamlReader& r, const YAML::Node& n, const std:
   return mask;
 }
 
+// map_frame, odom_frame, base_link_frame and world_frame, with robot_localization's defaults and
+// its rule that the world frame is the map or the odom frame.
+filter::FrameNames read_frames(const YamlReader& r, const YAML::Node& root) {
+  filter::FrameNames f;
+  f.map = r.get_string(root, "", "map_frame", f.map);
+  f.odom = r.get_string(root, "", "odom_frame", f.odom);
+  f.base_link = r.get_string(root, "", "base_link_frame", f.base_link);
+  f.world = r.get_string(root, "", "world_frame", f.odom);
+  for (const auto& [key, value] : {std::pair{"map_frame", f.map},
+                                   {"odom_frame", f.odom},
+                                   {"base_link_frame", f.base_link},
+                                   {"world_frame", f.world}})
+    if (value.empty()) r.fail(root[key], key, "expected a frame name");
+  if (f.map == f.odom || f.map == f.base_link || f.odom == f.base_link)
+    r.fail(root, "map_frame", "map_frame, odom_frame and base_link_frame must differ (robot_localization requires it)");
+  if (f.world != f.map && f.world != f.odom)
+    r.fail(root["world_frame"], "world_frame", "expected the map_frame or the odom_frame, found '" + f.world + "'");
+  return f;
+}
+
+// static_transforms: [{parent, child, translation: [x, y, z], rpy: [roll, pitch, yaw] or
+// rotation: [x, y, z, w]}]: what a launch file's static_transform_publisher lines give.
+std::vector<log::FrameTransform> read_static_transforms(const YamlReader& r, const YAML::Node& list) {
+  if (!list.IsSequence())
+    r.fail(list, "static_transforms", "expected a list of {parent, child, translation, rpy or rotation}");
+  std::vector<log::FrameTransform> out;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node t = list[k];
+    const std::string path = "static_transforms[" + std::to_string(k) + "]";
+    r.expect_map(t, path, {"parent", "child", "translation", "rpy", "rotation"});
+    log::FrameTransform f;
+    f.parent = r.get_string(t, path, "parent", "");
+    f.child = r.get_string(t, path, "child", "");
+    if (f.parent.empty() || f.child.empty() || f.parent == f.child)
+      r.fail(t, path, "expected two different frame names, parent and child");
+    const auto numbers = [&](const char* key, std::size_t n, Range range) {
+      const YAML::Node v = t[key];
+      if (!v.IsSequence() || v.size() != n)
+        r.fail(v.IsDefined() ? v : t, YamlReader::join(path, key), "expected " + std::to_string(n) + " numbers");
+      std::vector<double> out;
+      for (std::size_t i = 0; i < n; ++i)
+        out.push_back(r.as_double(v[i], YamlReader::join(path, key) + "[" + std::to_string(i) + "]", range));
+      return out;
+    };
+    if (t["translation"].IsDefined()) {
+      const std::vector<double> v =
+          numbers("translation", 3, Range::within(-limits::kMaxCoordinate, limits::kMaxCoordinate));
+      f.translation = {v[0], v[1], v[2]};
+    }
+    if (t["rpy"].IsDefined() && t["rotation"].IsDefined())
+      r.fail(t["rotation"], YamlReader::join(path, "rotation"), "give rpy or rotation, not both");
+    if (t["rpy"].IsDefined()) {
+      const std::vector<double> a = numbers("rpy", 3, Range::within(-2.0 * std::numbers::pi, 2.0 * std::numbers::pi));
+      f.rotation = filter::quaternion_from_rpy(a[0], a[1], a[2]);
+    } else if (t["rotation"].IsDefined()) {
+      const std::vector<double> q = numbers("rotation", 4, Range{});
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(std::abs(norm - 1.0) <= 1e-6))
+        r.fail(t["rotation"], YamlReader::join(path, "rotation"),
+               "expected a unit quaternion x, y, z, w (its norm is " + g(norm) + ")");
+      f.rotation = {q[0], q[1], q[2], q[3]};
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace
 
 filter::FilterType read_node_type(const YamlReader& r, const YAML::Node& map, const std::string& path,
@@ -151,15 +216,18 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
                                         "smooth_lagged_data",
                                         "history_length",
                                         "predict_to_current_time",
-                                        "use_control"};
+                                        "use_control",
+                                        "map_frame",
+                                        "odom_frame",
+                                        "base_link_frame",
+                                        "world_frame",
+                                        "static_transforms"};
     allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
     std::vector<std::string> input_names;
     for (const auto& kv : root) {
       const std::string key = kv.first.Scalar();
       std::smatch m;
       if (std::regex_match(key, m, input_key)) {
-        if (m[1] == "odom")
-          r.fail(kv.first, key, "odometry inputs are not supported: measurement logs carry no odometry");
         const std::string base = std::string(m[1]) + std::string(m[2]);
         if (!m[3].matched) input_names.push_back(base);
         continue;
@@ -204,12 +272,16 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
     for (const char* unsupported : {"smooth_lagged_data", "predict_to_current_time", "use_control"})
       if (r.get_bool(root, "", unsupported, false))
         r.fail(root[unsupported], unsupported, "only false is supported by navtune's replay");
+    cfg.frames = read_frames(r, root);
+    if (const YAML::Node t = root["static_transforms"]; t.IsDefined())
+      cfg.static_transforms = read_static_transforms(r, t);
 
     for (const std::string& base : input_names) {
       InputConfig in;
       in.parameter = base;
       in.type = base.rfind("imu", 0) == 0     ? InputType::Imu
                 : base.rfind("twist", 0) == 0 ? InputType::Twist
+                : base.rfind("odom", 0) == 0  ? InputType::Odom
                                               : InputType::Pose;
       in.sensor = r.get_string(root, "", base.c_str(), "");
       if (in.sensor.empty()) r.fail(root[base], base, "expected the name of a sensor in the log");
@@ -221,30 +293,42 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
                                        base + "_covariance_source",
                                        base + "_variances",
                                        base + "_covariance_scale",
-                                       base + "_differential",
-                                       base + "_relative",
                                        base + "_queue_size",
-                                       base + "_nodelay",
-                                       base + "_pose_use_child_frame"};
+                                       base + "_nodelay"};
       const auto threshold = [&](const std::string& key) {
         keys.push_back(key);
         return r.get_double(root, "", key.c_str(), filter::kNoRejection, Range::positive());
       };
-      if (in.type == InputType::Imu) {
+      const auto flag = [&](const std::string& key) {
+        keys.push_back(key);
+        return r.get_bool(root, "", key.c_str(), false);
+      };
+      if (in.type == InputType::Imu || in.type == InputType::Odom) {
         in.pose_rejection = threshold(base + "_pose_rejection_threshold");
         in.twist_rejection = threshold(base + "_twist_rejection_threshold");
-        in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
-        keys.push_back(base + "_remove_gravitational_acceleration");
-        in.remove_gravitational_acceleration =
-            r.get_bool(root, "", (base + "_remove_gravitational_acceleration").c_str(), false);
       } else {
         in.rejection = threshold(base + "_rejection_threshold");
       }
-      for (const char* flag : {"_differential", "_relative"})
-        if (r.get_bool(root, "", (base + flag).c_str(), false))
-          r.fail(root[base + flag], base + flag, "only false is supported by navtune's replay");
-      const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "noise_std");
-      if (source == "noise_std")
+      if (in.type == InputType::Imu) {
+        in.linear_acceleration_rejection = threshold(base + "_linear_acceleration_rejection_threshold");
+        in.remove_gravitational_acceleration = flag(base + "_remove_gravitational_acceleration");
+      }
+      // robot_localization reads _differential and _relative for every input with a pose part.
+      if (in.type != InputType::Twist) {
+        in.differential = flag(base + "_differential");
+        in.relative = flag(base + "_relative");
+        if (in.differential && in.relative)
+          r.fail(root[base + "_relative"], base + "_relative",
+                 "robot_localization ignores _relative when _differential is true; set only one");
+      }
+      if (in.type == InputType::Odom) in.pose_use_child_frame = flag(base + "_pose_use_child_frame");
+      in.queue_size = static_cast<int>(r.get_uint(root, "", (base + "_queue_size").c_str(), 1, 1, 1000000));
+      const std::string source = r.get_string(root, "", (base + "_covariance_source").c_str(), "automatic");
+      if (source == "automatic")
+        in.covariance_source = filter::CovarianceSource::Automatic;
+      else if (source == "message")
+        in.covariance_source = filter::CovarianceSource::Message;
+      else if (source == "noise_std")
         in.covariance_source = filter::CovarianceSource::NoiseStd;
       else if (source == "reported_std")
         in.covariance_source = filter::CovarianceSource::ReportedStd;
@@ -252,7 +336,7 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
         in.covariance_source = filter::CovarianceSource::Variances;
       else
         r.fail(root[base + "_covariance_source"], base + "_covariance_source",
-               "expected noise_std, reported_std or variances, found '" + source + "'");
+               "expected automatic, message, noise_std, reported_std or variances, found '" + source + "'");
       if (const YAML::Node v = root[base + "_variances"]; v.IsDefined()) {
         if (!v.IsSequence())
           r.fail(v, base + "_variances", "expected a list of variances, one per column of the sensor's file");
@@ -294,8 +378,8 @@ std::string message_key(const std::string& message, const filter::FilterConfig& 
 }  // namespace
 
 void check_filter_fits(const std::filesystem::path& file, const filter::FilterConfig& cfg,
-                       const std::vector<log::SensorSeries>& sensors, double time_span,
-                       const std::string& span_source) {
+                       const std::vector<log::SensorSeries>& sensors, double time_span, const std::string& span_source,
+                       const std::vector<log::FrameTransform>& recorded_transforms) {
   const YamlReader r(file);
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
   return r.guarded([&] {
@@ -320,7 +404,7 @@ void check_filter_fits(const std::filesystem::path& file, const filter::FilterCo
       shapes.push_back(std::move(shape));
     }
     try {
-      (void)filter::prepare_measurements(cfg, shapes);
+      (void)filter::prepare_measurements(cfg, shapes, recorded_transforms);
     } catch (const InvalidArgument& e) {
       const std::string key = message_key(e.what(), cfg);
       if (key.empty()) throw;

@@ -31,6 +31,41 @@ std::string mask(const filter::StateMask& m) {
   return s + "]";
 }
 
+// Only the frames that differ from robot_localization's defaults, so that files without frames
+// stay as they were.
+template <class Line>
+void write_frames(const filter::FrameNames& f, const Line& line) {
+  const filter::FrameNames defaults;
+  if (f.map != defaults.map) line("map_frame", log::yaml_scalar(f.map));
+  if (f.odom != defaults.odom) line("odom_frame", log::yaml_scalar(f.odom));
+  if (f.base_link != defaults.base_link) line("base_link_frame", log::yaml_scalar(f.base_link));
+  if (f.world != f.odom) line("world_frame", log::yaml_scalar(f.world));
+}
+
+// navtune's static_transforms key; in a robot_localization file, which has no such parameter, the
+// launch file's static_transform_publisher lines as comments.
+std::string static_transforms_text(const std::vector<log::FrameTransform>& transforms, bool nested,
+                                   const std::string& in) {
+  std::string out;
+  if (nested) {
+    out += in + "# navtune: the static transforms this filter assumes; publish them, e.g.\n";
+    for (const log::FrameTransform& t : transforms) {
+      out += in + "#   ros2 run tf2_ros static_transform_publisher";
+      for (double v : t.translation) out += " " + shortest(v);
+      for (double v : t.rotation) out += " " + shortest(v);
+      out += " " + t.parent + " " + t.child + "\n";
+    }
+    return out;
+  }
+  out += "static_transforms:\n";
+  for (const log::FrameTransform& t : transforms) {
+    out += "  - {parent: " + log::yaml_scalar(t.parent) + ", child: " + log::yaml_scalar(t.child) +
+           ", translation: " + list({t.translation.begin(), t.translation.end()}) +
+           ", rotation: " + list({t.rotation.begin(), t.rotation.end()}) + "}\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& header_comment,
@@ -60,6 +95,7 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
   line("gravitational_acceleration", shortest(c.gravitational_acceleration));
   line("process_noise_covariance", matrix(c.base.process_noise_covariance, nested));
   line("initial_estimate_covariance", matrix(c.base.initial_estimate_covariance, nested));
+  write_frames(c.frames, line);
   if (!c.base.initial_state.isZero(0.0))
     line("initial_state",
          list(std::vector<double>(c.base.initial_state.data(), c.base.initial_state.data() + kStateSize)));
@@ -71,18 +107,29 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
     const auto threshold = [&](const std::string& key, double v) {
       if (std::isfinite(v)) line(key, shortest(v));
     };
-    if (i.type == filter::InputType::Imu) {
+    if (i.type == filter::InputType::Imu)
       line(p + "_remove_gravitational_acceleration", flag(i.remove_gravitational_acceleration));
+    if (i.type == filter::InputType::Imu || i.type == filter::InputType::Odom) {
       threshold(p + "_pose_rejection_threshold", i.pose_rejection);
       threshold(p + "_twist_rejection_threshold", i.twist_rejection);
-      threshold(p + "_linear_acceleration_rejection_threshold", i.linear_acceleration_rejection);
     } else {
       threshold(p + "_rejection_threshold", i.rejection);
     }
+    if (i.type == filter::InputType::Imu)
+      threshold(p + "_linear_acceleration_rejection_threshold", i.linear_acceleration_rejection);
+    if (i.differential) line(p + "_differential", "true");
+    if (i.relative) line(p + "_relative", "true");
+    if (i.pose_use_child_frame) line(p + "_pose_use_child_frame", "true");
+    if (i.queue_size != 1) line(p + "_queue_size", std::to_string(i.queue_size));
     if (nested)
       out += in + "# navtune: robot_localization takes R from each message's covariance; have the sensor\n" + in +
              "# driver publish these variances (one per column of the '" + i.sensor + "' data).\n";
     switch (i.covariance_source) {
+      case filter::CovarianceSource::Automatic:
+        break;
+      case filter::CovarianceSource::Message:
+        line(p + "_covariance_source", "message");
+        break;
       case filter::CovarianceSource::NoiseStd:
         line(p + "_covariance_source", "noise_std");
         break;
@@ -96,6 +143,7 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
     }
     if (i.covariance_scale != 1.0) line(p + "_covariance_scale", shortest(i.covariance_scale));
   }
+  if (!c.static_transforms.empty()) out += "\n" + static_transforms_text(c.static_transforms, nested, in);
   return out;
 }
 

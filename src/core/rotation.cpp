@@ -24,6 +24,16 @@ Vec3 rpy_from_rotation(const Mat3& r) {
   return {wrap_angle(roll), pitch, wrap_angle(yaw)};
 }
 
+Vec3 rpy_as_tf2(const Mat3& r) {
+  if (std::fabs(r(2, 0)) >= 1.0) {
+    const double roll = std::atan2(r(2, 1), r(2, 2));
+    return {roll, r(2, 0) < 0.0 ? std::numbers::pi / 2.0 : -std::numbers::pi / 2.0, 0.0};
+  }
+  const double pitch = -std::asin(r(2, 0));
+  const double c = std::cos(pitch);
+  return {std::atan2(r(2, 1) / c, r(2, 2) / c), pitch, std::atan2(r(1, 0) / c, r(0, 0) / c)};
+}
+
 Mat3 rotation_from_vector(const Vec3& v) {
   const double angle = v.norm();
   if (angle < 1e-12) {

@@ -48,6 +48,9 @@ void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjo
   for (std::size_t s = schedule.steps.size(); s-- > 0;) {
     const Step& step = schedule.steps[s];
     switch (step.kind) {
+      case StepKind::Arrive:
+      case StepKind::Differentiate:
+        break;
       case StepKind::Publish:
         observer.published(step.index, adjoint.state_bar(), adjoint.covariance_bar());
         break;

@@ -99,8 +99,19 @@ bool healthy(const StateFilter& filter) {
 
 void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& filter, ScheduleObserver& observer,
                   Tape* tape) {
+  // RosFilter's angular_acceleration_ and the rate it was last differentiated from.
+  Vec3 angular_acceleration = Vec3::Zero(), previous_rate = Vec3::Zero();
   for (const Step& step : schedule.steps) {
     switch (step.kind) {
+      case StepKind::Arrive:
+        feed.arrive(step.index, filter.state(), angular_acceleration);
+        break;
+      case StepKind::Differentiate: {
+        const Vec3 rate = filter.state().segment<3>(kVroll);
+        angular_acceleration = (rate - previous_rate) / step.dt;
+        previous_rate = rate;
+        break;
+      }
       case StepKind::Initialize:
         filter.initialize(feed.at(step.index), tape);
         observer.initialized(step.index);
@@ -121,7 +132,7 @@ void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& 
 ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace) {
   ReplayResult result;
   result.statistics.resize(stream.parts.size());
-  result.schedule = make_schedule(stream.time, config.frequency, config.sensor_timeout);
+  result.schedule = make_schedule(stream, config.frequency, config.sensor_timeout);
   result.estimate.reserve(result.schedule.publish_times.size());
   if (keep_trace) result.trace.reserve(stream.size());
   MeasurementFeed feed(stream);

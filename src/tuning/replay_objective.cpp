@@ -178,9 +178,23 @@ class BackwardTerms final : public filter::AdjointObserver {
     const filter::MeasurementPart& spec = model_.stream.parts[part];
     std::array<int, kStateSize> idx;
     const int m = filter::indices_of(record.measured, idx);
+    // R = scale R0 but for two_d_mode's forced variances: dR/dscale = R0 on the rest.
     double bar = 0.0;
-    for (int k = 0; k < m; ++k) {
-      if (!spec.forced[idx[k]]) bar += r_bar(k, k) * spec.variance[idx[k]];
+    if (!spec.per_sample_covariance) {
+      for (int k = 0; k < m; ++k)
+        if (!spec.forced[idx[k]]) bar += r_bar(k, k) * spec.variance[idx[k]];
+    } else {
+      const double* r0 = model_.stream.covariance_of(measurement);
+      const std::size_t n = spec.indices.size();
+      std::array<std::size_t, kStateSize> position{};
+      for (std::size_t a = 0; a < n; ++a) position[static_cast<std::size_t>(spec.indices[a])] = a;
+      for (int k = 0; k < m; ++k) {
+        for (int l = 0; l < m; ++l) {
+          if (k == l && spec.forced[idx[k]]) continue;
+          bar += r_bar(k, l) *
+                 r0[position[static_cast<std::size_t>(idx[k])] * n + position[static_cast<std::size_t>(idx[l])]];
+        }
+      }
     }
     scale_bar_[part] += bar;
   }
@@ -239,7 +253,7 @@ ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filte
   if (md.uses_errors && truth.cols() != kStateSize) throw DataError("truth", 0, "expected the 15 state columns");
   md.config = config;
   md.stream = stream;
-  md.schedule = filter::make_schedule(stream.time, config.frequency, config.sensor_timeout);
+  md.schedule = filter::make_schedule(stream, config.frequency, config.sensor_timeout);
   if (md.schedule.publish_times.empty()) throw InvalidArgument("objective: the replay produces no estimate rows");
   if (md.uses_errors) {
     md.truth_pose.reserve(md.schedule.publish_times.size());

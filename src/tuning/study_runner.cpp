@@ -228,6 +228,19 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
         std::find_if(sensors.begin(), sensors.end(), [&](const auto& x) { return x.info.name == in.sensor; });
     if (s == sensors.end()) throw InvalidArgument(in.parameter + ": the log has no sensor '" + in.sensor + "'");
     const std::vector<int> states = filter::column_states(s->info.kind);
+    const bool per_sample = std::any_of(stream.parts.begin(), stream.parts.end(), [&](const auto& part) {
+      return part.input == static_cast<int>(i) && part.per_sample_covariance;
+    });
+    if (per_sample) {
+      // R varies per sample (each message's covariance, a differential pose's dt): navtune has no
+      // variances to write, and robot_localization takes R from the messages anyway.
+      for (std::size_t p = 0; p < stream.parts.size(); ++p)
+        if (stream.parts[p].input == static_cast<int>(i) && tuned.measurement_scale[p] != 1.0)
+          throw InvalidArgument("R of " + stream.parts[p].name +
+                                " varies per sample, so a tuned scale of it cannot be written as variances; "
+                                "free process_noise (Q) instead, which robot_localization's parameters hold");
+      continue;
+    }
     // Base variances per column, as prepare_measurements derived them...
     std::vector<double> var(states.size(), 0.0);
     const std::vector<double>* stds = in.covariance_source == filter::CovarianceSource::NoiseStd ? &s->info.noise_std

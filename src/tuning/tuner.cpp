@@ -66,6 +66,10 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
           add("R." + part.name, kScale + p, g);
           continue;
         }
+        if (part.per_sample_covariance)
+          throw InvalidArgument(std::string(key) + ": R of part '" + part.name +
+                                "' varies per sample (its messages' covariances), so no one variance sets it; "
+                                "tune its scale under measurement_scale instead");
         // A variance parameter sets every fused entry of the part, so they must share one.
         const double declared = part.indices.empty() ? 0.0 : part.variance[part.indices.front()];
         for (int i : part.indices)
@@ -177,7 +181,7 @@ TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const fi
   streams_.resize(seeds.size());
   parallel_for(seeds.size(), threads, [&](std::size_t i) {
     logs[i] = sim::simulate(scenario, seeds[i]);
-    streams_[i] = filter::prepare_measurements(filter, logs[i].sensors);
+    streams_[i] = filter::prepare_measurements(filter, logs[i].sensors, logs[i].manifest.transforms);
   });
   for (std::size_t i = 0; i < seeds.size(); ++i) objectives_.emplace_back(filter, streams_[i], *logs[i].truth, options);
   sensors_ = logs.front().sensors;

@@ -1,4 +1,5 @@
 #include "navtune/config/filter_loader.hpp"
+#include "navtune/config/filter_writer.hpp"
 #include "navtune/core/error.hpp"
 #include "support/test_paths.hpp"
 
@@ -50,6 +51,48 @@ TEST(FilterLoader, RosTwoParameterFileNestingAndFullMatrices) {
   EXPECT_DOUBLE_EQ(cfg.inputs[0].rejection, 3.0);
 }
 
+TEST(FilterLoader, NodeInputKindsFramesAndStaticTransformsSurviveAWriteAndReload) {
+  TempDir dir("filter");
+  const std::string mask =
+      "[true, true, false, false, false, true, true, false, false, false, false, true, false, false, false]\n";
+  testing::write_file(dir / "f.yaml",
+                      "frequency: 30\nodom_frame: odom_a\nbase_link_frame: body\nworld_frame: map\n"
+                      "static_transforms: [{parent: body, child: imu_link, translation: [0, -0.3, 0.52], "
+                      "rpy: [1.5707963267948966, 0, -1.5707963267948966]}]\n"
+                      "odom0: wheels\nodom0_config: " +
+                          mask +
+                          "odom0_differential: true\nodom0_pose_use_child_frame: true\n"
+                          "odom0_twist_rejection_threshold: 4\nodom0_queue_size: 10\n"
+                          "pose0: gps\npose0_config: " +
+                          mask + "pose0_relative: true\npose0_covariance_source: message\n");
+  const auto cfg = load_filter(dir / "f.yaml");
+  ASSERT_EQ(cfg.inputs.size(), 2u);
+  EXPECT_EQ(cfg.inputs[0].type, filter::InputType::Odom);
+  EXPECT_TRUE(cfg.inputs[0].differential && cfg.inputs[0].pose_use_child_frame);
+  EXPECT_EQ(cfg.inputs[0].twist_rejection, 4.0);
+  EXPECT_EQ(cfg.inputs[0].queue_size, 10);
+  EXPECT_EQ(cfg.inputs[0].covariance_source, filter::CovarianceSource::Automatic);
+  EXPECT_TRUE(cfg.inputs[1].relative);
+  EXPECT_EQ(cfg.inputs[1].covariance_source, filter::CovarianceSource::Message);
+  EXPECT_EQ(cfg.frames.odom, "odom_a");
+  EXPECT_EQ(cfg.frames.world, "map");
+  EXPECT_EQ(cfg.frames.base_link, "body");
+  ASSERT_EQ(cfg.static_transforms.size(), 1u);
+  // setRPY(pi/2, 0, -pi/2) = (0.5, -0.5, -0.5, 0.5).
+  const auto& q = cfg.static_transforms[0].rotation;
+  EXPECT_NEAR(q[0], 0.5, 1e-15);
+  EXPECT_NEAR(q[1], -0.5, 1e-15);
+  EXPECT_NEAR(q[2], -0.5, 1e-15);
+  EXPECT_NEAR(q[3], 0.5, 1e-15);
+
+  testing::write_file(dir / "g.yaml", filter_to_yaml(cfg, "rewritten"));
+  const auto again = load_filter(dir / "g.yaml");
+  EXPECT_EQ(filter_to_yaml(again, "rewritten"), filter_to_yaml(cfg, "rewritten"));
+  EXPECT_EQ(again.static_transforms[0].rotation, cfg.static_transforms[0].rotation);
+  EXPECT_EQ(again.inputs[0].queue_size, 10);
+  EXPECT_EQ(again.frames.world, "map");
+}
+
 struct Case {
   const char* label;
   std::string yaml;
@@ -95,14 +138,32 @@ INSTANTIATE_TEST_SUITE_P(
              "pose0: usbl\npose0_config: [yes, true, false, false, false, false, false, false, false, false, false, "
              "false, false, false, false]\n",
              2, 16, "pose0_config[0]", "true or false"},
-        Case{"odometry", kBase + "odom0: wheels\n", 4, 1, "odom0", "not supported"},
-        Case{"differential", kBase + "pose0_differential: true\n", 4, 21, "pose0_differential", "only false"},
+        Case{"odometry without config", kBase + "odom0: wheels\n", 4, 8, "odom0_config", "missing"},
+        Case{"differential and relative", kBase + "pose0_differential: true\npose0_relative: true\n", 5, 17,
+             "pose0_relative", "set only one"},
+        Case{"differential twist",
+             "twist0: dvl\ntwist0_config: [false, false, false, false, false, false, true, true, true, false, false, "
+             "false, false, false, false]\ntwist0_differential: true\n",
+             3, 1, "twist0_differential", "unknown parameter for input twist0"},
+        Case{"child frame on a pose input", kBase + "pose0_pose_use_child_frame: true\n", 4, 1,
+             "pose0_pose_use_child_frame", "unknown parameter for input pose0"},
+        Case{"queue size", kBase + "pose0_queue_size: 0\n", 4, 19, "pose0_queue_size", ""},
+        Case{"world frame", kBase + "world_frame: base_link\n", 4, 14, "world_frame", "map_frame or the odom_frame"},
+        Case{"same frames", kBase + "odom_frame: base_link\n", 1, 1, "map_frame", "must differ"},
+        Case{"transform quaternion",
+             kBase + "static_transforms: [{parent: base_link, child: imu, rotation: [0, 0, 0, 2]}]\n", 4, 63,
+             "static_transforms[0].rotation", "unit quaternion"},
+        Case{"transform rpy and rotation",
+             kBase + "static_transforms: [{parent: a, child: b, rpy: [0, 0, 0], rotation: [0, 0, 0, 1]}]\n", 4, 69,
+             "static_transforms[0].rotation", "not both"},
+        Case{"transform frames", kBase + "static_transforms: [{parent: a, child: a}]\n", 4, 21, "static_transforms[0]",
+             "two different frame names"},
         Case{"Q length", kBase + "process_noise_covariance: [1, 2, 3]\n", 4, 27, "process_noise_covariance",
              "15 (diagonal) or 225"},
         Case{"negative threshold", kBase + "pose0_rejection_threshold: -1\n", 4, 28, "pose0_rejection_threshold",
              "> 0"},
         Case{"covariance source", kBase + "pose0_covariance_source: datasheet\n", 4, 26, "pose0_covariance_source",
-             "noise_std, reported_std or variances"},
+             "automatic, message, noise_std, reported_std or variances"},
         Case{"variances without source", kBase + "pose0_variances: [1, 2, 3]\n", 4, 18, "pose0_variances",
              "is not 'variances'"},
         Case{"missing config", "frequency: 20\npose0: usbl\n", 2, 8, "pose0_config", "missing"},

@@ -1,6 +1,7 @@
 // The node's loop as the schedule computes it: tick times, the exact timeout comparison, the
 // processMeasurement clock, publication.
 #include "navtune/filter/schedule.hpp"
+#include "navtune/filter/measurement_stream.hpp"
 
 #include "navtune/core/error.hpp"
 
@@ -109,18 +110,46 @@ TEST(Schedule, ZeroTimeoutPredictsOnEveryIdleTick) {
   EXPECT_EQ(s.corrections, 1u);
 }
 
-TEST(Schedule, ProcessMeasurementClock) {
-  // Out-of-order and equal stamps: dt > 0 predicts, dt <= 0 corrects only, time never goes back.
+TEST(Schedule, QueueProcessesATicksMeasurementsByStamp) {
+  // Tick 1.0 sees the two 1.0 stamps (equal stamps: correct only); tick 1.1 the other three,
+  // which the node's queue takes in stamp order: 1.01 before 1.02.
   const Schedule s = make_schedule({1.0, 1.0, 1.02, 1.01, 1.03}, 10.0, 1.0);
   std::vector<StepKind> kinds;
-  for (const Step& step : s.steps) kinds.push_back(step.kind);
-  const std::vector<StepKind> expected = {StepKind::Initialize, StepKind::Correct, StepKind::Publish,
-                                          StepKind::Predict,    StepKind::Correct, StepKind::Correct,
-                                          StepKind::Predict,    StepKind::Correct, StepKind::Publish};
+  std::vector<std::uint32_t> order;
+  for (const Step& step : s.steps) {
+    kinds.push_back(step.kind);
+    if (step.kind == StepKind::Correct || step.kind == StepKind::Initialize) order.push_back(step.index);
+  }
+  const std::vector<StepKind> expected = {StepKind::Initialize, StepKind::Correct, StepKind::Publish, StepKind::Predict,
+                                          StepKind::Correct,    StepKind::Predict, StepKind::Correct, StepKind::Predict,
+                                          StepKind::Correct,    StepKind::Publish};
   EXPECT_EQ(kinds, expected);
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{0, 1, 3, 2, 4}));
   EXPECT_EQ(s.publish_times, (std::vector<double>{1.0, 1.03}));
-  EXPECT_EQ(s.steps[3].dt, 1.02 - 1.0);
-  EXPECT_EQ(s.steps[6].dt, 1.03 - 1.02);
+  EXPECT_EQ(s.steps[3].dt, 1.01 - 1.0);
+  EXPECT_EQ(s.steps[5].dt, 1.02 - 1.01);
+  EXPECT_EQ(s.steps[7].dt, 1.03 - 1.02);
+}
+
+TEST(Schedule, LateMeasurementIsCorrectedWithoutGoingBackInTime) {
+  // Stamped 1.02 but received at 1.15, after 1.05 was fused: processMeasurement's clock corrects
+  // with it (dt < 0: no predict) and keeps the last time at 1.05.
+  MeasurementStream stream;
+  stream.time = {1.0, 1.05, 1.02};
+  stream.arrival = {1.0, 1.05, 1.15};
+  const Schedule s = make_schedule(stream, 10.0, 1.0);
+  std::vector<StepKind> kinds;
+  for (const Step& step : s.steps) kinds.push_back(step.kind);
+  const std::vector<StepKind> expected = {StepKind::Initialize, StepKind::Publish, StepKind::Predict,
+                                          StepKind::Correct,    StepKind::Publish, StepKind::Correct};
+  EXPECT_EQ(kinds, expected);
+  EXPECT_EQ(s.steps[2].dt, 1.05 - 1.0);
+  EXPECT_EQ(s.publish_times, (std::vector<double>{1.0, 1.05}));
+  // Received at the stamp, the same measurements are fused in stamp order instead.
+  stream.arrival.clear();
+  const Schedule in_time = make_schedule(stream, 10.0, 1.0);
+  EXPECT_EQ(in_time.publish_times, (std::vector<double>{1.0, 1.05}));
+  EXPECT_EQ(in_time.steps[2].dt, 1.02 - 1.0);
 }
 
 TEST(Schedule, ValidateDeltaClampsHugeGaps) {

@@ -25,6 +25,7 @@ std::optional<std::string> covariance_problem(const StateMatrix& m);
 /// span rows, see core/limits.hpp). Throws ConfigError at the key in `file`; `span_source` names
 /// the log or scenario in the message ("the log out/run1").
 void check_filter_fits(const std::filesystem::path& file, const filter::FilterConfig& cfg,
-                       const std::vector<log::SensorSeries>& sensors, double time_span, const std::string& span_source);
+                       const std::vector<log::SensorSeries>& sensors, double time_span, const std::string& span_source,
+                       const std::vector<log::FrameTransform>& recorded_transforms = {});
 
 }  // namespace navtune::config

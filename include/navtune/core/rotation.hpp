@@ -27,6 +27,11 @@ inline Mat3 rotation_from_rpy(const Vec3& rpy) { return rotation_from_rpy(rpy[0]
 /// Inverse of rotation_from_rpy with pitch in [-pi/2, pi/2], roll and yaw in (-pi, pi].
 Vec3 rpy_from_rotation(const Mat3& r);
 
+/// tf2's Matrix3x3::getRPY, formula for formula (robot_localization reads every orientation
+/// through it): pitch = -asin(R20), roll and yaw by atan2 of the rows divided by cos(pitch); at
+/// |R20| >= 1, yaw = 0, pitch = -sign(R20) pi/2 and roll = atan2(R21, R22).
+Vec3 rpy_as_tf2(const Mat3& r);
+
 /// Rotation by a rotation vector (axis * angle), Rodrigues' formula.
 Mat3 rotation_from_vector(const Vec3& v);
 

@@ -4,6 +4,7 @@
 // own keys: which log sensor each input reads and where its R comes from.
 #include "navtune/core/state.hpp"
 #include "navtune/filter/measurement.hpp"
+#include "navtune/log/measurement_log.hpp"
 
 #include <string>
 #include <vector>
@@ -35,15 +36,17 @@ struct UkfParams {
   double beta = 2.0;
 };
 
-/// robot_localization's input families (imuN, twistN, poseN). odomN is not offered: the logs
-/// carry no odometry messages.
-enum class InputType { Imu, Twist, Pose };
+/// robot_localization's input families: odomN (nav_msgs/Odometry: a pose part and a twist
+/// part), poseN, twistN, imuN (orientation, angular velocity and linear acceleration parts).
+enum class InputType { Odom, Pose, Twist, Imu };
 
 /// Where an input's measurement covariance R comes from.
 enum class CovarianceSource {
+  Automatic,    // Message when the sensor's log carries each sample's covariance, NoiseStd otherwise
   NoiseStd,     // the manifest's noise_std (the noise the simulator applied; datasheet for real data)
   ReportedStd,  // the manifest's reported_std (what the device's message would carry)
-  Variances     // the variances given in the filter configuration
+  Variances,    // the variances given in the filter configuration
+  Message       // each sample's covariance, as its message carried it (recordings)
 };
 
 struct InputConfig {
@@ -52,15 +55,27 @@ struct InputConfig {
   std::string sensor;  // the log sensor it reads (robot_localization: the topic)
   StateMask config{};  // <in>_config
   // Mahalanobis thresholds in sigmas (robot_localization's *_rejection_threshold). Pose and
-  // twist inputs use `rejection`; an IMU has one per part.
+  // twist inputs use `rejection`; odometry and an IMU have one per part.
   double rejection = kNoRejection;                      // poseN / twistN
-  double pose_rejection = kNoRejection;                 // imuN orientation
-  double twist_rejection = kNoRejection;                // imuN angular velocity
+  double pose_rejection = kNoRejection;                 // odomN pose, imuN orientation
+  double twist_rejection = kNoRejection;                // odomN twist, imuN angular velocity
   double linear_acceleration_rejection = kNoRejection;  // imuN linear acceleration
   bool remove_gravitational_acceleration = false;       // imuN only
-  CovarianceSource covariance_source = CovarianceSource::NoiseStd;
+  bool differential = false;                            // odomN, poseN, imuN: pose changes fused as velocities
+  bool relative = false;                                // odomN, poseN, imuN: poses relative to the first one
+  bool pose_use_child_frame = false;                    // odomN: the pose's source frame is the child frame
+  int queue_size = 1;                                   // accepted; a replay drops nothing
+  CovarianceSource covariance_source = CovarianceSource::Automatic;
   std::vector<double> variances;  // per data column of the sensor's file, when Variances
   double covariance_scale = 1.0;  // multiplies every variance of R
+};
+
+/// robot_localization's frame parameters.
+struct FrameNames {
+  std::string map = "map";
+  std::string odom = "odom";
+  std::string base_link = "base_link";
+  std::string world = "odom";  // world_frame: = odom_frame unless given
 };
 
 struct FilterConfig {
@@ -73,6 +88,9 @@ struct FilterConfig {
   FilterBaseParams base;  // Q, P0, initial state, dynamic_process_noise_covariance
   UkfParams ukf;          // used when type == Ukf
   std::vector<InputConfig> inputs;
+  FrameNames frames;
+  // The launch file's static_transform_publisher equivalents, beside a log's own /tf_static.
+  std::vector<log::FrameTransform> static_transforms;
 };
 
 }  // namespace navtune::filter

@@ -283,6 +283,12 @@ std::vector<bool> ReplayObjective::gate_decisions(const FilterParameters& p) con
 
 double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
   check_parameters(*model_, p);
+  // A lever arm or gravity taken from the state at the callback makes z depend on the state; the
+  // adjoint treats z as data, so its gradient would be wrong, not merely approximate.
+  if (!model_->stream.state_terms.empty())
+    throw InvalidArgument(
+        "the exact gradient does not yet follow the terms a measurement takes from the filter's state (a "
+        "sensor's lever arm, gravity from the state): tune this filter with a derivative-free optimiser (nlopt:LN_*)");
   // The shared tape stays allocated between calls; a concurrent call records into its own.
   std::unique_lock<std::mutex> lock(tape_->mutex, std::try_to_lock);
   filter::Tape local;

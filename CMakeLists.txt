@@ -51,6 +51,8 @@ target_link_libraries(navtune_ros1 INTERFACE ${NAVTUNE_ROS1_LIBRARIES})
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# GNSS fixes to a local ENU frame (navtune import).
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 
 # Bit-identical results are a requirement: keep the compiler from contracting a*b+c into FMAs
 # differently in different translation units or builds.
@@ -93,8 +95,8 @@ navtune_module(core)
 target_include_directories(navtune_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(navtune_core PUBLIC Eigen3::Eigen Threads::Threads)
 navtune_module(log DEPENDS core PRIVATE_LIBS yaml-cpp)
-navtune_module(recording DEPENDS core
-               PRIVATE_LIBS navtune_ros1 PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::LZ4 yaml-cpp)
+navtune_module(recording DEPENDS core log
+               PRIVATE_LIBS navtune_ros1 PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::GEOGRAPHICLIB yaml-cpp)
 # ROS 1's message headers use std::allocator<void>::rebind, which C++20 removed.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/recording/ros1_bag.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 navtune_module(optim DEPENDS core PRIVATE_LIBS NLopt::nlopt navtune_ipopt)
@@ -104,7 +106,7 @@ navtune_module(eval DEPENDS core log filter sim)
 navtune_module(tuning DEPENDS core log sim filter eval optim)
 navtune_module(selection DEPENDS tuning)
 navtune_module(report DEPENDS eval selection tuning)
-navtune_module(config DEPENDS sim filter eval optim tuning selection PRIVATE_LIBS yaml-cpp)
+navtune_module(config DEPENDS recording sim filter eval optim tuning selection PRIVATE_LIBS yaml-cpp)
 
 # Everything, for the executable, the tests and the benchmarks.
 get_property(NAVTUNE_MODULE_TARGETS GLOBAL PROPERTY NAVTUNE_MODULE_TARGETS)

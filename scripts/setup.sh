@@ -11,7 +11,7 @@ PACKAGES=(
   coinor-libipopt-dev libnlopt-cxx-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev
-  libbz2-dev libsqlite3-dev libzstd-dev liblz4-dev libfastcdr-dev
+  libbz2-dev libsqlite3-dev libzstd-dev liblz4-dev libfastcdr-dev libgeographiclib-dev
   gnuplot-nox
 )
 

@@ -1,0 +1,55 @@
+#pragma once
+// The conversions navtune import applies to message fields, each as robot_localization or the
+// named library computes it (docs/recordings.md, "Importing" has the formulas).
+#include <array>
+#include <memory>
+
+#include "navtune/recording/import.hpp"
+#include "navtune/recording/messages.hpp"
+
+namespace navtune::recording {
+
+/// tf2's Matrix3x3::setRotation (row-major): s = 2 / |q|^2, so any non-zero quaternion gives a
+/// rotation matrix.
+std::array<double, 9> tf2_rotation_matrix(const Quaternion& q);
+
+struct Rpy {
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;
+};
+
+/// tf2's Matrix3x3::getRPY (solution 1) of a row-major rotation matrix R:
+///   |R20| < 1: pitch = -asin(R20), roll = atan2(R21/cos(pitch), R22/cos(pitch)),
+///              yaw = atan2(R10/cos(pitch), R00/cos(pitch));
+///   |R20| >= 1 (gimbal lock): yaw = 0, pitch = -sign(R20) pi/2, roll = atan2(R21, R22).
+Rpy tf2_get_rpy(const std::array<double, 9>& r);
+
+/// The angles robot_localization's preparePose takes from a message's quaternion: an all-zero
+/// quaternion is the identity; one whose norm is off 1 by more than 0.01 is normalised as tf2
+/// does (q * (1 / |q|)); then tf2_get_rpy(tf2_rotation_matrix(q)).
+Rpy orientation_rpy(const Quaternion& q);
+
+/// Depth (m, world up: negative below the surface) of a pressure reading in the mapping's unit:
+/// z = -(p - p_surface) * pascals_per_unit / (rho g).
+double depth_from_pressure(double pressure, const SensorMapping& mapping);
+/// The variance of that depth from the reading's (in unit^2): var * pascals_per_unit^2 / (rho g)^2.
+double depth_variance(double pressure_variance, const SensorMapping& mapping);
+
+/// A local east-north-up frame about a WGS 84 datum (GeographicLib::LocalCartesian).
+class LocalEnu {
+ public:
+  explicit LocalEnu(const GeodeticDatum& datum);
+  ~LocalEnu();
+  LocalEnu(LocalEnu&&) noexcept;
+  LocalEnu& operator=(LocalEnu&&) noexcept;
+
+  const GeodeticDatum& datum() const { return datum_; }
+  /// East, north, up (m) of a point given in degrees and metres above the ellipsoid.
+  Vector3 forward(double latitude, double longitude, double altitude) const;
+
+ private:
+  struct Impl;
+  GeodeticDatum datum_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace navtune::recording

@@ -23,6 +23,7 @@ void register_experiment_commands(CLI::App& app);
 void register_tuning_commands(CLI::App& app);
 
 void register_selection_commands(CLI::App& app);
+void register_import(CLI::App& app);
 
 /// Writes a study's report.md and, when a candidate was chosen, its filter.yaml, ekf.yaml
 /// (robot_localization export) and tuned.yaml into `out` (each file atomically).

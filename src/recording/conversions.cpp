@@ -7,7 +7,7 @@
 
 namespace navtune::recording {
 
-std::array<double, 9> tf2_rotation_matrix(const Quaternion& q) {
+Eigen::Matrix3d tf2_rotation_matrix(const Quaternion& q) {
   // Term for term as tf2 writes it, so that the angles match tf2's to the last bit.
   const double d = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   const double s = 2.0 / d;
@@ -15,13 +15,15 @@ std::array<double, 9> tf2_rotation_matrix(const Quaternion& q) {
   const double wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
   const double xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
   const double yy = q.y * ys, yz = q.y * zs, zz = q.z * zs;
-  return {1.0 - (yy + zz), xy - wz,         xz + wy,  //
-          xy + wz,         1.0 - (xx + zz), yz - wx,  //
-          xz - wy,         yz + wx,         1.0 - (xx + yy)};
+  Eigen::Matrix3d r;
+  r << 1.0 - (yy + zz), xy - wz, xz + wy,  //
+      xy + wz, 1.0 - (xx + zz), yz - wx,   //
+      xz - wy, yz + wx, 1.0 - (xx + yy);
+  return r;
 }
 
-Rpy tf2_get_rpy(const std::array<double, 9>& r) {
-  const double r00 = r[0], r10 = r[3], r20 = r[6], r21 = r[7], r22 = r[8];
+Rpy tf2_get_rpy(const Eigen::Matrix3d& r) {
+  const double r00 = r(0, 0), r10 = r(1, 0), r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
   Rpy out;
   if (std::fabs(r20) >= 1.0) {
     out.yaw = 0.0;

@@ -17,6 +17,8 @@ namespace {
 using log::SensorKind;
 
 constexpr std::string_view kDefaultTransformsTopic = "/tf_static";
+// The frame of imported GNSS positions: east, north, up about the datum.
+constexpr std::string_view kLocalEnuFrame = "local_enu";
 
 // ---------------------------------------------------------------------------------------------
 // The mapping against the recording: each entry's topic, type and settings.
@@ -297,6 +299,10 @@ class SensorBuilder {
     if (std::fabs(m.latitude) > 90.0) c.fail("field latitude is " + number(m.latitude) + ", outside [-90, 90] degrees");
     if (!enu_) enu_.emplace(GeodeticDatum{m.latitude, m.longitude, m.altitude});  // datum: first_fix
     begin_row(c, m.header);
+    if (rows() == 0) {  // the data are in the local ENU frame; the fixes' frame is the antenna's
+      series_.info.child_frame = series_.info.frame;
+      series_.info.frame = std::string(kLocalEnuFrame);
+    }
     put(enu_->forward(m.latitude, m.longitude, m.altitude));
     put_upper(m.position_covariance);  // already east, north, up
     end_row(c);
@@ -315,14 +321,19 @@ class SensorBuilder {
 
   // --- Rows ---
   std::size_t rows() const { return series_.table.rows(); }
+  // The messages' header.frame_id (a position's frame is the local ENU frame instead).
+  const std::string& message_frame() const {
+    return series_.info.kind == SensorKind::Position ? series_.info.child_frame : series_.info.frame;
+  }
 
   // Checks what every row needs from its header and starts the row.
   void begin_row(const MessageContext& c, const Header& h) {
     if (rows() == 0) {
       series_.info.frame = h.frame_id;
     } else {
-      if (h.frame_id != series_.info.frame)
-        c.fail("header.frame_id changes from '" + series_.info.frame + "' to '" + h.frame_id +
+      const std::string& frame = message_frame();
+      if (h.frame_id != frame)
+        c.fail("header.frame_id changes from '" + frame + "' to '" + h.frame_id +
                "' (navtune keeps one frame per sensor)");
       if (h.stamp_ns < last_stamp_ns_)
         c.fail("header stamp " + number(h.stamp_sec) + " s goes backwards (message " + std::to_string(last_index_) +

@@ -83,7 +83,8 @@ struct SensorInfo {
   std::string file;         // relative to the log directory
   double rate_hz = 0.0;     // nominal rate
   std::string frame;        // the data's frame: "base_link" for body-frame data, "odom" (ENU) for positions
-  std::string child_frame;  // odometry: the twist's frame (the message's child_frame_id)
+  std::string child_frame;  // odometry: the twist's frame (the message's child_frame_id);
+                            // position: the receiver's frame (the fixes' header.frame_id)
   // The file carries each sample's covariance (covariance_columns_for(kind), as the message
   // gave it, the IMU's -1 "not provided" marker included) after the data columns.
   bool per_sample_covariance = false;

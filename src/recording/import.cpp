@@ -399,7 +399,7 @@ class SensorBuilder {
   }
 
   const SensorMapping& mapping_;
-  const std::string& file_;
+  std::string file_;  // a copy: the builder moves with the plan that holds it
   log::SensorSeries series_;
   SensorImport report_;
   std::optional<LocalEnu> enu_;
@@ -494,6 +494,67 @@ double log_duration(const log::MeasurementLog& log) {
   return any ? last - first : 0.0;
 }
 
+// Which topic feeds which sensor, checked against the recording before a message is read.
+struct ImportPlan {
+  std::string file;
+  std::vector<std::optional<SensorBuilder>> by_topic;  // per topic of the reader
+  std::vector<std::size_t> topic_of_sensor;            // per mapping entry
+  const TopicInfo* transforms_topic = nullptr;
+};
+
+ImportPlan plan_import(const ImportMapping& mapping, const Reader& reader) {
+  ImportPlan plan;
+  plan.file = reader.path().string();
+  plan.by_topic.resize(reader.topics().size());
+  std::uint64_t rows = 0;
+  for (const SensorMapping& entry : mapping.sensors) {
+    const TopicInfo& topic = checked_topic(mapping, entry, reader);
+    const auto index = static_cast<std::size_t>(&topic - reader.topics().data());
+    if (plan.by_topic[index])
+      mapping_error(mapping, location_of(entry, "topic"), entry.key_path + ".topic",
+                    "topic '" + topic.name + "' is mapped twice");
+    rows += topic.message_count;
+    if (rows > limits::kMaxRows)
+      throw RecordingError(plan.file, "", std::nullopt,
+                           "the mapped topics hold more than " + std::to_string(limits::kMaxRows) +
+                               " messages, the most rows a log holds (see core/limits.hpp)");
+    plan.by_topic[index].emplace(entry, topic, plan.file);
+    plan.topic_of_sensor.push_back(index);
+  }
+  plan.transforms_topic = transforms_topic(mapping, reader);
+  return plan;
+}
+
+// The log and the report from the filled sensors and transforms.
+ImportResult assemble(const ImportMapping& mapping, const Reader& reader, ImportPlan& plan,
+                      const TransformCollector& transforms) {
+  ImportResult result;
+  log::Manifest& manifest = result.log.manifest;
+  manifest.scenario = mapping.scenario.empty() ? reader.path().filename().string() : mapping.scenario;
+  manifest.mission["recording"] = reader.path().filename().string();
+  manifest.mission["recording_format"] = format_name(reader.format());
+  for (std::size_t s = 0; s < mapping.sensors.size(); ++s) {
+    SensorImport& report = result.report.sensors.emplace_back();
+    result.log.sensors.push_back(plan.by_topic[plan.topic_of_sensor[s]]->finish(report));
+    manifest.sensors.push_back(result.log.sensors.back().info);
+    manifest.mission[mapping.sensors[s].name + "_topic"] = report.topic;
+  }
+  manifest.duration = log_duration(result.log);
+  manifest.transforms = transforms.transforms();
+  if (const TopicInfo* tf = plan.transforms_topic) {
+    result.report.transforms_topic = tf->name;
+    result.report.transforms = manifest.transforms.size();
+    manifest.mission["transforms_topic"] = tf->name;
+  }
+  for (std::size_t t = 0; t < reader.topics().size(); ++t) {
+    const TopicInfo& topic = reader.topics()[t];
+    if (plan.by_topic[t] || &topic == plan.transforms_topic) continue;
+    result.report.unmapped.push_back(
+        {topic.name, topic.type, topic.message_count, topic.decoded_as != MessageType::Unknown});
+  }
+  return result;
+}
+
 }  // namespace
 
 std::optional<log::SensorKind> kind_for(MessageType type) {
@@ -520,63 +581,17 @@ std::optional<log::SensorKind> kind_for(MessageType type) {
 
 ImportResult import_recording(const std::filesystem::path& recording, const ImportMapping& mapping) {
   Reader reader(recording);
-  const std::string file = reader.path().string();
-
-  // Plan: which topic feeds which sensor, all checked before a message is read.
-  std::vector<std::optional<SensorBuilder>> by_topic(reader.topics().size());
-  std::vector<std::size_t> topic_of_sensor;
-  std::uint64_t rows = 0;
-  for (const SensorMapping& entry : mapping.sensors) {
-    const TopicInfo& topic = checked_topic(mapping, entry, reader);
-    const auto index = static_cast<std::size_t>(&topic - reader.topics().data());
-    if (by_topic[index])
-      mapping_error(mapping, location_of(entry, "topic"), entry.key_path + ".topic",
-                    "topic '" + topic.name + "' is mapped twice");
-    rows += topic.message_count;
-    if (rows > limits::kMaxRows)
-      throw RecordingError(file, "", std::nullopt,
-                           "the mapped topics hold more than " + std::to_string(limits::kMaxRows) +
-                               " messages, the most rows a log holds (see core/limits.hpp)");
-    by_topic[index].emplace(entry, topic, file);
-    topic_of_sensor.push_back(index);
-  }
-  const TopicInfo* tf_topic = transforms_topic(mapping, reader);
-  TransformCollector transforms(file);
-
+  ImportPlan plan = plan_import(mapping, reader);  // every check that needs no message first
+  TransformCollector transforms(plan.file);
   Message m;
   while (reader.next(m)) {
-    if (auto& builder = by_topic[m.topic_index]) {
+    if (auto& builder = plan.by_topic[m.topic_index]) {
       builder->add(m);
-    } else if (m.topic == tf_topic) {
+    } else if (m.topic == plan.transforms_topic) {
       transforms.add(m);
     }
   }
-
-  ImportResult result;
-  log::Manifest& manifest = result.log.manifest;
-  manifest.scenario = mapping.scenario.empty() ? reader.path().filename().string() : mapping.scenario;
-  manifest.mission["recording"] = reader.path().filename().string();
-  manifest.mission["recording_format"] = format_name(reader.format());
-  for (std::size_t s = 0; s < mapping.sensors.size(); ++s) {
-    SensorImport& report = result.report.sensors.emplace_back();
-    result.log.sensors.push_back(by_topic[topic_of_sensor[s]]->finish(report));
-    manifest.sensors.push_back(result.log.sensors.back().info);
-    manifest.mission[mapping.sensors[s].name + "_topic"] = report.topic;
-  }
-  manifest.duration = log_duration(result.log);
-  manifest.transforms = transforms.transforms();
-  if (tf_topic) {
-    result.report.transforms_topic = tf_topic->name;
-    result.report.transforms = manifest.transforms.size();
-    manifest.mission["transforms_topic"] = tf_topic->name;
-  }
-  for (std::size_t t = 0; t < reader.topics().size(); ++t) {
-    const TopicInfo& topic = reader.topics()[t];
-    if (by_topic[t] || &topic == tf_topic) continue;
-    result.report.unmapped.push_back(
-        {topic.name, topic.type, topic.message_count, topic.decoded_as != MessageType::Unknown});
-  }
-  return result;
+  return assemble(mapping, reader, plan, transforms);
 }
 
 }  // namespace navtune::recording

@@ -56,7 +56,8 @@ BENCHMARK_CAPTURE(BM_Fixture, mcap_unchunked, std::string("ros2_test2_none.mcap"
 
 std::uint64_t messages_in(const std::filesystem::path& path) {
   std::uint64_t n = 0;
-  for (const auto& t : Reader(path).topics()) n += t.message_count;
+  const Reader reader(path);  // a named reader: topics() refers into it
+  for (const auto& t : reader.topics()) n += t.message_count;
   return n;
 }
 

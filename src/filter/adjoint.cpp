@@ -1,6 +1,7 @@
 #include "navtune/filter/adjoint.hpp"
 
 #include "navtune/core/error.hpp"
+#include "navtune/filter/measurement_stream.hpp"
 
 #include "ekf15_adjoint.hpp"
 #include "ukf15_adjoint.hpp"
@@ -13,6 +14,8 @@ void FilterAdjoint::initialize(const TapeRecord& record, MeasurementMatrix& r_ba
   std::array<int, kStateSize> idx;
   const int m = indices_of(record.measured, idx);
   r_bar.resize(m, m);
+  measurement_bar_.resize(m);
+  for (int k = 0; k < m; ++k) measurement_bar_[k] = state_bar_[idx[k]];
   for (int k = 0; k < m; ++k) {
     for (int l = 0; l < m; ++l) {
       r_bar(k, l) = covariance_bar_(idx[k], idx[l]);
@@ -38,18 +41,76 @@ std::unique_ptr<FilterAdjoint> make_adjoint(const FilterConfig& config) {
   return std::make_unique<Ekf15Adjoint>(config.base);
 }
 
-void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer) {
+namespace {
+
+// Reverse mode of the callbacks' state terms: a measurement's term read the filter's state when it
+// arrived and the angular acceleration of the tick before, alpha_k = (omega_k - omega_{k-1}) / dt_k
+// from the states at two Differentiate steps. Backwards: a correction's z_bar on the term's
+// entries becomes cotangents of those inputs, added to x_bar when the sweep reaches the arrival
+// and, for alpha, when it reaches the Differentiate steps alpha came from.
+class StateTermSweep {
+ public:
+  explicit StateTermSweep(const MeasurementFeed* feed) : feed_(feed) {
+    if (feed_ && !feed_->stream().state_terms.empty()) pending_.assign(feed_->stream().size(), StateTermInputs{});
+  }
+
+  // After correction or initialisation of measurement i was taken back.
+  void fused(std::size_t i, const TapeRecord& record, const MeasurementVector& z_bar) {
+    if (pending_.empty()) return;
+    const MeasurementStream& stream = feed_->stream();
+    const std::uint8_t terms = stream.state_terms_of(i);
+    if (terms == kNoStateTerm) return;
+    const MeasurementPart& part = stream.parts[stream.part[i]];
+    const int first = (terms & kTwistLeverArm) ? kVx : kAx;  // the entries the term is added to
+    Vec3 term_bar = Vec3::Zero();
+    std::array<int, kStateSize> idx;
+    const int m = indices_of(record.measured, idx);
+    for (int k = 0; k < m; ++k)
+      if (idx[k] >= first && idx[k] < first + 3 && !part.forced[idx[k]]) term_bar[idx[k] - first] = z_bar[k];
+    pending_[i] = state_term_adjoint(stream, i, feed_->state_term_inputs(i), term_bar);
+  }
+
+  void arrived(std::size_t i, StateVector& x_bar) {
+    if (pending_.empty()) return;
+    x_bar.segment<3>(kRoll) += pending_[i].rpy;
+    x_bar.segment<3>(kVroll) += pending_[i].rate;
+    alpha_bar_ += pending_[i].angular_acceleration;
+  }
+
+  void differentiated(double dt, StateVector& x_bar) {
+    if (pending_.empty()) return;
+    const Vec3 d = alpha_bar_ / dt;
+    x_bar.segment<3>(kVroll) += d + previous_rate_bar_;
+    previous_rate_bar_ = -d;  // omega_{k-1}: the state at the Differentiate step before
+    alpha_bar_.setZero();
+  }
+
+ private:
+  const MeasurementFeed* feed_;
+  std::vector<StateTermInputs> pending_;  // per measurement: its term's inputs' cotangents
+  Vec3 alpha_bar_ = Vec3::Zero();
+  Vec3 previous_rate_bar_ = Vec3::Zero();
+};
+
+}  // namespace
+
+void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer,
+                 const MeasurementFeed* feed) {
   std::size_t next_record = tape.size();
   auto previous_record = [&]() -> const TapeRecord& {
     if (next_record == 0) throw InvalidArgument("adjoint: the tape holds fewer records than the schedule's steps");
     return tape.record(--next_record);
   };
+  StateTermSweep terms(feed);
   MeasurementMatrix r_bar;
   for (std::size_t s = schedule.steps.size(); s-- > 0;) {
     const Step& step = schedule.steps[s];
     switch (step.kind) {
       case StepKind::Arrive:
+        terms.arrived(step.index, adjoint.state_bar());
+        break;
       case StepKind::Differentiate:
+        terms.differentiated(step.dt, adjoint.state_bar());
         break;
       case StepKind::Publish:
         observer.published(step.index, adjoint.state_bar(), adjoint.covariance_bar());
@@ -62,12 +123,14 @@ void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjo
         if (record.kind != TapeEntry::Correct) break;  // x and P did not change
         adjoint.correct(tape, record, observer.likelihood_weight(step.index), r_bar);
         observer.measurement_covariance(step.index, record, r_bar);
+        terms.fused(step.index, record, adjoint.measurement_bar());
         break;
       }
       case StepKind::Initialize: {
         const TapeRecord& record = previous_record();
         adjoint.initialize(record, r_bar);
         observer.measurement_covariance(step.index, record, r_bar);
+        terms.fused(step.index, record, adjoint.measurement_bar());
         break;
       }
     }

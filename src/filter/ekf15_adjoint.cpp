@@ -95,7 +95,11 @@ void Ekf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
     }
     r_bar(k, k) *= slope[k];
   }
-  for (int k = 0; k < m; ++k) xbar[idx[k]] -= a[k] + c * w[k];
+  measurement_bar_.resize(m);
+  for (int k = 0; k < m; ++k) {
+    measurement_bar_[k] = a[k] + c * w[k];  // nu = z - x_S
+    xbar[idx[k]] -= measurement_bar_[k];
+  }
   symmetrize(g);
 }
 

@@ -428,6 +428,41 @@ Vec3 state_term(const MeasurementStream& stream, std::size_t i, const StateVecto
   return term;
 }
 
+StateTermInputs state_term_adjoint(const MeasurementStream& stream, std::size_t i, const StateTermInputs& at,
+                                   const Vec3& term_bar) {
+  const std::uint8_t terms = stream.state_terms_of(i);
+  const MeasurementPart& part = stream.parts[stream.part[i]];
+  const Vec3& t = part.lever_arm;
+  const Vec3& omega = at.rate;
+  StateTermInputs bar;
+  // d/d omega of  term_bar . (t x omega)  is  term_bar x t.
+  if (terms & kTwistLeverArm) bar.rate += term_bar.cross(t);
+  if (terms & kAccelerationLeverArm) {
+    // term = t x alpha - (t x omega) x omega = t x alpha + omega x u, u = t x omega:
+    // d/d omega = u x term_bar + (term_bar x omega) x t.
+    const Vec3 u = t.cross(omega);
+    bar.angular_acceleration += term_bar.cross(t);
+    bar.rate += u.cross(term_bar) + term_bar.cross(omega).cross(t);
+  }
+  if (terms & kGravityFromState) {
+    // term = -M M^T R^T g with R = Rz(y) Ry(p) Rx(r): d/d theta = -g^T (dR/d theta) M M^T term_bar.
+    const Vec3 g(0.0, 0.0, stream.gravitational_acceleration);
+    const Vec3 u = part.mount * (part.mount.transpose() * term_bar);
+    const Mat3 rx = rotation_from_rpy(at.rpy[0], 0.0, 0.0), ry = rotation_from_rpy(0.0, at.rpy[1], 0.0),
+               rz = rotation_from_rpy(0.0, 0.0, at.rpy[2]);
+    const auto skew = [](const Vec3& v) {
+      Mat3 s;
+      s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+      return s;
+    };
+    const Mat3 d_roll = rz * ry * rx * skew(Vec3::UnitX());
+    const Mat3 d_pitch = rz * ry * skew(Vec3::UnitY()) * rx;
+    const Mat3 d_yaw = skew(Vec3::UnitZ()) * rz * ry * rx;
+    bar.rpy += Vec3(-g.dot(d_roll * u), -g.dot(d_pitch * u), -g.dot(d_yaw * u));
+  }
+  return bar;
+}
+
 MeasurementFeed::MeasurementFeed(const MeasurementStream& stream, const std::vector<double>& scales)
     : stream_(stream), scales_(scales), parts_(stream.parts.size()) {
   if (!scales.empty() && scales.size() != stream.parts.size())
@@ -441,11 +476,16 @@ MeasurementFeed::MeasurementFeed(const MeasurementStream& stream, const std::vec
     m.rejection_threshold = part.rejection_threshold;
     m.source_id = static_cast<int>(p);
   }
-  if (!stream.state_terms.empty()) state_term_.assign(stream.size(), Vec3::Zero());
+  if (!stream.state_terms.empty()) {
+    state_term_.assign(stream.size(), Vec3::Zero());
+    inputs_.assign(stream.size(), StateTermInputs{});
+  }
 }
 
 void MeasurementFeed::arrive(std::size_t i, const StateVector& state, const Vec3& angular_acceleration) {
-  if (stream_.state_terms_of(i) != kNoStateTerm) state_term_[i] = state_term(stream_, i, state, angular_acceleration);
+  if (stream_.state_terms_of(i) == kNoStateTerm) return;
+  state_term_[i] = state_term(stream_, i, state, angular_acceleration);
+  inputs_[i] = {state.segment<3>(kRoll), state.segment<3>(kVroll), angular_acceleration};
 }
 
 const Measurement& MeasurementFeed::at(std::size_t i) {

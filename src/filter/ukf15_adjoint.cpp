@@ -148,6 +148,7 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
   const Columns g_gain = g * gain;
   const Columns gain_bar = a * nu.transpose() - 2.0 * g_gain * pzz;
   const Vector nu_bar = gain.transpose() * a + c * w;
+  measurement_bar_ = nu_bar;  // nu = z - z_predicted
   Square pzz_bar = -gain.transpose() * g_gain;
   const Columns pxz_bar = gain_bar * s_inv.transpose();
   Square s_bar = -s_inv.transpose() * (pxz.transpose() * gain_bar) * s_inv.transpose();

@@ -211,9 +211,9 @@ class BackwardTerms final : public filter::AdjointObserver {
 
 // One forward run of the configured filter; a failed factorisation (the UKF's Cholesky) makes it
 // undefined.
-void run_forward(const Model& model, const FilterParameters& p, ForwardSums& sums, filter::Tape* tape) {
+void run_forward(const Model& model, const FilterParameters& p, filter::MeasurementFeed& feed, ForwardSums& sums,
+                 filter::Tape* tape) {
   const filter::FilterConfig config = model.configured(p);
-  filter::MeasurementFeed feed(model.stream, p.measurement_scale);
   const std::unique_ptr<filter::StateFilter> filter = filter::make_filter(config);
   filter::run_schedule(model.schedule, feed, *filter, sums, tape);
   if (filter->failed_factorizations() > 0) sums.mark_undefined();
@@ -269,7 +269,8 @@ ReplayObjective& ReplayObjective::operator=(ReplayObjective&&) noexcept = defaul
 double ReplayObjective::value(const FilterParameters& p) const {
   check_parameters(*model_, p);
   ForwardSums sums(*model_, false, nullptr);
-  run_forward(*model_, p, sums, nullptr);
+  filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
+  run_forward(*model_, p, feed, sums, nullptr);
   return sums.value();
 }
 
@@ -277,25 +278,22 @@ std::vector<bool> ReplayObjective::gate_decisions(const FilterParameters& p) con
   check_parameters(*model_, p);
   std::vector<bool> decisions;
   ForwardSums sums(*model_, false, &decisions);
-  run_forward(*model_, p, sums, nullptr);
+  filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
+  run_forward(*model_, p, feed, sums, nullptr);
   return decisions;
 }
 
 double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
   check_parameters(*model_, p);
-  // A lever arm or gravity taken from the state at the callback makes z depend on the state; the
-  // adjoint treats z as data, so its gradient would be wrong, not merely approximate.
-  if (!model_->stream.state_terms.empty())
-    throw InvalidArgument(
-        "the exact gradient does not yet follow the terms a measurement takes from the filter's state (a "
-        "sensor's lever arm, gravity from the state): tune this filter with a derivative-free optimiser (nlopt:LN_*)");
   // The shared tape stays allocated between calls; a concurrent call records into its own.
   std::unique_lock<std::mutex> lock(tape_->mutex, std::try_to_lock);
   filter::Tape local;
   filter::Tape& tape = lock.owns_lock() ? tape_->tape : local;
   tape.clear();
   ForwardSums sums(*model_, true, nullptr);
-  run_forward(*model_, p, sums, &tape);
+  // The feed outlives the forward run: the adjoint takes back its state terms' inputs.
+  filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
+  run_forward(*model_, p, feed, sums, &tape);
   const double value = sums.value();
   if (lock.owns_lock()) tape_->last_bytes = tape.bytes();
   if (!sums.defined()) {
@@ -308,7 +306,7 @@ double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterPara
   }
   const std::unique_ptr<filter::FilterAdjoint> adjoint = filter::make_adjoint(model_->configured(p));
   BackwardTerms terms(*model_, sums);
-  filter::run_adjoint(model_->schedule, tape, *adjoint, terms);
+  filter::run_adjoint(model_->schedule, tape, *adjoint, terms, &feed);
   gradient.process_noise_diagonal = adjoint->process_noise_bar().diagonal();
   gradient.initial_covariance_diagonal = adjoint->covariance_bar().diagonal();
   gradient.measurement_scale = std::move(terms.scale_bar());

@@ -16,10 +16,10 @@ using testing::TempDir;
 
 struct BagRegression {
   const char* name;
-  const char* bag;      // tests/data/recordings/<bag>.bag
-  const char* filter;   // configs/filters/<filter>.yaml
-  double x, y, z;       // the .test file's final_x, final_y, final_z
-  double tolerance;     // its tolerance (m)
+  const char* bag;     // tests/data/recordings/<bag>.bag
+  const char* filter;  // configs/filters/<filter>.yaml
+  double x, y, z;      // the .test file's final_x, final_y, final_z
+  double tolerance;    // its tolerance (m)
 };
 
 // The last row's x, y, z of an estimate CSV (t first).
@@ -43,10 +43,10 @@ TEST_P(RlBagRegression, FinalPositionWithinRobotLocalizationsTolerance) {
   const BagRegression& c = GetParam();
   TempDir dir("rlbag");
   const std::string log = (dir / "log").string(), estimate = (dir / "estimate.csv").string();
-  const auto imported = testing::run_cli(std::string("import tests/data/recordings/") + c.bag +
-                                             ".bag --mapping configs/recordings/" + c.bag + ".yaml --out " + log +
-                                             " -q",
-                                         dir);
+  const auto imported =
+      testing::run_cli(std::string("import tests/data/recordings/") + c.bag + ".bag --mapping configs/recordings/" +
+                           c.bag + ".yaml --out " + log + " -q",
+                       dir);
   ASSERT_EQ(imported.exit_code, 0) << imported.err;
   const auto ran = testing::run_cli(
       std::string("run configs/filters/") + c.filter + ".yaml --log " + log + " --out " + estimate + " -q", dir);
@@ -56,16 +56,13 @@ TEST_P(RlBagRegression, FinalPositionWithinRobotLocalizationsTolerance) {
   EXPECT_LT(distance, c.tolerance) << "final position (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
 }
 
-INSTANTIATE_TEST_SUITE_P(Bags, RlBagRegression,
-                         ::testing::Values(BagRegression{"test1_ekf", "test1", "rl-bag1-ekf", -40.0454, -76.9988,
-                                                         -2.6974, 1.0452},
-                                           BagRegression{"test1_ukf", "test1", "rl-bag1-ukf", -39.7333, -76.9820,
-                                                         -2.4427, 1.2910},
-                                           BagRegression{"test2_ekf", "test2", "rl-bag2-ekf", 1.0206, 3.4292, 0.7419,
-                                                         0.1383},
-                                           BagRegression{"test2_ukf", "test2", "rl-bag2-ukf", 1.0438, 3.4940, 0.7260,
-                                                         0.2351}),
-                         [](const ::testing::TestParamInfo<BagRegression>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    Bags, RlBagRegression,
+    ::testing::Values(BagRegression{"test1_ekf", "test1", "rl-bag1-ekf", -40.0454, -76.9988, -2.6974, 1.0452},
+                      BagRegression{"test1_ukf", "test1", "rl-bag1-ukf", -39.7333, -76.9820, -2.4427, 1.2910},
+                      BagRegression{"test2_ekf", "test2", "rl-bag2-ekf", 1.0206, 3.4292, 0.7419, 0.1383},
+                      BagRegression{"test2_ukf", "test2", "rl-bag2-ukf", 1.0438, 3.4940, 0.7260, 0.2351}),
+    [](const ::testing::TestParamInfo<BagRegression>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace navtune

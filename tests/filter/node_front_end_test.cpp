@@ -412,5 +412,44 @@ TEST(NodeFrontEnd, MeasurementsReachTheQueueInReceiveOrder) {
   EXPECT_EQ(s.part, (std::vector<std::uint16_t>{1, 0, 0, 1}));
 }
 
+TEST(NodeFrontEnd, StateTermAdjointMatchesCentralDifferences) {
+  MeasurementStream s;
+  MeasurementPart part;
+  part.lever_arm = Vec3(0.3, -0.2, 0.5);
+  part.mount = rot(0.4, -0.3, 1.1);
+  s.parts = {part};
+  s.time = {1.0};
+  s.part = {0};
+  s.offset = {0};
+  s.gravitational_acceleration = 9.8;
+  const StateTermInputs at{Vec3(0.1, -0.2, 0.7), Vec3(0.3, -0.1, 0.4), Vec3(-0.5, 0.2, 0.6)};
+  const Vec3 term_bar(0.7, -1.3, 0.4);
+  const auto term = [&](const StateTermInputs& in) {
+    StateVector x = StateVector::Zero();
+    x.segment<3>(kRoll) = in.rpy;
+    x.segment<3>(kVroll) = in.rate;
+    return state_term(s, 0, x, in.angular_acceleration);
+  };
+  for (std::uint8_t terms :
+       {std::uint8_t{kTwistLeverArm}, std::uint8_t{kAccelerationLeverArm}, std::uint8_t{kGravityFromState},
+        std::uint8_t{kAccelerationLeverArm | kGravityFromState}}) {
+    s.state_terms = {terms};
+    const StateTermInputs bar = state_term_adjoint(s, 0, at, term_bar);
+    const double h = 1e-6;  // central differences of smooth O(1) functions: error ~ h^2, rounding ~ 1e-16 / h
+    for (int which = 0; which < 3; ++which) {
+      for (int k = 0; k < 3; ++k) {
+        StateTermInputs plus = at, minus = at;
+        Vec3* p[] = {&plus.rpy, &plus.rate, &plus.angular_acceleration};
+        Vec3* m[] = {&minus.rpy, &minus.rate, &minus.angular_acceleration};
+        (*p[which])[k] += h;
+        (*m[which])[k] -= h;
+        const double numeric = term_bar.dot(term(plus) - term(minus)) / (2 * h);
+        const Vec3* analytic[] = {&bar.rpy, &bar.rate, &bar.angular_acceleration};
+        EXPECT_NEAR((*analytic[which])[k], numeric, 1e-8) << int(terms) << " input " << which << " entry " << k;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navtune::filter

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,16 +27,18 @@ struct LogFixture {
 /// The paper scenario and its IMU+DVL+USBL filter, with the mission replaced by `waypoints`
 /// (empty: the paper's own) and the stream cut after `duration` seconds (<= 0: whole log).
 inline LogFixture make_log(std::vector<sim::Waypoint> waypoints, std::uint64_t seed, double duration,
-                           bool start_at_surface = false) {
+                           bool start_at_surface = false,
+                           const std::function<void(log::MeasurementLog&, filter::FilterConfig&)>& edit = {}) {
   sim::ScenarioSpec spec = config::load_scenario(testing::source_path("configs/scenarios/paper.yaml"));
   if (!waypoints.empty()) {
     spec.mission.waypoints = std::move(waypoints);
     spec.mission.start_at_surface = start_at_surface;
   }
-  const log::MeasurementLog log = sim::simulate(spec, seed);
+  log::MeasurementLog log = sim::simulate(spec, seed);
   LogFixture f;
   f.config = config::load_filter(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));
-  f.stream = filter::prepare_measurements(f.config, log.sensors);
+  if (edit) edit(log, f.config);
+  f.stream = filter::prepare_measurements(f.config, log.sensors, log.manifest.transforms);
   f.truth = *log.truth;
   if (duration > 0.0) {
     filter::MeasurementStream& s = f.stream;
@@ -46,6 +49,8 @@ inline LogFixture make_log(std::vector<sim::Waypoint> waypoints, std::uint64_t s
       s.time.resize(keep);
       s.part.resize(keep);
       s.offset.resize(keep);
+      if (!s.state_terms.empty()) s.state_terms.resize(keep);
+      if (!s.arrival.empty()) s.arrival.resize(keep);
     }
   }
   return f;

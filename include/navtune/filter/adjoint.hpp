@@ -22,6 +22,9 @@
 namespace navtune::filter {
 
 using MeasurementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateSize, kStateSize>;
+using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kStateSize, 1>;
+
+class MeasurementFeed;
 
 class FilterAdjoint {
  public:
@@ -45,6 +48,9 @@ class FilterAdjoint {
                        MeasurementMatrix& r_bar) = 0;
   /// Takes back the initialisation; r_bar as for correct().
   void initialize(const TapeRecord& record, MeasurementMatrix& r_bar);
+  /// d objective / d z of the correction or initialisation taken back last, in the record's
+  /// measured order (the values as fused, state terms included).
+  const MeasurementVector& measurement_bar() const { return measurement_bar_; }
 
  protected:
   /// The cotangent of + dt Q' (covariance_bar() holding that of the predicted P): adds to Qbar and
@@ -55,6 +61,7 @@ class FilterAdjoint {
   StateVector state_bar_ = StateVector::Zero();
   StateMatrix covariance_bar_ = StateMatrix::Zero();
   StateMatrix process_noise_bar_ = StateMatrix::Zero();
+  MeasurementVector measurement_bar_;
 };
 
 /// The adjoint of the filter `config` selects (its Q and dynamic setting; the UKF's weights).
@@ -75,6 +82,10 @@ class AdjointObserver {
 
 /// The schedule backwards, in step with the tape a run of it recorded. On return the adjoint's
 /// state_bar() and covariance_bar() are the cotangents of the initial state and covariance.
-void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer);
+/// `feed` is the forward run's: when its stream has state terms (lever arms, gravity from the
+/// state), their dependence on the filter's state at each callback, and on the angular
+/// acceleration differentiated at the ticks, is taken back too.
+void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer,
+                 const MeasurementFeed* feed = nullptr);
 
 }  // namespace navtune::filter

@@ -81,6 +81,14 @@ std::vector<int> column_states(log::SensorKind kind);
 MeasurementStream prepare_measurements(const FilterConfig& config, const std::vector<log::SensorSeries>& sensors,
                                        const std::vector<log::FrameTransform>& recorded_transforms = {});
 
+/// What measurement i's state term was computed from at its callback (the filter's attitude and
+/// angular rate, the node's angular acceleration); also the cotangents of those, in reverse mode.
+struct StateTermInputs {
+  Vec3 rpy = Vec3::Zero();
+  Vec3 rate = Vec3::Zero();
+  Vec3 angular_acceleration = Vec3::Zero();
+};
+
 /// The stream's measurements as a filter takes them: one Measurement per part (mask, R, gate)
 /// whose stamp and values are filled per sample, so feeding one never copies a covariance.
 class MeasurementFeed {
@@ -94,17 +102,26 @@ class MeasurementFeed {
   void arrive(std::size_t i, const StateVector& state, const Vec3& angular_acceleration);
   /// Measurement i of the stream (valid until the next call for the same part).
   const Measurement& at(std::size_t i);
+  /// What arrive(i, ...) computed measurement i's state term from (for the gradient).
+  const StateTermInputs& state_term_inputs(std::size_t i) const { return inputs_[i]; }
+  const MeasurementStream& stream() const { return stream_; }
 
  private:
   const MeasurementStream& stream_;
   std::vector<double> scales_;
   std::vector<Measurement> parts_;
   std::vector<Vec3> state_term_;  // per measurement with state terms, set by arrive()
+  std::vector<StateTermInputs> inputs_;
 };
 
 /// The state term of measurement i (the vector added to its linear velocity or linear
 /// acceleration entries) for a filter state and angular acceleration.
 Vec3 state_term(const MeasurementStream& stream, std::size_t i, const StateVector& state,
                 const Vec3& angular_acceleration);
+
+/// Reverse mode of state_term(): the cotangents of its inputs `at` for the cotangent `term_bar`
+/// of the term.
+StateTermInputs state_term_adjoint(const MeasurementStream& stream, std::size_t i, const StateTermInputs& at,
+                                   const Vec3& term_bar);
 
 }  // namespace navtune::filter

@@ -2,11 +2,13 @@
 
 #include "navtune/core/limits.hpp"
 #include "navtune/sim/scenario_limits.hpp"
+#include "navtune/sim/survey.hpp"
 #include "navtune/sim/trajectory.hpp"
 #include "sensor_fields.hpp"
 #include "yaml_reader.hpp"
 
 #include <limits>
+#include <numbers>
 #include <set>
 
 namespace navtune::config {
@@ -20,29 +22,97 @@ const Range kSpeed = Range::positive_up_to(limits::kMaxSpeed);
 const Range kDuration = Range::positive_up_to(limits::kMaxDuration);
 const Range kRate = Range::positive_up_to(limits::kMaxRate);
 
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// A list of at least `min` [x, y] pairs (m).
+std::vector<sim::Waypoint> read_points(const YamlReader& r, const YAML::Node& list, const std::string& key,
+                                       std::size_t min) {
+  if (!list.IsSequence() || list.size() < min)
+    r.fail(list, key, "expected a list of at least " + std::to_string(min) + " [x, y] pairs");
+  std::vector<sim::Waypoint> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    const YAML::Node w = list[i];
+    if (!w.IsSequence() || w.size() != 2) r.fail(w, k, "expected an [x, y] pair in metres");
+    out.push_back({r.as_double(w[0], k + ".x", kCoordinate), r.as_double(w[1], k + ".y", kCoordinate)});
+  }
+  return out;
+}
+
+// mission.survey.area: {rectangle: {origin, length, width, heading_deg}} or {polygon: [[x, y], ...]}.
+std::vector<sim::Waypoint> read_area(const YamlReader& r, const YAML::Node& n) {
+  const std::string p = "mission.survey.area";
+  if (!n.IsDefined()) r.fail(r.locate("mission.survey"), p, "missing; expected {rectangle: ...} or {polygon: ...}");
+  r.expect_map(n, p, {"rectangle", "polygon"});
+  if (n["rectangle"].IsDefined() == n["polygon"].IsDefined())
+    r.fail(n, p, "expected exactly one of rectangle and polygon");
+  if (n["polygon"].IsDefined()) return read_points(r, n["polygon"], p + ".polygon", 3);
+  const YAML::Node rect = n["rectangle"];
+  const std::string q = p + ".rectangle";
+  r.expect_map(rect, q, {"origin", "length", "width", "heading_deg"});
+  const YAML::Node o = rect["origin"];
+  sim::Waypoint origin;
+  if (o.IsDefined()) {
+    if (!o.IsSequence() || o.size() != 2) r.fail(o, q + ".origin", "expected an [x, y] pair in metres");
+    origin = {r.as_double(o[0], q + ".origin.x", kCoordinate), r.as_double(o[1], q + ".origin.y", kCoordinate)};
+  }
+  const double length = r.require_double(rect, q, "length", Range::positive_up_to(limits::kMaxCoordinate));
+  const double width = r.require_double(rect, q, "width", Range::positive_up_to(limits::kMaxCoordinate));
+  const double heading = r.get_double(rect, q, "heading_deg", 0.0, Range::within(-360.0, 360.0)) * kDegree;
+  return sim::rectangle_area(origin, length, width, heading);
+}
+
+// mission.survey: the lawnmower's waypoints (see sim::survey_waypoints).
+std::vector<sim::Waypoint> read_survey(const YamlReader& r, const YAML::Node& n, double speed) {
+  const std::string p = "mission.survey";
+  r.expect_map(n, p, {"area", "lane_spacing", "lane_heading_deg", "lanes", "duration"});
+  sim::SurveySpec survey;
+  survey.area = read_area(r, n["area"]);
+  survey.lane_spacing = r.require_double(n, p, "lane_spacing", Range::positive_up_to(limits::kMaxCoordinate));
+  survey.lane_heading = r.get_double(n, p, "lane_heading_deg", 0.0, Range::within(-360.0, 360.0)) * kDegree;
+  if (n["lanes"].IsDefined() == n["duration"].IsDefined()) r.fail(n, p, "expected exactly one of lanes and duration");
+  if (n["lanes"].IsDefined()) survey.lanes = static_cast<int>(r.get_uint(n, p, "lanes", 1, 1, 100'000));
+  if (n["duration"].IsDefined()) survey.duration = r.require_double(n, p, "duration", kDuration);
+  try {
+    return sim::survey_waypoints(survey, speed);
+  } catch (const InvalidArgument& e) {
+    r.fail(n, p, e.what());
+  }
+  return {};
+}
+
 void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m) {
   const std::string p = "mission";
   r.expect_map(n, p,
-               {"waypoints", "depth", "start_at_surface", "descent_rate", "speed", "max_acceleration", "max_yaw_rate",
-                "max_yaw_acceleration", "seabed_depth", "gravity"});
-  const YAML::Node wps = n["waypoints"];
-  if (!wps.IsDefined()) r.fail(n, "mission.waypoints", "missing; expected a list of [x, y] pairs");
-  if (!wps.IsSequence() || wps.size() < 2)
-    r.fail(wps, "mission.waypoints", "expected a list of at least two [x, y] pairs");
-  for (std::size_t i = 0; i < wps.size(); ++i) {
-    const std::string key = "mission.waypoints[" + std::to_string(i) + "]";
-    const YAML::Node w = wps[i];
-    if (!w.IsSequence() || w.size() != 2) r.fail(w, key, "expected an [x, y] pair in metres");
-    m.waypoints.push_back({r.as_double(w[0], key + ".x", kCoordinate), r.as_double(w[1], key + ".y", kCoordinate)});
+               {"waypoints", "survey", "depth", "altitude", "start_at_surface", "descent_rate", "speed",
+                "max_acceleration", "max_yaw_rate", "max_yaw_acceleration", "seabed_depth", "gravity", "latitude"});
+  m.speed = r.require_double(n, p, "speed", kSpeed);
+  if (n["waypoints"].IsDefined() && n["survey"].IsDefined())
+    r.fail(n["survey"], "mission.survey", "give either waypoints or a survey, not both");
+  if (n["survey"].IsDefined())
+    m.waypoints = read_survey(r, n["survey"], m.speed);
+  else if (n["waypoints"].IsDefined())
+    m.waypoints = read_points(r, n["waypoints"], "mission.waypoints", 2);
+  else
+    r.fail(n, "mission.waypoints", "missing; expected a list of [x, y] pairs (or a mission.survey)");
+  m.seabed_depth = r.get_double(n, p, "seabed_depth", m.seabed_depth, kDepth);
+  // A survey flown at a constant altitude over the (flat) seabed is a constant depth.
+  if (n["depth"].IsDefined() == n["altitude"].IsDefined())
+    r.fail(n, "mission.depth", "expected exactly one of depth and altitude (m above the seabed)");
+  if (n["altitude"].IsDefined()) {
+    const double altitude = r.require_double(n, p, "altitude", kDepth);
+    if (!(altitude < m.seabed_depth))
+      r.fail(n["altitude"], "mission.altitude", "must be less than mission.seabed_depth");
+    m.depth = m.seabed_depth - altitude;
+  } else {
+    m.depth = r.require_double(n, p, "depth", kDepth);
   }
-  m.depth = r.require_double(n, p, "depth", kDepth);
+  m.latitude = r.get_double(n, p, "latitude", m.latitude, Range::within(-85.0, 85.0));
   m.start_at_surface = r.get_bool(n, p, "start_at_surface", m.start_at_surface);
   m.descent_rate = r.get_double(n, p, "descent_rate", m.descent_rate, kSpeed);
-  m.speed = r.require_double(n, p, "speed", kSpeed);
   m.max_acceleration = r.get_double(n, p, "max_acceleration", m.max_acceleration, kSpeed);
   m.max_yaw_rate = r.get_double(n, p, "max_yaw_rate", m.max_yaw_rate, kSpeed);
   m.max_yaw_acceleration = r.get_double(n, p, "max_yaw_acceleration", m.max_yaw_acceleration, kSpeed);
-  m.seabed_depth = r.get_double(n, p, "seabed_depth", m.seabed_depth, kDepth);
   m.gravity = r.get_double(n, p, "gravity", m.gravity, kSpeed);
   if (m.seabed_depth <= m.depth)
     r.fail(n["seabed_depth"].IsDefined() ? n["seabed_depth"] : n, "mission.seabed_depth",

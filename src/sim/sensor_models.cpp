@@ -128,8 +128,8 @@ UsblModel::Output UsblModel::sample(const StateVector& truth) {
 
 SurfaceFixModel::SurfaceFixModel(const SurfaceFixSpec& spec, RngStream rng) : spec_(spec), rng_(std::move(rng)) {}
 
-std::array<double, 2> SurfaceFixModel::sample(const StateVector& truth) {
-  const double nx = rng_.normal(spec_.noise_sigma), ny = rng_.normal(spec_.noise_sigma);
+std::array<double, 2> SurfaceFixModel::sample(const StateVector& truth, double sigma) {
+  const double nx = rng_.normal(sigma), ny = rng_.normal(sigma);
   return {truth[kX] + nx, truth[kY] + ny};
 }
 

@@ -3,6 +3,7 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/number_text.hpp"
 #include "navtune/core/version.hpp"
+#include "navtune/sim/error_models.hpp"
 #include "navtune/sim/scenario_limits.hpp"
 #include "navtune/sim/sensor_models.hpp"
 #include "navtune/sim/trajectory.hpp"
@@ -10,6 +11,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
 
 namespace navtune::sim {
@@ -82,9 +85,15 @@ log::SensorSeries simulate_imu(const ScenarioSpec& spec, const Trajectory& traje
   const ImuSpec& s = *spec.imu;
   ImuModel imu(s, spec.mission.gravity, RngStream(seed, s.name));
   auto series = make_series(s.name, log::SensorKind::Imu, s.rate, "base_link");
+  std::optional<AttitudeErrorModel> attitude;
+  if (s.has_attitude_errors()) attitude.emplace(s, spec.mission.latitude, error_stream(seed, s.name, "attitude"));
   const std::vector<double> times = sample_times(s.rate, duration);
   series.table.reserve(times.size());
-  for (double t : times) series.table.append(t, imu.sample(trajectory.state_at(t)).data());
+  for (double t : times) {
+    std::array<double, 9> v = imu.sample(trajectory.state_at(t));
+    if (attitude) add_attitude_error(v.data(), attitude->next());
+    series.table.append(t, v.data());
+  }
   const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
   series.info.noise_std = {a, a, a, g, g, g, f, f, f};
   const double o = s.orientation_noise;
@@ -109,6 +118,16 @@ log::SensorSeries simulate_imu(const ScenarioSpec& spec, const Trajectory& traje
                             {"orientation_noise", s.orientation_noise},
                             {"orientation_noise_uuv_quirk", s.orientation_noise_uuv_quirk ? 1.0 : 0.0},
                             {"gravity", spec.mission.gravity}};
+  if (attitude) {
+    series.info.parameters["roll_bias"] = s.roll_bias;
+    series.info.parameters["pitch_bias"] = s.pitch_bias;
+    series.info.parameters["heading_bias"] = s.heading_bias;
+    series.info.parameters["heading_error_sigma"] = s.heading_error_sigma;
+    series.info.parameters["heading_error_time"] = s.heading_error_time;
+    series.info.parameters["gyrocompass_heading_sigma"] = s.gyrocompass_heading_sigma;
+    series.info.parameters["latitude_deg"] = spec.mission.latitude;
+    series.info.parameters["heading_error_std"] = AttitudeErrorModel::heading_sigma(s, spec.mission.latitude);
+  }
   return series;
 }
 
@@ -118,20 +137,45 @@ log::SensorSeries simulate_dvl(const ScenarioSpec& spec, const Trajectory& traje
   const DvlSpec& s = *spec.dvl;
   DvlModel dvl(s, spec.mission.seabed_depth, RngStream(seed, s.name));
   auto series = make_series(s.name, log::SensorKind::Dvl, s.rate, "base_link");
-  RunRecorder lock_lost("dvl_lock_lost", s.name);
+  RunRecorder lock_lost("dvl_lock_lost", s.name), dropped("dvl_dropout", s.name);
+  std::optional<DvlErrorModel> errors;
+  if (s.has_error_models()) errors.emplace(s, error_stream(seed, s.name, "errors"));
+  DvlDropout dropout(s, error_stream(seed, s.name, "dropout"));
+  const bool mounted = is_mounted_off_origin(s.lever_arm);
   for (double t : sample_times(s.rate, duration)) {
-    const auto v = dvl.sample(trajectory.state_at(t));
+    StateVector x = trajectory.state_at(t);
+    if (mounted) x = at_mount_point(x, s.lever_arm);
+    if (errors) x.segment<3>(kVx) = errors->measured(x);
+    const auto v = dvl.sample(x);
     lock_lost.mark(t, !v.has_value(), events);
-    if (v) series.table.append(t, v->data());
+    const bool lost = dropout.enabled() && dropout.next();
+    dropped.mark(t, lost && v.has_value(), events);
+    if (v && !lost) series.table.append(t, v->data());
   }
   lock_lost.close(events);
-  const double e = dvl.velocity_std();
+  dropped.close(events);
+  double e = dvl.velocity_std();
+  // The velocity-proportional noise declared at cruise speed (a filter's R takes one figure).
+  if (errors) e = std::hypot(e, errors->noise_std(spec.mission.speed));
   series.info.noise_std = {e, e, e};
   series.info.reported_std = {s.noise_sigma, s.noise_sigma, s.noise_sigma};
   series.info.parameters = {{"noise_sigma", s.noise_sigma},
                             {"noise_amplitude", s.noise_amplitude},
                             {"min_altitude", s.min_altitude},
                             {"max_altitude", s.max_altitude}};
+  if (errors) {
+    series.info.parameters["scale_factor_sigma"] = s.scale_factor_sigma;
+    series.info.parameters["scale_factor"] = errors->scale_factor();
+    series.info.parameters["misalignment_roll"] = s.misalignment_roll;
+    series.info.parameters["misalignment_pitch"] = s.misalignment_pitch;
+    series.info.parameters["misalignment_yaw"] = s.misalignment_yaw;
+    series.info.parameters["noise_velocity_fraction"] = s.noise_velocity_fraction;
+    series.info.parameters["noise_floor"] = s.noise_floor;
+  }
+  if (dropout.enabled()) {
+    series.info.parameters["dropout_episodes_per_hour"] = s.dropout_episodes_per_hour;
+    series.info.parameters["dropout_mean_duration"] = s.dropout_mean_duration;
+  }
   return series;
 }
 
@@ -141,8 +185,10 @@ log::SensorSeries simulate_depth(const ScenarioSpec& spec, const Trajectory& tra
   const DepthSpec& s = *spec.depth;
   DepthModel depth(s, RngStream(seed, s.name));
   auto series = make_series(s.name, log::SensorKind::Depth, s.rate, "odom");
+  const bool mounted = is_mounted_off_origin(s.lever_arm);
   for (double t : sample_times(s.rate, duration)) {
-    const double z = depth.sample(trajectory.state_at(t));
+    const StateVector x = trajectory.state_at(t);
+    const double z = depth.sample(mounted ? at_mount_point(x, s.lever_arm) : x);
     series.table.append(t, &z);
   }
   series.info.noise_std = {depth.z_std()};
@@ -156,25 +202,58 @@ log::SensorSeries simulate_depth(const ScenarioSpec& spec, const Trajectory& tra
 
 // One USBL at its rate: fixes, stuck fixes, outliers and dropouts (the faults go to the events).
 log::SensorSeries simulate_usbl(const UsblSpec& s, const Trajectory& trajectory, std::uint64_t seed, double duration,
-                                std::vector<log::TruthEvent>& events) {
+                                const std::vector<double>& times, std::vector<log::TruthEvent>& events) {
   UsblModel usbl(s, RngStream(seed, s.name));
   auto series = make_series(s.name, log::SensorKind::Usbl, s.rate, "odom");
-  for (double t : sample_times(s.rate, duration)) {
-    const auto o = usbl.sample(trajectory.state_at(t));
+  std::optional<UsblRangeError> range;
+  if (s.has_range_model()) range.emplace(s, error_stream(seed, s.name, "range"));
+  const bool mounted = is_mounted_off_origin(s.lever_arm);
+  std::vector<double> ranges;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    StateVector x = trajectory.state_at(t);
+    if (mounted) x = at_mount_point(x, s.lever_arm);
+    if (range) {
+      ranges.push_back(range->slant_range(x.head<3>()));
+      x.head<3>() = range->measured(x.head<3>());
+    }
+    const auto o = usbl.sample(x);
     if (o.stuck_started) {
-      const double end = std::min(duration, t + usbl.hold_epochs() / s.rate);
+      // On a fixed cycle the hold ends hold_epochs periods later; on the acoustic cycle, at the
+      // held epoch's own instant.
+      const double end = s.acoustic_interval
+                             ? times[std::min(times.size() - 1, i + static_cast<std::size_t>(usbl.hold_epochs()))]
+                             : std::min(duration, t + usbl.hold_epochs() / s.rate);
       events.push_back({"usbl_stuck", s.name, t, end});
     }
     if (o.outlier) events.push_back({"usbl_outlier", s.name, t, t});
     if (o.dropout) events.push_back({"usbl_dropout", s.name, t, t});
     if (o.fix) series.table.append(t, o.fix->data());
   }
-  const double n = s.noise_sigma;
+  double n = s.noise_sigma;
+  if (range && !ranges.empty()) {
+    // Declared at the median slant range of the mission (a filter's R takes one figure).
+    std::nth_element(ranges.begin(), ranges.begin() + static_cast<std::ptrdiff_t>(ranges.size() / 2), ranges.end());
+    const double median = ranges[ranges.size() / 2];
+    n = std::sqrt(n * n + s.range_sigma * s.range_sigma + std::pow(s.bearing_sigma * median, 2));
+    series.info.parameters["median_slant_range"] = median;
+  }
   series.info.noise_std = {n, n, n};
   series.info.reported_std = {n, n, n};
   series.info.parameters = {{"noise_sigma", s.noise_sigma},       {"stuck_probability", s.stuck_probability},
                             {"stuck_duration", s.stuck_duration}, {"outlier_probability", s.outlier_probability},
                             {"outlier_sigma", s.outlier_sigma},   {"dropout_probability", s.dropout_probability}};
+  if (range) {
+    series.info.parameters["bearing_sigma"] = s.bearing_sigma;
+    series.info.parameters["range_sigma"] = s.range_sigma;
+    series.info.parameters["sound_speed_error"] = s.sound_speed_error;
+    for (int k = 0; k < 3; ++k)
+      series.info.parameters[std::string("transceiver_") + "xyz"[k]] = s.transceiver[static_cast<std::size_t>(k)];
+  }
+  if (s.acoustic_interval) {
+    series.info.parameters["sound_speed"] = s.sound_speed;
+    series.info.parameters["processing_time"] = s.processing_time;
+  }
   return series;
 }
 
@@ -186,15 +265,26 @@ log::SensorSeries simulate_surface_fix(const ScenarioSpec& spec, const Trajector
   auto series =
       make_series(s.name, log::SensorKind::SurfaceFix,
                   spec.resurfacing.mode == ResurfacingMode::Periodic ? 1.0 / spec.resurfacing.period : s.rate, "odom");
+  const bool mounted = is_mounted_off_origin(s.lever_arm);
+  const bool periodic = spec.resurfacing.mode == ResurfacingMode::Periodic;
+  GnssAcquisition acquisition(s);
   for (double t : fix_times) {
-    const StateVector x = trajectory.state_at(t);
-    const auto xy = fix.sample(x);  // drawn every epoch so the stream does not depend on depth
-    if (spec.resurfacing.mode == ResurfacingMode::Periodic || -x[kZ] < s.depth_threshold)
-      series.table.append(t, xy.data());
+    const StateVector truth = trajectory.state_at(t);
+    const StateVector x = mounted ? at_mount_point(truth, s.lever_arm) : truth;
+    const bool shallow = -x[kZ] < s.depth_threshold;
+    const GnssAcquisition::Fix state = periodic ? GnssAcquisition::Fix::Fixed : acquisition.at(t, shallow);
+    // Drawn every epoch so the stream does not depend on depth.
+    const auto xy = fix.sample(x, state == GnssAcquisition::Fix::Float ? s.float_sigma : s.noise_sigma);
+    if (periodic || (shallow && state != GnssAcquisition::Fix::None)) series.table.append(t, xy.data());
   }
   series.info.noise_std = {s.noise_sigma, s.noise_sigma};
   series.info.reported_std = {s.noise_sigma, s.noise_sigma};
   series.info.parameters = {{"noise_sigma", s.noise_sigma}, {"depth_threshold", s.depth_threshold}};
+  if (s.has_acquisition()) {
+    series.info.parameters["time_to_fix"] = s.time_to_fix;
+    series.info.parameters["float_sigma"] = s.float_sigma;
+    series.info.parameters["time_to_fixed"] = s.time_to_fixed;
+  }
   return series;
 }
 
@@ -217,12 +307,12 @@ std::vector<double> surface_fix_times(const ScenarioSpec& spec, double duration)
 // Truth at the truth rate and at every sensor instant (a sensor that reports nothing at an
 // instant, for lack of bottom lock or a dropout, still has a truth row there).
 log::Table sample_truth(const ScenarioSpec& spec, const Trajectory& trajectory, double duration,
-                        const std::vector<double>& fix_times) {
+                        const std::vector<double>& fix_times, const std::vector<std::vector<double>>& usbl_times) {
   std::vector<std::vector<double>> instants = {sample_times(spec.truth_rate, duration)};
   if (spec.imu) instants.push_back(sample_times(spec.imu->rate, duration));
   if (spec.dvl) instants.push_back(sample_times(spec.dvl->rate, duration));
   if (spec.depth) instants.push_back(sample_times(spec.depth->rate, duration));
-  for (const UsblSpec& u : spec.usbls) instants.push_back(sample_times(u.rate, duration));
+  for (const auto& u : usbl_times) instants.push_back(u);
   instants.push_back(fix_times);
   const std::vector<double> truth_times = union_of(std::move(instants));
   log::Table truth;
@@ -271,10 +361,56 @@ log::Manifest make_manifest(const ScenarioSpec& spec, const Trajectory& trajecto
                {"seabed_depth_m", shortest(spec.mission.seabed_depth)},
                {"gravity", shortest(spec.mission.gravity)},
                {"truth_rate_hz", shortest(spec.truth_rate)}};
+  if (spec.mission.latitude != 0.0) m.mission["latitude_deg"] = shortest(spec.mission.latitude);
   return m;
 }
 
+// A sensor mounted away from the vehicle origin reports in its own frame "<name>_link".
+void mount_sensors(const ScenarioSpec& spec, std::vector<log::SensorSeries>& sensors) {
+  std::map<std::string, LeverArm> arms;
+  if (spec.dvl) arms[spec.dvl->name] = spec.dvl->lever_arm;
+  if (spec.depth) arms[spec.depth->name] = spec.depth->lever_arm;
+  for (const UsblSpec& u : spec.usbls) arms[u.name] = u.lever_arm;
+  if (spec.surface_fix) arms[spec.surface_fix->name] = spec.surface_fix->lever_arm;
+  for (log::SensorSeries& s : sensors) {
+    const auto arm = arms.find(s.info.name);
+    if (arm == arms.end() || !is_mounted_off_origin(arm->second)) continue;
+    s.info.frame = s.info.name + "_link";
+    s.info.parameters["lever_arm_x"] = arm->second[0];
+    s.info.parameters["lever_arm_y"] = arm->second[1];
+    s.info.parameters["lever_arm_z"] = arm->second[2];
+  }
+}
+
+// The static transforms base_link -> <name>_link of the mounted sensors (the known lever arm;
+// a DVL's misalignment is an unknown error, so the rotation is the identity).
+std::vector<log::FrameTransform> mount_transforms(const std::vector<log::SensorSeries>& sensors) {
+  std::vector<log::FrameTransform> out;
+  for (const log::SensorSeries& s : sensors) {
+    if (s.info.frame != s.info.name + "_link") continue;
+    const auto& p = s.info.parameters;
+    out.push_back(
+        {"base_link", s.info.frame, {p.at("lever_arm_x"), p.at("lever_arm_y"), p.at("lever_arm_z")}, {0, 0, 0, 1}});
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<double> usbl_times(const UsblSpec& s, const Trajectory& trajectory, double duration) {
+  if (!s.acoustic_interval) return sample_times(s.rate, duration);
+  // Each interrogation waits for the reply (2 R / c) and its processing, and never comes sooner
+  // than the nominal rate allows.
+  std::vector<double> times;
+  const Vec3 transceiver(s.transceiver[0], s.transceiver[1], s.transceiver[2]);
+  for (double t = 0.0; t <= duration;) {
+    times.push_back(t);
+    const StateVector x = at_mount_point(trajectory.state_at(t), s.lever_arm);
+    const double range = (x.head<3>() - transceiver).norm();
+    t += std::max(1.0 / s.rate, 2.0 * range / s.sound_speed + s.processing_time);
+  }
+  return times;
+}
 
 std::vector<double> sample_times(double rate, double duration) {
   std::vector<double> times;
@@ -300,11 +436,17 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   if (spec.imu) out.sensors.push_back(simulate_imu(spec, trajectory, seed, duration));
   if (spec.dvl) out.sensors.push_back(simulate_dvl(spec, trajectory, seed, duration, out.events));
   if (spec.depth) out.sensors.push_back(simulate_depth(spec, trajectory, seed, duration));
-  for (const UsblSpec& s : spec.usbls) out.sensors.push_back(simulate_usbl(s, trajectory, seed, duration, out.events));
+  std::vector<std::vector<double>> usbl_instants;
+  for (const UsblSpec& s : spec.usbls) {
+    usbl_instants.push_back(usbl_times(s, trajectory, duration));
+    out.sensors.push_back(simulate_usbl(s, trajectory, seed, duration, usbl_instants.back(), out.events));
+  }
   if (spec.surface_fix) out.sensors.push_back(simulate_surface_fix(spec, trajectory, seed, fix_times));
   add_mission_events(trajectory, out.events);
-  out.truth = sample_truth(spec, trajectory, duration, fix_times);
+  out.truth = sample_truth(spec, trajectory, duration, fix_times, usbl_instants);
+  mount_sensors(spec, out.sensors);
   out.manifest = make_manifest(spec, trajectory, seed, out.sensors);
+  out.manifest.transforms = mount_transforms(out.sensors);
   return out;
 }
 

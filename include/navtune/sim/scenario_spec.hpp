@@ -1,6 +1,7 @@
 #pragma once
 // Plain description of a simulated scenario: the mission, the resurfacing policy and the
 // sensors. Filled by config::load_scenario from YAML, or built in code (tests, benchmarks).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@ struct MissionSpec {
   double max_yaw_acceleration = 0.1;  // rad/s^2
   double seabed_depth = 20.0;         // flat seabed (m below the surface)
   double gravity = 9.8;               // m/s^2 (Gazebo's default world)
+  double latitude = 0.0;              // deg; only a gyrocompass's heading accuracy depends on it
 };
 
 enum class ResurfacingMode {
@@ -56,7 +58,26 @@ struct ImuSpec {
   // uuv_simulator's quirk gives an effective attitude std of orientation_noise^2; "intended"
   // applies orientation_noise itself. Orientation noise ignores noise_amplitude, as in uuv.
   bool orientation_noise_uuv_quirk = false;
+  // Attitude and heading reference errors, on top of the white orientation noise (all 0: off).
+  // Heading error = heading_bias + a first-order Gauss-Markov process (correlation time
+  // heading_error_time) whose stationary std is hypot(heading_error_sigma,
+  // gyrocompass_heading_sigma / cos(latitude)): a magnetometer AHRS gives the first, a
+  // gyrocompassing FOG the second ("x deg secant latitude").
+  double roll_bias = 0.0;                  // rad
+  double pitch_bias = 0.0;                 // rad
+  double heading_bias = 0.0;               // rad
+  double heading_error_sigma = 0.0;        // rad
+  double heading_error_time = 300.0;       // s
+  double gyrocompass_heading_sigma = 0.0;  // rad at the equator
+  bool has_attitude_errors() const {
+    return roll_bias != 0.0 || pitch_bias != 0.0 || heading_bias != 0.0 || heading_error_sigma > 0.0 ||
+           gyrocompass_heading_sigma > 0.0;
+  }
 };
+
+/// Where a sensor is mounted: its offset from the vehicle origin (base_link), in base_link axes.
+using LeverArm = std::array<double, 3>;
+inline bool is_mounted_off_origin(const LeverArm& r) { return r[0] != 0.0 || r[1] != 0.0 || r[2] != 0.0; }
 
 struct DvlSpec {
   std::string name = "dvl";
@@ -65,6 +86,22 @@ struct DvlSpec {
   double noise_amplitude = 2.0;
   double min_altitude = 0.5;   // m above the seabed; closer than this: no bottom lock
   double max_altitude = 80.0;  // m; higher: no bottom lock
+  // Error models beyond white noise (all 0: off).
+  double scale_factor_sigma = 0.0;  // std of the scale-factor error (fraction), drawn once per run
+  // Unknown mounting misalignment: the DVL's axes are base_link's rotated by these (rad).
+  double misalignment_roll = 0.0, misalignment_pitch = 0.0, misalignment_yaw = 0.0;
+  // Datasheet noise "+-fraction of velocity +-floor": per axis std hypot(fraction |v_axis|, floor).
+  double noise_velocity_fraction = 0.0;
+  double noise_floor = 0.0;  // m/s
+  // Random bottom-lock loss: episodes start at this rate while locked and last an exponentially
+  // distributed time with the given mean (a two-state Markov chain sampled at the DVL's rate).
+  double dropout_episodes_per_hour = 0.0;
+  double dropout_mean_duration = 30.0;  // s
+  LeverArm lever_arm{};                 // m
+  bool has_error_models() const {
+    return scale_factor_sigma > 0.0 || misalignment_roll != 0.0 || misalignment_pitch != 0.0 ||
+           misalignment_yaw != 0.0 || noise_velocity_fraction > 0.0 || noise_floor > 0.0;
+  }
 };
 
 struct DepthSpec {
@@ -74,6 +111,7 @@ struct DepthSpec {
   double noise_amplitude = 0.0;
   double standard_pressure = 101.325;  // kPa
   double kpa_per_meter = 9.80638;
+  LeverArm lever_arm{};  // m
 };
 
 struct UsblSpec {
@@ -85,6 +123,20 @@ struct UsblSpec {
   double outlier_probability = 0.0;
   double outlier_sigma = 10.0;  // m per axis, added on an outlier
   double dropout_probability = 0.0;
+  // Slant-range dependent accuracy (0: off): per fix, N(0, range_sigma^2) along the line of
+  // sight from the transceiver and N(0, (bearing_sigma R)^2) on each axis across it, on top of
+  // noise_sigma (then the floor). A sound-speed error scales every range by 1 + sound_speed_error.
+  std::array<double, 3> transceiver{};  // world ENU position of the transceiver (m)
+  double bearing_sigma = 0.0;           // rad
+  double range_sigma = 0.0;             // m
+  double sound_speed_error = 0.0;       // fraction (dc / c)
+  // Interrogation cycle: with acoustic_interval, the next fix comes
+  // max(1 / rate, 2 R / sound_speed + processing_time) after this one.
+  bool acoustic_interval = false;
+  double sound_speed = 1500.0;   // m/s
+  double processing_time = 0.0;  // s
+  LeverArm lever_arm{};          // m
+  bool has_range_model() const { return bearing_sigma > 0.0 || range_sigma > 0.0 || sound_speed_error != 0.0; }
 };
 
 struct SurfaceFixSpec {
@@ -92,6 +144,13 @@ struct SurfaceFixSpec {
   double rate = 1.0;             // Hz while at the surface (Manoeuvre mode)
   double noise_sigma = 0.05;     // m per axis
   double depth_threshold = 0.2;  // m: a fix only while shallower than this
+  // A receiver's behaviour after surfacing (manoeuvre mode; 0: off): no fix for time_to_fix,
+  // then RTK float (float_sigma per axis) for time_to_fixed, then RTK fixed (noise_sigma).
+  double time_to_fix = 0.0;    // s
+  double float_sigma = 0.0;    // m per axis
+  double time_to_fixed = 0.0;  // s
+  LeverArm lever_arm{};        // m
+  bool has_acquisition() const { return time_to_fix > 0.0 || time_to_fixed > 0.0; }
 };
 
 struct ScenarioSpec {

@@ -103,7 +103,9 @@ class UsblModel {
 class SurfaceFixModel {
  public:
   SurfaceFixModel(const SurfaceFixSpec& spec, RngStream rng);
-  std::array<double, 2> sample(const StateVector& truth);
+  std::array<double, 2> sample(const StateVector& truth) { return sample(truth, spec_.noise_sigma); }
+  /// The same draws at another accuracy (an RTK float solution): position + sigma N(0, 1).
+  std::array<double, 2> sample(const StateVector& truth, double sigma);
 
  private:
   SurfaceFixSpec spec_;

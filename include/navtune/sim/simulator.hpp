@@ -18,4 +18,10 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed);
 /// accumulating 1 / rate) makes commensurate rates share bit-identical instants.
 std::vector<double> sample_times(double rate, double duration);
 
+class Trajectory;
+/// A USBL's fix instants: sample_times(rate, duration) on a fixed cycle; with acoustic_interval,
+/// from t = 0 each next fix max(1 / rate, 2 R(t) / sound_speed + processing_time) later, R the
+/// slant range from the transceiver to the mount point at t.
+std::vector<double> usbl_times(const UsblSpec& spec, const Trajectory& trajectory, double duration);
+
 }  // namespace navtune::sim

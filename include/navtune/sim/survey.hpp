@@ -1,0 +1,34 @@
+#pragma once
+// Survey missions as users plan them: an area (a rectangle or a polygon), lanes at a spacing and
+// a heading, flown back and forth (a lawnmower) for a number of lanes or a duration. The result
+// is the waypoint list the trajectory flies; its turns are the path's smooth turns.
+#include "navtune/sim/scenario_spec.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace navtune::sim {
+
+struct SurveySpec {
+  std::vector<Waypoint> area;      // polygon corners in order (a rectangle has four), world ENU (m)
+  double lane_spacing = 10.0;      // m between adjacent lanes
+  double lane_heading = 0.0;       // rad, direction of the lanes from the x (East) axis
+  std::optional<int> lanes;        // lanes flown; when the area has fewer, the pattern flies back
+  std::optional<double> duration;  // s: as many lanes as fit at `speed` (nominal path length)
+};
+
+/// The corners of a rectangle with one corner at `origin`, sides `length` along `heading` (rad)
+/// and `width` to its left.
+std::vector<Waypoint> rectangle_area(Waypoint origin, double length, double width, double heading);
+
+/// The lawnmower's waypoints: lane k lies lane_spacing * (k + 1/2) across the area from its
+/// first edge (perpendicular to lane_heading), clipped to the polygon's extent along that line;
+/// lanes alternate direction and are joined at their ends. When every lane of the area is flown
+/// and more are wanted, the pattern reverses and flies the lanes back. With `duration`, lanes
+/// are added while the polyline's length stays within duration * speed (turns and accelerations
+/// make the flown mission slightly longer). Throws InvalidArgument for an area with fewer than
+/// three corners, a non-positive spacing or speed, or neither / both of lanes and duration, or
+/// when not one lane fits.
+std::vector<Waypoint> survey_waypoints(const SurveySpec& survey, double speed);
+
+}  // namespace navtune::sim

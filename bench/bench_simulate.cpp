@@ -1,5 +1,6 @@
 // Simulation speed: simulated mission-seconds per wall-second for the paper scenario, in memory
-// and with the log written to disk, measured side by side.
+// and with the log written to disk, measured side by side; and a one-hour litter survey with
+// every error model on (configs/scenarios/litter-survey-1h.yaml), which must stay routine.
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/sim/simulator.hpp"
 
@@ -41,6 +42,20 @@ void BM_SimulatePaperAndWriteLog(benchmark::State& state) {
   state.counters["mission_s_per_wall_s"] = benchmark::Counter(mission_seconds, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulatePaperAndWriteLog)->Unit(benchmark::kMillisecond);
+
+void BM_SimulateLitterSurvey1h(benchmark::State& state) {
+  const auto spec = navtune::config::load_scenario(std::filesystem::path(NAVTUNE_SOURCE_DIR) /
+                                                   "configs/scenarios/litter-survey-1h.yaml");
+  double mission_seconds = 0.0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    auto log = navtune::sim::simulate(spec, seed++);
+    mission_seconds += log.manifest.duration;
+    benchmark::DoNotOptimize(log);
+  }
+  state.counters["mission_s_per_wall_s"] = benchmark::Counter(mission_seconds, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulateLitterSurvey1h)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

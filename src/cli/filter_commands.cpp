@@ -40,6 +40,9 @@ void print_metrics(const eval::Metrics& m) {
   if (m.interpolated) std::printf(" (%zu against interpolated truth)", m.interpolated);
   std::printf("\nNEES (6-dof pose%s) mean %.4g (consistent: %d)\n", m.nees_from_diagonal ? ", diagonal P" : "",
               m.nees_mean, m.nees_dof);
+  const eval::HorizontalAccuracy& h = m.horizontal;
+  std::printf("horizontal error (m): 2DRMS %.4g, CEP50 %.4g, CEP95 %.4g, max %.4g, final %.4g\n", h.drms2, h.cep50,
+              h.cep95, h.max, h.final);
   if (!m.parts.empty()) {
     std::printf("%-28s %9s %12s %10s %10s\n", "part", "updates", "NIS mean", "NIS dof", "rejected");
     for (const auto& p : m.parts)
@@ -125,6 +128,7 @@ struct RunOptions {
 
 struct EvaluateOptions {
   std::string log_dir, filter, estimate, json;
+  std::vector<double> at;  // times (s) to report the horizontal error at
 };
 
 }  // namespace
@@ -176,6 +180,8 @@ void register_filter_commands(CLI::App& app) {
                              "Run this filter configuration in-process (full pose covariance for NEES)");
   esub->add_option("--estimate", ev->estimate, "Estimate CSV to score (default: <log>/estimate.csv)")->excludes(f);
   esub->add_option("--json", ev->json, "Also write the metrics as JSON");
+  esub->add_option("--at", ev->at, "Also print the horizontal error at these times (s; comma-separated)")
+      ->delimiter(',');
   set_action(esub, [ev]() {
     check_input_directory("--log", ev->log_dir);
     const log::MeasurementLog log = log::read_log(ev->log_dir);
@@ -206,7 +212,12 @@ void register_filter_commands(CLI::App& app) {
     if (const auto name = non_finite_score(metrics))
       throw Error("evaluate over " + ev->log_dir + ": the score " + *name +
                   " is not finite (a singular or diverged estimate); nothing is printed rather than NaN");
+    // Checked before anything is printed: a time before the first estimate is a usage error.
+    std::vector<double> at_errors;
+    for (double t : ev->at) at_errors.push_back(eval::horizontal_error_at(metrics, t));
     print_metrics(metrics);
+    for (std::size_t i = 0; i < ev->at.size(); ++i)
+      std::printf("horizontal error at t = %.6g s: %.4g m\n", ev->at[i], at_errors[i]);
     if (!ev->json.empty()) log::write_text_file_atomically(ev->json, eval::to_json(metrics));
     return kExitOk;
   });

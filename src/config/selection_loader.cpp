@@ -44,13 +44,24 @@ void read_target(const YamlReader& r, const YAML::Node& root, selection::Accurac
   const YAML::Node n = root["target"];
   if (!n.IsDefined())
     r.fail(root, "target", "missing; expected {horizontal_mse: m^2} and/or per-axis {x, y, z} in m^2");
-  r.expect_map(n, "target", {"horizontal_mse", "x", "y", "z"});
+  r.expect_map(n, "target", {"horizontal_mse", "x", "y", "z", "metric", "max"});
   t.horizontal_mse = r.find_double(n, "target", "horizontal_mse", kPositive);
   t.x_mse = r.find_double(n, "target", "x", kPositive);
   t.y_mse = r.find_double(n, "target", "y", kPositive);
   t.z_mse = r.find_double(n, "target", "z", kPositive);
-  if (!t.horizontal_mse && !t.x_mse && !t.y_mse && !t.z_mse)
-    r.fail(n, "target", "no bound given; expected horizontal_mse and/or x, y, z (MSE in m^2)");
+  if (n["metric"].IsDefined() != n["max"].IsDefined())
+    r.fail(n, n["metric"].IsDefined() ? "target.max" : "target.metric",
+           "a metric target needs both metric (2drms, cep50, cep95, max_error, final_error) and max (m)");
+  if (n["metric"].IsDefined()) {
+    const std::string name = r.get_string(n, "target", "metric", "");
+    const auto metric = eval::metric_from_name(name);
+    if (!metric)
+      r.fail(n["metric"], "target.metric",
+             "expected 2drms, cep50, cep95, max_error or final_error, found '" + name + "'");
+    t.metric = eval::AccuracyBound{*metric, r.require_double(n, "target", "max", kPositive)};
+  }
+  if (!t.horizontal_mse && !t.x_mse && !t.y_mse && !t.z_mse && !t.metric)
+    r.fail(n, "target", "no bound given; expected horizontal_mse and/or x, y, z (MSE in m^2), or metric and max");
 }
 
 std::vector<SensorKind> read_required(const YamlReader& r, const YAML::Node& root, const selection::Catalog& catalog) {
@@ -156,6 +167,7 @@ selection::SelectionSpec load_selection(const std::filesystem::path& file) {
     // The period search's target is the selection's: its upper 95 % bounds on the validation seeds.
     s.period.target_horizontal_mse = s.target.horizontal_mse.value_or(std::numeric_limits<double>::infinity());
     s.period.target_axis_mse = {s.target.x_mse, s.target.y_mse, s.target.z_mse};
+    s.period.target_metric = s.target.metric;
     if (const YAML::Node p = root["period_search"]; p.IsDefined()) {
       if (p.IsMap() && p["target_horizontal_mse"].IsDefined())
         r.fail(p["target_horizontal_mse"], "period_search.target_horizontal_mse",

@@ -39,12 +39,26 @@ void read_lever_arm(const YamlReader& r, const YAML::Node& n, const std::string&
 
 void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, sim::ImuSpec& s, Naming naming) {
   r.expect_map(n, p,
-               keys(naming, {"name", "rate", "noise_amplitude", "gyroscope_noise_density", "gyroscope_random_walk",
-                             "gyroscope_bias_correlation_time", "gyroscope_turn_on_bias_sigma",
-                             "accelerometer_noise_density", "accelerometer_random_walk",
-                             "accelerometer_bias_correlation_time", "accelerometer_turn_on_bias_sigma",
-                             "orientation_noise", "orientation_noise_model", "roll_bias", "pitch_bias", "heading_bias",
-                             "heading_error_sigma", "heading_error_time", "gyrocompass_heading_sigma"}));
+               keys(naming, {"name",
+                             "rate",
+                             "noise_amplitude",
+                             "gyroscope_noise_density",
+                             "gyroscope_random_walk",
+                             "gyroscope_bias_correlation_time",
+                             "gyroscope_turn_on_bias_sigma",
+                             "accelerometer_noise_density",
+                             "accelerometer_random_walk",
+                             "accelerometer_bias_correlation_time",
+                             "accelerometer_turn_on_bias_sigma",
+                             "orientation_noise",
+                             "orientation_noise_model",
+                             "roll_bias",
+                             "pitch_bias",
+                             "heading_bias",
+                             "heading_bias_sigma",
+                             "heading_error_sigma",
+                             "heading_error_time",
+                             "gyrocompass_heading_sigma"}));
   s.name = r.get_string(n, p, "name", s.name);
   s.rate = r.get_double(n, p, "rate", s.rate, kRate);
   s.noise_amplitude = r.get_double(n, p, "noise_amplitude", s.noise_amplitude, kNoise);
@@ -65,6 +79,7 @@ void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, si
   s.roll_bias = r.get_double(n, p, "roll_bias", s.roll_bias, kAngle);
   s.pitch_bias = r.get_double(n, p, "pitch_bias", s.pitch_bias, kAngle);
   s.heading_bias = r.get_double(n, p, "heading_bias", s.heading_bias, kAngle);
+  s.heading_bias_sigma = r.get_double(n, p, "heading_bias_sigma", s.heading_bias_sigma, Range::up_to(1.0));
   s.heading_error_sigma = r.get_double(n, p, "heading_error_sigma", s.heading_error_sigma, Range::up_to(1.0));
   s.heading_error_time = r.get_double(n, p, "heading_error_time", s.heading_error_time, kTime);
   s.gyrocompass_heading_sigma =
@@ -85,8 +100,8 @@ void read_dvl(const YamlReader& r, const YAML::Node& n, const std::string& p, si
   r.expect_map(n, p,
                keys(naming, {"name", "rate", "noise_sigma", "noise_amplitude", "min_altitude", "max_altitude",
                              "scale_factor_sigma", "misalignment_roll", "misalignment_pitch", "misalignment_yaw",
-                             "noise_velocity_fraction", "noise_floor", "dropout_episodes_per_hour",
-                             "dropout_mean_duration", "lever_arm"}));
+                             "misalignment_yaw_sigma", "noise_velocity_fraction", "noise_floor",
+                             "dropout_episodes_per_hour", "dropout_mean_duration", "lever_arm"}));
   s.name = r.get_string(n, p, "name", s.name);
   s.rate = r.get_double(n, p, "rate", s.rate, kRate);
   s.noise_sigma = r.get_double(n, p, "noise_sigma", s.noise_sigma, kNoise);
@@ -99,6 +114,7 @@ void read_dvl(const YamlReader& r, const YAML::Node& n, const std::string& p, si
   s.misalignment_roll = r.get_double(n, p, "misalignment_roll", s.misalignment_roll, kAngle);
   s.misalignment_pitch = r.get_double(n, p, "misalignment_pitch", s.misalignment_pitch, kAngle);
   s.misalignment_yaw = r.get_double(n, p, "misalignment_yaw", s.misalignment_yaw, kAngle);
+  s.misalignment_yaw_sigma = r.get_double(n, p, "misalignment_yaw_sigma", s.misalignment_yaw_sigma, Range::up_to(0.5));
   s.noise_velocity_fraction =
       r.get_double(n, p, "noise_velocity_fraction", s.noise_velocity_fraction, Range::up_to(1.0));
   s.noise_floor = r.get_double(n, p, "noise_floor", s.noise_floor, kNoise);

@@ -32,6 +32,9 @@ RunSummary summarise(std::string label, std::string group, std::vector<Metrics> 
     nees.push_back(m.nees_mean);
   }
   s.final_position_error = mean_ci95(fpe);
+  std::vector<const std::vector<double>*> runs;
+  for (const auto& m : s.per_seed) runs.push_back(&m.horizontal_errors);
+  if (!s.per_seed.empty()) s.horizontal = pooled_horizontal_accuracy(runs);
   s.nees = mean_ci95(nees);
   return s;
 }

@@ -44,11 +44,15 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
   m.samples = estimate.size();
   PoseErrorSums sums;
   bool full_covariance = true;
+  m.horizontal_errors.reserve(estimate.size());
+  m.error_times.reserve(estimate.size());
   for (const filter::EstimateRow& row : estimate) {
     bool interpolated = false;
     const Pose e = pose_error(row.state.head<6>(), truth_at(truth, row.t, &interpolated).head<6>());
     m.interpolated += interpolated;
     sums.add(e);
+    m.horizontal_errors.push_back(std::hypot(e[0], e[1]));
+    m.error_times.push_back(row.t);
     // NEES on the pose block; a non-positive-definite block (cannot happen for a healthy
     // filter) scores as infinity rather than a silently wrong number.
     const bool has_full = row.pose_covariance.allFinite() && !row.pose_covariance.isZero(0.0);
@@ -60,6 +64,7 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
     m.rmse[k] = std::sqrt(m.mse[k]);
     m.max_abs[k] = sums.max_abs(k);
   }
+  m.horizontal = horizontal_accuracy(m.horizontal_errors);
   m.nees_mean = sums.nees_mean();
   m.nees_from_diagonal = !full_covariance;
   const StateVector last = truth_at(truth, estimate.back().t);
@@ -77,6 +82,12 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
     m.parts.push_back(ps);
   }
   return m;
+}
+
+double horizontal_error_at(const Metrics& m, double t) {
+  const auto after = std::upper_bound(m.error_times.begin(), m.error_times.end(), t);
+  if (after == m.error_times.begin()) throw InvalidArgument("no estimate at or before t = " + shortest(t) + " s");
+  return m.horizontal_errors[static_cast<std::size_t>(after - m.error_times.begin()) - 1];
 }
 
 std::string to_json(const Metrics& m) {
@@ -104,6 +115,14 @@ std::string to_json(const Metrics& m) {
   for (std::size_t i = 0; i < m.parts.size(); ++i) {
     out += (i ? ", " : "") + double_quoted(m.parts[i].name) + ": ";
     append(out, m.parts[i].rejected_fraction);
+  }
+  out += "},\n  \"horizontal\": {";
+  const HorizontalAccuracy& h = m.horizontal;
+  const AccuracyMetric all[] = {AccuracyMetric::Drms2, AccuracyMetric::Cep50, AccuracyMetric::Cep95,
+                                AccuracyMetric::Max, AccuracyMetric::Final};
+  for (std::size_t i = 0; i < std::size(all); ++i) {
+    out += (i ? ", " : "") + double_quoted(metric_name(all[i])) + ": ";
+    append(out, metric_value(h, all[i]));
   }
   out += "}\n}\n";
   return out;

@@ -90,8 +90,9 @@ std::string yes_no(bool b) { return b ? "yes" : "no"; }
 // The bounds of the target and a suite's upper 95 % bounds against them.
 struct Check {
   std::string what;  // "horizontal", "x", ...
-  double value;      // upper 95 % bound
+  double value;      // upper 95 % bound (MSE), or the pooled statistic (a metric bound)
   double bound;
+  std::string unit = "m²";
 };
 
 std::vector<Check> checks(const AccuracyTarget& t, const SuiteOutcome& o) {
@@ -101,6 +102,9 @@ std::vector<Check> checks(const AccuracyTarget& t, const SuiteOutcome& o) {
   const char* names[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
     if (*axes[k]) out.push_back({names[k], eval::upper_bound(o.mse[static_cast<std::size_t>(k)]), **axes[k]});
+  if (t.metric && o.accuracy_known)
+    out.push_back(
+        {eval::metric_name(t.metric->metric), eval::metric_value(o.accuracy, t.metric->metric), t.metric->max, "m"});
   return out;
 }
 
@@ -118,7 +122,7 @@ std::string missed_by(const AccuracyTarget& t, const SuiteOutcome& o) {
   for (const Check& c : checks(t, o)) {
     if (c.value <= c.bound) continue;
     if (!out.empty()) out += "; ";
-    out += c.what + " " + sig(c.value) + " m² > " + sig(c.bound) + " m²";
+    out += c.what + " " + sig(c.value) + " " + c.unit + " > " + sig(c.bound) + " " + c.unit;
     if (c.bound > 0 && std::isfinite(c.value)) out += " (" + sig(c.value / c.bound, 2) + "×)";
   }
   return out.empty() ? "misses the target" : out;
@@ -130,6 +134,9 @@ std::string target_text(const AccuracyTarget& t) {
   if (t.x_mse) parts.push_back("mse_x ≤ " + sig(*t.x_mse) + " m²");
   if (t.y_mse) parts.push_back("mse_y ≤ " + sig(*t.y_mse) + " m²");
   if (t.z_mse) parts.push_back("mse_z ≤ " + sig(*t.z_mse) + " m²");
+  if (t.metric)
+    parts.push_back(std::string("horizontal ") + eval::metric_name(t.metric->metric) + " ≤ " + sig(t.metric->max) +
+                    " m (pooled over the validation seeds' time samples)");
   if (parts.empty()) return "none (every tuned suite meets it)";
   std::string out;
   for (std::size_t i = 0; i < parts.size(); ++i)

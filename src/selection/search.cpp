@@ -34,9 +34,15 @@ bool graded_at_or_below(const Suite& a, const Suite& b) {
 
 // ---- The outcome log: one line per tuned suite, so an interrupted search loses nothing. ----
 
-const char* kOutcomeHeader =
+const char* kOutcomeColumns =
     "id,status,period,operations_cost,total_cost,mse_x,ci_x,sd_x,n_x,mse_y,ci_y,sd_y,n_y,mse_z,ci_z,sd_z,n_z,"
-    "horizontal,ci_horizontal,sd_horizontal,n_horizontal,horizontal_upper,candidates,evaluations,optimizer_status";
+    "horizontal,ci_horizontal,sd_horizontal,n_horizontal,horizontal_upper,candidates,evaluations";
+// Recorded only when the target bounds one of them, so that MSE-only selections keep their files.
+const char* kAccuracyColumns = ",drms2,cep50,cep95,max_error,final_error";
+
+std::string outcome_header(bool accuracy) {
+  return std::string(kOutcomeColumns) + (accuracy ? kAccuracyColumns : "") + ",optimizer_status";
+}
 
 void append_ci(std::string& line, const eval::MeanCi& c) {
   for (double v : {c.mean, c.half_width, c.stddev}) {
@@ -46,7 +52,7 @@ void append_ci(std::string& line, const eval::MeanCi& c) {
   line += ',' + std::to_string(c.n);
 }
 
-std::string outcome_line(const SuiteOutcome& o) {
+std::string outcome_line(const SuiteOutcome& o, bool accuracy) {
   std::string line = o.suite.id + "," + status_name(o.status);
   for (double v : {o.period, o.operations_cost, o.total_cost}) {
     line += ',';
@@ -57,6 +63,11 @@ std::string outcome_line(const SuiteOutcome& o) {
   line += ',';
   append_shortest(line, o.horizontal_upper);
   line += "," + std::to_string(o.candidates) + "," + std::to_string(o.evaluations) + ",";
+  if (accuracy)
+    for (double v : {o.accuracy.drms2, o.accuracy.cep50, o.accuracy.cep95, o.accuracy.max, o.accuracy.final}) {
+      append_shortest(line, v);
+      line += ',';
+    }
   std::string status = o.optimizer_status;
   std::replace(status.begin(), status.end(), '\n', ' ');
   std::replace(status.begin(), status.end(), '"', '\'');
@@ -65,7 +76,9 @@ std::string outcome_line(const SuiteOutcome& o) {
 
 // Reads the recorded outcomes (the tuned fields and the status of each suite, by id); `kept` receives the complete
 // lines (header included), so that the file can be rewritten without a line an interruption cut short.
-std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const std::string& hash, std::string& kept) {
+std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const std::string& hash, bool accuracy,
+                                                  std::string& kept) {
+  const std::string header = outcome_header(accuracy);
   std::map<std::string, SuiteOutcome> out;
   // Only complete lines count (a last line without its '\n' was cut short by an interruption and
   // that suite is tuned again, from its own evaluation log, at no cost); every complete line
@@ -75,9 +88,8 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
   options.quoted_fields = true;
   options.complete_lines_only = true;
   for (std::size_t start = 0, end = 0; end != std::string::npos; start = end + 1) {
-    end = std::string_view(kOutcomeHeader).find(',', start);
-    options.header.emplace_back(
-        std::string_view(kOutcomeHeader).substr(start, end == std::string::npos ? end : end - start));
+    end = std::string_view(header).find(',', start);
+    options.header.emplace_back(std::string_view(header).substr(start, end == std::string::npos ? end : end - start));
   }
   const log::CsvFile csv = log::read_csv_file(file, options);
   if (csv.preamble.empty()) return out;  // killed before its first line was complete: nothing recorded
@@ -86,7 +98,7 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
         file.string(), 1,
         "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
   if (csv.header.empty()) return out;  // the header was cut short: nothing recorded either
-  kept += csv.preamble.front() + "\n" + kOutcomeHeader + "\n";
+  kept += csv.preamble.front() + "\n" + header + "\n";
   for (const log::CsvRecord& rec : csv.records) {
     const auto& f = rec.fields;
     auto number_at = [&](std::size_t i) { return csv.value(rec, i); };
@@ -122,6 +134,11 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
     r.horizontal_upper = number_at(c++);
     r.candidates = static_cast<int>(count_at(c++));
     r.evaluations = static_cast<int>(count_at(c++));
+    if (accuracy) {
+      for (double* v : {&r.accuracy.drms2, &r.accuracy.cep50, &r.accuracy.cep95, &r.accuracy.max, &r.accuracy.final})
+        *v = number_at(c++);
+      r.accuracy_known = true;
+    }
     r.optimizer_status = f[c];
     out[f[0]] = r;
     std::string line;
@@ -222,6 +239,7 @@ tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite) {
   // The targets in both modes: the search judges every suite's candidates by them.
   s.period.target_horizontal_mse = spec.target.horizontal_mse.value_or(kInf);
   s.period.target_axis_mse = {spec.target.x_mse, spec.target.y_mse, spec.target.z_mse};
+  s.period.target_metric = spec.target.metric;
   if (surface.none) {
     s.period.mode = tuning::PeriodSearch::Mode::Fixed;
   } else {
@@ -305,12 +323,12 @@ std::vector<SuiteOutcome> outcomes_by_lower_bound(const SelectionSpec& spec, con
 // appended and flushed as it is decided.
 class OutcomeLog {
  public:
-  OutcomeLog(const fs::path& file, const std::string& input_hash, bool resume) {
-    std::string kept = "# navtune selection outcomes; inputs " + input_hash + "\n" + kOutcomeHeader + "\n";
+  OutcomeLog(const fs::path& file, const std::string& input_hash, bool resume, bool accuracy) : accuracy_(accuracy) {
+    std::string kept = "# navtune selection outcomes; inputs " + input_hash + "\n" + outcome_header(accuracy) + "\n";
     if (fs::exists(file)) {
       if (!resume) throw IoError(file.string() + " exists: continue the search with --resume, or choose another --out");
       std::string lines;
-      recorded_ = read_outcomes(file, input_hash, lines);
+      recorded_ = read_outcomes(file, input_hash, accuracy, lines);
       if (!lines.empty()) kept = lines;
     }
     // Rewritten whole (atomically) before appending: a line cut short by an interruption goes.
@@ -320,11 +338,12 @@ class OutcomeLog {
   }
   const std::map<std::string, SuiteOutcome>& recorded() const { return recorded_; }
   void append(const SuiteOutcome& o) {
-    stream_ << outcome_line(o) << "\n";
+    stream_ << outcome_line(o, accuracy_) << "\n";
     stream_.flush();
   }
 
  private:
+  bool accuracy_;
   std::map<std::string, SuiteOutcome> recorded_;
   std::ofstream stream_;
 };
@@ -371,6 +390,8 @@ SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, 
   for (std::size_t a = 0; a < 3; ++a) o.mse[a] = k.validation_after.mse[a];
   o.horizontal = eval::horizontal_mse(k.validation_after);
   o.horizontal_upper = k.horizontal_upper;
+  o.accuracy = k.validation_after.horizontal;
+  o.accuracy_known = true;
   o.optimizer_status = k.optimizer.status;
   o.candidates = static_cast<int>(r.candidates.size());
   o.evaluations = 0;
@@ -561,7 +582,7 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   result.input_hash = tuning::input_hash(suite_study(spec, suites.front()));
   result.suites = outcomes_by_lower_bound(spec, suites);
   fs::create_directories(options.out);
-  OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume);
+  OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume, spec.target.metric.has_value());
   Search(spec, options, log, result).run();
   classify(spec, log.recorded(), result);
   return result;

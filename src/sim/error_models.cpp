@@ -31,12 +31,13 @@ double AttitudeErrorModel::heading_sigma(const ImuSpec& spec, double latitude_de
 AttitudeErrorModel::AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng)
     : spec_(spec),
       rng_(std::move(rng)),
-      heading_(heading_sigma(spec, latitude_deg), spec.heading_error_time, 1.0 / spec.rate, rng_) {}
+      heading_(heading_sigma(spec, latitude_deg), spec.heading_error_time, 1.0 / spec.rate, rng_),
+      bias_(spec.heading_bias + rng_.normal(spec.heading_bias_sigma)) {}
 
 Vec3 AttitudeErrorModel::next() {
   const double heading = first_ ? heading_.value() : heading_.step(rng_);
   first_ = false;
-  return {spec_.roll_bias, spec_.pitch_bias, spec_.heading_bias + heading};
+  return {spec_.roll_bias, spec_.pitch_bias, bias_ + heading};
 }
 
 void add_attitude_error(double* rpy, const Vec3& error) {
@@ -47,8 +48,8 @@ DvlErrorModel::DvlErrorModel(const DvlSpec& spec, RngStream rng)
     : spec_(spec),
       rng_(std::move(rng)),
       scale_(1.0 + rng_.normal(spec.scale_factor_sigma)),
-      base_to_dvl_(
-          rotation_from_rpy(spec.misalignment_roll, spec.misalignment_pitch, spec.misalignment_yaw).transpose()) {}
+      yaw_(spec.misalignment_yaw + rng_.normal(spec.misalignment_yaw_sigma)),
+      base_to_dvl_(rotation_from_rpy(spec.misalignment_roll, spec.misalignment_pitch, yaw_).transpose()) {}
 
 double DvlErrorModel::noise_std(double velocity) const {
   return std::hypot(spec_.noise_velocity_fraction * std::abs(velocity), spec_.noise_floor);

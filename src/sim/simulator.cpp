@@ -122,6 +122,8 @@ log::SensorSeries simulate_imu(const ScenarioSpec& spec, const Trajectory& traje
     series.info.parameters["roll_bias"] = s.roll_bias;
     series.info.parameters["pitch_bias"] = s.pitch_bias;
     series.info.parameters["heading_bias"] = s.heading_bias;
+    series.info.parameters["heading_bias_sigma"] = s.heading_bias_sigma;
+    series.info.parameters["heading_bias_drawn"] = attitude->heading_bias();
     series.info.parameters["heading_error_sigma"] = s.heading_error_sigma;
     series.info.parameters["heading_error_time"] = s.heading_error_time;
     series.info.parameters["gyrocompass_heading_sigma"] = s.gyrocompass_heading_sigma;
@@ -169,6 +171,8 @@ log::SensorSeries simulate_dvl(const ScenarioSpec& spec, const Trajectory& traje
     series.info.parameters["misalignment_roll"] = s.misalignment_roll;
     series.info.parameters["misalignment_pitch"] = s.misalignment_pitch;
     series.info.parameters["misalignment_yaw"] = s.misalignment_yaw;
+    series.info.parameters["misalignment_yaw_sigma"] = s.misalignment_yaw_sigma;
+    series.info.parameters["misalignment_yaw_drawn"] = errors->misalignment_yaw();
     series.info.parameters["noise_velocity_fraction"] = s.noise_velocity_fraction;
     series.info.parameters["noise_floor"] = s.noise_floor;
   }
@@ -365,13 +369,16 @@ log::Manifest make_manifest(const ScenarioSpec& spec, const Trajectory& trajecto
   return m;
 }
 
-// A sensor mounted away from the vehicle origin reports in its own frame "<name>_link".
-void mount_sensors(const ScenarioSpec& spec, std::vector<log::SensorSeries>& sensors) {
+// Sensors mounted away from the vehicle origin report in their own frame "<name>_link"; the
+// static transforms base_link -> <name>_link carry the known lever arms (a DVL's misalignment is
+// an unknown error, so their rotation is the identity).
+std::vector<log::FrameTransform> mount_sensors(const ScenarioSpec& spec, std::vector<log::SensorSeries>& sensors) {
   std::map<std::string, LeverArm> arms;
   if (spec.dvl) arms[spec.dvl->name] = spec.dvl->lever_arm;
   if (spec.depth) arms[spec.depth->name] = spec.depth->lever_arm;
   for (const UsblSpec& u : spec.usbls) arms[u.name] = u.lever_arm;
   if (spec.surface_fix) arms[spec.surface_fix->name] = spec.surface_fix->lever_arm;
+  std::vector<log::FrameTransform> transforms;
   for (log::SensorSeries& s : sensors) {
     const auto arm = arms.find(s.info.name);
     if (arm == arms.end() || !is_mounted_off_origin(arm->second)) continue;
@@ -379,20 +386,9 @@ void mount_sensors(const ScenarioSpec& spec, std::vector<log::SensorSeries>& sen
     s.info.parameters["lever_arm_x"] = arm->second[0];
     s.info.parameters["lever_arm_y"] = arm->second[1];
     s.info.parameters["lever_arm_z"] = arm->second[2];
+    transforms.push_back({"base_link", s.info.frame, arm->second, {0.0, 0.0, 0.0, 1.0}});
   }
-}
-
-// The static transforms base_link -> <name>_link of the mounted sensors (the known lever arm;
-// a DVL's misalignment is an unknown error, so the rotation is the identity).
-std::vector<log::FrameTransform> mount_transforms(const std::vector<log::SensorSeries>& sensors) {
-  std::vector<log::FrameTransform> out;
-  for (const log::SensorSeries& s : sensors) {
-    if (s.info.frame != s.info.name + "_link") continue;
-    const auto& p = s.info.parameters;
-    out.push_back(
-        {"base_link", s.info.frame, {p.at("lever_arm_x"), p.at("lever_arm_y"), p.at("lever_arm_z")}, {0, 0, 0, 1}});
-  }
-  return out;
+  return transforms;
 }
 
 }  // namespace
@@ -444,9 +440,9 @@ log::MeasurementLog simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   if (spec.surface_fix) out.sensors.push_back(simulate_surface_fix(spec, trajectory, seed, fix_times));
   add_mission_events(trajectory, out.events);
   out.truth = sample_truth(spec, trajectory, duration, fix_times, usbl_instants);
-  mount_sensors(spec, out.sensors);
+  std::vector<log::FrameTransform> transforms = mount_sensors(spec, out.sensors);
   out.manifest = make_manifest(spec, trajectory, seed, out.sensors);
-  out.manifest.transforms = mount_transforms(out.sensors);
+  out.manifest.transforms = std::move(transforms);
   return out;
 }
 

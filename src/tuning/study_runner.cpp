@@ -181,6 +181,8 @@ double target_violation(const PeriodSearch& ps, const eval::RunSummary& validati
     v = (eval::upper_bound(eval::horizontal_mse(validation)) - ps.target_horizontal_mse) / ps.target_horizontal_mse;
   for (std::size_t a = 0; a < 3; ++a)
     if (const auto& t = ps.target_axis_mse[a]) v = std::max(v, (eval::upper_bound(validation.mse[a]) - *t) / *t);
+  if (const auto& b = ps.target_metric)
+    v = std::max(v, (eval::metric_value(validation.horizontal, b->metric) - b->max) / b->max);
   return v;
 }
 

@@ -36,7 +36,8 @@ TEST(ScenarioLoader, AsRunPresetSwitchesUuvAmplitudesOff) {
 }
 
 TEST(ScenarioLoader, ShippedScenariosAllLoad) {
-  for (const char* name : {"paper.yaml", "paper-as-run.yaml", "paper-surface.yaml", "lawnmower.yaml"})
+  for (const char* name :
+       {"paper.yaml", "paper-as-run.yaml", "paper-surface.yaml", "lawnmower.yaml", "litter-survey-1h.yaml"})
     EXPECT_NO_THROW(load_scenario(testing::source_path(std::string("configs/scenarios/") + name))) << name;
 }
 
@@ -107,6 +108,21 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"missing period", std::string(kMinimal) + "resurfacing:\n  mode: manoeuvre\n", 9, 3,
                   "resurfacing.period", "missing"},
         ErrorCase{"yaml syntax", "mission: [1, 2\n", 2, 1, "", "invalid YAML"},
+        ErrorCase{"waypoints and survey",
+                  replace(kMinimal, "  depth: 5\n",
+                          "  depth: 5\n  survey: {area: {polygon: [[0, 0], [9, 0], [0, 9]]}, lane_spacing: 3, "
+                          "lanes: 1}\n"),
+                  5, 11, "mission.survey", "either waypoints or a survey"},
+        ErrorCase{"survey without lanes or duration",
+                  replace(kMinimal, "  waypoints: [[0, 0], [20, 0]]\n",
+                          "  survey: {area: {rectangle: {length: 40, width: 20}}, lane_spacing: 10}\n"),
+                  3, 11, "mission.survey", "exactly one of lanes and duration"},
+        ErrorCase{"depth and altitude", replace(kMinimal, "  depth: 5\n", "  depth: 5\n  altitude: 3\n"), 3, 3,
+                  "mission.depth", "exactly one of depth and altitude"},
+        ErrorCase{"lever arm of two", std::string(kMinimal) + "  dvl: {lever_arm: [0.1, 0.2]}\n", 8, 20,
+                  "sensors.dvl.lever_arm", "expected [x, y, z]"},
+        ErrorCase{"float phase without sigma", std::string(kMinimal) + "  surface_fix: {time_to_fixed: 30}\n", 8, 32,
+                  "sensors.surface_fix.time_to_fixed", "needs float_sigma"},
         ErrorCase{"unflyable", replace(kMinimal, "[[0, 0], [20, 0]]", "[[0, 0], [20, 0], [0, 0.2]]"), 3, 3, "mission",
                   "turn at waypoint 1"}),
     [](const ::testing::TestParamInfo<ErrorCase>& info) {
@@ -124,6 +140,37 @@ TEST(ScenarioLoader, MissingFileIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scenario.yaml"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
+}
+
+TEST(ScenarioLoader, SurveyAndErrorModelKeysLoad) {
+  TempDir dir("scenario");
+  const auto file = dir / "s.yaml";
+  testing::write_file(file, R"(name: t
+mission:
+  survey:
+    area: {rectangle: {origin: [10, 20], length: 100, width: 40}}
+    lane_spacing: 10
+    lanes: 3
+  altitude: 4
+  seabed_depth: 20
+  speed: 0.5
+  latitude: 60
+sensors:
+  imu: {gyrocompass_heading_sigma: 0.001, heading_bias: 0.01}
+  dvl: {scale_factor_sigma: 0.002, misalignment_yaw: 0.01, lever_arm: [0.3, 0, -0.2]}
+  usbl: {bearing_sigma: 0.01, acoustic_interval: true, transceiver: [0, 0, 0]}
+  surface_fix: {time_to_fix: 20, float_sigma: 0.5, time_to_fixed: 30}
+)");
+  const auto s = load_scenario(file);
+  ASSERT_EQ(s.mission.waypoints.size(), 6u);
+  EXPECT_DOUBLE_EQ(s.mission.waypoints[0].x, 10.0);
+  EXPECT_DOUBLE_EQ(s.mission.waypoints[0].y, 25.0);
+  EXPECT_DOUBLE_EQ(s.mission.depth, 16.0);
+  EXPECT_DOUBLE_EQ(s.mission.latitude, 60.0);
+  EXPECT_DOUBLE_EQ(s.imu->gyrocompass_heading_sigma, 0.001);
+  EXPECT_DOUBLE_EQ(s.dvl->lever_arm[2], -0.2);
+  EXPECT_TRUE(s.usbls[0].acoustic_interval);
+  EXPECT_DOUBLE_EQ(s.surface_fix->time_to_fixed, 30.0);
 }
 
 TEST(ScenarioLoader, ExplicitKeysOverrideThePreset) {

@@ -248,6 +248,21 @@ TEST(SelectionLoader, SmallFilesLoadWithTheirValues) {
   EXPECT_EQ(s.period.mode, tuning::PeriodSearch::Mode::Fixed);  // no period_search
 }
 
+TEST(SelectionLoader, MetricTargetBoundsAPooledStatistic) {
+  TempDir dir("selection");
+  testing::write_file(dir / "catalog.yaml", kCatalog);
+  std::string text = selection_text(testing::source_path("").string());
+  text.replace(text.find("target: {x: 0.2, z: 0.1}"), 24, "target: {metric: cep95, max: 2.0}");
+  testing::write_file(dir / "s.yaml", text);
+  const selection::SelectionSpec s = load_selection(dir / "s.yaml");
+  ASSERT_TRUE(s.target.metric);
+  EXPECT_EQ(s.target.metric->metric, eval::AccuracyMetric::Cep95);
+  EXPECT_EQ(s.target.metric->max, 2.0);
+  EXPECT_FALSE(s.target.horizontal_mse || s.target.x_mse);
+  ASSERT_TRUE(s.period.target_metric);  // the period search meets it too
+  EXPECT_EQ(s.period.target_metric->max, 2.0);
+}
+
 TEST(SelectionLoader, PeriodSearchTakesTheStudyMethodsIncludingGrid) {
   TempDir dir("selection");
   testing::write_file(dir / "catalog.yaml", kCatalog);
@@ -356,6 +371,10 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"missing target", false, "target: {x: 0.2, z: 0.1}\n", "", 1, 1, "target", "missing"},
         ErrorCase{"empty target", false, "target: {x: 0.2, z: 0.1}\n", "target: {}\n", 5, 9, "target",
                   "no bound given"},
+        ErrorCase{"unknown target metric", false, "target: {x: 0.2, z: 0.1}\n", "target: {metric: cep90, max: 2}\n", 5,
+                  18, "target.metric", "expected 2drms, cep50, cep95, max_error or final_error, found 'cep90'"},
+        ErrorCase{"metric without max", false, "target: {x: 0.2, z: 0.1}\n", "target: {metric: cep95}\n", 5, 9,
+                  "target.max", "needs both metric"},
         ErrorCase{"unknown kind in required", false, "required: [depth, imu]", "required: [depth, sonar]", 7, 19,
                   "required[1]", "expected a sensor kind (imu, dvl, usbl, depth, surface_fix), found 'sonar'"},
         ErrorCase{"required kind without device", false, "required: [depth, imu]", "required: [usbl]", 7, 12,

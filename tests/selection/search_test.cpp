@@ -362,6 +362,38 @@ TEST(SyntheticSearch, ParallelJobsAndResumedRunsGiveBitIdenticalOutcomes) {
   EXPECT_THROW(run_selection(other, o), DataError);
 }
 
+TEST(SyntheticSearch, Cep95TargetChoosesByThePooledQuantileAndResumesIt) {
+  // CEP95 <= 2 m: the good USBL's fixes (0.05 m) keep the error at centimetres; a 20 m USBL's
+  // estimate scatters by metres (its variance is at least 10 m^2 per axis, see
+  // synthetic_catalog), and without a USBL the drift is unbounded. Same answer as the MSE target.
+  TempDir dir("selection");
+  SelectionSpec spec = synthetic_spec();
+  spec.target = {};
+  spec.target.metric = eval::AccuracyBound{eval::AccuracyMetric::Cep95, 2.0};
+  const SelectionResult r = run(spec, dir / "cep");
+  ASSERT_GE(r.chosen, 0);
+  EXPECT_EQ(r.suites[static_cast<std::size_t>(r.chosen)].suite.id, kAnswer);
+  for (const SuiteOutcome& o : r.suites) {
+    if (o.status != SuiteStatus::Feasible && o.status != SuiteStatus::Infeasible) continue;
+    ASSERT_TRUE(o.accuracy_known) << o.suite.id;
+    EXPECT_EQ(o.status == SuiteStatus::Feasible, o.accuracy.cep95 <= 2.0) << o.suite.id;
+  }
+  // The outcome log records the statistics, and a resumed run reads them back unchanged.
+  std::ifstream in(dir / "cep" / "outcomes.csv");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(",drms2,cep50,cep95,max_error,final_error,optimizer_status"), std::string::npos);
+  SearchOptions o;
+  o.out = dir / "cep";
+  o.resume = true;
+  const SelectionResult again = run_selection(spec, o);
+  EXPECT_EQ(again.tuned_from_log, again.tuned);
+  for (std::size_t i = 0; i < r.suites.size(); ++i) {
+    EXPECT_EQ(again.suites[i].status, r.suites[i].status);
+    EXPECT_EQ(again.suites[i].accuracy.cep95, r.suites[i].accuracy.cep95);
+    EXPECT_EQ(again.suites[i].accuracy_known, r.suites[i].accuracy_known);
+  }
+}
+
 TEST(SyntheticSearch, MonotonicityShortcutInfersAndKeepsTheAnswer) {
   TempDir dir("selection");
   SelectionSpec spec = synthetic_spec();

@@ -35,6 +35,7 @@ struct RunSummary {
   std::array<MeanCi, 6> mse;      // per pose axis, over seeds
   MeanCi final_position_error;
   MeanCi nees;
+  HorizontalAccuracy horizontal;  // pooled over every time sample of every seed
 };
 
 struct ExperimentResult {

@@ -2,6 +2,7 @@
 // Scoring an estimate against truth: per-axis MSE over the estimate's stamps (angle errors
 // wrapped), RMSE, max error, final position error, NEES, and per measurement part the NIS and
 // the fraction of rejected updates.
+#include "navtune/eval/accuracy.hpp"
 #include "navtune/filter/replay.hpp"
 #include "navtune/log/measurement_log.hpp"
 
@@ -33,7 +34,16 @@ struct Metrics {
   int nees_dof = 6;
   bool nees_from_diagonal = false;  // P's off-diagonal pose terms were not available
   std::vector<PartScore> parts;     // empty when no filter statistics were available
+  // Horizontal error hypot(ex, ey) at every estimate row (with the rows' times), and its
+  // statistics (see accuracy.hpp).
+  std::vector<double> horizontal_errors;
+  std::vector<double> error_times;
+  HorizontalAccuracy horizontal;
 };
+
+/// The horizontal error at time t: that of the last estimate at or before t (what the vehicle
+/// knew then). Throws InvalidArgument when t precedes the first estimate.
+double horizontal_error_at(const Metrics& metrics, double t);
 
 /// Scores estimate rows against truth (a table with the 15 state columns). Truth must cover the
 /// estimate's time span; a stamp without an exact truth row is interpolated (cubic Hermite on
@@ -43,7 +53,8 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
               const std::vector<filter::PartStatistics>& statistics = {});
 
 /// The metrics as JSON with keys mse, rmse, max_abs, final_position_error, nees, nis,
-/// rejected_fraction (per-axis objects keyed x..yaw; per-part objects keyed by part name).
+/// rejected_fraction (per-axis objects keyed x..yaw; per-part objects keyed by part name), and
+/// horizontal ({2drms, cep50, cep95, max_error, final_error} in m).
 std::string to_json(const Metrics& metrics);
 
 /// Estimate rows from an estimate.csv table (diagonal variances only).

@@ -43,6 +43,10 @@ struct SuiteOutcome {
   std::array<eval::MeanCi, 3> mse{};  // validation MSE of the tuned filter, x y z (m^2)
   eval::MeanCi horizontal;            // of mse_x + mse_y per seed (m^2)
   double horizontal_upper = 0.0;      // horizontal.mean + horizontal.half_width
+  // Pooled horizontal accuracy of the tuned filter on the validation seeds (tuned suites; the
+  // outcome log records it when the target bounds one of its statistics).
+  eval::HorizontalAccuracy accuracy;
+  bool accuracy_known = false;
   std::string optimizer_status;
   int candidates = 0;         // periods tuned (1 without a surface fix)
   int evaluations = 0;        // objective evaluations over all candidates

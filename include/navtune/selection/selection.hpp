@@ -17,10 +17,12 @@
 namespace navtune::selection {
 
 /// Met on the validation seeds when the upper 95 % confidence bound (Student t) of the mean MSE is
-/// at or below every bound given.
+/// at or below every MSE bound given, and the pooled horizontal statistic (if given) at or below
+/// its bound.
 struct AccuracyTarget {
   std::optional<double> horizontal_mse;       // m^2, on mse_x + mse_y
   std::optional<double> x_mse, y_mse, z_mse;  // m^2, per axis
+  std::optional<eval::AccuracyBound> metric;  // {metric: cep95, max: 2.0} (m)
 };
 
 struct SelectionSpec {

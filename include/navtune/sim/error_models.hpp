@@ -32,8 +32,8 @@ class StationaryGaussMarkov {
 };
 
 /// The attitude error an AHRS or a gyrocompass adds to the IMU's orientation: constant roll and
-/// pitch biases, and heading = heading_bias + a stationary Gauss-Markov error (heading_sigma(),
-/// heading_error_time).
+/// pitch biases, and heading = heading_bias + N(0, heading_bias_sigma^2) (drawn at construction)
+/// + a stationary Gauss-Markov error (heading_sigma(), heading_error_time).
 class AttitudeErrorModel {
  public:
   AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng);
@@ -41,11 +41,14 @@ class AttitudeErrorModel {
   static double heading_sigma(const ImuSpec& spec, double latitude_deg);
   /// The error of the next sample (roll, pitch, yaw; rad); the first call gives the first sample's.
   Vec3 next();
+  /// heading_bias plus this run's draw.
+  double heading_bias() const { return bias_; }
 
  private:
   ImuSpec spec_;
   RngStream rng_;
   StationaryGaussMarkov heading_;
+  double bias_;
   bool first_ = true;
 };
 
@@ -56,11 +59,13 @@ void add_attitude_error(double* rpy, const Vec3& error);
 /// The velocity a DVL at lever arm r measures, before white noise: base_link's velocity at the
 /// mount point (v + w x r), in the DVL's (misaligned) axes, times the run's scale factor
 /// 1 + N(0, scale_factor_sigma^2); plus the datasheet noise hypot(fraction |v_i|, floor) per axis.
+/// The scale factor and the misalignment's random yaw are drawn at construction.
 class DvlErrorModel {
  public:
   DvlErrorModel(const DvlSpec& spec, RngStream rng);
   Vec3 measured(const StateVector& truth);
   double scale_factor() const { return scale_; }
+  double misalignment_yaw() const { return yaw_; }
   /// The per-axis std of the velocity-proportional noise at a measured velocity component.
   double noise_std(double velocity) const;
 
@@ -68,6 +73,7 @@ class DvlErrorModel {
   DvlSpec spec_;
   RngStream rng_;
   double scale_;
+  double yaw_;
   Mat3 base_to_dvl_;
 };
 

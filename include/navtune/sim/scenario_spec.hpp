@@ -59,19 +59,21 @@ struct ImuSpec {
   // applies orientation_noise itself. Orientation noise ignores noise_amplitude, as in uuv.
   bool orientation_noise_uuv_quirk = false;
   // Attitude and heading reference errors, on top of the white orientation noise (all 0: off).
-  // Heading error = heading_bias + a first-order Gauss-Markov process (correlation time
+  // Heading error = heading_bias + N(0, heading_bias_sigma^2) drawn once per run (the residual
+  // of a compass calibration) + a first-order Gauss-Markov process (correlation time
   // heading_error_time) whose stationary std is hypot(heading_error_sigma,
   // gyrocompass_heading_sigma / cos(latitude)): a magnetometer AHRS gives the first, a
   // gyrocompassing FOG the second ("x deg secant latitude").
   double roll_bias = 0.0;                  // rad
   double pitch_bias = 0.0;                 // rad
   double heading_bias = 0.0;               // rad
+  double heading_bias_sigma = 0.0;         // rad
   double heading_error_sigma = 0.0;        // rad
   double heading_error_time = 300.0;       // s
   double gyrocompass_heading_sigma = 0.0;  // rad at the equator
   bool has_attitude_errors() const {
-    return roll_bias != 0.0 || pitch_bias != 0.0 || heading_bias != 0.0 || heading_error_sigma > 0.0 ||
-           gyrocompass_heading_sigma > 0.0;
+    return roll_bias != 0.0 || pitch_bias != 0.0 || heading_bias != 0.0 || heading_bias_sigma > 0.0 ||
+           heading_error_sigma > 0.0 || gyrocompass_heading_sigma > 0.0;
   }
 };
 
@@ -88,8 +90,10 @@ struct DvlSpec {
   double max_altitude = 80.0;  // m; higher: no bottom lock
   // Error models beyond white noise (all 0: off).
   double scale_factor_sigma = 0.0;  // std of the scale-factor error (fraction), drawn once per run
-  // Unknown mounting misalignment: the DVL's axes are base_link's rotated by these (rad).
+  // Unknown mounting misalignment: the DVL's axes are base_link's rotated by these (rad), the yaw
+  // plus N(0, misalignment_yaw_sigma^2) drawn once per run.
   double misalignment_roll = 0.0, misalignment_pitch = 0.0, misalignment_yaw = 0.0;
+  double misalignment_yaw_sigma = 0.0;
   // Datasheet noise "+-fraction of velocity +-floor": per axis std hypot(fraction |v_axis|, floor).
   double noise_velocity_fraction = 0.0;
   double noise_floor = 0.0;  // m/s
@@ -100,7 +104,8 @@ struct DvlSpec {
   LeverArm lever_arm{};                 // m
   bool has_error_models() const {
     return scale_factor_sigma > 0.0 || misalignment_roll != 0.0 || misalignment_pitch != 0.0 ||
-           misalignment_yaw != 0.0 || noise_velocity_fraction > 0.0 || noise_floor > 0.0;
+           misalignment_yaw != 0.0 || misalignment_yaw_sigma > 0.0 || noise_velocity_fraction > 0.0 ||
+           noise_floor > 0.0;
   }
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // A tuning study (tuning/studies/*.yaml): what is tuned within which bounds, the objective, the
 // optimiser, training and held-out validation seeds, and what to do with the resurfacing period.
+#include "navtune/eval/accuracy.hpp"
 #include "navtune/filter/filter_config.hpp"
 #include "navtune/optim/optimizer.hpp"
 #include "navtune/sim/scenario_spec.hpp"
@@ -42,6 +43,9 @@ struct PeriodSearch {
   double target_horizontal_mse = 1.0;  // m^2 (infinity: per-axis targets only)
   // Optional per-axis bounds on the upper 95 % bound of mse_x, mse_y, mse_z, met as well.
   std::array<std::optional<double>, 3> target_axis_mse;
+  // Optional bound on a horizontal accuracy statistic (2DRMS, CEP50, CEP95, max or final error)
+  // of the tuned filter, pooled over the validation seeds and their time samples (no interval).
+  std::optional<eval::AccuracyBound> target_metric;
   double lower = 1.0, upper = 120.0;  // s
   double tolerance = 1.0;             // s, bracket width at which the search stops
   // bisection, grid, or nlopt:LN_COBYLA / nlopt:GN_ISRES. The tuned MSE is neither smooth nor

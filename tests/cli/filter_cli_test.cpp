@@ -67,6 +67,25 @@ TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
   EXPECT_NE(b.find("\"from_diagonal\": false"), std::string::npos);
 }
 
+TEST_F(FilterCli, EvaluatePrintsTheHorizontalAccuracyAndTheErrorAtGivenTimes) {
+  ASSERT_EQ(run("run configs/filters/paper-imu-dvl-usbl.yaml -q --log " + log_dir(), dir).exit_code, 0);
+  const Result r = run("evaluate --log " + log_dir() + " --at 10,100 --json " + (dir / "m.json").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("horizontal error (m): 2DRMS "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("horizontal error at t = 10 s: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("horizontal error at t = 100 s: "), std::string::npos) << r.out;
+  const std::string json = testing::read_file(dir / "m.json");
+  const double cep50 = json_number(json, "cep50"), cep95 = json_number(json, "cep95");
+  EXPECT_GT(cep50, 0.0);
+  EXPECT_GE(cep95, cep50);
+  EXPECT_GE(json_number(json, "max_error"), cep95);
+  // A time before the first estimate is bad input, and nothing is printed.
+  const Result early = run("evaluate --log " + log_dir() + " --at -5", dir);
+  EXPECT_EQ(early.exit_code, 2) << early.err;
+  EXPECT_NE(early.err.find("no estimate at or before t = -5 s"), std::string::npos) << early.err;
+  EXPECT_EQ(early.out, "");
+}
+
 TEST_F(FilterCli, AFilterInputMissingFromTheLogIsBadInput) {
   TempDir scratch("filtercli");
   std::string text = testing::read_file(testing::source_path("configs/filters/paper-imu-usbl.yaml"));

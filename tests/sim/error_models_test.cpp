@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -288,6 +289,78 @@ TEST(Simulate, AcousticCycleWaitsForTheRoundTrip) {
   }
   const log::MeasurementLog log = simulate(s, 1);
   EXPECT_EQ(log.find("usbl")->table.t, times);
+}
+
+TEST(Simulate, HeadingBiasShiftsTheImuYawByItsValue) {
+  // Yaw error = 0.1 rad + the white orientation noise (std 0.01 rad): the mean of n samples is
+  // within 4.5 x 0.01 / sqrt(n) of 0.1.
+  ScenarioSpec s = straight_run();
+  s.imu.emplace();
+  s.imu->heading_bias = 0.1;
+  const log::MeasurementLog log = simulate(s, 2);
+  const log::Table& imu = log.find("imu")->table;
+  const log::Table& truth = *log.truth;
+  double sum = 0.0;
+  std::size_t row = 0;
+  for (std::size_t i = 0; i < imu.rows(); ++i) {
+    while (truth.t[row] < imu.t[i]) ++row;  // truth has a row at every sensor instant
+    sum += wrap_angle(imu.at(i, 2) - truth.at(row, kYaw));
+  }
+  const double n = static_cast<double>(imu.rows());
+  EXPECT_NEAR(sum / n, 0.1, 4.5 * 0.01 / std::sqrt(n));
+  EXPECT_EQ(log.find("imu")->info.parameters.at("heading_bias"), 0.1);
+}
+
+TEST(Simulate, DvlDropoutEpisodesAreEventsWithoutSamples) {
+  ScenarioSpec s = straight_run();
+  s.dvl->dropout_episodes_per_hour = 120;
+  s.dvl->dropout_mean_duration = 5;
+  const log::MeasurementLog log = simulate(s, 4);
+  const log::Table& dvl = log.find("dvl")->table;
+  int episodes = 0;
+  for (const log::TruthEvent& e : log.events) {
+    if (e.kind != "dvl_dropout") continue;
+    ++episodes;
+    for (double t : dvl.t) EXPECT_FALSE(t >= e.t_start && t <= e.t_end) << t;
+  }
+  EXPECT_GT(episodes, 0);
+  // Every epoch is either a sample or inside an episode (the mission keeps bottom lock).
+  const double epochs = std::floor(log.manifest.duration * s.dvl->rate) + 1;
+  double lost = 0.0;
+  for (const log::TruthEvent& e : log.events)
+    if (e.kind == "dvl_dropout") lost += std::round((e.t_end - e.t_start) * s.dvl->rate) + 1;
+  EXPECT_EQ(static_cast<double>(dvl.rows()) + lost, epochs);
+}
+
+TEST(Simulate, GnssFixesStartTimeToFixAfterTheAntennaClearsTheWater) {
+  // Fix epochs are whole seconds (1 Hz). In each run of epochs with the antenna out of the water
+  // (shallower than depth_threshold) starting at c, the first fix comes at c + time_to_fix.
+  ScenarioSpec s = straight_run();
+  s.resurfacing.mode = ResurfacingMode::Manoeuvre;
+  s.resurfacing.period = 60;
+  s.resurfacing.dwell = 20;
+  s.surface_fix.emplace();
+  s.surface_fix->time_to_fix = 5;
+  s.surface_fix->float_sigma = 0.5;
+  s.surface_fix->time_to_fixed = 8;
+  const log::MeasurementLog log = simulate(s, 5);
+  const std::vector<double>& fixes = log.find("surface_fix")->table.t;
+  ASSERT_FALSE(fixes.empty());
+  const log::Table& truth = *log.truth;
+  std::vector<double> cleared;  // the first epoch of each run out of the water
+  bool clear = false;
+  for (std::size_t r = 0; r < truth.rows(); ++r) {
+    if (truth.t[r] != std::floor(truth.t[r])) continue;  // fix epochs only
+    const bool now = -truth.at(r, kZ) < s.surface_fix->depth_threshold;
+    if (now && !clear) cleared.push_back(truth.t[r]);
+    clear = now;
+  }
+  ASSERT_GE(cleared.size(), 2u);
+  for (double c : cleared) {
+    const auto first = std::lower_bound(fixes.begin(), fixes.end(), c);
+    ASSERT_NE(first, fixes.end());
+    EXPECT_EQ(*first, c + 5.0) << "cleared at " << c;
+  }
 }
 
 }  // namespace

@@ -369,9 +369,13 @@ log::Manifest make_manifest(const ScenarioSpec& spec, const Trajectory& trajecto
   return m;
 }
 
-// Sensors mounted away from the vehicle origin report in their own frame "<name>_link"; the
-// static transforms base_link -> <name>_link carry the known lever arms (a DVL's misalignment is
-// an unknown error, so their rotation is the identity).
+// Sensors mounted away from the vehicle origin: the static transforms base_link -> <name>_link
+// carry the known lever arms (a DVL's misalignment is an unknown error, so their rotation is the
+// identity). A DVL's velocity is in its own frame, so its frame is <name>_link; a position sensor
+// (depth, USBL, surface fix) reports the mount point's position in the world frame, so its frame
+// stays odom and <name>_link is the point measured (its child frame): robot_localization's pose
+// inputs take the pose as base_link's and do not correct such a lever arm, and neither does the
+// filter here.
 std::vector<log::FrameTransform> mount_sensors(const ScenarioSpec& spec, std::vector<log::SensorSeries>& sensors) {
   std::map<std::string, LeverArm> arms;
   if (spec.dvl) arms[spec.dvl->name] = spec.dvl->lever_arm;
@@ -382,11 +386,15 @@ std::vector<log::FrameTransform> mount_sensors(const ScenarioSpec& spec, std::ve
   for (log::SensorSeries& s : sensors) {
     const auto arm = arms.find(s.info.name);
     if (arm == arms.end() || !is_mounted_off_origin(arm->second)) continue;
-    s.info.frame = s.info.name + "_link";
+    const std::string mount = s.info.name + "_link";
+    if (s.info.kind == log::SensorKind::Dvl)
+      s.info.frame = mount;
+    else
+      s.info.child_frame = mount;
     s.info.parameters["lever_arm_x"] = arm->second[0];
     s.info.parameters["lever_arm_y"] = arm->second[1];
     s.info.parameters["lever_arm_z"] = arm->second[2];
-    transforms.push_back({"base_link", s.info.frame, arm->second, {0.0, 0.0, 0.0, 1.0}});
+    transforms.push_back({"base_link", mount, arm->second, {0.0, 0.0, 0.0, 1.0}});
   }
   return transforms;
 }

@@ -19,6 +19,12 @@ find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 find_package(NLopt 2.7 REQUIRED CONFIG)
+# Open MPI (Debian's openmpi-bin, libopenmpi-dev) for `mpirun -np N navtune select|tune`; only the
+# parallel module includes and links it. Its library is linked straight into the executable,
+# so MPI_Init and friends resolve to it and not to sequential MUMPS's dummies (see below).
+# The C API from C++: without MPI's deprecated C++ bindings (libmpi_cxx).
+set(MPI_CXX_SKIP_MPICXX TRUE)
+find_package(MPI 3.1 REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED ipopt>=3.11)
 # A lean imported target: Ipopt's headers and libipopt itself. Linking pkg-config's whole list
@@ -98,10 +104,11 @@ navtune_module(recording DEPENDS core
 # ROS 1's message headers use std::allocator<void>::rebind, which C++20 removed.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/recording/ros1_bag.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
 navtune_module(optim DEPENDS core PRIVATE_LIBS NLopt::nlopt navtune_ipopt)
+navtune_module(parallel DEPENDS core PRIVATE_LIBS MPI::MPI_CXX)
 navtune_module(sim DEPENDS core log)
 navtune_module(filter DEPENDS core log)
 navtune_module(eval DEPENDS core log filter sim)
-navtune_module(tuning DEPENDS core log sim filter eval optim)
+navtune_module(tuning DEPENDS core log sim filter eval optim parallel)
 navtune_module(selection DEPENDS tuning)
 navtune_module(report DEPENDS eval selection tuning)
 navtune_module(config DEPENDS sim filter eval optim tuning selection PRIVATE_LIBS yaml-cpp)

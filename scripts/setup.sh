@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev libnlopt-cxx-dev
+  openmpi-bin libopenmpi-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev
   libbz2-dev libsqlite3-dev libzstd-dev liblz4-dev libfastcdr-dev

@@ -32,3 +32,15 @@ endif()
 # Style is not a matter of review: every C++ file must be as clang-format leaves it.
 add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 set_tests_properties(format PROPERTIES LABELS style)
+
+# MPI: `mpirun --oversubscribe -np 2|3 navtune select|tune` on small configurations
+# (tests/mpi/*.yaml) must write byte for byte what one process writes, and a job that loses a
+# rank must resume to the same files. Each case takes a few seconds.
+find_program(NAVTUNE_MPIRUN NAMES mpirun REQUIRED)
+foreach(case IN ITEMS select-2 select-3 tune-2 tune-3 tune-resume resume-after-failure resume-after-kill)
+  add_test(NAME mpi_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_mpi_test.sh $<TARGET_FILE:navtune> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi-work ${case})
+  set_tests_properties(mpi_${case} PROPERTIES LABELS mpi TIMEOUT 120
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()

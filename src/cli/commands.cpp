@@ -2,10 +2,12 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/core/limits.hpp"
+#include "navtune/parallel/cluster.hpp"
 
 #include <charconv>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 namespace navtune::cli {
 namespace {
@@ -72,25 +74,29 @@ void check_input_directory(const std::string& what, const std::filesystem::path&
 }
 
 int run_selected(CLI::App& app) {
+  // In an MPI job the root speaks for every rank: the others fail with it (errors are collective
+  // or sent to the root), so their messages would only repeat its own.
+  std::ostringstream silenced;
+  std::ostream& err = parallel::Cluster::world().is_root() ? std::cerr : silenced;
   for (const CLI::App* sub : app.get_subcommands()) {
     const auto it = actions().find(sub);
     if (it == actions().end()) continue;
     try {
       return it->second();
     } catch (const ConfigError& e) {
-      std::cerr << "navtune: configuration error: " << e.what() << "\n";
+      err << "navtune: configuration error: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const DataError& e) {
-      std::cerr << "navtune: data error: " << e.what() << "\n";
+      err << "navtune: data error: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const InvalidArgument& e) {
-      std::cerr << "navtune: " << e.what() << "\n";
+      err << "navtune: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const IoError& e) {
-      std::cerr << "navtune: I/O error: " << e.what() << "\n";
+      err << "navtune: I/O error: " << e.what() << "\n";
       return kExitFailure;
     } catch (const std::exception& e) {
-      std::cerr << "navtune: error: " << e.what() << "\n";
+      err << "navtune: error: " << e.what() << "\n";
       return kExitFailure;
     }
   }

@@ -25,9 +25,11 @@ void register_tuning_commands(CLI::App& app);
 void register_selection_commands(CLI::App& app);
 
 /// Writes a study's report.md and, when a candidate was chosen, its filter.yaml, ekf.yaml
-/// (robot_localization export) and tuned.yaml into `out` (each file atomically).
+/// (robot_localization export) and tuned.yaml into `out` (each file atomically). The export names
+/// the tuned.yaml of `shown` (default: `out`), the directory the files will end up in.
 void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResult& result,
-                         const std::filesystem::path& out, const std::string& study_source);
+                         const std::filesystem::path& out, const std::string& study_source,
+                         const std::filesystem::path& shown = {});
 
 /// Runs the callback of the sub-command that was parsed, translating navtune's typed errors
 /// into messages on stderr and exit codes.

@@ -4,8 +4,11 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/core/version.hpp"
+#include "navtune/parallel/cluster.hpp"
 
 #include <CLI/CLI.hpp>
+
+#include <iostream>
 
 int main(int argc, char** argv) {
   CLI::App app{"navtune: simulate, filter, tune and choose the navigation of an underwater vehicle"};
@@ -22,5 +25,17 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : navtune::cli::kExitBadInput;
   }
-  return navtune::cli::run_selected(app);
+  try {
+    navtune::parallel::Cluster::world();  // starts MPI when an MPI launcher started navtune
+  } catch (const navtune::Error& e) {
+    std::cerr << "navtune: " << e.what() << "\n";
+    return navtune::cli::kExitFailure;
+  }
+  const int code = navtune::cli::run_selected(app);
+  // A failure in an MPI job ends every rank: one still waiting for this one would wait forever.
+  if (code != 0 && navtune::parallel::Cluster::world().distributed()) {
+    std::cerr.flush();
+    navtune::parallel::Cluster::world().abort(code);
+  }
+  return code;
 }

@@ -5,6 +5,7 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/limits.hpp"
 #include "navtune/log/table_file.hpp"
+#include "navtune/parallel/cluster.hpp"
 #include "navtune/report/selection_report.hpp"
 #include "navtune/report/tables.hpp"
 #include "navtune/selection/search.hpp"
@@ -33,7 +34,9 @@ int select(const SelectOptions& o) {
   const auto jobs = static_cast<unsigned>(integer_option("--jobs", o.jobs, 1, limits::kMaxJobs));
   const unsigned threads = threads_option("--threads", o.threads);
   check_output_directory("--out", o.out);
-  if (!o.resume && fs::exists(fs::path(o.out) / "outcomes.csv"))
+  const parallel::Cluster& cluster = parallel::Cluster::world();
+  // Only the root looks into the output directory: another rank could see the root's new files.
+  if (cluster.is_root() && !o.resume && fs::exists(fs::path(o.out) / "outcomes.csv"))
     throw InvalidArgument((fs::path(o.out) / "outcomes.csv").string() +
                           " exists: continue the search with --resume, or choose another --out");
   const selection::SelectionSpec spec = config::load_selection(o.selection);
@@ -43,9 +46,10 @@ int select(const SelectOptions& o) {
   run.resume = o.resume;
   run.jobs = jobs;
   run.threads = threads;
+  run.cluster = &cluster;
   const auto started = Clock::now();
   auto elapsed = [started] { return std::chrono::duration<double>(Clock::now() - started).count(); };
-  if (!o.quiet) {
+  if (!o.quiet && cluster.is_root()) {
     auto last = std::make_shared<Clock::time_point>();
     auto line_open = std::make_shared<bool>(false);
     run.tuning_progress = [last, line_open, elapsed](const tuning::ProgressReport& p) {
@@ -69,8 +73,10 @@ int select(const SelectOptions& o) {
     };
   }
   run.write_suite = [&o](const selection::Suite&, const tuning::StudySpec& study, const tuning::StudyResult& result,
-                         const fs::path& dir) { write_study_outputs(study, result, dir, o.selection); };
+                         const fs::path& dir,
+                         const fs::path& shown) { write_study_outputs(study, result, dir, o.selection, shown); };
   const selection::SelectionResult result = selection::run_selection(spec, run);
+  if (!cluster.is_root()) return kExitOk;  // the root writes and reports
 
   log::write_text_file_atomically(out / "suites.csv", report::selection_csv(spec, result));
   log::write_text_file_atomically(out / "README.md", report::selection_report(spec, result, out));
@@ -106,7 +112,8 @@ void register_selection_commands(CLI::App& app) {
                 "Continue an interrupted search: recorded suites are reused, a half-tuned one continues");
   sub->add_flag("-q,--quiet", s->quiet, "No progress lines");
   sub->add_option("--jobs", s->jobs,
-                  "Suites tuned at once (Ipopt solves stay serialised); results do not depend on it");
+                  "Suites tuned at once (Ipopt solves stay serialised; 1 under mpirun, where every rank tunes "
+                  "suites); results do not depend on it");
   sub->add_option("--threads", s->threads,
                   "Threads per suite for the seeds (default: all cores with Ipopt, whose solves are serialised; cores "
                   "/ jobs otherwise); results do not depend on it");

@@ -10,6 +10,7 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/log/table_file.hpp"
+#include "navtune/parallel/cluster.hpp"
 #include "navtune/report/tables.hpp"
 #include "navtune/report/tuned_summary.hpp"
 #include "navtune/report/tuning_report.hpp"
@@ -52,7 +53,8 @@ std::string rl_export(const filter::FilterConfig& cfg, const std::string& source
 }  // namespace
 
 void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResult& result, const fs::path& out,
-                         const std::string& study_source) {
+                         const std::string& study_source, const fs::path& shown) {
+  const fs::path& named = shown.empty() ? out : shown;
   log::write_text_file_atomically(out / "report.md", report::tuning_report(spec, result, out));
   if (result.chosen < 0) return;
   const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(result.chosen)];
@@ -60,7 +62,7 @@ void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResul
       out / "filter.yaml", config::filter_to_yaml(c.tuned_filter, "navtune filter configuration tuned by study '" +
                                                                       spec.name + "' (navtune " + kVersion + ")"));
   log::write_text_file_atomically(out / rl_file_name(c.tuned_filter),
-                                  rl_export(c.tuned_filter, (out / "tuned.yaml").string()));
+                                  rl_export(c.tuned_filter, (named / "tuned.yaml").string()));
   const tuning::TunedRecord record = tuning::make_record(spec, result, study_source, "filter.yaml");
   log::write_text_file_atomically(out / "tuned.yaml", config::tuned_to_yaml(record));
 }
@@ -72,14 +74,17 @@ int tune(const TuneOptions& o) {
   check_output_directory("--out", o.out);
   const tuning::StudySpec spec = config::load_study(o.study);
   const fs::path out = o.out;
-  if (!o.resume && fs::exists(out / "evaluations.csv"))
+  const parallel::Cluster& cluster = parallel::Cluster::world();
+  // Only the root looks into the output directory: another rank could see the root's new files.
+  if (cluster.is_root() && !o.resume && fs::exists(out / "evaluations.csv"))
     throw InvalidArgument((out / "evaluations.csv").string() +
                           " exists: continue the run with --resume, or choose another --out");
   tuning::RunOptions run;
   run.out = out;
   run.resume = o.resume;
   run.threads = threads;
-  if (!o.quiet) {
+  run.cluster = &cluster;  // under mpirun the ranks split the seeds; the root writes and reports
+  if (!o.quiet && cluster.is_root()) {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>();
     run.progress = [last](const tuning::ProgressReport& p) {
       const auto now = std::chrono::steady_clock::now();
@@ -91,6 +96,7 @@ int tune(const TuneOptions& o) {
     };
   }
   const tuning::StudyResult result = tuning::run_study(spec, run);
+  if (!cluster.is_root()) return kExitOk;
   if (!o.quiet) std::fprintf(stderr, "\n");
   write_study_outputs(spec, result, out, o.study);
   if (result.chosen < 0) {

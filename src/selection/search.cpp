@@ -4,15 +4,24 @@
 #include "navtune/core/number_text.hpp"
 #include "navtune/log/csv_reader.hpp"
 #include "navtune/log/table_file.hpp"
+#include "navtune/parallel/bytes.hpp"
+#include "navtune/parallel/cluster.hpp"
 #include "navtune/sim/trajectory.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -342,13 +351,16 @@ unsigned threads_per_suite(const SelectionSpec& spec, const SearchOptions& optio
 
 // Tunes one suite (continuing its evaluation log if interrupted), reports its chosen candidate
 // into `o` and returns its status: the longest feasible period, or else the most accurate one.
-SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, unsigned threads, SuiteOutcome& o) {
+// `dir` is where its files go: the suite's own directory, or a rank's scratch directory in an
+// MPI job (the root moves the files into the suite's directory when it records the outcome).
+SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, unsigned threads, SuiteOutcome& o,
+                       const fs::path& dir, const tuning::ProgressCallback& progress) {
   const tuning::StudySpec study = suite_study(spec, o.suite);
   tuning::RunOptions run;
-  run.out = options.out / o.directory;
+  run.out = dir;
   run.resume = true;  // an interrupted suite continues from its evaluation log (checked against the inputs)
   run.threads = threads;
-  run.progress = options.tuning_progress;
+  run.progress = progress;
   fs::create_directories(run.out);
   const tuning::StudyResult r = tuning::run_study(study, run);
   int pick = -1;
@@ -383,7 +395,7 @@ SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, 
   if (options.write_suite) {
     static std::mutex write_mutex;
     const std::lock_guard lock(write_mutex);
-    options.write_suite(o.suite, study, reported, run.out);
+    options.write_suite(o.suite, study, reported, run.out, options.out / o.directory);
   }
   return o.status;
 }
@@ -439,7 +451,9 @@ class Search {
       bool from_log = false;
       try {
         from_log = take_recorded(o);
-        status = from_log ? o.status : tune_suite(spec_, options_, threads_, o);
+        status = from_log
+                     ? o.status
+                     : tune_suite(spec_, options_, threads_, o, options_.out / o.directory, options_.tuning_progress);
       } catch (...) {
         lock.lock();
         if (!failure_) failure_ = std::current_exception();
@@ -508,6 +522,366 @@ class Search {
   std::exception_ptr failure_;
 };
 
+// ---- The search in an MPI job: ranks tune whole suites, the root decides them in order. ----
+//
+// Every rank (the root too, in a thread beside its coordinating one) tunes suites in a scratch
+// directory of its own and sends the root the outcome and the suite's files. The root decides
+// the suites in ascending lower-bound order exactly as one process with one job does (over the
+// budget, pruned by the cheapest feasible total decided so far, inferred, recorded, or tuned),
+// writing a tuned suite's files and appending its outcome only when it reaches it, so every file
+// is what one process writes. Idle ranks are given the next undecided suites ahead of that order;
+// a suite that order then prunes was tuned for nothing and its result is dropped.
+
+enum Tag : int { kTask = 1, kResult = 2, kFailure = 3, kStop = 4 };
+
+// A tuned suite as a rank reports it: the outcome's tuned fields and the files of its directory.
+struct TunedSuite {
+  std::size_t index = 0;
+  SuiteOutcome outcome;
+  std::vector<std::pair<std::string, std::string>> files;  // name, contents (sorted by name)
+};
+
+void put_ci(parallel::ByteWriter& out, const eval::MeanCi& c) {
+  out.put(c.mean).put(c.half_width).put(c.stddev).put(static_cast<std::uint64_t>(c.n));
+}
+eval::MeanCi get_ci(parallel::ByteReader& in) {
+  eval::MeanCi c;
+  c.mean = in.get<double>();
+  c.half_width = in.get<double>();
+  c.stddev = in.get<double>();
+  c.n = in.get<std::uint64_t>();
+  return c;
+}
+
+std::string encode_tuned(const TunedSuite& t) {
+  parallel::ByteWriter out;
+  const SuiteOutcome& o = t.outcome;
+  out.put(static_cast<std::uint64_t>(t.index)).put(static_cast<int>(o.status));
+  out.put(o.period).put(o.operations_cost).put(o.total_cost);
+  for (const auto& c : o.mse) put_ci(out, c);
+  put_ci(out, o.horizontal);
+  out.put(o.horizontal_upper).put(o.optimizer_status).put(o.candidates).put(o.evaluations);
+  out.put(static_cast<std::uint64_t>(t.files.size()));
+  for (const auto& [name, bytes] : t.files) out.put(name).put(bytes);
+  return out.take();
+}
+
+// `o` receives the tuned fields; the suite's own fields stay those of the enumeration.
+TunedSuite decode_tuned(const std::string& bytes, const std::vector<SuiteOutcome>& suites) {
+  parallel::ByteReader in(bytes);
+  TunedSuite t;
+  t.index = in.get<std::uint64_t>();
+  if (t.index >= suites.size()) throw InvalidArgument("MPI: a result for suite " + std::to_string(t.index));
+  SuiteOutcome& o = t.outcome;
+  o = suites[t.index];
+  o.status = static_cast<SuiteStatus>(in.get<int>());
+  o.period = in.get<double>();
+  o.operations_cost = in.get<double>();
+  o.total_cost = in.get<double>();
+  for (auto& c : o.mse) c = get_ci(in);
+  o.horizontal = get_ci(in);
+  o.horizontal_upper = in.get<double>();
+  o.optimizer_status = in.text();
+  o.candidates = in.get<int>();
+  o.evaluations = in.get<int>();
+  t.files.resize(in.get<std::uint64_t>());
+  for (auto& [name, contents] : t.files) {
+    name = in.text();
+    contents = in.text();
+  }
+  return t;
+}
+
+std::string read_file_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw IoError("cannot read " + file.string());
+  return text.str();
+}
+
+// A rank's own scratch directory (not an output: the root writes every output file).
+fs::path scratch_directory(const parallel::Cluster& cluster) {
+  return fs::temp_directory_path() /
+         ("navtune-select-" + std::to_string(::getpid()) + "-rank" + std::to_string(cluster.rank()));
+}
+
+// A task: the suite's index and, when an earlier run left one, its evaluation log to continue.
+std::string encode_task(std::size_t index, const fs::path& suite_dir) {
+  parallel::ByteWriter out;
+  out.put(static_cast<std::uint64_t>(index));
+  const fs::path log = suite_dir / "evaluations.csv";
+  const bool has_log = fs::exists(log);
+  out.put(std::uint8_t{has_log});
+  if (has_log) out.put(read_file_bytes(log));
+  return out.take();
+}
+
+// Tunes suite `index` in `scratch`/<id> (continuing `previous_log` if given) and collects its files.
+TunedSuite tune_in_scratch(const SelectionSpec& spec, const SearchOptions& options, unsigned threads,
+                           const SuiteOutcome& suite, std::size_t index, const std::optional<std::string>& previous_log,
+                           const fs::path& scratch, const tuning::ProgressCallback& progress) {
+  const fs::path dir = scratch / suite.suite.id;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  if (previous_log) log::write_text_file_atomically(dir / "evaluations.csv", *previous_log);
+  TunedSuite t;
+  t.index = index;
+  t.outcome = suite;
+  tune_suite(spec, options, threads, t.outcome, dir, progress);
+  std::vector<fs::path> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file()) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  for (const fs::path& n : names) t.files.emplace_back(n.string(), read_file_bytes(dir / n));
+  fs::remove_all(dir);
+  return t;
+}
+
+// Test hook: NAVTUNE_TEST_FAIL_RANK="R:K" makes rank R fail (an I/O error) when given its
+// (K+1)-th suite; "R:K:exit" makes it die there without a word, as a killed process would.
+void maybe_inject_failure(const parallel::Cluster& cluster, int tasks_done) {
+  const char* v = std::getenv("NAVTUNE_TEST_FAIL_RANK");
+  if (!v) return;
+  int rank = -1, after = -1;
+  char mode[8] = {};
+  if (std::sscanf(v, "%d:%d:%7s", &rank, &after, mode) < 2 || rank != cluster.rank() || tasks_done != after) return;
+  if (std::string(mode) == "exit") std::_Exit(9);
+  throw IoError("failure injected by NAVTUNE_TEST_FAIL_RANK after " + std::to_string(after) + " suites");
+}
+
+// A rank other than the root: tunes the suites the root sends until it says stop.
+void serve_suites(const SelectionSpec& spec, const SearchOptions& options, const std::vector<SuiteOutcome>& suites,
+                  unsigned threads) {
+  const parallel::Cluster& cluster = *options.cluster;
+  const fs::path scratch = scratch_directory(cluster);
+  int done = 0;
+  while (true) {
+    const parallel::Message m = cluster.receive(0);
+    if (m.tag == kStop) break;
+    parallel::ByteReader in(m.bytes);
+    const auto index = static_cast<std::size_t>(in.get<std::uint64_t>());
+    std::optional<std::string> previous;
+    if (in.get<std::uint8_t>()) previous = in.text();
+    try {
+      if (index >= suites.size()) throw InvalidArgument("MPI: a task for suite " + std::to_string(index));
+      maybe_inject_failure(cluster, done++);
+      cluster.send(0, kResult,
+                   encode_tuned(tune_in_scratch(spec, options, threads, suites[index], index, previous, scratch, {})));
+    } catch (...) {
+      cluster.send(0, kFailure,
+                   parallel::ByteWriter()
+                       .put(static_cast<std::uint64_t>(index))
+                       .put(parallel::encode_failure(std::current_exception()))
+                       .take());
+    }
+  }
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+}
+
+// The root of an MPI job: coordinates the ranks (all MPI calls happen on this thread) and tunes
+// suites itself in one worker thread.
+class DistributedSearch {
+ public:
+  DistributedSearch(const SelectionSpec& spec, const SearchOptions& options, OutcomeLog& log, SelectionResult& result,
+                    unsigned threads)
+      : spec_(spec),
+        options_(options),
+        cluster_(*options.cluster),
+        log_(log),
+        result_(result),
+        threads_(threads),
+        scratch_(scratch_directory(cluster_)),
+        state_(result.suites.size(), State::Open),
+        busy_(static_cast<std::size_t>(cluster_.size()), kIdle) {}
+
+  void run() {
+    while (true) {
+      bool progressed = collect();
+      progressed = commit() || progressed;
+      const bool finished = cursor_ == result_.suites.size() || failure_;
+      if (finished && !any_busy()) break;
+      if (!finished) progressed = dispatch() || progressed;
+      if (!progressed) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    for (int r = 1; r < cluster_.size(); ++r) cluster_.send(r, kStop, {});
+    std::error_code ec;
+    fs::remove_all(scratch_, ec);
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+ private:
+  enum class State { Open, Assigned, Tuned };
+  static constexpr std::size_t kIdle = static_cast<std::size_t>(-1);
+
+  bool any_busy() const {
+    return std::any_of(busy_.begin(), busy_.end(), [](std::size_t b) { return b != kIdle; });
+  }
+
+  // Results from the other ranks and from this rank's worker thread.
+  bool collect() {
+    bool any = false;
+    while (const std::optional<parallel::Message> m = cluster_.poll()) {
+      any = true;
+      const auto source = static_cast<std::size_t>(m->source);
+      const std::size_t index = busy_[source];
+      busy_[source] = kIdle;
+      if (m->tag == kResult) {
+        store(decode_tuned(m->bytes, result_.suites));
+      } else {
+        parallel::ByteReader in(m->bytes);
+        in.get<std::uint64_t>();
+        fail_with(in.text(), "rank " + std::to_string(m->source) + " failed on suite " + suite_id(index));
+      }
+    }
+    if (busy_[0] != kIdle && local_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      any = true;
+      const std::size_t index = busy_[0];
+      busy_[0] = kIdle;
+      try {
+        store(local_.get());
+      } catch (...) {
+        fail_with(parallel::encode_failure(std::current_exception()), "rank 0 failed on suite " + suite_id(index));
+      }
+    }
+    return any;
+  }
+
+  std::string suite_id(std::size_t index) const {
+    return index < result_.suites.size() ? result_.suites[index].suite.id : "?";
+  }
+
+  void fail_with(const std::string& failure, const std::string& context) {
+    if (failure_) return;
+    try {
+      parallel::rethrow_failure(failure, context);
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+  }
+
+  void store(TunedSuite t) {
+    state_[t.index] = State::Tuned;
+    tuned_.emplace(t.index, std::move(t));
+  }
+
+  // Decides suites in order as far as their outcomes are known; true when one was decided.
+  bool commit() {
+    bool any = false;
+    while (cursor_ < result_.suites.size() && decide_next()) any = true;
+    return any;
+  }
+
+  bool decide_next() {
+    const std::size_t i = cursor_;
+    SuiteOutcome& o = result_.suites[i];
+    if (spec_.budget && o.cost_lower_bound > *spec_.budget) return decide(i, SuiteStatus::OverBudget);
+    if (spec_.prune && o.cost_lower_bound > best_) return decide(i, SuiteStatus::Pruned);
+    if (spec_.monotone_shortcut)
+      for (std::size_t j = 0; j < i; ++j) {
+        const SuiteOutcome& d = result_.suites[j];
+        if ((d.status == SuiteStatus::Infeasible || d.status == SuiteStatus::InferredInfeasible) &&
+            graded_at_or_below(o.suite, d.suite)) {
+          o.inferred_from = d.status == SuiteStatus::Infeasible ? d.suite.id : d.inferred_from;
+          return decide(i, SuiteStatus::InferredInfeasible);
+        }
+      }
+    if (const auto r = log_.recorded().find(o.suite.id); r != log_.recorded().end()) {
+      SuiteOutcome x = r->second;
+      x.suite = o.suite;
+      x.cost_lower_bound = o.cost_lower_bound;
+      x.directory = o.directory;
+      o = x;
+      return decide(i, o.status);
+    }
+    const auto t = tuned_.find(i);
+    if (t == tuned_.end()) return false;
+    // As one process: the suite's files first, then its outcome.
+    const fs::path dir = options_.out / o.directory;
+    fs::create_directories(dir);
+    for (const auto& [name, contents] : t->second.files) log::write_text_file_atomically(dir / name, contents);
+    o = t->second.outcome;
+    tuned_.erase(t);
+    log_.append(o);
+    return decide(i, o.status);
+  }
+
+  bool decide(std::size_t i, SuiteStatus status) {
+    result_.suites[i].status = status;
+    if (status == SuiteStatus::Feasible) best_ = std::min(best_, result_.suites[i].total_cost);
+    ++cursor_;
+    if (options_.progress) {
+      const std::lock_guard lock(print_mutex_);
+      options_.progress({static_cast<int>(cursor_), static_cast<int>(result_.suites.size()), result_.suites[i].suite.id,
+                         status, best_});
+    }
+    return true;
+  }
+
+  // The next suite worth tuning: the first open one from the cursor on that the order cannot
+  // decide without tuning it as things stand (skipped ones can only be pruned or recorded later).
+  std::optional<std::size_t> next_task() const {
+    for (std::size_t k = cursor_; k < result_.suites.size(); ++k) {
+      const SuiteOutcome& o = result_.suites[k];
+      if (state_[k] != State::Open) continue;
+      if (spec_.budget && o.cost_lower_bound > *spec_.budget) continue;
+      if (spec_.prune && o.cost_lower_bound > best_) continue;
+      if (log_.recorded().count(o.suite.id)) continue;
+      return k;
+    }
+    return std::nullopt;
+  }
+
+  bool dispatch() {
+    bool any = false;
+    for (std::size_t r = 0; r < busy_.size(); ++r) {
+      if (busy_[r] != kIdle) continue;
+      const std::optional<std::size_t> k = next_task();
+      if (!k) break;
+      state_[*k] = State::Assigned;
+      busy_[r] = *k;
+      any = true;
+      if (r == 0)
+        start_local(*k);
+      else
+        cluster_.send(static_cast<int>(r), kTask, encode_task(*k, options_.out / result_.suites[*k].directory));
+    }
+    return any;
+  }
+
+  void start_local(std::size_t k) {
+    std::optional<std::string> previous;
+    const fs::path log = options_.out / result_.suites[k].directory / "evaluations.csv";
+    if (fs::exists(log)) previous = read_file_bytes(log);
+    tuning::ProgressCallback progress;
+    if (options_.tuning_progress)
+      progress = [this](const tuning::ProgressReport& p) {
+        const std::lock_guard lock(print_mutex_);
+        options_.tuning_progress(p);
+      };
+    local_ = std::async(std::launch::async, [this, k, previous, progress] {
+      return tune_in_scratch(spec_, options_, threads_, result_.suites[k], k, previous, scratch_, progress);
+    });
+  }
+
+  const SelectionSpec& spec_;
+  const SearchOptions& options_;
+  const parallel::Cluster& cluster_;
+  OutcomeLog& log_;
+  SelectionResult& result_;
+  const unsigned threads_;
+  const fs::path scratch_;
+  std::vector<State> state_;
+  std::vector<std::size_t> busy_;  // per rank: the suite it tunes, or kIdle
+  std::map<std::size_t, TunedSuite> tuned_;
+  std::future<TunedSuite> local_;
+  std::mutex print_mutex_;
+  std::size_t cursor_ = 0;  // suites before it are decided
+  double best_ = kInf;      // cheapest feasible total decided so far
+  std::exception_ptr failure_;
+};
+
 // The answer and the counts, independent of the order in which parallel jobs finished: with
 // pruning, every suite whose lower bound exceeds the chosen cost is reported as pruned, even if a
 // job tuned it before the cheaper feasible suite was known (its outcome stays in the log).
@@ -560,6 +934,24 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
   if (suites.empty()) throw InvalidArgument("selection " + spec.file.string() + ": no suite to evaluate");
   result.input_hash = tuning::input_hash(suite_study(spec, suites.front()));
   result.suites = outcomes_by_lower_bound(spec, suites);
+  const parallel::Cluster& cluster = *options.cluster;
+  if (cluster.distributed()) {
+    if (options.jobs > 1) throw InvalidArgument("--jobs: in an MPI job every rank tunes one suite at a time");
+    // The ranks on one machine share its cores.
+    const unsigned threads =
+        options.threads
+            ? options.threads
+            : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(cluster.local_size()));
+    if (!cluster.is_root()) {
+      serve_suites(spec, options, result.suites, threads);
+      return SelectionResult{};
+    }
+    fs::create_directories(options.out);
+    OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume);
+    DistributedSearch(spec, options, log, result, threads).run();
+    classify(spec, log.recorded(), result);
+    return result;
+  }
   fs::create_directories(options.out);
   OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume);
   Search(spec, options, log, result).run();

@@ -2,9 +2,11 @@
 #include "navtune/core/rng.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/eval/statistics.hpp"
+#include "navtune/parallel/bytes.hpp"
 #include "navtune/tuning/tuner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 namespace navtune::tuning {
 namespace {
@@ -23,6 +26,68 @@ struct WarmStart {
   double period;
   std::map<std::string, double> values;
 };
+
+void put_metrics(parallel::ByteWriter& out, const eval::Metrics& m) {
+  out.put(static_cast<std::uint64_t>(m.samples)).put(static_cast<std::uint64_t>(m.interpolated));
+  for (const auto* a : {&m.mse, &m.rmse, &m.max_abs})
+    for (double v : *a) out.put(v);
+  out.put(m.final_position_error).put(m.nees_mean).put(m.nees_dof).put(std::uint8_t{m.nees_from_diagonal});
+  out.put(static_cast<std::uint64_t>(m.parts.size()));
+  for (const auto& p : m.parts) out.put(p.name).put(p.updates).put(p.nis_mean).put(p.nis_dof).put(p.rejected_fraction);
+}
+
+eval::Metrics get_metrics(parallel::ByteReader& in) {
+  eval::Metrics m;
+  m.samples = in.get<std::uint64_t>();
+  m.interpolated = in.get<std::uint64_t>();
+  for (auto* a : {&m.mse, &m.rmse, &m.max_abs})
+    for (double& v : *a) v = in.get<double>();
+  m.final_position_error = in.get<double>();
+  m.nees_mean = in.get<double>();
+  m.nees_dof = in.get<int>();
+  m.nees_from_diagonal = in.get<std::uint8_t>() != 0;
+  m.parts.resize(in.get<std::uint64_t>());
+  for (auto& p : m.parts) {
+    p.name = in.text();
+    p.updates = in.get<std::uint64_t>();
+    p.nis_mean = in.get<double>();
+    p.nis_dof = in.get<double>();
+    p.rejected_fraction = in.get<double>();
+  }
+  return m;
+}
+
+// The validation experiment (two runs over the same seeds). In an MPI job every rank runs the
+// seeds i with i % size == rank and the per-seed metrics are gathered to every rank and
+// summarised in seed order, which is what one process computes.
+std::array<eval::RunSummary, 2> validate(const eval::ExperimentSpec& spec, const parallel::Cluster& cluster,
+                                         unsigned threads) {
+  if (!cluster.distributed()) {
+    const eval::ExperimentResult v = eval::run_experiment(spec, threads);
+    return {v.runs[0], v.runs[1]};
+  }
+  const std::size_t n = spec.seeds.size(), size = static_cast<std::size_t>(cluster.size());
+  const std::vector<std::string> all = parallel::gather_checked(cluster, [&] {
+    eval::ExperimentSpec mine = spec;
+    mine.seeds.clear();
+    for (std::size_t i = static_cast<std::size_t>(cluster.rank()); i < n; i += size)
+      mine.seeds.push_back(spec.seeds[i]);
+    parallel::ByteWriter out;
+    if (mine.seeds.empty()) return out.take();
+    const eval::ExperimentResult v = eval::run_experiment(mine, threads);
+    for (const auto& run : v.runs)
+      for (const auto& m : run.per_seed) put_metrics(out, m);
+    return out.take();
+  });
+  std::array<std::vector<eval::Metrics>, 2> per_seed{std::vector<eval::Metrics>(n), std::vector<eval::Metrics>(n)};
+  for (std::size_t r = 0; r < size; ++r) {
+    parallel::ByteReader in(all[r]);
+    for (std::size_t run = 0; run < 2; ++run)
+      for (std::size_t i = r; i < n; i += size) per_seed[run][i] = get_metrics(in);
+  }
+  return {eval::summarise(spec.runs[0].label, spec.runs[0].group, std::move(per_seed[0])),
+          eval::summarise(spec.runs[1].label, spec.runs[1].group, std::move(per_seed[1]))};
+}
 
 // Tunes Q/R at one resurfacing period and validates before/after on the held-out seeds.
 class CandidateTuner {
@@ -42,13 +107,16 @@ class CandidateTuner {
     if (resurfaces && period > 0.0) scenario.resurfacing.period = period;
     TuneResult r;
     r.period = resurfaces ? scenario.resurfacing.period : 0.0;
-    const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads);
+    const parallel::Cluster& cluster = *options_.cluster;
+    const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads,
+                                     cluster);
     const ParameterSpace space(training.base(), spec_.free, training.stream(), spec_.start_values);
     if (!log_) {
       parameters_ = space.parameters();
       std::vector<std::string> names;
       for (const auto& p : parameters_) names.push_back(p.name);
-      owned_ = std::make_unique<EvaluationLog>(options_.out / "evaluations.csv", names, hash_, options_.resume);
+      owned_ =
+          std::make_unique<EvaluationLog>(options_.out / "evaluations.csv", names, hash_, options_.resume, cluster);
       log_ = owned_.get();
     }
     optim::Problem problem;
@@ -154,9 +222,9 @@ class CandidateTuner {
     validation.seeds = spec_.validation_seeds;
     validation.runs.push_back({"configured", "", scenario, spec_.filter});
     validation.runs.push_back({"tuned", "", scenario, r.tuned_filter});
-    const eval::ExperimentResult v = eval::run_experiment(validation, options_.threads);
-    r.validation_before = v.runs[0];
-    r.validation_after = v.runs[1];
+    const std::array<eval::RunSummary, 2> v = validate(validation, cluster, options_.threads);
+    r.validation_before = v[0];
+    r.validation_after = v[1];
     r.horizontal_upper = eval::upper_bound(eval::horizontal_mse(r.validation_after));
     r.feasible = target_violation(spec_.period, r.validation_after) <= 0.0;
     return r;
@@ -254,7 +322,12 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
   return cfg;
 }
 
-StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
+StudyResult run_study(const StudySpec& spec, const RunOptions& requested) {
+  RunOptions options = requested;
+  // The ranks of a job on one machine share its cores (each would take them all by default).
+  if (options.threads == 0 && options.cluster->local_size() > 1)
+    options.threads =
+        std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(options.cluster->local_size()));
   StudyResult result;
   result.name = spec.name;
   result.input_hash = input_hash(spec);

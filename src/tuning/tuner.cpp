@@ -8,6 +8,7 @@
 #include "navtune/eval/statistics.hpp"
 #include "navtune/log/csv_reader.hpp"
 #include "navtune/log/table_file.hpp"
+#include "navtune/parallel/bytes.hpp"
 #include "navtune/sim/simulator.hpp"
 
 #include <algorithm>
@@ -28,6 +29,14 @@ std::string line_of(const std::vector<std::string>& fields) {
   std::string line;
   for (const auto& f : fields) line.append(line.empty() ? "" : ",").append(f);
   return line;
+}
+
+std::string read_whole_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw IoError("cannot read " + file.string());
+  return text.str();
 }
 
 std::string format_line(const Evaluation& e, std::size_t names) {
@@ -168,42 +177,103 @@ std::vector<double> ParameterSpace::gradient_in_x(const std::vector<double>& x,
 
 // --- TrainingObjective ---
 
-TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
-                                     const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options,
-                                     unsigned threads)
-    : filter_(filter), threads_(threads) {
-  if (seeds.empty()) throw InvalidArgument("no training seeds");
-  std::vector<log::MeasurementLog> logs(seeds.size());
-  streams_.resize(seeds.size());
-  parallel_for(seeds.size(), threads, [&](std::size_t i) {
-    logs[i] = sim::simulate(scenario, seeds[i]);
-    streams_[i] = filter::prepare_measurements(filter, logs[i].sensors);
-  });
-  for (std::size_t i = 0; i < seeds.size(); ++i) objectives_.emplace_back(filter, streams_[i], *logs[i].truth, options);
-  sensors_ = logs.front().sensors;
+namespace {
+
+// The seeds rank `rank` of `size` replays: i % size == rank (every rank gets a share of a short
+// list, and a long one is balanced to within one seed).
+std::vector<std::size_t> seeds_of_rank(std::size_t seeds, int rank, int size) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = static_cast<std::size_t>(rank); i < seeds; i += static_cast<std::size_t>(size)) out.push_back(i);
+  return out;
 }
 
-FilterParameters TrainingObjective::base() const { return parameters_of(filter_, streams_.front()); }
+}  // namespace
+
+TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
+                                     const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options,
+                                     unsigned threads, const parallel::Cluster& cluster)
+    : filter_(filter), cluster_(cluster), seed_count_(seeds.size()), threads_(threads) {
+  if (seeds.empty()) throw InvalidArgument("no training seeds");
+  const std::vector<std::size_t> mine = seeds_of_rank(seeds.size(), cluster.rank(), cluster.size());
+  std::vector<log::MeasurementLog> logs(mine.size());
+  streams_.resize(mine.size());
+  // Collective, so that a failure on one rank does not leave the others waiting in an evaluation.
+  parallel::gather_checked(cluster, [&] {
+    parallel_for(mine.size(), threads, [&](std::size_t i) {
+      logs[i] = sim::simulate(scenario, seeds[mine[i]]);
+      streams_[i] = filter::prepare_measurements(filter, logs[i].sensors);
+    });
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      objectives_.emplace_back(filter, streams_[i], *logs[i].truth, options);
+    if (!mine.empty() && mine.front() == 0) {
+      sensors_ = logs.front().sensors;
+    } else {  // the first seed is another rank's: its stream gives every rank the parameter layout
+      const log::MeasurementLog first = sim::simulate(scenario, seeds.front());
+      first_stream_ = std::make_unique<filter::MeasurementStream>(filter::prepare_measurements(filter, first.sensors));
+      sensors_ = first.sensors;
+    }
+    return std::string();
+  });
+}
+
+FilterParameters TrainingObjective::base() const { return parameters_of(filter_, stream()); }
+
+std::vector<std::vector<double>> TrainingObjective::gather(const FilterParameters& p, bool with_gradient) const {
+  // This rank's seeds: value first, then the flat gradient.
+  std::vector<std::vector<double>> local(objectives_.size());
+  const auto replay_mine = [&] {
+    parallel_for(objectives_.size(), threads_, [&](std::size_t i) {
+      if (!with_gradient) {
+        local[i] = {objectives_[i].value(p)};
+        return;
+      }
+      FilterParameters g;
+      const double v = objectives_[i].value_and_gradient(p, g);
+      local[i] = to_vector(g);
+      local[i].insert(local[i].begin(), v);
+    });
+  };
+  if (!cluster_.distributed()) {
+    replay_mine();
+    return local;
+  }
+  // Every rank checks that it evaluates where the root does (the optimisers run on every rank and
+  // are deterministic, so a difference means the ranks' builds or inputs differ).
+  const std::uint64_t where = fnv1a64(parallel::ByteWriter().put(to_vector(p)).bytes());
+  const std::vector<std::string> all = parallel::gather_checked(cluster_, [&] {
+    replay_mine();
+    parallel::ByteWriter out;
+    out.put(where);
+    for (const auto& v : local) out.put(v);
+    return out.take();
+  });
+  std::vector<std::vector<double>> by_seed(seed_count_);
+  for (int r = 0; r < cluster_.size(); ++r) {
+    parallel::ByteReader in(all[static_cast<std::size_t>(r)]);
+    if (in.get<std::uint64_t>() != where)
+      throw InvalidArgument("MPI: rank " + std::to_string(r) +
+                            " evaluated the objective at other parameters than this rank (do the ranks run the same "
+                            "navtune on the same inputs?)");
+    for (std::size_t i : seeds_of_rank(seed_count_, r, cluster_.size())) by_seed[i] = in.doubles();
+  }
+  return by_seed;
+}
 
 double TrainingObjective::value(const FilterParameters& p) const {
-  std::vector<double> v(objectives_.size());
-  parallel_for(objectives_.size(), threads_, [&](std::size_t i) { v[i] = objectives_[i].value(p); });
+  const std::vector<std::vector<double>> v = gather(p, false);
   double sum = 0.0;
-  for (double x : v) sum += x;  // in seed order: independent of the thread count
+  for (const auto& x : v) sum += x[0];  // in seed order: independent of the thread and rank counts
   return sum / static_cast<double>(v.size());
 }
 
 double TrainingObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
-  std::vector<double> v(objectives_.size());
-  std::vector<FilterParameters> g(objectives_.size());
-  parallel_for(objectives_.size(), threads_, [&](std::size_t i) { v[i] = objectives_[i].value_and_gradient(p, g[i]); });
+  const std::vector<std::vector<double>> v = gather(p, true);
   const double n = static_cast<double>(v.size());
   std::vector<double> sum(parameter_count(p), 0.0);
   double value = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    value += v[i];
-    const std::vector<double> gi = to_vector(g[i]);
-    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += gi[k];
+  for (const auto& seed : v) {  // in seed order, as the values
+    value += seed[0];
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += seed[k + 1];
   }
   for (double& s : sum) s /= n;
   gradient = from_vector(sum, p);
@@ -213,16 +283,25 @@ double TrainingObjective::value_and_gradient(const FilterParameters& p, FilterPa
 // --- EvaluationLog ---
 
 EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string hash,
-                             bool resume)
-    : file_(file), names_(std::move(names)) {
+                             bool resume, const parallel::Cluster& cluster)
+    : file_(file), writes_(cluster.is_root()), names_(std::move(names)) {
   namespace fs = std::filesystem;
   std::string header = "candidate,period,value,has_gradient";
   for (const auto& n : names_) header += ",x:" + n;
   for (const auto& n : names_) header += ",g:" + n;
   const std::string comment = "# navtune " + std::string(kVersion) + " evaluations; inputs " + hash;
-  const bool exists = fs::exists(file);
-  if (exists && !resume)
-    throw IoError(file.string() + " exists: resume the run with --resume, or choose another --out");
+  // The root reads the file (if any) and every rank parses the same text.
+  const std::string found = parallel::broadcast_checked(cluster, [&] {
+    parallel::ByteWriter out;
+    const bool present = fs::exists(file);
+    if (present && !resume)
+      throw IoError(file.string() + " exists: resume the run with --resume, or choose another --out");
+    out.put(std::uint8_t{present});
+    if (present) out.put(read_whole_file(file));
+    return out.take();
+  });
+  parallel::ByteReader in(found);
+  const bool exists = in.get<std::uint8_t>() != 0;
   if (exists) {
     // Only complete lines count: a last line without its '\n' was cut short by an interruption
     // (a torn number that still parses would otherwise make the resumed run diverge). Every
@@ -230,7 +309,7 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
     log::CsvOptions options;
     options.preamble_lines = 1;
     options.complete_lines_only = true;
-    const log::CsvFile csv = log::read_csv_file(file, options);
+    const log::CsvFile csv = log::parse_csv_text(in.text(), file.string(), options);
     if (csv.preamble.empty()) {
       // Killed before its first line was complete: nothing was recorded.
     } else {
@@ -269,8 +348,9 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
     // Rewrite the complete records (atomically) so that a torn last line does not stay behind.
     std::string text = comment + "\n" + header + "\n";
     for (const auto& e : records_) text += format_line(e, names_.size());
-    log::write_text_file_atomically(file, text);
+    if (writes_) log::write_text_file_atomically(file, text);
   }
+  if (!writes_) return;
   if (!exists) {
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
   }
@@ -296,7 +376,8 @@ const Evaluation* EvaluationLog::find(int candidate, const std::vector<double>& 
 
 void EvaluationLog::append(const Evaluation& e) {
   const std::string line = format_line(e, names_.size());
-  if (std::fputs(line.c_str(), out_) < 0 || std::fflush(out_) != 0) throw IoError("cannot append to " + file_.string());
+  if (writes_ && (std::fputs(line.c_str(), out_) < 0 || std::fflush(out_) != 0))
+    throw IoError("cannot append to " + file_.string());
   const auto key = std::make_pair(e.candidate, e.x);
   const auto it = index_.find(key);
   if (it == index_.end() || (records_[it->second].gradient.empty() && !e.gradient.empty())) {

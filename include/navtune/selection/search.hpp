@@ -4,6 +4,7 @@
 // per kind, "none" where allowed); each is tuned as a tuning study (with the longest feasible
 // resurfacing period when it has a surface fix) and validated on held-out seeds.
 #include "navtune/eval/statistics.hpp"
+#include "navtune/parallel/cluster.hpp"
 #include "navtune/selection/selection.hpp"
 #include "navtune/tuning/tuner.hpp"
 
@@ -76,10 +77,17 @@ struct SearchOptions {
   std::function<void(const SearchProgress&)> progress;  // serialised
   tuning::ProgressCallback tuning_progress;             // per evaluation, serialised
   // Writes a tuned suite's files (tuned parameters, filter, robot_localization export, report)
-  // into `dir` before its outcome is recorded; serialised.
+  // into `dir` before its outcome is recorded; serialised. `shown` is the suite's directory as
+  // the files name it (out/suites/<id>): `dir` itself when one process runs the search, a rank's
+  // scratch directory in an MPI job (the root then writes the files into `shown`).
   std::function<void(const Suite&, const tuning::StudySpec&, const tuning::StudyResult&,
-                     const std::filesystem::path& dir)>
+                     const std::filesystem::path& dir, const std::filesystem::path& shown)>
       write_suite;
+  // The processes sharing the search. In an MPI job (`mpirun -np N`) every rank calls
+  // run_selection with the same inputs: the ranks tune whole suites, and the root decides them in
+  // the order one process would, writes every file and returns the result (the other ranks
+  // return an empty one). Only the root's callbacks are called; `jobs` must be 1.
+  const parallel::Cluster* cluster = &parallel::Cluster::single();
 };
 
 /// Every combination of options (one per kind), skipping the "none" option of required kinds,
@@ -100,7 +108,10 @@ double operations_cost(const SelectionSpec& spec, const Suite& suite, double per
 /// one), in ascending cost. Equal points are all kept.
 std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points);
 
-/// Runs the search. Deterministic: the outcome does not depend on jobs, threads or interruption.
+/// Runs the search. Deterministic: the outcome does not depend on jobs, threads or interruption,
+/// and in an MPI job every file is byte for byte what one process with jobs = 1 writes, whatever
+/// the number of ranks. A rank's failure is thrown on the root as an error of its type naming the
+/// rank and the suite, after the outcomes decided so far have been recorded.
 SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& options);
 
 }  // namespace navtune::selection

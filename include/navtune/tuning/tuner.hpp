@@ -6,6 +6,7 @@
 #include "navtune/eval/experiment.hpp"
 #include "navtune/log/measurement_log.hpp"
 #include "navtune/optim/optimizer.hpp"
+#include "navtune/parallel/cluster.hpp"
 #include "navtune/tuning/parameters.hpp"
 #include "navtune/tuning/replay_objective.hpp"
 #include "navtune/tuning/study.hpp"
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,21 +58,35 @@ class ParameterSpace {
 /// The objective over several seeds of one scenario: each seed is simulated once, its
 /// measurements prepared once; an evaluation replays all of them (in parallel threads) and
 /// averages in seed order, so the value does not depend on the thread count.
+///
+/// In an MPI job (`cluster` distributed) every rank holds the seeds i with i % size == rank and
+/// replays only those; an evaluation is collective: every rank must call it with the same
+/// parameters, the per-seed values (and gradients) are gathered to every rank and summed there in
+/// seed order, exactly as one process sums them, so every rank gets the same bits whatever the
+/// number of ranks. A failure on any rank is thrown on every rank, naming the rank.
 class TrainingObjective {
  public:
   TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
-                    const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options, unsigned threads);
+                    const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options, unsigned threads,
+                    const parallel::Cluster& cluster = parallel::Cluster::single());
   double value(const FilterParameters& p) const;
   double value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const;
-  const filter::MeasurementStream& stream() const { return streams_.front(); }
+  /// The first seed's measurement stream (every rank has it, whichever seeds it replays).
+  const filter::MeasurementStream& stream() const { return first_stream_ ? *first_stream_ : streams_.front(); }
   /// The first seed's sensors (their declared noise gives the base R of each part).
   const std::vector<log::SensorSeries>& sensors() const { return sensors_; }
   FilterParameters base() const;
 
  private:
+  // Per-seed (value, gradient or empty) of this rank's seeds, then all seeds' in seed order.
+  std::vector<std::vector<double>> gather(const FilterParameters& p, bool with_gradient) const;
+
   filter::FilterConfig filter_;
-  std::vector<filter::MeasurementStream> streams_;
+  const parallel::Cluster& cluster_;
+  std::size_t seed_count_;
+  std::vector<filter::MeasurementStream> streams_;  // this rank's seeds (all of them in one process)
   std::vector<ReplayObjective> objectives_;
+  std::unique_ptr<filter::MeasurementStream> first_stream_;  // when the first seed is another rank's
   std::vector<log::SensorSeries> sensors_;
   unsigned threads_;
 };
@@ -92,7 +108,11 @@ class EvaluationLog {
   /// Creates the log, or with `resume` reads an existing one. Throws IoError when the file
   /// exists without resume, and DataError when a resumed log belongs to other inputs (its
   /// parameter names or input hash differ).
-  EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string input_hash, bool resume);
+  /// In an MPI job only the root rank reads and writes the file; it sends what it read to the
+  /// others, which keep the same records in memory (so every rank answers the same requests from
+  /// the log and the ranks stay in step).
+  EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string input_hash, bool resume,
+                const parallel::Cluster& cluster = parallel::Cluster::single());
   EvaluationLog(const EvaluationLog&) = delete;
   ~EvaluationLog();
 
@@ -104,6 +124,7 @@ class EvaluationLog {
 
  private:
   std::filesystem::path file_;
+  bool writes_ = true;  // false on the ranks of an MPI job other than the root
   std::vector<std::string> names_;
   std::vector<Evaluation> records_;
   std::map<std::pair<int, std::vector<double>>, std::size_t> index_;
@@ -150,8 +171,11 @@ struct StudyResult {
 struct RunOptions {
   std::filesystem::path out;  // evaluation log goes here
   bool resume = false;
-  unsigned threads = 0;
+  unsigned threads = 0;  // per rank (0: the machine's cores shared among the job's ranks on it)
   ProgressCallback progress;
+  // The processes sharing the study: in an MPI job every rank calls run_study with the same
+  // study; they split the training and validation seeds, and only the root writes files.
+  const parallel::Cluster* cluster = &parallel::Cluster::single();
 };
 
 /// How far a validated filter is from the period search's targets, relative to each: the largest

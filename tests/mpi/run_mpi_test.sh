@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# The MPI tests (CTest runs each case): navtune under `mpirun --oversubscribe -np N` must write
+# byte for byte what one process writes, and a job that loses a rank must resume to the same
+# files. Every run gets its own directory holding copies of the configurations, so that the paths
+# the outputs name (the study file as given, --out) are the same in every run.
+#   run_mpi_test.sh NAVTUNE SOURCE_DIR WORK_DIR CASE
+# CASE: select-2, select-3, tune-2, tune-3, tune-resume, resume-after-failure, resume-after-kill
+set -euo pipefail
+NAVTUNE="$1" SOURCE="$2" WORK="$3" CASE="$4"
+# CI runs as root; Open MPI refuses root without both of these.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# One machine, no network needed: shared memory and loopback only.
+export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
+rm -rf "$WORK/$CASE"
+mkdir -p "$WORK/$CASE"
+cd "$WORK/$CASE"
+
+# A directory with the test configurations, named $1.
+fresh() {
+  mkdir "$1"
+  cp "$SOURCE"/tests/mpi/*.yaml "$1/"
+  cp "$SOURCE/configs/filters/selection-template.yaml" "$1/filter.yaml"
+  cp "$SOURCE/configs/filters/paper-imu-dvl.yaml" "$1/study-filter.yaml"
+}
+mpi() { local n="$1"; shift; mpirun --oversubscribe -np "$n" "$NAVTUNE" "$@"; }
+same() {  # identical trees, and not trivially so
+  [ -n "$(ls -A "$1")" ] || { echo "FAIL: $1 is empty" >&2; exit 1; }
+  diff -r "$1" "$2" >&2 || { echo "FAIL: $1 and $2 differ" >&2; exit 1; }
+}
+
+case "$CASE" in
+  select-2 | select-3)
+    fresh one && (cd one && "$NAVTUNE" select selection.yaml --out out -q)
+    fresh many && (cd many && mpi "${CASE#select-}" select selection.yaml --out out -q)
+    [ -f one/out/suites/imu-mems.dvl-d1.usbl-none.depth-p.surface_fix-none/tuned.yaml ] || { echo "FAIL: no tuned suite" >&2; exit 1; }
+    same one/out many/out
+    ;;
+  tune-2 | tune-3)
+    fresh one && (cd one && "$NAVTUNE" tune study.yaml --out out -q)
+    fresh many && (cd many && mpi "${CASE#tune-}" tune study.yaml --out out -q)
+    same one/out many/out
+    ;;
+  tune-resume)
+    # A study interrupted halfway (its evaluation log cut in the middle of a line), resumed by a
+    # 2-rank job: the root reads the log and sends it to the other rank; both retrace it.
+    fresh one && (cd one && "$NAVTUNE" tune study.yaml --out out -q)
+    fresh many && (cd many && "$NAVTUNE" tune study.yaml --out out -q)
+    total=$(wc -c <many/out/evaluations.csv)
+    head -c $((total / 2)) one/out/evaluations.csv >many/out/evaluations.csv
+    rm many/out/tuned.yaml many/out/filter.yaml many/out/ekf.yaml many/out/report.md
+    (cd many && mpi 2 tune study.yaml --out out -q --resume)
+    same one/out many/out
+    ;;
+  resume-after-failure | resume-after-kill)
+    fresh one && (cd one && "$NAVTUNE" select selection.yaml --out out -q)
+    fresh many
+    # Rank 1 fails on its first suite: by an error it reports, or dying without a word.
+    mode=""
+    [ "$CASE" = resume-after-kill ] && mode=":exit"
+    set +e
+    (cd many && NAVTUNE_TEST_FAIL_RANK="1:0$mode" mpi 2 select selection.yaml --out out -q) 2>err.txt
+    status=$?
+    set -e
+    cat err.txt >&2
+    [ "$status" -ne 0 ] || { echo "FAIL: the job did not fail" >&2; exit 1; }
+    if [ "$CASE" = resume-after-failure ]; then
+      grep -q "rank 1 failed on suite imu-mems.dvl-none.usbl-none.depth-p.surface_fix-drone: failure injected" err.txt ||
+        { echo "FAIL: the error does not name the failed rank and suite" >&2; exit 1; }
+    fi
+    # The journal holds complete lines only: its header and rank 0's first suite (decided in order).
+    lines=$(wc -l <many/out/outcomes.csv)
+    [ "$lines" -ge 2 ] && [ "$lines" -le 3 ] || { echo "FAIL: outcomes.csv has $lines lines" >&2; exit 1; }
+    [ -z "$(tail -c 1 many/out/outcomes.csv)" ] || { echo "FAIL: outcomes.csv ends mid-line" >&2; exit 1; }
+    # Resumed with MPI after an error, by one process after a kill.
+    if [ "$CASE" = resume-after-failure ]; then
+      (cd many && mpi 3 select selection.yaml --out out -q --resume)
+    else
+      (cd many && "$NAVTUNE" select selection.yaml --out out -q --resume)
+    fi
+    # The report counts the suites read back from the first run; everything else is identical.
+    sed -i 's/^| 4 | 3 | [0-9]* |/| 4 | 3 | N |/' one/out/README.md many/out/README.md
+    grep -q '^| 4 | 3 | N |' many/out/README.md || { echo "FAIL: the counts row is not where expected" >&2; exit 1; }
+    same one/out many/out
+    ;;
+  *)
+    echo "unknown case $CASE" >&2
+    exit 2
+    ;;
+esac
+echo "PASS: $CASE"

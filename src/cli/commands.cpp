@@ -15,9 +15,16 @@ std::map<const CLI::App*, std::function<int()>>& actions() {
   static std::map<const CLI::App*, std::function<int()>> a;
   return a;
 }
+std::map<const CLI::App*, bool>& shared_by_ranks() {
+  static std::map<const CLI::App*, bool> s;
+  return s;
+}
 }  // namespace
 
-void set_action(CLI::App* sub, std::function<int()> action) { actions()[sub] = std::move(action); }
+void set_action(CLI::App* sub, std::function<int()> action, bool ranks_share_it) {
+  actions()[sub] = std::move(action);
+  shared_by_ranks()[sub] = ranks_share_it;
+}
 
 std::uint64_t integer_option(const std::string& option, const std::string& text, std::uint64_t min, std::uint64_t max) {
   std::uint64_t value = 0;
@@ -81,6 +88,8 @@ int run_selected(CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands()) {
     const auto it = actions().find(sub);
     if (it == actions().end()) continue;
+    // A command the ranks do not share runs on the root alone (N copies would write the same files).
+    if (!parallel::Cluster::world().is_root() && !shared_by_ranks()[sub]) return kExitOk;
     try {
       return it->second();
     } catch (const ConfigError& e) {

@@ -36,7 +36,9 @@ void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResul
 int run_selected(CLI::App& app);
 
 /// Registry used by register_* to attach the action of a sub-command.
-void set_action(CLI::App* sub, std::function<int()> action);
+/// `ranks_share_it`: under mpirun every rank runs the action (select, tune); otherwise rank 0
+/// alone does and the other ranks exit at once.
+void set_action(CLI::App* sub, std::function<int()> action, bool ranks_share_it = false);
 
 // --- Usage checks (InvalidArgument: exit 2 with the option, the path and the reason) ---
 

@@ -117,7 +117,8 @@ void register_selection_commands(CLI::App& app) {
   sub->add_option("--threads", s->threads,
                   "Threads per suite for the seeds (default: all cores with Ipopt, whose solves are serialised; cores "
                   "/ jobs otherwise); results do not depend on it");
-  set_action(sub, [s]() { return select(*s); });
+  set_action(
+      sub, [s]() { return select(*s); }, true);
 }
 
 }  // namespace navtune::cli

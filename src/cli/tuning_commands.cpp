@@ -150,7 +150,8 @@ void register_tuning_commands(CLI::App& app) {
   sub->add_flag("--resume", t->resume, "Continue an interrupted run from its evaluation log");
   sub->add_flag("-q,--quiet", t->quiet, "No progress line");
   sub->add_option("--threads", t->threads, "Worker threads (default: all cores); results do not depend on it");
-  set_action(sub, [t]() { return tune(*t); });
+  set_action(
+      sub, [t]() { return tune(*t); }, true);
 
   auto sdir = std::make_shared<std::string>();
   auto sout = std::make_shared<std::string>();

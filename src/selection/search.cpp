@@ -860,8 +860,9 @@ class DistributedSearch {
         const std::lock_guard lock(print_mutex_);
         options_.tuning_progress(p);
       };
-    local_ = std::async(std::launch::async, [this, k, previous, progress] {
-      return tune_in_scratch(spec_, options_, threads_, result_.suites[k], k, previous, scratch_, progress);
+    // A copy: this thread goes on deciding (and writing) other suites meanwhile.
+    local_ = std::async(std::launch::async, [this, k, suite = result_.suites[k], previous, progress] {
+      return tune_in_scratch(spec_, options_, threads_, suite, k, previous, scratch_, progress);
     });
   }
 

@@ -4,7 +4,7 @@
 # files. Every run gets its own directory holding copies of the configurations, so that the paths
 # the outputs name (the study file as given, --out) are the same in every run.
 #   run_mpi_test.sh NAVTUNE SOURCE_DIR WORK_DIR CASE
-# CASE: select-2, select-3, tune-2, tune-3, tune-resume, resume-after-failure, resume-after-kill
+# CASE: select-2, select-3, tune-2, tune-3, tune-resume, simulate-on-root, resume-after-failure, resume-after-kill
 set -euo pipefail
 NAVTUNE="$1" SOURCE="$2" WORK="$3" CASE="$4"
 # CI runs as root; Open MPI refuses root without both of these.
@@ -39,6 +39,12 @@ case "$CASE" in
     fresh one && (cd one && "$NAVTUNE" tune study.yaml --out out -q)
     fresh many && (cd many && mpi "${CASE#tune-}" tune study.yaml --out out -q)
     same one/out many/out
+    ;;
+  simulate-on-root)
+    # A command the ranks do not share runs on rank 0 alone: two copies would both write the log.
+    fresh one && (cd one && "$NAVTUNE" simulate scenario.yaml --seed 3 --out log -q)
+    fresh many && (cd many && mpi 2 simulate scenario.yaml --seed 3 --out log -q)
+    same one/log many/log
     ;;
   tune-resume)
     # A study interrupted halfway (its evaluation log cut in the middle of a line), resumed by a

@@ -8,7 +8,10 @@
 #include "navtune/parallel/cluster.hpp"
 #include "navtune/sim/trajectory.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <chrono>
@@ -606,6 +609,18 @@ fs::path scratch_directory(const parallel::Cluster& cluster) {
          ("navtune-select-" + std::to_string(::getpid()) + "-rank" + std::to_string(cluster.rank()));
 }
 
+// Scratch directories of ranks that were killed (their process is gone) are removed when a rank
+// starts: a killed job cannot clean up after itself.
+void remove_dead_scratch_directories() {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec)) {
+    int pid = 0, rank = 0;
+    const std::string name = e.path().filename().string();
+    if (std::sscanf(name.c_str(), "navtune-select-%d-rank%d", &pid, &rank) != 2 || pid <= 0) continue;
+    if (::kill(pid, 0) == -1 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  }
+}
+
 // A task: the suite's index and, when an earlier run left one, its evaluation log to continue.
 std::string encode_task(std::size_t index, const fs::path& suite_dir) {
   parallel::ByteWriter out;
@@ -654,6 +669,7 @@ void maybe_inject_failure(const parallel::Cluster& cluster, int tasks_done) {
 void serve_suites(const SelectionSpec& spec, const SearchOptions& options, const std::vector<SuiteOutcome>& suites,
                   unsigned threads) {
   const parallel::Cluster& cluster = *options.cluster;
+  remove_dead_scratch_directories();
   const fs::path scratch = scratch_directory(cluster);
   int done = 0;
   while (true) {
@@ -697,6 +713,7 @@ class DistributedSearch {
         busy_(static_cast<std::size_t>(cluster_.size()), kIdle) {}
 
   void run() {
+    remove_dead_scratch_directories();
     while (true) {
       bool progressed = collect();
       progressed = commit() || progressed;

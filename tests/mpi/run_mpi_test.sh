@@ -77,11 +77,16 @@ case "$CASE" in
     lines=$(wc -l <many/out/outcomes.csv)
     [ "$lines" -ge 2 ] && [ "$lines" -le 3 ] || { echo "FAIL: outcomes.csv has $lines lines" >&2; exit 1; }
     [ -z "$(tail -c 1 many/out/outcomes.csv)" ] || { echo "FAIL: outcomes.csv ends mid-line" >&2; exit 1; }
-    # Resumed with MPI after an error, by one process after a kill.
+    # Resumed with MPI after an error, by one process after a kill (then a 2-rank run removes
+    # the scratch directory the killed rank 0 left).
     if [ "$CASE" = resume-after-failure ]; then
       (cd many && mpi 3 select selection.yaml --out out -q --resume)
     else
+      left=$(ls -d "${TMPDIR:-/tmp}"/navtune-select-*-rank0 2>/dev/null | while read -r d; do
+        pid=${d##*navtune-select-}; pid=${pid%-rank0}; kill -0 "$pid" 2>/dev/null || echo "$d"; done)
       (cd many && "$NAVTUNE" select selection.yaml --out out -q --resume)
+      fresh again && (cd again && mpi 2 select selection.yaml --out out -q)
+      for d in $left; do [ ! -e "$d" ] || { echo "FAIL: $d was not removed" >&2; exit 1; }; done
     fi
     # The report counts the suites read back from the first run; everything else is identical.
     sed -i 's/^| 4 | 3 | [0-9]* |/| 4 | 3 | N |/' one/out/README.md many/out/README.md

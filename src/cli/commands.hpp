@@ -26,16 +26,20 @@ void register_selection_commands(CLI::App& app);
 void register_import(CLI::App& app);
 
 /// Writes a study's report.md and, when a candidate was chosen, its filter.yaml, ekf.yaml
-/// (robot_localization export) and tuned.yaml into `out` (each file atomically).
+/// (robot_localization export) and tuned.yaml into `out` (each file atomically). The export names
+/// the tuned.yaml of `shown` (default: `out`), the directory the files will end up in.
 void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResult& result,
-                         const std::filesystem::path& out, const std::string& study_source);
+                         const std::filesystem::path& out, const std::string& study_source,
+                         const std::filesystem::path& shown = {});
 
 /// Runs the callback of the sub-command that was parsed, translating navtune's typed errors
 /// into messages on stderr and exit codes.
 int run_selected(CLI::App& app);
 
 /// Registry used by register_* to attach the action of a sub-command.
-void set_action(CLI::App* sub, std::function<int()> action);
+/// `ranks_share_it`: under mpirun every rank runs the action (select, tune); otherwise rank 0
+/// alone does and the other ranks exit at once.
+void set_action(CLI::App* sub, std::function<int()> action, bool ranks_share_it = false);
 
 // --- Usage checks (InvalidArgument: exit 2 with the option, the path and the reason) ---
 

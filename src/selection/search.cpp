@@ -986,7 +986,7 @@ SelectionResult run_selection(const SelectionSpec& spec, const SearchOptions& op
       return SelectionResult{};
     }
     fs::create_directories(options.out);
-    OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume);
+    OutcomeLog log(options.out / "outcomes.csv", result.input_hash, options.resume, spec.target.metric.has_value());
     DistributedSearch(spec, options, log, result, threads).run();
     classify(spec, log.recorded(), result);
     return result;

@@ -10,9 +10,11 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/log/table_file.hpp"
+#include "navtune/report/recording_report.hpp"
 #include "navtune/report/tables.hpp"
 #include "navtune/report/tuned_summary.hpp"
 #include "navtune/report/tuning_report.hpp"
+#include "navtune/tuning/recording_study.hpp"
 #include "navtune/tuning/tuned_file.hpp"
 #include "navtune/tuning/tuner.hpp"
 
@@ -89,6 +91,36 @@ int tune(const TuneOptions& o) {
                    p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.iteration,
                    p.max_iterations, p.evaluation, p.value, p.best, p.evaluations_per_second, p.eta_seconds);
     };
+  }
+  if (spec.recordings) {
+    const tuning::RecordingStudyResult result = tuning::run_recording_study(spec, run);
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    log::write_text_file_atomically(out / "report.md", report::recording_tuning_report(spec, result, o.study));
+    log::write_text_file_atomically(
+        out / "filter.yaml",
+        config::filter_to_yaml(result.tuned_filter, "navtune filter configuration tuned by study '" + spec.name +
+                                                        "' (navtune " + kVersion + ")"));
+    log::write_text_file_atomically(out / rl_file_name(result.tuned_filter),
+                                    rl_export(result.tuned_filter, (out / "tuned.yaml").string()));
+    log::write_text_file_atomically(out / "tuned.yaml",
+                                    config::recording_tuned_to_yaml(spec, result, o.study, "filter.yaml"));
+    std::cout << "study '" << spec.name << "': " << result.optimizer.status << "; training objective "
+              << report::sig(result.training_before, 6) << " -> " << report::sig(result.training_after, 6);
+    for (std::size_t i = 0; i < result.before.size(); ++i) {
+      const auto& b = result.before[i];
+      const auto& a = result.after[i];
+      std::cout << "\nheld out " << b.label << ": NLL " << report::sig(b.nll, 4) << " -> " << report::sig(a.nll, 4);
+      if (b.reference_samples > 0)
+        std::cout << ", horizontal RMS " << report::sig(b.horizontal_rms, 4) << " -> "
+                  << report::sig(a.horizontal_rms, 4) << " m, final " << report::sig(b.final_horizontal_error, 4)
+                  << " -> " << report::sig(a.final_horizontal_error, 4) << " m";
+      for (std::size_t k = 0; k < b.parts.size(); ++k)
+        std::cout << "\n  NIS " << b.parts[k].name << " " << report::sig(b.parts[k].nis_mean, 4) << " -> "
+                  << report::sig(a.parts[k].nis_mean, 4) << " (dof " << report::sig(b.parts[k].nis_dof, 3) << ")";
+    }
+    std::cout << "\nwrote " << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(result.tuned_filter)
+              << ", report.md\n";
+    return kExitOk;
   }
   const tuning::StudyResult result = tuning::run_study(spec, run);
   if (!o.quiet) std::fprintf(stderr, "\n");

@@ -47,11 +47,18 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
   return r.guarded([&] {
     const YAML::Node& root = r.root();
-    r.expect_map(root, "",
-                 {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
-                  "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search"});
-    if (r.get_string(root, "", "format", "") != "navtune-tuned/1")
-      r.fail(root["format"], "format", "expected navtune-tuned/1");
+    if (root.IsMap() && root["format"].IsDefined() && root["format"].IsScalar() &&
+        root["format"].Scalar() == "navtune-tuned-recording/1")
+      r.expect_map(root, "",
+                   {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer",
+                    "objective", "held_out", "values"});
+    else
+      r.expect_map(root, "",
+                   {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
+                    "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search"});
+    const bool on_recordings = r.get_string(root, "", "format", "") == "navtune-tuned-recording/1";
+    if (r.get_string(root, "", "format", "") != "navtune-tuned/1" && !on_recordings)
+      r.fail(root["format"], "format", "expected navtune-tuned/1 or navtune-tuned-recording/1");
     tuning::TunedRecord t;
     t.name = r.get_string(root, "", "name", "");
     t.navtune_version = r.get_string(root, "", "navtune_version", "");
@@ -60,42 +67,59 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
     t.scenario = r.get_string(root, "", "scenario", "");
     t.filter_file = r.get_string(root, "", "filter", "");
     if (t.filter_file.empty()) r.fail(root, "filter", "missing; expected the tuned filter configuration's file");
-    t.period = root["period"].IsDefined() && root["period"].Scalar() != "none"
-                   ? r.get_double(root, "", "period", 0.0, Range::positive())
-                   : 0.0;
-    const YAML::Node seeds = root["seeds"];
-    r.expect_map(seeds, "seeds", {"training", "validation"});
-    t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
-    t.validation_seeds = r.seed_list(seeds["validation"], "seeds.validation");
-    const YAML::Node opt = root["optimizer"];
-    r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
-    t.optimizer = r.get_string(opt, "optimizer", "name", "");
-    t.status = r.get_string(opt, "optimizer", "status", "");
-    t.success = r.get_bool(opt, "optimizer", "success", false);
-    t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
-    t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
-    const YAML::Node obj = root["objective"];
-    r.expect_map(obj, "objective", {"training_before", "training_after"});
-    t.training_before = r.require_double(obj, "objective", "training_before");
-    t.training_after = r.require_double(obj, "objective", "training_after");
-    const YAML::Node v = root["validation_mse"];
-    r.expect_map(v, "validation_mse", {"configured", "tuned", "tuned_ci95"});
-    t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");
-    t.validation_tuned = read_axes(r, v["tuned"], "validation_mse.tuned");
-    t.validation_tuned_ci = read_axes(r, v["tuned_ci95"], "validation_mse.tuned_ci95");
-    if (const YAML::Node ps = root["validation_per_seed"]; ps.IsDefined()) {
-      r.expect_map(ps, "validation_per_seed", {"x", "y"});
-      const char* axes[2] = {"x", "y"};
-      for (int k = 0; k < 2; ++k) {
-        const std::string key = std::string("validation_per_seed.") + axes[k];
-        const YAML::Node list = ps[axes[k]];
-        if (!list.IsSequence() || list.size() != t.validation_seeds.size())
-          r.fail(list.IsDefined() ? list : ps, key,
-                 "expected a list of " + std::to_string(t.validation_seeds.size()) +
-                     " MSE values, one per validation seed");
-        for (std::size_t i = 0; i < list.size(); ++i)
-          t.validation_tuned_per_seed[k].push_back(
-              r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
+    if (on_recordings) {
+      // A study on recordings: no seeds or period; its held-out scores are for the reader (and the
+      // regression tests), the filter and the values are what export-rl needs.
+      t.scenario = "recordings";
+      const YAML::Node opt = root["optimizer"];
+      r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
+      t.optimizer = r.get_string(opt, "optimizer", "name", "");
+      t.status = r.get_string(opt, "optimizer", "status", "");
+      t.success = r.get_bool(opt, "optimizer", "success", false);
+      t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
+      t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
+      const YAML::Node obj = root["objective"];
+      r.expect_map(obj, "objective", {"kind", "training_before", "training_after"});
+      t.training_before = r.require_double(obj, "objective", "training_before");
+      t.training_after = r.require_double(obj, "objective", "training_after");
+    } else {
+      t.period = root["period"].IsDefined() && root["period"].Scalar() != "none"
+                     ? r.get_double(root, "", "period", 0.0, Range::positive())
+                     : 0.0;
+      const YAML::Node seeds = root["seeds"];
+      r.expect_map(seeds, "seeds", {"training", "validation"});
+      t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
+      t.validation_seeds = r.seed_list(seeds["validation"], "seeds.validation");
+      const YAML::Node opt = root["optimizer"];
+      r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
+      t.optimizer = r.get_string(opt, "optimizer", "name", "");
+      t.status = r.get_string(opt, "optimizer", "status", "");
+      t.success = r.get_bool(opt, "optimizer", "success", false);
+      t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
+      t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
+      const YAML::Node obj = root["objective"];
+      r.expect_map(obj, "objective", {"training_before", "training_after"});
+      t.training_before = r.require_double(obj, "objective", "training_before");
+      t.training_after = r.require_double(obj, "objective", "training_after");
+      const YAML::Node v = root["validation_mse"];
+      r.expect_map(v, "validation_mse", {"configured", "tuned", "tuned_ci95"});
+      t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");
+      t.validation_tuned = read_axes(r, v["tuned"], "validation_mse.tuned");
+      t.validation_tuned_ci = read_axes(r, v["tuned_ci95"], "validation_mse.tuned_ci95");
+      if (const YAML::Node ps = root["validation_per_seed"]; ps.IsDefined()) {
+        r.expect_map(ps, "validation_per_seed", {"x", "y"});
+        const char* axes[2] = {"x", "y"};
+        for (int k = 0; k < 2; ++k) {
+          const std::string key = std::string("validation_per_seed.") + axes[k];
+          const YAML::Node list = ps[axes[k]];
+          if (!list.IsSequence() || list.size() != t.validation_seeds.size())
+            r.fail(list.IsDefined() ? list : ps, key,
+                   "expected a list of " + std::to_string(t.validation_seeds.size()) +
+                       " MSE values, one per validation seed");
+          for (std::size_t i = 0; i < list.size(); ++i)
+            t.validation_tuned_per_seed[k].push_back(
+                r.as_double(list[i], key + "[" + std::to_string(i) + "]", Range::non_negative()));
+        }
       }
     }
     const YAML::Node vals = root["values"];

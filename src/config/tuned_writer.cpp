@@ -1,6 +1,7 @@
 #include "navtune/config/tuned_writer.hpp"
 
 #include "navtune/core/number_text.hpp"
+#include "navtune/core/version.hpp"
 #include "navtune/eval/metrics.hpp"
 #include "navtune/log/yaml_text.hpp"
 
@@ -61,6 +62,72 @@ std::string tuned_to_yaml(const tuning::TunedRecord& r) {
   }
   o += "values:\n";
   for (const auto& [k, v] : r.values) o += "  " + log::yaml_quoted(k) + ": " + shortest(v) + "\n";
+  return o;
+}
+
+namespace {
+
+std::string window_yaml(const tuning::WindowScore& w, const std::string& indent) {
+  std::string o =
+      indent + "nll: " + shortest(w.nll) + "\n" + indent + "corrections: " + std::to_string(w.corrections) + "\n";
+  if (w.reference_samples > 0)
+    o += indent + "reference: {samples: " + std::to_string(w.reference_samples) +
+         ", horizontal_rms: " + shortest(w.horizontal_rms) +
+         ", final_horizontal_error: " + shortest(w.final_horizontal_error) + "}\n";
+  o += indent + "nis:\n";
+  for (const auto& p : w.parts)
+    o += indent + "  " + log::yaml_quoted(p.name) + ": {mean: " + shortest(p.nis_mean) +
+         ", dof: " + shortest(p.nis_dof) + ", updates: " + std::to_string(p.updates) +
+         ", rejected: " + shortest(p.rejected_fraction) + "}\n";
+  return o;
+}
+
+}  // namespace
+
+std::string recording_held_out_yaml(const std::vector<tuning::WindowScore>& before,
+                                    const std::vector<tuning::WindowScore>& after) {
+  std::string o = "held_out:\n";
+  for (std::size_t i = 0; i < before.size() && i < after.size(); ++i) {
+    o += "  - recording: " + log::yaml_quoted(before[i].label) + "\n";
+    o += "    window: [" + shortest(before[i].from) + ", " + shortest(before[i].to) + "]\n";
+    o += "    configured:\n" + window_yaml(before[i], "      ");
+    o += "    tuned:\n" + window_yaml(after[i], "      ");
+  }
+  return o;
+}
+
+std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning::RecordingStudyResult& r,
+                                    const std::string& study_path, const std::string& filter_file) {
+  const tuning::RecordingData& d = *spec.recordings;
+  std::string o = "# A filter tuned on recordings by navtune tune; filter.yaml holds the configuration itself.\n";
+  o += "format: navtune-tuned-recording/1\n";
+  o += "name: " + log::yaml_quoted(r.name) + "\n";
+  o += "navtune_version: " + log::yaml_scalar(std::string(kVersion)) + "\n";
+  o += "input_hash: " + log::yaml_quoted(r.input_hash) + "\n";
+  o += "study: " + log::yaml_quoted(study_path) + "\n";
+  o += "filter: " + log::yaml_quoted(filter_file) + "\n";
+  o += "recordings:\n  mapping: " + log::yaml_quoted(d.mapping) + "\n  train: [";
+  for (std::size_t i = 0; i < d.train.size(); ++i) o += (i ? ", " : "") + log::yaml_quoted(d.train[i].name);
+  o += "]\n";
+  if (!d.validate.empty()) {
+    o += "  validate: [";
+    for (std::size_t i = 0; i < d.validate.size(); ++i) o += (i ? ", " : "") + log::yaml_quoted(d.validate[i].name);
+    o += "]\n";
+  }
+  if (d.train_until > 0.0) o += "  split: {train_until: " + shortest(d.train_until) + "}\n";
+  if (!d.reference.empty()) o += "  reference: {sensor: " + log::yaml_quoted(d.reference) + "}\n";
+  o += "optimizer:\n  name: " + log::yaml_scalar(spec.optimizer.optimizer) +
+       "\n  status: " + log::yaml_quoted(r.optimizer.status) +
+       "\n  success: " + (r.optimizer.success ? "true" : "false") +
+       "\n  iterations: " + std::to_string(r.optimizer.iterations) +
+       "\n  evaluations: " + std::to_string(r.optimizer.evaluations) + "\n";
+  o += std::string("objective:\n  kind: ") + (d.reference.empty() ? "innovation_nll" : "reference_mse") +
+       "\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) +
+       "\n";
+  o += recording_held_out_yaml(r.before, r.after);
+  o += "values:\n";
+  const std::vector<double> flat = tuning::to_vector(r.tuned);
+  for (const auto& p : r.parameters) o += "  " + log::yaml_quoted(p.name) + ": " + shortest(p.value_in(flat)) + "\n";
   return o;
 }
 

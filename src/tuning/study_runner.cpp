@@ -228,9 +228,15 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
         std::find_if(sensors.begin(), sensors.end(), [&](const auto& x) { return x.info.name == in.sensor; });
     if (s == sensors.end()) throw InvalidArgument(in.parameter + ": the log has no sensor '" + in.sensor + "'");
     const std::vector<int> states = filter::column_states(s->info.kind);
-    const bool per_sample = std::any_of(stream.parts.begin(), stream.parts.end(), [&](const auto& part) {
-      return part.input == static_cast<int>(i) && part.per_sample_covariance;
-    });
+    // R from each message (a recording): per sample even when every message happens to carry the
+    // same covariance (the stream then keeps one variance per part).
+    const bool from_messages =
+        in.covariance_source == filter::CovarianceSource::Message ||
+        (in.covariance_source == filter::CovarianceSource::Automatic && s->info.per_sample_covariance);
+    const bool per_sample =
+        from_messages || std::any_of(stream.parts.begin(), stream.parts.end(), [&](const auto& part) {
+          return part.input == static_cast<int>(i) && part.per_sample_covariance;
+        });
     if (per_sample) {
       // R varies per sample (each message's covariance, a differential pose's dt): navtune has no
       // variances to write, and robot_localization takes R from the messages anyway.
@@ -268,6 +274,8 @@ filter::FilterConfig tuned_filter(const filter::FilterConfig& base, const filter
 }
 
 StudyResult run_study(const StudySpec& spec, const RunOptions& options) {
+  if (spec.recordings)
+    throw InvalidArgument("study '" + spec.name + "' is on recordings: run it with run_recording_study");
   StudyResult result;
   result.name = spec.name;
   result.input_hash = input_hash(spec);

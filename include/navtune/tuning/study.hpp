@@ -2,6 +2,7 @@
 // A tuning study (tuning/studies/*.yaml): what is tuned within which bounds, the objective, the
 // optimiser, training and held-out validation seeds, and what to do with the resurfacing period.
 #include "navtune/filter/filter_config.hpp"
+#include "navtune/log/measurement_log.hpp"
 #include "navtune/optim/optimizer.hpp"
 #include "navtune/sim/scenario_spec.hpp"
 #include "navtune/tuning/replay_objective.hpp"
@@ -57,6 +58,24 @@ struct PeriodSearch {
 /// The grid periods of a grid search (the explicit list, or the bounds stepped; always ascending).
 std::vector<double> grid_periods(const PeriodSearch& search);
 
+/// One imported recording of a study.
+struct RecordingLog {
+  std::string name;  // the recording's file as the study gives it
+  log::MeasurementLog log;
+};
+
+struct RecordingData {
+  std::string mapping;  // the mapping file as the study gives it
+  std::vector<RecordingLog> train, validate;
+  /// A time split of the single training recording: the training part ends at this fraction of
+  /// the recording's span (its first to last sample stamp), the held-out part is the rest. 0: no
+  /// split (validation recordings instead).
+  double train_until = 0.0;
+  /// The sensor whose positions are the reference of the error objective; "" = none (the
+  /// innovation likelihood).
+  std::string reference;
+};
+
 struct StudySpec {
   std::string name;
   std::filesystem::path file;                 // the study file (for the input hash)
@@ -73,6 +92,8 @@ struct StudySpec {
   std::vector<std::uint64_t> training_seeds;
   std::vector<std::uint64_t> validation_seeds;
   PeriodSearch period;
+  // A study on recordings (tuning/recording_study.hpp): no scenario, seeds or period search.
+  std::optional<RecordingData> recordings;
 };
 
 }  // namespace navtune::tuning

@@ -1,0 +1,35 @@
+# SONIA's AUV7 (tests/data/recordings/x15_*.bag, y10_*.bag, imported with
+# configs/recordings/sonia-auv7.yaml) in robot_localization's ekf_localization_node: IMU
+# orientation, rates and accelerations, the DVL's bottom-track velocity and the pressure depth.
+# Not SONIA's own filter: robot_localization's default Q and a 30 Hz node, as a starting point
+# that tuning/studies/sonia-auv7-likelihood.yaml tunes.
+frequency: 30
+sensor_timeout: 0.1
+two_d_mode: false
+map_frame: map
+odom_frame: odom
+base_link_frame: base_link
+world_frame: odom
+process_noise_covariance: [0.05, 0.05, 0.06, 0.03, 0.03, 0.06, 0.025, 0.025, 0.04, 0.01, 0.01, 0.02, 0.01, 0.01, 0.015]
+initial_estimate_covariance: [1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9]
+# The bags have no /tf_static. provider_dvl stamps both the twist and the pressure in frame /ENU:
+# the twist is taken as the instrument's axes, aligned with base_link, and the depth as a world
+# z, so /ENU is given as the root that odom and base_link both coincide with (these static
+# transforms serve only the sensors' frames; the filter's own odom -> base_link is its state).
+# The IMU (frame imu) is taken as mounted at base_link, axes aligned.
+static_transforms:
+  - {parent: /ENU, child: odom, translation: [0, 0, 0], rpy: [0, 0, 0]}
+  - {parent: /ENU, child: base_link, translation: [0, 0, 0], rpy: [0, 0, 0]}
+  - {parent: base_link, child: imu, translation: [0, 0, 0], rpy: [0, 0, 0]}
+
+imu0: imu
+imu0_config: [false, false, false, true, true, true, false, false, false, true, true, true, true, true, true]
+imu0_differential: false
+imu0_relative: false
+imu0_remove_gravitational_acceleration: true
+
+twist0: dvl
+twist0_config: [false, false, false, false, false, false, true, true, true, false, false, false, false, false, false]
+
+pose0: depth
+pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]

@@ -1,0 +1,301 @@
+// Tuning on recordings: the study loader's refusals, the reference objective against a hand
+// computation on a synthetic log, the training part of a time split hidden from the training
+// objective, and the committed results reproduced from their filter files.
+#include "support/test_paths.hpp"
+
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/study_loader.hpp"
+#include "navtune/config/tuned_loader.hpp"
+#include "navtune/config/tuned_writer.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/tuning/recording_study.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace navtune {
+namespace {
+
+namespace fs = std::filesystem;
+using tuning::RecordingEvaluator;
+
+// A constant-velocity track: a body-frame twist of 1 m/s along x at 10 Hz from t = 0.1 s (the
+// node drops samples stamped 0), and a position "reference" at 1 Hz.
+log::MeasurementLog synthetic_log(const std::vector<std::array<double, 3>>& reference) {
+  log::MeasurementLog log;
+  log.manifest.scenario = "synthetic";
+  log::SensorSeries vel;
+  vel.info.name = "vel";
+  vel.info.kind = log::SensorKind::Twist;
+  vel.info.frame = "base_link";
+  vel.info.rate_hz = 10;
+  vel.table.columns = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  for (int k = 1; k <= 60; ++k) {
+    const double row[6] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    vel.table.append(0.1 * k, row);
+  }
+  log::SensorSeries ref;
+  ref.info.name = "ref";
+  ref.info.kind = log::SensorKind::Position;
+  ref.info.frame = "local_enu";
+  ref.info.rate_hz = 1;
+  ref.table.columns = {"x", "y", "z"};
+  for (const auto& r : reference) {
+    const double row[3] = {r[1], r[2], 0.0};
+    ref.table.append(r[0], row);
+  }
+  log.sensors = {vel, ref};
+  return log;
+}
+
+filter::FilterConfig twist_filter(const testing::TempDir& dir) {
+  testing::write_file(dir / "f.yaml",
+                      "frequency: 10\nsensor_timeout: 0.1\ntwo_d_mode: false\n"
+                      "process_noise_covariance: [1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, "
+                      "1e-3, 1e-3, 1e-3, 1e-3]\n"
+                      "twist0: vel\ntwist0_config: [false, false, false, false, false, false, true, true, true, "
+                      "false, false, false, false, false, false]\n"
+                      "twist0_covariance_source: variances\ntwist0_variances: [1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2]\n");
+  return config::load_filter(dir / "f.yaml");
+}
+
+// The estimate is x = t - 0.1, y = 0. The reference at t = 1, 2, 3, 4 is that track offset
+// sideways by +a, -a, -a, +a (centred: sum of offsets 0, sum of offset * x 0, so the best
+// rotation is the one that undoes the reference's own), then rotated by 0.4 rad and moved: after
+// the alignment the residual is a at every sample, so the objective is a^2.
+TEST(RecordingStudy, ReferenceObjectiveMatchesAHandComputation) {
+  const testing::TempDir dir("recording-ref");
+  const double a = 0.25, theta = 0.4, c = std::cos(theta), s = std::sin(theta);
+  const double offsets[4] = {a, -a, -a, a};
+  std::vector<std::array<double, 3>> reference;
+  for (int i = 0; i < 4; ++i) {
+    const double t = 1.0 + i, x = t - 0.1, y = offsets[i];
+    reference.push_back({t, c * x - s * y + 7.0, s * x + c * y - 3.0});
+  }
+  const filter::FilterConfig cfg = twist_filter(dir);
+  const RecordingEvaluator ev(cfg, synthetic_log(reference), "ref");
+  const tuning::FilterParameters p = tuning::parameters_of(cfg, ev.stream());
+  EXPECT_NEAR(ev.reference_objective(p, -1e9, 1e9), a * a, 1e-9);
+  // Only the samples in the window count: t = 1, 2 are offset +a, -a about a line, so the best
+  // alignment tilts it and the objective drops below a^2.
+  EXPECT_LT(ev.reference_objective(p, 0.0, 2.5), a * a - 1e-3);
+
+  // Scoring with the alignment fitted on t <= 4 and applied to the same samples: RMS a, and the
+  // last sample's error a.
+  const tuning::WindowScore w = ev.score(p, -1e9, 1e9, -1e9, 1e9);
+  EXPECT_EQ(w.reference_samples, 4u);
+  EXPECT_NEAR(w.horizontal_rms, a, 1e-9);
+  EXPECT_NEAR(w.final_horizontal_error, a, 1e-9);
+  ASSERT_EQ(w.parts.size(), 1u);
+  EXPECT_EQ(w.parts[0].updates, 59u);  // 60 samples, the first initialises
+  EXPECT_NEAR(w.parts[0].nis_dof, 3.0, 0.0);
+}
+
+TEST(RecordingStudy, AlignmentRecoversARigidTransform) {
+  std::vector<std::pair<double, double>> q = {{0, 0}, {1, 0}, {3, 2}, {-1, 4}}, p;
+  tuning::Alignment2D truth;
+  truth.theta = -1.1;
+  truth.tx = 2.5;
+  truth.ty = -4.0;
+  for (const auto& v : q) p.push_back(truth.apply(v.first, v.second));
+  const tuning::Alignment2D fit = tuning::fit_alignment(q, p);
+  EXPECT_NEAR(fit.theta, truth.theta, 1e-12);
+  EXPECT_NEAR(fit.tx, truth.tx, 1e-12);
+  EXPECT_NEAR(fit.ty, truth.ty, 1e-12);
+  EXPECT_THROW(tuning::fit_alignment({{0, 0}}, {{1, 1}}), InvalidArgument);
+}
+
+TEST(RecordingStudy, ReferenceMustNotBeFused) {
+  const testing::TempDir dir("recording-fused");
+  const filter::FilterConfig cfg = twist_filter(dir);
+  EXPECT_THROW(RecordingEvaluator(cfg, synthetic_log({{1, 0, 0}}), "vel"), InvalidArgument);
+  EXPECT_THROW(RecordingEvaluator(cfg, synthetic_log({{1, 0, 0}}), "nothing"), InvalidArgument);
+}
+
+// A time split: the training objective runs on the log cut at the split, so reference samples
+// after it cannot change the training value; they do change the held-out score.
+TEST(RecordingStudy, TrainingSeesOnlyTheTrainingWindow) {
+  const testing::TempDir dir("recording-split");
+  auto reference = [](double late_offset) {
+    std::vector<std::array<double, 3>> r;
+    for (int i = 1; i <= 6; ++i) r.push_back({double(i), i - 0.1, i >= 5 ? late_offset : 0.1 * (i % 2)});
+    return r;
+  };
+  tuning::StudySpec spec;
+  spec.name = "split";
+  spec.file = dir / "study.yaml";
+  spec.filter = twist_filter(dir);
+  tuning::FreeGroup g;
+  g.kind = tuning::FreeGroup::Kind::ProcessNoise;
+  g.names = {"x", "vx"};
+  g.lower = 1e-6;
+  g.upper = 1.0;
+  spec.free = {g};
+  spec.optimizer.optimizer = "nlopt:LN_BOBYQA";
+  spec.optimizer.max_evaluations = 6;
+  auto run = [&](double late_offset, const std::string& out) {
+    tuning::RecordingData d;
+    d.mapping = "m.yaml";
+    d.train = {{"synthetic", synthetic_log(reference(late_offset))}};
+    d.train_until = 4.5 / 5.9;  // the span is 0.1 .. 6 s: the split falls at 4.6 s
+    d.reference = "ref";
+    spec.recordings = d;
+    tuning::RunOptions options;
+    options.out = dir / out;
+    fs::create_directories(options.out);
+    return tuning::run_recording_study(spec, options);
+  };
+  const tuning::RecordingStudyResult a = run(0.0, "a"), b = run(3.0, "b");
+  EXPECT_NEAR(a.split_time, 4.6, 1e-12);
+  EXPECT_EQ(a.training_before, b.training_before);
+  EXPECT_EQ(a.training_after, b.training_after);
+  EXPECT_EQ(a.history, b.history);
+  ASSERT_EQ(a.after.size(), 1u);
+  EXPECT_EQ(a.after[0].reference_samples, 2u);  // t = 5, 6
+  EXPECT_GT(b.after[0].horizontal_rms, a.after[0].horizontal_rms + 1.0);
+}
+
+// Study files: what makes no sense on recordings is refused at its key.
+struct LoaderCase {
+  const char* name;
+  const char* yaml;  // after the common head
+  const char* expected;
+};
+
+class RecordingStudyLoader : public ::testing::TestWithParam<LoaderCase> {};
+
+TEST_P(RecordingStudyLoader, Refuses) {
+  const testing::TempDir dir("recording-loader");
+  const std::string head = "name: x\nfilter: " + testing::source_path("configs/filters/rl-bag1-ekf.yaml").string() +
+                           "\nfree: {process_noise: {entries: all}}\n";
+  const std::string mapping = testing::source_path("configs/recordings/test1.yaml").string();
+  const std::string bag = testing::source_path("tests/data/recordings/test1.bag").string();
+  std::string body = GetParam().yaml;
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"MAPPING", mapping}, {"BAG", bag}})
+    for (std::size_t at; (at = body.find(from)) != std::string::npos;) body.replace(at, from.size(), to);
+  testing::write_file(dir / "s.yaml", head + body);
+  try {
+    config::load_study(dir / "s.yaml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().expected), std::string::npos) << e.what();
+    EXPECT_GT(e.line(), 0) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RecordingStudyLoader,
+    ::testing::Values(
+        LoaderCase{"seeds",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.5}}\n"
+                   "objective: {kind: innovation_nll}\ntraining_seeds: [1]\n",
+                   "'training_seeds'"},
+        LoaderCase{"no_held_out", "recordings: {mapping: MAPPING, train: [BAG]}\nobjective: {kind: innovation_nll}\n",
+                   "'recordings.validate'"},
+        LoaderCase{"split_and_validate",
+                   "recordings: {mapping: MAPPING, train: [BAG], validate: [other.bag], split: {train_until: 0.5}}\n"
+                   "objective: {kind: innovation_nll}\n",
+                   "either validate recordings or a time split"},
+        LoaderCase{"split_out_of_range",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 1}}\nobjective: {kind: "
+                   "innovation_nll}\n",
+                   "'recordings.split.train_until'"},
+        LoaderCase{"mse_without_reference", "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.5}}\n",
+                   "a recording has no truth"},
+        LoaderCase{"reference_with_gradient",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.5}, reference: {sensor: gps}}\n"
+                   "optimizer: {name: ipopt}\n",
+                   "'optimizer.name'"},
+        LoaderCase{"reference_fused",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.5}, reference: {sensor: imu}}\n"
+                   "optimizer: {name: \"nlopt:LN_BOBYQA\"}\n",
+                   "the filter fuses 'imu'"},
+        LoaderCase{"reference_unknown",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.5}, reference: {sensor: "
+                   "gnss}}\noptimizer: {name: \"nlopt:LN_BOBYQA\"}\n",
+                   "has no sensor 'gnss'"},
+        LoaderCase{"reference_without_split",
+                   "recordings: {mapping: MAPPING, train: [BAG], validate: [other.bag], reference: {sensor: gps}}\n"
+                   "optimizer: {name: \"nlopt:LN_BOBYQA\"}\n",
+                   "on the training part of the same recording"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(RecordingStudyLoader, RefusesATunedR) {
+  const testing::TempDir dir("recording-loader-r");
+  testing::write_file(dir / "s.yaml",
+                      "name: x\nfilter: " + testing::source_path("configs/filters/rl-bag1-ekf.yaml").string() +
+                          "\nfree: {measurement_scale: {entries: all}}\nobjective: {kind: innovation_nll}\n"
+                          "recordings: {mapping: " +
+                          testing::source_path("configs/recordings/test1.yaml").string() +
+                          ", train: [a.bag], split: {train_until: 0.5}}\n");
+  try {
+    config::load_study(dir / "s.yaml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("free process_noise"), std::string::npos) << e.what();
+  }
+}
+
+// The committed results: the held-out scores of the configured filter and of the committed tuned
+// filter (filter.yaml), recomputed, must be the committed tuned.yaml's to the last digit.
+class CommittedRecordingStudy : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CommittedRecordingStudy, Reproduces) {
+  const std::string name = GetParam();
+  const fs::path tuned_dir = testing::source_path("tuning/tuned/recordings/" + name);
+  const tuning::StudySpec spec = config::load_study(testing::source_path("tuning/studies/" + name + ".yaml"));
+  const tuning::TunedRecord record = config::load_tuned(tuned_dir / "tuned.yaml");
+  const filter::FilterConfig tuned = config::load_filter(tuned_dir / record.filter_file);
+  config::check_tuned_against_filter(tuned_dir / "tuned.yaml", record, tuned, tuned_dir / record.filter_file);
+  const tuning::RecordingData& d = *spec.recordings;
+  std::vector<tuning::WindowScore> before, after;
+  auto score = [&](const tuning::RecordingLog& r, double from, double split) {
+    const RecordingEvaluator configured(spec.filter, r.log, d.reference);
+    const RecordingEvaluator own(tuned, r.log, d.reference);
+    const auto [a, b] = tuning::log_span(r.log);
+    const double inf = std::numeric_limits<double>::infinity();
+    tuning::WindowScore x =
+        configured.score(tuning::parameters_of(spec.filter, configured.stream()), from, inf, -inf, split);
+    tuning::WindowScore y = own.score(tuning::parameters_of(tuned, own.stream()), from, inf, -inf, split);
+    x.label = y.label =
+        r.name +
+        (d.train_until > 0.0 ? ", after the first " + shortest(std::round((split - a) * 10.0) / 10.0) + " s" : "");
+    x.from = y.from = std::max(from, a) - a;
+    x.to = y.to = b - a;
+    before.push_back(x);
+    after.push_back(y);
+  };
+  if (d.train_until > 0.0) {
+    const auto [a, b] = tuning::log_span(d.train.front().log);
+    const double split = a + d.train_until * (b - a);
+    score(d.train.front(), std::nextafter(split, std::numeric_limits<double>::infinity()), split);
+  } else {
+    for (const auto& r : d.validate)
+      score(r, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  }
+  const std::string committed = testing::read_file(tuned_dir / "tuned.yaml");
+  EXPECT_NE(committed.find(config::recording_held_out_yaml(before, after)), std::string::npos)
+      << config::recording_held_out_yaml(before, after);
+  // Tuning helped where it was scored: the held-out likelihood (or the reference error) is lower.
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (d.reference.empty())
+      EXPECT_LT(after[i].nll, before[i].nll);
+    else
+      EXPECT_LT(after[i].horizontal_rms, before[i].horizontal_rms);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Studies, CommittedRecordingStudy, ::testing::Values("sonia-auv7-likelihood", "rl-test1-gps"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace navtune

@@ -17,6 +17,11 @@ initial_estimate_covariance: [1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e
 # z, so /ENU is given as the root that odom and base_link both coincide with (these static
 # transforms serve only the sensors' frames; the filter's own odom -> base_link is its state).
 # The IMU (frame imu) is taken as mounted at base_link, axes aligned.
+# In a ROS launch these frames need care: base_link must not get a static parent (the node
+# publishes odom -> base_link), so give the DVL's messages a frame of their own there. Nor does
+# robot_localization subscribe to TwistStamped or FluidPressure: its twist0 and pose0 want
+# TwistWithCovarianceStamped (the mapping's variances) and PoseWithCovarianceStamped (the depth
+# as z), which a small relay node must publish; the exported ekf.yaml names the recorded topics.
 static_transforms:
   - {parent: /ENU, child: odom, translation: [0, 0, 0], rpy: [0, 0, 0]}
   - {parent: /ENU, child: base_link, translation: [0, 0, 0], rpy: [0, 0, 0]}

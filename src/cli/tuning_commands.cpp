@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 namespace navtune::cli {
@@ -41,13 +42,22 @@ std::string rl_file_name(const filter::FilterConfig& cfg) {
   return cfg.type == filter::FilterType::Ukf ? "ukf.yaml" : "ekf.yaml";
 }
 
-std::string rl_export(const filter::FilterConfig& cfg, const std::string& source) {
+// A filter tuned on recordings reads the recordings' topics: the exported file names them in
+// place of the log's sensor names, so it drops into the recording's own launch.
+filter::FilterConfig with_topics(filter::FilterConfig cfg, const std::map<std::string, std::string>& topics) {
+  for (auto& in : cfg.inputs)
+    if (const auto t = topics.find(in.sensor); t != topics.end()) in.sensor = t->second;
+  return cfg;
+}
+
+std::string rl_export(const filter::FilterConfig& cfg, const std::string& source, bool topics = false) {
   const bool ukf = cfg.type == filter::FilterType::Ukf;
   return config::filter_to_yaml(cfg,
                                 std::string("robot_localization ") + (ukf ? "ukf" : "ekf") +
                                     "_localization_node parameters exported by navtune " + std::string(kVersion) +
                                     " from " + source +
-                                    ".\nThe sensor names stand for the topics; remap them to yours.",
+                                    (topics ? ".\nThe inputs name the recording's topics."
+                                            : ".\nThe sensor names stand for the topics; remap them to yours."),
                                 ukf ? "ukf_filter_node" : "ekf_filter_node");
 }
 
@@ -100,8 +110,9 @@ int tune(const TuneOptions& o) {
         out / "filter.yaml",
         config::filter_to_yaml(result.tuned_filter, "navtune filter configuration tuned by study '" + spec.name +
                                                         "' (navtune " + kVersion + ")"));
-    log::write_text_file_atomically(out / rl_file_name(result.tuned_filter),
-                                    rl_export(result.tuned_filter, (out / "tuned.yaml").string()));
+    log::write_text_file_atomically(
+        out / rl_file_name(result.tuned_filter),
+        rl_export(with_topics(result.tuned_filter, spec.recordings->topics), (out / "tuned.yaml").string(), true));
     log::write_text_file_atomically(out / "tuned.yaml",
                                     config::recording_tuned_to_yaml(spec, result, o.study, "filter.yaml"));
     std::cout << "study '" << spec.name << "': " << result.optimizer.status << "; training objective "
@@ -197,7 +208,7 @@ void register_tuning_commands(CLI::App& app) {
     check_output_file("--out", *out, {*in, filter_file});
     const filter::FilterConfig cfg = config::load_filter(filter_file);
     config::check_tuned_against_filter(*in, record, cfg, filter_file);
-    log::write_text_file_atomically(*out, rl_export(cfg, *in));
+    log::write_text_file_atomically(*out, rl_export(with_topics(cfg, record.topics), *in, !record.topics.empty()));
     std::cout << "wrote " << *out << "\n";
     return kExitOk;
   });

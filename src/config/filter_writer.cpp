@@ -121,7 +121,10 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
     if (i.relative) line(p + "_relative", "true");
     if (i.pose_use_child_frame) line(p + "_pose_use_child_frame", "true");
     if (i.queue_size != 1) line(p + "_queue_size", std::to_string(i.queue_size));
-    if (nested)
+    if (nested && (i.covariance_source == filter::CovarianceSource::Automatic ||
+                   i.covariance_source == filter::CovarianceSource::Message))
+      out += in + "# navtune: R is each message's covariance, as robot_localization takes it.\n";
+    else if (nested)
       out += in + "# navtune: robot_localization takes R from each message's covariance; have the sensor\n" + in +
              "# driver publish these variances (one per column of the '" + i.sensor + "' data).\n";
     switch (i.covariance_source) {

@@ -99,6 +99,7 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
   const std::filesystem::path mapping_file = base / d.mapping;
   const recording::ImportMapping mapping = load_import_mapping(mapping_file);
   s.inputs.push_back(mapping_file);
+  for (const auto& m : mapping.sensors) d.topics[m.name] = m.topic;
   if (!d.reference.empty() && std::none_of(mapping.sensors.begin(), mapping.sensors.end(),
                                            [&](const auto& m) { return m.name == d.reference; }))
     r.fail(rec["reference"]["sensor"], "recordings.reference.sensor",

@@ -82,6 +82,16 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       r.expect_map(obj, "objective", {"kind", "training_before", "training_after"});
       t.training_before = r.require_double(obj, "objective", "training_before");
       t.training_after = r.require_double(obj, "objective", "training_after");
+      const YAML::Node rec = root["recordings"];
+      r.expect_map(rec, "recordings", {"mapping", "train", "validate", "split", "reference", "topics"});
+      if (const YAML::Node topics = rec["topics"]; topics.IsDefined()) {
+        if (!topics.IsMap()) r.fail(topics, "recordings.topics", "expected a mapping of sensor names to topics");
+        for (const auto& kv : topics) {
+          if (!kv.second.IsScalar() || kv.second.Scalar().empty())
+            r.fail(kv.second, "recordings.topics." + kv.first.Scalar(), "expected a topic name");
+          t.topics[kv.first.Scalar()] = kv.second.Scalar();
+        }
+      }
     } else {
       t.period = root["period"].IsDefined() && root["period"].Scalar() != "none"
                      ? r.get_double(root, "", "period", 0.0, Range::positive())

@@ -116,6 +116,9 @@ std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning:
   }
   if (d.train_until > 0.0) o += "  split: {train_until: " + shortest(d.train_until) + "}\n";
   if (!d.reference.empty()) o += "  reference: {sensor: " + log::yaml_quoted(d.reference) + "}\n";
+  o += "  topics:\n";
+  for (const auto& [sensor, topic] : d.topics)
+    o += "    " + log::yaml_quoted(sensor) + ": " + log::yaml_quoted(topic) + "\n";
   o += "optimizer:\n  name: " + log::yaml_scalar(spec.optimizer.optimizer) +
        "\n  status: " + log::yaml_quoted(r.optimizer.status) +
        "\n  success: " + (r.optimizer.success ? "true" : "false") +

@@ -74,6 +74,8 @@ struct RecordingData {
   /// The sensor whose positions are the reference of the error objective; "" = none (the
   /// innovation likelihood).
   std::string reference;
+  /// Each log sensor's topic in the recordings (from the mapping), for the exported parameter file.
+  std::map<std::string, std::string> topics;
 };
 
 struct StudySpec {

@@ -41,6 +41,8 @@ struct TunedRecord {
   std::string period_method;  // empty when the period was not searched
   double target_horizontal_mse = 0.0;
   std::vector<Candidate> candidates;  // every period tuned, in search order
+  // A study on recordings: each log sensor's topic, which export-rl writes in place of the sensor name.
+  std::map<std::string, std::string> topics;
 };
 
 /// The record of the chosen candidate of a study. Throws InvalidArgument when no candidate met

@@ -10,6 +10,10 @@ recordings:
   train: ["../../tests/data/recordings/test1.bag"]
   split: {train_until: 0.6}
   reference: {sensor: "gps"}
+  topics:
+    "gps": "/fix"
+    "imu": "/imu/data"
+    "odom": "/husky_velocity_controller/odom"
 optimizer:
   name: "nlopt:LN_BOBYQA"
   status: "NLopt: converged (relative objective tolerance reached)"

@@ -1,5 +1,5 @@
 # robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from tuning/tuned/recordings/sonia-auv7-likelihood/tuned.yaml.
-# The sensor names stand for the topics; remap them to yours.
+# The inputs name the recording's topics.
 ekf_filter_node:
   ros__parameters:
     frequency: 30
@@ -10,21 +10,18 @@ ekf_filter_node:
     process_noise_covariance: [0.04773625167735978, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04773625167735978, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.1256085421247529, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.3238506691804405e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0171970816238524e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5.317953113457036e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.7084992515608947, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.2172414792713744, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 10.000000000000002, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.004257568817998095, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.006496026544862521, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.004295748667531459, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.20144070343503678, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.13862634410520086, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 10.000000000000002]
     initial_estimate_covariance: [1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09]
 
-    imu0: imu
+    imu0: /provider_imu/imu
     imu0_config: [false, false, false, true, true, true, false, false, false, true, true, true, true, true, true]
     imu0_remove_gravitational_acceleration: true
-    # navtune: robot_localization takes R from each message's covariance; have the sensor
-    # driver publish these variances (one per column of the 'imu' data).
+    # navtune: R is each message's covariance, as robot_localization takes it.
 
-    twist0: dvl
+    twist0: /provider_dvl/dvl_twist
     twist0_config: [false, false, false, false, false, false, true, true, true, false, false, false, false, false, false]
-    # navtune: robot_localization takes R from each message's covariance; have the sensor
-    # driver publish these variances (one per column of the 'dvl' data).
+    # navtune: R is each message's covariance, as robot_localization takes it.
 
-    pose0: depth
+    pose0: /provider_dvl/dvl_pressure
     pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
-    # navtune: robot_localization takes R from each message's covariance; have the sensor
-    # driver publish these variances (one per column of the 'depth' data).
+    # navtune: R is each message's covariance, as robot_localization takes it.
 
     # navtune: the static transforms this filter assumes; publish them, e.g.
     #   ros2 run tf2_ros static_transform_publisher 0 0 0 0 0 0 1 /ENU odom

@@ -2,13 +2,17 @@
 format: navtune-tuned-recording/1
 name: "sonia-auv7-likelihood"
 navtune_version: 0.1.0
-input_hash: "ab693a79e443163e"
+input_hash: "e0f6ad0b77599919"
 study: "tuning/studies/sonia-auv7-likelihood.yaml"
 filter: "filter.yaml"
 recordings:
   mapping: "../../configs/recordings/sonia-auv7.yaml"
   train: ["../../tests/data/recordings/y10_2017-11-18-22-52-01.bag"]
   validate: ["../../tests/data/recordings/x15_2017-11-18-22-17-01.bag"]
+  topics:
+    "depth": "/provider_dvl/dvl_pressure"
+    "dvl": "/provider_dvl/dvl_twist"
+    "imu": "/provider_imu/imu"
 optimizer:
   name: ipopt
   status: "Ipopt: optimal solution found"

@@ -1,6 +1,7 @@
 // Tuning on recordings: the study loader's refusals, the reference objective against a hand
 // computation on a synthetic log, the training part of a time split hidden from the training
 // objective, and the committed results reproduced from their filter files.
+#include "support/cli_runner.hpp"
 #include "support/test_paths.hpp"
 
 #include "navtune/config/filter_loader.hpp"
@@ -238,6 +239,36 @@ TEST(RecordingStudyLoader, RefusesATunedR) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("free process_noise"), std::string::npos) << e.what();
   }
+}
+
+// navtune tune on a study naming a bag (a short budget), then export-rl: the exported file is the
+// tuned Q with the recording's topics as the inputs, and it reads back as the tuned filter.
+TEST(RecordingStudyCli, TuneAndExport) {
+  const testing::TempDir dir("recording-cli");
+  testing::write_file(
+      dir / "study.yaml",
+      "name: mini\nfilter: " + testing::source_path("configs/filters/sonia-auv7-ekf.yaml").string() +
+          "\nrecordings:\n  mapping: " + testing::source_path("configs/recordings/sonia-auv7.yaml").string() +
+          "\n  train: [" + testing::source_path("tests/data/recordings/x15_2017-11-18-22-17-01.bag").string() +
+          "]\n  split: {train_until: 0.5}\nfree: {process_noise: {entries: [vx, vy, vz]}}\n"
+          "objective: {kind: innovation_nll}\noptimizer: {name: ipopt, max_iterations: 3}\n");
+  const auto t = testing::run_cli("tune " + (dir / "study.yaml").string() + " -q --out " + (dir / "t").string(), dir);
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("held out"), std::string::npos) << t.out;
+  const auto e = testing::run_cli(
+      "export-rl " + (dir / "t" / "tuned.yaml").string() + " --out " + (dir / "rl.yaml").string(), dir);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const std::string text = testing::read_file(dir / "rl.yaml");
+  EXPECT_NE(text.find("twist0: /provider_dvl/dvl_twist\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("imu0: /provider_imu/imu\n"), std::string::npos) << text;
+  EXPECT_EQ(text, testing::read_file(dir / "t" / "ekf.yaml"));
+  const filter::FilterConfig tuned = config::load_filter(dir / "t" / "filter.yaml");
+  const filter::FilterConfig rl = config::load_filter(dir / "rl.yaml");
+  EXPECT_EQ(rl.base.process_noise_covariance, tuned.base.process_noise_covariance);
+  const tuning::TunedRecord record = config::load_tuned(dir / "t" / "tuned.yaml");
+  ASSERT_EQ(record.values.count("Q.vx"), 1u);
+  EXPECT_EQ(record.values.at("Q.vx"), tuned.base.process_noise_covariance(6, 6));
+  EXPECT_EQ(record.topics.at("depth"), "/provider_dvl/dvl_pressure");
 }
 
 // The committed results: the held-out scores of the configured filter and of the committed tuned

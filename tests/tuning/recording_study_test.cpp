@@ -158,6 +158,18 @@ TEST(RecordingStudy, TrainingSeesOnlyTheTrainingWindow) {
   ASSERT_EQ(a.after.size(), 1u);
   EXPECT_EQ(a.after[0].reference_samples, 2u);  // t = 5, 6
   EXPECT_GT(b.after[0].horizontal_rms, a.after[0].horizontal_rms + 1.0);
+
+  // Resumable as scenario studies: a second run into the same directory is refused without
+  // --resume, and with it retraces the recorded evaluations to the same result.
+  EXPECT_THROW(run(0.0, "a"), IoError);
+  tuning::RunOptions resume;
+  resume.out = dir / "a";
+  resume.resume = true;
+  spec.recordings->train = {{"synthetic", synthetic_log(reference(0.0))}};
+  const tuning::RecordingStudyResult c = tuning::run_recording_study(spec, resume);
+  EXPECT_EQ(c.history, a.history);
+  EXPECT_EQ(c.optimizer.x, a.optimizer.x);
+  EXPECT_EQ(c.after[0].horizontal_rms, a.after[0].horizontal_rms);
 }
 
 // Study files: what makes no sense on recordings is refused at its key.

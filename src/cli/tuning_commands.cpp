@@ -61,6 +61,27 @@ std::string rl_export(const filter::FilterConfig& cfg, const std::string& source
                                 ukf ? "ukf_filter_node" : "ekf_filter_node");
 }
 
+// ROS 1 reads the node's parameters flat from a file loaded inside its <node> element: the ROS 2
+// file without its `<node>: ros__parameters:` nesting (robot_localization's names are the same).
+std::string ros1_flat(const std::string& ros2) {
+  std::string out;
+  bool nested = false;
+  for (std::size_t start = 0; start < ros2.size();) {
+    const std::size_t end = ros2.find('\n', start);
+    std::string line = ros2.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    start = end == std::string::npos ? ros2.size() : end + 1;
+    if (!nested && !line.empty() && line[0] != '#') {  // the node's name; its ros__parameters follow
+      nested = true;
+      continue;
+    }
+    if (line == "  ros__parameters:") continue;
+    if (line.rfind("    ", 0) == 0) line.erase(0, 4);
+    if (const auto at = line.find("ros2 run tf2_ros"); at != std::string::npos) line.replace(at, 8, "rosrun");
+    out += line + "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResult& result, const fs::path& out,
@@ -199,16 +220,20 @@ void register_tuning_commands(CLI::App& app) {
 
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto ros1 = std::make_shared<bool>(false);
   CLI::App* ex = app.add_subcommand("export-rl", "Write a tuned filter as a robot_localization parameter file");
   ex->add_option("tuned", *in, "tuned.yaml written by navtune tune")->required();
   ex->add_option("--out", *out, "robot_localization parameter file to write")->required();
-  set_action(ex, [in, out]() {
+  ex->add_flag("--ros1", *ros1,
+               "The same parameters flat, for a ROS 1 launch (<rosparam command=\"load\" file=...> inside the node)");
+  set_action(ex, [in, out, ros1]() {
     const tuning::TunedRecord record = config::load_tuned(*in);
     const fs::path filter_file = fs::path(*in).parent_path() / record.filter_file;
     check_output_file("--out", *out, {*in, filter_file});
     const filter::FilterConfig cfg = config::load_filter(filter_file);
     config::check_tuned_against_filter(*in, record, cfg, filter_file);
-    log::write_text_file_atomically(*out, rl_export(with_topics(cfg, record.topics), *in, !record.topics.empty()));
+    const std::string text = rl_export(with_topics(cfg, record.topics), *in, !record.topics.empty());
+    log::write_text_file_atomically(*out, *ros1 ? ros1_flat(text) : text);
     std::cout << "wrote " << *out << "\n";
     return kExitOk;
   });

@@ -281,6 +281,20 @@ TEST(RecordingStudyCli, TuneAndExport) {
   ASSERT_EQ(record.values.count("Q.vx"), 1u);
   EXPECT_EQ(record.values.at("Q.vx"), tuned.base.process_noise_covariance(6, 6));
   EXPECT_EQ(record.topics.at("depth"), "/provider_dvl/dvl_pressure");
+
+  // --ros1: the same parameters flat, as a ROS 1 launch loads them inside the node.
+  const auto f = testing::run_cli(
+      "export-rl " + (dir / "t" / "tuned.yaml").string() + " --ros1 --out " + (dir / "rl1.yaml").string(), dir);
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  const std::string flat = testing::read_file(dir / "rl1.yaml");
+  EXPECT_EQ(flat.find("ros__parameters"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("\nfrequency: 30\n"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("\ntwist0: /provider_dvl/dvl_twist\n"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("rosrun tf2_ros static_transform_publisher"), std::string::npos) << flat;
+  const filter::FilterConfig rl1 = config::load_filter(dir / "rl1.yaml");
+  EXPECT_EQ(rl1.base.process_noise_covariance, tuned.base.process_noise_covariance);
+  ASSERT_EQ(rl1.inputs.size(), tuned.inputs.size());
+  for (std::size_t i = 0; i < rl1.inputs.size(); ++i) EXPECT_EQ(rl1.inputs[i].config, tuned.inputs[i].config);
 }
 
 // The committed results: the held-out scores of the configured filter and of the committed tuned

@@ -337,6 +337,14 @@ TEST_P(CommittedRecordingStudy, Reproduces) {
   const std::string committed = testing::read_file(tuned_dir / "tuned.yaml");
   EXPECT_NE(committed.find(config::recording_held_out_yaml(before, after)), std::string::npos)
       << config::recording_held_out_yaml(before, after);
+  // The committed robot_localization files are what export-rl writes from the committed tuned.yaml.
+  const testing::TempDir scratch("recording-committed");
+  const std::string rel = "tuning/tuned/recordings/" + name + "/tuned.yaml";
+  for (const auto& [flag, file] : {std::pair<std::string, std::string>{"", "ekf.yaml"}, {" --ros1", "ekf-ros1.yaml"}}) {
+    const auto r = testing::run_cli("export-rl " + rel + flag + " --out " + (scratch / file).string(), scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(testing::read_file(scratch / file), testing::read_file(tuned_dir / file)) << file;
+  }
   // Tuning helped where it was scored: the held-out likelihood (or the reference error) is lower.
   for (std::size_t i = 0; i < before.size(); ++i) {
     if (d.reference.empty())

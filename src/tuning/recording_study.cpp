@@ -288,6 +288,16 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
   result.name = spec.name;
   result.input_hash = input_hash(spec);
   const bool reference = !rd.reference.empty();
+  // The reference is aligned on training data of the recording it is scored on: only a time split
+  // has that (aligning a validation recording on itself would fit its own held-out data).
+  if (reference && !(rd.train_until > 0.0))
+    throw InvalidArgument("study '" + spec.name + "': a reference needs a time split (train_until)");
+  if (rd.train_until > 0.0 && (rd.train.size() != 1 || !rd.validate.empty() || !(rd.train_until < 1.0)))
+    throw InvalidArgument("study '" + spec.name +
+                          "': a time split needs one training recording, no validation "
+                          "recordings and train_until in (0, 1)");
+  if (!(rd.train_until > 0.0) && rd.validate.empty())
+    throw InvalidArgument("study '" + spec.name + "': no held-out data (validate recordings or a time split)");
 
   // The training parts: whole recordings, or the first part of a split one (the rest removed, so
   // the training objective cannot see it).

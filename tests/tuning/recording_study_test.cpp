@@ -159,6 +159,14 @@ TEST(RecordingStudy, TrainingSeesOnlyTheTrainingWindow) {
   EXPECT_EQ(a.after[0].reference_samples, 2u);  // t = 5, 6
   EXPECT_GT(b.after[0].horizontal_rms, a.after[0].horizontal_rms + 1.0);
 
+  // The library refuses what the loader refuses: a reference on whole validation recordings.
+  tuning::StudySpec bad = spec;
+  bad.recordings->train_until = 0.0;
+  bad.recordings->validate = bad.recordings->train;
+  tuning::RunOptions none;
+  none.out = dir / "bad";
+  EXPECT_THROW(tuning::run_recording_study(bad, none), InvalidArgument);
+
   // Resumable as scenario studies: a second run into the same directory is refused without
   // --resume, and with it retraces the recorded evaluations to the same result.
   EXPECT_THROW(run(0.0, "a"), IoError);

@@ -11,9 +11,11 @@
 #include "navtune/core/version.hpp"
 #include "navtune/log/table_file.hpp"
 #include "navtune/parallel/cluster.hpp"
+#include "navtune/report/recording_report.hpp"
 #include "navtune/report/tables.hpp"
 #include "navtune/report/tuned_summary.hpp"
 #include "navtune/report/tuning_report.hpp"
+#include "navtune/tuning/recording_study.hpp"
 #include "navtune/tuning/tuned_file.hpp"
 #include "navtune/tuning/tuner.hpp"
 
@@ -22,6 +24,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 namespace navtune::cli {
@@ -40,14 +43,44 @@ std::string rl_file_name(const filter::FilterConfig& cfg) {
   return cfg.type == filter::FilterType::Ukf ? "ukf.yaml" : "ekf.yaml";
 }
 
-std::string rl_export(const filter::FilterConfig& cfg, const std::string& source) {
+// A filter tuned on recordings reads the recordings' topics: the exported file names them in
+// place of the log's sensor names, so it drops into the recording's own launch.
+filter::FilterConfig with_topics(filter::FilterConfig cfg, const std::map<std::string, std::string>& topics) {
+  for (auto& in : cfg.inputs)
+    if (const auto t = topics.find(in.sensor); t != topics.end()) in.sensor = t->second;
+  return cfg;
+}
+
+std::string rl_export(const filter::FilterConfig& cfg, const std::string& source, bool topics = false) {
   const bool ukf = cfg.type == filter::FilterType::Ukf;
   return config::filter_to_yaml(cfg,
                                 std::string("robot_localization ") + (ukf ? "ukf" : "ekf") +
                                     "_localization_node parameters exported by navtune " + std::string(kVersion) +
                                     " from " + source +
-                                    ".\nThe sensor names stand for the topics; remap them to yours.",
+                                    (topics ? ".\nThe inputs name the recording's topics."
+                                            : ".\nThe sensor names stand for the topics; remap them to yours."),
                                 ukf ? "ukf_filter_node" : "ekf_filter_node");
+}
+
+// ROS 1 reads the node's parameters flat from a file loaded inside its <node> element: the ROS 2
+// file without its `<node>: ros__parameters:` nesting (robot_localization's names are the same).
+std::string ros1_flat(const std::string& ros2) {
+  std::string out;
+  bool nested = false;
+  for (std::size_t start = 0; start < ros2.size();) {
+    const std::size_t end = ros2.find('\n', start);
+    std::string line = ros2.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    start = end == std::string::npos ? ros2.size() : end + 1;
+    if (!nested && !line.empty() && line[0] != '#') {  // the node's name; its ros__parameters follow
+      nested = true;
+      continue;
+    }
+    if (line == "  ros__parameters:") continue;
+    if (line.rfind("    ", 0) == 0) line.erase(0, 4);
+    if (const auto at = line.find("ros2 run tf2_ros"); at != std::string::npos) line.replace(at, 8, "rosrun");
+    out += line + "\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -94,6 +127,37 @@ int tune(const TuneOptions& o) {
                    p.period > 0 ? ("[period " + report::sig(p.period) + " s]").c_str() : "", p.iteration,
                    p.max_iterations, p.evaluation, p.value, p.best, p.evaluations_per_second, p.eta_seconds);
     };
+  }
+  if (spec.recordings) {
+    const tuning::RecordingStudyResult result = tuning::run_recording_study(spec, run);
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    log::write_text_file_atomically(out / "report.md", report::recording_tuning_report(spec, result, o.study));
+    log::write_text_file_atomically(
+        out / "filter.yaml",
+        config::filter_to_yaml(result.tuned_filter, "navtune filter configuration tuned by study '" + spec.name +
+                                                        "' (navtune " + kVersion + ")"));
+    log::write_text_file_atomically(
+        out / rl_file_name(result.tuned_filter),
+        rl_export(with_topics(result.tuned_filter, spec.recordings->topics), (out / "tuned.yaml").string(), true));
+    log::write_text_file_atomically(out / "tuned.yaml",
+                                    config::recording_tuned_to_yaml(spec, result, o.study, "filter.yaml"));
+    std::cout << "study '" << spec.name << "': " << result.optimizer.status << "; training objective "
+              << report::sig(result.training_before, 6) << " -> " << report::sig(result.training_after, 6);
+    for (std::size_t i = 0; i < result.before.size(); ++i) {
+      const auto& b = result.before[i];
+      const auto& a = result.after[i];
+      std::cout << "\nheld out " << b.label << ": NLL " << report::sig(b.nll, 4) << " -> " << report::sig(a.nll, 4);
+      if (b.reference_samples > 0)
+        std::cout << ", horizontal RMS " << report::sig(b.horizontal_rms, 4) << " -> "
+                  << report::sig(a.horizontal_rms, 4) << " m, final " << report::sig(b.final_horizontal_error, 4)
+                  << " -> " << report::sig(a.final_horizontal_error, 4) << " m";
+      for (std::size_t k = 0; k < b.parts.size(); ++k)
+        std::cout << "\n  NIS " << b.parts[k].name << " " << report::sig(b.parts[k].nis_mean, 4) << " -> "
+                  << report::sig(a.parts[k].nis_mean, 4) << " (dof " << report::sig(b.parts[k].nis_dof, 3) << ")";
+    }
+    std::cout << "\nwrote " << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(result.tuned_filter)
+              << ", report.md\n";
+    return kExitOk;
   }
   const tuning::StudyResult result = tuning::run_study(spec, run);
   if (!cluster.is_root()) return kExitOk;
@@ -163,16 +227,20 @@ void register_tuning_commands(CLI::App& app) {
 
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto ros1 = std::make_shared<bool>(false);
   CLI::App* ex = app.add_subcommand("export-rl", "Write a tuned filter as a robot_localization parameter file");
   ex->add_option("tuned", *in, "tuned.yaml written by navtune tune")->required();
   ex->add_option("--out", *out, "robot_localization parameter file to write")->required();
-  set_action(ex, [in, out]() {
+  ex->add_flag("--ros1", *ros1,
+               "The same parameters flat, for a ROS 1 launch (<rosparam command=\"load\" file=...> inside the node)");
+  set_action(ex, [in, out, ros1]() {
     const tuning::TunedRecord record = config::load_tuned(*in);
     const fs::path filter_file = fs::path(*in).parent_path() / record.filter_file;
     check_output_file("--out", *out, {*in, filter_file});
     const filter::FilterConfig cfg = config::load_filter(filter_file);
     config::check_tuned_against_filter(*in, record, cfg, filter_file);
-    log::write_text_file_atomically(*out, rl_export(cfg, *in));
+    const std::string text = rl_export(with_topics(cfg, record.topics), *in, !record.topics.empty());
+    log::write_text_file_atomically(*out, *ros1 ? ros1_flat(text) : text);
     std::cout << "wrote " << *out << "\n";
     return kExitOk;
   });

@@ -585,6 +585,9 @@ std::string encode_tuned(const TunedSuite& t) {
   for (const auto& c : o.mse) put_ci(out, c);
   put_ci(out, o.horizontal);
   out.put(o.horizontal_upper).put(o.optimizer_status).put(o.candidates).put(o.evaluations);
+  const eval::HorizontalAccuracy& a = o.accuracy;
+  out.put(std::uint8_t{o.accuracy_known}).put(static_cast<std::uint64_t>(a.samples));
+  out.put(a.drms2).put(a.cep50).put(a.cep95).put(a.max).put(a.final);
   out.put(static_cast<std::uint64_t>(t.files.size()));
   for (const auto& [name, bytes] : t.files) out.put(name).put(bytes);
   return out.take();
@@ -608,6 +611,14 @@ TunedSuite decode_tuned(const std::string& bytes, const std::vector<SuiteOutcome
   o.optimizer_status = in.text();
   o.candidates = in.get<int>();
   o.evaluations = in.get<int>();
+  o.accuracy_known = in.get<std::uint8_t>() != 0;
+  eval::HorizontalAccuracy& a = o.accuracy;
+  a.samples = in.get<std::uint64_t>();
+  a.drms2 = in.get<double>();
+  a.cep50 = in.get<double>();
+  a.cep95 = in.get<double>();
+  a.max = in.get<double>();
+  a.final = in.get<double>();
   t.files.resize(in.get<std::uint64_t>());
   for (auto& [name, contents] : t.files) {
     name = in.text();

@@ -34,6 +34,10 @@ void put_metrics(parallel::ByteWriter& out, const eval::Metrics& m) {
   out.put(m.final_position_error).put(m.nees_mean).put(m.nees_dof).put(std::uint8_t{m.nees_from_diagonal});
   out.put(static_cast<std::uint64_t>(m.parts.size()));
   for (const auto& p : m.parts) out.put(p.name).put(p.updates).put(p.nis_mean).put(p.nis_dof).put(p.rejected_fraction);
+  // The horizontal errors: pooled over seeds into the summary's accuracy (CEP, 2DRMS, ...).
+  out.put(m.horizontal_errors).put(m.error_times);
+  const eval::HorizontalAccuracy& h = m.horizontal;
+  out.put(static_cast<std::uint64_t>(h.samples)).put(h.drms2).put(h.cep50).put(h.cep95).put(h.max).put(h.final);
 }
 
 eval::Metrics get_metrics(parallel::ByteReader& in) {
@@ -54,6 +58,15 @@ eval::Metrics get_metrics(parallel::ByteReader& in) {
     p.nis_dof = in.get<double>();
     p.rejected_fraction = in.get<double>();
   }
+  m.horizontal_errors = in.doubles();
+  m.error_times = in.doubles();
+  eval::HorizontalAccuracy& h = m.horizontal;
+  h.samples = in.get<std::uint64_t>();
+  h.drms2 = in.get<double>();
+  h.cep50 = in.get<double>();
+  h.cep95 = in.get<double>();
+  h.max = in.get<double>();
+  h.final = in.get<double>();
   return m;
 }
 

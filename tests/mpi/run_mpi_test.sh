@@ -4,7 +4,7 @@
 # files. Every run gets its own directory holding copies of the configurations, so that the paths
 # the outputs name (the study file as given, --out) are the same in every run.
 #   run_mpi_test.sh NAVTUNE SOURCE_DIR WORK_DIR CASE
-# CASE: select-2, select-3, tune-2, tune-3, tune-resume, simulate-on-root, resume-after-failure, resume-after-kill
+# CASE: select-2, select-3, select-metric-2, tune-2, tune-3, tune-resume, simulate-on-root, resume-after-failure, resume-after-kill
 set -euo pipefail
 NAVTUNE="$1" SOURCE="$2" WORK="$3" CASE="$4"
 # CI runs as root; Open MPI refuses root without both of these.
@@ -33,6 +33,14 @@ case "$CASE" in
     fresh one && (cd one && "$NAVTUNE" select selection.yaml --out out -q)
     fresh many && (cd many && mpi "${CASE#select-}" select selection.yaml --out out -q)
     [ -f one/out/suites/imu-mems.dvl-d1.usbl-none.depth-p.surface_fix-none/tuned.yaml ] || { echo "FAIL: no tuned suite" >&2; exit 1; }
+    same one/out many/out
+    ;;
+  select-metric-2)
+    # A CEP95 target: the outcomes carry the pooled accuracy, which the ranks send with a suite.
+    fresh one && sed -i 's/target: {horizontal_mse: 1.0}/target: {metric: cep95, max: 1.5}/' one/selection.yaml
+    (cd one && "$NAVTUNE" select selection.yaml --out out -q)
+    fresh many && cp one/selection.yaml many/selection.yaml && (cd many && mpi 2 select selection.yaml --out out -q)
+    grep -q cep95 one/out/outcomes.csv || { echo "FAIL: no accuracy columns" >&2; exit 1; }
     same one/out many/out
     ;;
   tune-2 | tune-3)

@@ -6,6 +6,10 @@
 //   BM_GradientRatio: both, alternately in every iteration, timed with a steady clock; counter
 //   "ratio" = gradient time / value time (the target is <= 5 for either filter), plus the tape size.
 // The argument selects the filter: 0 = EKF, 1 = UKF.
+//   BM_SurveyHour: the same on a one-hour mission (configs/scenarios/litter-survey-1h.yaml, seed
+//   1, its DVL mounted with a lever arm), EKF: the cost of one evaluation and of one gradient per
+//   mission-hour and seed, and the tape a gradient holds (no checkpointing: it grows with the
+//   mission), with the process's peak resident memory after it.
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/filter/replay.hpp"
@@ -14,6 +18,8 @@
 #include "navtune/tuning/replay_objective.hpp"
 
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
@@ -99,9 +105,41 @@ void BM_GradientRatio(benchmark::State& state) {
       static_cast<double>(p.objective->tape_bytes()) / static_cast<double>(p.stream.size());
 }
 
+void BM_SurveyHour(benchmark::State& state) {
+  const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+  const sim::ScenarioSpec spec = config::load_scenario(root / "configs/scenarios/litter-survey-1h.yaml");
+  const log::MeasurementLog log = sim::simulate(spec, 1);
+  const filter::FilterConfig config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
+  const filter::MeasurementStream stream = filter::prepare_measurements(config, log.sensors, log.manifest.transforms);
+  const tuning::ReplayObjective objective(config, stream, *log.truth, tuning::ObjectiveOptions{});
+  const tuning::FilterParameters parameters = tuning::parameters_of(config, stream);
+  tuning::FilterParameters gradient;
+  using Clock = std::chrono::steady_clock;
+  Clock::duration value_time{}, gradient_time{};
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(objective.value(parameters));
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(objective.value_and_gradient(parameters, gradient));
+    const auto t2 = Clock::now();
+    value_time += t1 - t0;
+    gradient_time += t2 - t1;
+  }
+  const double n = static_cast<double>(state.iterations());
+  const double hours = log.manifest.duration / 3600.0;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["measurements"] = static_cast<double>(stream.size());
+  state.counters["value_s_per_hour"] = std::chrono::duration<double>(value_time).count() / n / hours;
+  state.counters["gradient_s_per_hour"] = std::chrono::duration<double>(gradient_time).count() / n / hours;
+  state.counters["tape_MB"] = static_cast<double>(objective.tape_bytes()) / 1e6;
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1e3;
+}
+
 BENCHMARK(BM_Value)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ValueAndGradient)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GradientRatio)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SurveyHour)->Iterations(2)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -154,7 +154,7 @@ std::vector<log::FrameTransform> read_static_transforms(const YamlReader& r, con
       r.fail(t["rotation"], YamlReader::join(path, "rotation"), "give rpy or rotation, not both");
     if (t["rpy"].IsDefined()) {
       const std::vector<double> a = numbers("rpy", 3, Range::within(-2.0 * std::numbers::pi, 2.0 * std::numbers::pi));
-      f.rotation = filter::quaternion_from_rpy(a[0], a[1], a[2]);
+      f.rotation = quaternion_from_rpy(a[0], a[1], a[2]);
     } else if (t["rotation"].IsDefined()) {
       const std::vector<double> q = numbers("rotation", 4, Range{});
       const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);

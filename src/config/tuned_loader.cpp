@@ -42,6 +42,26 @@ std::array<double, 6> read_axes(const YamlReader& r, const YAML::Node& n, const 
 
 }  // namespace
 
+namespace {
+
+// The optimizer's outcome and the training objective before and after, which both formats keep.
+void read_optimizer_and_objective(const YamlReader& r, const YAML::Node& root,
+                                  std::initializer_list<const char*> objective_keys, tuning::TunedRecord& t) {
+  const YAML::Node opt = root["optimizer"];
+  r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
+  t.optimizer = r.get_string(opt, "optimizer", "name", "");
+  t.status = r.get_string(opt, "optimizer", "status", "");
+  t.success = r.get_bool(opt, "optimizer", "success", false);
+  t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
+  t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
+  const YAML::Node obj = root["objective"];
+  r.expect_map(obj, "objective", objective_keys);
+  t.training_before = r.require_double(obj, "objective", "training_before");
+  t.training_after = r.require_double(obj, "objective", "training_after");
+}
+
+}  // namespace
+
 tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
   const YamlReader r(file);
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
@@ -71,17 +91,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       // A study on recordings: no seeds or period; its held-out scores are for the reader (and the
       // regression tests), the filter and the values are what export-rl needs.
       t.scenario = "recordings";
-      const YAML::Node opt = root["optimizer"];
-      r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
-      t.optimizer = r.get_string(opt, "optimizer", "name", "");
-      t.status = r.get_string(opt, "optimizer", "status", "");
-      t.success = r.get_bool(opt, "optimizer", "success", false);
-      t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
-      t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
-      const YAML::Node obj = root["objective"];
-      r.expect_map(obj, "objective", {"kind", "training_before", "training_after"});
-      t.training_before = r.require_double(obj, "objective", "training_before");
-      t.training_after = r.require_double(obj, "objective", "training_after");
+      read_optimizer_and_objective(r, root, {"kind", "training_before", "training_after"}, t);
       const YAML::Node rec = root["recordings"];
       r.expect_map(rec, "recordings", {"mapping", "train", "validate", "split", "reference", "topics"});
       if (const YAML::Node topics = rec["topics"]; topics.IsDefined()) {
@@ -100,17 +110,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       r.expect_map(seeds, "seeds", {"training", "validation"});
       t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
       t.validation_seeds = r.seed_list(seeds["validation"], "seeds.validation");
-      const YAML::Node opt = root["optimizer"];
-      r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
-      t.optimizer = r.get_string(opt, "optimizer", "name", "");
-      t.status = r.get_string(opt, "optimizer", "status", "");
-      t.success = r.get_bool(opt, "optimizer", "success", false);
-      t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
-      t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
-      const YAML::Node obj = root["objective"];
-      r.expect_map(obj, "objective", {"training_before", "training_after"});
-      t.training_before = r.require_double(obj, "objective", "training_before");
-      t.training_after = r.require_double(obj, "objective", "training_after");
+      read_optimizer_and_objective(r, root, {"training_before", "training_after"}, t);
       const YAML::Node v = root["validation_mse"];
       r.expect_map(v, "validation_mse", {"configured", "tuned", "tuned_ci95"});
       t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");

@@ -34,6 +34,30 @@ Vec3 rpy_as_tf2(const Mat3& r) {
   return {std::atan2(r(2, 1) / c, r(2, 2) / c), pitch, std::atan2(r(1, 0) / c, r(0, 0) / c)};
 }
 
+std::array<double, 4> quaternion_from_rpy(double roll, double pitch, double yaw) {
+  const double cr = std::cos(0.5 * roll), sr = std::sin(0.5 * roll);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  const double cy = std::cos(0.5 * yaw), sy = std::sin(0.5 * yaw);
+  return {sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+          cr * cp * cy + sr * sp * sy};
+}
+
+Mat3 rotation_from_quaternion(double x, double y, double z, double w) {
+  const double d = x * x + y * y + z * z + w * w;
+  const double s = 2.0 / d;
+  const double xs = x * s, ys = y * s, zs = z * s;
+  const double wx = w * xs, wy = w * ys, wz = w * zs;
+  const double xx = x * xs, xy = x * ys, xz = x * zs;
+  const double yy = y * ys, yz = y * zs, zz = z * zs;
+  Mat3 r;
+  // clang-format off
+  r << 1.0 - (yy + zz), xy - wz,         xz + wy,
+       xy + wz,         1.0 - (xx + zz), yz - wx,
+       xz - wy,         yz + wx,         1.0 - (xx + yy);
+  // clang-format on
+  return r;
+}
+
 Mat3 rotation_from_vector(const Vec3& v) {
   const double angle = v.norm();
   if (angle < 1e-12) {

@@ -6,30 +6,6 @@
 
 namespace navtune::filter {
 
-std::array<double, 4> quaternion_from_rpy(double roll, double pitch, double yaw) {
-  const double cr = std::cos(0.5 * roll), sr = std::sin(0.5 * roll);
-  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
-  const double cy = std::cos(0.5 * yaw), sy = std::sin(0.5 * yaw);
-  return {sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
-          cr * cp * cy + sr * sp * sy};
-}
-
-Mat3 rotation_from_quaternion(double x, double y, double z, double w) {
-  const double d = x * x + y * y + z * z + w * w;
-  const double s = 2.0 / d;
-  const double xs = x * s, ys = y * s, zs = z * s;
-  const double wx = w * xs, wy = w * ys, wz = w * zs;
-  const double xx = x * xs, xy = x * ys, xz = x * zs;
-  const double yy = y * ys, yz = y * zs, zz = z * zs;
-  Mat3 r;
-  // clang-format off
-  r << 1.0 - (yy + zz), xy - wz,         xz + wy,
-       xy + wz,         1.0 - (xx + zz), yz - wx,
-       xz - wy,         yz + wx,         1.0 - (xx + yy);
-  // clang-format on
-  return r;
-}
-
 void FrameTree::add(const log::FrameTransform& t, const std::string& source) {
   if (t.parent == t.child) throw InvalidArgument(source + ": a transform from frame '" + t.child + "' to itself");
   const auto existing = parent_of_.find(t.child);

@@ -1,42 +1,13 @@
 #include "navtune/recording/conversions.hpp"
 
+#include "navtune/core/rotation.hpp"
+
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <cmath>
 #include <numbers>
 
 namespace navtune::recording {
-
-Eigen::Matrix3d tf2_rotation_matrix(const Quaternion& q) {
-  // Term for term as tf2 writes it, so that the angles match tf2's to the last bit.
-  const double d = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-  const double s = 2.0 / d;
-  const double xs = q.x * s, ys = q.y * s, zs = q.z * s;
-  const double wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
-  const double xx = q.x * xs, xy = q.x * ys, xz = q.x * zs;
-  const double yy = q.y * ys, yz = q.y * zs, zz = q.z * zs;
-  Eigen::Matrix3d r;
-  r << 1.0 - (yy + zz), xy - wz, xz + wy,  //
-      xy + wz, 1.0 - (xx + zz), yz - wx,   //
-      xz - wy, yz + wx, 1.0 - (xx + yy);
-  return r;
-}
-
-Rpy tf2_get_rpy(const Eigen::Matrix3d& r) {
-  const double r00 = r(0, 0), r10 = r(1, 0), r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
-  Rpy out;
-  if (std::fabs(r20) >= 1.0) {
-    out.yaw = 0.0;
-    out.pitch = r20 < 0.0 ? std::numbers::pi / 2.0 : -std::numbers::pi / 2.0;
-    out.roll = std::atan2(r21, r22);
-    return out;
-  }
-  out.pitch = -std::asin(r20);
-  const double c = std::cos(out.pitch);
-  out.roll = std::atan2(r21 / c, r22 / c);
-  out.yaw = std::atan2(r10 / c, r00 / c);
-  return out;
-}
 
 Rpy orientation_rpy(const Quaternion& q) {
   if (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0) return {};
@@ -46,7 +17,8 @@ Rpy orientation_rpy(const Quaternion& q) {
     const double inverse = 1.0 / length;  // tf2's operator/= multiplies by the inverse
     used = {q.x * inverse, q.y * inverse, q.z * inverse, q.w * inverse};
   }
-  return tf2_get_rpy(tf2_rotation_matrix(used));
+  const Vec3 a = rpy_as_tf2(rotation_from_quaternion(used.x, used.y, used.z, used.w));
+  return {a[0], a[1], a[2]};
 }
 
 double depth_from_pressure(double pressure, const SensorMapping& mapping) {

@@ -4,6 +4,7 @@
 #include "navtune/core/state.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -31,6 +32,14 @@ Vec3 rpy_from_rotation(const Mat3& r);
 /// through it): pitch = -asin(R20), roll and yaw by atan2 of the rows divided by cos(pitch); at
 /// |R20| >= 1, yaw = 0, pitch = -sign(R20) pi/2 and roll = atan2(R21, R22).
 Vec3 rpy_as_tf2(const Mat3& r);
+
+/// tf2's Matrix3x3::setRotation, term for term: the rotation of a quaternion (x, y, z, w)
+/// normalised by s = 2 / |q|^2, so any non-zero quaternion gives a rotation.
+Mat3 rotation_from_quaternion(double x, double y, double z, double w);
+
+/// tf2's Quaternion::setRPY (what static_transform_publisher does with yaw pitch roll): the
+/// quaternion (x, y, z, w) of Rz(yaw) Ry(pitch) Rx(roll).
+std::array<double, 4> quaternion_from_rpy(double roll, double pitch, double yaw);
 
 /// Rotation by a rotation vector (axis * angle), Rodrigues' formula.
 Mat3 rotation_from_vector(const Vec3& v);

@@ -2,6 +2,7 @@
 // Static frames as tf2 holds them for robot_localization's node: a tree of parent <- child
 // transforms (a launch file's static_transform_publisher, a recording's /tf_static), and the
 // lookups the node makes to bring a message into its target frame.
+#include "navtune/core/rotation.hpp"
 #include "navtune/core/state.hpp"
 #include "navtune/log/measurement_log.hpp"
 
@@ -28,13 +29,6 @@ struct RigidTransform {
     return {rt, -(rt * translation)};
   }
 };
-
-/// tf2's Matrix3x3::setRotation: the rotation of a quaternion (x, y, z, w), normalised by 2/|q|^2.
-Mat3 rotation_from_quaternion(double x, double y, double z, double w);
-
-/// tf2's Quaternion::setRPY (what static_transform_publisher does with yaw pitch roll): the
-/// quaternion (x, y, z, w) of Rz(yaw) Ry(pitch) Rx(roll).
-std::array<double, 4> quaternion_from_rpy(double roll, double pitch, double yaw);
 
 class FrameTree {
  public:

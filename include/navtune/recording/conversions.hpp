@@ -1,7 +1,6 @@
 #pragma once
 // The conversions navtune import applies to message fields, each as robot_localization or the
 // named library computes it (docs/recordings.md, "Importing" has the formulas).
-#include <Eigen/Core>
 
 #include <memory>
 
@@ -10,23 +9,13 @@
 
 namespace navtune::recording {
 
-/// tf2's Matrix3x3::setRotation: s = 2 / |q|^2, so any non-zero quaternion gives a
-/// rotation matrix.
-Eigen::Matrix3d tf2_rotation_matrix(const Quaternion& q);
-
 struct Rpy {
   double roll = 0.0, pitch = 0.0, yaw = 0.0;
 };
 
-/// tf2's Matrix3x3::getRPY (solution 1) of a rotation matrix R:
-///   |R20| < 1: pitch = -asin(R20), roll = atan2(R21/cos(pitch), R22/cos(pitch)),
-///              yaw = atan2(R10/cos(pitch), R00/cos(pitch));
-///   |R20| >= 1 (gimbal lock): yaw = 0, pitch = -sign(R20) pi/2, roll = atan2(R21, R22).
-Rpy tf2_get_rpy(const Eigen::Matrix3d& r);
-
 /// The angles robot_localization's preparePose takes from a message's quaternion: an all-zero
 /// quaternion is the identity; one whose norm is off 1 by more than 0.01 is normalised as tf2
-/// does (q * (1 / |q|)); then tf2_get_rpy(tf2_rotation_matrix(q)).
+/// does (q * (1 / |q|)); then tf2's getRPY of tf2's rotation of q (core/rotation.hpp).
 Rpy orientation_rpy(const Quaternion& q);
 
 /// Depth (m, world up: negative below the surface) of a pressure reading in the mapping's unit:

@@ -370,6 +370,7 @@ namespace {
 std::string message_key(const std::string& message, const filter::FilterConfig& cfg) {
   const std::size_t end = message.find_first_of(": ");
   const std::string key = message.substr(0, end);
+  if (key == "static_transforms") return key;  // the frame tree's errors (a second parent, a loop)
   for (const filter::InputConfig& in : cfg.inputs)
     if (key == in.parameter || key.rfind(in.parameter + "_", 0) == 0) return key;
   return "";

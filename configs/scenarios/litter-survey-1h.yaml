@@ -12,7 +12,9 @@ truth_rate: 10           # Hz: the truth also has a row at every sensor instant
 mission:
   survey:
     area:
-      rectangle: {origin: [0, 0], length: 200, width: 80, heading_deg: 0}
+      # the first lane (half a spacing in from the edge) starts at the origin, where the vehicle
+      # dives with its position known: the map frame's origin, as robot_localization starts
+      rectangle: {origin: [0, -5], length: 200, width: 80, heading_deg: 0}
     lane_spacing: 10     # m
     lane_heading_deg: 0  # lanes along x (East)
     duration: 3600       # s of nominal path at mission.speed (turns add a little)
@@ -54,7 +56,7 @@ sensors:
     rate: 1                      # Hz: the system's cycle, longer when the round trip needs it
     noise_sigma: 0.05            # m per axis: floor (topside position and resolution)
     stuck_probability: 0.0
-    transceiver: [100, 40, 0]
+    transceiver: [100, 35, 0]
     bearing_sigma: 0.0175        # rad = 1 deg bearing accuracy (1.75 % of slant range)
     range_sigma: 0.1             # m (+-0.1 m range accuracy)
     sound_speed_error: 0.0013    # = 2 m/s / 1500 m/s assumed-sound-speed error

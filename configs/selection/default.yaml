@@ -1,30 +1,38 @@
-# The default sensor-suite selection: the cheapest suite from the default catalog whose tuned
-# filter keeps the horizontal position MSE (mse_x + mse_y) on the validation seeds, upper 95 %
-# bound, at or below the target on the paper's mission. Every suite (one option per kind) is
-# tuned on the training seeds; suites with a surface fix also get the longest feasible
-# resurfacing period within the bounds.
+# The default sensor-suite selection: a SeaClear-like litter survey (configs/scenarios/
+# litter-survey-1h.yaml: a 200 m x 80 m patch at 3 m altitude, 27 m deep, one hour at 0.5 m/s).
+# The answer is the cheapest suite of the default catalog whose tuned filter geo-references the
+# vehicle well enough to find a logged item again: CEP95 of the horizontal error <= 2 m, pooled
+# over every time sample of the held-out validation missions (2 m: the footprint of a downward
+# camera at 3 m altitude is about 3 m wide, so an item logged within 2 m is in view when the
+# vehicle returns). Every suite is tuned on the training seeds; suites with the vehicle's RTK
+# receiver resurface on a grid of periods and take the longest one that meets the target.
+# `sensitivity` adds the table a team reads before buying: the cheapest suite for each survey
+# duration and CEP95 bound (see docs/selection.md).
+#
+# Run time on two cores: see the README (the main job runs the 10-minute configs/selection/quick.yaml).
 name: default
-scenario: ../scenarios/paper.yaml        # the mission only: the catalog supplies the sensors
-resurfacing:                             # the manoeuvre of the vehicle-GPS option
-  ascent_rate: 0.5                       # m/s
-  descent_rate: 0.5                      # m/s
-  dwell: 10                              # s at the surface
+scenario: ../scenarios/litter-survey-1h.yaml   # the mission only: the catalog supplies the sensors
+resurfacing:                  # the manoeuvre of the vehicle-GPS option, from 27 m
+  ascent_rate: 0.5            # m/s
+  descent_rate: 0.5           # m/s
+  dwell: 20                   # s at the surface: 2 s to a float fix, 8 s more to RTK fixed, then fixes
 filter: ../filters/selection-template.yaml
 catalog: ../sensors/catalog.yaml
-# 0.5 m^2 is a horizontal RMS error of 0.71 m: about one length of a small inspection ROV
-# (the Mini TORTUGA the paper's project targets is 0.67 m long), enough to find a structure again.
-target: {horizontal_mse: 0.5}            # m^2
+# A drone's camera cannot see a vehicle 27 m down in coastal water.
+exclude: [drone-camera]
+target: {metric: cep95, max: 2}   # m
 required: [imu, depth]
 search: {prune: true, monotone_shortcut: false}
 free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
-# x, y and z: with x and y alone the optimiser may trade the depth estimate away (nothing
-# penalises it), and a suite's filter must keep all three.
 objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
-optimizer: {name: ipopt, max_iterations: 60, max_evaluations: 800}
-training_seeds: {first: 101, count: 4}
-validation_seeds: {first: 1001, count: 20}
-# A grid, not bisection: the tuned MSE is neither smooth nor monotone in the period (see the
-# README), so every grid period is tuned and the longest feasible one is taken.
-period_search: {method: grid, candidates: [10, 20, 40, 80]}
+# A reduced budget against the paper-mission selection's (4 training seeds, 60 iterations, 20
+# validation seeds): one evaluation of an hour-long mission costs what 17 of the paper's do.
+optimizer: {name: ipopt, max_iterations: 30, max_evaluations: 300}
+training_seeds: {first: 101, count: 2}
+validation_seeds: {first: 1001, count: 10}
+period_search: {method: grid, candidates: [900, 1800]}
+# Suites are tuned on the one-hour survey; each duration re-validates them on its own missions.
+# max_cost: a small team's budget for the navigation sensors and the surfacing time.
+sensitivity: {durations: [600, 1800, 3600, 10800], targets: [0.5, 1, 2, 5], max_cost: 20000}

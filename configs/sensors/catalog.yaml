@@ -27,10 +27,27 @@
 # Every noise_amplitude is 1: the catalog's sigmas are physical values (the simulator's
 # uuv_simulator defaults would be DVL 2 and depth 0).
 #
-# The simulator's models are simpler than the devices: white noise only for the DVL (no scale
-# factor or misalignment), the absolute orientation of the IMU as white noise around the truth
-# (no slowly wandering heading error), USBL noise independent of range. The ranking between
-# options is what the study relies on; the absolute numbers favour DVL suites.
+# Survey error models (docs/simulation.md, "Error models"; figures and sources in the comments):
+# every IMU carries its heading reference's errors (a magnetometer AHRS: a per-run bias, the
+# residual one- and two-cycle deviation curve of its calibration and a slow Gauss-Markov wander;
+# the FOG: gyrocompassing, 1 / cos(latitude)); every DVL a per-run scale factor and mounting yaw,
+# per-ping noise and bottom-lock dropouts; every USBL an error that grows with slant range
+# (bearing x range, range accuracy, sound speed), multipath outliers and dropouts, and an
+# acoustic cycle; the RTK receiver a time to its fixed solution. Conversions used for them:
+#   1 deg = 0.017453 rad; a "x deg RMS" or "+-x deg" heading figure is read as 1 sigma;
+#   gyrocompass: heading error = eps / (Omega cos L) rad with Omega = 15.041 deg/h, so the
+#                simulator's gyrocompass_heading_sigma (rad at the equator) = eps [deg/h] / 15.041;
+#   DVL "long-term +-x % of velocity" -> scale_factor_sigma = x / 100 (a bias-type figure, read
+#                as 1 sigma of a per-run scale error); per-ping noise -> noise_sigma (m/s per axis);
+#   USBL "+-x deg bearing" -> bearing_sigma = x deg in rad (1.75 % of slant range per degree);
+#        "+-x m range" -> range_sigma = x m; sound speed 2 m/s wrong in 1500 m/s -> 0.0013.
+# Roll and pitch biases (0.2-0.5 deg for these AHRS classes) are left at zero: the simulator
+# takes them as fixed values, not per-run draws, and the filter fuses them as they come.
+# Mission-specific values the devices share: the DVL and USBL lever arms, and the USBL
+# transceiver on the support boat holding station over the survey patch's centre
+# (configs/scenarios/litter-survey-1h.yaml). The boat's own position is taken to come from RTK
+# GNSS (the 5 cm floor): with a standalone topside receiver (3-5 m CEP) no USBL suite could
+# geo-reference better than about 3 m.
 currency: USD
 
 # What a resurfacing costs: the mission time lost (the manoeuvre: stop, ascent, dwell, descent,
@@ -48,8 +65,8 @@ imu:
     grade: 1
     price: {amount: 750, source: "estimate: ADIS16448 part about USD 500-1,000", verified: false}
     accuracy:
-      source: "uuv_simulator IMUROSPlugin.hh / imu_snippets.xacro default_imu (https://github.com/uuvsimulator/uuv_simulator); not the datasheet's values, https://github.com/uuvsimulator/uuv_simulator/issues/448; orientation_noise 0.01 rad is uuv's orientation_noise tag (the paper's Table I)"
-      verified: true
+      source: "uuv_simulator IMUROSPlugin.hh / imu_snippets.xacro default_imu (https://github.com/uuvsimulator/uuv_simulator); not the datasheet's values, https://github.com/uuvsimulator/uuv_simulator/issues/448; orientation_noise 0.01 rad is uuv's orientation_noise tag (the paper's Table I); heading errors: estimates for a magnetometer on a small ROV (Cerulean's 3-5 deg field budget, https://docs.ceruleansonar.com/c/ethernet-rov-locator/accuracy-expectations)"
+      verified: false
     model:
       rate: 50                                   # Hz
       noise_amplitude: 1
@@ -63,6 +80,14 @@ imu:
       accelerometer_turn_on_bias_sigma: 0.196    # m/s^2 = 20 mg
       orientation_noise: 0.01                    # rad (0.57 deg) per axis
       orientation_noise_model: intended
+      # Its magnetometer heading on a small ROV, the low-cost preset of the survey error models
+      # (estimates: Cerulean budgets 3-5 deg of compass error in the field; thruster wash and
+      # cables near the compass): bias 3 deg, one-cycle 3 deg, two-cycle 1 deg, wander 2 deg / 120 s.
+      heading_bias_sigma: 0.0524                 # 3 deg
+      heading_deviation_one_cycle_sigma: 0.0524  # 3 deg (hard-iron residual)
+      heading_deviation_two_cycle_sigma: 0.0175  # 1 deg (soft-iron residual)
+      heading_error_sigma: 0.0349                # 2 deg Gauss-Markov wander ...
+      heading_error_time: 120                    # s ... with a 2 min correlation time
 
   # A better MEMS AHRS. Noise: the Xsens MTi-1 figures published in "Characteristics of IMU
   # Xsens MTI-1" (verified); the filter fuses absolute orientation, so the option is priced as an
@@ -88,6 +113,15 @@ imu:
       accelerometer_turn_on_bias_sigma: 0.0196  # 2 mg (MTi-G)
       orientation_noise: 0.005                  # rad (0.29 deg) per axis (estimate)
       orientation_noise_model: intended
+      # Heading: MTi-300 "1 deg RMS" (verified, datasheet) split as the industrial-AHRS preset
+      # (estimates): bias 0.7, one-cycle 0.7, two-cycle 0.3, wander 0.5 deg / 300 s; with the
+      # 0.29 deg white noise the RMS over headings is sqrt(0.7^2 + 0.7^2 + 0.3^2 + 0.5^2 + 0.29^2)
+      # = 1.2 deg, the datasheet's figure after an in-vehicle field mapping.
+      heading_bias_sigma: 0.0122                 # 0.7 deg
+      heading_deviation_one_cycle_sigma: 0.0122  # 0.7 deg
+      heading_deviation_two_cycle_sigma: 0.0052  # 0.3 deg
+      heading_error_sigma: 0.0087                # 0.5 deg ...
+      heading_error_time: 300                    # s
 
   # A tactical-grade fibre-optic-gyro IMU. KVH 1775: 3 FOGs + 3 MEMS accelerometers +
   # magnetometer, 1-5000 Hz output (its technical manual, verified); its ARW and bias
@@ -113,26 +147,38 @@ imu:
       accelerometer_turn_on_bias_sigma: 0.009807  # 1 mg
       orientation_noise: 0.001                 # rad (0.06 deg) per axis (estimate)
       orientation_noise_model: intended
+      # Heading by gyrocompassing, no magnetometer: a residual east-gyro bias eps = 0.05 deg/h
+      # (its bias instability, estimate) gives eps / (Omega cos L) = 0.05 / 15.041 = 0.0033 rad
+      # (0.19 deg) at the equator, 0.27 deg at 45 deg latitude; correlated over the hour.
+      gyrocompass_heading_sigma: 0.003324      # rad at the equator
+      heading_error_sigma: 0.00087             # 0.05 deg slow wander of the alignment ...
+      heading_error_time: 3600                 # s
 
 dvl:
   - id: none
 
   # Low-cost DVL. Long-term accuracy +-1.01 % of velocity (Standard edition; +-0.1 % for the
-  # Performance edition), 0.05-50 m altitude, ping rate 4-26 Hz adaptive: 7-8 Hz in the
-  # 7.7-36 m range mode, which covers the mission's 15 m altitude (all verified).
+  # Performance edition), 0.05-50 m altitude, ping rate 4-26 Hz adaptive: 5-6 Hz in the
+  # 1.5-14 m range mode, which covers a survey's 3 m altitude (all verified); per-ping noise,
+  # mounting yaw and dropouts are estimates.
   - id: dvl-a50
     label: "Water Linked DVL A50 class (Standard)"
     grade: 1
     price: {amount: 7000, source: "estimate: DVL A50 Standard about USD 6,000-8,000", verified: false}
     accuracy:
-      source: "https://waterlinked.github.io/docs/dvl/dvl-a50/ ; https://docs.waterlinked.com/dvl/range-mode/ (accuracy, altitudes, rates)"
-      verified: true
+      source: "https://waterlinked.github.io/docs/dvl/dvl-a50/ ; https://docs.waterlinked.com/dvl/range-mode/ (accuracy, altitudes, rates); per-ping noise 1 cm/s, 0.5 deg mounting yaw and dropouts over sand are estimates"
+      verified: false
     model:
-      rate: 7                 # Hz (7.7-36 m range mode: 7-8 Hz)
-      noise_sigma: 0.00505    # m/s: 1.01 % of 0.5 m/s
+      rate: 5                 # Hz: the 1.5-14 m range mode (5-6 Hz) at a survey's 3 m altitude (verified)
+      noise_sigma: 0.01       # m/s per axis per ping (estimate: 0.5-1 cm/s for a 1 MHz DVL)
       noise_amplitude: 1
+      scale_factor_sigma: 0.0101      # the +-1.01 % long-term figure read as 1 sigma of a per-run scale error
+      misalignment_yaw_sigma: 0.0087  # rad = 0.5 deg uncalibrated mounting yaw (estimate)
       min_altitude: 0.05      # m
       max_altitude: 50        # m
+      dropout_episodes_per_hour: 30   # = 3600 s / 120 s mean locked time over sand (estimate)
+      dropout_mean_duration: 5        # s (estimate)
+      lever_arm: [0.2, 0.0, -0.15]    # m: forward of and below the vehicle origin
 
   # High-end DVL. Nortek DVL1000: +-0.1 % +-0.1 cm/s long-term and up to about 8 Hz
   # (estimates), bottom track to about 75 m altitude (verified, VideoRay Defender training
@@ -147,51 +193,72 @@ dvl:
       verified: false
     model:
       rate: 8                 # Hz
-      noise_sigma: 0.0015     # m/s: 0.1 % of 0.5 m/s + 0.1 cm/s
+      noise_sigma: 0.003      # m/s per axis per ping (estimate: the high-end DVL class, 0.3 cm/s)
       noise_amplitude: 1
+      scale_factor_sigma: 0.001       # +-0.1 % long-term, read as 1 sigma
+      misalignment_yaw_sigma: 0.0017  # rad = 0.1 deg: mounting yaw after a calibration (estimate)
       min_altitude: 0.1       # m
       max_altitude: 75        # m
+      dropout_episodes_per_hour: 30   # the same seabed as the A50's (estimate)
+      dropout_mean_duration: 5        # s
+      lever_arm: [0.2, 0.0, -0.15]
 
 usbl:
   - id: none
 
-  # Low-cost acoustic positioning with the paper's USBL model: N(0, 0.5 m) per axis, 5 % of the
-  # fresh fixes stuck for 10 s, 1 Hz. 0.5 m is about 1 % of a 50 m slant range; the Cerulean ROV
-  # Locator's published error model (CEP ~ sqrt(GNSS_CEP^2 + (sin 5.3 deg R)^2), a 10 m scatter
-  # band at 110 m slant range, 1 Hz; verified) gives it only at short range.
+  # Low-cost acoustic positioning. Cerulean ROV Locator: +-2 deg of bearing at 110 m slant range
+  # (about 90 % of its error), range error about 0.5 m, 1 Hz (verified); so 3.5 % of slant range
+  # across the line of sight, plus the paper's stuck fixes (5 % of fresh fixes held for 10 s).
   - id: usbl-low-cost
-    label: "Cerulean ROV Locator class (the paper's USBL model)"
+    label: "Cerulean ROV Locator class (2 deg bearing, the paper's stuck fixes)"
     grade: 1
     price: {amount: 2000, source: "estimate: Cerulean ROV Locator about USD 1,000-3,000", verified: false}
     accuracy:
-      source: "estimate: the paper's custom USBL model (sigma 0.5 m, 5 % stuck for 10 s); device error model https://docs.ceruleansonar.com/c/ethernet-rov-locator/accuracy-expectations"
+      source: "bearing and range accuracy: https://docs.ceruleansonar.com/c/ethernet-rov-locator/accuracy-expectations (verified); stuck fixes: the paper's model; outliers, dropouts, sound-speed error and turn-around time: estimates"
       verified: false
     model:
-      rate: 1                 # Hz
-      noise_sigma: 0.5        # m per axis
-      stuck_probability: 0.05
+      rate: 1                 # Hz: the system's cycle, longer when the acoustic round trip needs it
+      noise_sigma: 0.05       # m per axis: the floor (the boat's RTK position)
+      stuck_probability: 0.05 # the paper's stuck fixes (5 % of fresh fixes, 10 s)
       stuck_duration: 10      # s
-      outlier_probability: 0
-      dropout_probability: 0
+      transceiver: [100, 35, 0]
+      bearing_sigma: 0.0349   # rad = 2 deg: "+-2 deg at 110 m", about 90 % of its error (verified)
+      range_sigma: 0.5        # m: "range error about 0.5 m" (verified)
+      sound_speed_error: 0.0013   # 2 m/s / 1500 m/s
+      acoustic_interval: true
+      sound_speed: 1500
+      processing_time: 0.2    # s (estimate: 0.1-0.5 s)
+      outlier_probability: 0.05   # multipath in shallow water (estimate: 2-10 %)
+      outlier_sigma: 5        # m
+      dropout_probability: 0.03   # (estimate: 3 % of pings)
+      lever_arm: [0.0, 0.0, 0.2]  # m: transponder on top of the hull
 
   # A better micro-USBL. Blueprint Subsea SeaTrac X150: reported resolution 0.1 deg and 0.1 m
-  # (verified); accuracy about 1-2 % of slant range (estimate): 0.2 m is 1 % of a 20 m slant
-  # range, about the mean over the mission for a transceiver at its start. Fewer stuck fixes
-  # than the paper's model (estimate).
+  # (verified); accuracy about +-1 deg of bearing and +-0.1 m of range (second-hand: 1.75 % of
+  # slant range). Fewer stuck fixes than the paper's model (estimate).
   - id: usbl-seatrac-x150
     label: "Blueprint Subsea SeaTrac X150 class micro-USBL"
     grade: 2
     price: {amount: 7500, source: "estimate: SeaTrac X150 with one beacon about USD 5,000-10,000", verified: false}
     accuracy:
-      source: "estimate: 1 % of a 20 m slant range, 1 % stuck fixes; resolution from https://blueprintsubsea.com/seatrac/technology.php"
+      source: "estimate: 1 deg bearing and 0.1 m range (second-hand figures), 1 % stuck fixes, outliers and dropouts as the low-cost USBL's; resolution from https://blueprintsubsea.com/seatrac/technology.php"
       verified: false
     model:
       rate: 1
-      noise_sigma: 0.2
+      noise_sigma: 0.05       # m per axis: the floor (the boat's RTK position)
       stuck_probability: 0.01
       stuck_duration: 10
-      outlier_probability: 0
-      dropout_probability: 0
+      transceiver: [100, 35, 0]
+      bearing_sigma: 0.0175   # rad = 1 deg ("angle about +-1 deg", second-hand): 1.75 % of slant range
+      range_sigma: 0.1        # m (+-0.1 m when the sound speed is right, second-hand)
+      sound_speed_error: 0.0013
+      acoustic_interval: true
+      sound_speed: 1500
+      processing_time: 0.2
+      outlier_probability: 0.05
+      outlier_sigma: 5
+      dropout_probability: 0.03
+      lever_arm: [0.0, 0.0, 0.2]
 
 depth:
   # Blue Robotics Bar30 (TE MS5837-30BA): 0.2 mbar resolution = 2 mm of water, 0-30 bar
@@ -230,8 +297,11 @@ surface_fix:
       verified: false
     model:
       rate: 1                   # Hz while at the surface
-      noise_sigma: 0.03         # m per axis
+      noise_sigma: 0.03         # m per axis (RTK fixed)
       depth_threshold: 0.2      # m: the antenna is clear of the water
+      time_to_fix: 2            # s to a first (float) solution after surfacing (hot start 1-3 s, verified class figure)
+      time_to_fixed: 8          # s more to RTK fixed (estimate: under 10 s with multi-GNSS)
+      float_sigma: 0.3          # m per axis while float (estimate: 0.1-0.5 m)
 
   # The paper's surface sensor: a drone's camera sees the vehicle while it works, a fix every
   # period with no manoeuvre (sigma 0.05 m, the paper's Table III). No mission time lost, but a

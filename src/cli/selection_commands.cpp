@@ -7,13 +7,17 @@
 #include "navtune/log/table_file.hpp"
 #include "navtune/parallel/cluster.hpp"
 #include "navtune/report/selection_report.hpp"
+#include "navtune/report/sensitivity_report.hpp"
 #include "navtune/report/tables.hpp"
 #include "navtune/selection/search.hpp"
+#include "navtune/selection/sensitivity.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -79,7 +83,23 @@ int select(const SelectOptions& o) {
   if (!cluster.is_root()) return kExitOk;  // the root writes and reports
 
   log::write_text_file_atomically(out / "suites.csv", report::selection_csv(spec, result));
-  log::write_text_file_atomically(out / "README.md", report::selection_report(spec, result, out));
+  std::optional<selection::SensitivityResult> sensitivity;
+  if (spec.sensitivity) {
+    std::function<void(const selection::SensitivityProgress&)> progress;
+    if (!o.quiet)
+      progress = [elapsed](const selection::SensitivityProgress& p) {
+        if (p.duration > 0)
+          std::fprintf(stderr, "\r[sensitivity %.0f s] %s: validating at %s s                  ", elapsed(),
+                       p.suite.c_str(), report::sig(p.duration).c_str());
+        else
+          std::fprintf(stderr, "\n[sensitivity %.0f s] suite %d: %s\n", elapsed(), p.considered + 1, p.suite.c_str());
+      };
+    sensitivity = selection::run_sensitivity(spec, run, result, progress);
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    log::write_text_file_atomically(out / "sensitivity.csv", report::sensitivity_csv(result, *sensitivity));
+  }
+  log::write_text_file_atomically(out / "README.md",
+                                  report::selection_report(spec, result, out, sensitivity ? &*sensitivity : nullptr));
 
   std::cout << "selection '" << spec.name << "': " << result.suites.size() << " suites, " << result.tuned << " tuned ("
             << result.tuned_from_log << " from a previous run), " << result.pruned << " pruned, " << result.inferred
@@ -95,7 +115,8 @@ int select(const SelectOptions& o) {
               << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : "") << "; horizontal MSE "
               << report::sig(c.horizontal.mean) << " m2 (upper 95 % " << report::sig(c.horizontal_upper) << ")\n";
   }
-  std::cout << "wrote " << (out / "README.md").string() << ", suites.csv, pareto.svg, pareto.png\n";
+  std::cout << "wrote " << (out / "README.md").string() << ", suites.csv, pareto.svg, pareto.png"
+            << (sensitivity ? ", sensitivity.csv, sensitivity.svg, sensitivity.png" : "") << "\n";
   return kExitOk;
 }
 

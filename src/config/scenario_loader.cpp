@@ -63,7 +63,7 @@ std::vector<sim::Waypoint> read_area(const YamlReader& r, const YAML::Node& n) {
 }
 
 // mission.survey: the lawnmower's waypoints (see sim::survey_waypoints).
-std::vector<sim::Waypoint> read_survey(const YamlReader& r, const YAML::Node& n, double speed) {
+sim::SurveySpec read_survey(const YamlReader& r, const YAML::Node& n, double speed) {
   const std::string p = "mission.survey";
   r.expect_map(n, p, {"area", "lane_spacing", "lane_heading_deg", "lanes", "duration"});
   sim::SurveySpec survey;
@@ -74,11 +74,11 @@ std::vector<sim::Waypoint> read_survey(const YamlReader& r, const YAML::Node& n,
   if (n["lanes"].IsDefined()) survey.lanes = static_cast<int>(r.get_uint(n, p, "lanes", 1, 1, 100'000));
   if (n["duration"].IsDefined()) survey.duration = r.require_double(n, p, "duration", kDuration);
   try {
-    return sim::survey_waypoints(survey, speed);
+    (void)sim::survey_waypoints(survey, speed);
   } catch (const InvalidArgument& e) {
     r.fail(n, p, e.what());
   }
-  return {};
+  return survey;
 }
 
 void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m) {
@@ -89,8 +89,10 @@ void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m)
   m.speed = r.require_double(n, p, "speed", kSpeed);
   if (n["waypoints"].IsDefined() && n["survey"].IsDefined())
     r.fail(n["survey"], "mission.survey", "give either waypoints or a survey, not both");
-  if (n["survey"].IsDefined())
-    m.waypoints = read_survey(r, n["survey"], m.speed);
+  if (n["survey"].IsDefined()) {
+    m.survey = read_survey(r, n["survey"], m.speed);
+    m.waypoints = sim::survey_waypoints(*m.survey, m.speed);
+  }
   else if (n["waypoints"].IsDefined())
     m.waypoints = read_points(r, n["waypoints"], "mission.waypoints", 2);
   else

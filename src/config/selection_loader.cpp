@@ -87,6 +87,58 @@ std::vector<SensorKind> read_required(const YamlReader& r, const YAML::Node& roo
   return out;
 }
 
+// exclude: [option id, ...]; every id must be a catalog option other than a "none".
+std::vector<std::string> read_excluded(const YamlReader& r, const YAML::Node& root, const selection::Catalog& catalog) {
+  std::vector<std::string> out;
+  const YAML::Node n = root["exclude"];
+  if (!n.IsDefined()) return out;
+  if (!n.IsSequence()) r.fail(n, "exclude", "expected a list of catalog option ids");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = "exclude[" + std::to_string(i) + "]";
+    const std::string id = n[i].IsScalar() ? n[i].Scalar() : "";
+    const auto it = std::find_if(catalog.options.begin(), catalog.options.end(),
+                                 [&](const selection::SensorOption& o) { return o.id == id && !o.none; });
+    if (it == catalog.options.end())
+      r.fail(n[i], key, "expected the id of a catalog option (not none), found " + (id.empty() ? "nothing" : "'" + id + "'"));
+    if (std::find(out.begin(), out.end(), id) != out.end()) r.fail(n[i], key, "'" + id + "' is listed twice");
+    out.push_back(id);
+  }
+  return out;
+}
+
+// A list of numbers in `range`, strictly ascending, at least one.
+std::vector<double> read_ascending(const YamlReader& r, const YAML::Node& map, const std::string& path, const char* key,
+                                   Range range) {
+  const YAML::Node n = map[key];
+  const std::string p = path + "." + key;
+  if (!n.IsDefined()) r.fail(map, p, "missing; expected a list of numbers");
+  if (!n.IsSequence() || n.size() == 0) r.fail(n, p, "expected a non-empty list of numbers");
+  if (n.size() > 100) r.fail(n, p, "at most 100 values");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string k = p + "[" + std::to_string(i) + "]";
+    out.push_back(r.as_double(n[i], k, range));
+    if (i > 0 && !(out[i] > out[i - 1])) r.fail(n[i], k, "expected values in ascending order, each once");
+  }
+  return out;
+}
+
+// sensitivity: {durations: [s, ...], targets: [m, ...], max_cost}: needs a survey mission (its
+// duration is what varies) and a metric target (the bounds are on its statistic).
+selection::SensitivitySpec read_sensitivity(const YamlReader& r, const YAML::Node& n,
+                                            const selection::SelectionSpec& s) {
+  r.expect_map(n, "sensitivity", {"durations", "targets", "max_cost"});
+  if (!s.scenario.mission.survey)
+    r.fail(n, "sensitivity", "needs a survey mission (mission.survey): its duration is what the table varies");
+  if (!s.target.metric)
+    r.fail(n, "sensitivity", "needs a metric target ({metric: cep95, max: m}): the table bounds that statistic");
+  selection::SensitivitySpec out;
+  out.durations = read_ascending(r, n, "sensitivity", "durations", Range::positive_up_to(1e6));
+  out.targets = read_ascending(r, n, "sensitivity", "targets", Range::positive_up_to(1e6));
+  if (n["max_cost"].IsDefined()) out.max_cost = r.require_double(n, "sensitivity", "max_cost", kPositive);
+  return out;
+}
+
 }  // namespace
 
 selection::SelectionSpec load_selection(const std::filesystem::path& file) {
@@ -95,8 +147,9 @@ selection::SelectionSpec load_selection(const std::filesystem::path& file) {
   return r.guarded([&] {
     const YAML::Node& root = r.root();
     r.expect_map(root, "",
-                 {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "search",
-                  "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search"});
+                 {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "exclude",
+                  "search", "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search",
+                  "sensitivity"});
     selection::SelectionSpec s;
     s.file = file;
     s.inputs.push_back(file);
@@ -153,6 +206,8 @@ selection::SelectionSpec load_selection(const std::filesystem::path& file) {
     read_target(r, root, s.target);
     if (root["budget"].IsDefined()) s.budget = r.require_double(root, "", "budget", kPositive);
     s.required = read_required(r, root, s.catalog);
+    s.excluded = read_excluded(r, root, s.catalog);
+    if (const YAML::Node n = root["sensitivity"]; n.IsDefined()) s.sensitivity = read_sensitivity(r, n, s);
     if (const YAML::Node n = root["search"]; n.IsDefined()) {
       r.expect_map(n, "search", {"prune", "monotone_shortcut"});
       s.prune = r.get_bool(n, "search", "prune", s.prune);

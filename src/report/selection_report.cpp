@@ -2,6 +2,7 @@
 
 #include "navtune/core/number_text.hpp"
 #include "navtune/report/plot.hpp"
+#include "navtune/report/sensitivity_report.hpp"
 #include "navtune/report/tables.hpp"
 #include "navtune/sim/trajectory.hpp"
 
@@ -54,23 +55,6 @@ std::string cell(const std::string& s) {
 }
 
 std::string code(const std::string& s) { return "`" + s + "`"; }
-
-// An amount of money: whole units with thousands separators, or two decimals below 100.
-std::string money(double v) {
-  if (!std::isfinite(v)) return sig(v);
-  char buf[64];
-  if (std::abs(v) < 100.0 && std::round(v) != v) {
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return buf;
-  }
-  std::snprintf(buf, sizeof buf, "%.0f", std::abs(v));
-  std::string digits = buf, out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return (v < 0 && out != "0" ? "-" : "") + out;
-}
 
 // "verified: <source>", or "estimate" (bold for prices) with its source when it names one.
 std::string source_text(bool verified, const std::string& source, bool bold) {
@@ -461,9 +445,10 @@ class ParetoPlot {
       : spec_(spec),
         result_(result),
         names_(result),
-        has_target_(spec.target.horizontal_mse && *spec.target.horizontal_mse > 0 &&
-                    std::isfinite(*spec.target.horizontal_mse)),
-        target_(has_target_ ? *spec.target.horizontal_mse : 1.0) {
+        metric_(spec.target.metric),
+        has_target_(metric_ || (spec.target.horizontal_mse && *spec.target.horizontal_mse > 0 &&
+                                std::isfinite(*spec.target.horizontal_mse))),
+        target_(metric_ ? metric_->max : has_target_ ? *spec.target.horizontal_mse : 1.0) {
     for (int i = 0; i < static_cast<int>(result.suites.size()); ++i)
       if (plottable(i)) shown_.push_back(i);
     for (std::size_t j = 0; j < result.pareto.size(); ++j)
@@ -487,7 +472,7 @@ class ParetoPlot {
     std::vector<std::array<double, 2>> points = add_series(base);
     std::optional<std::array<double, 2>> circled;
     if (plottable(result_.chosen))
-      circled = std::array<double, 2>{at(result_.chosen).total_cost, at(result_.chosen).horizontal.mean};
+      circled = std::array<double, 2>{at(result_.chosen).total_cost, y(at(result_.chosen))};
     Panel p = base;
     if (!place_labels(layout_, points, labels(false), p, circled)) {
       p = base;
@@ -507,23 +492,29 @@ class ParetoPlot {
   };
 
   const SuiteOutcome& at(int i) const { return result_.suites[static_cast<std::size_t>(i)]; }
+  double y(const SuiteOutcome& o) const { return selection::accuracy_measure(spec_, o); }
 
   bool plottable(int i) const {
     if (i < 0 || i >= static_cast<int>(result_.suites.size())) return false;
     const SuiteOutcome& o = at(i);
-    return is_tuned(o) && std::isfinite(o.total_cost) && std::isfinite(o.horizontal.mean) && o.horizontal.mean > 0;
+    return is_tuned(o) && std::isfinite(o.total_cost) && std::isfinite(y(o)) && y(o) > 0;
   }
 
   // Axis titles, the key, the target line and the margins.
   Panel base_panel() const {
     Panel base;
     base.xlabel = "total cost, hardware + operations (" + currency_of(spec_, result_) + ")";
-    base.ylabel = "horizontal MSE mse_x + mse_y, mean over validation seeds (m²)";
+    base.ylabel = metric_ ? std::string("horizontal ") + eval::metric_name(metric_->metric) +
+                                ", pooled over validation seeds (m)"
+                          : "horizontal MSE mse_x + mse_y, mean over validation seeds (m²)";
     base.log_y = true;
     base.key = "below center horizontal box";
     if (has_target_)
-      base.lines.push_back(
-          {target_, "target: upper 95 % bound ≤ " + sig(target_) + " m²", "lines dt 2 lw 2 lc rgb \"black\""});
+      base.lines.push_back({target_,
+                            metric_ ? "target: " + std::string(eval::metric_name(metric_->metric)) + " ≤ " +
+                                          sig(target_) + " m"
+                                    : "target: upper 95 % bound ≤ " + sig(target_) + " m²",
+                            "lines dt 2 lw 2 lc rgb \"black\""});
     base.margin_left = layout_.left;
     base.margin_right = layout_.right;
     base.margin_bottom = layout_.bottom;
@@ -553,8 +544,8 @@ class ParetoPlot {
     for (int i : shown_) {
       cmin = std::min(cmin, at(i).total_cost);
       cmax = std::max(cmax, at(i).total_cost);
-      ymin = std::min(ymin, at(i).horizontal.mean);
-      ymax = std::max(ymax, at(i).horizontal.mean);
+      ymin = std::min(ymin, y(at(i)));
+      ymax = std::max(ymax, y(at(i)));
     }
     if (has_target_) {
       ymin = std::min(ymin, target_);
@@ -599,13 +590,13 @@ class ParetoPlot {
     for (int i : shown_) {
       Series& s = at(i).status == SuiteStatus::Feasible ? feasible : infeasible;
       s.x.push_back(at(i).total_cost);
-      s.y.push_back(at(i).horizontal.mean);
-      points.push_back({at(i).total_cost, at(i).horizontal.mean});
+      s.y.push_back(y(at(i)));
+      points.push_back({at(i).total_cost, y(at(i))});
     }
     Series line{"Pareto front", {}, {}, "steps lw 2 lc rgb \"#2ca02c\""};
     for (const FrontPoint& fp : front_) {
       line.x.push_back(at(fp.index).total_cost);
-      line.y.push_back(at(fp.index).horizontal.mean);
+      line.y.push_back(y(at(fp.index)));
     }
     if (!feasible.x.empty()) base.series.push_back(feasible);
     if (!infeasible.x.empty()) base.series.push_back(infeasible);
@@ -613,7 +604,7 @@ class ParetoPlot {
     if (plottable(result_.chosen))
       base.series.push_back({"chosen: " + names_.name(at(result_.chosen).suite),
                              {at(result_.chosen).total_cost},
-                             {at(result_.chosen).horizontal.mean},
+                             {y(at(result_.chosen))},
                              "points pt 6 ps 2.8 lw 2 lc rgb \"#d62728\""});
     return points;
   }
@@ -625,7 +616,7 @@ class ParetoPlot {
     auto add = [&](int index, int number) {
       Label l;
       l.x = at(index).total_cost;
-      l.y = at(index).horizontal.mean;
+      l.y = y(at(index));
       l.text = numbers ? std::to_string(number) : names_.name(at(index).suite);
       l.bold = index == result_.chosen;
       l.color = l.bold ? "#d62728" : "black";
@@ -673,6 +664,7 @@ class ParetoPlot {
   const SelectionSpec& spec_;
   const SelectionResult& result_;
   const Names names_;
+  const std::optional<eval::AccuracyBound> metric_;
   const bool has_target_;
   const double target_;
   Layout layout_;
@@ -701,13 +693,15 @@ class SelectionReport {
                         *spec.target.horizontal_mse > 0),
         validation(spec.validation_seeds.size()) {}
 
-  std::string markdown(const fs::path& out_dir) const {
+  std::string markdown(const fs::path& out_dir, const selection::SensitivityResult* sensitivity) const {
     std::string md = "# Sensor-suite selection: " + result.name + "\n\n";
     md +=
         "The cheapest combination of sensors from the catalog whose tuned filter meets the accuracy target, and the "
         "trade-off between cost and accuracy over every suite. Inputs hash " +
         code(result.input_hash) + ".\n";
-    return md + searched() + answer() + plot(out_dir) + pareto_front() + every_suite() + counts() + catalog() + files();
+    return md + searched() + answer() + plot(out_dir) + pareto_front() +
+           (sensitivity ? sensitivity_section(spec, result, *sensitivity, out_dir) : std::string()) + every_suite() +
+           counts() + catalog() + files();
   }
 
  private:
@@ -721,10 +715,23 @@ class SelectionReport {
     md += "- **Scenario:** " + code(spec.scenario.name) + ": " + mission_summary(spec.scenario) + ".\n";
     md += "- **Catalog:** " + code(shown_path(spec.catalog.file)) + ", " + std::to_string(spec.catalog.options.size()) +
           " options (see [the catalog](#catalog) below); prices in " + cur + ".\n";
-    md += "- **Target:** " + target_text(spec.target) +
-          ", met when the upper bound of the 95 % confidence interval of "
-          "the mean (Student t) over the " +
-          std::to_string(validation) + " held-out validation seeds is at or below every bound.\n";
+    const bool mse_bound = spec.target.horizontal_mse || spec.target.x_mse || spec.target.y_mse || spec.target.z_mse;
+    md += "- **Target:** " + target_text(spec.target) + ", met when " +
+          (mse_bound ? "the upper bound of the 95 % confidence interval of the mean (Student t) over the " +
+                           std::to_string(validation) + " held-out validation seeds is at or below every MSE bound" +
+                           (spec.target.metric ? std::string(" and ") : std::string())
+                     : std::string()) +
+          (spec.target.metric ? "the " + std::string(eval::metric_name(spec.target.metric->metric)) +
+                                    " of the horizontal error, pooled over every time sample of the " +
+                                    std::to_string(validation) +
+                                    " held-out validation seeds (no confidence interval), is at or below its bound"
+                              : std::string()) +
+          ".\n";
+    if (!spec.excluded.empty()) {
+      std::string ids;
+      for (const std::string& id : spec.excluded) ids += (ids.empty() ? "" : ", ") + code(id);
+      md += "- **Left out of this selection:** " + ids + " (see the selection study for why).\n";
+    }
     md += "- **Budget:** " +
           (spec.budget ? money(*spec.budget) + " " + cur + " total cost; dearer suites are not evaluated"
                        : std::string("none")) +
@@ -796,12 +803,28 @@ class SelectionReport {
             (axis_targets[k] ? "≤ " + sig(*axis_targets[k]) : std::string("—")) + " |\n";
     md += "| horizontal (mse_x + mse_y) | " + mean_pm(c.horizontal) + " | " + sig(c.horizontal_upper) + " | " +
           (spec.target.horizontal_mse ? "≤ " + sig(*spec.target.horizontal_mse) : std::string("—")) + " |\n";
+    if (c.accuracy_known) md += accuracy_table(c);
     md += "\nOptimiser: " + c.optimizer_status + "; " + std::to_string(c.candidates) +
           (c.candidates == 1 ? " period" : " periods") + " tuned, " + std::to_string(c.evaluations) +
           " objective evaluations. Files: [tuned parameters](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/tuned.yaml), [robot_localization export](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/ekf.yaml), [tuning report](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n";
+    return md;
+  }
+
+  // The horizontal error statistics of a tuned suite, pooled over the validation seeds.
+  std::string accuracy_table(const SuiteOutcome& c) const {
+    std::string md = "\nHorizontal error of its tuned filter, pooled over every time sample of the " +
+                     std::to_string(validation) + " validation seeds (" + std::to_string(c.accuracy.samples) +
+                     " samples):\n\n| statistic | value (m) | target (m) |\n|---|---|---|\n";
+    for (const eval::AccuracyMetric m : {eval::AccuracyMetric::Drms2, eval::AccuracyMetric::Cep50,
+                                         eval::AccuracyMetric::Cep95, eval::AccuracyMetric::Max,
+                                         eval::AccuracyMetric::Final}) {
+      const bool bound = spec.target.metric && spec.target.metric->metric == m;
+      md += "| " + std::string(eval::metric_name(m)) + " | " + sig(eval::metric_value(c.accuracy, m)) + " | " +
+            (bound ? "≤ " + sig(spec.target.metric->max) : std::string("—")) + " |\n";
+    }
     return md;
   }
 
@@ -831,12 +854,22 @@ class SelectionReport {
             " more than it at any period, so it was not tuned";
     md += ".";
     if (!cheaper.empty()) {
-      md += " The next cheaper ones:\n\n| suite | total cost (" + cur + ") | what it missed by |\n|---|---|---|\n";
-      for (std::size_t j = 0; j < cheaper.size() && j < 5; ++j) {
+      const bool metrics = spec.target.metric.has_value();
+      md += std::string(" The cheaper ones") + (cheaper.size() > 8 ? ", nearest first" : "") +
+            (metrics ? " (horizontal error statistics pooled over the validation seeds, m)" : "") +
+            ":\n\n| suite | total cost (" + cur + ") |" +
+            (metrics ? " 2DRMS | CEP50 | CEP95 | max | final |" : "") + " what it missed by |\n|---|---|" +
+            (metrics ? "---|---|---|---|---|" : "") + "---|\n";
+      for (std::size_t j = 0; j < cheaper.size() && j < 8; ++j) {
         const SuiteOutcome& o = at(cheaper[j]);
         md += "| " + cell(names.name(o.suite)) + " | " +
-              (is_tuned(o) ? money(o.total_cost) : "≥ " + money(o.cost_lower_bound)) + " | " +
-              (is_tuned(o) ? missed_by(spec.target, o) : "inferred infeasible, not tuned") + " |\n";
+              (is_tuned(o) ? money(o.total_cost) : "≥ " + money(o.cost_lower_bound)) + " |";
+        if (metrics) {
+          const eval::HorizontalAccuracy& a = o.accuracy;
+          for (double v : {a.drms2, a.cep50, a.cep95, a.max, a.final})
+            md += " " + (is_tuned(o) && o.accuracy_known ? sig(v) : std::string("—")) + " |";
+        }
+        md += " " + (is_tuned(o) ? missed_by(spec.target, o) : std::string("inferred infeasible, not tuned")) + " |\n";
       }
     } else {
       md += "\n";
@@ -887,15 +920,22 @@ class SelectionReport {
   std::string plot(const fs::path& out_dir) const {
     std::string md;
     write_pareto_plot(spec, result, out_dir / "pareto");
-    md += "\n## Cost versus accuracy\n\n![Total cost versus horizontal MSE of every tuned suite](pareto.png)\n\n";
-    md +=
-        "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the mean horizontal MSE of its tuned "
-        "filter on the validation seeds (log axis); filled points meet the target, open ones miss it (the target "
-        "is judged on the upper 95 % bound, so a mean below the line can still miss it). The staircase joins the "
-        "Pareto front (no other tuned suite is both cheaper and more accurate), whose points are labelled";
+    const std::string measure = spec.target.metric ? "horizontal " + std::string(eval::metric_name(spec.target.metric->metric))
+                                                   : std::string("horizontal MSE");
+    md += "\n## Cost versus accuracy\n\n![Total cost versus " + measure + " of every tuned suite](pareto.png)\n\n";
+    md += "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the " +
+          (spec.target.metric ? measure + " of its tuned filter, pooled over the validation seeds (log axis)"
+                              : "mean horizontal MSE of its tuned filter on the validation seeds (log axis)") +
+          "; filled points meet the target, open ones miss it" +
+          (spec.target.horizontal_mse || spec.target.x_mse || spec.target.y_mse || spec.target.z_mse
+               ? " (an MSE bound is judged on the upper 95 % bound, so a mean below the line can still miss it)"
+               : "") +
+          ". The staircase joins the Pareto front (no other tuned suite is both cheaper and more accurate), whose "
+          "points are labelled";
     md += result.chosen >= 0 ? "; the chosen suite is circled in red." : ".";
-    md += horizontal_line ? " The dashed line is the horizontal target."
-                          : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
+    md += spec.target.metric ? " The dashed line is the target's bound."
+          : horizontal_line  ? " The dashed line is the horizontal target."
+                             : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
     if (spec.prune && result.pruned > 0)
       md += " Pruned suites were not tuned, so the front is complete only up to the chosen suite's cost.";
     md += "\n";
@@ -913,8 +953,11 @@ class SelectionReport {
           "In ascending cost; # is the number of the point in the plot where names do not fit there.\n\n"
           "| # | suite | hardware (" +
           cur + ") | operations (" + cur + ") | total (" + cur +
-          ") | horizontal MSE (m²) | upper 95 % (m²) | period (s) | meets target "
-          "|\n|---|---|---|---|---|---|---|---|---|\n";
+          ") | horizontal MSE (m²) | upper 95 % (m²) |" +
+          (spec.target.metric ? " " + std::string(eval::metric_name(spec.target.metric->metric)) + " (m) |"
+                              : std::string()) +
+          " period (s) | meets target |\n|---|---|---|---|---|---|---|" + (spec.target.metric ? "---|" : "") +
+          "---|---|\n";
       for (std::size_t j = 0; j < result.pareto.size(); ++j) {
         const int i = result.pareto[j];
         if (i < 0 || i >= count) continue;
@@ -922,8 +965,9 @@ class SelectionReport {
         const std::string name = cell(names.name(o.suite));
         md += "| " + std::to_string(j + 1) + " | " + (i == result.chosen ? "**" + name + "** (chosen)" : name) + " | " +
               money(o.suite.hardware_cost) + " | " + money(o.operations_cost) + " | " + money(o.total_cost) + " | " +
-              mean_pm(o.horizontal) + " | " + sig(o.horizontal_upper) + " | " + period_text(o) + " | " +
-              yes_no(o.status == SuiteStatus::Feasible) + " |\n";
+              mean_pm(o.horizontal) + " | " + sig(o.horizontal_upper) + " | " +
+              (spec.target.metric ? sig(selection::accuracy_measure(spec, o)) + " | " : std::string()) +
+              period_text(o) + " | " + yes_no(o.status == SuiteStatus::Feasible) + " |\n";
       }
     }
     return md;
@@ -1042,8 +1086,9 @@ class SelectionReport {
 
 }  // namespace
 
-std::string selection_report(const SelectionSpec& spec, const SelectionResult& result, const fs::path& out_dir) {
-  return SelectionReport(spec, result).markdown(out_dir);
+std::string selection_report(const SelectionSpec& spec, const SelectionResult& result, const fs::path& out_dir,
+                             const selection::SensitivityResult* sensitivity) {
+  return SelectionReport(spec, result).markdown(out_dir, sensitivity);
 }
 
 }  // namespace navtune::report

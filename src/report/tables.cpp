@@ -82,4 +82,20 @@ std::string summary_markdown(const eval::ExperimentResult& result) {
   return out;
 }
 
+std::string money(double v) {
+  if (!std::isfinite(v)) return sig(v);
+  char buf[64];
+  if (std::abs(v) < 100.0 && std::round(v) != v) {
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "%.0f", std::abs(v));
+  std::string digits = buf, out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return (v < 0 && out != "0" ? "-" : "") + out;
+}
+
 }  // namespace navtune::report

@@ -183,8 +183,10 @@ std::vector<Suite> enumerate_suites(const SelectionSpec& spec) {
   for (std::size_t k = 0; k < kKindCount; ++k) {
     const auto kind = static_cast<SensorKind>(k);
     const bool required = std::find(spec.required.begin(), spec.required.end(), kind) != spec.required.end();
-    for (const SensorOption* o : spec.catalog.options_of(kind))
-      if (!(required && o->none)) choices[k].push_back(o);
+    for (const SensorOption* o : spec.catalog.options_of(kind)) {
+      const bool excluded = std::find(spec.excluded.begin(), spec.excluded.end(), o->id) != spec.excluded.end();
+      if (!(required && o->none) && !excluded) choices[k].push_back(o);
+    }
     if (choices[k].empty())
       throw InvalidArgument(std::string("catalog ") + spec.catalog.file.string() + ": no option for the " +
                             (required ? "required " : "") + "kind '" + kind_name(kind) + "'");
@@ -284,6 +286,11 @@ double operations_cost(const SelectionSpec& spec, const Suite& suite, double per
   const Operations& ops = spec.catalog.operations;
   const double lost_hours = period > 0.0 ? ops.planned_hours * time_lost_per_fix(spec, suite) / period : 0.0;
   return lost_hours * ops.cost_per_hour + ops.planned_hours * surface.cost_per_hour;
+}
+
+double accuracy_measure(const SelectionSpec& spec, const SuiteOutcome& outcome) {
+  if (spec.target.metric && outcome.accuracy_known) return eval::metric_value(outcome.accuracy, spec.target.metric->metric);
+  return outcome.horizontal.mean;
 }
 
 std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points) {
@@ -968,7 +975,7 @@ void classify(const SelectionSpec& spec, const std::map<std::string, SuiteOutcom
   std::vector<int> index;
   for (std::size_t i = 0; i < result.suites.size(); ++i)
     if (is_tuned(result.suites[i].status)) {
-      points.push_back({result.suites[i].total_cost, result.suites[i].horizontal.mean});
+      points.push_back({result.suites[i].total_cost, accuracy_measure(spec, result.suites[i])});
       index.push_back(static_cast<int>(i));
     }
   for (int p : pareto_front(points)) result.pareto.push_back(index[static_cast<std::size_t>(p)]);

@@ -28,16 +28,31 @@ double AttitudeErrorModel::heading_sigma(const ImuSpec& spec, double latitude_de
   return std::hypot(spec.heading_error_sigma, gyrocompass);
 }
 
-AttitudeErrorModel::AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng)
+HeadingDeviation::HeadingDeviation(double one_cycle_sigma, double two_cycle_sigma, RngStream& rng) {
+  bcde_[0] = rng.normal(one_cycle_sigma);
+  bcde_[1] = rng.normal(one_cycle_sigma);
+  bcde_[2] = rng.normal(two_cycle_sigma);
+  bcde_[3] = rng.normal(two_cycle_sigma);
+}
+
+double HeadingDeviation::at_yaw(double yaw) const {
+  const double psi = 0.5 * std::numbers::pi - yaw;
+  return bcde_[0] * std::sin(psi) + bcde_[1] * std::cos(psi) + bcde_[2] * std::sin(2.0 * psi) +
+         bcde_[3] * std::cos(2.0 * psi);
+}
+
+AttitudeErrorModel::AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng,
+                                       RngStream deviation_rng)
     : spec_(spec),
       rng_(std::move(rng)),
       heading_(heading_sigma(spec, latitude_deg), spec.heading_error_time, 1.0 / spec.rate, rng_),
-      bias_(spec.heading_bias + rng_.normal(spec.heading_bias_sigma)) {}
+      bias_(spec.heading_bias + rng_.normal(spec.heading_bias_sigma)),
+      deviation_(spec.heading_deviation_one_cycle_sigma, spec.heading_deviation_two_cycle_sigma, deviation_rng) {}
 
-Vec3 AttitudeErrorModel::next() {
+Vec3 AttitudeErrorModel::next(double true_yaw) {
   const double heading = first_ ? heading_.value() : heading_.step(rng_);
   first_ = false;
-  return {spec_.roll_bias, spec_.pitch_bias, bias_ + heading};
+  return {spec_.roll_bias, spec_.pitch_bias, bias_ + heading + deviation_.at_yaw(true_yaw)};
 }
 
 void add_attitude_error(double* rpy, const Vec3& error) {

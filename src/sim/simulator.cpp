@@ -86,12 +86,15 @@ log::SensorSeries simulate_imu(const ScenarioSpec& spec, const Trajectory& traje
   ImuModel imu(s, spec.mission.gravity, RngStream(seed, s.name));
   auto series = make_series(s.name, log::SensorKind::Imu, s.rate, "base_link");
   std::optional<AttitudeErrorModel> attitude;
-  if (s.has_attitude_errors()) attitude.emplace(s, spec.mission.latitude, error_stream(seed, s.name, "attitude"));
+  if (s.has_attitude_errors())
+    attitude.emplace(s, spec.mission.latitude, error_stream(seed, s.name, "attitude"),
+                     error_stream(seed, s.name, "deviation"));
   const std::vector<double> times = sample_times(s.rate, duration);
   series.table.reserve(times.size());
   for (double t : times) {
-    std::array<double, 9> v = imu.sample(trajectory.state_at(t));
-    if (attitude) add_attitude_error(v.data(), attitude->next());
+    const StateVector truth = trajectory.state_at(t);
+    std::array<double, 9> v = imu.sample(truth);
+    if (attitude) add_attitude_error(v.data(), attitude->next(truth[kYaw]));
     series.table.append(t, v.data());
   }
   const double a = imu.attitude_std(), g = imu.gyro_white_std(), f = imu.accel_white_std();
@@ -128,6 +131,15 @@ log::SensorSeries simulate_imu(const ScenarioSpec& spec, const Trajectory& traje
     series.info.parameters["heading_error_time"] = s.heading_error_time;
     series.info.parameters["gyrocompass_heading_sigma"] = s.gyrocompass_heading_sigma;
     series.info.parameters["latitude_deg"] = spec.mission.latitude;
+    if (s.has_heading_deviation()) {
+      series.info.parameters["heading_deviation_one_cycle_sigma"] = s.heading_deviation_one_cycle_sigma;
+      series.info.parameters["heading_deviation_two_cycle_sigma"] = s.heading_deviation_two_cycle_sigma;
+      const auto& c = attitude->deviation().coefficients();
+      series.info.parameters["heading_deviation_b_drawn"] = c[0];
+      series.info.parameters["heading_deviation_c_drawn"] = c[1];
+      series.info.parameters["heading_deviation_d_drawn"] = c[2];
+      series.info.parameters["heading_deviation_e_drawn"] = c[3];
+    }
     series.info.parameters["heading_error_std"] = AttitudeErrorModel::heading_sigma(s, spec.mission.latitude);
   }
   return series;

@@ -115,4 +115,13 @@ std::vector<Waypoint> survey_waypoints(const SurveySpec& survey, double speed) {
   return out;
 }
 
+MissionSpec with_survey_duration(const MissionSpec& mission, double duration) {
+  if (!mission.survey) throw InvalidArgument("the mission is not a survey: its duration cannot be changed");
+  MissionSpec m = mission;
+  m.survey->lanes.reset();
+  m.survey->duration = duration;
+  m.waypoints = survey_waypoints(*m.survey, m.speed);
+  return m;
+}
+
 }  // namespace navtune::sim

@@ -120,10 +120,38 @@ TEST(CatalogLoader, ShippedCatalogHasTheIssuesOptions) {
   EXPECT_EQ(drone.surface_fix->name, "surface_fix");
 }
 
-TEST(SelectionLoader, DefaultSelectionLoadsEverything) {
-  const auto file = testing::source_path("configs/selection/default.yaml");
-  const selection::SelectionSpec s = load_selection(file);
+TEST(SelectionLoader, DefaultSelectionIsTheHourLongSurveyWithItsSensitivityTable) {
+  const selection::SelectionSpec s = load_selection(testing::source_path("configs/selection/default.yaml"));
   EXPECT_EQ(s.name, "default");
+  EXPECT_EQ(s.inputs[1].filename(), "litter-survey-1h.yaml");
+  ASSERT_TRUE(s.scenario.mission.survey);
+  EXPECT_EQ(s.scenario.mission.survey->duration, 3600.0);
+  EXPECT_EQ(s.scenario.mission.depth, 27.0);
+  EXPECT_FALSE(s.scenario.imu || s.scenario.dvl || s.scenario.depth || s.scenario.surface_fix);
+  EXPECT_EQ(s.excluded, (std::vector<std::string>{"drone-camera"}));
+  ASSERT_TRUE(s.target.metric);
+  EXPECT_EQ(s.target.metric->metric, eval::AccuracyMetric::Cep95);
+  EXPECT_EQ(s.target.metric->max, 2.0);
+  EXPECT_FALSE(s.target.horizontal_mse);
+  ASSERT_TRUE(s.sensitivity);
+  EXPECT_EQ(s.sensitivity->durations, (std::vector<double>{600, 1800, 3600, 10800}));
+  EXPECT_EQ(s.sensitivity->targets, (std::vector<double>{0.5, 1, 2, 5}));
+  EXPECT_EQ(s.sensitivity->max_cost, 20000.0);
+  // The quick selection is the same but for its 10-minute survey, periods and table.
+  const selection::SelectionSpec q = load_selection(testing::source_path("configs/selection/quick.yaml"));
+  EXPECT_EQ(q.scenario.mission.survey->duration, 600.0);
+  EXPECT_FALSE(q.sensitivity);
+  EXPECT_EQ(q.excluded, s.excluded);
+  EXPECT_EQ(q.target.metric->max, s.target.metric->max);
+  EXPECT_EQ(q.training_seeds, s.training_seeds);
+  EXPECT_EQ(q.validation_seeds, s.validation_seeds);
+  EXPECT_EQ(q.optimizer.max_iterations, s.optimizer.max_iterations);
+}
+
+TEST(SelectionLoader, PaperSelectionLoadsEverything) {
+  const auto file = testing::source_path("configs/selection/paper.yaml");
+  const selection::SelectionSpec s = load_selection(file);
+  EXPECT_EQ(s.name, "paper");
   ASSERT_EQ(s.inputs.size(), 4u);
   EXPECT_EQ(s.inputs[0], file);
   EXPECT_EQ(s.inputs[1].filename(), "paper.yaml");

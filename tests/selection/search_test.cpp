@@ -2,6 +2,10 @@
 // searches on a small synthetic catalog whose answer is known by construction (pruned,
 // exhaustive, monotonicity shortcut, parallel jobs, resumed).
 #include "navtune/selection/search.hpp"
+#include "navtune/selection/sensitivity.hpp"
+#include "navtune/eval/experiment.hpp"
+#include "navtune/sim/survey.hpp"
+#include "navtune/tuning/tuner.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/core/rng.hpp"
@@ -10,8 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 
 namespace navtune::selection {
@@ -139,6 +145,17 @@ TEST(Suites, EveryCombinationOnceRequiredKindsWithoutNoneAscendingCost) {
   EXPECT_EQ(enumerate_suites(spec).size(), 2u * 3u);
   // A required kind with only "none" cannot be satisfied.
   spec.required.push_back(SensorKind::Dvl);
+  EXPECT_THROW(enumerate_suites(spec), InvalidArgument);
+}
+
+TEST(Suites, ExcludedOptionsAreInNoSuite) {
+  SelectionSpec spec = synthetic_spec();
+  const std::size_t all = enumerate_suites(spec).size();
+  spec.excluded = {"useless"};
+  const std::vector<Suite> suites = enumerate_suites(spec);
+  EXPECT_EQ(suites.size(), all - all / 4);  // one of the four USBL options
+  for (const Suite& s : suites) EXPECT_NE(s.option(SensorKind::Usbl).id, "useless") << s.id;
+  spec.excluded = {"grade1", "grade2"};  // every IMU, and the IMU is required
   EXPECT_THROW(enumerate_suites(spec), InvalidArgument);
 }
 
@@ -484,6 +501,128 @@ TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
   }
   // Fixes every few seconds at 5 cm bound the drift that the IMU alone cannot.
   EXPECT_LT(outcome_of(r, "surface_fix-drone").horizontal.mean, outcome_of(r, "surface_fix-none").horizontal.mean);
+}
+
+// The synthetic search on a small survey (16 m lanes 8 m apart, flown for `duration` s) with a
+// CEP95 target of 2 m and a sensitivity table over two durations and three bounds.
+SelectionSpec survey_spec(double duration) {
+  SelectionSpec spec = synthetic_spec();
+  sim::SurveySpec survey;
+  survey.area = sim::rectangle_area({0, -4}, 16, 16, 0);
+  survey.lane_spacing = 8;
+  survey.duration = duration;
+  spec.scenario.mission.survey = survey;
+  spec.scenario.mission.waypoints = sim::survey_waypoints(survey, spec.scenario.mission.speed);
+  spec.target = {};
+  spec.target.metric = eval::AccuracyBound{eval::AccuracyMetric::Cep95, 2.0};
+  spec.sensitivity = SensitivitySpec{{40, 80}, {0.5, 2, 50}, std::nullopt};
+  return spec;
+}
+
+TEST(Sensitivity, EveryCellIsTheCheapestPointMeetingItsBoundAndTheSelectionsOwnCellIsItsAnswer) {
+  TempDir dir("selection");
+  const SelectionSpec spec = survey_spec(80);
+  SearchOptions o;
+  o.out = dir / "s";
+  o.threads = 2;
+  const SelectionResult sel = run_selection(spec, o);
+  ASSERT_GE(sel.chosen, 0);
+  const SensitivityResult sens = run_sensitivity(spec, o, sel);
+  ASSERT_EQ(sens.cells.size(), 6u);
+  ASSERT_FALSE(sens.points.empty());
+  // By definition, against every point considered: an answer meets its bound and nothing cheaper
+  // does; a cell without one has no point meeting it.
+  for (const SensitivityCell& c : sens.cells) {
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (const SensitivityPoint& p : sens.points)
+      if (p.duration == c.duration && p.value <= c.target) cheapest = std::min(cheapest, p.total_cost);
+    if (c.point < 0) {
+      EXPECT_FALSE(std::isfinite(cheapest)) << c.duration << " s, " << c.target << " m";
+      continue;
+    }
+    const SensitivityPoint& a = sens.points[static_cast<std::size_t>(c.point)];
+    EXPECT_EQ(a.duration, c.duration);
+    EXPECT_LE(a.value, c.target);
+    EXPECT_EQ(a.total_cost, cheapest);
+  }
+  // The 50 m bound is met by the IMU alone over 40 s; the 0.5 m one needs the good USBL: the
+  // table must differ across bounds (else it could be a copy of the answer).
+  EXPECT_NE(sens.cell(0, 0).point, sens.cell(0, 2).point);
+  // The selection's own duration and bound (80 s, 2 m) give the selection's answer, and the points
+  // at its own duration are its validation results, bit for bit.
+  const SensitivityCell& own = sens.cell(1, 1);
+  ASSERT_GE(own.point, 0);
+  EXPECT_EQ(sens.points[static_cast<std::size_t>(own.point)].suite, sel.chosen);
+  for (const SensitivityPoint& p : sens.points)
+    if (p.duration == 80 && p.period == 0) {
+      EXPECT_EQ(p.accuracy.cep95, sel.suites[static_cast<std::size_t>(p.suite)].accuracy.cep95);
+    }
+  // Exact: every suite cheaper (lower bound) than the dearest answer was considered, in order.
+  double dearest = 0;
+  for (const SensitivityCell& c : sens.cells)
+    dearest = c.point < 0 ? std::numeric_limits<double>::infinity()
+                          : std::max(dearest, sens.points[static_cast<std::size_t>(c.point)].total_cost);
+  for (std::size_t i = 0; i < sel.suites.size(); ++i) {
+    const bool considered = std::find(sens.considered.begin(), sens.considered.end(), static_cast<int>(i)) !=
+                            sens.considered.end();
+    if (sel.suites[i].cost_lower_bound <= dearest) {
+      EXPECT_TRUE(considered) << sel.suites[i].suite.id;
+    }
+  }
+  EXPECT_TRUE(std::is_sorted(sens.considered.begin(), sens.considered.end()));
+}
+
+TEST(Sensitivity, AnotherDurationIsTheTunedFilterValidatedOnThatSurveyAndAResumedRunRepeatsIt) {
+  TempDir dir("selection");
+  const SelectionSpec spec = survey_spec(80);
+  SearchOptions o;
+  o.out = dir / "s";
+  o.threads = 2;
+  const SelectionResult sel = run_selection(spec, o);
+  const SensitivityResult sens = run_sensitivity(spec, o, sel);
+  // A 40 s point, recomputed from the suite's tuned filter on the 40 s survey: the same bits.
+  const SensitivityPoint* p = nullptr;
+  for (const SensitivityPoint& q : sens.points)
+    if (q.duration == 40 && sel.suites[static_cast<std::size_t>(q.suite)].status == SuiteStatus::Feasible) p = &q;
+  ASSERT_NE(p, nullptr);
+  const SuiteOutcome& s = sel.suites[static_cast<std::size_t>(p->suite)];
+  tuning::StudySpec study = suite_study(spec, s.suite);
+  study.scenario.mission = sim::with_survey_duration(study.scenario.mission, 40);
+  eval::ExperimentSpec e;
+  e.name = "check";
+  e.seeds = spec.validation_seeds;
+  tuning::RunOptions retrace;  // the suite's tuned filter, from its evaluation log (no new evaluations)
+  retrace.out = o.out / s.directory;
+  retrace.resume = true;
+  const tuning::StudyResult tuned = tuning::run_study(suite_study(spec, s.suite), retrace);
+  e.runs.push_back({"tuned", "", study.scenario, tuned.candidates.front().tuned_filter});
+  const eval::RunSummary r = eval::run_experiment(e, 1).runs.front();
+  EXPECT_EQ(r.horizontal.cep95, p->accuracy.cep95);
+  EXPECT_EQ(r.horizontal.samples, p->accuracy.samples);
+  EXPECT_LT(r.horizontal.samples, s.accuracy.samples);  // a shorter survey has fewer estimate rows
+  // Resumed (every tuning retraced from its log, with one thread): the same table, bit for bit.
+  o.resume = true;
+  o.threads = 1;
+  const SelectionResult again = run_selection(spec, o);
+  const SensitivityResult twice = run_sensitivity(spec, o, again);
+  ASSERT_EQ(twice.points.size(), sens.points.size());
+  for (std::size_t i = 0; i < sens.points.size(); ++i) EXPECT_EQ(twice.points[i].value, sens.points[i].value);
+  for (std::size_t i = 0; i < sens.cells.size(); ++i) EXPECT_EQ(twice.cells[i].point, sens.cells[i].point);
+  EXPECT_EQ(twice.tuned_here, sens.tuned_here);
+}
+
+TEST(Sensitivity, MaxCostStopsTheTableAndSaysSo) {
+  TempDir dir("selection");
+  SelectionSpec spec = survey_spec(80);
+  spec.sensitivity->max_cost = 50;  // below every USBL suite: only the IMU-only suites are considered
+  SearchOptions o;
+  o.out = dir / "s";
+  o.threads = 2;
+  const SelectionResult sel = run_selection(spec, o);
+  const SensitivityResult sens = run_sensitivity(spec, o, sel);
+  EXPECT_EQ(sens.stop_reason, "max_cost");
+  for (int i : sens.considered) EXPECT_LE(sel.suites[static_cast<std::size_t>(i)].cost_lower_bound, 50.0);
+  EXPECT_LT(sens.cell(1, 0).point, 0);  // 0.5 m needs a USBL
 }
 
 }  // namespace

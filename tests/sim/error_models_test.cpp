@@ -62,13 +62,65 @@ TEST(AttitudeErrorModel, BiasesAreConstantAndTheHeadingErrorIsCentredOnTheBias) 
   const int m = 10000;
   double sum = 0.0;
   for (int k = 0; k < m; ++k) {
-    AttitudeErrorModel model(s, 0.0, error_stream(static_cast<std::uint64_t>(k), "imu", "attitude"));
-    const Vec3 e = model.next();
+    const auto seed = static_cast<std::uint64_t>(k);
+    AttitudeErrorModel model(s, 0.0, error_stream(seed, "imu", "attitude"), error_stream(seed, "imu", "deviation"));
+    const Vec3 e = model.next(0.3);
     EXPECT_EQ(e[0], 0.01);
     EXPECT_EQ(e[1], -0.02);
     sum += e[2];
   }
   EXPECT_NEAR(sum / m, 0.05, 4.5 * 0.03 / std::sqrt(m));
+}
+
+TEST(HeadingDeviation, OneCycleFlipsOnReciprocalHeadingsAndTwoCycleDoesNot) {
+  // Exact identities of the curve, per run: one-cycle terms change sign under psi -> psi + pi,
+  // two-cycle terms do not; and psi = pi/2 - yaw (north is yaw pi/2, east yaw 0).
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    RngStream a(seed, "a"), b(seed, "b");
+    const HeadingDeviation one(0.02, 0.0, a), two(0.0, 0.01, b);
+    for (double yaw : {-2.0, -0.4, 0.0, 0.7, 1.9}) {
+      EXPECT_NEAR(one.at_yaw(yaw) + one.at_yaw(yaw + kPi), 0.0, 1e-15);
+      EXPECT_NEAR(two.at_yaw(yaw) - two.at_yaw(yaw + kPi), 0.0, 1e-15);
+    }
+    EXPECT_NEAR(one.at_yaw(0.5 * kPi), one.coefficients()[1], 1e-15);  // north: C cos 0
+    EXPECT_NEAR(one.at_yaw(0.0), one.coefficients()[0], 1e-15);        // east: B sin(pi/2)
+  }
+}
+
+TEST(HeadingDeviation, DeviationAtAHeadingHasTheSumOfTheCycleVariances) {
+  // At any fixed heading the deviation over M runs is N(0, s1^2 + s2^2) (the squared sines and
+  // cosines sum to one), iid: its sample variance is within 4.5 sd of the chi-square's relative
+  // sd sqrt(2 / M); the B coefficients alone have variance s1^2 likewise.
+  const double s1 = 0.0122, s2 = 0.0052, yaw = 0.37;
+  const int m = 20000;
+  double sum_d = 0.0, sum_b = 0.0;
+  for (int k = 0; k < m; ++k) {
+    RngStream rng(static_cast<std::uint64_t>(k), "imu/deviation");
+    const HeadingDeviation d(s1, s2, rng);
+    sum_d += d.at_yaw(yaw) * d.at_yaw(yaw);
+    sum_b += d.coefficients()[0] * d.coefficients()[0];
+  }
+  const double v = s1 * s1 + s2 * s2, tol = 4.5 * std::sqrt(2.0 / m);
+  EXPECT_NEAR(sum_d / m / v, 1.0, tol);
+  EXPECT_NEAR(sum_b / m / (s1 * s1), 1.0, tol);
+}
+
+TEST(AttitudeErrorModel, DeviationFollowsTheTrueHeadingAndLeavesTheOtherDrawsAlone) {
+  // With the deviation on, the heading error is the same run's error without it plus the curve at
+  // the true yaw, exactly: its draws come from their own stream.
+  ImuSpec off;
+  off.heading_bias_sigma = 0.01;
+  off.heading_error_sigma = 0.005;
+  ImuSpec on = off;
+  on.heading_deviation_one_cycle_sigma = 0.02;
+  on.heading_deviation_two_cycle_sigma = 0.01;
+  AttitudeErrorModel a(off, 0.0, error_stream(3, "imu", "attitude"), error_stream(3, "imu", "deviation"));
+  AttitudeErrorModel b(on, 0.0, error_stream(3, "imu", "attitude"), error_stream(3, "imu", "deviation"));
+  ASSERT_NE(b.deviation().coefficients()[0], 0.0);
+  for (double yaw : {0.0, 1.0, -2.5, 3.0}) {
+    const double plain = a.next(yaw)[2];
+    EXPECT_NEAR(b.next(yaw)[2], plain + b.deviation().at_yaw(yaw), 1e-15);
+  }
 }
 
 TEST(AttitudeErrorModel, AddedHeadingIsWrapped) {

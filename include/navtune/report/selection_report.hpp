@@ -4,6 +4,7 @@
 // the specification and the result (no timings), so a re-run writes identical bytes.
 #include "navtune/selection/search.hpp"
 #include "navtune/selection/selection.hpp"
+#include "navtune/selection/sensitivity.hpp"
 
 #include <filesystem>
 #include <string>
@@ -32,9 +33,11 @@ void write_pareto_plot(const selection::SelectionSpec& spec, const selection::Se
 
 /// Draws the Pareto plot into out_dir/pareto.{svg,png} and returns the report's Markdown, whose
 /// links are relative to out_dir: pareto.png/.svg, suites.csv (the caller writes selection_csv
-/// there) and each tuned suite's <directory>/{tuned.yaml,ekf.yaml,report.md}.
+/// there) and each tuned suite's <directory>/{tuned.yaml,ekf.yaml,report.md}. With a sensitivity
+/// result, its section (report/sensitivity_report.hpp) follows the Pareto front.
 std::string selection_report(const selection::SelectionSpec& spec, const selection::SelectionResult& result,
-                             const std::filesystem::path& out_dir);
+                             const std::filesystem::path& out_dir,
+                             const selection::SensitivityResult* sensitivity = nullptr);
 
 /// The short name of a suite used in the report and the plot: the ids of its options that are
 /// not "none", joined by '+', leaving out kinds whose option is the same in every suite of the

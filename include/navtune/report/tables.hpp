@@ -15,6 +15,8 @@ std::string summary_markdown(const eval::ExperimentResult& result);
 
 /// A number for a Markdown table with `digits` significant digits (1.23e-05, 0.0123, 12.3).
 std::string sig(double v, int digits = 3);
+/// An amount of money: whole units with thousands separators (12,345), or two decimals below 100.
+std::string money(double v);
 /// "mean +- half" with matching precision.
 std::string mean_pm(const eval::MeanCi& v, int digits = 3);
 

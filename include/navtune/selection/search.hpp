@@ -108,6 +108,10 @@ tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite);
 double time_lost_per_fix(const SelectionSpec& spec, const Suite& suite);
 double operations_cost(const SelectionSpec& spec, const Suite& suite, double period);
 
+/// The accuracy a selection ranks tuned suites by (the Pareto front, the plot): the pooled
+/// statistic of a metric target (m), else the mean horizontal MSE (m^2).
+double accuracy_measure(const SelectionSpec& spec, const SuiteOutcome& outcome);
+
 /// Indices of the points (cost, error) that no other point dominates (no worse in both, better in
 /// one), in ascending cost. Equal points are all kept.
 std::vector<int> pareto_front(const std::vector<std::array<double, 2>>& points);

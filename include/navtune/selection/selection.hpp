@@ -25,6 +25,15 @@ struct AccuracyTarget {
   std::optional<eval::AccuracyBound> metric;  // {metric: cep95, max: 2.0} (m)
 };
 
+/// The sensitivity of the answer: the cheapest suite meeting each bound on the target's metric,
+/// on the same survey flown for each duration. Each suite is tuned once, on the selection's own
+/// mission; each duration re-validates the tuned filters on its own missions.
+struct SensitivitySpec {
+  std::vector<double> durations;   // s of survey
+  std::vector<double> targets;     // m, bounds on the selection target's metric
+  std::optional<double> max_cost;  // suites whose lower bound exceeds it are not tuned for the table
+};
+
 struct SelectionSpec {
   std::string name;
   std::filesystem::path file;
@@ -39,6 +48,8 @@ struct SelectionSpec {
   AccuracyTarget target;
   std::optional<double> budget;      // total cost ceiling; dearer suites are not evaluated
   std::vector<SensorKind> required;  // kinds whose "none" option is excluded
+  std::vector<std::string> excluded;  // catalog option ids this selection leaves out (e.g. no drone at depth)
+  std::optional<SensitivitySpec> sensitivity;
   // How every suite is tuned (the tuning study's fields).
   std::vector<tuning::FreeGroup> free;
   tuning::ObjectiveOptions objective;

@@ -8,6 +8,7 @@
 #include "navtune/core/state.hpp"
 #include "navtune/sim/scenario_spec.hpp"
 
+#include <array>
 #include <string>
 
 namespace navtune::sim {
@@ -31,16 +32,37 @@ class StationaryGaussMarkov {
   double phi_, step_std_, value_;
 };
 
+/// A compass's residual deviation curve after calibration, fixed for a run: the error at heading
+/// psi (clockwise from north) is B sin psi + C cos psi + D sin 2psi + E cos 2psi. The one-cycle
+/// part (B, C) changes sign on a reciprocal heading, so on a lawnmower it does not cancel: it
+/// pushes every lane the same way, like a false current. The two-cycle part (D, E) does not.
+class HeadingDeviation {
+ public:
+  HeadingDeviation() = default;
+  /// Draws B, C ~ N(0, one_cycle^2) and D, E ~ N(0, two_cycle^2), in that order.
+  HeadingDeviation(double one_cycle_sigma, double two_cycle_sigma, RngStream& rng);
+  /// The deviation at an ENU yaw (counter-clockwise from east), i.e. at psi = pi/2 - yaw.
+  double at_yaw(double yaw) const;
+  const std::array<double, 4>& coefficients() const { return bcde_; }  // B, C, D, E
+
+ private:
+  std::array<double, 4> bcde_{};
+};
+
 /// The attitude error an AHRS or a gyrocompass adds to the IMU's orientation: constant roll and
 /// pitch biases, and heading = heading_bias + N(0, heading_bias_sigma^2) (drawn at construction)
-/// + a stationary Gauss-Markov error (heading_sigma(), heading_error_time).
+/// + a stationary Gauss-Markov error (heading_sigma(), heading_error_time) + the compass's
+/// deviation at the true heading (drawn from `deviation_rng`, so that switching it on leaves the
+/// other draws unchanged).
 class AttitudeErrorModel {
  public:
-  AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng);
+  AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng, RngStream deviation_rng);
   /// hypot(heading_error_sigma, gyrocompass_heading_sigma / cos(latitude)).
   static double heading_sigma(const ImuSpec& spec, double latitude_deg);
-  /// The error of the next sample (roll, pitch, yaw; rad); the first call gives the first sample's.
-  Vec3 next();
+  /// The error of the next sample (roll, pitch, yaw; rad) at the vehicle's true yaw; the first
+  /// call gives the first sample's.
+  Vec3 next(double true_yaw);
+  const HeadingDeviation& deviation() const { return deviation_; }
   /// heading_bias plus this run's draw.
   double heading_bias() const { return bias_; }
 
@@ -49,6 +71,7 @@ class AttitudeErrorModel {
   RngStream rng_;
   StationaryGaussMarkov heading_;
   double bias_;
+  HeadingDeviation deviation_;
   bool first_ = true;
 };
 

@@ -14,8 +14,18 @@ struct Waypoint {
   double y = 0.0;
 };
 
+/// A survey as users plan it (sim/survey.hpp turns it into waypoints).
+struct SurveySpec {
+  std::vector<Waypoint> area;      // polygon corners in order (a rectangle has four), world ENU (m)
+  double lane_spacing = 10.0;      // m between adjacent lanes
+  double lane_heading = 0.0;       // rad, direction of the lanes from the x (East) axis
+  std::optional<int> lanes;        // lanes flown; when the area has fewer, the pattern flies back
+  std::optional<double> duration;  // s: as many lanes as fit at `speed` (nominal path length)
+};
+
 struct MissionSpec {
   std::vector<Waypoint> waypoints;    // visited in order; the vehicle starts at rest at the first
+  std::optional<SurveySpec> survey;   // when the waypoints were generated from a survey
   double depth = 5.0;                 // mission depth (m, positive down)
   bool start_at_surface = false;      // dive from the surface at descent_rate before the first leg
   double descent_rate = 0.5;          // m/s, for the initial dive
@@ -63,7 +73,10 @@ struct ImuSpec {
   // of a compass calibration) + a first-order Gauss-Markov process (correlation time
   // heading_error_time) whose stationary std is hypot(heading_error_sigma,
   // gyrocompass_heading_sigma / cos(latitude)): a magnetometer AHRS gives the first, a
-  // gyrocompassing FOG the second ("x deg secant latitude").
+  // gyrocompassing FOG the second ("x deg secant latitude"). A magnetic compass also keeps the
+  // residual deviation curve of its calibration, a function of the heading psi (clockwise from
+  // north): B sin psi + C cos psi (one-cycle, hard iron) + D sin 2psi + E cos 2psi (two-cycle,
+  // soft iron), B, C ~ N(0, one_cycle^2) and D, E ~ N(0, two_cycle^2) drawn once per run.
   double roll_bias = 0.0;                  // rad
   double pitch_bias = 0.0;                 // rad
   double heading_bias = 0.0;               // rad
@@ -71,9 +84,14 @@ struct ImuSpec {
   double heading_error_sigma = 0.0;        // rad
   double heading_error_time = 300.0;       // s
   double gyrocompass_heading_sigma = 0.0;  // rad at the equator
+  double heading_deviation_one_cycle_sigma = 0.0;  // rad
+  double heading_deviation_two_cycle_sigma = 0.0;  // rad
+  bool has_heading_deviation() const {
+    return heading_deviation_one_cycle_sigma > 0.0 || heading_deviation_two_cycle_sigma > 0.0;
+  }
   bool has_attitude_errors() const {
     return roll_bias != 0.0 || pitch_bias != 0.0 || heading_bias != 0.0 || heading_bias_sigma > 0.0 ||
-           heading_error_sigma > 0.0 || gyrocompass_heading_sigma > 0.0;
+           heading_error_sigma > 0.0 || gyrocompass_heading_sigma > 0.0 || has_heading_deviation();
   }
 };
 

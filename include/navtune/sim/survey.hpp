@@ -9,14 +9,6 @@
 
 namespace navtune::sim {
 
-struct SurveySpec {
-  std::vector<Waypoint> area;      // polygon corners in order (a rectangle has four), world ENU (m)
-  double lane_spacing = 10.0;      // m between adjacent lanes
-  double lane_heading = 0.0;       // rad, direction of the lanes from the x (East) axis
-  std::optional<int> lanes;        // lanes flown; when the area has fewer, the pattern flies back
-  std::optional<double> duration;  // s: as many lanes as fit at `speed` (nominal path length)
-};
-
 /// The corners of a rectangle with one corner at `origin`, sides `length` along `heading` (rad)
 /// and `width` to its left.
 std::vector<Waypoint> rectangle_area(Waypoint origin, double length, double width, double heading);
@@ -30,5 +22,9 @@ std::vector<Waypoint> rectangle_area(Waypoint origin, double length, double widt
 /// three corners, a non-positive spacing or speed, or neither / both of lanes and duration, or
 /// when not one lane fits.
 std::vector<Waypoint> survey_waypoints(const SurveySpec& survey, double speed);
+
+/// The same survey flown for `duration` (s) instead: its waypoints regenerated. Throws
+/// InvalidArgument when the mission is not a survey.
+MissionSpec with_survey_duration(const MissionSpec& mission, double duration);
 
 }  // namespace navtune::sim

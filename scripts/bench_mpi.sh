@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Parallel efficiency of `mpirun -np 2 navtune select` on the default selection with pruning off
+# Parallel efficiency of `mpirun -np 2 navtune select` on the paper-mission selection
+# (configs/selection/paper.yaml, the default before the one-hour survey) with pruning off
 # (all 81 suites tuned, so the work is the same whatever the order): one process with one
 # thread, then two ranks with one thread each, in one run; prints both times, the speed-up and
 # the efficiency (speed-up / 2), and checks that both wrote the same files.
@@ -15,17 +16,17 @@ rm -rf "$OUT"
 mkdir -p "$OUT"
 # As root (CI, containers) Open MPI wants both of these.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# The variant lives beside the default so that its relative paths still resolve.
+# The variant lives beside the selection so that its relative paths still resolve.
 variant=configs/selection/.bench-mpi.yaml
 trap 'rm -f "$variant"' EXIT
-edits=(-e "s/^name: default/name: default-no-pruning/" -e "s/^search: .*/search: {prune: false, monotone_shortcut: false}/")
+edits=(-e "s/^name: paper/name: paper-no-pruning/" -e "s/^search: .*/search: {prune: false, monotone_shortcut: false}/")
 if [ "${BENCH_MPI_BUDGET:-full}" = reduced ]; then
   edits+=(-e "s/^optimizer: .*/optimizer: {name: ipopt, max_iterations: 10, max_evaluations: 200}/"
           -e "s/^training_seeds: .*/training_seeds: {first: 101, count: 2}/"
           -e "s/^validation_seeds: .*/validation_seeds: {first: 1001, count: 6}/"
           -e "s/^period_search: .*/period_search: {method: grid, candidates: [20, 80]}/")
 fi
-sed "${edits[@]}" configs/selection/default.yaml >"$variant"
+sed "${edits[@]}" configs/selection/paper.yaml >"$variant"
 seconds() { local start=$SECONDS; "$@" >/dev/null; echo $((SECONDS - start)); }
 # Same relative --out in both runs (the files name it): each runs in its own directory.
 mkdir -p "$OUT/one" "$OUT/two"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Checks the monotonicity shortcut against the exhaustive search on the default catalog: the
-# default selection with every suite tuned (no pruning), with and without the shortcut, at a
+# paper-mission selection (configs/selection/paper.yaml) with every suite tuned (no pruning), with and without the shortcut, at a
 # reduced tuning budget (10 Ipopt iterations, 2 training and 6 validation seeds, periods 20 and
 # 80 s) so that all 81 suites fit in minutes. Prints both answers and every suite the shortcut
 # inferred infeasible together with its exhaustive status.
@@ -11,17 +11,17 @@ BUILD_DIR="${NAVTUNE_BUILD_DIR:-build}"
 OUT="${1:-out/monotone-check}"
 rm -rf "$OUT"
 mkdir -p "$OUT"
-# The variants live beside the default so that its relative paths still resolve.
+# The variants live beside the selection so that its relative paths still resolve.
 for variant in exhaustive monotone; do
   shortcut=false
   [ "$variant" = monotone ] && shortcut=true
-  sed -e "s/^name: default/name: default-$variant-check/" \
+  sed -e "s/^name: paper/name: paper-$variant-check/" \
       -e "s/^search: .*/search: {prune: false, monotone_shortcut: $shortcut}/" \
       -e "s/^optimizer: .*/optimizer: {name: ipopt, max_iterations: 10, max_evaluations: 200}/" \
       -e "s/^training_seeds: .*/training_seeds: {first: 101, count: 2}/" \
       -e "s/^validation_seeds: .*/validation_seeds: {first: 1001, count: 6}/" \
       -e "s/^period_search: .*/period_search: {method: grid, candidates: [20, 80]}/" \
-      configs/selection/default.yaml > "configs/selection/.check-$variant.yaml"
+      configs/selection/paper.yaml > "configs/selection/.check-$variant.yaml"
 done
 trap 'rm -f configs/selection/.check-exhaustive.yaml configs/selection/.check-monotone.yaml' EXIT
 "$BUILD_DIR/navtune" select configs/selection/.check-exhaustive.yaml --out "$OUT/exhaustive" -q --threads 1 &

@@ -29,10 +29,10 @@ free:
 objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
 # A reduced budget against the paper-mission selection's (4 training seeds, 60 iterations, 20
 # validation seeds): one evaluation of an hour-long mission costs what 17 of the paper's do.
-optimizer: {name: ipopt, max_iterations: 30, max_evaluations: 300}
+optimizer: {name: ipopt, max_iterations: 20, max_evaluations: 200}
 training_seeds: {first: 101, count: 2}
 validation_seeds: {first: 1001, count: 10}
-period_search: {method: grid, candidates: [900, 1800]}
+period_search: {method: grid, candidates: [1800]}   # s: one surfacing per half hour (each costs about 2.5 min from 27 m)
 # Suites are tuned on the one-hour survey; each duration re-validates them on its own missions.
 # max_cost: a small team's budget for the navigation sensors and the surfacing time.
-sensitivity: {durations: [600, 1800, 3600, 10800], targets: [0.5, 1, 2, 5], max_cost: 20000}
+sensitivity: {durations: [600, 1800, 3600, 10800], targets: [0.5, 1, 2, 5], max_cost: 16000}

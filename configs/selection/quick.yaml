@@ -21,7 +21,7 @@ free:
 objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
 # A reduced budget against the paper-mission selection's (4 training seeds, 60 iterations, 20
 # validation seeds): one evaluation of an hour-long mission costs what 17 of the paper's do.
-optimizer: {name: ipopt, max_iterations: 30, max_evaluations: 300}
+optimizer: {name: ipopt, max_iterations: 20, max_evaluations: 200}
 training_seeds: {first: 101, count: 2}
 validation_seeds: {first: 1001, count: 10}
 period_search: {method: grid, candidates: [150, 300]}   # s: surfacing within the 10 minutes

@@ -17,10 +17,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 namespace navtune::cli {
 namespace {

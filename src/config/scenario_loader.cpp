@@ -92,8 +92,7 @@ void read_mission(const YamlReader& r, const YAML::Node& n, sim::MissionSpec& m)
   if (n["survey"].IsDefined()) {
     m.survey = read_survey(r, n["survey"], m.speed);
     m.waypoints = sim::survey_waypoints(*m.survey, m.speed);
-  }
-  else if (n["waypoints"].IsDefined())
+  } else if (n["waypoints"].IsDefined())
     m.waypoints = read_points(r, n["waypoints"], "mission.waypoints", 2);
   else
     r.fail(n, "mission.waypoints", "missing; expected a list of [x, y] pairs (or a mission.survey)");

@@ -3,6 +3,8 @@
 #include "navtune/config/catalog_loader.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
+#include "navtune/core/error.hpp"
+#include "navtune/sim/survey.hpp"
 #include "study_fields.hpp"
 #include "yaml_reader.hpp"
 
@@ -99,7 +101,8 @@ std::vector<std::string> read_excluded(const YamlReader& r, const YAML::Node& ro
     const auto it = std::find_if(catalog.options.begin(), catalog.options.end(),
                                  [&](const selection::SensorOption& o) { return o.id == id && !o.none; });
     if (it == catalog.options.end())
-      r.fail(n[i], key, "expected the id of a catalog option (not none), found " + (id.empty() ? "nothing" : "'" + id + "'"));
+      r.fail(n[i], key,
+             "expected the id of a catalog option (not none), found " + (id.empty() ? "nothing" : "'" + id + "'"));
     if (std::find(out.begin(), out.end(), id) != out.end()) r.fail(n[i], key, "'" + id + "' is listed twice");
     out.push_back(id);
   }
@@ -134,6 +137,14 @@ selection::SensitivitySpec read_sensitivity(const YamlReader& r, const YAML::Nod
     r.fail(n, "sensitivity", "needs a metric target ({metric: cep95, max: m}): the table bounds that statistic");
   selection::SensitivitySpec out;
   out.durations = read_ascending(r, n, "sensitivity", "durations", Range::positive_up_to(1e6));
+  for (std::size_t i = 0; i < out.durations.size(); ++i) {
+    try {
+      (void)sim::with_survey_duration(s.scenario.mission, out.durations[i]);
+    } catch (const InvalidArgument& e) {
+      r.fail(n["durations"][i], "sensitivity.durations[" + std::to_string(i) + "]",
+             std::string("the survey cannot be flown for this long: ") + e.what());
+    }
+  }
   out.targets = read_ascending(r, n, "sensitivity", "targets", Range::positive_up_to(1e6));
   if (n["max_cost"].IsDefined()) out.max_cost = r.require_double(n, "sensitivity", "max_cost", kPositive);
   return out;
@@ -146,10 +157,10 @@ selection::SelectionSpec load_selection(const std::filesystem::path& file) {
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
   return r.guarded([&] {
     const YAML::Node& root = r.root();
-    r.expect_map(root, "",
-                 {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "exclude",
-                  "search", "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search",
-                  "sensitivity"});
+    r.expect_map(
+        root, "",
+        {"name", "scenario", "resurfacing", "filter", "catalog", "target", "budget", "required", "exclude", "search",
+         "free", "objective", "optimizer", "training_seeds", "validation_seeds", "period_search", "sensitivity"});
     selection::SelectionSpec s;
     s.file = file;
     s.inputs.push_back(file);

@@ -86,10 +86,10 @@ void read_imu(const YamlReader& r, const YAML::Node& n, const std::string& p, si
   s.heading_error_time = r.get_double(n, p, "heading_error_time", s.heading_error_time, kTime);
   s.gyrocompass_heading_sigma =
       r.get_double(n, p, "gyrocompass_heading_sigma", s.gyrocompass_heading_sigma, Range::up_to(0.1));
-  s.heading_deviation_one_cycle_sigma = r.get_double(n, p, "heading_deviation_one_cycle_sigma",
-                                                     s.heading_deviation_one_cycle_sigma, Range::up_to(1.0));
-  s.heading_deviation_two_cycle_sigma = r.get_double(n, p, "heading_deviation_two_cycle_sigma",
-                                                     s.heading_deviation_two_cycle_sigma, Range::up_to(1.0));
+  s.heading_deviation_one_cycle_sigma =
+      r.get_double(n, p, "heading_deviation_one_cycle_sigma", s.heading_deviation_one_cycle_sigma, Range::up_to(1.0));
+  s.heading_deviation_two_cycle_sigma =
+      r.get_double(n, p, "heading_deviation_two_cycle_sigma", s.heading_deviation_two_cycle_sigma, Range::up_to(1.0));
   if (n["orientation_noise_model"].IsDefined()) {
     const std::string model = r.get_string(n, p, "orientation_noise_model", "");
     if (model == "uuv")

@@ -399,13 +399,14 @@ bool place_labels(const Layout& layout, const std::vector<std::array<double, 2>>
 std::string suite_short_name(const SelectionResult& result, const Suite& suite) { return Names(result).name(suite); }
 
 std::string selection_csv(const SelectionSpec& spec, const SelectionResult& result) {
-  (void)spec;
+  const bool metrics = spec.target.metric.has_value();
   std::string out = "id";
   for (const char* k : selection::kKindNames) out += std::string(",") + k;
   out +=
       ",hardware_cost,operations_cost,total_cost,cost_lower_bound,period,mse_x,ci95_x,mse_y,ci95_y,mse_z,ci95_z,"
-      "horizontal_mse,ci95_horizontal,horizontal_upper95,status,meets_target,pareto,chosen,optimizer_status,"
-      "candidates,evaluations,directory\n";
+      "horizontal_mse,ci95_horizontal,horizontal_upper95,";
+  if (metrics) out += "drms2,cep50,cep95,max_error,final_error,";
+  out += "status,meets_target,pareto,chosen,optimizer_status,candidates,evaluations,directory\n";
   const std::set<int> pareto(result.pareto.begin(), result.pareto.end());
   for (std::size_t i = 0; i < result.suites.size(); ++i) {
     const SuiteOutcome& o = result.suites[i];
@@ -421,6 +422,11 @@ std::string selection_csv(const SelectionSpec& spec, const SelectionResult& resu
     out += "," + (tuned ? shortest(o.horizontal.mean) + "," + shortest(o.horizontal.half_width) + "," +
                               shortest(o.horizontal_upper)
                         : std::string(",,"));
+    if (metrics) {
+      const eval::HorizontalAccuracy& a = o.accuracy;
+      for (double v : {a.drms2, a.cep50, a.cep95, a.max, a.final})
+        out += "," + (tuned && o.accuracy_known ? shortest(v) : std::string());
+    }
     out += "," + csv_field(selection::status_name(o.status));
     out += "," + (tuned ? yes_no(o.status == SuiteStatus::Feasible) : "");
     out += "," + yes_no(pareto.count(static_cast<int>(i)) > 0);
@@ -448,7 +454,9 @@ class ParetoPlot {
         metric_(spec.target.metric),
         has_target_(metric_ || (spec.target.horizontal_mse && *spec.target.horizontal_mse > 0 &&
                                 std::isfinite(*spec.target.horizontal_mse))),
-        target_(metric_ ? metric_->max : has_target_ ? *spec.target.horizontal_mse : 1.0) {
+        target_(metric_       ? metric_->max
+                : has_target_ ? *spec.target.horizontal_mse
+                              : 1.0) {
     for (int i = 0; i < static_cast<int>(result.suites.size()); ++i)
       if (plottable(i)) shown_.push_back(i);
     for (std::size_t j = 0; j < result.pareto.size(); ++j)
@@ -504,17 +512,17 @@ class ParetoPlot {
   Panel base_panel() const {
     Panel base;
     base.xlabel = "total cost, hardware + operations (" + currency_of(spec_, result_) + ")";
-    base.ylabel = metric_ ? std::string("horizontal ") + eval::metric_name(metric_->metric) +
-                                ", pooled over validation seeds (m)"
-                          : "horizontal MSE mse_x + mse_y, mean over validation seeds (m²)";
+    base.ylabel =
+        metric_ ? std::string("horizontal ") + eval::metric_name(metric_->metric) + ", pooled over validation seeds (m)"
+                : "horizontal MSE mse_x + mse_y, mean over validation seeds (m²)";
     base.log_y = true;
     base.key = "below center horizontal box";
     if (has_target_)
-      base.lines.push_back({target_,
-                            metric_ ? "target: " + std::string(eval::metric_name(metric_->metric)) + " ≤ " +
-                                          sig(target_) + " m"
-                                    : "target: upper 95 % bound ≤ " + sig(target_) + " m²",
-                            "lines dt 2 lw 2 lc rgb \"black\""});
+      base.lines.push_back(
+          {target_,
+           metric_ ? "target: " + std::string(eval::metric_name(metric_->metric)) + " ≤ " + sig(target_) + " m"
+                   : "target: upper 95 % bound ≤ " + sig(target_) + " m²",
+           "lines dt 2 lw 2 lc rgb \"black\""});
     base.margin_left = layout_.left;
     base.margin_right = layout_.right;
     base.margin_bottom = layout_.bottom;
@@ -721,11 +729,11 @@ class SelectionReport {
                            std::to_string(validation) + " held-out validation seeds is at or below every MSE bound" +
                            (spec.target.metric ? std::string(" and ") : std::string())
                      : std::string()) +
-          (spec.target.metric ? "the " + std::string(eval::metric_name(spec.target.metric->metric)) +
-                                    " of the horizontal error, pooled over every time sample of the " +
-                                    std::to_string(validation) +
-                                    " held-out validation seeds (no confidence interval), is at or below its bound"
-                              : std::string()) +
+          (spec.target.metric
+               ? "the " + std::string(eval::metric_name(spec.target.metric->metric)) +
+                     " of the horizontal error, pooled over every time sample of the " + std::to_string(validation) +
+                     " held-out validation seeds (no confidence interval), is at or below its bound"
+               : std::string()) +
           ".\n";
     if (!spec.excluded.empty()) {
       std::string ids;
@@ -818,9 +826,9 @@ class SelectionReport {
     std::string md = "\nHorizontal error of its tuned filter, pooled over every time sample of the " +
                      std::to_string(validation) + " validation seeds (" + std::to_string(c.accuracy.samples) +
                      " samples):\n\n| statistic | value (m) | target (m) |\n|---|---|---|\n";
-    for (const eval::AccuracyMetric m : {eval::AccuracyMetric::Drms2, eval::AccuracyMetric::Cep50,
-                                         eval::AccuracyMetric::Cep95, eval::AccuracyMetric::Max,
-                                         eval::AccuracyMetric::Final}) {
+    for (const eval::AccuracyMetric m :
+         {eval::AccuracyMetric::Drms2, eval::AccuracyMetric::Cep50, eval::AccuracyMetric::Cep95,
+          eval::AccuracyMetric::Max, eval::AccuracyMetric::Final}) {
       const bool bound = spec.target.metric && spec.target.metric->metric == m;
       md += "| " + std::string(eval::metric_name(m)) + " | " + sig(eval::metric_value(c.accuracy, m)) + " | " +
             (bound ? "≤ " + sig(spec.target.metric->max) : std::string("—")) + " |\n";
@@ -857,9 +865,8 @@ class SelectionReport {
       const bool metrics = spec.target.metric.has_value();
       md += std::string(" The cheaper ones") + (cheaper.size() > 8 ? ", nearest first" : "") +
             (metrics ? " (horizontal error statistics pooled over the validation seeds, m)" : "") +
-            ":\n\n| suite | total cost (" + cur + ") |" +
-            (metrics ? " 2DRMS | CEP50 | CEP95 | max | final |" : "") + " what it missed by |\n|---|---|" +
-            (metrics ? "---|---|---|---|---|" : "") + "---|\n";
+            ":\n\n| suite | total cost (" + cur + ") |" + (metrics ? " 2DRMS | CEP50 | CEP95 | max | final |" : "") +
+            " what it missed by |\n|---|---|" + (metrics ? "---|---|---|---|---|" : "") + "---|\n";
       for (std::size_t j = 0; j < cheaper.size() && j < 8; ++j) {
         const SuiteOutcome& o = at(cheaper[j]);
         md += "| " + cell(names.name(o.suite)) + " | " +
@@ -920,8 +927,9 @@ class SelectionReport {
   std::string plot(const fs::path& out_dir) const {
     std::string md;
     write_pareto_plot(spec, result, out_dir / "pareto");
-    const std::string measure = spec.target.metric ? "horizontal " + std::string(eval::metric_name(spec.target.metric->metric))
-                                                   : std::string("horizontal MSE");
+    const std::string measure = spec.target.metric
+                                    ? "horizontal " + std::string(eval::metric_name(spec.target.metric->metric))
+                                    : std::string("horizontal MSE");
     md += "\n## Cost versus accuracy\n\n![Total cost versus " + measure + " of every tuned suite](pareto.png)\n\n";
     md += "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the " +
           (spec.target.metric ? measure + " of its tuned filter, pooled over the validation seeds (log axis)"
@@ -935,7 +943,7 @@ class SelectionReport {
     md += result.chosen >= 0 ? "; the chosen suite is circled in red." : ".";
     md += spec.target.metric ? " The dashed line is the target's bound."
           : horizontal_line  ? " The dashed line is the horizontal target."
-                             : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
+                            : " The target has no horizontal bound (per-axis bounds only), so no target line is drawn.";
     if (spec.prune && result.pruned > 0)
       md += " Pruned suites were not tuned, so the front is complete only up to the chosen suite's cost.";
     md += "\n";
@@ -952,8 +960,7 @@ class SelectionReport {
       md +=
           "In ascending cost; # is the number of the point in the plot where names do not fit there.\n\n"
           "| # | suite | hardware (" +
-          cur + ") | operations (" + cur + ") | total (" + cur +
-          ") | horizontal MSE (m²) | upper 95 % (m²) |" +
+          cur + ") | operations (" + cur + ") | total (" + cur + ") | horizontal MSE (m²) | upper 95 % (m²) |" +
           (spec.target.metric ? " " + std::string(eval::metric_name(spec.target.metric->metric)) + " (m) |"
                               : std::string()) +
           " period (s) | meets target |\n|---|---|---|---|---|---|---|" + (spec.target.metric ? "---|" : "") +

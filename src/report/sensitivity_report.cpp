@@ -28,11 +28,16 @@ std::string duration_text(double s) {
 
 std::string metric_label(eval::AccuracyMetric m) {
   switch (m) {
-    case eval::AccuracyMetric::Drms2: return "2DRMS";
-    case eval::AccuracyMetric::Cep50: return "CEP50";
-    case eval::AccuracyMetric::Cep95: return "CEP95";
-    case eval::AccuracyMetric::Max: return "maximum error";
-    case eval::AccuracyMetric::Final: return "final error";
+    case eval::AccuracyMetric::Drms2:
+      return "2DRMS";
+    case eval::AccuracyMetric::Cep50:
+      return "CEP50";
+    case eval::AccuracyMetric::Cep95:
+      return "CEP95";
+    case eval::AccuracyMetric::Max:
+      return "maximum error";
+    case eval::AccuracyMetric::Final:
+      return "final error";
   }
   return "?";
 }
@@ -134,8 +139,9 @@ std::string sensitivity_section(const selection::SelectionSpec& spec, const sele
         "says what the tuned filters do when the survey is shorter or longer; it does not re-tune per duration. "
         "Suites were taken in ascending cost lower bound";
   if (sens.stop_reason == "bound")
-    md += " until the next one could not be cheaper than any cell's answer: every cell is exact for these tuned "
-          "filters";
+    md +=
+        " until the next one could not be cheaper than any cell's answer: every cell is exact for these tuned "
+        "filters";
   else if (sens.stop_reason == "max_cost")
     md += " up to the table's cost limit of " + money(sens.max_cost) + " " + cur +
           ": a cell that says none has no suite up to that cost meeting its bound";
@@ -164,12 +170,17 @@ std::string sensitivity_section(const selection::SelectionSpec& spec, const sele
   }
 
   write_sensitivity_plot(spec, selection, sens, out_dir / "sensitivity");
-  md += "\n![Cheapest suite per bound against the survey duration](sensitivity.png)\n\n[SVG](sensitivity.svg). "
-        "Each line is one bound; a missing point is a duration at which no suite considered meets it.\n\n";
+  md +=
+      "\n![Cheapest suite per bound against the survey duration](sensitivity.png)\n\n[SVG](sensitivity.svg). "
+      "Each line is one bound; a missing point is a duration at which no suite considered meets it.\n\n";
 
-  md += "What every suite considered reaches (" + metric + " in m at each duration; the bold ones meet the selection's "
-        "target of " + shortest(spec.target.metric->max) + " m). All points are in [sensitivity.csv](sensitivity.csv) "
-        "with the other statistics.\n\n| suite | total cost (" + cur + ") |";
+  md += "What every suite considered reaches (" + metric +
+        " in m at each duration; the bold ones meet the selection's "
+        "target of " +
+        shortest(spec.target.metric->max) +
+        " m). All points are in [sensitivity.csv](sensitivity.csv) "
+        "with the other statistics.\n\n| suite | total cost (" +
+        cur + ") |";
   for (double d : sens.durations) md += " " + duration_text(d) + " |";
   md += "\n|---|---|";
   for (std::size_t d = 0; d < sens.durations.size(); ++d) md += "---|";

@@ -289,7 +289,8 @@ double operations_cost(const SelectionSpec& spec, const Suite& suite, double per
 }
 
 double accuracy_measure(const SelectionSpec& spec, const SuiteOutcome& outcome) {
-  if (spec.target.metric && outcome.accuracy_known) return eval::metric_value(outcome.accuracy, spec.target.metric->metric);
+  if (spec.target.metric && outcome.accuracy_known)
+    return eval::metric_value(outcome.accuracy, spec.target.metric->metric);
   return outcome.horizontal.mean;
 }
 

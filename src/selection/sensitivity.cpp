@@ -28,7 +28,8 @@ double dearest_answer(const SensitivityResult& r) {
 // The pooled accuracy of a tuned candidate on the validation seeds, the survey flown for `duration`.
 eval::HorizontalAccuracy validate_at(const SelectionSpec& spec, const tuning::StudySpec& study,
                                      const tuning::TuneResult& candidate, double duration, unsigned threads) {
-  const std::optional<double> own = spec.scenario.mission.survey ? spec.scenario.mission.survey->duration : std::nullopt;
+  const std::optional<double> own =
+      spec.scenario.mission.survey ? spec.scenario.mission.survey->duration : std::nullopt;
   if (own && *own == duration) return candidate.validation_after.horizontal;
   sim::ScenarioSpec scenario = study.scenario;
   scenario.mission = sim::with_survey_duration(scenario.mission, duration);
@@ -47,8 +48,8 @@ void offer(SensitivityResult& r, std::size_t point) {
     if (c.duration != p.duration || !(p.value <= c.target)) continue;
     if (c.point >= 0) {
       const SensitivityPoint& q = r.points[static_cast<std::size_t>(c.point)];
-      const bool better = p.total_cost < q.total_cost || (p.total_cost == q.total_cost && p.suite == q.suite &&
-                                                          p.period > q.period);
+      const bool better =
+          p.total_cost < q.total_cost || (p.total_cost == q.total_cost && p.suite == q.suite && p.period > q.period);
       if (!better) continue;
     }
     c.point = static_cast<int>(point);

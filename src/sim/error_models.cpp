@@ -41,8 +41,7 @@ double HeadingDeviation::at_yaw(double yaw) const {
          bcde_[3] * std::cos(2.0 * psi);
 }
 
-AttitudeErrorModel::AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng,
-                                       RngStream deviation_rng)
+AttitudeErrorModel::AttitudeErrorModel(const ImuSpec& spec, double latitude_deg, RngStream rng, RngStream deviation_rng)
     : spec_(spec),
       rng_(std::move(rng)),
       heading_(heading_sigma(spec, latitude_deg), spec.heading_error_time, 1.0 / spec.rate, rng_),

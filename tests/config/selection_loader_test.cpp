@@ -136,7 +136,7 @@ TEST(SelectionLoader, DefaultSelectionIsTheHourLongSurveyWithItsSensitivityTable
   ASSERT_TRUE(s.sensitivity);
   EXPECT_EQ(s.sensitivity->durations, (std::vector<double>{600, 1800, 3600, 10800}));
   EXPECT_EQ(s.sensitivity->targets, (std::vector<double>{0.5, 1, 2, 5}));
-  EXPECT_EQ(s.sensitivity->max_cost, 20000.0);
+  EXPECT_EQ(s.sensitivity->max_cost, 16000.0);
   // The quick selection is the same but for its 10-minute survey, periods and table.
   const selection::SelectionSpec q = load_selection(testing::source_path("configs/selection/quick.yaml"));
   EXPECT_EQ(q.scenario.mission.survey->duration, 600.0);

@@ -1,7 +1,9 @@
-// Regression test on the committed default selection (reports/selection/): every tuned suite's
-// committed filter, re-run on the selection's validation seeds, reproduces the MSE recorded in
-// suites.csv (the pipeline is deterministic, so the tolerance only covers the shortest
-// round-trip printing: 1e-12 relative), and the recorded statuses follow from those numbers.
+// Regression test on the committed selections (reports/selection/, the default survey, and
+// reports/selection-paper/, the paper mission): every tuned suite's committed filter, re-run on
+// the selection's validation seeds, reproduces the MSE (and, with a metric target, the pooled
+// statistic) recorded in suites.csv (the pipeline is deterministic, so the tolerance only covers
+// the shortest round-trip printing: 1e-12 relative), and the recorded statuses follow from those
+// numbers.
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/selection_loader.hpp"
 #include "navtune/eval/experiment.hpp"
@@ -42,9 +44,10 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& file) {
   return rows;
 }
 
-TEST(CommittedSelection, TunedSuitesReproduceTheirRecordedValidationMse) {
-  const fs::path dir = testing::source_path("reports/selection");
-  const SelectionSpec spec = config::load_selection(testing::source_path("configs/selection/default.yaml"));
+// Every tuned suite of the committed report `report` of `selection` reproduces its numbers.
+void expect_reproduced(const std::string& report, const std::string& selection) {
+  const fs::path dir = testing::source_path(report);
+  const SelectionSpec spec = config::load_selection(testing::source_path(selection));
   const std::vector<Suite> suites = enumerate_suites(spec);
   const auto rows = read_csv(dir / "suites.csv");
   ASSERT_EQ(rows.size(), suites.size());
@@ -72,11 +75,28 @@ TEST(CommittedSelection, TunedSuitesReproduceTheirRecordedValidationMse) {
     const double recorded_x = std::stod(row.at("mse_x")), recorded_h = std::stod(row.at("horizontal_mse"));
     EXPECT_NEAR(r.mse[0].mean, recorded_x, 1e-12 * recorded_x);
     EXPECT_NEAR(hc.mean, recorded_h, 1e-12 * recorded_h);
-    // The status follows from the upper bound and the target.
-    EXPECT_EQ(status == "feasible", hc.mean + hc.half_width <= *spec.target.horizontal_mse);
+    // The status follows from the target: the horizontal MSE's upper bound, or the pooled statistic.
+    if (spec.target.horizontal_mse) {
+      EXPECT_EQ(status == "feasible", hc.mean + hc.half_width <= *spec.target.horizontal_mse);
+    }
+    if (spec.target.metric) {
+      const std::string name = eval::metric_name(spec.target.metric->metric);  // suites.csv's column but 2DRMS's
+      const double value = eval::metric_value(r.horizontal, spec.target.metric->metric);
+      const double recorded = std::stod(row.at(name == "2drms" ? "drms2" : name));
+      EXPECT_NEAR(value, recorded, 1e-12 * recorded);
+      EXPECT_EQ(status == "feasible", value <= spec.target.metric->max);
+    }
   }
   EXPECT_EQ(chosen, 1);
   EXPECT_GE(tuned, 1);
+}
+
+TEST(CommittedSelection, DefaultSurveySuitesReproduceTheirRecordedValidation) {
+  expect_reproduced("reports/selection", "configs/selection/default.yaml");
+}
+
+TEST(CommittedSelection, PaperMissionSuitesReproduceTheirRecordedValidation) {
+  expect_reproduced("reports/selection-paper", "configs/selection/paper.yaml");
 }
 
 }  // namespace

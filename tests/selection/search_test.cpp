@@ -2,14 +2,14 @@
 // searches on a small synthetic catalog whose answer is known by construction (pruned,
 // exhaustive, monotonicity shortcut, parallel jobs, resumed).
 #include "navtune/selection/search.hpp"
-#include "navtune/selection/sensitivity.hpp"
-#include "navtune/eval/experiment.hpp"
-#include "navtune/sim/survey.hpp"
-#include "navtune/tuning/tuner.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/core/rng.hpp"
+#include "navtune/eval/experiment.hpp"
+#include "navtune/selection/sensitivity.hpp"
+#include "navtune/sim/survey.hpp"
 #include "navtune/sim/trajectory.hpp"
+#include "navtune/tuning/tuner.hpp"
 #include "support/test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -563,8 +563,8 @@ TEST(Sensitivity, EveryCellIsTheCheapestPointMeetingItsBoundAndTheSelectionsOwnC
     dearest = c.point < 0 ? std::numeric_limits<double>::infinity()
                           : std::max(dearest, sens.points[static_cast<std::size_t>(c.point)].total_cost);
   for (std::size_t i = 0; i < sel.suites.size(); ++i) {
-    const bool considered = std::find(sens.considered.begin(), sens.considered.end(), static_cast<int>(i)) !=
-                            sens.considered.end();
+    const bool considered =
+        std::find(sens.considered.begin(), sens.considered.end(), static_cast<int>(i)) != sens.considered.end();
     if (sel.suites[i].cost_lower_bound <= dearest) {
       EXPECT_TRUE(considered) << sel.suites[i].suite.id;
     }

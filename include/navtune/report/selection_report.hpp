@@ -14,7 +14,8 @@ namespace navtune::report {
 /// One row per suite, in the result's order (every combination, also those not evaluated):
 ///   id, one column per kind (the option id), hardware_cost, operations_cost, total_cost,
 ///   cost_lower_bound, period, mse_x, ci95_x, mse_y, ci95_y, mse_z, ci95_z, horizontal_mse,
-///   ci95_horizontal, horizontal_upper95, status (selection::status_name), meets_target (yes/no),
+///   ci95_horizontal, horizontal_upper95, [with a metric target: drms2, cep50, cep95, max_error,
+///   final_error (m, pooled over the validation seeds)], status (selection::status_name), meets_target (yes/no),
 ///   pareto (yes/no), chosen (yes/no), optimizer_status, candidates, evaluations, directory.
 /// Cells that were not evaluated (suites not tuned; the period of a suite without a surface fix)
 /// are empty; meets_target is empty for suites that were not tuned. Numbers are in shortest

@@ -46,8 +46,8 @@ struct SelectionSpec {
   filter::FilterConfig filter_template;
   Catalog catalog;
   AccuracyTarget target;
-  std::optional<double> budget;      // total cost ceiling; dearer suites are not evaluated
-  std::vector<SensorKind> required;  // kinds whose "none" option is excluded
+  std::optional<double> budget;       // total cost ceiling; dearer suites are not evaluated
+  std::vector<SensorKind> required;   // kinds whose "none" option is excluded
   std::vector<std::string> excluded;  // catalog option ids this selection leaves out (e.g. no drone at depth)
   std::optional<SensitivitySpec> sensitivity;
   // How every suite is tuned (the tuning study's fields).

@@ -18,10 +18,10 @@ namespace navtune::selection {
 /// One tuned candidate of a suite (one resurfacing period), validated on the survey flown for one
 /// duration.
 struct SensitivityPoint {
-  int suite = -1;           // index into SelectionResult::suites
-  double period = 0.0;      // resurfacing period (s; 0: no surface fix)
-  double total_cost = 0.0;  // hardware + operations at that period
-  double duration = 0.0;    // s of survey
+  int suite = -1;                     // index into SelectionResult::suites
+  double period = 0.0;                // resurfacing period (s; 0: no surface fix)
+  double total_cost = 0.0;            // hardware + operations at that period
+  double duration = 0.0;              // s of survey
   eval::HorizontalAccuracy accuracy;  // pooled over the validation seeds
   double value = 0.0;                 // the target's statistic (m)
 };
@@ -36,10 +36,10 @@ struct SensitivityCell {
 struct SensitivityResult {
   eval::AccuracyMetric metric = eval::AccuracyMetric::Cep95;
   std::vector<double> durations, targets;  // as the spec lists them (ascending)
-  std::vector<SensitivityPoint> points;  // suite by suite, candidate by candidate, duration by duration
-  std::vector<SensitivityCell> cells;    // duration-major, targets ascending
-  std::vector<int> considered;           // suites tuned (or retraced) for the table, in order
-  int tuned_here = 0;                    // of those, suites the selection itself had not tuned
+  std::vector<SensitivityPoint> points;    // suite by suite, candidate by candidate, duration by duration
+  std::vector<SensitivityCell> cells;      // duration-major, targets ascending
+  std::vector<int> considered;             // suites tuned (or retraced) for the table, in order
+  int tuned_here = 0;                      // of those, suites the selection itself had not tuned
   double max_cost = std::numeric_limits<double>::infinity();
   // The first suite not considered and why: "bound" (its lower bound exceeds every cell's
   // answer), "max_cost", or "" (every suite considered).

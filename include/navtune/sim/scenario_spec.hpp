@@ -77,13 +77,13 @@ struct ImuSpec {
   // residual deviation curve of its calibration, a function of the heading psi (clockwise from
   // north): B sin psi + C cos psi (one-cycle, hard iron) + D sin 2psi + E cos 2psi (two-cycle,
   // soft iron), B, C ~ N(0, one_cycle^2) and D, E ~ N(0, two_cycle^2) drawn once per run.
-  double roll_bias = 0.0;                  // rad
-  double pitch_bias = 0.0;                 // rad
-  double heading_bias = 0.0;               // rad
-  double heading_bias_sigma = 0.0;         // rad
-  double heading_error_sigma = 0.0;        // rad
-  double heading_error_time = 300.0;       // s
-  double gyrocompass_heading_sigma = 0.0;  // rad at the equator
+  double roll_bias = 0.0;                          // rad
+  double pitch_bias = 0.0;                         // rad
+  double heading_bias = 0.0;                       // rad
+  double heading_bias_sigma = 0.0;                 // rad
+  double heading_error_sigma = 0.0;                // rad
+  double heading_error_time = 300.0;               // s
+  double gyrocompass_heading_sigma = 0.0;          // rad at the equator
   double heading_deviation_one_cycle_sigma = 0.0;  // rad
   double heading_deviation_two_cycle_sigma = 0.0;  // rad
   bool has_heading_deviation() const {

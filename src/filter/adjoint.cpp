@@ -41,14 +41,12 @@ std::unique_ptr<FilterAdjoint> make_adjoint(const FilterConfig& config) {
   return std::make_unique<Ekf15Adjoint>(config.base);
 }
 
-namespace {
-
 // Reverse mode of the callbacks' state terms: a measurement's term read the filter's state when it
 // arrived and the angular acceleration of the tick before, alpha_k = (omega_k - omega_{k-1}) / dt_k
 // from the states at two Differentiate steps. Backwards: a correction's z_bar on the term's
 // entries becomes cotangents of those inputs, added to x_bar when the sweep reaches the arrival
 // and, for alpha, when it reaches the Differentiate steps alpha came from.
-class StateTermSweep {
+class AdjointSweep::StateTermSweep {
  public:
   explicit StateTermSweep(const MeasurementFeed* feed) : feed_(feed) {
     if (feed_ && !feed_->stream().state_terms.empty()) pending_.assign(feed_->stream().size(), StateTermInputs{});
@@ -92,49 +90,57 @@ class StateTermSweep {
   Vec3 previous_rate_bar_ = Vec3::Zero();
 };
 
-}  // namespace
+AdjointSweep::AdjointSweep(FilterAdjoint& adjoint, AdjointObserver& observer, const MeasurementFeed* feed)
+    : adjoint_(adjoint), observer_(observer), terms_(std::make_unique<StateTermSweep>(feed)) {}
 
-void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer,
-                 const MeasurementFeed* feed) {
+AdjointSweep::~AdjointSweep() = default;
+
+void AdjointSweep::take_back(const Schedule& schedule, std::size_t first, std::size_t last, const Tape& tape) {
   std::size_t next_record = tape.size();
   auto previous_record = [&]() -> const TapeRecord& {
     if (next_record == 0) throw InvalidArgument("adjoint: the tape holds fewer records than the schedule's steps");
     return tape.record(--next_record);
   };
-  StateTermSweep terms(feed);
-  MeasurementMatrix r_bar;
-  for (std::size_t s = schedule.steps.size(); s-- > 0;) {
+  for (std::size_t s = last; s-- > first;) {
     const Step& step = schedule.steps[s];
     switch (step.kind) {
       case StepKind::Arrive:
-        terms.arrived(step.index, adjoint.state_bar());
+        terms_->arrived(step.index, adjoint_.state_bar());
         break;
       case StepKind::Differentiate:
-        terms.differentiated(step.dt, adjoint.state_bar());
+        terms_->differentiated(step.dt, adjoint_.state_bar());
         break;
       case StepKind::Publish:
-        observer.published(step.index, adjoint.state_bar(), adjoint.covariance_bar());
+        observer_.published(step.index, adjoint_.state_bar(), adjoint_.covariance_bar());
         break;
       case StepKind::Predict:
-        adjoint.predict(tape, previous_record());
+        adjoint_.predict(tape, previous_record());
         break;
       case StepKind::Correct: {
         const TapeRecord& record = previous_record();
         if (record.kind != TapeEntry::Correct) break;  // x and P did not change
-        adjoint.correct(tape, record, observer.likelihood_weight(step.index), r_bar);
-        observer.measurement_covariance(step.index, record, r_bar);
-        terms.fused(step.index, record, adjoint.measurement_bar());
+        adjoint_.correct(tape, record, observer_.likelihood_weight(step.index), r_bar_);
+        observer_.measurement_covariance(step.index, record, r_bar_);
+        terms_->fused(step.index, record, adjoint_.measurement_bar());
         break;
       }
       case StepKind::Initialize: {
         const TapeRecord& record = previous_record();
-        adjoint.initialize(record, r_bar);
-        observer.measurement_covariance(step.index, record, r_bar);
-        terms.fused(step.index, record, adjoint.measurement_bar());
+        adjoint_.initialize(record, r_bar_);
+        observer_.measurement_covariance(step.index, record, r_bar_);
+        terms_->fused(step.index, record, adjoint_.measurement_bar());
         break;
       }
     }
   }
+  // Records left over mean the tape and the range are out of step (a range cut in the wrong place).
+  if (next_record != 0) throw InvalidArgument("adjoint: the tape holds more records than the steps taken back");
+}
+
+void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer,
+                 const MeasurementFeed* feed) {
+  AdjointSweep sweep(adjoint, observer, feed);
+  sweep.take_back(schedule, 0, schedule.steps.size(), tape);
 }
 
 }  // namespace navtune::filter

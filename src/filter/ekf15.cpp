@@ -123,6 +123,20 @@ void Ekf15::set_estimate(const StateVector& state, const StateMatrix& covariance
   symmetric_ = exactly_symmetric(covariance_);
 }
 
+FilterSnapshot Ekf15::save_state() const {
+  FilterSnapshot s;
+  s.state = state_;
+  s.covariance = covariance_;
+  s.symmetric = symmetric_;
+  return s;
+}
+
+void Ekf15::restore_state(const FilterSnapshot& snapshot) {
+  state_ = snapshot.state;
+  covariance_ = snapshot.covariance;
+  symmetric_ = snapshot.symmetric;
+}
+
 void Ekf15::initialize(const Measurement& measurement, Tape* tape) {
   initialize_from(measurement, state_, covariance_, tape);
   symmetric_ = exactly_symmetric(covariance_);

@@ -99,17 +99,22 @@ bool healthy(const StateFilter& filter) {
 
 void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& filter, ScheduleObserver& observer,
                   Tape* tape) {
-  // RosFilter's angular_acceleration_ and the rate it was last differentiated from.
-  Vec3 angular_acceleration = Vec3::Zero(), previous_rate = Vec3::Zero();
-  for (const Step& step : schedule.steps) {
+  NodeState node;
+  run_steps(schedule, 0, schedule.steps.size(), feed, filter, node, observer, tape);
+}
+
+void run_steps(const Schedule& schedule, std::size_t first, std::size_t last, MeasurementFeed& feed,
+               StateFilter& filter, NodeState& node, ScheduleObserver& observer, Tape* tape) {
+  for (std::size_t s = first; s < last; ++s) {
+    const Step& step = schedule.steps[s];
     switch (step.kind) {
       case StepKind::Arrive:
-        feed.arrive(step.index, filter.state(), angular_acceleration);
+        feed.arrive(step.index, filter.state(), node.angular_acceleration);
         break;
       case StepKind::Differentiate: {
         const Vec3 rate = filter.state().segment<3>(kVroll);
-        angular_acceleration = (rate - previous_rate) / step.dt;
-        previous_rate = rate;
+        node.angular_acceleration = (rate - node.previous_rate) / step.dt;
+        node.previous_rate = rate;
         break;
       }
       case StepKind::Initialize:

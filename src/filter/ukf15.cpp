@@ -54,6 +54,24 @@ void Ukf15::set_estimate(const StateVector& state, const StateMatrix& covariance
   covariance_ = covariance;
 }
 
+FilterSnapshot Ukf15::save_state() const {
+  FilterSnapshot s;
+  s.state = state_;
+  s.covariance = covariance_;
+  s.sigma_points = sigma_;
+  s.uncorrected = uncorrected_;
+  s.failed_factorizations = cholesky_failures_;
+  return s;
+}
+
+void Ukf15::restore_state(const FilterSnapshot& snapshot) {
+  state_ = snapshot.state;
+  covariance_ = snapshot.covariance;
+  sigma_ = snapshot.sigma_points;
+  uncorrected_ = snapshot.uncorrected;
+  cholesky_failures_ = snapshot.failed_factorizations;
+}
+
 void Ukf15::initialize(const Measurement& measurement, Tape* tape) {
   // FilterBase's initialisation; the sigma points and their flag are left as they are.
   initialize_from(measurement, state_, covariance_, tape);

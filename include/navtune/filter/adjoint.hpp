@@ -80,11 +80,35 @@ class AdjointObserver {
                                       const MeasurementMatrix& /*r_bar*/) {}
 };
 
-/// The schedule backwards, in step with the tape a run of it recorded. On return the adjoint's
-/// state_bar() and covariance_bar() are the cotangents of the initial state and covariance.
+/// The schedule backwards, in step with the tape a run of it recorded, in one or several sweeps
+/// over consecutive step ranges (last range first). What the sweep carries from one step back to
+/// the one before it (the adjoint's cotangents, the state terms' pending cotangents) lives in the
+/// adjoint and here, so ranges taken back one after the other give the whole sweep bit for bit.
 /// `feed` is the forward run's: when its stream has state terms (lever arms, gravity from the
 /// state), their dependence on the filter's state at each callback, and on the angular
 /// acceleration differentiated at the ticks, is taken back too.
+class AdjointSweep {
+ public:
+  AdjointSweep(FilterAdjoint& adjoint, AdjointObserver& observer, const MeasurementFeed* feed = nullptr);
+  ~AdjointSweep();
+  AdjointSweep(const AdjointSweep&) = delete;
+  AdjointSweep& operator=(const AdjointSweep&) = delete;
+
+  /// Takes back steps [first, last), last first; `tape` holds exactly the records those steps
+  /// wrote (InvalidArgument otherwise). Ranges must be taken back from the end of the schedule
+  /// down to its first step.
+  void take_back(const Schedule& schedule, std::size_t first, std::size_t last, const Tape& tape);
+
+ private:
+  class StateTermSweep;
+  FilterAdjoint& adjoint_;
+  AdjointObserver& observer_;
+  std::unique_ptr<StateTermSweep> terms_;
+  MeasurementMatrix r_bar_;
+};
+
+/// The whole schedule back in one sweep. On return the adjoint's state_bar() and
+/// covariance_bar() are the cotangents of the initial state and covariance.
 void run_adjoint(const Schedule& schedule, const Tape& tape, FilterAdjoint& adjoint, AdjointObserver& observer,
                  const MeasurementFeed* feed = nullptr);
 

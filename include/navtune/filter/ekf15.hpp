@@ -37,6 +37,8 @@ class Ekf15 final : public StateFilter {
   void predict(double dt, Tape* tape = nullptr) override;
   CorrectionResult correct(const Measurement& measurement, Tape* tape = nullptr) override;
   void set_estimate(const StateVector& state, const StateMatrix& covariance) override;
+  FilterSnapshot save_state() const override;
+  void restore_state(const FilterSnapshot& snapshot) override;
 
   const StateVector& state() const override { return state_; }
   const StateMatrix& covariance() const override { return covariance_; }

@@ -32,10 +32,21 @@ class ScheduleObserver {
   virtual void published(std::size_t /*row*/, const StateFilter& /*filter*/) {}
 };
 
+/// What the node itself carries between steps (beside the filter and the per-measurement state
+/// the feed keeps): RosFilter's angular_acceleration_ and the rate it was last differentiated from.
+struct NodeState {
+  Vec3 angular_acceleration = Vec3::Zero();
+  Vec3 previous_rate = Vec3::Zero();
+};
+
 /// Runs the steps through `filter` (from its current estimate), feeding measurement i from
 /// `feed`, recording on `tape` when given.
 void run_schedule(const Schedule& schedule, MeasurementFeed& feed, StateFilter& filter, ScheduleObserver& observer,
                   Tape* tape = nullptr);
+/// The same for steps [first, last) from the node state `node` (updated): a run split into
+/// ranges is the run in one piece, bit for bit.
+void run_steps(const Schedule& schedule, std::size_t first, std::size_t last, MeasurementFeed& feed,
+               StateFilter& filter, NodeState& node, ScheduleObserver& observer, Tape* tape = nullptr);
 
 struct EstimateRow {
   double t = 0.0;  // the estimate's stamp (the filter's last measurement or predict time)

@@ -17,6 +17,21 @@ namespace navtune::filter {
 
 using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kStateSize, 1>;
 
+inline constexpr int kSigmaPoints = 2 * kStateSize + 1;
+using SigmaPoints = Eigen::Matrix<double, kStateSize, kSigmaPoints>;
+
+/// Everything a filter carries from one step to the next, so that a run restored from it goes on
+/// bit-identically (checkpointed gradients re-run segments from these). The UKF's kept sigma
+/// points belong to it: a correction after a restore may use the points a predict before it kept.
+struct FilterSnapshot {
+  StateVector state = StateVector::Zero();
+  StateMatrix covariance = StateMatrix::Zero();
+  bool symmetric = true;                           // the EKF's: P is exactly symmetric
+  SigmaPoints sigma_points = SigmaPoints::Zero();  // the UKF's kept points
+  bool uncorrected = true;                         // the UKF's: no correction accepted since the last predict
+  std::size_t failed_factorizations = 0;
+};
+
 /// What one correction did, for traces, consistency statistics and likelihood objectives.
 struct CorrectionResult {
   bool accepted = false;                       ///< passed the gate and was fused
@@ -42,6 +57,9 @@ class StateFilter {
   virtual void predict(double dt, Tape* tape = nullptr) = 0;
   /// One correction at the current state.
   virtual CorrectionResult correct(const Measurement& measurement, Tape* tape = nullptr) = 0;
+  /// The filter's whole step-to-step state, and back to it.
+  virtual FilterSnapshot save_state() const = 0;
+  virtual void restore_state(const FilterSnapshot& snapshot) = 0;
   /// Replaces the whole estimate (tests and set_pose-like callers).
   virtual void set_estimate(const StateVector& state, const StateMatrix& covariance) = 0;
 

@@ -44,6 +44,10 @@ class Tape {
   const double* payload(const TapeRecord& r) const { return data_.data() + r.offset; }
   /// Bytes in use (records and payload).
   std::size_t bytes() const { return records_.size() * sizeof(TapeRecord) + data_.size() * sizeof(double); }
+  /// Bytes allocated (what the tape holds in memory, whatever it uses).
+  std::size_t capacity_bytes() const {
+    return records_.capacity() * sizeof(TapeRecord) + data_.capacity() * sizeof(double);
+  }
 
  private:
   std::vector<TapeRecord> records_;

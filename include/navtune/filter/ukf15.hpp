@@ -33,9 +33,6 @@
 
 namespace navtune::filter {
 
-inline constexpr int kSigmaPoints = 2 * kStateSize + 1;
-using SigmaPoints = Eigen::Matrix<double, kStateSize, kSigmaPoints>;
-
 /// The UKF's weights and sigma-point scale for given alpha, kappa, beta.
 struct UkfWeights {
   explicit UkfWeights(const UkfParams& params);
@@ -58,6 +55,8 @@ class Ukf15 final : public StateFilter {
   void predict(double dt, Tape* tape = nullptr) override;
   CorrectionResult correct(const Measurement& measurement, Tape* tape = nullptr) override;
   void set_estimate(const StateVector& state, const StateMatrix& covariance) override;
+  FilterSnapshot save_state() const override;
+  void restore_state(const FilterSnapshot& snapshot) override;
 
   const StateVector& state() const override { return state_; }
   const StateMatrix& covariance() const override { return covariance_; }

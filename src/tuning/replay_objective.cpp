@@ -3,6 +3,7 @@
 #include "navtune/core/error.hpp"
 #include "navtune/eval/pose_error.hpp"
 #include "navtune/filter/adjoint.hpp"
+#include "navtune/filter/checkpoint.hpp"
 #include "navtune/filter/replay.hpp"
 #include "navtune/filter/schedule.hpp"
 
@@ -14,8 +15,8 @@
 
 // The objective runs the schedule's steps through the configured filter (filter::run_schedule,
 // as filter::replay does) and sums the errors with eval's PoseErrorSums; its gradient records the
-// run on a tape and takes the same steps back (filter::run_adjoint). Nothing here computes a
-// filter step.
+// run on a tape and takes the same steps back (filter::AdjointSweep), checkpointed when the tape
+// would exceed its bound (filter/checkpoint.hpp). Nothing here computes a filter step.
 //
 // Objective terms and their cotangents (n estimate rows, e = pose error at a row, angles wrapped):
 //   Mse:   sum_k w_k mse_k          ->  xbar_k += 2 w_k e_k / n
@@ -31,6 +32,8 @@ struct ReplayObjective::Model {
   filter::FilterConfig config;
   filter::MeasurementStream stream;
   filter::Schedule schedule;
+  GradientOptions gradient;
+  filter::SegmentPlan segments;        // of the gradient's tape under gradient.tape_memory_bytes
   std::vector<eval::Pose> truth_pose;  // per estimate row
   bool uses_errors = false;            // Mse or NEES: needs truth
   bool uses_nees = false;
@@ -42,7 +45,7 @@ struct ReplayObjective::Model {
 struct ReplayObjective::TapeBuffer {
   std::mutex mutex;
   filter::Tape tape;
-  std::size_t last_bytes = 0;
+  GradientMemory last;
 };
 
 namespace {
@@ -209,14 +212,31 @@ class BackwardTerms final : public filter::AdjointObserver {
   std::vector<double> scale_bar_;
 };
 
-// One forward run of the configured filter; a failed factorisation (the UKF's Cholesky) makes it
-// undefined.
-void run_forward(const Model& model, const FilterParameters& p, filter::MeasurementFeed& feed, ForwardSums& sums,
-                 filter::Tape* tape) {
-  const filter::FilterConfig config = model.configured(p);
-  const std::unique_ptr<filter::StateFilter> filter = filter::make_filter(config);
-  filter::run_schedule(model.schedule, feed, *filter, sums, tape);
-  if (filter->failed_factorizations() > 0) sums.mark_undefined();
+// One forward run of the configured filter (recording on `tape` when given; keeping the
+// checkpoints of `segments` instead when given); a failed factorisation (the UKF's Cholesky)
+// makes it undefined.
+void run_forward(const Model& model, filter::StateFilter& filter, filter::MeasurementFeed& feed, ForwardSums& sums,
+                 filter::Tape* tape, const filter::SegmentPlan* segments = nullptr,
+                 std::vector<filter::Checkpoint>* checkpoints = nullptr) {
+  if (segments) {
+    *checkpoints = filter::run_with_checkpoints(model.schedule, *segments, feed, filter, sums);
+  } else {
+    filter::run_schedule(model.schedule, feed, filter, sums, tape);
+  }
+  if (filter.failed_factorizations() > 0) sums.mark_undefined();
+}
+
+void run_forward(const Model& model, const FilterParameters& p, filter::MeasurementFeed& feed, ForwardSums& sums) {
+  const std::unique_ptr<filter::StateFilter> filter = filter::make_filter(model.configured(p));
+  run_forward(model, *filter, feed, sums, nullptr);
+}
+
+void set_undefined(const FilterParameters& p, FilterParameters& gradient) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  gradient.process_noise_diagonal.setConstant(nan);
+  gradient.initial_covariance_diagonal.setConstant(nan);
+  gradient.measurement_scale.assign(p.measurement_scale.size(), nan);
+  gradient.sigma_points = {nan, nan, nan};
 }
 
 }  // namespace
@@ -230,7 +250,7 @@ filter::FilterConfig ReplayObjective::Model::configured(const FilterParameters& 
 }
 
 ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filter::MeasurementStream& stream,
-                                 const log::Table& truth, ObjectiveOptions options)
+                                 const log::Table& truth, ObjectiveOptions options, GradientOptions gradient)
     : tape_(std::make_unique<TapeBuffer>()) {
   auto model = std::make_unique<Model>();
   Model& md = *model;
@@ -255,11 +275,14 @@ ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filte
   md.stream = stream;
   md.schedule = filter::make_schedule(stream, config.frequency, config.sensor_timeout);
   if (md.schedule.publish_times.empty()) throw InvalidArgument("objective: the replay produces no estimate rows");
+  md.gradient = gradient;
+  md.segments = filter::plan_segments(md.schedule, md.stream, config.type, gradient.tape_memory_bytes);
   if (md.uses_errors) {
     md.truth_pose.reserve(md.schedule.publish_times.size());
     for (double t : md.schedule.publish_times) md.truth_pose.push_back(eval::truth_at(truth, t).head<6>());
   }
   model_ = std::move(model);
+  tape_->last.bound_bytes = gradient.tape_memory_bytes;
 }
 
 ReplayObjective::~ReplayObjective() = default;
@@ -270,7 +293,7 @@ double ReplayObjective::value(const FilterParameters& p) const {
   check_parameters(*model_, p);
   ForwardSums sums(*model_, false, nullptr);
   filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
-  run_forward(*model_, p, feed, sums, nullptr);
+  run_forward(*model_, p, feed, sums);
   return sums.value();
 }
 
@@ -279,34 +302,50 @@ std::vector<bool> ReplayObjective::gate_decisions(const FilterParameters& p) con
   std::vector<bool> decisions;
   ForwardSums sums(*model_, false, &decisions);
   filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
-  run_forward(*model_, p, feed, sums, nullptr);
+  run_forward(*model_, p, feed, sums);
   return decisions;
 }
 
 double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
   check_parameters(*model_, p);
+  const Model& model = *model_;
   // The shared tape stays allocated between calls; a concurrent call records into its own.
   std::unique_lock<std::mutex> lock(tape_->mutex, std::try_to_lock);
   filter::Tape local;
   filter::Tape& tape = lock.owns_lock() ? tape_->tape : local;
   tape.clear();
-  ForwardSums sums(*model_, true, nullptr);
+  // Reserved once at the plan's bound: a whole tape never regrows (nor doubles past what it needs).
+  tape.reserve(model.segments.max_records, model.segments.max_doubles);
+  GradientMemory memory;
+  memory.bound_bytes = model.gradient.tape_memory_bytes;
+  memory.segments = model.segments.segments();
+  const bool checkpointed = memory.segments > 1;
+  ForwardSums sums(model, true, nullptr);
   // The feed outlives the forward run: the adjoint takes back its state terms' inputs.
-  filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
-  run_forward(*model_, p, feed, sums, &tape);
+  filter::MeasurementFeed feed(model.stream, p.measurement_scale);
+  const filter::FilterConfig config = model.configured(p);
+  const std::unique_ptr<filter::StateFilter> filter = filter::make_filter(config);
+  std::vector<filter::Checkpoint> checkpoints;
+  run_forward(model, *filter, feed, sums, &tape, checkpointed ? &model.segments : nullptr, &checkpoints);
+  memory.checkpoint_bytes = checkpoints.size() * sizeof(filter::Checkpoint);
   const double value = sums.value();
-  if (lock.owns_lock()) tape_->last_bytes = tape.bytes();
   if (!sums.defined()) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    gradient.process_noise_diagonal.setConstant(nan);
-    gradient.initial_covariance_diagonal.setConstant(nan);
-    gradient.measurement_scale.assign(p.measurement_scale.size(), nan);
-    gradient.sigma_points = {nan, nan, nan};
+    memory.peak_tape_bytes = tape.bytes();
+    if (lock.owns_lock()) tape_->last = memory;
+    set_undefined(p, gradient);
     return value;
   }
-  const std::unique_ptr<filter::FilterAdjoint> adjoint = filter::make_adjoint(model_->configured(p));
-  BackwardTerms terms(*model_, sums);
-  filter::run_adjoint(model_->schedule, tape, *adjoint, terms, &feed);
+  const std::unique_ptr<filter::FilterAdjoint> adjoint = filter::make_adjoint(config);
+  BackwardTerms terms(model, sums);
+  filter::AdjointSweep sweep(*adjoint, terms, &feed);
+  if (checkpointed) {
+    memory.peak_tape_bytes =
+        filter::take_back_segments(model.schedule, model.segments, checkpoints, feed, *filter, tape, sweep);
+  } else {
+    memory.peak_tape_bytes = tape.bytes();
+    sweep.take_back(model.schedule, 0, model.schedule.steps.size(), tape);
+  }
+  if (lock.owns_lock()) tape_->last = memory;
   gradient.process_noise_diagonal = adjoint->process_noise_bar().diagonal();
   gradient.initial_covariance_diagonal = adjoint->covariance_bar().diagonal();
   gradient.measurement_scale = std::move(terms.scale_bar());
@@ -318,9 +357,20 @@ const ObjectiveOptions& ReplayObjective::options() const { return model_->option
 std::size_t ReplayObjective::measurement_count() const { return model_->stream.size(); }
 std::size_t ReplayObjective::estimate_row_count() const { return model_->schedule.publish_times.size(); }
 std::size_t ReplayObjective::part_count() const { return model_->stream.parts.size(); }
-std::size_t ReplayObjective::tape_bytes() const {
+std::size_t ReplayObjective::tape_bytes() const { return gradient_memory().peak_tape_bytes; }
+GradientMemory ReplayObjective::planned_memory() const {
+  const filter::SegmentPlan& plan = model_->segments;
+  GradientMemory m;
+  m.bound_bytes = model_->gradient.tape_memory_bytes;
+  m.peak_tape_bytes = plan.tape_bytes();
+  m.segments = plan.segments();
+  m.checkpoint_bytes = m.segments > 1 ? m.segments * sizeof(filter::Checkpoint) : 0;
+  return m;
+}
+
+GradientMemory ReplayObjective::gradient_memory() const {
   std::lock_guard<std::mutex> lock(tape_->mutex);
-  return tape_->last_bytes;
+  return tape_->last;
 }
 
 }  // namespace navtune::tuning

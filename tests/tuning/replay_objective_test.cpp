@@ -243,22 +243,6 @@ TEST(ReplayObjective, MseGradientMatchesCentralDifferencesWithoutGate) {
   for (const NamedPoint& point : parameter_points(f)) expect_gradient_matches(objective, point, f.stream, false, "mse");
 }
 
-// The short mission with the IMU and the DVL mounted away from base_link (identity rotations, so
-// the simulated data stay close to consistent): the DVL's twist gets t x omega_state, the IMU's
-// acceleration t x alpha - (t x omega) x omega, both taken from the filter at each callback.
-const LogFixture& lever_arm_log() {
-  static const LogFixture f =
-      make_log({{0, 0}, {8, 0}, {8, 6}}, 3, 15.0, false, [](log::MeasurementLog& log, filter::FilterConfig& config) {
-        for (log::SensorSeries& s : log.sensors) {
-          if (s.info.kind == log::SensorKind::Imu) s.info.frame = "imu_link";
-          if (s.info.kind == log::SensorKind::Dvl) s.info.frame = "dvl_link";
-        }
-        config.static_transforms = {{"base_link", "imu_link", {0.2, -0.3, 0.5}, {0, 0, 0, 1}},
-                                    {"base_link", "dvl_link", {0.6, 0.1, -0.4}, {0, 0, 0, 1}}};
-      });
-  return f;
-}
-
 TEST(ReplayObjective, GradientFollowsTheStateTermsOfMountedSensors) {
   const LogFixture& f = lever_arm_log();
   ASSERT_FALSE(f.stream.state_terms.empty());

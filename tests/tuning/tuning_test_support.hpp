@@ -56,6 +56,22 @@ inline LogFixture make_log(std::vector<sim::Waypoint> waypoints, std::uint64_t s
   return f;
 }
 
+/// The short mission with the IMU and the DVL mounted away from base_link (identity rotations, so
+/// the simulated data stay close to consistent): the DVL's twist gets t x omega_state, the IMU's
+/// acceleration t x alpha - (t x omega) x omega, both taken from the filter at each callback.
+inline const LogFixture& lever_arm_log() {
+  static const LogFixture f =
+      make_log({{0, 0}, {8, 0}, {8, 6}}, 3, 15.0, false, [](log::MeasurementLog& log, filter::FilterConfig& config) {
+        for (log::SensorSeries& s : log.sensors) {
+          if (s.info.kind == log::SensorKind::Imu) s.info.frame = "imu_link";
+          if (s.info.kind == log::SensorKind::Dvl) s.info.frame = "dvl_link";
+        }
+        config.static_transforms = {{"base_link", "imu_link", {0.2, -0.3, 0.5}, {0, 0, 0, 1}},
+                                    {"base_link", "dvl_link", {0.6, 0.1, -0.4}, {0, 0, 0, 1}}};
+      });
+  return f;
+}
+
 /// Index of the measurement part named `name` (e.g. "pose1" for the USBL).
 inline std::size_t part_index(const filter::MeasurementStream& stream, const std::string& name) {
   for (std::size_t p = 0; p < stream.parts.size(); ++p) {

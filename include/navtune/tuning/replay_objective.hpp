@@ -20,6 +20,10 @@
 // stamp) is prepared once in the constructor. Deterministic: the same inputs give bit-identical
 // outputs. value() and value_and_gradient() may be called concurrently on one object; the
 // gradient reuses one tape, and a call that finds it busy records its own.
+//
+// The tape's memory is bounded (GradientOptions): a run whose tape would exceed the bound is
+// checkpointed (filter/checkpoint.hpp), at the cost of one more forward run per gradient, with
+// the same bits.
 #include "navtune/filter/filter_config.hpp"
 #include "navtune/filter/measurement_stream.hpp"
 #include "navtune/log/measurement_log.hpp"
@@ -38,6 +42,27 @@ struct ObjectiveOptions {
   double nees_weight = 0.0;  // weight of the NEES-consistency penalty; 0 = none
 };
 
+/// One megabyte of the memory bound, as the study key and the report count it.
+inline constexpr std::size_t kMegabyte = 1000 * 1000;
+
+struct GradientOptions {
+  /// The most tape one gradient records (per seed, as every seed runs its own gradient, possibly
+  /// concurrently). A longer run is checkpointed. 0: no bound (the whole run's tape).
+  /// The default, 256 MB, keeps a gradient of missions up to about 25 minutes on one tape (no
+  /// recomputation, the committed studies are far shorter) and a few seeds within the memory of
+  /// a laptop; a 1-hour survey (594 MB) is then cut into three segments.
+  std::size_t tape_memory_bytes = 256 * kMegabyte;
+};
+
+/// What a gradient's tape takes: as planned (before any run; the tape allocates that) or as the
+/// last gradient used it.
+struct GradientMemory {
+  std::size_t bound_bytes = 0;       // GradientOptions::tape_memory_bytes
+  std::size_t peak_tape_bytes = 0;   // the most bytes the tape holds
+  std::size_t segments = 1;          // 1: one tape of the whole run, no recomputation
+  std::size_t checkpoint_bytes = 0;  // the filter states kept at the segment starts
+};
+
 class ReplayObjective {
  public:
   /// Throws InvalidArgument for a non-diagonal Q, an empty stream, no estimate rows, non-finite
@@ -46,7 +71,7 @@ class ReplayObjective {
   /// any, are kept fixed; only its diagonal is a parameter. `truth` may be empty for
   /// InnovationNll without the NEES term.
   ReplayObjective(const filter::FilterConfig& config, const filter::MeasurementStream& stream, const log::Table& truth,
-                  ObjectiveOptions options);
+                  ObjectiveOptions options, GradientOptions gradient = {});
   ~ReplayObjective();
   ReplayObjective(ReplayObjective&&) noexcept;
   ReplayObjective& operator=(ReplayObjective&&) noexcept;
@@ -68,8 +93,14 @@ class ReplayObjective {
   std::size_t measurement_count() const;
   std::size_t estimate_row_count() const;
   std::size_t part_count() const;
-  /// Bytes of the tape the last value_and_gradient() call recorded (0 before the first).
+  /// Bytes of the tape the last value_and_gradient() call recorded (0 before the first; the
+  /// largest segment's when checkpointed).
   std::size_t tape_bytes() const;
+  /// The memory of the last value_and_gradient() call's tape and checkpoints.
+  GradientMemory gradient_memory() const;
+  /// The same as planned from the schedule, for any parameters (the tape reserves this peak, an
+  /// upper bound on what any gradient uses).
+  GradientMemory planned_memory() const;
 
   struct Model;  // what the constructor prepares (private to the implementation)
 

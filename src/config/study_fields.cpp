@@ -8,6 +8,7 @@
 #include "navtune/sim/trajectory.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace navtune::config {
 namespace {
@@ -146,6 +147,15 @@ void check_run_fits(const YamlReader& r, const sim::ScenarioSpec& scenario, cons
                std::to_string(limits::kMaxRows) + " rows in all (4 GiB at 512 B a row)");
   check_filter_fits(filter_file, filter, sim::sensor_layout(scenario), duration,
                     "the scenario '" + scenario.name + "'");
+}
+
+void read_gradient(const YamlReader& r, const YAML::Node& o, tuning::GradientOptions& out) {
+  r.expect_map(o, "gradient", {"tape_memory_mb"});
+  const double mb =
+      r.get_double(o, "gradient", "tape_memory_mb", static_cast<double>(out.tape_memory_bytes) / tuning::kMegabyte,
+                   Range::positive_up_to(limits::kMaxTapeMemoryMb));
+  // A bound below one step's records still works (segments of one step): at least one byte.
+  out.tape_memory_bytes = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(mb * tuning::kMegabyte)));
 }
 
 void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& out) {

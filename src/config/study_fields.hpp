@@ -28,6 +28,10 @@ void read_objective(const YamlReader& r, const YAML::Node& node, tuning::Objecti
 /// defined node) into `out`.
 void read_optimizer(const YamlReader& r, const YAML::Node& node, optim::Settings& out);
 
+/// `gradient: {tape_memory_mb}` (a defined node) into `out`: the tape bound per seed, in MB
+/// (1e6 bytes), a positive number.
+void read_gradient(const YamlReader& r, const YAML::Node& node, tuning::GradientOptions& out);
+
 /// `training_seeds` and `validation_seeds` of `root` (both required, held-out seeds must differ).
 void read_seed_lists(const YamlReader& r, const YAML::Node& root, std::vector<std::uint64_t>& training,
                      std::vector<std::uint64_t>& validation);

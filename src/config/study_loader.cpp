@@ -120,10 +120,10 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
   return r.guarded([&] {
     const YAML::Node& root = r.root();
-    r.expect_map(
-        root, "",
-        {"name", "scenario", "preset", "resurfacing_period", "filter", "node", "free", "objective", "optimizer",
-         "training_seeds", "validation_seeds", "period_search", "start_from", "start_values", "recordings"});
+    r.expect_map(root, "",
+                 {"name", "scenario", "preset", "resurfacing_period", "filter", "node", "free", "objective",
+                  "optimizer", "gradient", "training_seeds", "validation_seeds", "period_search", "start_from",
+                  "start_values", "recordings"});
     tuning::StudySpec s;
     s.file = file;
     s.inputs.push_back(file);
@@ -142,6 +142,10 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
       s.free = read_free_groups(r, root);
       if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
       if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+      if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
+        read_gradient(r, o, s.gradient);
+        s.gradient_given = true;
+      }
       if (root["start_from"].IsDefined() || root["start_values"].IsDefined())
         r.fail(root["start_from"].IsDefined() ? root["start_from"] : root["start_values"], "start_values",
                "not supported for a study on recordings");
@@ -180,6 +184,10 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
 
     if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
     if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+    if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
+      read_gradient(r, o, s.gradient);
+      s.gradient_given = true;
+    }
     read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
     // Tuning simulates every training seed and keeps their logs while it prepares them.
     check_run_fits(r, s.scenario, root["scenario"], "scenario", root["resurfacing_period"], "resurfacing_period",

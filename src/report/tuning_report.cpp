@@ -8,6 +8,25 @@
 #include <cmath>
 
 namespace navtune::report {
+namespace {
+
+// The gradient's tape bound and what it costs, when the study set it or the run was checkpointed
+// (otherwise nothing: a whole tape within the default bound is the plain gradient). From the plan,
+// so the same whatever the ranks and whether the evaluations were computed or resumed.
+std::string megabytes(std::size_t bytes) {
+  return sig(static_cast<double>(bytes) / static_cast<double>(tuning::kMegabyte)) + " MB";
+}
+
+std::string gradient_memory_text(const tuning::StudySpec& spec, const tuning::GradientMemory& m) {
+  if (!spec.gradient_given && m.segments <= 1) return "";
+  std::string text = "\nGradient memory: tape bound " + megabytes(m.bound_bytes) +
+                     " per seed; a seed's tape takes at most " + megabytes(m.peak_tape_bytes);
+  if (m.segments <= 1) return text + " (one tape of the whole run, no recomputation).\n";
+  return text + " in " + std::to_string(m.segments) + " checkpointed segments (checkpoints " +
+         megabytes(m.checkpoint_bytes) + "); each gradient re-runs the forward replay once more.\n";
+}
+
+}  // namespace
 
 std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
                           const std::filesystem::path& dir) {
@@ -24,6 +43,7 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
           sig(result.target_horizontal_mse) + " m²).\n";
   }
   const tuning::TuneResult& c = result.candidates[static_cast<std::size_t>(std::max(0, result.chosen))];
+  md += gradient_memory_text(spec, c.gradient_memory);
   if (result.chosen >= 0) {
     md +=
         "\n## Result" + std::string(c.period > 0 ? " at a resurfacing period of " + sig(c.period) + " s" : "") + "\n\n";

@@ -313,7 +313,8 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
   std::vector<ReplayObjective> likelihoods;
   for (const auto& l : training_logs) {
     evaluators.emplace_back(spec.filter, l, rd.reference);
-    if (!reference) likelihoods.emplace_back(spec.filter, evaluators.back().stream(), log::Table{}, spec.objective);
+    if (!reference)
+      likelihoods.emplace_back(spec.filter, evaluators.back().stream(), log::Table{}, spec.objective, spec.gradient);
   }
   const filter::MeasurementStream& stream = evaluators.front().stream();
   const FilterParameters configured = parameters_of(spec.filter, stream);

@@ -122,7 +122,7 @@ class CandidateTuner {
     r.period = resurfaces ? scenario.resurfacing.period : 0.0;
     const parallel::Cluster& cluster = *options_.cluster;
     const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads,
-                                     cluster);
+                                     cluster, spec_.gradient);
     const ParameterSpace space(training.base(), spec_.free, training.stream(), spec_.start_values);
     if (!log_) {
       parameters_ = space.parameters();
@@ -227,6 +227,7 @@ class CandidateTuner {
     const auto before = value_at.find(chosen_start);
     r.training_before = before != value_at.end() ? before->second : problem.objective(chosen_start, nullptr);
     r.training_after = r.optimizer.value;
+    r.gradient_memory = training.planned_memory();
     r.tuned_filter = tuned_filter(spec_.filter, training.stream(), training.sensors(), r.tuned);
 
     // Held-out validation: the configured (hand-set) filter and the tuned one, same seeds.

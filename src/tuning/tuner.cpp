@@ -6,6 +6,7 @@
 #include "navtune/core/rng.hpp"
 #include "navtune/core/version.hpp"
 #include "navtune/eval/statistics.hpp"
+#include "navtune/filter/checkpoint.hpp"
 #include "navtune/log/csv_reader.hpp"
 #include "navtune/log/table_file.hpp"
 #include "navtune/parallel/bytes.hpp"
@@ -195,20 +196,20 @@ std::vector<std::size_t> seeds_of_rank(std::size_t seeds, int rank, int size) {
 
 TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
                                      const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options,
-                                     unsigned threads, const parallel::Cluster& cluster)
+                                     unsigned threads, const parallel::Cluster& cluster, GradientOptions gradient)
     : filter_(filter), cluster_(cluster), seed_count_(seeds.size()), threads_(threads) {
   if (seeds.empty()) throw InvalidArgument("no training seeds");
   const std::vector<std::size_t> mine = seeds_of_rank(seeds.size(), cluster.rank(), cluster.size());
   std::vector<log::MeasurementLog> logs(mine.size());
   streams_.resize(mine.size());
   // Collective, so that a failure on one rank does not leave the others waiting in an evaluation.
-  parallel::gather_checked(cluster, [&] {
+  const std::vector<std::string> plans = parallel::gather_checked(cluster, [&] {
     parallel_for(mine.size(), threads, [&](std::size_t i) {
       logs[i] = sim::simulate(scenario, seeds[mine[i]]);
       streams_[i] = filter::prepare_measurements(filter, logs[i].sensors, logs[i].manifest.transforms);
     });
     for (std::size_t i = 0; i < mine.size(); ++i)
-      objectives_.emplace_back(filter, streams_[i], *logs[i].truth, options);
+      objectives_.emplace_back(filter, streams_[i], *logs[i].truth, options, gradient);
     if (!mine.empty() && mine.front() == 0) {
       sensors_ = logs.front().sensors;
     } else {  // the first seed is another rank's: its stream gives every rank the parameter layout
@@ -217,11 +218,28 @@ TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const fi
           filter::prepare_measurements(filter, first.sensors, first.manifest.transforms));
       sensors_ = first.sensors;
     }
-    return std::string();
+    parallel::ByteWriter plan;
+    for (const ReplayObjective& o : objectives_) {
+      const GradientMemory m = o.planned_memory();
+      plan.put(static_cast<std::uint64_t>(m.peak_tape_bytes)).put(static_cast<std::uint64_t>(m.segments));
+    }
+    return plan.take();
   });
+  // Every rank has every seed's plan: the memory reported is the same whatever the ranks.
+  memory_.bound_bytes = gradient.tape_memory_bytes;
+  for (int r = 0; r < cluster.size(); ++r) {
+    parallel::ByteReader in(plans[static_cast<std::size_t>(r)]);
+    for (std::size_t k = seeds_of_rank(seeds.size(), r, cluster.size()).size(); k-- > 0;) {
+      memory_.peak_tape_bytes = std::max(memory_.peak_tape_bytes, static_cast<std::size_t>(in.get<std::uint64_t>()));
+      memory_.segments = std::max(memory_.segments, static_cast<std::size_t>(in.get<std::uint64_t>()));
+    }
+  }
+  memory_.checkpoint_bytes = memory_.segments > 1 ? memory_.segments * sizeof(filter::Checkpoint) : 0;
 }
 
 FilterParameters TrainingObjective::base() const { return parameters_of(filter_, stream()); }
+
+GradientMemory TrainingObjective::planned_memory() const { return memory_; }
 
 std::vector<std::vector<double>> TrainingObjective::gather(const FilterParameters& p, bool with_gradient) const {
   // This rank's seeds: value first, then the flat gradient.

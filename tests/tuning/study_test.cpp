@@ -241,6 +241,32 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   EXPECT_EQ(testing::read_file(s.dir / "b" / "evaluations.csv"), log);
 }
 
+// A bound far below the tape checkpoints every gradient: the same optimiser path (every value and
+// gradient bit), so the same tuned values, and the report states the bound and its segments.
+TEST(TuneCli, ACheckpointedStudyTunesToTheSameValuesAndReportsItsMemory) {
+  SmallStudy s("nlopt:LD_LBFGS");
+  const auto plain = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "plain").string(), s.dir);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  testing::write_file(s.file, testing::read_file(s.file) + "gradient: {tape_memory_mb: 0.05}\n");
+  const auto cut = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "cut").string(), s.dir);
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  const TunedRecord a = config::load_tuned(s.dir / "plain" / "tuned.yaml");
+  const TunedRecord b = config::load_tuned(s.dir / "cut" / "tuned.yaml");
+  EXPECT_EQ(a.values, b.values);
+  EXPECT_EQ(a.training_before, b.training_before);
+  EXPECT_EQ(a.training_after, b.training_after);
+  // The evaluation logs differ only in their header's input hash (the study file changed).
+  const auto body = [](const std::string& text) { return text.substr(text.find('\n')); };
+  EXPECT_EQ(body(testing::read_file(s.dir / "cut" / "evaluations.csv")),
+            body(testing::read_file(s.dir / "plain" / "evaluations.csv")));
+  EXPECT_EQ(testing::read_file(s.dir / "plain" / "report.md").find("Gradient memory"), std::string::npos);
+  const std::string report = testing::read_file(s.dir / "cut" / "report.md");
+  EXPECT_NE(report.find("Gradient memory: tape bound 0.05 MB per seed; a seed's tape takes at most 0.05 MB in "),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("checkpointed segments"), std::string::npos) << report;
+}
+
 TEST(TuneCli, ATunedVarianceIsTheVarianceTheTunedFilterDeclares) {
   SmallStudy s("nlopt:LD_LBFGS");
   std::string study = testing::read_file(s.file);
@@ -346,6 +372,41 @@ TEST(StudyLoader, ErrorsNameTheKey) {
   std::string bad_state = ok;
   bad_state.replace(bad_state.find("{entries: all}"), 14, "{entries: [x, speed]}");
   expect_error(bad_state, "free.process_noise.entries[1]");
+}
+
+TEST(StudyLoader, GradientTapeMemoryIsAPositiveNumberOfMegabytes) {
+  TempDir dir("study-gradient");
+  const std::string ok = "name: s\nscenario: " + testing::source_path("configs/scenarios/paper.yaml").string() +
+                         "\nfilter: " + testing::source_path("configs/filters/paper-imu.yaml").string() +
+                         "\nfree:\n  process_noise: {entries: all}\ntraining_seeds: [1, 2]\nvalidation_seeds: [3]\n";
+  const auto load = [&](const std::string& text) {
+    testing::write_file(dir / "s.yaml", text);
+    return config::load_study(dir / "s.yaml");
+  };
+  const StudySpec plain = load(ok);
+  EXPECT_FALSE(plain.gradient_given);
+  EXPECT_EQ(plain.gradient.tape_memory_bytes, GradientOptions{}.tape_memory_bytes);
+  const StudySpec set = load(ok + "gradient: {tape_memory_mb: 0.5}\n");
+  EXPECT_TRUE(set.gradient_given);
+  EXPECT_EQ(set.gradient.tape_memory_bytes, 500'000u);
+  // Below one step's records is allowed (segments of one step), but never zero bytes (no bound).
+  EXPECT_EQ(load(ok + "gradient: {tape_memory_mb: 1e-12}\n").gradient.tape_memory_bytes, 1u);
+  for (const char* bad : {"0", "-200", "lots", ".nan", "2e6"}) {
+    try {
+      load(ok + "gradient: {tape_memory_mb: " + bad + "}\n");
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "gradient.tape_memory_mb") << e.what();
+      EXPECT_EQ(e.line(), 8) << e.what();
+      EXPECT_NE(std::string(e.what()).find("s.yaml:8:"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    load(ok + "gradient: {tape_mb: 200}\n");
+    ADD_FAILURE() << "no error for an unknown key";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "gradient.tape_mb") << e.what();
+  }
 }
 
 TEST(StudyLoader, PeriodSearchGridKeys) {

@@ -35,6 +35,9 @@ inline constexpr std::uint64_t kMaxSeeds = 10'000;
 /// (about 1 kB with 36 free parameters) and in the evaluation log, so 10^6 is about 1 GB.
 inline constexpr std::uint64_t kMaxIterations = 1'000'000;
 inline constexpr std::uint64_t kMaxEvaluations = 1'000'000;
+/// A gradient's tape bound per seed (gradient.tape_memory_mb), in MB: 1e6 MB is a terabyte, so
+/// larger is a typo (and would overflow the byte count on no machine, but means no bound anyway).
+inline constexpr double kMaxTapeMemoryMb = 1e6;
 /// Candidate periods of one period search.
 inline constexpr std::uint64_t kMaxPeriodCandidates = 1'000;
 /// Threads and parallel jobs given on the command line.

@@ -95,6 +95,8 @@ struct StudySpec {
   std::map<std::string, double> start_values;
   ObjectiveOptions objective;
   optim::Settings optimizer;
+  GradientOptions gradient;     // `gradient: {tape_memory_mb}`
+  bool gradient_given = false;  // the study set it (then the report states it)
   std::vector<std::uint64_t> training_seeds;
   std::vector<std::uint64_t> validation_seeds;
   PeriodSearch period;

@@ -68,7 +68,7 @@ class TrainingObjective {
  public:
   TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
                     const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options, unsigned threads,
-                    const parallel::Cluster& cluster = parallel::Cluster::single());
+                    const parallel::Cluster& cluster = parallel::Cluster::single(), GradientOptions gradient = {});
   double value(const FilterParameters& p) const;
   double value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const;
   /// The first seed's measurement stream (every rank has it, whichever seeds it replays).
@@ -76,6 +76,9 @@ class TrainingObjective {
   /// The first seed's sensors (their declared noise gives the base R of each part).
   const std::vector<log::SensorSeries>& sensors() const { return sensors_; }
   FilterParameters base() const;
+  /// The gradient's tape over all seeds (every rank's), as planned: the largest tape, segment
+  /// count and checkpoints of any one seed (each seed runs its own gradient).
+  GradientMemory planned_memory() const;
 
  private:
   // Per-seed (value, gradient or empty) of this rank's seeds, then all seeds' in seed order.
@@ -89,6 +92,7 @@ class TrainingObjective {
   std::unique_ptr<filter::MeasurementStream> first_stream_;  // when the first seed is another rank's
   std::vector<log::SensorSeries> sensors_;
   unsigned threads_;
+  GradientMemory memory_;  // planned_memory()
 };
 
 /// One evaluation, as logged.
@@ -155,6 +159,7 @@ struct TuneResult {
   eval::RunSummary validation_before, validation_after;
   double horizontal_upper = 0.0;  // upper 95 % bound of mse_x + mse_y, validation, tuned
   bool feasible = true;
+  GradientMemory gradient_memory;  // the last gradient's tape (the largest seed's)
 };
 
 struct StudyResult {

@@ -10,6 +10,15 @@
 //   1, its DVL mounted with a lever arm), EKF: the cost of one evaluation and of one gradient per
 //   mission-hour and seed, and the tape a gradient holds (no checkpointing: it grows with the
 //   mission), with the process's peak resident memory after it.
+//   BM_SurveyCheckpointing: the gradient with and without checkpointing (filter/checkpoint.hpp)
+//   side by side in one run: on the one-hour survey the whole tape against a 200 MB bound, and a
+//   three-hour survey (the same scenario with mission.survey.duration 10800) at 200 MB. Each
+//   variant runs in a forked child of its own, so that its peak resident memory (VmHWM) is its
+//   own and not the high-water mark of whatever ran before it in this process: the child
+//   simulates the log, builds the objective, and runs two gradients (the second timed: the tape
+//   buffer is then allocated, as in tuning, where every gradient after the first reuses it).
+//   Counters: time ratios (to the whole-tape gradient of the one-hour survey, per mission-hour),
+//   the tape's peak and segments, and each child's peak RSS and its growth over the gradients.
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/filter/replay.hpp"
@@ -20,10 +29,17 @@
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
+#include <string>
 
 namespace {
 
@@ -111,7 +127,9 @@ void BM_SurveyHour(benchmark::State& state) {
   const log::MeasurementLog log = sim::simulate(spec, 1);
   const filter::FilterConfig config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
   const filter::MeasurementStream stream = filter::prepare_measurements(config, log.sensors, log.manifest.transforms);
-  const tuning::ReplayObjective objective(config, stream, *log.truth, tuning::ObjectiveOptions{});
+  // No bound: the whole tape, as before checkpointing (BM_SurveyCheckpointing compares).
+  const tuning::ReplayObjective objective(config, stream, *log.truth, tuning::ObjectiveOptions{},
+                                          tuning::GradientOptions{0});
   const tuning::FilterParameters parameters = tuning::parameters_of(config, stream);
   tuning::FilterParameters gradient;
   using Clock = std::chrono::steady_clock;
@@ -136,10 +154,115 @@ void BM_SurveyHour(benchmark::State& state) {
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1e3;
 }
 
+// One checkpointing variant's figures, as a forked child measured them.
+struct GradientRun {
+  double seconds_per_hour = 0.0;  // the second gradient's time per mission-hour
+  double tape_bytes = 0.0;        // peak of the tape
+  double segments = 0.0;
+  double rss_before_bytes = 0.0;  // VmRSS with the log and objective built, before any gradient
+  double peak_rss_bytes = 0.0;    // VmHWM after the gradients
+};
+
+// A field of /proc/self/status in bytes (VmRSS, VmHWM).
+double status_bytes(const std::string& field) {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind(field + ":", 0) == 0) return std::stod(line.substr(field.size() + 1)) * 1024.0;  // kB
+  }
+  return 0.0;
+}
+
+// The survey scenario, its survey's duration set to `hours` (a copy of the file beside the others).
+sim::ScenarioSpec survey(double hours) {
+  const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+  std::ifstream in(root / "configs/scenarios/litter-survey-1h.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "duration: 3600";
+  yaml.replace(yaml.find(from), from.size(), "duration: " + std::to_string(static_cast<int>(hours * 3600.0)));
+  const std::filesystem::path copy =
+      std::filesystem::temp_directory_path() / ("navtune-bench-survey-" + std::to_string(getpid()) + ".yaml");
+  std::ofstream(copy) << yaml;
+  const sim::ScenarioSpec spec = config::load_scenario(copy);
+  std::filesystem::remove(copy);
+  return spec;
+}
+
+GradientRun measure_gradient(double hours, std::size_t tape_bytes) {
+  const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+  const log::MeasurementLog log = sim::simulate(survey(hours), 1);
+  const filter::FilterConfig config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
+  const filter::MeasurementStream stream = filter::prepare_measurements(config, log.sensors, log.manifest.transforms);
+  const tuning::ReplayObjective objective(config, stream, *log.truth, tuning::ObjectiveOptions{},
+                                          tuning::GradientOptions{tape_bytes});
+  const tuning::FilterParameters parameters = tuning::parameters_of(config, stream);
+  tuning::FilterParameters gradient;
+  GradientRun run;
+  run.rss_before_bytes = status_bytes("VmRSS");
+  objective.value_and_gradient(parameters, gradient);
+  const auto t0 = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(objective.value_and_gradient(parameters, gradient));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.seconds_per_hour = seconds / (log.manifest.duration / 3600.0);
+  run.tape_bytes = static_cast<double>(objective.gradient_memory().peak_tape_bytes);
+  run.segments = static_cast<double>(objective.gradient_memory().segments);
+  run.peak_rss_bytes = status_bytes("VmHWM");
+  return run;
+}
+
+// measure_gradient in a forked child, its figures sent back through a pipe.
+GradientRun in_child(double hours, std::size_t tape_bytes) {
+  int fds[2];
+  if (pipe(fds) != 0) std::abort();
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    const GradientRun run = measure_gradient(hours, tape_bytes);
+    const bool sent = write(fds[1], &run, sizeof run) == static_cast<ssize_t>(sizeof run);
+    _exit(sent ? 0 : 1);
+  }
+  close(fds[1]);
+  GradientRun run;
+  const bool got = read(fds[0], &run, sizeof run) == static_cast<ssize_t>(sizeof run);
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) std::abort();
+  return run;
+}
+
+void BM_SurveyCheckpointing(benchmark::State& state) {
+  constexpr std::size_t kBound = 200 * tuning::kMegabyte;
+  GradientRun whole, bounded, long_mission;
+  for (auto _ : state) {
+    whole = in_child(1.0, 0);
+    bounded = in_child(1.0, kBound);
+    long_mission = in_child(3.0, kBound);
+  }
+  const auto mb = [](double bytes) { return bytes / 1e6; };
+  state.counters["1h_whole_gradient_s"] = whole.seconds_per_hour;
+  state.counters["1h_whole_tape_MB"] = mb(whole.tape_bytes);
+  state.counters["1h_whole_peak_rss_MB"] = mb(whole.peak_rss_bytes);
+  state.counters["1h_whole_rss_growth_MB"] = mb(whole.peak_rss_bytes - whole.rss_before_bytes);
+  state.counters["1h_200MB_time_ratio"] = bounded.seconds_per_hour / whole.seconds_per_hour;
+  state.counters["1h_200MB_tape_MB"] = mb(bounded.tape_bytes);
+  state.counters["1h_200MB_segments"] = bounded.segments;
+  state.counters["1h_200MB_peak_rss_MB"] = mb(bounded.peak_rss_bytes);
+  state.counters["1h_200MB_rss_growth_MB"] = mb(bounded.peak_rss_bytes - bounded.rss_before_bytes);
+  state.counters["3h_200MB_time_per_hour_ratio"] = long_mission.seconds_per_hour / whole.seconds_per_hour;
+  state.counters["3h_200MB_tape_MB"] = mb(long_mission.tape_bytes);
+  state.counters["3h_200MB_segments"] = long_mission.segments;
+  state.counters["3h_200MB_peak_rss_MB"] = mb(long_mission.peak_rss_bytes);
+  state.counters["3h_200MB_rss_growth_MB"] = mb(long_mission.peak_rss_bytes - long_mission.rss_before_bytes);
+}
+
 BENCHMARK(BM_Value)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ValueAndGradient)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GradientRatio)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SurveyHour)->Iterations(2)->Unit(benchmark::kSecond);
+BENCHMARK(BM_SurveyCheckpointing)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

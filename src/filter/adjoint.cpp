@@ -49,7 +49,7 @@ std::unique_ptr<FilterAdjoint> make_adjoint(const FilterConfig& config) {
 class AdjointSweep::StateTermSweep {
  public:
   explicit StateTermSweep(const MeasurementFeed* feed) : feed_(feed) {
-    if (feed_ && !feed_->stream().state_terms.empty()) pending_.assign(feed_->stream().size(), StateTermInputs{});
+    if (feed_ && !feed_->stream().state_terms.empty()) pending_.assign(feed_->state_term_count(), StateTermInputs{});
   }
 
   // After correction or initialisation of measurement i was taken back.
@@ -65,14 +65,18 @@ class AdjointSweep::StateTermSweep {
     const int m = indices_of(record.measured, idx);
     for (int k = 0; k < m; ++k)
       if (idx[k] >= first && idx[k] < first + 3 && !part.forced[idx[k]]) term_bar[idx[k] - first] = z_bar[k];
-    pending_[i] = state_term_adjoint(stream, i, feed_->state_term_inputs(i), term_bar);
+    pending_[feed_->term_slot(i)] = state_term_adjoint(stream, i, feed_->state_term_inputs(i), term_bar);
   }
 
   void arrived(std::size_t i, StateVector& x_bar) {
     if (pending_.empty()) return;
-    x_bar.segment<3>(kRoll) += pending_[i].rpy;
-    x_bar.segment<3>(kVroll) += pending_[i].rate;
-    alpha_bar_ += pending_[i].angular_acceleration;
+    // A measurement without terms adds zero cotangents (as exactly as before: -0 + 0 is +0).
+    static const StateTermInputs none;
+    const std::uint32_t slot = feed_->term_slot(i);
+    const StateTermInputs& p = slot == MeasurementFeed::kNoTermSlot ? none : pending_[slot];
+    x_bar.segment<3>(kRoll) += p.rpy;
+    x_bar.segment<3>(kVroll) += p.rate;
+    alpha_bar_ += p.angular_acceleration;
   }
 
   void differentiated(double dt, StateVector& x_bar) {
@@ -85,7 +89,7 @@ class AdjointSweep::StateTermSweep {
 
  private:
   const MeasurementFeed* feed_;
-  std::vector<StateTermInputs> pending_;  // per measurement: its term's inputs' cotangents
+  std::vector<StateTermInputs> pending_;  // per measurement with terms: its inputs' cotangents
   Vec3 alpha_bar_ = Vec3::Zero();
   Vec3 previous_rate_bar_ = Vec3::Zero();
 };

@@ -477,15 +477,19 @@ MeasurementFeed::MeasurementFeed(const MeasurementStream& stream, const std::vec
     m.source_id = static_cast<int>(p);
   }
   if (!stream.state_terms.empty()) {
-    state_term_.assign(stream.size(), Vec3::Zero());
-    inputs_.assign(stream.size(), StateTermInputs{});
+    term_slot_.resize(stream.size());
+    std::uint32_t terms = 0;
+    for (std::size_t i = 0; i < stream.size(); ++i)
+      term_slot_[i] = stream.state_terms[i] == kNoStateTerm ? kNoTermSlot : terms++;
+    state_term_.assign(terms, Vec3::Zero());
+    inputs_.assign(terms, StateTermInputs{});
   }
 }
 
 void MeasurementFeed::arrive(std::size_t i, const StateVector& state, const Vec3& angular_acceleration) {
   if (stream_.state_terms_of(i) == kNoStateTerm) return;
-  state_term_[i] = state_term(stream_, i, state, angular_acceleration);
-  inputs_[i] = {state.segment<3>(kRoll), state.segment<3>(kVroll), angular_acceleration};
+  state_term_[term_slot_[i]] = state_term(stream_, i, state, angular_acceleration);
+  inputs_[term_slot_[i]] = {state.segment<3>(kRoll), state.segment<3>(kVroll), angular_acceleration};
 }
 
 const Measurement& MeasurementFeed::at(std::size_t i) {
@@ -500,7 +504,7 @@ const Measurement& MeasurementFeed::at(std::size_t i) {
     // The twist lever arm adds to vx..vz, the acceleration terms to ax..az (forced entries stay 0).
     const int first = (stream_.state_terms_of(i) & kTwistLeverArm) ? kVx : kAx;
     for (int k = first; k < first + 3; ++k)
-      if (part.mask[k] && !part.forced[k]) m.values[k] += state_term_[i][k - first];
+      if (part.mask[k] && !part.forced[k]) m.values[k] += state_term_[term_slot_[i]][k - first];
   }
   if (part.per_sample_covariance) {
     const double* c = stream_.covariance_of(i);

@@ -102,15 +102,23 @@ class MeasurementFeed {
   void arrive(std::size_t i, const StateVector& state, const Vec3& angular_acceleration);
   /// Measurement i of the stream (valid until the next call for the same part).
   const Measurement& at(std::size_t i);
-  /// What arrive(i, ...) computed measurement i's state term from (for the gradient).
-  const StateTermInputs& state_term_inputs(std::size_t i) const { return inputs_[i]; }
+  /// What arrive(i, ...) computed measurement i's state term from (for the gradient), for a
+  /// measurement with state terms.
+  const StateTermInputs& state_term_inputs(std::size_t i) const { return inputs_[term_slot_[i]]; }
+  /// The measurements with state terms, and measurement i's place among them (kNoTermSlot for
+  /// one without): what is kept per such measurement is stored compactly (a survey's lever-arm
+  /// DVL is a few percent of its measurements, and the feed lives as long as a gradient).
+  static constexpr std::uint32_t kNoTermSlot = 0xffffffffu;
+  std::size_t state_term_count() const { return inputs_.size(); }
+  std::uint32_t term_slot(std::size_t i) const { return term_slot_.empty() ? kNoTermSlot : term_slot_[i]; }
   const MeasurementStream& stream() const { return stream_; }
 
  private:
   const MeasurementStream& stream_;
   std::vector<double> scales_;
   std::vector<Measurement> parts_;
-  std::vector<Vec3> state_term_;  // per measurement with state terms, set by arrive()
+  std::vector<std::uint32_t> term_slot_;  // per measurement (empty without state terms)
+  std::vector<Vec3> state_term_;          // per measurement with state terms, set by arrive()
   std::vector<StateTermInputs> inputs_;
 };
 

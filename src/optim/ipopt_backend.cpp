@@ -230,6 +230,7 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   r.status =
       nlp->evaluation_limit_reached_ ? "Ipopt: stopped at the evaluation limit before converging" : describe(status);
   r.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  r.converged = r.success && !nlp->evaluation_limit_reached_;
   r.iterations = nlp->iterations_;
   r.evaluations = nlp->evaluations_;
   // Ipopt's final point, unless an earlier evaluated point was better (possible when it stops

@@ -156,6 +156,8 @@ Result minimise_nlopt(const Problem& problem, const Settings& settings, const Ob
   result.evaluations = evaluations;
   result.iterations = evaluations;
   result.status = describe(code);
+  result.converged = code == nlopt::SUCCESS || code == nlopt::FTOL_REACHED || code == nlopt::XTOL_REACHED ||
+                     code == nlopt::STOPVAL_REACHED;
   result.success = code == nlopt::SUCCESS || code == nlopt::FTOL_REACHED || code == nlopt::XTOL_REACHED ||
                    code == nlopt::STOPVAL_REACHED || code == nlopt::MAXEVAL_REACHED || code == nlopt::MAXTIME_REACHED;
   return result;

@@ -4,6 +4,8 @@
 #include "navtune/core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace navtune::optim {
 
@@ -24,6 +26,31 @@ bool uses_gradient(const std::string& optimizer) {
 bool solves_serialised(const std::string& optimizer) { return optimizer == "ipopt"; }
 bool has_iteration_limit(const std::string& optimizer) { return optimizer == "ipopt"; }
 
+bool StagnationRule::stalled(double best) {
+  best_.push_back(best);
+  const auto k = static_cast<std::size_t>(settings_.iterations);
+  if (k == 0 || best_.size() <= k) return false;
+  const double before = best_[best_.size() - 1 - k];
+  if (!std::isfinite(before) || !std::isfinite(best)) return false;
+  return before - best <= settings_.relative_improvement * std::abs(best);
+}
+
+std::string StagnationRule::describe() const {
+  char tol[32];
+  std::snprintf(tol, sizeof tol, "%g", settings_.relative_improvement);
+  return "converged: stagnation (best objective improved by less than " + std::string(tol) +
+         " relative over the last " + std::to_string(settings_.iterations) + " iterations)";
+}
+
+namespace {
+
+Result run_backend(const Problem& problem, const Settings& settings, const Observer& observer) {
+  if (settings.optimizer == "ipopt") return detail::minimise_ipopt(problem, settings, observer);
+  return detail::minimise_nlopt(problem, settings, observer, settings.optimizer.substr(6));
+}
+
+}  // namespace
+
 Result minimise(const Problem& problem, const Settings& settings, const Observer& observer) {
   const std::size_t n = problem.start.size();
   if (n == 0) throw InvalidArgument("nothing to optimise: no free parameters");
@@ -43,8 +70,23 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
   }
   if (uses_gradient(settings.optimizer) && !problem.has_gradient)
     throw InvalidArgument(settings.optimizer + " needs gradients, which this problem does not provide");
-  if (settings.optimizer == "ipopt") return detail::minimise_ipopt(problem, settings, observer);
-  return detail::minimise_nlopt(problem, settings, observer, settings.optimizer.substr(6));
+  if (settings.stagnation.iterations < 0 || !(settings.stagnation.relative_improvement >= 0.0))
+    throw InvalidArgument("stagnation: iterations and relative_improvement must not be negative");
+  if (settings.stagnation.iterations == 0) return run_backend(problem, settings, observer);
+  // The rule rides on the observer: a stop it asks for is told apart from the caller's.
+  StagnationRule rule(settings.stagnation);
+  bool stalled = false;
+  const Observer watched = [&](int iteration, double value, double best) {
+    if (observer && !observer(iteration, value, best)) return false;
+    stalled = rule.stalled(best);
+    return !stalled;
+  };
+  Result r = run_backend(problem, settings, watched);
+  if (stalled) {
+    r.status = (settings.optimizer == "ipopt" ? "Ipopt: " : "NLopt: ") + rule.describe();
+    r.success = r.converged = true;
+  }
+  return r;
 }
 
 }  // namespace navtune::optim

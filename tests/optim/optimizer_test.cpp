@@ -153,3 +153,106 @@ TEST(Optimizer, ObserverCanStopTheRun) {
 
 }  // namespace
 }  // namespace navtune::optim
+
+namespace navtune::optim {
+namespace {
+
+// Rosenbrock's valley from the usual start: L-BFGS creeps along it, so the best value keeps
+// improving by ever smaller amounts, which is what the stagnation rule is for.
+Problem valley() {
+  Problem p;
+  p.lower = {-5, -5};
+  p.upper = {5, 5};
+  p.start = {-1.2, 1.0};
+  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
+    const double a = 1 - x[0], b = x[1] - x[0] * x[0];
+    if (g) *g = {-2 * a - 400 * x[0] * b, 200 * b};
+    return a * a + 100 * b * b + 1.0;
+  };
+  return p;
+}
+
+TEST(StagnationRule, StallsAtTheFirstIterationWhoseWindowImprovedTooLittle) {
+  StagnationRule rule({3, 1e-4});
+  // Improvements over the last 3 iterations: 1.0002 (no), then 3e-4 < 1e-4 * 8.9997 (yes).
+  const std::vector<double> best = {10, 9, 8.9999, 8.9998, 8.9997};
+  std::vector<bool> stalled;
+  for (double b : best) stalled.push_back(rule.stalled(b));
+  EXPECT_EQ(stalled, (std::vector<bool>{false, false, false, false, true}));
+  EXPECT_NE(rule.describe().find("less than 0.0001 relative over the last 3 iterations"), std::string::npos)
+      << rule.describe();
+}
+
+TEST(StagnationRule, OffNeverStalls) {
+  StagnationRule rule({0, 1e-4});
+  for (int i = 0; i < 50; ++i) EXPECT_FALSE(rule.stalled(1.0));
+}
+
+TEST(Stagnation, IpoptStopsAtTheIterationTheRuleNamesAndCallsItConverged) {
+  Settings s;
+  s.max_iterations = 500;
+  s.max_evaluations = 5000;
+  s.relative_tolerance = 1e-14;  // Ipopt's own test would not stop it first
+  s.stagnation = {5, 1e-3};
+  std::vector<double> seen;
+  const Result r = minimise(valley(), s, [&](int, double, double best) {
+    seen.push_back(best);
+    return true;
+  });
+  ASSERT_NE(r.status.find("stagnation"), std::string::npos) << r.status;
+  EXPECT_TRUE(r.converged);
+  EXPECT_TRUE(r.success);
+  // The rule replayed over what the observer saw fires at the last iteration and not before.
+  StagnationRule replay(s.stagnation);
+  for (std::size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(replay.stalled(seen[i])) << "iteration " << i;
+  EXPECT_TRUE(replay.stalled(seen.back()));
+  EXPECT_GT(seen.size(), 6u);
+}
+
+TEST(Stagnation, TheIterationLimitIsNotConvergence) {
+  Settings s;
+  s.max_iterations = 3;
+  s.stagnation = {10, 1e-4};
+  const Result r = minimise(valley(), s);
+  EXPECT_FALSE(r.converged) << r.status;
+  EXPECT_NE(r.status.find("iteration limit"), std::string::npos) << r.status;
+}
+
+TEST(Stagnation, IpoptsOwnOptimalityIsConvergence) {
+  Settings s;
+  s.stagnation = {10, 1e-12};
+  const Result r = minimise(bowl(), s);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_EQ(r.status, "Ipopt: optimal solution found");
+}
+
+TEST(Stagnation, NloptCountsEvaluationsAsIterations) {
+  Settings s;
+  s.optimizer = "nlopt:LN_BOBYQA";
+  s.max_evaluations = 5000;
+  s.relative_tolerance = 1e-15;
+  // The valley's floor is 1: once near it, 20 evaluations cannot halve the best value.
+  s.stagnation = {20, 0.5};
+  std::vector<double> seen;
+  const Result r = minimise(valley(), s, [&](int, double, double best) {
+    seen.push_back(best);
+    return true;
+  });
+  ASSERT_NE(r.status.find("NLopt: converged: stagnation"), std::string::npos) << r.status;
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(static_cast<std::size_t>(r.evaluations), seen.size());
+  StagnationRule replay(s.stagnation);
+  for (std::size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(replay.stalled(seen[i])) << "evaluation " << i;
+  EXPECT_TRUE(replay.stalled(seen.back()));
+}
+
+TEST(Stagnation, NegativeSettingsAreRefused) {
+  Settings s;
+  s.stagnation = {-1, 1e-4};
+  EXPECT_THROW(minimise(bowl(), s), InvalidArgument);
+  s.stagnation = {5, -1.0};
+  EXPECT_THROW(minimise(bowl(), s), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace navtune::optim

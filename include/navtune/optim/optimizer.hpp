@@ -18,6 +18,14 @@ struct Problem {
   bool has_gradient = true;           // objective and constraints fill gradients
 };
 
+/// Stops a run whose best objective stalls: after iteration k >= `iterations`, when
+/// best(k - iterations) - best(k) <= relative_improvement * |best(k)|. Iterations are Ipopt's;
+/// NLopt reports every evaluation as one. A stop by this rule counts as converged.
+struct Stagnation {
+  int iterations = 0;  // 0: off
+  double relative_improvement = 1e-4;
+};
+
 struct Settings {
   std::string optimizer = "ipopt";   // "ipopt" or "nlopt:<ALGORITHM>", e.g. nlopt:LD_LBFGS, nlopt:LN_BOBYQA
   int max_iterations = 100;          // Ipopt iterations (NLopt: not separate from evaluations)
@@ -25,13 +33,17 @@ struct Settings {
                                      // so its line search may go a few past)
   double relative_tolerance = 1e-6;  // on the objective
   double max_seconds = 0.0;          // 0: no limit
+  Stagnation stagnation;             // off by default
 };
 
 struct Result {
   std::vector<double> x;  // the best point found
   double value = 0.0;     // objective there
   bool success = false;   // the optimiser reports convergence (or an accepted stop)
-  std::string status;     // the optimiser's own status in words
+  // Converged by a stated criterion: the optimiser's own (Ipopt's optimality, NLopt's tolerances)
+  // or the stagnation rule; never a limit (iterations, evaluations, time).
+  bool converged = false;
+  std::string status;  // the optimiser's own status in words, or the stagnation rule's
   int iterations = 0;
   int evaluations = 0;
 };
@@ -48,6 +60,20 @@ bool uses_gradient(const std::string& optimizer);
 bool solves_serialised(const std::string& optimizer);
 /// Whether the optimiser counts iterations apart from evaluations (Ipopt's max_iterations).
 bool has_iteration_limit(const std::string& optimizer);
+
+/// The stagnation rule, fed the best objective after every iteration.
+class StagnationRule {
+ public:
+  explicit StagnationRule(const Stagnation& s) : settings_(s) {}
+  /// Records the best value after the next iteration; true when the rule says stop.
+  bool stalled(double best);
+  /// "converged: stagnation (...)", the criterion in words.
+  std::string describe() const;
+
+ private:
+  Stagnation settings_;
+  std::vector<double> best_;  // after each iteration, in order
+};
 
 /// Runs the optimiser. Throws InvalidArgument for an unknown optimiser or inconsistent sizes;
 /// an exception thrown by a callback stops the run and is rethrown. Failures of the optimiser

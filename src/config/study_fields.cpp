@@ -8,6 +8,7 @@
 #include "navtune/sim/trajectory.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace navtune::config {
 namespace {
@@ -148,8 +149,47 @@ void check_run_fits(const YamlReader& r, const sim::ScenarioSpec& scenario, cons
                     "the scenario '" + scenario.name + "'");
 }
 
+namespace {
+
+// `off`, or {iterations, relative_improvement} (each defaulting to `out`'s).
+void read_stagnation(const YamlReader& r, const YAML::Node& n, optim::Stagnation& out) {
+  const std::string key = "optimizer.stagnation";
+  if (n.IsScalar() && n.Scalar() == "off") {
+    out.iterations = 0;
+    return;
+  }
+  if (!n.IsMap()) r.fail(n, key, "expected off or {iterations: K, relative_improvement: tol}");
+  r.expect_map(n, key, {"iterations", "relative_improvement"});
+  out.iterations = static_cast<int>(
+      r.get_uint(n, key, "iterations", static_cast<std::uint64_t>(out.iterations), 1, limits::kMaxIterations));
+  out.relative_improvement =
+      r.get_double(n, key, "relative_improvement", out.relative_improvement, Range::positive_up_to(1.0));
+}
+
+}  // namespace
+
+void read_screening(const YamlReader& r, const YAML::Node& n, tuning::Screening& out) {
+  if (n.IsScalar() && n.Scalar() == "off") {
+    out.elasticity_below = 0.0;
+    return;
+  }
+  if (!n.IsMap()) r.fail(n, "screening", "expected off or {elasticity_below: threshold}");
+  r.expect_map(n, "screening", {"elasticity_below"});
+  out.elasticity_below = r.get_double(n, "screening", "elasticity_below", out.elasticity_below, Range::positive());
+}
+
+void read_starts(const YamlReader& r, const YAML::Node& n, tuning::MultiStart& out) {
+  if (!n.IsMap()) r.fail(n, "starts", "expected {count: N, spread: s, seed: k}");
+  r.expect_map(n, "starts", {"count", "spread", "seed"});
+  out.count =
+      static_cast<int>(r.get_uint(n, "starts", "count", static_cast<std::uint64_t>(out.count), 1, limits::kMaxStarts));
+  out.spread = r.get_double(n, "starts", "spread", out.spread, Range::positive_up_to(100.0));
+  out.seed = r.get_uint(n, "starts", "seed", out.seed, 0, std::numeric_limits<std::uint64_t>::max());
+}
+
 void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& out) {
-  r.expect_map(o, "optimizer", {"name", "max_iterations", "max_evaluations", "relative_tolerance", "max_seconds"});
+  r.expect_map(o, "optimizer",
+               {"name", "max_iterations", "max_evaluations", "relative_tolerance", "max_seconds", "stagnation"});
   out.optimizer = r.get_string(o, "optimizer", "name", "ipopt");
   const auto& names = optim::supported_optimizers();
   if (std::find(names.begin(), names.end(), out.optimizer) == names.end()) {
@@ -162,6 +202,7 @@ void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& o
       static_cast<int>(r.get_uint(o, "optimizer", "max_evaluations", 400, 1, limits::kMaxEvaluations));
   out.relative_tolerance = r.get_double(o, "optimizer", "relative_tolerance", 1e-6, Range::positive());
   out.max_seconds = r.get_double(o, "optimizer", "max_seconds", 0.0, Range::non_negative());
+  if (const YAML::Node n = o["stagnation"]; n.IsDefined()) read_stagnation(r, n, out.stagnation);
 }
 
 void read_seed_lists(const YamlReader& r, const YAML::Node& root, std::vector<std::uint64_t>& training,

@@ -24,9 +24,16 @@ std::vector<tuning::FreeGroup> read_free_groups(const YamlReader& r, const YAML:
 /// defaults for keys left out.
 void read_objective(const YamlReader& r, const YAML::Node& node, tuning::ObjectiveOptions& out);
 
-/// `optimizer: {name, max_iterations, max_evaluations, relative_tolerance, max_seconds}` (a
-/// defined node) into `out`.
+/// `optimizer: {name, max_iterations, max_evaluations, relative_tolerance, max_seconds,
+/// stagnation}` (a defined node) into `out`; `stagnation` is `off` or {iterations,
+/// relative_improvement}, keys left out keeping `out`'s values.
 void read_optimizer(const YamlReader& r, const YAML::Node& node, optim::Settings& out);
+
+/// `screening: off` or `screening: {elasticity_below: t}` (a defined node) into `out`.
+void read_screening(const YamlReader& r, const YAML::Node& node, tuning::Screening& out);
+
+/// `starts: {count, spread, seed}` (a defined node) into `out`, whose values are the defaults.
+void read_starts(const YamlReader& r, const YAML::Node& node, tuning::MultiStart& out);
 
 /// `training_seeds` and `validation_seeds` of `root` (both required, held-out seeds must differ).
 void read_seed_lists(const YamlReader& r, const YAML::Node& root, std::vector<std::uint64_t>& training,

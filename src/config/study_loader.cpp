@@ -113,6 +113,12 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
   s.recordings = std::move(d);
 }
 
+// screening and starts, when given.
+void read_search_keys(const YamlReader& r, const YAML::Node& root, tuning::StudySpec& s) {
+  if (const YAML::Node n = root["screening"]; n.IsDefined()) read_screening(r, n, s.screening);
+  if (const YAML::Node n = root["starts"]; n.IsDefined()) read_starts(r, n, s.starts);
+}
+
 }  // namespace
 
 tuning::StudySpec load_study(const std::filesystem::path& file) {
@@ -120,10 +126,10 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
   // yaml-cpp throws on some accesses to a missing key (InvalidNode): reported as a ConfigError.
   return r.guarded([&] {
     const YAML::Node& root = r.root();
-    r.expect_map(
-        root, "",
-        {"name", "scenario", "preset", "resurfacing_period", "filter", "node", "free", "objective", "optimizer",
-         "training_seeds", "validation_seeds", "period_search", "start_from", "start_values", "recordings"});
+    r.expect_map(root, "",
+                 {"name", "scenario", "preset", "resurfacing_period", "filter", "node", "free", "objective",
+                  "optimizer", "training_seeds", "validation_seeds", "period_search", "start_from", "start_values",
+                  "recordings", "screening", "starts"});
     tuning::StudySpec s;
     s.file = file;
     s.inputs.push_back(file);
@@ -142,6 +148,7 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
       s.free = read_free_groups(r, root);
       if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
       if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+      read_search_keys(r, root, s);
       if (root["start_from"].IsDefined() || root["start_values"].IsDefined())
         r.fail(root["start_from"].IsDefined() ? root["start_from"] : root["start_values"], "start_values",
                "not supported for a study on recordings");
@@ -180,6 +187,7 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
 
     if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
     if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+    read_search_keys(r, root, s);
     read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
     // Tuning simulates every training seed and keeps their logs while it prepares them.
     check_run_fits(r, s.scenario, root["scenario"], "scenario", root["resurfacing_period"], "resurfacing_period",

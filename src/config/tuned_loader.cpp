@@ -44,16 +44,55 @@ std::array<double, 6> read_axes(const YamlReader& r, const YAML::Node& n, const 
 
 namespace {
 
+// `starts` and `screening` (both formats; absent in records written before navtune recorded them).
+void read_search(const YamlReader& r, const YAML::Node& root, tuning::SearchRecord& s) {
+  if (const YAML::Node st = root["starts"]; st.IsDefined()) {
+    r.expect_map(st, "starts", {"chosen", "runs"});
+    const YAML::Node runs = st["runs"];
+    if (!runs.IsSequence() || runs.size() == 0) r.fail(runs.IsDefined() ? runs : st, "starts.runs", "expected a list");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const std::string key = "starts.runs[" + std::to_string(i) + "]";
+      r.expect_map(runs[i], key, {"origin", "value", "converged", "iterations", "evaluations", "status"});
+      tuning::SearchRecord::Start x;
+      x.origin = r.get_string(runs[i], key, "origin", "");
+      x.value = r.require_double(runs[i], key, "value");
+      x.converged = r.get_bool(runs[i], key, "converged", false);
+      x.iterations = static_cast<int>(r.get_uint(runs[i], key, "iterations", 0, 0, limits::kMaxIterations));
+      x.evaluations = static_cast<int>(r.get_uint(runs[i], key, "evaluations", 0, 0, limits::kMaxEvaluations));
+      x.status = r.get_string(runs[i], key, "status", "");
+      s.starts.push_back(x);
+    }
+    s.chosen_start = static_cast<int>(r.get_uint(st, "starts", "chosen", 0, 0, runs.size() - 1));
+  }
+  const YAML::Node sc = root["screening"];
+  if (!sc.IsDefined() || (sc.IsScalar() && sc.Scalar() == "off")) return;
+  r.expect_map(sc, "screening", {"elasticity_below", "note", "parameters"});
+  s.elasticity_below = r.require_double(sc, "screening", "elasticity_below", Range::positive());
+  s.screening_note = r.get_string(sc, "screening", "note", "");
+  if (const YAML::Node ps = sc["parameters"]; ps.IsDefined()) {
+    if (!ps.IsMap()) r.fail(ps, "screening.parameters", "expected a mapping of parameter names");
+    for (const auto& kv : ps) {
+      const std::string key = "screening.parameters." + kv.first.Scalar();
+      r.expect_map(kv.second, key, {"at_start", "at_first_optimum", "frozen"});
+      s.screening.push_back({kv.first.Scalar(), r.require_double(kv.second, key, "at_start"),
+                             r.require_double(kv.second, key, "at_first_optimum"),
+                             r.get_bool(kv.second, key, "frozen", false)});
+    }
+  }
+}
+
 // The optimizer's outcome and the training objective before and after, which both formats keep.
 void read_optimizer_and_objective(const YamlReader& r, const YAML::Node& root,
                                   std::initializer_list<const char*> objective_keys, tuning::TunedRecord& t) {
   const YAML::Node opt = root["optimizer"];
-  r.expect_map(opt, "optimizer", {"name", "status", "success", "iterations", "evaluations"});
+  r.expect_map(opt, "optimizer", {"name", "status", "success", "converged", "iterations", "evaluations"});
   t.optimizer = r.get_string(opt, "optimizer", "name", "");
   t.status = r.get_string(opt, "optimizer", "status", "");
   t.success = r.get_bool(opt, "optimizer", "success", false);
   t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
   t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
+  t.search.converged = r.get_bool(opt, "optimizer", "converged", false);
+  read_search(r, root, t.search);
   const YAML::Node obj = root["objective"];
   r.expect_map(obj, "objective", objective_keys);
   t.training_before = r.require_double(obj, "objective", "training_before");
@@ -71,11 +110,12 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
         root["format"].Scalar() == "navtune-tuned-recording/1")
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer",
-                    "objective", "held_out", "values"});
+                    "objective", "held_out", "values", "starts", "screening"});
     else
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
-                    "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search"});
+                    "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search",
+                    "starts", "screening"});
     const bool on_recordings = r.get_string(root, "", "format", "") == "navtune-tuned-recording/1";
     if (r.get_string(root, "", "format", "") != "navtune-tuned/1" && !on_recordings)
       r.fail(root["format"], "format", "expected navtune-tuned/1 or navtune-tuned-recording/1");

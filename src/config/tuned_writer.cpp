@@ -30,6 +30,35 @@ std::string numbers(const std::vector<double>& v) {
   return out + "]";
 }
 
+// The optimizer block's outcome lines after its name.
+std::string optimizer_outcome(const std::string& status, bool success, const tuning::SearchRecord& search,
+                              int iterations, int evaluations) {
+  return "  status: " + log::yaml_quoted(status) + "\n  success: " + (success ? "true" : "false") +
+         "\n  converged: " + (search.converged ? "true" : "false") + "\n  iterations: " + std::to_string(iterations) +
+         "\n  evaluations: " + std::to_string(evaluations) + "\n";
+}
+
+// Every start and the screening (both formats).
+std::string search_yaml(const tuning::SearchRecord& s) {
+  std::string o = "starts:  # every start in order; the chosen one's optimum is the tuned filter\n  chosen: " +
+                  std::to_string(s.chosen_start) + "\n  runs:\n";
+  for (const auto& r : s.starts)
+    o += "    - {origin: " + r.origin + ", value: " + shortest(r.value) +
+         ", converged: " + (r.converged ? "true" : "false") + ", iterations: " + std::to_string(r.iterations) +
+         ", evaluations: " + std::to_string(r.evaluations) + ", status: " + log::yaml_quoted(r.status) + "}\n";
+  if (!(s.elasticity_below > 0.0)) return o + "screening: off\n";
+  o += "screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;\n"
+       "           # frozen (both below the threshold): held at its start value in the other starts\n";
+  o += "  elasticity_below: " + shortest(s.elasticity_below) + "\n";
+  if (!s.screening_note.empty()) o += "  note: " + log::yaml_quoted(s.screening_note) + "\n";
+  if (s.screening.empty()) return o;
+  o += "  parameters:\n";
+  for (const auto& p : s.screening)
+    o += "    " + log::yaml_quoted(p.name) + ": {at_start: " + shortest(p.at_start) +
+         ", at_first_optimum: " + shortest(p.at_first_optimum) + ", frozen: " + (p.frozen ? "true" : "false") + "}\n";
+  return o;
+}
+
 }  // namespace
 
 std::string tuned_to_yaml(const tuning::TunedRecord& r) {
@@ -43,9 +72,9 @@ std::string tuned_to_yaml(const tuning::TunedRecord& r) {
   o += "filter: " + log::yaml_quoted(r.filter_file) + "\n";
   o += "period: " + (r.period > 0 ? shortest(r.period) : std::string("none")) + "\n";
   o += "seeds:\n  training: " + seeds(r.training_seeds) + "\n  validation: " + seeds(r.validation_seeds) + "\n";
-  o += "optimizer:\n  name: " + log::yaml_scalar(r.optimizer) + "\n  status: " + log::yaml_quoted(r.status) +
-       "\n  success: " + (r.success ? "true" : "false") + "\n  iterations: " + std::to_string(r.iterations) +
-       "\n  evaluations: " + std::to_string(r.evaluations) + "\n";
+  o += "optimizer:\n  name: " + log::yaml_scalar(r.optimizer) + "\n" +
+       optimizer_outcome(r.status, r.success, r.search, r.iterations, r.evaluations);
+  o += search_yaml(r.search);
   o += "objective:\n  training_before: " + shortest(r.training_before) +
        "\n  training_after: " + shortest(r.training_after) + "\n";
   o += "validation_mse:\n  configured: " + axes(r.validation_configured) + "\n  tuned: " + axes(r.validation_tuned) +
@@ -119,11 +148,11 @@ std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning:
   o += "  topics:\n";
   for (const auto& [sensor, topic] : d.topics)
     o += "    " + log::yaml_quoted(sensor) + ": " + log::yaml_quoted(topic) + "\n";
-  o += "optimizer:\n  name: " + log::yaml_scalar(spec.optimizer.optimizer) +
-       "\n  status: " + log::yaml_quoted(r.optimizer.status) +
-       "\n  success: " + (r.optimizer.success ? "true" : "false") +
-       "\n  iterations: " + std::to_string(r.optimizer.iterations) +
-       "\n  evaluations: " + std::to_string(r.optimizer.evaluations) + "\n";
+  const tuning::SearchRecord search = tuning::make_search_record(r.search, spec.screening);
+  o += "optimizer:\n  name: " + log::yaml_scalar(spec.optimizer.optimizer) + "\n" +
+       optimizer_outcome(r.optimizer.status, r.optimizer.success, search, r.optimizer.iterations,
+                         r.optimizer.evaluations);
+  o += search_yaml(search);
   o += std::string("objective:\n  kind: ") + (d.reference.empty() ? "innovation_nll" : "reference_mse") +
        "\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) +
        "\n";

@@ -7,6 +7,18 @@
 namespace navtune::report {
 namespace {
 
+// "4 starts, 12 of 36 frozen, " (what the multi-start and the screening did), "" for neither.
+std::string search_counts(const tuning::SearchRecord& s) {
+  std::string out;
+  if (s.starts.size() > 1) out += std::to_string(s.starts.size()) + " starts, ";
+  if (!s.screening.empty()) {
+    std::size_t frozen = 0;
+    for (const auto& p : s.screening) frozen += p.frozen ? 1 : 0;
+    out += std::to_string(frozen) + " of " + std::to_string(s.screening.size()) + " frozen, ";
+  }
+  return out;
+}
+
 // What an input contributes: the sensor it reads and the state variables it fuses.
 std::string input_identity(const filter::InputConfig& in) {
   std::string id = in.sensor + ":";
@@ -104,8 +116,8 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
       "reported covariances). Regenerate with `bash scripts/tune_paper.sh`.\n\n"
       "| study | filter | period (s) | seeds (train / valid.) | X configured | X tuned | Y configured | Y tuned | "
       "tuned ≤ "
-      "configured | optimiser |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n";
+      "configured | converged | optimiser |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : entries) {
     const tuning::TunedRecord& r = e.record;
     const bool better =
@@ -116,7 +128,8 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
           std::to_string(r.validation_seeds.size()) + " | " + sig(r.validation_configured[0]) + " | " +
           sig(r.validation_tuned[0]) + " ± " + sig(r.validation_tuned_ci[0], 2) + " | " +
           sig(r.validation_configured[1]) + " | " + sig(r.validation_tuned[1]) + " ± " +
-          sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " + r.status + " (" +
+          sig(r.validation_tuned_ci[1], 2) + " | " + (better ? "yes" : "**no**") + " | " +
+          (r.search.converged ? "yes" : "**no**") + " | " + r.status + " (" + search_counts(r.search) +
           std::to_string(r.iterations) + " it., " + std::to_string(r.evaluations) + " ev.) |\n";
   }
   const std::vector<SensorAddition> additions = sensor_additions(entries);

@@ -396,7 +396,8 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     return value;
   };
   result.training_before = problem.objective(problem.start, nullptr);
-  result.optimizer = optim::minimise(problem, spec.optimizer);
+  result.search = search(problem, space.parameters(), {}, spec.screening, spec.starts, spec.optimizer);
+  result.optimizer = result.search.chosen_with_totals();
   result.initial = space.from_x(problem.start);
   result.tuned = space.from_x(result.optimizer.x);
   result.training_after = result.optimizer.value;

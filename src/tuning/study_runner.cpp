@@ -3,6 +3,7 @@
 #include "navtune/core/version.hpp"
 #include "navtune/eval/statistics.hpp"
 #include "navtune/parallel/bytes.hpp"
+#include "navtune/tuning/multistart.hpp"
 #include "navtune/tuning/tuner.hpp"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -102,6 +104,45 @@ std::array<eval::RunSummary, 2> validate(const eval::ExperimentSpec& spec, const
           eval::summarise(spec.runs[1].label, spec.runs[1].group, std::move(per_seed[1]))};
 }
 
+// One start's new evaluations (for the log) and every objective call (for the history), as one
+// start of a spread search leaves them on its rank.
+struct StartBuffer {
+  std::vector<Evaluation> records;
+  std::vector<std::pair<std::vector<double>, double>> calls;
+
+  const Evaluation* find(const std::vector<double>& x, bool need_gradient) const {
+    for (auto it = records.rbegin(); it != records.rend(); ++it)
+      if (it->x == x && (!need_gradient || !it->gradient.empty())) return &*it;
+    return nullptr;
+  }
+  std::string bytes() const {
+    parallel::ByteWriter out;
+    out.put(static_cast<std::uint64_t>(records.size()));
+    for (const Evaluation& e : records) out.put(e.candidate).put(e.period).put(e.x).put(e.value).put(e.gradient);
+    out.put(static_cast<std::uint64_t>(calls.size()));
+    for (const auto& [x, v] : calls) out.put(x).put(v);
+    return out.take();
+  }
+  static StartBuffer from(const std::string& bytes) {
+    parallel::ByteReader in(bytes);
+    StartBuffer b;
+    b.records.resize(in.get<std::uint64_t>());
+    for (Evaluation& e : b.records) {
+      e.candidate = in.get<int>();
+      e.period = in.get<double>();
+      e.x = in.doubles();
+      e.value = in.get<double>();
+      e.gradient = in.doubles();
+    }
+    b.calls.resize(in.get<std::uint64_t>());
+    for (auto& [x, v] : b.calls) {
+      x = in.doubles();
+      v = in.get<double>();
+    }
+    return b;
+  }
+};
+
 // Tunes Q/R at one resurfacing period and validates before/after on the held-out seeds.
 class CandidateTuner {
  public:
@@ -121,8 +162,11 @@ class CandidateTuner {
     TuneResult r;
     r.period = resurfaces ? scenario.resurfacing.period : 0.0;
     const parallel::Cluster& cluster = *options_.cluster;
+    // Several starts run spread over the ranks (one process takes the same path), each rank
+    // replaying every training seed; a single start shares each evaluation's seeds among them.
+    const bool spread_starts = spec_.starts.count > 1 || !warm.empty();
     const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads,
-                                     cluster);
+                                     spread_starts ? parallel::Cluster::single() : cluster);
     const ParameterSpace space(training.base(), spec_.free, training.stream(), spec_.start_values);
     if (!log_) {
       parameters_ = space.parameters();
@@ -137,14 +181,44 @@ class CandidateTuner {
     problem.upper = space.upper();
     problem.start = space.start();
     problem.has_gradient = true;
-    int evaluations = 0;
-    int iteration = 0, evaluations_at_run_start = 0;
+    int evaluations = 0, calls_here = 0;
+    int iteration = 0, calls_at_run_start = 0;
     auto run_started = Clock::now();
     double best = std::numeric_limits<double>::infinity();
     std::map<std::vector<double>, double> value_at;
     const auto started = Clock::now();
+    // While a start of a spread search runs: its new evaluations and every call, merged into the
+    // log and the history in start order afterwards (so every rank count writes the same).
+    std::optional<StartBuffer> buffer;
+    const auto note_call = [&](const std::vector<double>& x, double value) {
+      ++evaluations;
+      value_at.emplace(x, value);
+      r.history.push_back({evaluations, value});
+    };
+    const auto report_progress = [&](double value) {
+      ++calls_here;
+      best = std::min(best, value);
+      if (!options_.progress) return;
+      const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+      const double rate = elapsed > 0 ? calls_here / elapsed : 0.0;
+      const int budget = spec_.optimizer.max_evaluations;
+      const int max_iterations = spec_.optimizer.max_iterations;
+      // The run ends at whichever limit comes first, the evaluations (counted per run) or,
+      // for Ipopt, the iterations at the pace so far in this run.
+      const int run_evaluations = calls_here - calls_at_run_start;
+      double eta = rate > 0 ? std::max(0, budget - run_evaluations) / rate : 0.0;
+      if (optim::has_iteration_limit(spec_.optimizer.optimizer) && iteration > 0) {
+        const double per_iteration = std::chrono::duration<double>(Clock::now() - run_started).count() / iteration;
+        eta = std::min(eta, std::max(0, max_iterations - iteration) * per_iteration);
+      }
+      ProgressReport report{candidate, r.period, calls_here, budget, value, best, rate, eta};
+      report.iteration = iteration;
+      report.max_iterations = max_iterations;
+      options_.progress(report);
+    };
     problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
       const Evaluation* cached = log_->find(candidate, x, grad != nullptr);
+      if (!cached && buffer) cached = buffer->find(x, grad != nullptr);
       double value;
       if (cached) {
         log_->count_replay();
@@ -162,30 +236,16 @@ class CandidateTuner {
           value = training.value(p);
         }
         e.value = value;
-        log_->append(e);
+        if (buffer)
+          buffer->records.push_back(std::move(e));
+        else
+          log_->append(e);
       }
-      ++evaluations;
-      value_at.emplace(x, value);
-      best = std::min(best, value);
-      r.history.push_back({evaluations, value});
-      if (options_.progress) {
-        const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-        const double rate = elapsed > 0 ? evaluations / elapsed : 0.0;
-        const int budget = spec_.optimizer.max_evaluations;
-        const int max_iterations = spec_.optimizer.max_iterations;
-        // The run ends at whichever limit comes first, the evaluations (counted per run) or,
-        // for Ipopt, the iterations at the pace so far in this run.
-        const int run_evaluations = evaluations - evaluations_at_run_start;
-        double eta = rate > 0 ? std::max(0, budget - run_evaluations) / rate : 0.0;
-        if (optim::has_iteration_limit(spec_.optimizer.optimizer) && iteration > 0) {
-          const double per_iteration = std::chrono::duration<double>(Clock::now() - run_started).count() / iteration;
-          eta = std::min(eta, std::max(0, max_iterations - iteration) * per_iteration);
-        }
-        ProgressReport report{candidate, r.period, evaluations, budget, value, best, rate, eta};
-        report.iteration = iteration;
-        report.max_iterations = max_iterations;
-        options_.progress(report);
-      }
+      if (buffer)
+        buffer->calls.push_back({x, value});
+      else
+        note_call(x, value);
+      report_progress(value);
       return value;
     };
     // The best warm start at this period (one evaluation each; the first of equals wins).
@@ -201,27 +261,34 @@ class CandidateTuner {
         warm_x = x;
       }
     }
-    const auto minimise = [&](const optim::Problem& pr) {
-      iteration = 0;
-      evaluations_at_run_start = evaluations;
-      run_started = Clock::now();
-      return optim::minimise(pr, spec_.optimizer, [&](int it, double, double) {
-        iteration = it;
-        return true;
-      });
+    // A new run starts when the iteration count goes back (Ipopt starts each at 0, NLopt at 1).
+    const optim::Observer observer = [&](int it, double, double) {
+      if (it <= iteration) {
+        calls_at_run_start = calls_here;
+        run_started = Clock::now();
+      }
+      iteration = it;
+      return true;
     };
-    std::vector<double> chosen_start = problem.start;
-    if (!warm_x.empty()) {
-      optim::Problem from_warm = problem;
-      from_warm.start = warm_x;
-      r.optimizer = minimise(from_warm);
-      chosen_start = warm_x;
-    }
-    const optim::Result own = minimise(problem);
-    if (warm_x.empty() || own.value < r.optimizer.value) {
-      r.optimizer = own;
-      chosen_start = problem.start;
-    }
+    StartSpread spread;
+    spread.cluster = &cluster;
+    spread.begin = [&](std::size_t) { buffer.emplace(); };
+    spread.finish = [&](std::size_t) {
+      const std::string bytes = buffer->bytes();
+      buffer.reset();
+      return bytes;
+    };
+    spread.merge = [&](std::size_t, const std::string& bytes) {
+      const StartBuffer b = StartBuffer::from(bytes);
+      for (const Evaluation& e : b.records) log_->append(e);
+      for (const auto& [x, value] : b.calls) note_call(x, value);
+    };
+    std::vector<std::vector<double>> warm_starts;
+    if (!warm_x.empty()) warm_starts.push_back(warm_x);
+    r.search = search(problem, space.parameters(), warm_starts, spec_.screening, spec_.starts, spec_.optimizer,
+                      observer, spread_starts ? &spread : nullptr);
+    r.optimizer = r.search.chosen_with_totals();
+    const std::vector<double> chosen_start = r.search.best().start;
     r.initial = space.from_x(chosen_start);
     r.tuned = space.from_x(r.optimizer.x);
     const auto before = value_at.find(chosen_start);

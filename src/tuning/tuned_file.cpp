@@ -8,7 +8,18 @@
 #include <limits>
 
 namespace navtune::tuning {
-namespace {}  // namespace
+SearchRecord make_search_record(const SearchOutcome& outcome, const Screening& screening) {
+  SearchRecord r;
+  r.converged = outcome.best().result.converged;
+  r.elasticity_below = screening.elasticity_below;
+  r.screening_note = outcome.screening_note;
+  r.screening = outcome.screening;
+  for (const auto& s : outcome.starts)
+    r.starts.push_back(
+        {s.origin, s.result.status, s.result.converged, s.result.iterations, s.result.evaluations, s.result.value});
+  r.chosen_start = static_cast<int>(outcome.chosen);
+  return r;
+}
 
 TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const std::string& study_path,
                         const std::string& filter_file) {
@@ -28,6 +39,7 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
   r.success = c.optimizer.success;
   r.iterations = c.optimizer.iterations;
   r.evaluations = c.optimizer.evaluations;
+  r.search = make_search_record(c.search, spec.screening);
   r.training_before = c.training_before;
   r.training_after = c.training_after;
   for (int k = 0; k < 6; ++k) {

@@ -48,6 +48,16 @@ case "$CASE" in
     fresh many && (cd many && mpi "${CASE#tune-}" tune study.yaml --out out -q)
     same one/out many/out
     ;;
+  tune-starts-2 | tune-starts-3)
+    # Four starts (the configured one on every rank, then three perturbed spread over the ranks:
+    # unevenly on 2, one each on 3): every start's outcome and the chosen one, the evaluation log
+    # and the report are what one process writes.
+    fresh one && printf 'starts: {count: 4, spread: 1.0, seed: 7}\n' >> one/study.yaml
+    (cd one && "$NAVTUNE" tune study.yaml --out out -q)
+    fresh many && cp one/study.yaml many/study.yaml && (cd many && mpi "${CASE#tune-starts-}" tune study.yaml --out out -q)
+    grep -q 'origin: perturbed' one/out/tuned.yaml || { echo "FAIL: no perturbed start recorded" >&2; exit 1; }
+    same one/out many/out
+    ;;
   simulate-on-root)
     # A command the ranks do not share runs on rank 0 alone: two copies would both write the log.
     fresh one && (cd one && "$NAVTUNE" simulate scenario.yaml --seed 3 --out log -q)

@@ -35,6 +35,8 @@ inline constexpr std::uint64_t kMaxSeeds = 10'000;
 /// (about 1 kB with 36 free parameters) and in the evaluation log, so 10^6 is about 1 GB.
 inline constexpr std::uint64_t kMaxIterations = 1'000'000;
 inline constexpr std::uint64_t kMaxEvaluations = 1'000'000;
+// Starts of a multi-start tuning (each a whole optimisation).
+inline constexpr std::uint64_t kMaxStarts = 1'000;
 /// Candidate periods of one period search.
 inline constexpr std::uint64_t kMaxPeriodCandidates = 1'000;
 /// Threads and parallel jobs given on the command line.

@@ -9,6 +9,10 @@
 
 namespace navtune::report {
 
+/// "## Convergence": converged or not (by which criterion), every start, and the screening (which
+/// parameters were frozen, with every elasticity). Shared by the simulated and recording reports.
+std::string convergence_section(const tuning::SearchRecord& search);
+
 /// Draws the figures into `dir` and returns the report's Markdown (figure links relative).
 std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
                           const std::filesystem::path& dir);

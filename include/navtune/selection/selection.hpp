@@ -42,7 +42,7 @@ struct SelectionSpec {
   // How every suite is tuned (the tuning study's fields).
   std::vector<tuning::FreeGroup> free;
   tuning::ObjectiveOptions objective;
-  optim::Settings optimizer;
+  optim::Settings optimizer = tuning::default_optimizer_settings();
   std::vector<std::uint64_t> training_seeds;
   std::vector<std::uint64_t> validation_seeds;
   // The resurfacing-period search for suites with a surface fix (its target is `target`).

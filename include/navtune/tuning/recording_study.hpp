@@ -92,7 +92,9 @@ struct RecordingStudyResult {
   std::string name;
   std::string input_hash;
   std::vector<FreeParameter> parameters;  // in the optimiser's order
+  // The chosen start's result, its iterations and evaluations summed over every start.
   optim::Result optimizer;
+  SearchOutcome search;  // screening and every start
   FilterParameters initial, tuned;
   filter::FilterConfig tuned_filter;
   double training_before = 0.0, training_after = 0.0;

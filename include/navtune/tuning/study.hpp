@@ -82,6 +82,29 @@ struct RecordingData {
   std::map<std::string, std::string> topics;
 };
 
+/// The optimiser settings a study starts from: the stagnation rule on (the best objective improved
+/// by less than 1e-5, relative, over 10 iterations), as the iteration limit is not convergence.
+inline optim::Settings default_optimizer_settings() {
+  optim::Settings s;
+  s.stagnation = {10, 1e-5};
+  return s;
+}
+
+/// Screening: parameters whose elasticity |d log J / d log theta| is below the threshold both at
+/// the configured start and at the optimum reached from it are frozen at their start values in
+/// the other starts (and reported); 0 turns it off.
+struct Screening {
+  double elasticity_below = 1e-6;
+};
+
+/// Multi-start: the configured start plus count - 1 perturbations of it drawn from `seed`, each
+/// run to the stopping rule; the lowest training objective wins.
+struct MultiStart {
+  int count = 1;
+  double spread = 1.0;  // standard deviation of the perturbation (see perturbed_starts)
+  std::uint64_t seed = 1;
+};
+
 struct StudySpec {
   std::string name;
   std::filesystem::path file;                 // the study file (for the input hash)
@@ -94,7 +117,9 @@ struct StudySpec {
   // the filter's values; a name that is not a free parameter of the study is an error.
   std::map<std::string, double> start_values;
   ObjectiveOptions objective;
-  optim::Settings optimizer;
+  optim::Settings optimizer = default_optimizer_settings();
+  Screening screening;
+  MultiStart starts;
   std::vector<std::uint64_t> training_seeds;
   std::vector<std::uint64_t> validation_seeds;
   PeriodSearch period;

@@ -13,6 +13,24 @@
 
 namespace navtune::tuning {
 
+/// How the optimisation ended: screening, every start, the chosen one (both tuned formats).
+struct SearchRecord {
+  bool converged = false;                    // the chosen start converged by a stated criterion
+  double elasticity_below = 0.0;             // the screening threshold; 0: screening off
+  std::string screening_note;                // why screening did not apply ("" when it did or was off)
+  std::vector<ScreenedParameter> screening;  // every free parameter when screening applied
+  struct Start {
+    std::string origin, status;
+    bool converged = false;
+    int iterations = 0, evaluations = 0;
+    double value = 0.0;  // training objective at its end
+  };
+  std::vector<Start> starts;
+  int chosen_start = 0;
+};
+
+SearchRecord make_search_record(const SearchOutcome& outcome, const Screening& screening);
+
 struct TunedRecord {
   std::string name;
   std::string navtune_version;
@@ -23,7 +41,8 @@ struct TunedRecord {
   std::vector<std::uint64_t> training_seeds, validation_seeds;
   std::string optimizer, status;
   bool success = false;
-  int iterations = 0, evaluations = 0;
+  int iterations = 0, evaluations = 0;  // summed over every start
+  SearchRecord search;                  // empty in records written before navtune recorded it
   double training_before = 0.0, training_after = 0.0;
   std::array<double, 6> validation_configured{}, validation_tuned{};  // mean MSE per axis
   std::array<double, 6> validation_tuned_ci{};

@@ -7,6 +7,7 @@
 #include "navtune/log/measurement_log.hpp"
 #include "navtune/optim/optimizer.hpp"
 #include "navtune/parallel/cluster.hpp"
+#include "navtune/tuning/multistart.hpp"
 #include "navtune/tuning/parameters.hpp"
 #include "navtune/tuning/replay_objective.hpp"
 #include "navtune/tuning/study.hpp"
@@ -147,7 +148,9 @@ using ProgressCallback = std::function<void(const ProgressReport&)>;
 
 struct TuneResult {
   double period = 0.0;  // 0 for a scenario without resurfacing
+  // The chosen start's result, its iterations and evaluations summed over every start.
   optim::Result optimizer;
+  SearchOutcome search;  // screening and every start
   FilterParameters initial, tuned;
   filter::FilterConfig tuned_filter;
   double training_before = 0.0, training_after = 0.0;

@@ -1,0 +1,239 @@
+#include "navtune/tuning/multistart.hpp"
+
+#include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
+#include "navtune/core/rng.hpp"
+#include "navtune/parallel/bytes.hpp"
+#include "navtune/tuning/tuner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace navtune::tuning {
+namespace {
+
+// The problem over the free coordinates only, the frozen ones held at `full_start`'s values.
+struct Reduced {
+  std::vector<std::size_t> free;  // indices into the full vector
+  std::vector<double> full_start;
+  std::vector<double> expand(const std::vector<double>& y) const {
+    std::vector<double> x = full_start;
+    for (std::size_t i = 0; i < free.size(); ++i) x[free[i]] = y[i];
+    return x;
+  }
+  std::vector<double> pick(const std::vector<double>& x) const {
+    std::vector<double> y;
+    for (std::size_t i : free) y.push_back(x[i]);
+    return y;
+  }
+};
+
+optim::Problem reduced_problem(const optim::Problem& full, const Reduced& r) {
+  optim::Problem p;
+  p.lower = r.pick(full.lower);
+  p.upper = r.pick(full.upper);
+  p.start = r.pick(r.full_start);
+  p.has_gradient = full.has_gradient;
+  p.objective = [&full, &r](const std::vector<double>& y, std::vector<double>* grad) {
+    std::vector<double> g;
+    const double v = full.objective(r.expand(y), grad ? &g : nullptr);
+    if (grad) *grad = r.pick(g);
+    return v;
+  };
+  return p;
+}
+
+// The elasticities at `x`, or why there are none ("" when there are).
+std::string elasticities_at(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,
+                            const std::vector<double>& x, std::vector<double>& out) {
+  std::vector<double> g;
+  const double value = problem.objective(x, &g);
+  if (!std::isfinite(value) || value == 0.0) return "the objective there is " + shortest(value);
+  out = elasticities(parameters, x, value, g);
+  return "";
+}
+
+// Screens at the configured start and at the first start's optimum; fills outcome.screening (or
+// screening_note) and returns the frozen flags.
+std::vector<bool> screen(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,
+                         const Screening& screening, const std::vector<double>& first_optimum, SearchOutcome& outcome) {
+  std::vector<bool> frozen(parameters.size(), false);
+  if (!(screening.elasticity_below > 0.0)) return frozen;
+  if (!problem.has_gradient) {
+    outcome.screening_note = "not applied: screening needs the exact gradient, which this optimiser does not use";
+    return frozen;
+  }
+  std::vector<double> at_start, at_optimum;
+  std::string why = elasticities_at(problem, parameters, problem.start, at_start);
+  if (why.empty()) why = elasticities_at(problem, parameters, first_optimum, at_optimum);
+  if (!why.empty()) {
+    outcome.screening_note = "not applied: " + why;
+    return frozen;
+  }
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    frozen[i] = std::max(std::abs(at_start[i]), std::abs(at_optimum[i])) < screening.elasticity_below;
+    outcome.screening.push_back({parameters[i].name, at_start[i], at_optimum[i], frozen[i]});
+  }
+  return frozen;
+}
+
+}  // namespace
+
+std::vector<double> elasticities(const std::vector<FreeParameter>& parameters, const std::vector<double>& x,
+                                 double value, const std::vector<double>& gradient) {
+  if (gradient.size() != parameters.size() || x.size() != parameters.size())
+    throw InvalidArgument("elasticities: the gradient, point and parameters differ in size");
+  if (value == 0.0) throw InvalidArgument("elasticities: the objective is zero");
+  std::vector<double> e(parameters.size());
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    e[i] = (parameters[i].log_scale ? gradient[i] : gradient[i] * x[i]) / std::abs(value);
+  return e;
+}
+
+std::vector<std::vector<double>> perturbed_starts(const optim::Problem& problem,
+                                                  const std::vector<FreeParameter>& parameters,
+                                                  const std::vector<bool>& frozen, const MultiStart& starts) {
+  RngStream rng(starts.seed, "multistart");
+  std::vector<std::vector<double>> out;
+  for (int k = 1; k < starts.count; ++k) {
+    std::vector<double> x = problem.start;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      // Drawn for every coordinate, frozen or not, so that screening does not reshuffle the others.
+      const double unit = parameters[i].log_scale ? 1.0 : 0.1 * (problem.upper[i] - problem.lower[i]);
+      const double step = starts.spread * unit * rng.normal();
+      if (!frozen[i]) x[i] = std::clamp(x[i] + step, problem.lower[i], problem.upper[i]);
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+namespace {
+
+void put_start(parallel::ByteWriter& out, const StartOutcome& s) {
+  const optim::Result& r = s.result;
+  out.put(s.origin).put(s.start).put(r.x).put(r.value).put(std::uint8_t{r.success}).put(std::uint8_t{r.converged});
+  out.put(r.status).put(r.iterations).put(r.evaluations);
+}
+
+StartOutcome get_start(parallel::ByteReader& in) {
+  StartOutcome s;
+  s.origin = in.text();
+  s.start = in.doubles();
+  optim::Result& r = s.result;
+  r.x = in.doubles();
+  r.value = in.get<double>();
+  r.success = in.get<std::uint8_t>() != 0;
+  r.converged = in.get<std::uint8_t>() != 0;
+  r.status = in.text();
+  r.iterations = in.get<int>();
+  r.evaluations = in.get<int>();
+  return s;
+}
+
+// One start to its end, in the full coordinates.
+StartOutcome run_start(const optim::Problem& problem, const std::vector<bool>& frozen, const std::string& origin,
+                       const std::vector<double>& start, const optim::Settings& settings,
+                       const optim::Observer& observer) {
+  StartOutcome s{origin, start, {}};
+  Reduced reduced;
+  reduced.full_start = start;  // a warm start keeps its own values of the frozen parameters
+  for (std::size_t i = 0; i < frozen.size(); ++i)
+    if (!frozen[i]) reduced.free.push_back(i);
+  if (reduced.free.empty()) {
+    s.result.x = start;
+    s.result.value = problem.objective(start, nullptr);
+    s.result.evaluations = 1;
+    s.result.success = s.result.converged = true;
+    s.result.status = "converged: every parameter was screened out (nothing to optimise)";
+    return s;
+  }
+  const optim::Problem p = reduced_problem(problem, reduced);
+  s.result = optim::minimise(p, settings, observer);
+  s.result.x = reduced.expand(s.result.x);
+  return s;
+}
+
+// Starts `first`, `first + 1`, ... spread over the ranks (see StartSpread), in order on every rank.
+std::vector<StartOutcome> run_spread(const StartSpread& spread, std::size_t first, std::size_t count,
+                                     const std::function<StartOutcome(std::size_t)>& run) {
+  const parallel::Cluster& cluster = *spread.cluster;
+  const auto size = static_cast<std::size_t>(cluster.size()), rank = static_cast<std::size_t>(cluster.rank());
+  const std::vector<std::string> all = parallel::gather_checked(cluster, [&] {
+    parallel::ByteWriter out;
+    for (std::size_t k = rank; k < count; k += size) {
+      if (spread.begin) spread.begin(first + k);
+      put_start(out, run(first + k));
+      out.put(spread.finish ? spread.finish(first + k) : std::string());
+    }
+    return out.take();
+  });
+  std::vector<parallel::ByteReader> readers;
+  for (const auto& bytes : all) readers.emplace_back(bytes);
+  std::vector<StartOutcome> outcomes;
+  for (std::size_t k = 0; k < count; ++k) {
+    parallel::ByteReader& in = readers[k % size];
+    outcomes.push_back(get_start(in));
+    const std::string extra = in.text();
+    if (spread.merge) spread.merge(first + k, extra);
+  }
+  return outcomes;
+}
+
+}  // namespace
+
+SearchOutcome search(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,
+                     const std::vector<std::vector<double>>& warm, const Screening& screening, const MultiStart& starts,
+                     const optim::Settings& settings, const optim::Observer& observer, const StartSpread* spread) {
+  if (parameters.size() != problem.start.size())
+    throw InvalidArgument("search: the parameters and the start point differ in size");
+  if (starts.count < 1) throw InvalidArgument("starts.count must be at least 1");
+  SearchOutcome outcome;
+  // The configured start first, every parameter free (on every rank: its optimum decides the
+  // screening, which the other starts need).
+  const std::vector<bool> none_frozen(parameters.size(), false);
+  if (spread && spread->begin) spread->begin(0);
+  outcome.starts.push_back(run_start(problem, none_frozen, "configured", problem.start, settings, observer));
+  if (spread && spread->merge) spread->merge(0, spread->finish ? spread->finish(0) : std::string());
+  const std::vector<bool> frozen = screen(problem, parameters, screening, outcome.starts[0].result.x, outcome);
+
+  std::vector<std::pair<std::string, std::vector<double>>> points;
+  for (const auto& w : warm) points.push_back({"warm", w});
+  for (auto& p : perturbed_starts(problem, parameters, frozen, starts)) points.push_back({"perturbed", std::move(p)});
+  const auto run = [&](std::size_t i) {
+    return run_start(problem, frozen, points[i - 1].first, points[i - 1].second, settings, observer);
+  };
+  if (spread) {
+    for (auto& s : run_spread(*spread, 1, points.size(), run)) outcome.starts.push_back(std::move(s));
+  } else {
+    for (std::size_t i = 1; i <= points.size(); ++i) outcome.starts.push_back(run(i));
+  }
+  for (std::size_t i = 1; i < outcome.starts.size(); ++i) {
+    const double v = outcome.starts[i].result.value, best = outcome.starts[outcome.chosen].result.value;
+    if (v < best || (std::isnan(best) && !std::isnan(v))) outcome.chosen = i;
+  }
+  return outcome;
+}
+
+optim::Result SearchOutcome::chosen_with_totals() const {
+  optim::Result r = best().result;
+  r.iterations = r.evaluations = 0;
+  for (const auto& s : starts) {
+    r.iterations += s.result.iterations;
+    r.evaluations += s.result.evaluations;
+  }
+  return r;
+}
+
+std::string convergence_summary(const SearchOutcome& outcome) {
+  const StartOutcome& b = outcome.best();
+  std::size_t converged = 0;
+  for (const auto& s : outcome.starts) converged += s.result.converged ? 1 : 0;
+  std::string text = b.result.converged ? "converged" : "did not converge";
+  if (outcome.starts.size() > 1)
+    text += " (best of " + std::to_string(outcome.starts.size()) + " starts, start " + std::to_string(outcome.chosen) +
+            "; " + std::to_string(converged) + " of them converged)";
+  return text;
+}
+
+}  // namespace navtune::tuning

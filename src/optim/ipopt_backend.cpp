@@ -212,7 +212,12 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   if (settings.max_seconds > 0) app->Options()->SetNumericValue("max_cpu_time", settings.max_seconds);
   // Ipopt's own scaling only ever scales a steep objective down. A flat one (gradient far below
   // 1, common when tuning variances in log scale) would leave the barrier term dominant and the
-  // iterates stuck near the start, so scale the objective's largest initial partial to 1.
+  // iterates stuck near the start, so scale the objective's largest initial partial to 1. Across
+  // the committed studies the objective at the start spans 0.016 to 2,700 and its largest partial
+  // 2.5e-4 to 1.7 (docs/tuning.md): this makes every study's scaled gradient start at 1, whatever
+  // the objective's units. Scaling by 1/f instead (the gradient would be the elasticities) would
+  // leave paper-imu's largest at 3e-5. Ipopt's gradient-based NLP scaling (the default) then only
+  // acts on constraints, since the scaled objective's gradient is below its 100 threshold.
   {
     std::vector<double> g0;
     const double f0 = problem.objective(problem.start, &g0);

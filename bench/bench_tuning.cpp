@@ -1,0 +1,54 @@
+// A whole tuning study's cost: tuning/studies/paper-imu-usbl-surface-10s.yaml (IMU+USBL with a
+// surface fix every 10 s) with 16 training seeds in place of its 4, run as `navtune tune` runs it
+// (simulation of the training seeds, screening, every start to the stagnation rule, validation on
+// the 200 held-out seeds), in one process with the machine's threads. Figures, not a timed test.
+//   BM_Study16Seeds/<starts>: the study's own settings with starts.count = <starts> (3 is the
+//   committed study's, 1 the configured start alone). Counters: evaluations (objective calls),
+//   iterations (Ipopt's, summed over the starts), converged (1 when the chosen start converged),
+//   training (the objective at the optimum), seconds (wall), tuning_s (to the last objective call:
+//   the training seeds' simulation and every start) and validation_s (the rest: 2 x 200 seeds).
+#include "navtune/config/study_loader.hpp"
+#include "navtune/tuning/tuner.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+namespace {
+
+using namespace navtune;
+
+void BM_Study16Seeds(benchmark::State& state) {
+  const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+  tuning::StudySpec study = config::load_study(root / "tuning/studies/paper-imu-usbl-surface-10s.yaml");
+  study.training_seeds.clear();
+  for (std::uint64_t s = 101; s < 101 + 16; ++s) study.training_seeds.push_back(s);
+  study.starts.count = static_cast<int>(state.range(0));
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "navtune-bench-tuning";
+  for (auto _ : state) {
+    std::filesystem::remove_all(out);
+    tuning::RunOptions options;
+    options.out = out;
+    const auto started = std::chrono::steady_clock::now();
+    auto last_evaluation = started;  // the tuning ends at the last objective call, validation follows
+    options.progress = [&](const tuning::ProgressReport&) { last_evaluation = std::chrono::steady_clock::now(); };
+    const tuning::StudyResult r = tuning::run_study(study, options);
+    const auto ended = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(ended - started).count();
+    state.counters["tuning_s"] = std::chrono::duration<double>(last_evaluation - started).count();
+    state.counters["validation_s"] = std::chrono::duration<double>(ended - last_evaluation).count();
+    const tuning::TuneResult& c = r.candidates.front();
+    state.counters["evaluations"] = static_cast<double>(c.history.size());
+    state.counters["iterations"] = c.optimizer.iterations;
+    state.counters["converged"] = c.optimizer.converged ? 1 : 0;
+    state.counters["training"] = c.training_after;
+    state.counters["seconds"] = seconds;
+  }
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_Study16Seeds)->Arg(3)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -96,7 +96,11 @@ SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions
     if (progress) progress({o.suite.id, 0.0, static_cast<int>(r.considered.size())});
     const tuning::StudyResult tuned = tuning::run_study(study, run);
     r.considered.push_back(static_cast<int>(i));
-    if (!tuned_before) ++r.tuned_here;
+    if (!tuned_before) {
+      ++r.tuned_here;
+      // Its tuned files beside its log, as the search writes a suite's: a cell's answer may be it.
+      if (options.write_suite) options.write_suite(o.suite, study, tuned, run.out, run.out);
+    }
     for (const tuning::TuneResult& c : tuned.candidates) {
       const double cost = o.suite.hardware_cost + operations_cost(spec, o.suite, c.period);
       for (double d : sens.durations) {

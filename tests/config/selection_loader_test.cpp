@@ -68,7 +68,7 @@ TEST(CatalogLoader, ShippedCatalogHasTheIssuesOptions) {
   EXPECT_EQ(adis.imu->noise_amplitude, 1.0);
   EXPECT_FALSE(adis.imu->orientation_noise_uuv_quirk);
   EXPECT_EQ(adis.imu->name, "imu");
-  EXPECT_TRUE(adis.accuracy_verified);
+  EXPECT_FALSE(adis.accuracy_verified);  // its heading errors are estimates
   EXPECT_FALSE(adis.price.verified);
 
   // Grades improve the noise: better IMUs have lower noise densities and orientation noise.
@@ -82,22 +82,35 @@ TEST(CatalogLoader, ShippedCatalogHasTheIssuesOptions) {
   EXPECT_LT(mti.imu->orientation_noise, adis.imu->orientation_noise);
   EXPECT_LT(adis.price.amount, mti.price.amount);
   EXPECT_LT(mti.price.amount, fog.price.amount);
+  // Survey heading models: the magnetometer AHRS classes carry a bias, a deviation curve and a
+  // wander, worse for the cheaper one; the FOG gyrocompasses (0.05 deg/h / 15.041 deg/h).
+  EXPECT_GT(adis.imu->heading_deviation_one_cycle_sigma, mti.imu->heading_deviation_one_cycle_sigma);
+  EXPECT_GT(adis.imu->heading_bias_sigma, mti.imu->heading_bias_sigma);
+  EXPECT_GT(mti.imu->heading_deviation_one_cycle_sigma, 0.0);
+  EXPECT_NEAR(fog.imu->gyrocompass_heading_sigma, 0.05 / 15.041, 1e-6);
+  EXPECT_EQ(fog.imu->heading_deviation_one_cycle_sigma, 0.0);
 
-  // DVLs: % of velocity at 0.5 m/s, amplitude 1 (not uuv's 2).
+  // DVLs: the long-term "% of velocity" as a per-run scale factor, per-ping noise, amplitude 1
+  // (not uuv's 2); the better one is better in each.
   const auto& a50 = option(c, SensorKind::Dvl, "dvl-a50");
+  const auto& nortek = option(c, SensorKind::Dvl, "dvl-nortek-dvl1000");
   ASSERT_TRUE(a50.dvl);
-  EXPECT_NEAR(a50.dvl->noise_sigma, 0.0101 * 0.5, 1e-12);
+  EXPECT_EQ(a50.dvl->scale_factor_sigma, 0.0101);  // +-1.01 %
+  EXPECT_EQ(a50.dvl->noise_sigma, 0.01);
   EXPECT_EQ(a50.dvl->noise_amplitude, 1.0);
-  EXPECT_TRUE(a50.accuracy_verified);
-  EXPECT_LT(option(c, SensorKind::Dvl, "dvl-nortek-dvl1000").dvl->noise_sigma, a50.dvl->noise_sigma);
+  EXPECT_LT(nortek.dvl->noise_sigma, a50.dvl->noise_sigma);
+  EXPECT_LT(nortek.dvl->scale_factor_sigma, a50.dvl->scale_factor_sigma);
+  EXPECT_LT(nortek.dvl->misalignment_yaw_sigma, a50.dvl->misalignment_yaw_sigma);
 
-  // USBLs: the paper's faulty one and a better one with fewer faults.
+  // USBLs: bearing x slant range dominates (2 deg against 1 deg); the paper's stuck fixes stay on
+  // the cheap one.
   const auto& cheap = option(c, SensorKind::Usbl, "usbl-low-cost");
   const auto& good = option(c, SensorKind::Usbl, "usbl-seatrac-x150");
-  EXPECT_EQ(cheap.usbl->noise_sigma, 0.5);
+  EXPECT_NEAR(cheap.usbl->bearing_sigma, 2.0 * M_PI / 180.0, 1e-4);
+  EXPECT_NEAR(good.usbl->bearing_sigma, 1.0 * M_PI / 180.0, 1e-4);
   EXPECT_EQ(cheap.usbl->stuck_probability, 0.05);
   EXPECT_EQ(cheap.usbl->stuck_duration, 10.0);
-  EXPECT_LT(good.usbl->noise_sigma, cheap.usbl->noise_sigma);
+  EXPECT_LT(good.usbl->range_sigma, cheap.usbl->range_sigma);
   EXPECT_LT(good.usbl->stuck_probability, cheap.usbl->stuck_probability);
 
   // Depth: a few cm of noise (pressure sigma x amplitude / kPa per metre), amplitude not uuv's 0.

@@ -38,6 +38,8 @@ inline constexpr std::uint64_t kMaxEvaluations = 1'000'000;
 /// A gradient's tape bound per seed (gradient.tape_memory_mb), in MB: 1e6 MB is a terabyte, so
 /// larger is a typo (and would overflow the byte count on no machine, but means no bound anyway).
 inline constexpr double kMaxTapeMemoryMb = 1e6;
+// Starts of a multi-start tuning (each a whole optimisation).
+inline constexpr std::uint64_t kMaxStarts = 1'000;
 /// Candidate periods of one period search.
 inline constexpr std::uint64_t kMaxPeriodCandidates = 1'000;
 /// Threads and parallel jobs given on the command line.

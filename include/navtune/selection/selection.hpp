@@ -50,7 +50,9 @@ struct SelectionSpec {
   std::vector<SensorKind> required;   // kinds whose "none" option is excluded
   std::vector<std::string> excluded;  // catalog option ids this selection leaves out (e.g. no drone at depth)
   std::optional<SensitivitySpec> sensitivity;
-  // How every suite is tuned (the tuning study's fields).
+  // How every suite is tuned (the tuning study's fields). The stagnation rule is off unless the
+  // selection's optimizer block sets it: every suite gets the same fixed budget, so that where
+  // each one's search happened to level off does not decide the comparison.
   std::vector<tuning::FreeGroup> free;
   tuning::ObjectiveOptions objective;
   optim::Settings optimizer;

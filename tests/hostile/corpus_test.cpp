@@ -230,10 +230,13 @@ class HostileCase : public ::testing::Test {
   Case case_;
 };
 
-// Registered before main() runs, one test per case, so that CTest runs and reports each.
+// Registered before main() runs, one test per case, so that CTest runs and reports each. The
+// names have '_' for the ids' '-': CTest selects each test with --gtest_filter, where a '-' starts
+// the negative patterns, so a name with one selected nothing and passed without running.
 const bool registered = [] {
   for (const Case& c : load_cases()) {
-    ::testing::RegisterTest("HostileCorpus", c.id.c_str(), nullptr, nullptr, __FILE__, c.line,
+    const std::string name = replace_all(c.id, "-", "_");
+    ::testing::RegisterTest("HostileCorpus", name.c_str(), nullptr, nullptr, __FILE__, c.line,
                             [c]() -> ::testing::Test* { return new HostileCase(c); });
   }
   return true;

@@ -28,18 +28,18 @@ bool has_iteration_limit(const std::string& optimizer) { return optimizer == "ip
 
 bool StagnationRule::stalled(double best) {
   best_.push_back(best);
-  const auto k = static_cast<std::size_t>(settings_.iterations);
+  const auto k = static_cast<std::size_t>(window_);
   if (k == 0 || best_.size() <= k) return false;
   const double before = best_[best_.size() - 1 - k];
   if (!std::isfinite(before) || !std::isfinite(best)) return false;
-  return before - best <= settings_.relative_improvement * std::abs(best);
+  return before - best <= relative_improvement_ * std::abs(best);
 }
 
 std::string StagnationRule::describe() const {
   char tol[32];
-  std::snprintf(tol, sizeof tol, "%g", settings_.relative_improvement);
+  std::snprintf(tol, sizeof tol, "%g", relative_improvement_);
   return "converged: stagnation (best objective improved by less than " + std::string(tol) +
-         " relative over the last " + std::to_string(settings_.iterations) + " iterations)";
+         " relative over the last " + std::to_string(window_) + " " + unit_ + ")";
 }
 
 namespace {
@@ -74,7 +74,10 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
     throw InvalidArgument("stagnation: iterations and relative_improvement must not be negative");
   if (settings.stagnation.iterations == 0) return run_backend(problem, settings, observer);
   // The rule rides on the observer: a stop it asks for is told apart from the caller's.
-  StagnationRule rule(settings.stagnation);
+  const bool ipopt = settings.optimizer == "ipopt";
+  StagnationRule rule(ipopt ? settings.stagnation.iterations
+                            : settings.stagnation.iterations * static_cast<int>(problem.start.size() + 1),
+                      settings.stagnation.relative_improvement, ipopt ? "iterations" : "evaluations");
   bool stalled = false;
   const Observer watched = [&](int iteration, double value, double best) {
     if (observer && !observer(iteration, value, best)) return false;
@@ -83,7 +86,7 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
   };
   Result r = run_backend(problem, settings, watched);
   if (stalled) {
-    r.status = (settings.optimizer == "ipopt" ? "Ipopt: " : "NLopt: ") + rule.describe();
+    r.status = (ipopt ? "Ipopt: " : "NLopt: ") + rule.describe();
     r.success = r.converged = true;
   }
   return r;

@@ -173,7 +173,7 @@ Problem valley() {
 }
 
 TEST(StagnationRule, StallsAtTheFirstIterationWhoseWindowImprovedTooLittle) {
-  StagnationRule rule({3, 1e-4});
+  StagnationRule rule(3, 1e-4);
   // Improvements over the last 3 iterations: 1.0002 (no), then 3e-4 < 1e-4 * 8.9997 (yes).
   const std::vector<double> best = {10, 9, 8.9999, 8.9998, 8.9997};
   std::vector<bool> stalled;
@@ -184,7 +184,7 @@ TEST(StagnationRule, StallsAtTheFirstIterationWhoseWindowImprovedTooLittle) {
 }
 
 TEST(StagnationRule, OffNeverStalls) {
-  StagnationRule rule({0, 1e-4});
+  StagnationRule rule(0, 1e-4);
   for (int i = 0; i < 50; ++i) EXPECT_FALSE(rule.stalled(1.0));
 }
 
@@ -203,7 +203,7 @@ TEST(Stagnation, IpoptStopsAtTheIterationTheRuleNamesAndCallsItConverged) {
   EXPECT_TRUE(r.converged);
   EXPECT_TRUE(r.success);
   // The rule replayed over what the observer saw fires at the last iteration and not before.
-  StagnationRule replay(s.stagnation);
+  StagnationRule replay(s.stagnation.iterations, s.stagnation.relative_improvement);
   for (std::size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(replay.stalled(seen[i])) << "iteration " << i;
   EXPECT_TRUE(replay.stalled(seen.back()));
   EXPECT_GT(seen.size(), 6u);
@@ -226,12 +226,12 @@ TEST(Stagnation, IpoptsOwnOptimalityIsConvergence) {
   EXPECT_EQ(r.status, "Ipopt: optimal solution found");
 }
 
-TEST(Stagnation, NloptCountsEvaluationsAsIterations) {
+TEST(Stagnation, NloptCountsIterationsTimesNPlusOneEvaluations) {
   Settings s;
   s.optimizer = "nlopt:LN_BOBYQA";
   s.max_evaluations = 5000;
   s.relative_tolerance = 1e-15;
-  // The valley's floor is 1: once near it, 20 evaluations cannot halve the best value.
+  // The valley's floor is 1: once near it, 60 evaluations (20 x (2 + 1)) cannot halve the best.
   s.stagnation = {20, 0.5};
   std::vector<double> seen;
   const Result r = minimise(valley(), s, [&](int, double, double best) {
@@ -239,9 +239,10 @@ TEST(Stagnation, NloptCountsEvaluationsAsIterations) {
     return true;
   });
   ASSERT_NE(r.status.find("NLopt: converged: stagnation"), std::string::npos) << r.status;
+  EXPECT_NE(r.status.find("over the last 60 evaluations"), std::string::npos) << r.status;
   EXPECT_TRUE(r.converged);
   EXPECT_EQ(static_cast<std::size_t>(r.evaluations), seen.size());
-  StagnationRule replay(s.stagnation);
+  StagnationRule replay(60, s.stagnation.relative_improvement);
   for (std::size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(replay.stalled(seen[i])) << "evaluation " << i;
   EXPECT_TRUE(replay.stalled(seen.back()));
 }

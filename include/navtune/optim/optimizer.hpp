@@ -3,6 +3,7 @@
 // NLopt. No Ipopt or NLopt type appears here: problems are plain callbacks.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace navtune::optim {
@@ -18,9 +19,11 @@ struct Problem {
   bool has_gradient = true;           // objective and constraints fill gradients
 };
 
-/// Stops a run whose best objective stalls: after iteration k >= `iterations`, when
-/// best(k - iterations) - best(k) <= relative_improvement * |best(k)|. Iterations are Ipopt's;
-/// NLopt reports every evaluation as one. A stop by this rule counts as converged.
+/// Stops a run whose best objective stalls: after step k >= K, when
+/// best(k - K) - best(k) <= relative_improvement * |best(k)|. Ipopt's steps are its iterations
+/// (K = iterations); NLopt reports every evaluation, so there K = iterations x (n + 1) evaluations
+/// for n free parameters (about what a derivative-free method spends on one step's worth of
+/// progress; BOBYQA alone spends 2n + 1 on its first model). A stop by this rule counts as converged.
 struct Stagnation {
   int iterations = 0;  // 0: off
   double relative_improvement = 1e-4;
@@ -64,15 +67,19 @@ bool has_iteration_limit(const std::string& optimizer);
 /// The stagnation rule, fed the best objective after every iteration.
 class StagnationRule {
  public:
-  explicit StagnationRule(const Stagnation& s) : settings_(s) {}
+  /// `window` steps of `unit` ("iterations", "evaluations"), for the description.
+  StagnationRule(int window, double relative_improvement, std::string unit = "iterations")
+      : window_(window), relative_improvement_(relative_improvement), unit_(std::move(unit)) {}
   /// Records the best value after the next iteration; true when the rule says stop.
   bool stalled(double best);
   /// "converged: stagnation (...)", the criterion in words.
   std::string describe() const;
 
  private:
-  Stagnation settings_;
-  std::vector<double> best_;  // after each iteration, in order
+  int window_;
+  double relative_improvement_;
+  std::string unit_;
+  std::vector<double> best_;  // after each step, in order
 };
 
 /// Runs the optimiser. Throws InvalidArgument for an unknown optimiser or inconsistent sizes;

@@ -184,7 +184,7 @@ TEST(EvaluationLog, RecordsReadBackBitExactlyAndForeignLogsAreRefused) {
 struct SmallStudy {
   TempDir dir{"study"};
   fs::path file;
-  SmallStudy(const std::string& optimizer = "nlopt:LD_LBFGS") {
+  SmallStudy(const std::string& optimizer = "nlopt:LD_LBFGS", const std::string& extra = "") {
     std::string scenario = testing::read_file(testing::source_path("configs/scenarios/paper.yaml"));
     scenario.replace(scenario.find("waypoints: [[0, 0], [30, 0], [30, 20], [0, 20], [0, 2]]"), 55,
                      "waypoints: [[0, 0], [12, 0], [12, 8]]");
@@ -197,9 +197,42 @@ struct SmallStudy {
                                   "optimizer: {name: " +
                                   optimizer +
                                   ", max_iterations: 6, max_evaluations: 10}\n"
-                                  "training_seeds: {first: 11, count: 2}\nvalidation_seeds: {first: 21, count: 3}\n");
+                                  "training_seeds: {first: 11, count: 2}\nvalidation_seeds: {first: 21, count: 3}\n" +
+                                  extra);
   }
 };
+
+TEST(TuneCli, AMultiStartRunRecordsEveryStartAndResumesToTheSameFiles) {
+  SmallStudy s("ipopt", "starts: {count: 3, spread: 1.0, seed: 2}\n");
+  const auto r = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "a").string(), s.dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const TunedRecord rec = config::load_tuned(s.dir / "a" / "tuned.yaml");
+  ASSERT_EQ(rec.search.starts.size(), 3u);
+  EXPECT_EQ(rec.search.starts[0].origin, "configured");
+  EXPECT_EQ(rec.search.starts[1].origin, "perturbed");
+  // The chosen start has the lowest objective, and it is the recorded optimum.
+  const auto& chosen = rec.search.starts[static_cast<std::size_t>(rec.search.chosen_start)];
+  for (const auto& start : rec.search.starts) EXPECT_LE(chosen.value, start.value);
+  EXPECT_EQ(chosen.value, rec.training_after);
+  int evaluations = 0;
+  for (const auto& start : rec.search.starts) evaluations += start.evaluations;
+  EXPECT_EQ(rec.evaluations, evaluations);
+  EXPECT_EQ(rec.search.converged, chosen.converged);
+  EXPECT_EQ(rec.search.screening.size(), 6u);  // screening is on by default, every parameter listed
+  // Interrupted during the other starts (their evaluations are appended after the last one, so
+  // the log ends after the first start's): the resumed run writes the same files.
+  const std::string log = testing::read_file(s.dir / "a" / "evaluations.csv");
+  std::vector<std::size_t> ends;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i] == '\n') ends.push_back(i);
+  fs::create_directories(s.dir / "b");
+  testing::write_file(s.dir / "b" / "evaluations.csv", log.substr(0, ends[2 + (ends.size() - 2) / 2] + 1));
+  const auto resumed =
+      testing::run_cli("tune " + s.file.string() + " -q --resume --out " + (s.dir / "b").string(), s.dir);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  for (const char* f : {"tuned.yaml", "report.md", "evaluations.csv"})
+    EXPECT_EQ(testing::read_file(s.dir / "b" / f), testing::read_file(s.dir / "a" / f)) << f;
+}
 
 TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   SmallStudy s("ipopt");  // Ipopt also logs value-only evaluations (line searches)

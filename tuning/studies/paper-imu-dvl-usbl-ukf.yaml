@@ -18,6 +18,11 @@ free:
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
   ukf: {alpha: {bounds: [1.0e-3, 1.0]}}
 objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 2000, relative_tolerance: 1.0e-6}
+optimizer: {name: ipopt, max_iterations: 200, max_evaluations: 2000, relative_tolerance: 1.0e-6,
+            stagnation: {iterations: 10, relative_improvement: 1.0e-5}}
+# Screening of the parameters the objective barely depends on is reported in tuned.yaml; one start
+# (the UKF replays cost about 8x the EKF's, so perturbed starts were not affordable here).
+screening: {elasticity_below: 1.0e-6}
+starts: {count: 1}
 training_seeds: {first: 101, count: 4}
 validation_seeds: {first: 1001, count: 200}

@@ -5,12 +5,22 @@ scenario: ../../configs/scenarios/paper-surface.yaml
 preset: as-run
 resurfacing_period: 5
 filter: ../../configs/filters/paper-imu-usbl-surface.yaml
+# From the tuned 10 s filter: from the paper's Q the local optimiser ends in one of two basins
+# erratically (docs/tuning.md); re-tuned from the paper's Q with the stagnation rule it stopped in
+# the poor one (training 0.0487 against 0.0039 before, the three starts 0.0487-0.0517).
+start_from: ../tuned/paper-imu-usbl-surface-10s/tuned.yaml
 free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
 # x, y and z: with x and y alone the optimiser traded the depth estimate away (nothing penalised
 # it): the 10 s filter tuned that way had a depth MSE of 1.5 m², against 5e-10 m² configured.
 objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
-optimizer: {name: ipopt, max_iterations: 100, max_evaluations: 2000, relative_tolerance: 1.0e-6}
+optimizer: {name: ipopt, max_iterations: 200, max_evaluations: 2000, relative_tolerance: 1.0e-6,
+            stagnation: {iterations: 10, relative_improvement: 1.0e-5}}
+# Parameters the objective barely depends on (at the start and at the first optimum) are frozen
+# in the other starts (listed in tuned.yaml); three starts: the configured one, then two perturbed
+# by a factor e^N(0,1) per parameter.
+screening: {elasticity_below: 1.0e-6}
+starts: {count: 3, spread: 1.0, seed: 1}
 training_seeds: {first: 101, count: 4}
 validation_seeds: {first: 1001, count: 200}

@@ -7,7 +7,7 @@ ekf_filter_node:
     two_d_mode: false
     dynamic_process_noise_covariance: false
     gravitational_acceleration: 9.8
-    process_noise_covariance: [2.583109745791925e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.5194529869009258, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.3582790221366682e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3.1691997546335275, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.6045199909208978e-07, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0918822291398282, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0013637989349188e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 8.549061316700229, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.651938970403193e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0011825358929755945, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.7422020083631028e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.024676586278588958, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 9.211354297168532e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 16.820977006396262, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.01269575728524502]
+    process_noise_covariance: [1.015518361280163e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.5203779423073505, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 9.999999999999982e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.12210222848756432, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0000294263385002e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 8.377075998261716, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.983365444422902e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0236457704433141e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3]
     initial_estimate_covariance: [1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09]
 
     imu0: imu
@@ -16,25 +16,25 @@ ekf_filter_node:
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'imu' data).
     imu0_covariance_source: variances
-    imu0_variances: [1.0000021366392516e-07, 1.0000021366392516e-07, 1.0000021366392516e-07, 2.3012678204394813e-07, 2.3012678204394813e-07, 2.3012678204394813e-07, 6.446156184352436e-08, 6.446156184352436e-08, 6.446156184352436e-08]
+    imu0_variances: [8.185501310156978e-06, 8.185501310156978e-06, 8.185501310156978e-06, 1.1519236000000001e-07, 1.1519236000000001e-07, 1.1519236000000001e-07, 7.459010560860767e-08, 7.459010560860767e-08, 7.459010560860767e-08]
 
     pose0: depth
     pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'depth' data).
     pose0_covariance_source: variances
-    pose0_variances: [9.429025467066327e-05]
+    pose0_variances: [9.35980442429162e-05]
 
     twist0: dvl
     twist0_config: [false, false, false, false, false, false, true, true, true, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'dvl' data).
     twist0_covariance_source: variances
-    twist0_variances: [1.2986484410327326, 1.2986484410327326, 1.2986484410327326]
+    twist0_variances: [1.30174252582618, 1.30174252582618, 1.30174252582618]
 
     pose1: usbl
     pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'usbl' data).
     pose1_covariance_source: variances
-    pose1_variances: [2497.355549702757, 2497.355549702757, 0.25]
+    pose1_variances: [2499.9556868640157, 2499.9556868640157, 0.25]

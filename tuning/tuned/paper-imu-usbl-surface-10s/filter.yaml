@@ -4,26 +4,26 @@ sensor_timeout: 0.05
 two_d_mode: false
 dynamic_process_noise_covariance: false
 gravitational_acceleration: 9.8
-process_noise_covariance: [6.6748673784768265e-06, 1.5387207423281855e-06, 1.6974175281017633e-08, 1.1720215589906588e-07, 2.2020017147027244e-07, 6.011807948429186e-08, 3.841238207633988e-08, 0.013251270347641867, 3.539068055366044e-07, 3.382612300099099e-07, 3.322018694065702e-07, 3.231299216183079e-06, 0.024303709575742214, 9.99999826614263e-09, 0.00041702940410496994]
+process_noise_covariance: [1.1193902350997795e-05, 2.0760678330307753e-06, 0.006621359610652631, 1.20367995904868e-07, 2.6368892304738536e-07, 1.1675646242572524e-07, 4.090686887017865e-07, 0.01307792667271731, 2.9101813105919274e-07, 4.652084344354015e-07, 4.665947146253354e-07, 2.292703674837114e-05, 0.014583726865551894, 1.0000003831178935e-08, 5.5810272647194626e-05]
 initial_estimate_covariance: [1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09]
 
 imu0: imu
 imu0_config: [false, false, false, true, true, true, false, false, false, true, true, true, true, true, true]
 imu0_remove_gravitational_acceleration: true
 imu0_covariance_source: variances
-imu0_variances: [0.9999968919901976, 0.9999968919901976, 0.9999968919901976, 7.174296570965085e-06, 7.174296570965085e-06, 7.174296570965085e-06, 0.16000001222813584, 0.16000001222813584, 0.16000001222813584]
+imu0_variances: [0.9999992135597815, 0.9999992135597815, 0.9999992135597815, 4.282478037824128e-05, 4.282478037824128e-05, 4.282478037824128e-05, 0.159999884361349, 0.159999884361349, 0.159999884361349]
 
 pose0: depth
 pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
 pose0_covariance_source: variances
-pose0_variances: [9.35895903087357e-05]
+pose0_variances: [9.494015926079018e-05]
 
 pose1: usbl
 pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
 pose1_covariance_source: variances
-pose1_variances: [2500.000143237641, 2500.000143237641, 0.25]
+pose1_variances: [2499.9953663975843, 2499.9953663975843, 0.25]
 
 pose2: surface_fix
 pose2_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
 pose2_covariance_source: variances
-pose2_variances: [4.737450866529327, 4.737450866529327]
+pose2_variances: [4.822413940775682, 4.822413940775682]

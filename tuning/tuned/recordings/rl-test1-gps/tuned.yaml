@@ -18,8 +18,17 @@ optimizer:
   name: "nlopt:LN_BOBYQA"
   status: "NLopt: converged (relative objective tolerance reached)"
   success: true
+  converged: true
   iterations: 107
   evaluations: 107
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 17.120693503783528, converged: true, iterations: 107, evaluations: 107, status: "NLopt: converged (relative objective tolerance reached)"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  note: "not applied: screening needs the exact gradient, which this optimiser does not use"
 objective:
   kind: reference_mse
   training_before: 17.415968732837438

@@ -811,7 +811,7 @@ class SelectionReport {
             (axis_targets[k] ? "≤ " + sig(*axis_targets[k]) : std::string("—")) + " |\n";
     md += "| horizontal (mse_x + mse_y) | " + mean_pm(c.horizontal) + " | " + sig(c.horizontal_upper) + " | " +
           (spec.target.horizontal_mse ? "≤ " + sig(*spec.target.horizontal_mse) : std::string("—")) + " |\n";
-    if (c.accuracy_known) md += accuracy_table(c);
+    if (spec.target.metric && c.accuracy_known) md += accuracy_table(c);  // recorded only then (outcomes.csv)
     md += "\nOptimiser: " + c.optimizer_status + "; " + std::to_string(c.candidates) +
           (c.candidates == 1 ? " period" : " periods") + " tuned, " + std::to_string(c.evaluations) +
           " objective evaluations. Files: [tuned parameters](" +

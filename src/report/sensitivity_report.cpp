@@ -84,28 +84,38 @@ void write_sensitivity_plot(const selection::SelectionSpec& spec, const selectio
   panel.xlabel = "survey duration (min)";
   panel.ylabel = "total cost of the cheapest suite (" + spec.catalog.currency + ")";
   panel.log_x = true;
-  panel.log_y = true;
   panel.key = "top left box opaque";
   const char* styles[] = {"linespoints pt 7 ps 1.4 lw 2", "linespoints pt 5 ps 1.4 lw 2 dt 2",
                           "linespoints pt 9 ps 1.6 lw 2 dt 3", "linespoints pt 11 ps 1.6 lw 2 dt 4"};
+  // A suite is named where a line reaches it (not again while the line stays on it).
   std::map<std::pair<double, double>, std::set<std::string>> labels;  // (minutes, cost) -> suite names
+  std::string unmet;
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
   for (std::size_t t = 0; t < sens.targets.size(); ++t) {
     Series s;
     s.label = metric_label(sens.metric) + " ≤ " + shortest(sens.targets[t]) + " m";
     s.style = styles[t % 4];
+    int previous = -1;
     for (std::size_t d = 0; d < sens.durations.size(); ++d) {
       const SensitivityCell& c = sens.cell(d, t);
-      if (c.point < 0) continue;
+      if (c.point < 0) {
+        previous = -1;
+        continue;
+      }
       const SensitivityPoint& p = sens.points[static_cast<std::size_t>(c.point)];
       s.x.push_back(c.duration / 60.0);
       s.y.push_back(p.total_cost);
       lo = std::min(lo, p.total_cost);
       hi = std::max(hi, p.total_cost);
-      labels[{c.duration / 60.0, p.total_cost}].insert(point_name(selection, p));
+      if (p.suite != previous) labels[{c.duration / 60.0, p.total_cost}].insert(point_name(selection, p));
+      previous = p.suite;
     }
-    if (!s.x.empty()) panel.series.push_back(std::move(s));
+    if (!s.x.empty())
+      panel.series.push_back(std::move(s));
+    else
+      unmet += (unmet.empty() ? "" : ", ") + ("≤ " + shortest(sens.targets[t]) + " m");
   }
+  panel.log_y = hi > 10.0 * lo;
   for (const auto& [at, names] : labels) {
     std::string text;
     for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
@@ -118,11 +128,21 @@ void write_sensitivity_plot(const selection::SelectionSpec& spec, const selectio
     l.font_size = 9;
     panel.labels.push_back(l);
   }
+  if (!unmet.empty()) {
+    Label l;
+    l.x = 0.98;
+    l.y = 0.04;
+    l.screen = true;
+    l.align = "right";
+    l.text = metric_label(sens.metric) + " " + unmet + ": " + no_answer_text(sens, spec.catalog.currency) +
+             " at any duration";
+    panel.labels.push_back(l);
+  }
   panel.x_min = sens.durations.front() / 60.0 / 1.5;
   panel.x_max = sens.durations.back() / 60.0 * 2.5;  // room for the labels on the right
   if (hi > 0) {
-    panel.y_min = lo / 1.6;
-    panel.y_max = hi * 1.6;
+    panel.y_min = panel.log_y ? lo / 1.6 : 0.0;
+    panel.y_max = panel.log_y ? hi * 1.6 : hi * 1.25;
   }
   fig.panels.push_back(std::move(panel));
   render(fig, stem);

@@ -824,8 +824,8 @@ class SelectionReport {
   // The horizontal error statistics of a tuned suite, pooled over the validation seeds.
   std::string accuracy_table(const SuiteOutcome& c) const {
     std::string md = "\nHorizontal error of its tuned filter, pooled over every time sample of the " +
-                     std::to_string(validation) + " validation seeds (" + std::to_string(c.accuracy.samples) +
-                     " samples):\n\n| statistic | value (m) | target (m) |\n|---|---|---|\n";
+                     std::to_string(validation) +
+                     " validation seeds:\n\n| statistic | value (m) | target (m) |\n|---|---|---|\n";
     for (const eval::AccuracyMetric m :
          {eval::AccuracyMetric::Drms2, eval::AccuracyMetric::Cep50, eval::AccuracyMetric::Cep95,
           eval::AccuracyMetric::Max, eval::AccuracyMetric::Final}) {

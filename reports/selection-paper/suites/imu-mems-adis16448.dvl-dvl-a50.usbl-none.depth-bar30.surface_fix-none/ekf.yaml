@@ -1,4 +1,4 @@
-# robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from reports/selection/suites/imu-mems-adis16448.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-none/tuned.yaml.
+# robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from reports/selection-paper/suites/imu-mems-adis16448.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-none/tuned.yaml.
 # The sensor names stand for the topics; remap them to yours.
 ekf_filter_node:
   ros__parameters:
@@ -7,7 +7,7 @@ ekf_filter_node:
     two_d_mode: false
     dynamic_process_noise_covariance: false
     gravitational_acceleration: 9.8
-    process_noise_covariance: [0.0009999999952913091, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0009999999952913091, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.003948035399726519, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.08444310945633986, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 6.864701883808839e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.00012143577101909348, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.00011464785230208526, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0005492294070716493, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 58.2193748831067, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.18469881104554134, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3017838045234483, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.1843373247564109, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4.250801572119751, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 32.257724863290605, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.195948418710516]
+    process_noise_covariance: [0.0009999999950927453, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0009999999950927453, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.007236592943824084, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0012517588338577443, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 7.135659534003812e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.2321948620412176, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0009910190370588125, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 81.06375559969642, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.6782048120670818, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.18058041346624948, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.180602405568376, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.18069580992908582, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.213323251251177, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.2061332543832009, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.1757448340893338]
     initial_estimate_covariance: [1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09]
 
     imu0: imu
@@ -16,18 +16,18 @@ ekf_filter_node:
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'imu' data).
     imu0_covariance_source: variances
-    imu0_variances: [0.00153377780181238, 0.00153377780181238, 0.00153377780181238, 1.3449082601341514e-07, 1.3449082601341514e-07, 1.3449082601341514e-07, 0.0010559115018016687, 0.0010559115018016687, 0.0010559115018016687]
+    imu0_variances: [0.06606148705269363, 0.06606148705269363, 0.06606148705269363, 1.3495090501501557e-07, 1.3495090501501557e-07, 1.3495090501501557e-07, 1.36950385119566e-05, 1.36950385119566e-05, 1.36950385119566e-05]
 
     pose0: depth
     pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'depth' data).
     pose0_covariance_source: variances
-    pose0_variances: [1.2260244458258527]
+    pose0_variances: [0.013387506712013181]
 
     twist0: dvl
     twist0_config: [false, false, false, false, false, false, true, true, true, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'dvl' data).
     twist0_covariance_source: variances
-    twist0_variances: [1.5055137483474855e-05, 1.5055137483474855e-05, 1.5055137483474855e-05]
+    twist0_variances: [1.0502187519145631e-07, 1.0502187519145631e-07, 1.0502187519145631e-07]

@@ -1,4 +1,4 @@
-# robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from reports/selection/suites/imu-mems-adis16448.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none/tuned.yaml.
+# robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from reports/selection-paper/suites/imu-mems-adis16448.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none/tuned.yaml.
 # The sensor names stand for the topics; remap them to yours.
 ekf_filter_node:
   ros__parameters:
@@ -7,7 +7,7 @@ ekf_filter_node:
     two_d_mode: false
     dynamic_process_noise_covariance: false
     gravitational_acceleration: 9.8
-    process_noise_covariance: [2.183565806734069, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5.254255488091792e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.980725001936974e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 91.44472499988048, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04714605953157471, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.666182114520514, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3.580837822740332, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.3967480816389277, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0547185751072339, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04350076665344712, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0435007400672717, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.04350076859986224, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0015364541564263153, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.00012094802049529312, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0553860337665957]
+    process_noise_covariance: [0.018206272472778465, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3.297310422969552e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.3274790466640449e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.00022563420598331683, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.031443024877564674, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0136471977753549e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0002095080582380888, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.209446858371524e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 8.843448379864904e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 9.222536641510218e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 9.382136913572454e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0047425377903482e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0000851904212982e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0000379339845573e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2.4365375186152514e-07]
     initial_estimate_covariance: [1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09]
 
     imu0: imu
@@ -16,18 +16,18 @@ ekf_filter_node:
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'imu' data).
     imu0_covariance_source: variances
-    imu0_variances: [0.0006918801314341766, 0.0006918801314341766, 0.0006918801314341766, 2.038354479165197e-07, 2.038354479165197e-07, 2.038354479165197e-07, 0.1586413208782138, 0.1586413208782138, 0.1586413208782138]
+    imu0_variances: [4.080962153465159e-06, 4.080962153465159e-06, 4.080962153465159e-06, 1.631082289661658e-05, 1.631082289661658e-05, 1.631082289661658e-05, 0.1599957822911636, 0.1599957822911636, 0.1599957822911636]
 
     pose0: depth
     pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'depth' data).
     pose0_covariance_source: variances
-    pose0_variances: [0.009753095135321911]
+    pose0_variances: [1.586445571292981e-05]
 
     pose1: usbl
     pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'usbl' data).
     pose1_covariance_source: variances
-    pose1_variances: [3.6717263161154787, 3.6717263161154787, 0.25]
+    pose1_variances: [2.4705996696103756, 2.4705996696103756, 10.598649194306251]

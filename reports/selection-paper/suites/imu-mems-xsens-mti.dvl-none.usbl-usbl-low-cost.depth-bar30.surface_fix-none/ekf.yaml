@@ -1,4 +1,4 @@
-# robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from reports/selection/suites/imu-mems-xsens-mti.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none/tuned.yaml.
+# robot_localization ekf_localization_node parameters exported by navtune 0.1.0 from reports/selection-paper/suites/imu-mems-xsens-mti.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none/tuned.yaml.
 # The sensor names stand for the topics; remap them to yours.
 ekf_filter_node:
   ros__parameters:
@@ -7,7 +7,7 @@ ekf_filter_node:
     two_d_mode: false
     dynamic_process_noise_covariance: false
     gravitational_acceleration: 9.8
-    process_noise_covariance: [0.05257016738522079, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.90638923914605, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3.19926038355446e-08, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.48970486580156997, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.7990283264604243, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.3783480848139, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.014405418948832571, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.29057998094639337, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.009028648487145505, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.2487590508963351, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.24875905059493109, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.24875904941026025, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.28589424703669564, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.2340880092046919, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.24872417356854254]
+    process_noise_covariance: [0.0007208854281652757, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.00048766679605521593, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0002763093380235596, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.028333883954487153, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3.671147341028423e-06, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.15166382164090048, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.018316414432910662, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0013003239592349082, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.180123082212816, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.16656491399192044, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.16656498362317068, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.16656488036195594, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.16672432168683218, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.16692235901138622, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.16655819561851204]
     initial_estimate_covariance: [1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1e-09]
 
     imu0: imu
@@ -16,18 +16,18 @@ ekf_filter_node:
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'imu' data).
     imu0_covariance_source: variances
-    imu0_variances: [1.7798898076047911e-06, 1.7798898076047911e-06, 1.7798898076047911e-06, 1.5821087003191373e-08, 1.5821087003191373e-08, 1.5821087003191373e-08, 1.0723859434952636e-06, 1.0723859434952636e-06, 1.0723859434952636e-06]
+    imu0_variances: [0.2500000000000002, 0.2500000000000002, 0.2500000000000002, 1.7975961452430687e-08, 1.7975961452430687e-08, 1.7975961452430687e-08, 1.6594005037997429e-06, 1.6594005037997429e-06, 1.6594005037997429e-06]
 
     pose0: depth
     pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'depth' data).
     pose0_covariance_source: variances
-    pose0_variances: [0.00966423551382176]
+    pose0_variances: [3.729017970010661e-05]
 
     pose1: usbl
     pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
     # navtune: robot_localization takes R from each message's covariance; have the sensor
     # driver publish these variances (one per column of the 'usbl' data).
     pose1_covariance_source: variances
-    pose1_variances: [10.018379099611202, 10.018379099611202, 0.25]
+    pose1_variances: [74.07734813169982, 74.07734813169982, 10.598649194306251]

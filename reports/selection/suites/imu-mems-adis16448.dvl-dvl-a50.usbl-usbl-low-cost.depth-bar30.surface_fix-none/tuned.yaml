@@ -1,0 +1,50 @@
+# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.
+format: navtune-tuned/1
+name: "default: imu-mems-adis16448.dvl-dvl-a50.usbl-usbl-low-cost.depth-bar30.surface_fix-none"
+navtune_version: 0.1.0
+input_hash: "f82b79a42628d19c"
+study: "configs/selection/default.yaml"
+scenario: "litter-survey-1h+imu-mems-adis16448.dvl-dvl-a50.usbl-usbl-low-cost.depth-bar30.surface_fix-none"
+filter: "filter.yaml"
+period: none
+seeds:
+  training: [101, 102]
+  validation: {first: 1001, count: 10}
+optimizer:
+  name: ipopt
+  status: "Ipopt: stopped at the iteration limit before converging"
+  success: false
+  iterations: 20
+  evaluations: 89
+objective:
+  training_before: 3.085781033077802
+  training_after: 2.06596475331622
+validation_mse:
+  configured: {x: 1.192960725772005, y: 2.4643746665977764, z: 0.0001944873417998668, roll: 9.671383136643526e-05, pitch: 9.685678208953957e-05, yaw: 0.00774412444027818}
+  tuned: {x: 1.063123138191357, y: 1.6382206334653933, z: 8.966919088468403e-05, roll: 5.3864797766042806e-05, pitch: 2.3055702618365137e-05, yaw: 0.007686909600495509}
+  tuned_ci95: {x: 0.36513435733138133, y: 0.2764224255324524, z: 2.0312992244814577e-05, roll: 2.160895437402913e-07, pitch: 1.1996216363075207e-07, yaw: 0.0041481386290475476}
+validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
+  x: [0.8291893058671855, 0.8873379032819468, 0.8484548107204044, 1.188778459434469, 0.8609411938623069, 0.8452931414703871, 2.395764434979238, 1.2666843232671374, 0.5297237286681394, 0.9790640803623535]
+  y: [1.1885688468318818, 1.887669805601889, 1.5742574849589308, 2.3842230637405084, 1.375468969197621, 1.6449640234178613, 1.327685943809058, 1.1847492518143106, 1.9449388870772446, 1.869680058204628]
+values:
+  "Q.ax": 0.2267242128328841
+  "Q.ay": 0.23722375077256938
+  "Q.az": 0.23922034781322538
+  "Q.pitch": 0.03870470162533345
+  "Q.roll": 0.2857213763647518
+  "Q.vpitch": 0.23923537610027382
+  "Q.vroll": 0.23923614016615338
+  "Q.vx": 0.06916085051131628
+  "Q.vy": 10.776818400617442
+  "Q.vyaw": 0.23922453184883796
+  "Q.vz": 0.2433145347297497
+  "Q.x": 0.0004017585114053321
+  "Q.y": 1.4418445819920797e-05
+  "Q.yaw": 0.044465452053022166
+  "Q.z": 0.0006776904083120728
+  "R.imu0.angular_velocity": 1.0730585277423
+  "R.imu0.linear_acceleration": 1.1427163846513895
+  "R.imu0.orientation": 34.789216013659896
+  "R.pose0": 23.798591395276567
+  "R.pose1": 2.051435059285078
+  "R.twist0": 0.41561790235147994

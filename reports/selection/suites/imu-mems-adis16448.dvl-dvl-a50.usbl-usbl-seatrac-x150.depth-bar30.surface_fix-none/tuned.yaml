@@ -1,0 +1,50 @@
+# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.
+format: navtune-tuned/1
+name: "default: imu-mems-adis16448.dvl-dvl-a50.usbl-usbl-seatrac-x150.depth-bar30.surface_fix-none"
+navtune_version: 0.1.0
+input_hash: "f82b79a42628d19c"
+study: "configs/selection/default.yaml"
+scenario: "litter-survey-1h+imu-mems-adis16448.dvl-dvl-a50.usbl-usbl-seatrac-x150.depth-bar30.surface_fix-none"
+filter: "filter.yaml"
+period: none
+seeds:
+  training: [101, 102]
+  validation: {first: 1001, count: 10}
+optimizer:
+  name: ipopt
+  status: "Ipopt: stopped at the iteration limit before converging"
+  success: false
+  iterations: 20
+  evaluations: 68
+objective:
+  training_before: 1.0117325673861859
+  training_after: 0.6509159458623787
+validation_mse:
+  configured: {x: 0.32923901559658625, y: 0.8152477265762595, z: 0.0001944865061469528, roll: 9.67138313125593e-05, pitch: 9.685678173098039e-05, yaw: 0.007744124396356682}
+  tuned: {x: 0.3169255194154281, y: 0.4418362453595129, z: 0.0003959995281661307, roll: 3.115262546217092e-05, pitch: 1.0199061963794137e-05, yaw: 0.00770368818198548}
+  tuned_ci95: {x: 0.12435186508816262, y: 0.07784482289077929, z: 4.97946600280922e-06, roll: 1.2555870265627056e-07, pitch: 7.578447949916575e-07, yaw: 0.004182545430440156}
+validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
+  x: [0.1305215140393172, 0.30327599177337033, 0.22975765316765276, 0.5810890680789516, 0.23647603812863788, 0.24418226518607658, 0.6794131083217839, 0.25525779824965333, 0.20503666933699233, 0.3042450878718454]
+  y: [0.2678135978351953, 0.49240794704806423, 0.3675681543107846, 0.5331218183001338, 0.40778450783495923, 0.5192496855332418, 0.4135030520848839, 0.291318800904045, 0.5604565078968201, 0.5651383818470006]
+values:
+  "Q.ax": 0.26369811919161806
+  "Q.ay": 0.28933766871883704
+  "Q.az": 0.2884979178798669
+  "Q.pitch": 0.026899444371464267
+  "Q.roll": 0.3506083987885883
+  "Q.vpitch": 0.2884786513305089
+  "Q.vroll": 0.2884772141008376
+  "Q.vx": 0.09776565136936764
+  "Q.vy": 0.844147038645725
+  "Q.vyaw": 0.2884760045655535
+  "Q.vz": 4.778723939857345
+  "Q.x": 0.004550468595391013
+  "Q.y": 0.06856856500165358
+  "Q.yaw": 0.02317463918289936
+  "Q.z": 1.2600501111938594e-05
+  "R.imu0.angular_velocity": 1.0120951167300978
+  "R.imu0.linear_acceleration": 1.10436450313589
+  "R.imu0.orientation": 162.64441234075073
+  "R.pose0": 2.6287780168790342
+  "R.pose1": 3.9454053296387124
+  "R.twist0": 0.0010000133904264745

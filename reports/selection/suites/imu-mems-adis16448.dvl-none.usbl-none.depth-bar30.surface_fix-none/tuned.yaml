@@ -1,0 +1,48 @@
+# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.
+format: navtune-tuned/1
+name: "default: imu-mems-adis16448.dvl-none.usbl-none.depth-bar30.surface_fix-none"
+navtune_version: 0.1.0
+input_hash: "f82b79a42628d19c"
+study: "configs/selection/default.yaml"
+scenario: "litter-survey-1h+imu-mems-adis16448.dvl-none.usbl-none.depth-bar30.surface_fix-none"
+filter: "filter.yaml"
+period: none
+seeds:
+  training: [101, 102]
+  validation: {first: 1001, count: 10}
+optimizer:
+  name: ipopt
+  status: "Ipopt: stopped at the iteration limit before converging"
+  success: false
+  iterations: 20
+  evaluations: 76
+objective:
+  training_before: 1264368.2117473888
+  training_after: 385084.7717327447
+validation_mse:
+  configured: {x: 909352.5433323625, y: 892948.2187281379, z: 0.0005493443283487622, roll: 9.671375291203925e-05, pitch: 9.685674250815339e-05, yaw: 0.007744124468403532}
+  tuned: {x: 210017.62059478005, y: 255358.10282478566, z: 0.011179090107630787, roll: 2.3740972389871538e-05, pitch: 0.00010003171096515451, yaw: 0.007746349640536519}
+  tuned_ci95: {x: 120043.59317775458, y: 222127.0572182618, z: 0.008892091728785684, roll: 1.073070900268999e-07, pitch: 5.051607920579386e-07, yaw: 0.004132391566482892}
+validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
+  x: [85041.95573069969, 92483.39282060786, 312998.93019119574, 235088.3365452805, 273392.31193534617, 28868.13305747446, 145001.52504067981, 139496.23793565852, 171289.7480674222, 616515.6346234356]
+  y: [120254.08368645373, 72312.4227588841, 71600.92811599035, 211761.58023071892, 98365.35650760662, 34159.37917855806, 1026349.8814759649, 79321.74952674868, 536570.9697347424, 302884.6770321892]
+values:
+  "Q.ax": 0.022964286325714633
+  "Q.ay": 0.022881882622143516
+  "Q.az": 0.02291570042054643
+  "Q.pitch": 5.605128162460054
+  "Q.roll": 2.0794796920587732e-05
+  "Q.vpitch": 0.022970297434920423
+  "Q.vroll": 0.022966371123773588
+  "Q.vx": 2.7161677749728605
+  "Q.vy": 5.091545870709907
+  "Q.vyaw": 0.02297084602344391
+  "Q.vz": 0.0043258184589739295
+  "Q.x": 0.0009999999691727027
+  "Q.y": 0.0009999999691727027
+  "Q.yaw": 0.023078947570825136
+  "Q.z": 1.0262872944425674e-05
+  "R.imu0.angular_velocity": 1.819560730488217
+  "R.imu0.linear_acceleration": 1.8562457142794233
+  "R.imu0.orientation": 0.017411280725858517
+  "R.pose0": 11.639954399133856

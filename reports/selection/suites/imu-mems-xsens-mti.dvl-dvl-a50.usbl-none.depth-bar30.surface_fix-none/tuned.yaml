@@ -1,0 +1,49 @@
+# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.
+format: navtune-tuned/1
+name: "default: imu-mems-xsens-mti.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-none"
+navtune_version: 0.1.0
+input_hash: "f82b79a42628d19c"
+study: "configs/selection/default.yaml"
+scenario: "litter-survey-1h+imu-mems-xsens-mti.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-none"
+filter: "filter.yaml"
+period: none
+seeds:
+  training: [101, 102]
+  validation: {first: 1001, count: 10}
+optimizer:
+  name: ipopt
+  status: "Ipopt: stopped at the iteration limit before converging"
+  success: false
+  iterations: 20
+  evaluations: 79
+objective:
+  training_before: 46.86345277655091
+  training_after: 27.640120859159612
+validation_mse:
+  configured: {x: 5.794877481992737, y: 166.09378523749575, z: 0.0001915527526082865, roll: 2.4765494698159262e-05, pitch: 2.4803574660852737e-05, yaw: 0.00044063597790030987}
+  tuned: {x: 3.057803010371251, y: 165.10275796708035, z: 9.163921923724332e-05, roll: 1.9935122652193182e-05, pitch: 8.654807141640004e-06, yaw: 0.0004357741682628687}
+  tuned_ci95: {x: 1.6510939847530446, y: 139.07732790041428, z: 2.9925681794750904e-06, roll: 8.117236361474038e-08, pitch: 3.9640458191309124e-08, yaw: 0.0002256929055328137}
+validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
+  x: [1.265583343888502, 2.576173035161903, 2.1158498558942576, 8.694848592586835, 1.8319199958602304, 2.8041171109576055, 4.472174673948612, 0.4573749115620123, 4.039446370903792, 2.3205422129487556]
+  y: [14.190646197245732, 5.304476040186361, 55.27804946550647, 255.26629667993183, 179.04593463949743, 608.5473887863471, 4.101830460078626, 0.5067917209911064, 296.88241255669476, 231.90375312432417]
+values:
+  "Q.ax": 0.1597722122201285
+  "Q.ay": 0.16505385368327904
+  "Q.az": 0.1607203636618573
+  "Q.pitch": 0.01218052879704868
+  "Q.roll": 0.15764696678033838
+  "Q.vpitch": 0.1607197961047483
+  "Q.vroll": 0.1607272160820324
+  "Q.vx": 3.649525000092465
+  "Q.vy": 0.0002102412245122406
+  "Q.vyaw": 0.16069884907132917
+  "Q.vz": 0.8980904412845827
+  "Q.x": 0.0009999999939511411
+  "Q.y": 0.0009999999939511411
+  "Q.yaw": 0.14691680214426003
+  "Q.z": 0.000724866312305062
+  "R.imu0.angular_velocity": 1.2145165700238671
+  "R.imu0.linear_acceleration": 1.1992542953146204
+  "R.imu0.orientation": 17.917725363069863
+  "R.pose0": 17.485132242966078
+  "R.twist0": 0.5695037638831725

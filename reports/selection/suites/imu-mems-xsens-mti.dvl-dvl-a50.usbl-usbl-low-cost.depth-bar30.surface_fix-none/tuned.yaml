@@ -1,0 +1,50 @@
+# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.
+format: navtune-tuned/1
+name: "default: imu-mems-xsens-mti.dvl-dvl-a50.usbl-usbl-low-cost.depth-bar30.surface_fix-none"
+navtune_version: 0.1.0
+input_hash: "f82b79a42628d19c"
+study: "configs/selection/default.yaml"
+scenario: "litter-survey-1h+imu-mems-xsens-mti.dvl-dvl-a50.usbl-usbl-low-cost.depth-bar30.surface_fix-none"
+filter: "filter.yaml"
+period: none
+seeds:
+  training: [101, 102]
+  validation: {first: 1001, count: 10}
+optimizer:
+  name: ipopt
+  status: "Ipopt: stopped at the iteration limit before converging"
+  success: false
+  iterations: 20
+  evaluations: 72
+objective:
+  training_before: 1.5243540717309512
+  training_after: 0.7115621362781072
+validation_mse:
+  configured: {x: 1.0718912568602388, y: 0.8472153830687841, z: 0.00019155267789420488, roll: 2.476549469630138e-05, pitch: 2.4803574637921075e-05, yaw: 0.0004406359778098361}
+  tuned: {x: 0.7951159597069911, y: 0.5692751064317655, z: 5.963289463157374e-05, roll: 2.4162421533304146e-05, pitch: 2.4009583811274403e-05, yaw: 0.00043987913328398504}
+  tuned_ci95: {x: 0.5660646982575501, y: 0.1044797829715187, z: 1.6407724064582788e-06, roll: 9.961416017595004e-08, pitch: 1.2156138364570798e-07, yaw: 0.0002255072645028179}
+validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
+  x: [0.24574150113526574, 0.3535838218325166, 0.2618503354248221, 2.5489070080657905, 0.08143682566156826, 1.0373883427191986, 1.733149010784692, 0.45483396425949196, 0.892304954305819, 0.3419638328807461]
+  y: [0.4752337811251409, 0.7084766285801162, 0.4857465827154621, 0.7731453873235254, 0.3649005856806658, 0.6545622292552542, 0.3766317728380517, 0.5021351203289841, 0.7059246667246082, 0.6459943097458458]
+values:
+  "Q.ax": 0.145189956449105
+  "Q.ay": 0.14490051732854103
+  "Q.az": 0.1447732563398692
+  "Q.pitch": 0.1157369314557631
+  "Q.roll": 0.1446783430835922
+  "Q.vpitch": 0.1447723817173893
+  "Q.vroll": 0.14477336470177155
+  "Q.vx": 0.0011237579539428023
+  "Q.vy": 0.018227310597753652
+  "Q.vyaw": 0.1447729190656053
+  "Q.vz": 0.05702229213239449
+  "Q.x": 6.5075091092942735e-06
+  "Q.y": 0.11272278632529754
+  "Q.yaw": 0.11629987257075752
+  "Q.z": 0.000925468136559309
+  "R.imu0.angular_velocity": 1.254646761860932
+  "R.imu0.linear_acceleration": 1.2500731718861422
+  "R.imu0.orientation": 1.9671938731213594
+  "R.pose0": 17.465136047966805
+  "R.pose1": 51.783256314535194
+  "R.twist0": 6.533477298723737

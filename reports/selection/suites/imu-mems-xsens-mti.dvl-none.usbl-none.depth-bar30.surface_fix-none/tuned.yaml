@@ -1,0 +1,48 @@
+# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.
+format: navtune-tuned/1
+name: "default: imu-mems-xsens-mti.dvl-none.usbl-none.depth-bar30.surface_fix-none"
+navtune_version: 0.1.0
+input_hash: "f82b79a42628d19c"
+study: "configs/selection/default.yaml"
+scenario: "litter-survey-1h+imu-mems-xsens-mti.dvl-none.usbl-none.depth-bar30.surface_fix-none"
+filter: "filter.yaml"
+period: none
+seeds:
+  training: [101, 102]
+  validation: {first: 1001, count: 10}
+optimizer:
+  name: ipopt
+  status: "Ipopt: stopped at the iteration limit before converging"
+  success: false
+  iterations: 20
+  evaluations: 147
+objective:
+  training_before: 2719554.325418112
+  training_after: 130239.67239055343
+validation_mse:
+  configured: {x: 1138682.0991936796, y: 2358789.7040045448, z: 0.0005035575629684793, roll: 2.476549364132899e-05, pitch: 2.4803574641841082e-05, yaw: 0.00044063597789982897}
+  tuned: {x: 193657.99909123435, y: 99986.3828056896, z: 0.0002483717363199955, roll: 3.2040993753447965e-06, pitch: 3.369784450492253e-06, yaw: 0.0004234135546342086}
+  tuned_ci95: {x: 136083.58353952863, y: 60733.8761613223, z: 7.413502909609985e-05, roll: 1.7178185498765353e-06, pitch: 3.0172788434639406e-07, yaw: 0.00023082296688364874}
+validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
+  x: [40271.65065646574, 484784.5054301116, 141897.7025655704, 38985.9496302355, 61496.24238980028, 183395.49027319576, 517031.3252621596, 360912.4596199538, 25372.51303773123, 82432.15204711973]
+  y: [89729.57536498341, 129845.06974327323, 22723.005633314013, 58594.1122301175, 11973.179117393316, 145011.20600871032, 28869.6982498007, 131981.83522626042, 299946.90700924036, 81189.23947380272]
+values:
+  "Q.ax": 0.0005874146239155425
+  "Q.ay": 0.0005871142916678045
+  "Q.az": 0.0005871468921613738
+  "Q.pitch": 0.0009958342079857902
+  "Q.roll": 0.00039100032119434805
+  "Q.vpitch": 0.0005871627592204158
+  "Q.vroll": 0.0005871596496521829
+  "Q.vx": 0.00494874203388809
+  "Q.vy": 0.2402122852089935
+  "Q.vyaw": 0.0005871621638207536
+  "Q.vz": 0.00012379976092061708
+  "Q.x": 0.0009999999246325122
+  "Q.y": 0.0009999999246325122
+  "Q.yaw": 0.0005872660397150864
+  "Q.z": 9.025114969403808e-05
+  "R.imu0.angular_velocity": 4.071554928997098
+  "R.imu0.linear_acceleration": 4.06827316689279
+  "R.imu0.orientation": 15.173956283597734
+  "R.pose0": 0.31686408464414373

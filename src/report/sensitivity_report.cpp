@@ -130,8 +130,8 @@ void write_sensitivity_plot(const selection::SelectionSpec& spec, const selectio
   }
   if (!unmet.empty()) {
     Label l;
-    l.x = 0.98;
-    l.y = 0.04;
+    l.x = 0.97;
+    l.y = 0.14;  // inside the plot area, above the axis
     l.screen = true;
     l.align = "right";
     l.text = metric_label(sens.metric) + " " + unmet + ": " + no_answer_text(sens, spec.catalog.currency) +

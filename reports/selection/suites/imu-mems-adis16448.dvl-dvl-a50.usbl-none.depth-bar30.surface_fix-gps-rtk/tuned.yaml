@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 43
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 139.49126943146217, converged: false, iterations: 20, evaluations: 43, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -9.010566440682215e-05, at_first_optimum: -1.1132661611802179e-09, frozen: false}
+    "Q.y": {at_start: -0.0007628034013635517, at_first_optimum: -1.813683763189395e-07, frozen: false}
+    "Q.z": {at_start: -0.015141243156512978, at_first_optimum: -6.076564443575238e-07, frozen: false}
+    "Q.roll": {at_start: 0.0018241841804944026, at_first_optimum: 2.2931266838023053e-05, frozen: false}
+    "Q.pitch": {at_start: 0.00026602136817653876, at_first_optimum: 7.460237314024082e-05, frozen: false}
+    "Q.yaw": {at_start: -6.314137007712006e-06, at_first_optimum: -5.010568303506308e-06, frozen: false}
+    "Q.vx": {at_start: 0.009939891256841199, at_first_optimum: 0.001538710175237824, frozen: false}
+    "Q.vy": {at_start: 0.22244222913400227, at_first_optimum: 1.3666871635948607e-05, frozen: false}
+    "Q.vz": {at_start: -0.011560439895913013, at_first_optimum: -0.0037880045725001395, frozen: false}
+    "Q.vroll": {at_start: -1.7406460210950354e-08, at_first_optimum: -4.025021013686176e-08, frozen: true}
+    "Q.vpitch": {at_start: 2.1419685650353524e-09, at_first_optimum: -2.405284276941969e-09, frozen: true}
+    "Q.vyaw": {at_start: -1.6365780677496218e-08, at_first_optimum: -3.6876416259835356e-08, frozen: true}
+    "Q.ax": {at_start: 1.848742986429446e-06, at_first_optimum: 6.037708755247475e-07, frozen: false}
+    "Q.ay": {at_start: -1.514778827937552e-05, at_first_optimum: -1.372111572501381e-06, frozen: false}
+    "Q.az": {at_start: 1.8525462041083628e-07, at_first_optimum: -5.997099001122683e-09, frozen: true}
+    "R.imu0.orientation": {at_start: -0.002409516236310302, at_first_optimum: -9.800573965164652e-05, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 3.164650232675069e-08, at_first_optimum: 7.953514958857677e-08, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.3206328992284631e-05, at_first_optimum: -3.859369937971651e-06, frozen: false}
+    "R.pose0": {at_start: -0.20677994022866109, at_first_optimum: 0.0022435444643798216, frozen: false}
+    "R.twist0": {at_start: -1.7305997228438983e-06, at_first_optimum: 2.7959503447482747e-06, frozen: false}
+    "R.pose2": {at_start: 0.0022796747270404038, at_first_optimum: 1.9362108896236388e-07, frozen: false}
 objective:
   training_before: 182.9953105981341
   training_after: 139.49126943146217

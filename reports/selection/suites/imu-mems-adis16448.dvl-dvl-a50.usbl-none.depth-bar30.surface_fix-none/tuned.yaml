@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 71
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 583.1013121898621, converged: false, iterations: 20, evaluations: 71, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.z": {at_start: -0.015158276764545158, at_first_optimum: 0.00025216070792189474, frozen: false}
+    "Q.roll": {at_start: 0.0020593584373515836, at_first_optimum: 1.1261616661116172e-05, frozen: false}
+    "Q.pitch": {at_start: 0.00013518429888131848, at_first_optimum: -0.00013552049712883308, frozen: false}
+    "Q.yaw": {at_start: -4.306909165529075e-06, at_first_optimum: -1.977266712818321e-06, frozen: false}
+    "Q.vx": {at_start: -0.0029146357992124354, at_first_optimum: 0.0009461045806359198, frozen: false}
+    "Q.vy": {at_start: 0.22415483686436594, at_first_optimum: 0.0010831977233657065, frozen: false}
+    "Q.vz": {at_start: -0.019693992674716002, at_first_optimum: -0.0015504992701573374, frozen: false}
+    "Q.vroll": {at_start: -4.724775455962969e-09, at_first_optimum: -1.1220749323034303e-08, frozen: true}
+    "Q.vpitch": {at_start: 1.0993358323281438e-09, at_first_optimum: -3.759411584912342e-09, frozen: true}
+    "Q.vyaw": {at_start: 4.722791323400322e-09, at_first_optimum: 2.6445753328763948e-08, frozen: true}
+    "Q.ax": {at_start: 8.73092372970417e-07, at_first_optimum: 4.1438365962562396e-07, frozen: true}
+    "Q.ay": {at_start: -9.923993668690381e-06, at_first_optimum: -1.032128330928895e-05, frozen: false}
+    "Q.az": {at_start: 1.436961196235094e-07, at_first_optimum: 1.0389289483764489e-07, frozen: true}
+    "R.imu0.orientation": {at_start: -0.0025001248103010947, at_first_optimum: 0.00012371102059568925, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -1.079789929436608e-09, at_first_optimum: -1.1469171214556255e-08, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 8.968475460700758e-06, at_first_optimum: -5.765080314452497e-05, frozen: false}
+    "R.pose0": {at_start: -0.1860959964695332, at_first_optimum: 0.0003425219425364052, frozen: false}
+    "R.twist0": {at_start: 1.789054333028163e-05, at_first_optimum: -0.0010034792688594146, frozen: false}
 objective:
   training_before: 803.1393247556881
   training_after: 583.1013121898621

@@ -14,8 +14,39 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 65
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 1.9122616679804199, converged: false, iterations: 20, evaluations: 65, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0.004954404283183602, at_first_optimum: 1.1112359854842987e-08, frozen: false}
+    "Q.y": {at_start: -0.10840648581496888, at_first_optimum: 4.057448632655788e-06, frozen: false}
+    "Q.z": {at_start: -3.502947114814536e-05, at_first_optimum: 0.00021911810885082874, frozen: false}
+    "Q.roll": {at_start: 2.7437506505420962e-06, at_first_optimum: 3.582140573851002e-05, frozen: false}
+    "Q.pitch": {at_start: 1.7178169784885892e-05, at_first_optimum: 8.063575168176007e-05, frozen: false}
+    "Q.yaw": {at_start: 2.03115763672461e-05, at_first_optimum: 0.00010294935732209656, frozen: false}
+    "Q.vx": {at_start: 0.03250339599861655, at_first_optimum: -0.00025264026577797807, frozen: false}
+    "Q.vy": {at_start: -0.18936690378261503, at_first_optimum: -0.002973319300191637, frozen: false}
+    "Q.vz": {at_start: -0.00013366133530466905, at_first_optimum: -0.001046027068283023, frozen: false}
+    "Q.vroll": {at_start: -1.8449698598251242e-09, at_first_optimum: -9.990600907053272e-10, frozen: true}
+    "Q.vpitch": {at_start: -1.5578337536391304e-10, at_first_optimum: -1.2006960388873982e-09, frozen: true}
+    "Q.vyaw": {at_start: 6.157743952053526e-10, at_first_optimum: 1.5337656810165015e-09, frozen: true}
+    "Q.ax": {at_start: 1.211736129063547e-06, at_first_optimum: 3.4373659640241948e-06, frozen: false}
+    "Q.ay": {at_start: -4.342679425875837e-07, at_first_optimum: 4.28274692596605e-07, frozen: true}
+    "Q.az": {at_start: -2.678730288688912e-10, at_first_optimum: 1.4694685919199108e-08, frozen: true}
+    "R.imu0.orientation": {at_start: -9.897577896580171e-05, at_first_optimum: -0.0002965661657783008, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 1.3852815033821553e-09, at_first_optimum: 6.713898431207219e-10, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: -8.700270269733616e-07, at_first_optimum: -3.885743708840939e-06, frozen: false}
+    "R.pose0": {at_start: -0.0006948688393063514, at_first_optimum: -0.00020446865595973043, frozen: false}
+    "R.twist0": {at_start: -0.0020666120025596762, at_first_optimum: 4.7923768066004015e-06, frozen: false}
+    "R.pose1": {at_start: 0.26342902265751755, at_first_optimum: 0.00438939036544776, frozen: false}
+    "R.pose2": {at_start: -0.0001244265808748736, at_first_optimum: -6.3749045456421e-05, frozen: false}
 objective:
   training_before: 2.740836481063105
   training_after: 1.9122616679804199

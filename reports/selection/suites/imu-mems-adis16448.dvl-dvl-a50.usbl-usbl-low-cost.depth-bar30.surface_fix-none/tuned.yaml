@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 89
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 2.06596475331622, converged: false, iterations: 20, evaluations: 89, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0.0014342621867002774, at_first_optimum: -0.0002069949028385977, frozen: false}
+    "Q.y": {at_start: -0.12321261886282533, at_first_optimum: 8.601041374218072e-06, frozen: false}
+    "Q.z": {at_start: -5.706288921944079e-05, at_first_optimum: 4.877985959899195e-05, frozen: false}
+    "Q.roll": {at_start: 3.011525968533285e-06, at_first_optimum: 5.6126249364608665e-06, frozen: false}
+    "Q.pitch": {at_start: 1.738869549580225e-05, at_first_optimum: 1.9642300173430914e-05, frozen: false}
+    "Q.yaw": {at_start: 2.0932449872637737e-05, at_first_optimum: -8.632157947909546e-06, frozen: false}
+    "Q.vx": {at_start: 0.027586467938583912, at_first_optimum: -0.0005091560444614149, frozen: false}
+    "Q.vy": {at_start: -0.21962320882035133, at_first_optimum: 0.0018830093106811648, frozen: false}
+    "Q.vz": {at_start: -0.0001992277871387199, at_first_optimum: 8.234249299166732e-05, frozen: false}
+    "Q.vroll": {at_start: -1.7022078735902836e-09, at_first_optimum: -1.2558637316326059e-09, frozen: true}
+    "Q.vpitch": {at_start: -2.1825638814963396e-10, at_first_optimum: -1.0994568591895391e-09, frozen: true}
+    "Q.vyaw": {at_start: 2.9693674795118526e-09, at_first_optimum: 1.8508264628587183e-09, frozen: true}
+    "Q.ax": {at_start: 1.067769786401402e-06, at_first_optimum: 3.746481022899823e-06, frozen: false}
+    "Q.ay": {at_start: 1.0938799161012661e-07, at_first_optimum: 5.721216723955367e-07, frozen: true}
+    "Q.az": {at_start: 8.941767933481986e-10, at_first_optimum: 2.7833079045928407e-09, frozen: true}
+    "R.imu0.orientation": {at_start: -0.00010826503486993389, at_first_optimum: -9.529955098172986e-05, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -1.0486163087202022e-09, at_first_optimum: 5.014002065477802e-10, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: -1.294845763043189e-06, at_first_optimum: -4.35108329403421e-06, frozen: false}
+    "R.pose0": {at_start: -0.0005628463573822918, at_first_optimum: -3.405916652499118e-05, frozen: false}
+    "R.twist0": {at_start: -0.0024321387791872194, at_first_optimum: 1.8934219138776436e-05, frozen: false}
+    "R.pose1": {at_start: 0.31713342257905835, at_first_optimum: -0.0012127500891026418, frozen: false}
 objective:
   training_before: 3.085781033077802
   training_after: 2.06596475331622

@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 68
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 0.6509159458623787, converged: false, iterations: 20, evaluations: 68, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0.007830489856078102, at_first_optimum: 0.004009258755932656, frozen: false}
+    "Q.y": {at_start: -0.13802048446124449, at_first_optimum: -0.001829568837976872, frozen: false}
+    "Q.z": {at_start: 5.8186718816139385e-05, at_first_optimum: 7.176931833973396e-07, frozen: false}
+    "Q.roll": {at_start: -1.2662350045020398e-06, at_first_optimum: -1.0655327380319863e-05, frozen: false}
+    "Q.pitch": {at_start: 6.9546369376812745e-06, at_first_optimum: -3.222836041700268e-05, frozen: false}
+    "Q.yaw": {at_start: 1.1973002561166323e-05, at_first_optimum: 0.00012174846751116466, frozen: false}
+    "Q.vx": {at_start: 0.05014367386439592, at_first_optimum: -0.003958128430332357, frozen: false}
+    "Q.vy": {at_start: -0.21859989712112546, at_first_optimum: 0.004574851628265812, frozen: false}
+    "Q.vz": {at_start: 1.6620000078857578e-05, at_first_optimum: 6.497400070809002e-05, frozen: false}
+    "Q.vroll": {at_start: -1.9520543629975893e-09, at_first_optimum: -6.88993451379922e-10, frozen: true}
+    "Q.vpitch": {at_start: -2.978693264918255e-10, at_first_optimum: -7.920217372600787e-10, frozen: true}
+    "Q.vyaw": {at_start: 1.6502919081901633e-09, at_first_optimum: -6.153214472709331e-10, frozen: true}
+    "Q.ax": {at_start: 6.238044833412863e-07, at_first_optimum: 1.5259743762190854e-06, frozen: false}
+    "Q.ay": {at_start: 3.9345353984198367e-07, at_first_optimum: -9.901567721139459e-09, frozen: true}
+    "Q.az": {at_start: 3.121874240261581e-11, at_first_optimum: -4.141818094673331e-10, frozen: true}
+    "R.imu0.orientation": {at_start: -9.062741611442189e-05, at_first_optimum: -0.0012219176097593338, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 5.997295183103478e-10, at_first_optimum: 2.1084556651239224e-09, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: -1.1174944218182665e-06, at_first_optimum: -1.5309675287422382e-06, frozen: false}
+    "R.pose0": {at_start: 9.881015193823251e-05, at_first_optimum: 0.0013129931785246184, frozen: false}
+    "R.twist0": {at_start: -0.002594055450450257, at_first_optimum: 9.075869715006947e-08, frozen: false}
+    "R.pose1": {at_start: 0.3011397227363088, at_first_optimum: -0.003032087810427197, frozen: false}
 objective:
   training_before: 1.0117325673861859
   training_after: 0.6509159458623787

@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 86
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 145879.19389215612, converged: false, iterations: 20, evaluations: 86, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 9.64225923308648e-07, at_first_optimum: -1.0505669465704823e-05, frozen: false}
+    "Q.y": {at_start: -4.78282862954407e-05, at_first_optimum: -3.905857039590195e-06, frozen: false}
+    "Q.z": {at_start: 0.027038793632532303, at_first_optimum: 0.00023227991152410707, frozen: false}
+    "Q.roll": {at_start: -0.009611556350540092, at_first_optimum: -0.0001811982658387363, frozen: false}
+    "Q.pitch": {at_start: -0.0030191950953600217, at_first_optimum: -0.00015655952778700026, frozen: false}
+    "Q.yaw": {at_start: -2.297898519358359e-06, at_first_optimum: -2.1651669368241075e-06, frozen: false}
+    "Q.vx": {at_start: -0.06854013552022895, at_first_optimum: 0.0018441261457205027, frozen: false}
+    "Q.vy": {at_start: -0.1687858283079741, at_first_optimum: -0.001812972045831119, frozen: false}
+    "Q.vz": {at_start: 0.2670168129053449, at_first_optimum: -0.00605190418086095, frozen: false}
+    "Q.vroll": {at_start: -1.282319307789744e-09, at_first_optimum: -6.484628155684572e-09, frozen: true}
+    "Q.vpitch": {at_start: 6.176181094774326e-11, at_first_optimum: -3.5100242149366707e-09, frozen: true}
+    "Q.vyaw": {at_start: 3.7991768908132794e-12, at_first_optimum: 1.8640028863150494e-09, frozen: true}
+    "Q.ax": {at_start: -9.423457959812702e-11, at_first_optimum: 7.115810332246433e-07, frozen: true}
+    "Q.ay": {at_start: -1.4981559278347318e-08, at_first_optimum: 2.6664707246874108e-06, frozen: false}
+    "Q.az": {at_start: -1.7916341755632717e-07, at_first_optimum: 9.487101904776264e-05, frozen: false}
+    "R.imu0.orientation": {at_start: 0.02269599075410271, at_first_optimum: 0.0010819494008009892, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 1.1211793522141564e-09, at_first_optimum: 7.910766838697296e-09, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 8.96295319875597e-07, at_first_optimum: -0.00010120853871309941, frozen: false}
+    "R.pose0": {at_start: -0.0666285284388653, at_first_optimum: 0.005199275956331631, frozen: false}
+    "R.pose2": {at_start: -0.00011789321112598984, at_first_optimum: -0.00013546096412232113, frozen: false}
 objective:
   training_before: 836223.8085074937
   training_after: 145879.19389215612

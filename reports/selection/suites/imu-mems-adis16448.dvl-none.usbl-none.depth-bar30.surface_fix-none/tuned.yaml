@@ -14,8 +14,36 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 76
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 385084.7717327447, converged: false, iterations: 20, evaluations: 76, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.z": {at_start: -0.008082429128198905, at_first_optimum: 0.0005996096910831679, frozen: false}
+    "Q.roll": {at_start: -0.004726672337175866, at_first_optimum: -0.0022349800703556112, frozen: false}
+    "Q.pitch": {at_start: -0.006442530985356812, at_first_optimum: -1.513233013645316e-06, frozen: false}
+    "Q.yaw": {at_start: -4.362188186136719e-06, at_first_optimum: -1.5539941251771578e-06, frozen: false}
+    "Q.vx": {at_start: 0.11479578589454784, at_first_optimum: -0.005180772832534855, frozen: false}
+    "Q.vy": {at_start: -0.03240377006146619, at_first_optimum: -0.0017366420896665423, frozen: false}
+    "Q.vz": {at_start: 0.12958745354732626, at_first_optimum: -0.0049800863339017, frozen: false}
+    "Q.vroll": {at_start: -2.330620780790439e-10, at_first_optimum: 7.186853454566543e-07, frozen: true}
+    "Q.vpitch": {at_start: 5.102215192438478e-10, at_first_optimum: -2.7117938950011264e-10, frozen: true}
+    "Q.vyaw": {at_start: 2.147267931354529e-11, at_first_optimum: 3.6546855280453886e-08, frozen: true}
+    "Q.ax": {at_start: -2.0887092855508337e-07, at_first_optimum: 4.87194059484849e-07, frozen: true}
+    "Q.ay": {at_start: -4.3821413358485944e-08, at_first_optimum: 8.583337211758622e-06, frozen: false}
+    "Q.az": {at_start: 2.4659619185891253e-07, at_first_optimum: 3.2192266836606374e-06, frozen: false}
+    "R.imu0.orientation": {at_start: 0.007501720223165262, at_first_optimum: 0.003831136845737968, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -3.762714804811156e-10, at_first_optimum: -1.199939702561647e-06, frozen: false}
+    "R.imu0.linear_acceleration": {at_start: 4.729873089709228e-07, at_first_optimum: -1.2988466706750496e-05, frozen: false}
+    "R.pose0": {at_start: -0.20022566246100404, at_first_optimum: 0.00970594450611556, frozen: false}
 objective:
   training_before: 1264368.2117473888
   training_after: 385084.7717327447

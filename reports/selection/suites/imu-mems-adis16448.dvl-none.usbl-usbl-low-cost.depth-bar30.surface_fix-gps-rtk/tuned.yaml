@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 91
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 10.098097411772644, converged: false, iterations: 20, evaluations: 91, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -3.6275080815973878e-06, at_first_optimum: -1.2031188273457443e-05, frozen: false}
+    "Q.y": {at_start: 8.967586590239924e-06, at_first_optimum: 5.859450293758932e-06, frozen: false}
+    "Q.z": {at_start: -5.75272555760484e-05, at_first_optimum: 1.6644512362786064e-05, frozen: false}
+    "Q.roll": {at_start: 9.563970743656144e-06, at_first_optimum: 5.1687482106903085e-06, frozen: false}
+    "Q.pitch": {at_start: -4.526074667129938e-06, at_first_optimum: -2.712267777956881e-06, frozen: false}
+    "Q.yaw": {at_start: -7.207621494745231e-07, at_first_optimum: -8.55813356448637e-07, frozen: true}
+    "Q.vx": {at_start: 0.02627977131509028, at_first_optimum: 0.00022472341187904874, frozen: false}
+    "Q.vy": {at_start: -0.00548529927433481, at_first_optimum: -0.00023906425687212759, frozen: false}
+    "Q.vz": {at_start: 5.0860554154821515e-05, at_first_optimum: -1.4705127192992119e-06, frozen: false}
+    "Q.vroll": {at_start: 1.4795220422487957e-12, at_first_optimum: 9.381796017506386e-13, frozen: true}
+    "Q.vpitch": {at_start: -1.1450715547831597e-12, at_first_optimum: -4.979927767829222e-13, frozen: true}
+    "Q.vyaw": {at_start: 3.1154961224296835e-14, at_first_optimum: 1.4138267373428159e-14, frozen: true}
+    "Q.ax": {at_start: 8.683769601404428e-10, at_first_optimum: 1.0064393863651083e-09, frozen: true}
+    "Q.ay": {at_start: 4.379812632219821e-10, at_first_optimum: 4.623823545716447e-10, frozen: true}
+    "Q.az": {at_start: -7.595110327957566e-11, at_first_optimum: -8.284751412775783e-11, frozen: true}
+    "R.imu0.orientation": {at_start: -4.1869569381823875e-06, at_first_optimum: -5.398826907326673e-07, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -3.3016011121771515e-13, at_first_optimum: -4.323638423365935e-13, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.2245461787438536e-08, at_first_optimum: -1.129050287379081e-09, frozen: true}
+    "R.pose0": {at_start: -0.0010476837194941296, at_first_optimum: -4.766752659000845e-06, frozen: false}
+    "R.pose1": {at_start: -0.01974289373864977, at_first_optimum: 1.643055979924189e-05, frozen: false}
+    "R.pose2": {at_start: -2.711609615140351e-06, at_first_optimum: -7.386262141576112e-06, frozen: false}
 objective:
   training_before: 10.275887349002073
   training_after: 10.098097411772644

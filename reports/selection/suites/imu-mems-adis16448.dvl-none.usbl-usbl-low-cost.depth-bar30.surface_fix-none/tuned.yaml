@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 99
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 10.119605681908343, converged: false, iterations: 20, evaluations: 99, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -3.1734813865016894e-06, at_first_optimum: -8.00573973460134e-06, frozen: false}
+    "Q.y": {at_start: 1.061964910746372e-05, at_first_optimum: 1.3033236465166637e-06, frozen: false}
+    "Q.z": {at_start: 1.4009488525179915e-05, at_first_optimum: -5.630692753805174e-06, frozen: false}
+    "Q.roll": {at_start: 6.872610122611094e-06, at_first_optimum: 0.00044135370480449636, frozen: false}
+    "Q.pitch": {at_start: -6.874999216936097e-08, at_first_optimum: 5.765263306309774e-05, frozen: false}
+    "Q.yaw": {at_start: -7.185871979912562e-07, at_first_optimum: -3.8076546930985475e-06, frozen: false}
+    "Q.vx": {at_start: 0.026720326161204008, at_first_optimum: 0.004161682326009857, frozen: false}
+    "Q.vy": {at_start: -0.0014043381572886198, at_first_optimum: -0.0030890143156560627, frozen: false}
+    "Q.vz": {at_start: 0.00016439931311956516, at_first_optimum: -0.00030543427356373963, frozen: false}
+    "Q.vroll": {at_start: 6.090538864360473e-13, at_first_optimum: 6.383689453381519e-11, frozen: true}
+    "Q.vpitch": {at_start: -8.046721603440674e-13, at_first_optimum: -1.1857857992047028e-11, frozen: true}
+    "Q.vyaw": {at_start: 3.975503722918767e-14, at_first_optimum: 2.783263263091317e-13, frozen: true}
+    "Q.ax": {at_start: 1.8531834198406577e-09, at_first_optimum: 2.3778725477448022e-09, frozen: true}
+    "Q.ay": {at_start: 5.885875556198208e-09, at_first_optimum: 6.454035633328615e-09, frozen: true}
+    "Q.az": {at_start: -2.1506183185928066e-10, at_first_optimum: -1.0356806107025254e-10, frozen: true}
+    "R.imu0.orientation": {at_start: -5.869468440750207e-06, at_first_optimum: -0.0017285381588399774, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 2.6188694339702265e-13, at_first_optimum: 1.0113349312446047e-10, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 9.085338215416504e-09, at_first_optimum: -8.08292703302333e-09, frozen: true}
+    "R.pose0": {at_start: -0.00044168750738204124, at_first_optimum: -2.3404761898923517e-05, frozen: false}
+    "R.pose1": {at_start: -0.025060387996948166, at_first_optimum: 0.0005018427107430403, frozen: false}
 objective:
   training_before: 10.297515503075282
   training_after: 10.119605681908343

@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 100
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 3.8960120760281507, converged: false, iterations: 20, evaluations: 100, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 1.155070673543425e-05, at_first_optimum: 1.5807578597960222e-06, frozen: false}
+    "Q.y": {at_start: 3.161561222927917e-05, at_first_optimum: 4.6346925067688757e-07, frozen: false}
+    "Q.z": {at_start: 3.71357551894062e-05, at_first_optimum: 4.23916446304514e-06, frozen: false}
+    "Q.roll": {at_start: 1.26058782729017e-06, at_first_optimum: 2.346317517917185e-06, frozen: false}
+    "Q.pitch": {at_start: -4.975017306883651e-06, at_first_optimum: -7.910094449708766e-07, frozen: false}
+    "Q.yaw": {at_start: -1.098361171864882e-06, at_first_optimum: -3.4954542050781045e-07, frozen: false}
+    "Q.vx": {at_start: 0.07332184777705074, at_first_optimum: -0.0014884421182745592, frozen: false}
+    "Q.vy": {at_start: 0.08436944833450329, at_first_optimum: -0.001981676156399494, frozen: false}
+    "Q.vz": {at_start: 0.00023485393353781854, at_first_optimum: 0.00011222587143850751, frozen: false}
+    "Q.vroll": {at_start: 7.729342432052323e-13, at_first_optimum: 9.50143090508944e-13, frozen: true}
+    "Q.vpitch": {at_start: -4.642273741206493e-13, at_first_optimum: -4.8733363968802076e-14, frozen: true}
+    "Q.vyaw": {at_start: -6.701233587101918e-15, at_first_optimum: -7.159577054549301e-15, frozen: true}
+    "Q.ax": {at_start: 3.7458204234655093e-10, at_first_optimum: 4.990175667934357e-10, frozen: true}
+    "Q.ay": {at_start: 5.377888089155488e-10, at_first_optimum: 1.1808015883953525e-09, frozen: true}
+    "Q.az": {at_start: 2.0798010791606198e-11, at_first_optimum: 4.258202170796318e-11, frozen: true}
+    "R.imu0.orientation": {at_start: 6.030962661035698e-06, at_first_optimum: -8.119637292610434e-07, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -3.4599549919908734e-13, at_first_optimum: -8.618124414913107e-13, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.0074460003388607e-07, at_first_optimum: -3.1641045510942202e-09, frozen: true}
+    "R.pose0": {at_start: -1.2055762417099079e-06, at_first_optimum: 0.00018281577870522537, frozen: false}
+    "R.pose1": {at_start: -0.15800089137841428, at_first_optimum: 0.0031986615196350067, frozen: false}
+    "R.pose2": {at_start: -5.675007989725695e-06, at_first_optimum: -3.0260650110518385e-05, frozen: false}
 objective:
   training_before: 4.438938045753126
   training_after: 3.8960120760281507

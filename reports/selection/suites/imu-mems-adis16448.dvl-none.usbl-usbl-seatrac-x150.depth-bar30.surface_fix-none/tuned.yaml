@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 93
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 3.9082622266342395, converged: false, iterations: 20, evaluations: 93, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 1.1495561276792978e-05, at_first_optimum: 1.2514243181853648e-06, frozen: false}
+    "Q.y": {at_start: 3.236537705823322e-05, at_first_optimum: 9.236328140510633e-07, frozen: false}
+    "Q.z": {at_start: 4.702664750214424e-05, at_first_optimum: 9.579717593722478e-07, frozen: false}
+    "Q.roll": {at_start: 1.2656174699130936e-06, at_first_optimum: 1.4652586646626064e-05, frozen: false}
+    "Q.pitch": {at_start: -3.868705857950322e-06, at_first_optimum: -3.0299954002655516e-06, frozen: false}
+    "Q.yaw": {at_start: -1.1270316558511194e-06, at_first_optimum: -1.0023155289628e-06, frozen: false}
+    "Q.vx": {at_start: 0.07192237234431892, at_first_optimum: -6.320955999379282e-05, frozen: false}
+    "Q.vy": {at_start: 0.08852240928226497, at_first_optimum: -0.0005491623708014055, frozen: false}
+    "Q.vz": {at_start: 0.00015345443867018554, at_first_optimum: 6.1468732984301766e-06, frozen: false}
+    "Q.vroll": {at_start: 6.701193411743279e-13, at_first_optimum: 3.3285907682878555e-12, frozen: true}
+    "Q.vpitch": {at_start: -3.1168338281732275e-13, at_first_optimum: -3.0047807679819286e-13, frozen: true}
+    "Q.vyaw": {at_start: -2.11139928822881e-14, at_first_optimum: -6.279641305202385e-14, frozen: true}
+    "Q.ax": {at_start: 1.2343927782476562e-09, at_first_optimum: 2.8536710096342963e-09, frozen: true}
+    "Q.ay": {at_start: 2.3291528235257206e-09, at_first_optimum: 8.930645707369744e-09, frozen: true}
+    "Q.az": {at_start: 6.530282469793286e-11, at_first_optimum: 3.181320981653288e-10, frozen: true}
+    "R.imu0.orientation": {at_start: 4.940632729467161e-06, at_first_optimum: -1.0211168115679173e-05, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -3.798454242095611e-13, at_first_optimum: -2.5400258040597403e-12, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 9.950865684954251e-08, at_first_optimum: -1.2411020626515822e-08, frozen: true}
+    "R.pose0": {at_start: 0.00022929254030781485, at_first_optimum: 1.8331626562019964e-05, frozen: false}
+    "R.pose1": {at_start: -0.16091972987717684, at_first_optimum: 0.0005843514408255998, frozen: false}
 objective:
   training_before: 4.452374337928681
   training_after: 3.9082622266342395

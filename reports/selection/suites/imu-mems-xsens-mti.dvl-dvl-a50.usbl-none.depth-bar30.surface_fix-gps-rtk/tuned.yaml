@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 56
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 5.721322469632652, converged: false, iterations: 20, evaluations: 56, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -0.0006520038857033793, at_first_optimum: 0.00017093573993315166, frozen: false}
+    "Q.y": {at_start: -0.0024221798840357643, at_first_optimum: 0.0017046158644429053, frozen: false}
+    "Q.z": {at_start: -0.035255001622891594, at_first_optimum: 5.572327434202299e-07, frozen: false}
+    "Q.roll": {at_start: 0.0010646572337108815, at_first_optimum: 1.1137327092024576e-06, frozen: false}
+    "Q.pitch": {at_start: 0.0002872351785451325, at_first_optimum: 8.916542086539317e-06, frozen: false}
+    "Q.yaw": {at_start: 2.402957913393702e-06, at_first_optimum: 8.492621787887813e-06, frozen: false}
+    "Q.vx": {at_start: 0.06979467729113126, at_first_optimum: 0.0013739001588351292, frozen: false}
+    "Q.vy": {at_start: 0.4699815363891733, at_first_optimum: 0.0037560872445661273, frozen: false}
+    "Q.vz": {at_start: -0.023719252312352536, at_first_optimum: -2.047663663393554e-05, frozen: false}
+    "Q.vroll": {at_start: -3.3817421430020667e-09, at_first_optimum: -7.271391191783542e-09, frozen: true}
+    "Q.vpitch": {at_start: 9.371920389046637e-10, at_first_optimum: 1.1863501885000053e-09, frozen: true}
+    "Q.vyaw": {at_start: -3.033768452331202e-09, at_first_optimum: -1.2034043505094144e-09, frozen: true}
+    "Q.ax": {at_start: 2.7855509539050937e-07, at_first_optimum: 7.151119561978856e-07, frozen: true}
+    "Q.ay": {at_start: -2.203080241776452e-06, at_first_optimum: -3.155965352208551e-06, frozen: false}
+    "Q.az": {at_start: 1.029621156794028e-08, at_first_optimum: 3.9430232177732206e-10, frozen: true}
+    "R.imu0.orientation": {at_start: -0.0013606561403149647, at_first_optimum: -1.8544869932697842e-05, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 5.479743721656404e-09, at_first_optimum: 7.2884813548149415e-09, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.9371089166244647e-06, at_first_optimum: 2.442350391060576e-06, frozen: false}
+    "R.pose0": {at_start: -0.48588345299591956, at_first_optimum: -0.00019549231749040795, frozen: false}
+    "R.twist0": {at_start: -5.51079880884725e-05, at_first_optimum: -0.0070694837864546676, frozen: false}
+    "R.pose2": {at_start: 0.008217122588232812, at_first_optimum: 0.00027937652803772516, frozen: false}
 objective:
   training_before: 10.276254299771203
   training_after: 5.721322469632652

@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 79
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 27.640120859159612, converged: false, iterations: 20, evaluations: 79, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.z": {at_start: -0.03206181700758676, at_first_optimum: 1.5406651412441093e-05, frozen: false}
+    "Q.roll": {at_start: 0.001120092507715502, at_first_optimum: -7.135981397702243e-06, frozen: false}
+    "Q.pitch": {at_start: 9.319274003806555e-05, at_first_optimum: -0.00011288148120882213, frozen: false}
+    "Q.yaw": {at_start: 1.4762204644602382e-06, at_first_optimum: 3.788839964937766e-05, frozen: false}
+    "Q.vx": {at_start: 0.005059040772930062, at_first_optimum: -0.006011651865456267, frozen: false}
+    "Q.vy": {at_start: 0.46677707915925276, at_first_optimum: -0.001438210029510553, frozen: false}
+    "Q.vz": {at_start: -0.042204725065007664, at_first_optimum: 0.0011633024957184747, frozen: false}
+    "Q.vroll": {at_start: -9.118667457499265e-10, at_first_optimum: -2.2426259196654122e-09, frozen: true}
+    "Q.vpitch": {at_start: 3.647488190950212e-10, at_first_optimum: 1.5899326258724592e-09, frozen: true}
+    "Q.vyaw": {at_start: 2.366672969983782e-09, at_first_optimum: 1.352047541868825e-08, frozen: true}
+    "Q.ax": {at_start: 1.4835449312200874e-07, at_first_optimum: 5.249762089138219e-07, frozen: true}
+    "Q.ay": {at_start: -1.301706300055477e-06, at_first_optimum: -1.8215611415855145e-06, frozen: false}
+    "Q.az": {at_start: 7.574020548428097e-09, at_first_optimum: 1.319298523871064e-09, frozen: true}
+    "R.imu0.orientation": {at_start: -0.0012206664413221644, at_first_optimum: 6.0376408148219235e-05, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -1.8171419706016185e-09, at_first_optimum: -1.2902136763446908e-08, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.1583813630236966e-06, at_first_optimum: -8.741125417421892e-07, frozen: false}
+    "R.pose0": {at_start: -0.39759666957340284, at_first_optimum: 0.004840704158451344, frozen: false}
+    "R.twist0": {at_start: 3.297996911238268e-05, at_first_optimum: 0.001454359756726111, frozen: false}
 objective:
   training_before: 46.86345277655091
   training_after: 27.640120859159612

@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 72
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 0.7115621362781072, converged: false, iterations: 20, evaluations: 72, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0.010066787552159766, at_first_optimum: 9.116577536264578e-05, frozen: false}
+    "Q.y": {at_start: 0.004504771816329146, at_first_optimum: 0.001782006087270994, frozen: false}
+    "Q.z": {at_start: -1.980701003753662e-05, at_first_optimum: 1.802607686002042e-05, frozen: false}
+    "Q.roll": {at_start: 1.1291654314240548e-06, at_first_optimum: -1.0240619924106848e-07, frozen: false}
+    "Q.pitch": {at_start: 2.1935608261530314e-06, at_first_optimum: 8.2694821397736e-05, frozen: false}
+    "Q.yaw": {at_start: 2.9156573962522726e-06, at_first_optimum: 8.163724164809488e-05, frozen: false}
+    "Q.vx": {at_start: 0.05461879500750675, at_first_optimum: 0.0006104566858752268, frozen: false}
+    "Q.vy": {at_start: 0.03490912664843371, at_first_optimum: 8.00223909595597e-05, frozen: false}
+    "Q.vz": {at_start: -0.0001327154140510962, at_first_optimum: 1.0549525551684716e-05, frozen: false}
+    "Q.vroll": {at_start: -3.8705619254283656e-11, at_first_optimum: -1.4032489583442624e-11, frozen: true}
+    "Q.vpitch": {at_start: -1.1028965888553745e-11, at_first_optimum: 1.5792836756810363e-09, frozen: true}
+    "Q.vyaw": {at_start: 1.6697638166648418e-10, at_first_optimum: 7.046338208537859e-10, frozen: true}
+    "Q.ax": {at_start: 1.1186210663308745e-07, at_first_optimum: -6.808663407856142e-07, frozen: true}
+    "Q.ay": {at_start: 3.1110805431763677e-08, at_first_optimum: -2.213284853515411e-07, frozen: true}
+    "Q.az": {at_start: 2.5253846292342286e-11, at_first_optimum: 1.5746459498211223e-10, frozen: true}
+    "R.imu0.orientation": {at_start: -6.212200165465661e-06, at_first_optimum: -0.0001643434687680364, frozen: false}
+    "R.imu0.angular_velocity": {at_start: -1.172850205384717e-10, at_first_optimum: -2.269488022553706e-09, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: -1.377969410289256e-07, at_first_optimum: 9.71621009187667e-07, frozen: true}
+    "R.pose0": {at_start: -0.0005206044677511871, at_first_optimum: -8.998989670611796e-05, frozen: false}
+    "R.twist0": {at_start: 0.0003106969487869605, at_first_optimum: -0.00031893328188905065, frozen: false}
+    "R.pose1": {at_start: -0.10373708235084689, at_first_optimum: -0.0021832540150929893, frozen: false}
 objective:
   training_before: 1.5243540717309512
   training_after: 0.7115621362781072

@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 63
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 102562.67437107285, converged: false, iterations: 20, evaluations: 63, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -1.4638658580669008e-05, at_first_optimum: 0.0003428958893402923, frozen: false}
+    "Q.y": {at_start: -7.191670615635589e-05, at_first_optimum: -0.00019353148615160756, frozen: false}
+    "Q.z": {at_start: -0.022747931359879986, at_first_optimum: 0.0037518078051760996, frozen: false}
+    "Q.roll": {at_start: -0.0025435875491674805, at_first_optimum: 0.0002028317851339989, frozen: false}
+    "Q.pitch": {at_start: -0.0004525009703825191, at_first_optimum: 0.0052670477083554355, frozen: false}
+    "Q.yaw": {at_start: -3.7012692308584573e-07, at_first_optimum: -2.29687031160695e-05, frozen: false}
+    "Q.vx": {at_start: 0.13828382616632146, at_first_optimum: -0.004089616230511089, frozen: false}
+    "Q.vy": {at_start: 0.39515164472744324, at_first_optimum: -0.0006362315588358059, frozen: false}
+    "Q.vz": {at_start: 0.19373811446910844, at_first_optimum: 0.0006293623752096154, frozen: false}
+    "Q.vroll": {at_start: -4.571545308642915e-11, at_first_optimum: -4.974589467510635e-07, frozen: true}
+    "Q.vpitch": {at_start: -2.262108615614468e-13, at_first_optimum: 2.5867455494309445e-08, frozen: true}
+    "Q.vyaw": {at_start: 3.0869885556498954e-14, at_first_optimum: 2.1204322216016228e-08, frozen: true}
+    "Q.ax": {at_start: -4.254484186148058e-10, at_first_optimum: 6.836445071226075e-06, frozen: false}
+    "Q.ay": {at_start: -1.3085285261634527e-09, at_first_optimum: 1.001040140332882e-06, frozen: false}
+    "Q.az": {at_start: -4.2746798315026996e-09, at_first_optimum: -1.0359525022724913e-06, frozen: false}
+    "R.imu0.orientation": {at_start: 0.0029470888328861715, at_first_optimum: -0.004355957028626393, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 4.333780868214113e-11, at_first_optimum: 4.6054554654057396e-07, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 8.911044135852146e-08, at_first_optimum: -6.520484686944308e-06, frozen: false}
+    "R.pose0": {at_start: -0.7040877586159279, at_first_optimum: 0.002669064136980391, frozen: false}
+    "R.pose2": {at_start: -0.00020205346477505712, at_first_optimum: -0.00356500011005503, frozen: false}
 objective:
   training_before: 1672551.5366368059
   training_after: 102562.67437107285

@@ -14,8 +14,36 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 147
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 130239.67239055343, converged: false, iterations: 20, evaluations: 147, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
+    "Q.z": {at_start: -0.02990447712456033, at_first_optimum: -3.702418812734801, frozen: false}
+    "Q.roll": {at_start: -0.0017472369931502228, at_first_optimum: 15.187210714036615, frozen: false}
+    "Q.pitch": {at_start: -0.0007321575457218274, at_first_optimum: -0.43511568778794013, frozen: false}
+    "Q.yaw": {at_start: -3.046875842864493e-07, at_first_optimum: -0.0002819025856662834, frozen: false}
+    "Q.vx": {at_start: 0.23903271936498416, at_first_optimum: -0.07744832107585514, frozen: false}
+    "Q.vy": {at_start: 0.45708565183010036, at_first_optimum: -18.018665461404908, frozen: false}
+    "Q.vz": {at_start: 0.18696001904578352, at_first_optimum: 129.3833189441687, frozen: false}
+    "Q.vroll": {at_start: -3.0952957642526856e-11, at_first_optimum: 0.00021763992607979504, frozen: false}
+    "Q.vpitch": {at_start: 3.444641448981042e-12, at_first_optimum: 1.988589428290574e-06, frozen: false}
+    "Q.vyaw": {at_start: 1.8325259323645838e-13, at_first_optimum: -7.991869673008147e-07, frozen: true}
+    "Q.ax": {at_start: -1.5756586075624363e-08, at_first_optimum: -0.00020641175094809783, frozen: false}
+    "Q.ay": {at_start: -1.145489469627286e-08, at_first_optimum: 1.2368152112488576e-06, frozen: false}
+    "Q.az": {at_start: 8.776835376961187e-09, at_first_optimum: 0.00012534272655476808, frozen: false}
+    "R.imu0.orientation": {at_start: 0.001586866241425584, at_first_optimum: -31.128678899255043, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 3.044129738087649e-11, at_first_optimum: -0.00017214348532898393, frozen: false}
+    "R.imu0.linear_acceleration": {at_start: 1.0651874891316761e-07, at_first_optimum: 0.11783269318529876, frozen: false}
+    "R.pose0": {at_start: -0.8522811704941742, at_first_optimum: -91.32571998659958, frozen: false}
 objective:
   training_before: 2719554.325418112
   training_after: 130239.67239055343

@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 80
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 5.585348715551087, converged: false, iterations: 20, evaluations: 80, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -5.286817292964004e-06, at_first_optimum: -1.2080935336115666e-05, frozen: false}
+    "Q.y": {at_start: 5.300884318008106e-06, at_first_optimum: -4.481932764293644e-06, frozen: false}
+    "Q.z": {at_start: -3.51707319779809e-05, at_first_optimum: 1.4217733520867935e-06, frozen: false}
+    "Q.roll": {at_start: 1.4269464574542556e-06, at_first_optimum: 2.004047345044002e-06, frozen: false}
+    "Q.pitch": {at_start: -5.230713844070425e-07, at_first_optimum: -8.510235315787794e-07, frozen: true}
+    "Q.yaw": {at_start: -4.112030193665292e-08, at_first_optimum: -1.3069795045018793e-07, frozen: true}
+    "Q.vx": {at_start: 0.039450841662649797, at_first_optimum: 0.0009233711042991128, frozen: false}
+    "Q.vy": {at_start: 0.061456223668504666, at_first_optimum: 0.0007819596809824429, frozen: false}
+    "Q.vz": {at_start: -4.4612081049879355e-06, at_first_optimum: 5.293564551248247e-06, frozen: false}
+    "Q.vroll": {at_start: 1.2103919832838107e-14, at_first_optimum: 4.163413476744331e-14, frozen: true}
+    "Q.vpitch": {at_start: -1.5624602303680057e-14, at_first_optimum: -1.142627922443794e-14, frozen: true}
+    "Q.vyaw": {at_start: 2.1519588169356478e-16, at_first_optimum: 3.7493801087761234e-16, frozen: true}
+    "Q.ax": {at_start: 3.979009454410609e-11, at_first_optimum: 9.167976703020717e-12, frozen: true}
+    "Q.ay": {at_start: 2.4635889630660687e-11, at_first_optimum: 4.1943915547240276e-10, frozen: true}
+    "Q.az": {at_start: 7.895619557028961e-13, at_first_optimum: -9.314582900572602e-12, frozen: true}
+    "R.imu0.orientation": {at_start: -8.162513499025068e-07, at_first_optimum: -9.78618883964342e-07, frozen: true}
+    "R.imu0.angular_velocity": {at_start: 4.0597360730305045e-15, at_first_optimum: -3.2629849269198914e-14, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 5.524808786754892e-09, at_first_optimum: 6.717143898840455e-09, frozen: true}
+    "R.pose0": {at_start: -0.0005043360387319032, at_first_optimum: -2.358443105748619e-05, frozen: false}
+    "R.pose1": {at_start: -0.10035853766842147, at_first_optimum: -0.0016629263765269291, frozen: false}
+    "R.pose2": {at_start: -4.625842896556425e-06, at_first_optimum: -9.023290620621218e-06, frozen: false}
 objective:
   training_before: 9.472219506475062
   training_after: 5.585348715551087

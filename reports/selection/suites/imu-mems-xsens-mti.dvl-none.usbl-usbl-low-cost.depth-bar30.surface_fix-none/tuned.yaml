@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 94
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 5.471283475890042, converged: false, iterations: 20, evaluations: 94, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: -4.764685235959221e-06, at_first_optimum: 5.761505530566806e-07, frozen: false}
+    "Q.y": {at_start: 7.600289025025643e-06, at_first_optimum: -8.356122018416339e-08, frozen: false}
+    "Q.z": {at_start: 7.914676404341945e-06, at_first_optimum: 7.246775453300271e-05, frozen: false}
+    "Q.roll": {at_start: 8.467273882262609e-07, at_first_optimum: 0.0004916270007054264, frozen: false}
+    "Q.pitch": {at_start: 6.280306579842024e-08, at_first_optimum: -1.4917363310895154e-05, frozen: false}
+    "Q.yaw": {at_start: -4.006883972099946e-08, at_first_optimum: -1.919950360385755e-06, frozen: false}
+    "Q.vx": {at_start: 0.04119586830587335, at_first_optimum: 0.009183784118043973, frozen: false}
+    "Q.vy": {at_start: 0.06686823875090188, at_first_optimum: -0.002041807123596168, frozen: false}
+    "Q.vz": {at_start: 5.260662536257098e-05, at_first_optimum: 0.0005474232452639622, frozen: false}
+    "Q.vroll": {at_start: 3.004141503755e-17, at_first_optimum: 1.166553376166266e-11, frozen: true}
+    "Q.vpitch": {at_start: -1.1678159351194681e-14, at_first_optimum: 6.570307658463149e-13, frozen: true}
+    "Q.vyaw": {at_start: 2.3947303772445077e-16, at_first_optimum: 1.991422530294161e-13, frozen: true}
+    "Q.ax": {at_start: 4.5111443304778935e-11, at_first_optimum: 1.5502020739646588e-10, frozen: true}
+    "Q.ay": {at_start: 8.503002138635689e-11, at_first_optimum: 1.1200356994362058e-09, frozen: true}
+    "Q.az": {at_start: -1.9758863930436606e-12, at_first_optimum: -2.9970564044493784e-11, frozen: true}
+    "R.imu0.orientation": {at_start: -8.141225683543593e-07, at_first_optimum: -0.0014337405913425953, frozen: false}
+    "R.imu0.angular_velocity": {at_start: 4.5329477369434285e-14, at_first_optimum: 7.014339808038341e-11, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 5.828260427403428e-09, at_first_optimum: 1.2109906901122596e-08, frozen: true}
+    "R.pose0": {at_start: -0.00012411547290593067, at_first_optimum: 0.002264328672836465, frozen: false}
+    "R.pose1": {at_start: -0.10800340982911884, at_first_optimum: -0.009067752554402066, frozen: false}
 objective:
   training_before: 9.49604734307354
   training_after: 5.471283475890042

@@ -14,8 +14,38 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 81
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 1.7677508941312152, converged: false, iterations: 20, evaluations: 81, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 8.885383419321077e-06, at_first_optimum: 1.4735994751033273e-07, frozen: false}
+    "Q.y": {at_start: 2.376744080219516e-05, at_first_optimum: 8.73757888569733e-06, frozen: false}
+    "Q.z": {at_start: 1.3144448402970323e-05, at_first_optimum: -3.355895386267481e-06, frozen: false}
+    "Q.roll": {at_start: 2.5298610582395977e-07, at_first_optimum: 7.227107334880345e-07, frozen: true}
+    "Q.pitch": {at_start: -5.408452265011567e-07, at_first_optimum: -6.397165941248507e-07, frozen: true}
+    "Q.yaw": {at_start: -7.034019651047265e-08, at_first_optimum: -1.216696223482251e-07, frozen: true}
+    "Q.vx": {at_start: 0.08497372289451927, at_first_optimum: 0.0005291820558576073, frozen: false}
+    "Q.vy": {at_start: 0.125138117741758, at_first_optimum: 0.0007015139918265795, frozen: false}
+    "Q.vz": {at_start: 9.392532764242551e-05, at_first_optimum: 3.0281187592154372e-05, frozen: false}
+    "Q.vroll": {at_start: 6.5896401983434255e-15, at_first_optimum: 4.645082997606186e-14, frozen: true}
+    "Q.vpitch": {at_start: -6.557183466498238e-15, at_first_optimum: -8.974086989672829e-15, frozen: true}
+    "Q.vyaw": {at_start: -7.902581221585376e-17, at_first_optimum: 5.255011598062445e-16, frozen: true}
+    "Q.ax": {at_start: 1.9498503413804978e-11, at_first_optimum: 4.4747062724756036e-10, frozen: true}
+    "Q.ay": {at_start: 2.2449979753674566e-11, at_first_optimum: 3.4627099947229304e-10, frozen: true}
+    "Q.az": {at_start: 6.983973328620327e-13, at_first_optimum: -9.088749229169963e-12, frozen: true}
+    "R.imu0.orientation": {at_start: 5.193829315958105e-07, at_first_optimum: 7.102679051565282e-08, frozen: true}
+    "R.imu0.angular_velocity": {at_start: -8.026829437302431e-15, at_first_optimum: -4.1443909041867374e-14, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.1632195590266633e-08, at_first_optimum: 1.5866532527995796e-09, frozen: true}
+    "R.pose0": {at_start: -4.809212218825787e-05, at_first_optimum: -3.973491228116171e-05, frozen: false}
+    "R.pose1": {at_start: -0.21019634713087024, at_first_optimum: -0.0012090237693619726, frozen: false}
+    "R.pose2": {at_start: -7.296832267944883e-06, at_first_optimum: -1.7782452759256783e-05, frozen: false}
 objective:
   training_before: 4.230225304909489
   training_after: 1.7677508941312152

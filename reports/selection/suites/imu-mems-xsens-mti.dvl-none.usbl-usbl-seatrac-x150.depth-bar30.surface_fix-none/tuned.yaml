@@ -14,8 +14,37 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
+  converged: false
   iterations: 20
   evaluations: 76
+starts:  # every start in order; the chosen one's optimum is the tuned filter
+  chosen: 0
+  runs:
+    - {origin: configured, value: 1.7169143334330235, converged: false, iterations: 20, evaluations: 76, status: "Ipopt: stopped at the iteration limit before converging"}
+screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
+           # frozen (both below the threshold): held at its start value in the other starts
+  elasticity_below: 1e-06
+  parameters:
+    "Q.x": {at_start: 9.089585282362955e-06, at_first_optimum: 3.934303906105332e-06, frozen: false}
+    "Q.y": {at_start: 2.466413833475034e-05, at_first_optimum: 4.687176772546732e-06, frozen: false}
+    "Q.z": {at_start: 1.928699430604601e-05, at_first_optimum: 2.2437891451287258e-07, frozen: false}
+    "Q.roll": {at_start: 1.9522280772300682e-07, at_first_optimum: 1.0530688786781647e-07, frozen: true}
+    "Q.pitch": {at_start: -3.904850422973843e-07, at_first_optimum: -4.6794032920850915e-08, frozen: true}
+    "Q.yaw": {at_start: -7.207416946530527e-08, at_first_optimum: -1.01402464076099e-07, frozen: true}
+    "Q.vx": {at_start: 0.08486982939805544, at_first_optimum: -0.0002087439486279411, frozen: false}
+    "Q.vy": {at_start: 0.13008559739459896, at_first_optimum: 0.0009834369459545802, frozen: false}
+    "Q.vz": {at_start: 6.932283895993341e-05, at_first_optimum: 3.2029559844235586e-07, frozen: false}
+    "Q.vroll": {at_start: 5.0309805775117626e-15, at_first_optimum: 1.7535374921372933e-15, frozen: true}
+    "Q.vpitch": {at_start: -4.6884603039183956e-15, at_first_optimum: -5.755446324661332e-17, frozen: true}
+    "Q.vyaw": {at_start: -2.3388649017838515e-16, at_first_optimum: -2.255431806306173e-16, frozen: true}
+    "Q.ax": {at_start: 4.202997531837724e-11, at_first_optimum: 6.24875988544592e-10, frozen: true}
+    "Q.ay": {at_start: 4.35517132626616e-11, at_first_optimum: 1.5117871659978438e-09, frozen: true}
+    "Q.az": {at_start: 8.472714767313966e-13, at_first_optimum: -6.665237594608327e-13, frozen: true}
+    "R.imu0.orientation": {at_start: 4.3169743324135954e-07, at_first_optimum: 4.996204149327861e-08, frozen: true}
+    "R.imu0.angular_velocity": {at_start: -1.5225136971924926e-14, at_first_optimum: 1.6563556237261156e-15, frozen: true}
+    "R.imu0.linear_acceleration": {at_start: 1.1851815001464609e-08, at_first_optimum: -3.3538848473770776e-09, frozen: true}
+    "R.pose0": {at_start: 7.941493549706972e-05, at_first_optimum: -1.0181885576970342e-05, frozen: false}
+    "R.pose1": {at_start: -0.21515738157314354, at_first_optimum: -0.0007736841714466162, frozen: false}
 objective:
   training_before: 4.236621830736232
   training_after: 1.7169143334330235

@@ -113,8 +113,14 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
   s.recordings = std::move(d);
 }
 
-// screening and starts, when given.
+// How the study searches, when given: objective, optimizer, gradient, screening and starts.
 void read_search_keys(const YamlReader& r, const YAML::Node& root, tuning::StudySpec& s) {
+  if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
+  if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+  if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
+    read_gradient(r, o, s.gradient);
+    s.gradient_given = true;
+  }
   if (const YAML::Node n = root["screening"]; n.IsDefined()) read_screening(r, n, s.screening);
   if (const YAML::Node n = root["starts"]; n.IsDefined()) read_starts(r, n, s.starts);
 }
@@ -146,12 +152,6 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
       s.filter.type = read_node_type(r, root, "", s.filter.type);
       s.inputs.push_back(base / filter);
       s.free = read_free_groups(r, root);
-      if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
-      if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
-      if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
-        read_gradient(r, o, s.gradient);
-        s.gradient_given = true;
-      }
       read_search_keys(r, root, s);
       if (root["start_from"].IsDefined() || root["start_values"].IsDefined())
         r.fail(root["start_from"].IsDefined() ? root["start_from"] : root["start_values"], "start_values",
@@ -189,12 +189,6 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
             r.as_double(kv.second, "start_values." + kv.first.Scalar(), Range::positive());
     }
 
-    if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
-    if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
-    if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
-      read_gradient(r, o, s.gradient);
-      s.gradient_given = true;
-    }
     read_search_keys(r, root, s);
     read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
     // Tuning simulates every training seed and keeps their logs while it prepares them.

@@ -288,6 +288,22 @@ double operations_cost(const SelectionSpec& spec, const Suite& suite, double per
   return lost_hours * ops.cost_per_hour + ops.planned_hours * surface.cost_per_hour;
 }
 
+int reported_candidate(const tuning::StudyResult& result, const tuning::PeriodSearch& target, bool& feasible) {
+  int pick = -1;
+  for (std::size_t c = 0; c < result.candidates.size(); ++c) {
+    const tuning::TuneResult& k = result.candidates[c];
+    if (tuning::target_violation(target, k.validation_after) > 0.0) continue;
+    if (pick < 0 || k.period > result.candidates[static_cast<std::size_t>(pick)].period) pick = static_cast<int>(c);
+  }
+  feasible = pick >= 0;
+  if (!feasible)
+    for (std::size_t c = 0; c < result.candidates.size(); ++c)
+      if (pick < 0 ||
+          result.candidates[c].horizontal_upper < result.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
+        pick = static_cast<int>(c);
+  return pick;
+}
+
 double accuracy_measure(const SelectionSpec& spec, const SuiteOutcome& outcome) {
   if (spec.target.metric && outcome.accuracy_known)
     return eval::metric_value(outcome.accuracy, spec.target.metric->metric);
@@ -393,17 +409,8 @@ SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, 
   run.progress = progress;
   fs::create_directories(run.out);
   const tuning::StudyResult r = tuning::run_study(study, run);
-  int pick = -1;
-  for (std::size_t c = 0; c < r.candidates.size(); ++c) {
-    const tuning::TuneResult& k = r.candidates[c];
-    if (tuning::target_violation(study.period, k.validation_after) > 0.0) continue;
-    if (pick < 0 || k.period > r.candidates[static_cast<std::size_t>(pick)].period) pick = static_cast<int>(c);
-  }
-  const bool feasible = pick >= 0;
-  if (!feasible)
-    for (std::size_t c = 0; c < r.candidates.size(); ++c)
-      if (pick < 0 || r.candidates[c].horizontal_upper < r.candidates[static_cast<std::size_t>(pick)].horizontal_upper)
-        pick = static_cast<int>(c);
+  bool feasible = false;
+  const int pick = reported_candidate(r, study.period, feasible);
   tuning::StudyResult reported = r;
   reported.chosen = pick;
   const tuning::TuneResult& k = r.candidates[static_cast<std::size_t>(pick)];

@@ -98,15 +98,12 @@ SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions
     r.considered.push_back(static_cast<int>(i));
     if (!tuned_before) {
       ++r.tuned_here;
-      // Its tuned files beside its log, as the search writes a suite's (a cell's answer may be it):
-      // the candidate that meets the selection's target, else the most accurate one.
+      // Its tuned files beside its log, at the candidate the search would report (a cell's
+      // answer may be it).
       if (options.write_suite) {
         tuning::StudyResult shown = tuned;
-        if (shown.chosen < 0)
-          for (std::size_t c = 0; c < shown.candidates.size(); ++c)
-            if (shown.chosen < 0 || shown.candidates[c].horizontal_upper <
-                                        shown.candidates[static_cast<std::size_t>(shown.chosen)].horizontal_upper)
-              shown.chosen = static_cast<int>(c);
+        bool feasible = false;
+        shown.chosen = reported_candidate(tuned, study.period, feasible);
         options.write_suite(o.suite, study, shown, run.out, run.out);
       }
     }

@@ -519,12 +519,18 @@ SelectionSpec survey_spec(double duration) {
   return spec;
 }
 
+// The search's options for a table's run into `out` (two threads).
+SearchOptions table_options(const fs::path& out) {
+  SearchOptions o;
+  o.out = out;
+  o.threads = 2;
+  return o;
+}
+
 TEST(Sensitivity, EveryCellIsTheCheapestPointMeetingItsBoundAndTheSelectionsOwnCellIsItsAnswer) {
   TempDir dir("selection");
   const SelectionSpec spec = survey_spec(80);
-  SearchOptions o;
-  o.out = dir / "s";
-  o.threads = 2;
+  SearchOptions o = table_options(dir / "s");
   const SelectionResult sel = run_selection(spec, o);
   ASSERT_GE(sel.chosen, 0);
   const SensitivityResult sens = run_sensitivity(spec, o, sel);
@@ -575,9 +581,7 @@ TEST(Sensitivity, EveryCellIsTheCheapestPointMeetingItsBoundAndTheSelectionsOwnC
 TEST(Sensitivity, AnotherDurationIsTheTunedFilterValidatedOnThatSurveyAndAResumedRunRepeatsIt) {
   TempDir dir("selection");
   const SelectionSpec spec = survey_spec(80);
-  SearchOptions o;
-  o.out = dir / "s";
-  o.threads = 2;
+  SearchOptions o = table_options(dir / "s");
   const SelectionResult sel = run_selection(spec, o);
   const SensitivityResult sens = run_sensitivity(spec, o, sel);
   // A 40 s point, recomputed from the suite's tuned filter on the 40 s survey: the same bits.
@@ -615,9 +619,7 @@ TEST(Sensitivity, MaxCostStopsTheTableAndSaysSo) {
   TempDir dir("selection");
   SelectionSpec spec = survey_spec(80);
   spec.sensitivity->max_cost = 50;  // below every USBL suite: only the IMU-only suites are considered
-  SearchOptions o;
-  o.out = dir / "s";
-  o.threads = 2;
+  SearchOptions o = table_options(dir / "s");
   const SelectionResult sel = run_selection(spec, o);
   const SensitivityResult sens = run_sensitivity(spec, o, sel);
   EXPECT_EQ(sens.stop_reason, "max_cost");

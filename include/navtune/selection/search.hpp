@@ -108,6 +108,10 @@ tuning::StudySpec suite_study(const SelectionSpec& spec, const Suite& suite);
 double time_lost_per_fix(const SelectionSpec& spec, const Suite& suite);
 double operations_cost(const SelectionSpec& spec, const Suite& suite, double period);
 
+/// The candidate (resurfacing period) a tuned suite is reported at: the longest one meeting
+/// `target` (then `feasible`), else the one with the lowest upper bound of the horizontal MSE.
+int reported_candidate(const tuning::StudyResult& result, const tuning::PeriodSearch& target, bool& feasible);
+
 /// The accuracy a selection ranks tuned suites by (the Pareto front, the plot): the pooled
 /// statistic of a metric target (m), else the mean horizontal MSE (m^2).
 double accuracy_measure(const SelectionSpec& spec, const SuiteOutcome& outcome);

@@ -523,6 +523,27 @@ TEST(TunedRegression, EveryCommittedFilterReproducesItsValidationMse) {
   }
 }
 
+TEST(TunedRegression, EveryCommittedStudyConvergedOnItsCurrentInputs) {
+  // A committed result must come from the study as it is now (the hash covers the study file,
+  // its scenario, filter and start_from record): one edited without re-tuning is stale. And it
+  // must have ended converged by a stated criterion, not at an iteration or evaluation limit.
+  std::vector<fs::path> records = committed_records();
+  const fs::path recordings = testing::source_path("tuning/tuned/recordings");
+  for (const auto& e : fs::directory_iterator(recordings))
+    if (fs::exists(e.path() / "tuned.yaml")) records.push_back(e.path() / "tuned.yaml");
+  ASSERT_GE(records.size(), 11u);
+  for (const fs::path& f : records) {
+    const TunedRecord r = config::load_tuned(f);
+    const StudySpec study = config::load_study(testing::source_path(r.study));
+    EXPECT_EQ(r.input_hash, input_hash(study)) << r.name << ": re-tune it (bash scripts/tune_paper.sh)";
+    EXPECT_TRUE(r.search.converged) << r.name << ": " << r.status;
+    ASSERT_FALSE(r.search.starts.empty()) << r.name;
+    const auto& chosen = r.search.starts[static_cast<std::size_t>(r.search.chosen_start)];
+    EXPECT_TRUE(chosen.converged) << r.name;
+    EXPECT_EQ(r.status.find("limit"), std::string::npos) << r.name << ": " << r.status;
+  }
+}
+
 TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnEveryHorizontalAxis) {
   // The paper's hand-set filter got 22x worse in X when the USBL was added. Tuned, adding the
   // USBL must not make either horizontal axis worse on the held-out seeds (the same seeds for

@@ -5,10 +5,11 @@
 // screening, every start to the stagnation rule, validation on the 200 held-out seeds), in one
 // process with the machine's threads. Figures, not a timed test.
 //   BM_Study16Seeds/<starts>: the study's own settings with starts.count = <starts> (1, the
-//   configured start alone, is the committed study's; 3 adds two perturbed starts). Counters: evaluations (objective
-//   calls), iterations (Ipopt's, summed over the starts), converged (1 when the chosen start converged), training (the
-//   objective at the optimum), seconds (wall), tuning_s (to the last objective call: the training seeds' simulation and
-//   every start) and validation_s (the rest: 2 x 200 seeds).
+//   configured start alone, is the committed study's; 3 adds two perturbed starts). Counters:
+//   evaluations (objective calls), iterations (Ipopt's, summed over the starts), converged (1
+//   when the chosen start converged), training (the objective at the optimum), seconds (wall),
+//   tuning_s (to the last objective call: the training seeds' simulation and every start) and
+//   validation_s (the rest: 2 x 200 seeds).
 #include "navtune/config/study_loader.hpp"
 #include "navtune/tuning/tuner.hpp"
 

@@ -177,16 +177,22 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
         r.fail(root["free"]["ukf"], "free.ukf",
                "alpha, kappa and beta are the UKF's; this study's filter is the EKF (set node: ukf_localization_node)");
     }
-    if (root["start_from"].IsDefined()) {
+    const auto mark_of = [&](const YAML::Node& n) {
+      return tuning::StudySpec::Mark{r.file(), n.Mark().line + 1, n.Mark().column + 1};
+    };
+    if (const YAML::Node from_node = root["start_from"]; from_node.IsDefined()) {
       const std::filesystem::path from = base / r.get_string(root, "", "start_from", "");
       s.start_values = load_tuned(from).values;
+      for (const auto& kv : s.start_values) s.start_value_marks[kv.first] = mark_of(from_node);
       s.inputs.push_back(from);
     }
     if (const YAML::Node v = root["start_values"]; v.IsDefined()) {
       if (!v.IsMap()) r.fail(v, "start_values", "expected a mapping of parameter names (Q.x, R.pose1, ...) to values");
-      for (const auto& kv : v)
-        s.start_values[kv.first.Scalar()] =
-            r.as_double(kv.second, "start_values." + kv.first.Scalar(), Range::positive());
+      for (const auto& kv : v) {
+        const std::string name = kv.first.Scalar();
+        s.start_values[name] = r.as_double(kv.second, "start_values." + name, Range::positive());
+        s.start_value_marks[name] = mark_of(kv.first);
+      }
     }
 
     read_search_keys(r, root, s);

@@ -143,6 +143,20 @@ struct StartBuffer {
   }
 };
 
+// The study's parameter space over the training objective's stream. Which names are free is
+// known only once the stream is prepared, so a start value naming no free parameter is found
+// here and reported as the study's configuration error, where the study gave it.
+ParameterSpace study_space(const StudySpec& spec, const TrainingObjective& training) {
+  try {
+    return ParameterSpace(training.base(), spec.free, training.stream(), spec.start_values);
+  } catch (const UnknownStartValue& e) {
+    const auto mark = spec.start_value_marks.find(e.name());
+    if (mark == spec.start_value_marks.end()) throw;
+    throw ConfigError(mark->second.file, mark->second.line, mark->second.column, "start_values." + e.name(),
+                      e.problem());
+  }
+}
+
 // Tunes Q/R at one resurfacing period and validates before/after on the held-out seeds.
 class CandidateTuner {
  public:
@@ -167,7 +181,7 @@ class CandidateTuner {
     const bool spread_starts = spec_.starts.count > 1 || !warm.empty();
     const TrainingObjective training(scenario, spec_.filter, spec_.training_seeds, spec_.objective, options_.threads,
                                      spread_starts ? parallel::Cluster::single() : cluster, spec_.gradient);
-    const ParameterSpace space(training.base(), spec_.free, training.stream(), spec_.start_values);
+    const ParameterSpace space = study_space(spec_, training);
     if (!log_) {
       parameters_ = space.parameters();
       std::vector<std::string> names;

@@ -128,9 +128,9 @@ ParameterSpace::ParameterSpace(const FilterParameters& base, const std::vector<F
       exists = exists || name == "Q." + std::string(kStateNames[k]) || name == "P0." + std::string(kStateNames[k]);
     for (const auto& part : stream.parts) exists = exists || name == "R." + part.name || name == "Rvar." + part.name;
     for (const char* p : kSigmaPointParameters) exists = exists || name == "ukf." + std::string(p);
-    throw InvalidArgument("start value for '" + name +
-                          "': " + (exists ? "that parameter is not free in this study" : "no such parameter") +
-                          " (the free parameters are " + list + ")");
+    throw UnknownStartValue(name,
+                            std::string(exists ? "that parameter is not free in this study" : "no such parameter") +
+                                " (the free parameters are " + list + ")");
   }
   std::vector<double> v = flat;
   for (const auto& f : free_) {

@@ -483,9 +483,10 @@ TEST(StudyLoader, PeriodSearchGridKeys) {
 
 // --- Regression: the committed tuned filters ---
 
-std::vector<fs::path> committed_records() {
+// The tuned.yaml of every study committed under `dir` (tuning/tuned, or its recordings/).
+std::vector<fs::path> committed_records(const std::string& dir_in_source = "tuning/tuned") {
   std::vector<fs::path> out;
-  const fs::path dir = testing::source_path("tuning/tuned");
+  const fs::path dir = testing::source_path(dir_in_source);
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::directory_iterator(dir))
     if (fs::exists(e.path() / "tuned.yaml")) out.push_back(e.path() / "tuned.yaml");
@@ -528,9 +529,7 @@ TEST(TunedRegression, EveryCommittedStudyConvergedOnItsCurrentInputs) {
   // its scenario, filter and start_from record): one edited without re-tuning is stale. And it
   // must have ended converged by a stated criterion, not at an iteration or evaluation limit.
   std::vector<fs::path> records = committed_records();
-  const fs::path recordings = testing::source_path("tuning/tuned/recordings");
-  for (const auto& e : fs::directory_iterator(recordings))
-    if (fs::exists(e.path() / "tuned.yaml")) records.push_back(e.path() / "tuned.yaml");
+  for (const fs::path& f : committed_records("tuning/tuned/recordings")) records.push_back(f);
   ASSERT_GE(records.size(), 11u);
   for (const fs::path& f : records) {
     const TunedRecord r = config::load_tuned(f);

@@ -116,6 +116,13 @@ struct StudySpec {
   // tuned.yaml (start_from) and then explicit ones (start_values). Unnamed parameters start at
   // the filter's values; a name that is not a free parameter of the study is an error.
   std::map<std::string, double> start_values;
+  // Where each start value was given (its start_values entry, or the start_from key), so that
+  // a name that is no free parameter is reported at that file, line and column.
+  struct Mark {
+    std::string file;
+    int line = 0, column = 0;
+  };
+  std::map<std::string, Mark> start_value_marks;
   ObjectiveOptions objective;
   optim::Settings optimizer = default_optimizer_settings();
   GradientOptions gradient;     // `gradient: {tape_memory_mb}`

@@ -34,11 +34,25 @@ struct FreeParameter {
 };
 
 /// Maps optimiser vectors x (log of the value where log-scaled) to FilterParameters and back.
+/// A start value for a name that is not a free parameter of the study.
+class UnknownStartValue : public InvalidArgument {
+ public:
+  UnknownStartValue(std::string name, std::string problem)
+      : InvalidArgument("start value for '" + name + "': " + problem),
+        name_(std::move(name)),
+        problem_(std::move(problem)) {}
+  const std::string& name() const { return name_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string name_, problem_;
+};
+
 class ParameterSpace {
  public:
   /// Resolves the groups' names against the stream's parts; throws InvalidArgument on an unknown
-  /// name, or on a start value for anything but a free parameter (naming it and listing the free
-  /// ones). A start value outside its bounds is moved to the nearest bound.
+  /// name, or UnknownStartValue on a start value for anything but a free parameter (naming it and
+  /// listing the free ones). A start value outside its bounds is moved to the nearest bound.
   ParameterSpace(const FilterParameters& base, const std::vector<FreeGroup>& groups,
                  const filter::MeasurementStream& stream, const std::map<std::string, double>& start_values = {});
   std::size_t size() const { return free_.size(); }

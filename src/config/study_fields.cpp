@@ -176,6 +176,28 @@ void read_stagnation(const YamlReader& r, const YAML::Node& n, optim::Stagnation
       r.get_double(n, key, "relative_improvement", out.relative_improvement, Range::positive_up_to(1.0));
 }
 
+// {elasticity_below}.
+void read_first_order(const YamlReader& r, const YAML::Node& n, optim::FirstOrder& out) {
+  const std::string key = "optimizer.first_order";
+  if (!n.IsMap()) r.fail(n, key, "expected {elasticity_below: threshold}");
+  r.expect_map(n, key, {"elasticity_below"});
+  out.elasticity_below = r.get_double(n, key, "elasticity_below", out.elasticity_below, Range::positive_up_to(1.0));
+}
+
+// `off`, or {rounds, flat_below, min_improvement} (each defaulting to `out`'s).
+void read_plateau(const YamlReader& r, const YAML::Node& n, optim::PlateauEscape& out) {
+  const std::string key = "optimizer.plateau";
+  if (n.IsScalar() && n.Scalar() == "off") {
+    out.rounds = 0;
+    return;
+  }
+  if (!n.IsMap()) r.fail(n, key, "expected off or {rounds: N, flat_below: e, min_improvement: tol}");
+  r.expect_map(n, key, {"rounds", "flat_below", "min_improvement"});
+  out.rounds = static_cast<int>(r.get_uint(n, key, "rounds", static_cast<std::uint64_t>(out.rounds), 1, 100));
+  out.flat_below = r.get_double(n, key, "flat_below", out.flat_below, Range::positive_up_to(1.0));
+  out.min_improvement = r.get_double(n, key, "min_improvement", out.min_improvement, Range::positive_up_to(1.0));
+}
+
 }  // namespace
 
 void read_screening(const YamlReader& r, const YAML::Node& n, tuning::Screening& out) {
@@ -199,7 +221,8 @@ void read_starts(const YamlReader& r, const YAML::Node& n, tuning::MultiStart& o
 
 void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& out) {
   r.expect_map(o, "optimizer",
-               {"name", "max_iterations", "max_evaluations", "relative_tolerance", "max_seconds", "stagnation"});
+               {"name", "max_iterations", "max_evaluations", "relative_tolerance", "max_seconds", "stagnation",
+                "first_order", "plateau"});
   out.optimizer = r.get_string(o, "optimizer", "name", "ipopt");
   const auto& names = optim::supported_optimizers();
   if (std::find(names.begin(), names.end(), out.optimizer) == names.end()) {
@@ -213,6 +236,8 @@ void read_optimizer(const YamlReader& r, const YAML::Node& o, optim::Settings& o
   out.relative_tolerance = r.get_double(o, "optimizer", "relative_tolerance", 1e-6, Range::positive());
   out.max_seconds = r.get_double(o, "optimizer", "max_seconds", 0.0, Range::non_negative());
   if (const YAML::Node n = o["stagnation"]; n.IsDefined()) read_stagnation(r, n, out.stagnation);
+  if (const YAML::Node n = o["first_order"]; n.IsDefined()) read_first_order(r, n, out.first_order);
+  if (const YAML::Node n = o["plateau"]; n.IsDefined()) read_plateau(r, n, out.plateau);
 }
 
 void read_seed_lists(const YamlReader& r, const YAML::Node& root, std::vector<std::uint64_t>& training,

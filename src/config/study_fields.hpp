@@ -25,8 +25,9 @@ std::vector<tuning::FreeGroup> read_free_groups(const YamlReader& r, const YAML:
 void read_objective(const YamlReader& r, const YAML::Node& node, tuning::ObjectiveOptions& out);
 
 /// `optimizer: {name, max_iterations, max_evaluations, relative_tolerance, max_seconds,
-/// stagnation}` (a defined node) into `out`; `stagnation` is `off` or {iterations,
-/// relative_improvement}, keys left out keeping `out`'s values.
+/// stagnation, first_order, plateau}` (a defined node) into `out`; `stagnation` is `off` or
+/// {iterations, relative_improvement}, `first_order` {elasticity_below}, `plateau` `off` or
+/// {rounds, flat_below, min_improvement}; keys left out keep `out`'s values.
 void read_optimizer(const YamlReader& r, const YAML::Node& node, optim::Settings& out);
 
 /// `gradient: {tape_memory_mb}` (a defined node) into `out`: the tape bound per seed, in MB

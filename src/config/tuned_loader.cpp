@@ -52,11 +52,12 @@ void read_search(const YamlReader& r, const YAML::Node& root, tuning::SearchReco
     if (!runs.IsSequence() || runs.size() == 0) r.fail(runs.IsDefined() ? runs : st, "starts.runs", "expected a list");
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const std::string key = "starts.runs[" + std::to_string(i) + "]";
-      r.expect_map(runs[i], key, {"origin", "value", "converged", "iterations", "evaluations", "status"});
+      r.expect_map(runs[i], key, {"origin", "value", "converged", "criterion", "iterations", "evaluations", "status"});
       tuning::SearchRecord::Start x;
       x.origin = r.get_string(runs[i], key, "origin", "");
       x.value = r.require_double(runs[i], key, "value");
       x.converged = r.get_bool(runs[i], key, "converged", false);
+      x.criterion = r.get_string(runs[i], key, "criterion", "");
       x.iterations = static_cast<int>(r.get_uint(runs[i], key, "iterations", 0, 0, limits::kMaxIterations));
       x.evaluations = static_cast<int>(r.get_uint(runs[i], key, "evaluations", 0, 0, limits::kMaxEvaluations));
       x.status = r.get_string(runs[i], key, "status", "");
@@ -73,10 +74,11 @@ void read_search(const YamlReader& r, const YAML::Node& root, tuning::SearchReco
     if (!ps.IsMap()) r.fail(ps, "screening.parameters", "expected a mapping of parameter names");
     for (const auto& kv : ps) {
       const std::string key = "screening.parameters." + kv.first.Scalar();
-      r.expect_map(kv.second, key, {"at_start", "at_first_optimum", "frozen"});
+      // `frozen`: records written while screening held flat parameters in the other starts.
+      r.expect_map(kv.second, key, {"at_start", "at_first_optimum", "flat", "frozen"});
       s.screening.push_back({kv.first.Scalar(), r.require_double(kv.second, key, "at_start"),
                              r.require_double(kv.second, key, "at_first_optimum"),
-                             r.get_bool(kv.second, key, "frozen", false)});
+                             r.get_bool(kv.second, key, "flat", r.get_bool(kv.second, key, "frozen", false))});
     }
   }
 }
@@ -85,13 +87,32 @@ void read_search(const YamlReader& r, const YAML::Node& root, tuning::SearchReco
 void read_optimizer_and_objective(const YamlReader& r, const YAML::Node& root,
                                   std::initializer_list<const char*> objective_keys, tuning::TunedRecord& t) {
   const YAML::Node opt = root["optimizer"];
-  r.expect_map(opt, "optimizer", {"name", "status", "success", "converged", "iterations", "evaluations"});
+  r.expect_map(opt, "optimizer",
+               {"name", "status", "success", "converged", "criterion", "largest_elasticity", "at_bounds", "iterations",
+                "evaluations"});
   t.optimizer = r.get_string(opt, "optimizer", "name", "");
   t.status = r.get_string(opt, "optimizer", "status", "");
   t.success = r.get_bool(opt, "optimizer", "success", false);
   t.iterations = static_cast<int>(r.get_uint(opt, "optimizer", "iterations", 0, 0, limits::kMaxIterations));
   t.evaluations = static_cast<int>(r.get_uint(opt, "optimizer", "evaluations", 0, 0, limits::kMaxEvaluations));
   t.search.converged = r.get_bool(opt, "optimizer", "converged", false);
+  t.search.criterion = r.get_string(opt, "optimizer", "criterion", "");
+  if (const YAML::Node le = opt["largest_elasticity"]; le.IsDefined()) {
+    r.expect_map(le, "optimizer.largest_elasticity", {"parameter", "value"});
+    t.search.largest_elasticity_parameter = r.get_string(le, "optimizer.largest_elasticity", "parameter", "");
+    t.search.largest_elasticity = r.require_double(le, "optimizer.largest_elasticity", "value");
+  }
+  if (const YAML::Node ab = opt["at_bounds"]; ab.IsDefined()) {
+    if (!ab.IsMap()) r.fail(ab, "optimizer.at_bounds", "expected a mapping of parameter names");
+    for (const auto& kv : ab) {
+      const std::string key = "optimizer.at_bounds." + kv.first.Scalar();
+      r.expect_map(kv.second, key, {"bound", "elasticity"});
+      const std::string side = r.get_string(kv.second, key, "bound", "");
+      if (side != "lower" && side != "upper") r.fail(kv.second["bound"], key + ".bound", "expected lower or upper");
+      t.search.at_bounds.push_back(
+          {kv.first.Scalar(), side == "upper", r.require_double(kv.second, key, "elasticity")});
+    }
+  }
   read_search(r, root, t.search);
   const YAML::Node obj = root["objective"];
   r.expect_map(obj, "objective", objective_keys);

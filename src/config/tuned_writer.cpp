@@ -33,9 +33,21 @@ std::string numbers(const std::vector<double>& v) {
 // The optimizer block's outcome lines after its name.
 std::string optimizer_outcome(const std::string& status, bool success, const tuning::SearchRecord& search,
                               int iterations, int evaluations) {
-  return "  status: " + log::yaml_quoted(status) + "\n  success: " + (success ? "true" : "false") +
-         "\n  converged: " + (search.converged ? "true" : "false") + "\n  iterations: " + std::to_string(iterations) +
-         "\n  evaluations: " + std::to_string(evaluations) + "\n";
+  std::string o = "  status: " + log::yaml_quoted(status) + "\n  success: " + (success ? "true" : "false") +
+                  "\n  converged: " + (search.converged ? "true" : "false") + "\n";
+  if (search.converged) o += "  criterion: " + log::yaml_quoted(search.criterion) + "\n";
+  if (!search.largest_elasticity_parameter.empty())
+    o += "  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point\n"
+         "    {parameter: " +
+         log::yaml_quoted(search.largest_elasticity_parameter) + ", value: " + shortest(search.largest_elasticity) +
+         "}\n";
+  if (!search.at_bounds.empty()) {
+    o += "  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit\n";
+    for (const auto& b : search.at_bounds)
+      o += "    " + log::yaml_quoted(b.name) + ": {bound: " + (b.upper ? "upper" : "lower") +
+           ", elasticity: " + shortest(b.elasticity) + "}\n";
+  }
+  return o + "  iterations: " + std::to_string(iterations) + "\n  evaluations: " + std::to_string(evaluations) + "\n";
 }
 
 // Every start and the screening (both formats).
@@ -44,18 +56,20 @@ std::string search_yaml(const tuning::SearchRecord& s) {
                   std::to_string(s.chosen_start) + "\n  runs:\n";
   for (const auto& r : s.starts)
     o += "    - {origin: " + r.origin + ", value: " + shortest(r.value) +
-         ", converged: " + (r.converged ? "true" : "false") + ", iterations: " + std::to_string(r.iterations) +
-         ", evaluations: " + std::to_string(r.evaluations) + ", status: " + log::yaml_quoted(r.status) + "}\n";
+         ", converged: " + (r.converged ? "true" : "false") +
+         (r.converged ? ", criterion: " + log::yaml_quoted(r.criterion) : std::string()) +
+         ", iterations: " + std::to_string(r.iterations) + ", evaluations: " + std::to_string(r.evaluations) +
+         ", status: " + log::yaml_quoted(r.status) + "}\n";
   if (!(s.elasticity_below > 0.0)) return o + "screening: off\n";
   o += "screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;\n"
-       "           # frozen (both below the threshold): held at its start value in the other starts\n";
+       "           # flat: both below the threshold (the training data barely constrain it)\n";
   o += "  elasticity_below: " + shortest(s.elasticity_below) + "\n";
   if (!s.screening_note.empty()) o += "  note: " + log::yaml_quoted(s.screening_note) + "\n";
   if (s.screening.empty()) return o;
   o += "  parameters:\n";
   for (const auto& p : s.screening)
     o += "    " + log::yaml_quoted(p.name) + ": {at_start: " + shortest(p.at_start) +
-         ", at_first_optimum: " + shortest(p.at_first_optimum) + ", frozen: " + (p.frozen ? "true" : "false") + "}\n";
+         ", at_first_optimum: " + shortest(p.at_first_optimum) + ", flat: " + (p.flat ? "true" : "false") + "}\n";
   return o;
 }
 
@@ -148,7 +162,7 @@ std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning:
   o += "  topics:\n";
   for (const auto& [sensor, topic] : d.topics)
     o += "    " + log::yaml_quoted(sensor) + ": " + log::yaml_quoted(topic) + "\n";
-  const tuning::SearchRecord search = tuning::make_search_record(r.search, spec.screening);
+  const tuning::SearchRecord search = tuning::make_search_record(r.search, spec.screening, r.parameters);
   o += "optimizer:\n  name: " + log::yaml_scalar(spec.optimizer.optimizer) + "\n" +
        optimizer_outcome(r.optimizer.status, r.optimizer.success, search, r.optimizer.iterations,
                          r.optimizer.evaluations);

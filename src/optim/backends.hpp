@@ -4,8 +4,15 @@
 
 namespace navtune::optim::detail {
 
-Result minimise_ipopt(const Problem& problem, const Settings& settings, const Observer& observer);
-Result minimise_nlopt(const Problem& problem, const Settings& settings, const Observer& observer,
+/// What a back-end reports after each iteration (Ipopt) or evaluation (NLopt): the Observer's
+/// arguments and the best point so far (empty with constraints, where feasibility is the
+/// back-end's to judge); false stops the run.
+using Watch = std::function<bool(int iteration, double value, double best, const std::vector<double>& best_x)>;
+
+/// Each sets Result::converged and criterion for its own first-order test only (Ipopt's
+/// optimality at its final point; NLopt has none); minimise() adds navtune's.
+Result minimise_ipopt(const Problem& problem, const Settings& settings, const Watch& watch);
+Result minimise_nlopt(const Problem& problem, const Settings& settings, const Watch& watch,
                       const std::string& algorithm);
 const std::vector<std::string>& nlopt_algorithms();
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -61,6 +62,12 @@ std::string describe(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+std::string tolerance_text(double tol) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", tol);
+  return buf;
+}
+
 // MUMPS, Ipopt's only linear solver in Debian's build, is not thread-safe.
 std::mutex& ipopt_mutex() {
   static std::mutex m;
@@ -69,7 +76,7 @@ std::mutex& ipopt_mutex() {
 
 class Nlp : public Ipopt::TNLP {
  public:
-  Nlp(const Problem& p, const Observer& o, int max_evaluations)
+  Nlp(const Problem& p, const Watch& o, int max_evaluations)
       : problem_(p), observer_(o), max_evaluations_(max_evaluations) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
@@ -144,7 +151,7 @@ class Nlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     if (failure_) return false;
-    if (observer_ && !observer_(static_cast<int>(iter), obj, best_)) return false;
+    if (observer_ && !observer_(static_cast<int>(iter), obj, best_, best_x_)) return false;
     // Ipopt has no evaluation limit of its own; checked here, after each iteration, so the last
     // iteration's line search may take the count a few evaluations past the limit.
     if (max_evaluations_ > 0 && evaluations_ >= max_evaluations_) {
@@ -194,13 +201,13 @@ class Nlp : public Ipopt::TNLP {
     }
   }
   const Problem& problem_;
-  const Observer& observer_;
+  const Watch& observer_;
   const int max_evaluations_;
 };
 
 }  // namespace
 
-Result minimise_ipopt(const Problem& problem, const Settings& settings, const Observer& observer) {
+Result minimise_ipopt(const Problem& problem, const Settings& settings, const Watch& observer) {
   std::lock_guard<std::mutex> lock(ipopt_mutex());
   Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, observer, settings.max_evaluations);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -235,7 +242,6 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   r.status =
       nlp->evaluation_limit_reached_ ? "Ipopt: stopped at the evaluation limit before converging" : describe(status);
   r.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  r.converged = r.success && !nlp->evaluation_limit_reached_;
   r.iterations = nlp->iterations_;
   r.evaluations = nlp->evaluations_;
   // Ipopt's final point, unless an earlier evaluated point was better (possible when it stops
@@ -243,6 +249,15 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Ob
   if (!nlp->final_x_.empty() && (problem.constraints.empty() ? !(nlp->best_ < nlp->final_value_) : true)) {
     r.x = nlp->final_x_;
     r.value = nlp->final_value_;
+    // Ipopt's optimality test (scaled KKT error below tol, or below acceptable_tol for 15
+    // iterations) is first order, and holds at its final point only.
+    if (r.success && !nlp->evaluation_limit_reached_) {
+      r.converged = true;
+      r.criterion =
+          status == Ipopt::Solve_Succeeded
+              ? "Ipopt's optimality (scaled KKT error below " + tolerance_text(settings.relative_tolerance) + ")"
+              : "Ipopt's acceptable level (scaled KKT error below its acceptable tolerance)";
+    }
   } else if (!nlp->best_x_.empty()) {
     r.x = nlp->best_x_;
     r.value = nlp->best_;

@@ -54,7 +54,7 @@ std::string describe(nlopt::result r) {
 
 struct Context {
   const Problem* problem;
-  const Observer* observer;
+  const Watch* observer;
   const Function* function;  // objective or one constraint
   bool is_objective;
   int* evaluations;
@@ -78,7 +78,7 @@ double trampoline(unsigned n, const double* x, double* grad, void* data) {
         *c->best = v;
         *c->best_x = xv;
       }
-      if (*c->observer && !(*c->observer)(*c->evaluations, v, *c->best)) c->opt->force_stop();
+      if (*c->observer && !(*c->observer)(*c->evaluations, v, *c->best, *c->best_x)) c->opt->force_stop();
     }
     return v;
   } catch (...) {
@@ -99,7 +99,7 @@ const std::vector<std::string>& nlopt_algorithms() {
   return names;
 }
 
-Result minimise_nlopt(const Problem& problem, const Settings& settings, const Observer& observer,
+Result minimise_nlopt(const Problem& problem, const Settings& settings, const Watch& observer,
                       const std::string& algorithm) {
   const auto it = algorithm_table().find(algorithm);
   if (it == algorithm_table().end()) throw InvalidArgument("unknown NLopt algorithm '" + algorithm + "'");
@@ -156,8 +156,7 @@ Result minimise_nlopt(const Problem& problem, const Settings& settings, const Ob
   result.evaluations = evaluations;
   result.iterations = evaluations;
   result.status = describe(code);
-  result.converged = code == nlopt::SUCCESS || code == nlopt::FTOL_REACHED || code == nlopt::XTOL_REACHED ||
-                     code == nlopt::STOPVAL_REACHED;
+  // NLopt's tolerances are on steps, not on the gradient: convergence is minimise()'s to judge.
   result.success = code == nlopt::SUCCESS || code == nlopt::FTOL_REACHED || code == nlopt::XTOL_REACHED ||
                    code == nlopt::STOPVAL_REACHED || code == nlopt::MAXEVAL_REACHED || code == nlopt::MAXTIME_REACHED;
   return result;

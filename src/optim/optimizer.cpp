@@ -4,10 +4,23 @@
 #include "navtune/core/error.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
+#include <utility>
 
 namespace navtune::optim {
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
 
 const std::vector<std::string>& supported_optimizers() {
   static const std::vector<std::string> names = [] {
@@ -26,6 +39,80 @@ bool uses_gradient(const std::string& optimizer) {
 bool solves_serialised(const std::string& optimizer) { return optimizer == "ipopt"; }
 bool has_iteration_limit(const std::string& optimizer) { return optimizer == "ipopt"; }
 
+std::vector<double> elasticities(const std::vector<bool>& log_scaled, const std::vector<double>& x, double value,
+                                 const std::vector<double>& gradient) {
+  if (gradient.size() != x.size() || (!log_scaled.empty() && log_scaled.size() != x.size()))
+    throw InvalidArgument("elasticities: the gradient, point and scales differ in size");
+  if (value == 0.0) throw InvalidArgument("elasticities: the objective is zero");
+  std::vector<double> e(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const bool log = !log_scaled.empty() && log_scaled[i];
+    e[i] = (log ? gradient[i] : gradient[i] * x[i]) / std::abs(value);
+  }
+  return e;
+}
+
+namespace {
+
+// The gradient by central differences in x, stepping inside the bounds (one-sided at a bound).
+std::vector<double> difference_gradient(const Problem& problem, const std::vector<double>& x, int& evaluations) {
+  std::vector<double> g(x.size(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double range = problem.upper[i] - problem.lower[i];
+    if (!(range > 0.0)) continue;
+    // A factor of 1.001 on a log-scaled parameter; a thousandth of the range on a linear one.
+    const bool log = !problem.log_scaled.empty() && problem.log_scaled[i];
+    const double h = std::min(log ? 1e-3 : 1e-3 * std::max(std::abs(x[i]), 1e-3 * range), 0.5 * range);
+    std::vector<double> up = x, down = x;
+    up[i] = std::min(x[i] + h, problem.upper[i]);
+    down[i] = std::max(x[i] - h, problem.lower[i]);
+    const double fu = problem.objective(up, nullptr), fd = problem.objective(down, nullptr);
+    evaluations += 2;
+    g[i] = (fu - fd) / (up[i] - down[i]);
+  }
+  return g;
+}
+
+}  // namespace
+
+Stationarity stationarity_at(const Problem& problem, const std::vector<double>& x, double value, int* evaluations) {
+  Stationarity s;
+  int count = 0;
+  std::vector<double> g;
+  if (problem.has_gradient) {
+    problem.objective(x, &g);
+    ++count;
+  } else {
+    g = difference_gradient(problem, x, count);
+    s.from_differences = true;
+  }
+  if (evaluations) *evaluations += count;
+  const std::size_t n = x.size();
+  s.bound.assign(n, 0);
+  if (value != 0.0 && std::isfinite(value)) {
+    s.elasticities = elasticities(problem.log_scaled, x, value, g);
+  } else {
+    // J = 0 (or not finite): no relative change is defined; a zero gradient is still stationary.
+    s.elasticities.assign(n, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < n; ++i)
+      if (g[i] == 0.0) s.elasticities[i] = 0.0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    // Interior-point iterates stop a little inside a bound: within a thousandth of the range.
+    const double near = 1e-3 * (problem.upper[i] - problem.lower[i]);
+    if (x[i] - problem.lower[i] <= near && g[i] >= 0.0) s.bound[i] = -1;
+    if (problem.upper[i] - x[i] <= near && g[i] <= 0.0) s.bound[i] = 1;
+    if (s.bound[i] != 0) continue;
+    const double e =
+        std::isnan(s.elasticities[i]) ? std::numeric_limits<double>::infinity() : std::abs(s.elasticities[i]);
+    if (e > s.largest || (s.largest_index < 0 && e == s.largest)) {
+      s.largest = e;
+      s.largest_index = static_cast<int>(i);
+    }
+  }
+  return s;
+}
+
 bool StagnationRule::stalled(double best) {
   best_.push_back(best);
   const auto k = static_cast<std::size_t>(window_);
@@ -36,17 +123,65 @@ bool StagnationRule::stalled(double best) {
 }
 
 std::string StagnationRule::describe() const {
-  char tol[32];
-  std::snprintf(tol, sizeof tol, "%g", relative_improvement_);
-  return "converged: stagnation (best objective improved by less than " + std::string(tol) +
-         " relative over the last " + std::to_string(window_) + " " + unit_ + ")";
+  return "best objective improved by less than " + number(relative_improvement_) + " relative over the last " +
+         std::to_string(window_) + " " + unit_;
 }
 
 namespace {
 
-Result run_backend(const Problem& problem, const Settings& settings, const Observer& observer) {
-  if (settings.optimizer == "ipopt") return detail::minimise_ipopt(problem, settings, observer);
-  return detail::minimise_nlopt(problem, settings, observer, settings.optimizer.substr(6));
+Result run_backend(const Problem& problem, const Settings& settings, const detail::Watch& watch) {
+  if (settings.optimizer == "ipopt") return detail::minimise_ipopt(problem, settings, watch);
+  return detail::minimise_nlopt(problem, settings, watch, settings.optimizer.substr(6));
+}
+
+Result local_run(const Problem& problem, const Settings& settings, const Observer& observer);
+
+bool first_order_holds(const Stationarity& s, const FirstOrder& criterion) {
+  return s.largest <= criterion.elasticity_below;
+}
+
+std::string navtune_criterion(const Stationarity& s, const FirstOrder& criterion) {
+  return "navtune's first-order test (largest elasticity of a parameter free to move " + number(s.largest) +
+         " <= " + number(criterion.elasticity_below) + (s.from_differences ? ", by central differences" : "") + ")";
+}
+
+}  // namespace
+
+namespace {
+
+// The far probes of PlateauEscape around a converged x (value f), in a fixed order; the best
+// that beats f by the required margin, or none.
+std::optional<std::pair<std::vector<double>, double>> probe_plateau(const Problem& problem,
+                                                                    const std::vector<double>& x, double f,
+                                                                    const Stationarity& s, const PlateauEscape& rule,
+                                                                    int& evaluations) {
+  std::vector<std::size_t> flat;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (problem.upper[i] > problem.lower[i] && std::abs(s.elasticities[i]) < rule.flat_below) flat.push_back(i);
+  if (flat.empty()) return std::nullopt;
+  std::vector<std::vector<double>> probes;
+  for (std::size_t i : flat)
+    for (const auto* bound : {&problem.lower, &problem.upper})
+      if (x[i] != (*bound)[i]) {
+        probes.push_back(x);
+        probes.back()[i] = (*bound)[i];
+      }
+  if (flat.size() > 1)
+    for (const auto* bound : {&problem.lower, &problem.upper}) {
+      probes.push_back(x);
+      for (std::size_t i : flat) probes.back()[i] = (*bound)[i];
+    }
+  std::optional<std::pair<std::vector<double>, double>> best;
+  double threshold = f - rule.min_improvement * std::abs(f);
+  for (auto& p : probes) {
+    const double v = problem.objective(p, nullptr);
+    ++evaluations;
+    if (v < threshold) {  // a NaN or infinite (diverged) probe never wins
+      threshold = v;
+      best.emplace(std::move(p), v);
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -56,6 +191,8 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
   if (n == 0) throw InvalidArgument("nothing to optimise: no free parameters");
   if (problem.lower.size() != n || problem.upper.size() != n)
     throw InvalidArgument("bounds and start point differ in size");
+  if (!problem.log_scaled.empty() && problem.log_scaled.size() != n)
+    throw InvalidArgument("log_scaled and start point differ in size");
   for (std::size_t i = 0; i < n; ++i) {
     if (!(problem.lower[i] <= problem.upper[i]))
       throw InvalidArgument("parameter " + std::to_string(i) + ": lower bound above upper bound");
@@ -72,24 +209,108 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
     throw InvalidArgument(settings.optimizer + " needs gradients, which this problem does not provide");
   if (settings.stagnation.iterations < 0 || !(settings.stagnation.relative_improvement >= 0.0))
     throw InvalidArgument("stagnation: iterations and relative_improvement must not be negative");
-  if (settings.stagnation.iterations == 0) return run_backend(problem, settings, observer);
-  // The rule rides on the observer: a stop it asks for is told apart from the caller's.
-  const bool ipopt = settings.optimizer == "ipopt";
-  StagnationRule rule(ipopt ? settings.stagnation.iterations
-                            : settings.stagnation.iterations * static_cast<int>(problem.start.size() + 1),
-                      settings.stagnation.relative_improvement, ipopt ? "iterations" : "evaluations");
-  bool stalled = false;
-  const Observer watched = [&](int iteration, double value, double best) {
-    if (observer && !observer(iteration, value, best)) return false;
-    stalled = rule.stalled(best);
-    return !stalled;
-  };
-  Result r = run_backend(problem, settings, watched);
-  if (stalled) {
-    r.status = (ipopt ? "Ipopt: " : "NLopt: ") + rule.describe();
-    r.success = r.converged = true;
+  if (!(settings.first_order.elasticity_below > 0.0))
+    throw InvalidArgument("first_order: elasticity_below must be positive");
+
+  if (settings.plateau.rounds < 0 || !(settings.plateau.flat_below > 0.0) || !(settings.plateau.min_improvement >= 0.0))
+    throw InvalidArgument("plateau: rounds, flat_below and min_improvement must not be negative");
+  // Searching on where a local run ended, within the budget left: from a better far probe where
+  // it converged (a plateau), from its own point where it did not converge and no limit stopped
+  // it (Ipopt's best point not its final one, a failed restoration, a step too small).
+  const auto started = std::chrono::steady_clock::now();
+  Result r = local_run(problem, settings, observer);
+  int escapes = 0;
+  for (int round = 0; round < settings.plateau.rounds && problem.constraints.empty() && std::isfinite(r.value);
+       ++round) {
+    std::vector<double> from;
+    std::string why;
+    if (r.converged) {
+      int probes = 0;
+      const auto better = probe_plateau(problem, r.x, r.value, r.stationarity, settings.plateau, probes);
+      r.evaluations += probes;
+      if (!better) break;
+      from = better->first;
+      why = "a plateau escape from " + number(r.value) + " by a far probe at " + number(better->second);
+    } else {
+      from = r.x;
+      why = "a restart from " + number(r.value) + ", where the first-order test failed";
+    }
+    Settings rest = settings;
+    rest.max_evaluations = settings.max_evaluations - r.evaluations;
+    rest.max_iterations = settings.max_iterations - r.iterations;
+    if (settings.max_seconds > 0)
+      rest.max_seconds =
+          settings.max_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (rest.max_evaluations < 1 || rest.max_iterations < 1 || (settings.max_seconds > 0 && rest.max_seconds <= 0)) {
+      if (r.converged) {
+        r.converged = false;
+        r.criterion.clear();
+        r.status += "; " + why + " found no budget left to search from it";
+      }
+      break;
+    }
+    Problem next = problem;
+    next.start = from;
+    const int evaluations = r.evaluations, iterations = r.iterations, stalls = r.plateau_stalls;
+    r = local_run(next, rest, observer);
+    r.evaluations += evaluations;
+    r.iterations += iterations;
+    r.plateau_stalls += stalls;
+    if (why.rfind("a plateau", 0) == 0) ++escapes;
+    r.plateau_escapes = escapes;
+    r.status += " (after " + why + ")";
   }
   return r;
 }
 
+namespace {
+
+// One local run from problem.start, judged at its returned point.
+Result local_run(const Problem& problem, const Settings& settings, const Observer& observer) {
+  const std::size_t n = problem.start.size();
+  const bool ipopt = settings.optimizer == "ipopt";
+  const std::string who = ipopt ? "Ipopt: " : "NLopt: ";
+  // The rule rides on the watch: at a stall the first-order test runs at the best point; the run
+  // stops only where it holds (a plateau stall restarts the window and the run goes on).
+  StagnationRule rule(ipopt ? settings.stagnation.iterations : settings.stagnation.iterations * static_cast<int>(n + 1),
+                      settings.stagnation.relative_improvement, ipopt ? "iterations" : "evaluations");
+  int plateau_stalls = 0, checks = 0;
+  bool stopped_at_stall = false;
+  const detail::Watch watch = [&](int iteration, double value, double best, const std::vector<double>& best_x) {
+    if (observer && !observer(iteration, value, best)) return false;
+    if (settings.stagnation.iterations == 0 || !rule.stalled(best)) return true;
+    if (!problem.constraints.empty() || best_x.empty()) {
+      stopped_at_stall = true;  // feasibility is the back-end's to judge: a stall just stops
+      return false;
+    }
+    if (first_order_holds(stationarity_at(problem, best_x, best, &checks), settings.first_order)) {
+      stopped_at_stall = true;
+      return false;
+    }
+    ++plateau_stalls;
+    rule.restart();
+    return true;
+  };
+  Result r = run_backend(problem, settings, watch);
+  r.evaluations += checks;
+  r.plateau_stalls = plateau_stalls;
+  if (std::isfinite(r.value)) {
+    r.stationarity = stationarity_at(problem, r.x, r.value, &r.evaluations);
+    if (!r.converged && problem.constraints.empty() && first_order_holds(r.stationarity, settings.first_order)) {
+      r.converged = true;
+      r.criterion = navtune_criterion(r.stationarity, settings.first_order);
+    }
+  }
+  if (stopped_at_stall) {
+    r.success = r.converged;
+    r.status = who + (r.converged ? "stopped at a stall (" + rule.describe() + ") where the first-order test holds"
+                                  : "stalled (" + rule.describe() + ")");
+  }
+  if (plateau_stalls > 0)
+    r.status += " after " + std::to_string(plateau_stalls) + " stall" + (plateau_stalls > 1 ? "s" : "") +
+                " on a plateau (the first-order test failed there; the search went on)";
+  return r;
+}
+
+}  // namespace
 }  // namespace navtune::optim

@@ -37,7 +37,7 @@ std::string recording_tuning_report(const tuning::StudySpec& spec, const tuning:
        " evaluations. Training objective " + sig(r.training_before, 6) + " -> " + sig(r.training_after, 6) + ".\n";
   o += "- **Free:** Q's diagonal (R is each message's covariance, as robot_localization takes it, so it is not "
        "tuned: a tuned R could not be written to robot_localization's parameter file).\n\n";
-  o += convergence_section(tuning::make_search_record(r.search, spec.screening)) + "\n";
+  o += convergence_section(tuning::make_search_record(r.search, spec.screening, r.parameters)) + "\n";
   for (std::size_t i = 0; i < r.before.size(); ++i) {
     const tuning::WindowScore& b = r.before[i];
     const tuning::WindowScore& a = r.after[i];

@@ -7,14 +7,14 @@
 namespace navtune::report {
 namespace {
 
-// "4 starts, 12 of 36 frozen, " (what the multi-start and the screening did), "" for neither.
+// "4 starts, 12 of 36 flat, " (what the multi-start and the screening found), "" for neither.
 std::string search_counts(const tuning::SearchRecord& s) {
   std::string out;
   if (s.starts.size() > 1) out += std::to_string(s.starts.size()) + " starts, ";
   if (!s.screening.empty()) {
-    std::size_t frozen = 0;
-    for (const auto& p : s.screening) frozen += p.frozen ? 1 : 0;
-    out += std::to_string(frozen) + " of " + std::to_string(s.screening.size()) + " frozen, ";
+    std::size_t flat = 0;
+    for (const auto& p : s.screening) flat += p.flat ? 1 : 0;
+    out += std::to_string(flat) + " of " + std::to_string(s.screening.size()) + " flat, ";
   }
   return out;
 }

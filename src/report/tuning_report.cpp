@@ -32,26 +32,41 @@ std::string convergence_section(const tuning::SearchRecord& s) {
   std::string md = "\n## Convergence\n\n";
   if (s.starts.empty()) return md + "Not recorded.\n";
   const auto& best = s.starts[static_cast<std::size_t>(s.chosen_start)];
-  md += std::string(s.converged ? "**Converged**" : "**Did not converge**") + ": " + best.status + ".\n\n";
+  md += s.converged ? "**Converged** by " + s.criterion + ". "
+                    : std::string("**Did not converge**: no first-order criterion holds at the tuned point. ");
+  md += "The run: " + best.status + ".";
+  if (!s.largest_elasticity_parameter.empty())
+    md += " Largest remaining elasticity |d log J / d log θ| of a parameter free to move: " +
+          sig(s.largest_elasticity, 3) + " (" + s.largest_elasticity_parameter + ").";
+  md += "\n\n";
+  if (!s.at_bounds.empty()) {
+    md +=
+        "Held at a bound (the objective would fall further past it: the bound, or the filter's model, is "
+        "what limits the fit):\n\n| parameter | bound | elasticity |\n|---|---|---|\n";
+    for (const auto& b : s.at_bounds)
+      md += "| " + b.name + " | " + (b.upper ? "upper" : "lower") + " | " + sig(b.elasticity, 3) + " |\n";
+    md += "\n";
+  }
   md += "| start | origin | training objective | iterations | evaluations | outcome |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < s.starts.size(); ++i) {
     const auto& r = s.starts[i];
     md += "| " + std::to_string(i) + (static_cast<int>(i) == s.chosen_start ? " (chosen)" : "") + " | " + r.origin +
           " | " + sig(r.value, 6) + " | " + std::to_string(r.iterations) + " | " + std::to_string(r.evaluations) +
-          " | " + r.status + " |\n";
+          " | " + (r.converged ? "converged by " + r.criterion + "; " : std::string("not converged; ")) + r.status +
+          " |\n";
   }
   if (!(s.elasticity_below > 0.0)) return md + "\nScreening: off.\n";
   if (!s.screening_note.empty()) return md + "\nScreening: " + s.screening_note + ".\n";
-  std::size_t frozen = 0;
-  for (const auto& p : s.screening) frozen += p.frozen ? 1 : 0;
-  md += "\nScreening: " + std::to_string(frozen) + " of " + std::to_string(s.screening.size()) +
+  std::size_t flat = 0;
+  for (const auto& p : s.screening) flat += p.flat ? 1 : 0;
+  md += "\nScreening: " + std::to_string(flat) + " of " + std::to_string(s.screening.size()) +
         " parameters have an elasticity |d log J / d log θ| below " + sig(s.elasticity_below) +
-        " both at the configured start and at the first start's optimum; the other starts hold them at their "
-        "start values.\n\n";
-  md += "| parameter | elasticity at the start | at the first optimum | frozen |\n|---|---|---|---|\n";
+        " both at the configured start and at the first start's optimum: the training data barely constrain "
+        "them (every start still searches them).\n\n";
+  md += "| parameter | elasticity at the start | at the first optimum | flat |\n|---|---|---|---|\n";
   for (const auto& p : s.screening)
     md += "| " + p.name + " | " + sig(p.at_start, 3) + " | " + sig(p.at_first_optimum, 3) + " | " +
-          (p.frozen ? "yes" : "no") + " |\n";
+          (p.flat ? "yes" : "no") + " |\n";
   return md;
 }
 
@@ -88,7 +103,7 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
     const std::vector<double> a = tuning::to_vector(c.initial), b = tuning::to_vector(c.tuned);
     for (const auto& p : result.parameters)
       md += "| " + p.name + " | " + sig(p.value_in(a)) + " | " + sig(p.value_in(b)) + " |\n";
-    md += convergence_section(tuning::make_search_record(c.search, spec.screening));
+    md += convergence_section(tuning::make_search_record(c.search, spec.screening, result.parameters));
   }
   // Convergence of the chosen candidate.
   Figure conv;

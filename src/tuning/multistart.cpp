@@ -12,37 +12,6 @@
 namespace navtune::tuning {
 namespace {
 
-// The problem over the free coordinates only, the frozen ones held at `full_start`'s values.
-struct Reduced {
-  std::vector<std::size_t> free;  // indices into the full vector
-  std::vector<double> full_start;
-  std::vector<double> expand(const std::vector<double>& y) const {
-    std::vector<double> x = full_start;
-    for (std::size_t i = 0; i < free.size(); ++i) x[free[i]] = y[i];
-    return x;
-  }
-  std::vector<double> pick(const std::vector<double>& x) const {
-    std::vector<double> y;
-    for (std::size_t i : free) y.push_back(x[i]);
-    return y;
-  }
-};
-
-optim::Problem reduced_problem(const optim::Problem& full, const Reduced& r) {
-  optim::Problem p;
-  p.lower = r.pick(full.lower);
-  p.upper = r.pick(full.upper);
-  p.start = r.pick(r.full_start);
-  p.has_gradient = full.has_gradient;
-  p.objective = [&full, &r](const std::vector<double>& y, std::vector<double>* grad) {
-    std::vector<double> g;
-    const double v = full.objective(r.expand(y), grad ? &g : nullptr);
-    if (grad) *grad = r.pick(g);
-    return v;
-  };
-  return p;
-}
-
 // The elasticities at `x`, or why there are none ("" when there are).
 std::string elasticities_at(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,
                             const std::vector<double>& x, std::vector<double>& out) {
@@ -53,55 +22,55 @@ std::string elasticities_at(const optim::Problem& problem, const std::vector<Fre
   return "";
 }
 
-// Screens at the configured start and at the first start's optimum; fills outcome.screening (or
-// screening_note) and returns the frozen flags.
-std::vector<bool> screen(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,
-                         const Screening& screening, const std::vector<double>& first_optimum, SearchOutcome& outcome) {
-  std::vector<bool> frozen(parameters.size(), false);
-  if (!(screening.elasticity_below > 0.0)) return frozen;
+// Screens at the configured start and at the first start's optimum: fills outcome.screening (or
+// screening_note) with every parameter's elasticities, flagging the flat ones. Reported only:
+// an exploratory start must be free to move a parameter that is flat here (a plateau is flat
+// until it falls).
+void screen(const optim::Problem& problem, const std::vector<FreeParameter>& parameters, const Screening& screening,
+            const std::vector<double>& first_optimum, SearchOutcome& outcome) {
+  if (!(screening.elasticity_below > 0.0)) return;
   if (!problem.has_gradient) {
     outcome.screening_note = "not applied: screening needs the exact gradient, which this optimiser does not use";
-    return frozen;
+    return;
   }
   std::vector<double> at_start, at_optimum;
   std::string why = elasticities_at(problem, parameters, problem.start, at_start);
   if (why.empty()) why = elasticities_at(problem, parameters, first_optimum, at_optimum);
   if (!why.empty()) {
     outcome.screening_note = "not applied: " + why;
-    return frozen;
+    return;
   }
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    frozen[i] = std::max(std::abs(at_start[i]), std::abs(at_optimum[i])) < screening.elasticity_below;
-    outcome.screening.push_back({parameters[i].name, at_start[i], at_optimum[i], frozen[i]});
+    const bool flat = std::max(std::abs(at_start[i]), std::abs(at_optimum[i])) < screening.elasticity_below;
+    outcome.screening.push_back({parameters[i].name, at_start[i], at_optimum[i], flat});
   }
-  return frozen;
 }
 
 }  // namespace
 
+std::vector<bool> log_scales(const std::vector<FreeParameter>& parameters) {
+  std::vector<bool> log;
+  for (const auto& p : parameters) log.push_back(p.log_scale);
+  return log;
+}
+
 std::vector<double> elasticities(const std::vector<FreeParameter>& parameters, const std::vector<double>& x,
                                  double value, const std::vector<double>& gradient) {
-  if (gradient.size() != parameters.size() || x.size() != parameters.size())
+  if (x.size() != parameters.size())
     throw InvalidArgument("elasticities: the gradient, point and parameters differ in size");
-  if (value == 0.0) throw InvalidArgument("elasticities: the objective is zero");
-  std::vector<double> e(parameters.size());
-  for (std::size_t i = 0; i < parameters.size(); ++i)
-    e[i] = (parameters[i].log_scale ? gradient[i] : gradient[i] * x[i]) / std::abs(value);
-  return e;
+  return optim::elasticities(log_scales(parameters), x, value, gradient);
 }
 
 std::vector<std::vector<double>> perturbed_starts(const optim::Problem& problem,
                                                   const std::vector<FreeParameter>& parameters,
-                                                  const std::vector<bool>& frozen, const MultiStart& starts) {
+                                                  const MultiStart& starts) {
   RngStream rng(starts.seed, "multistart");
   std::vector<std::vector<double>> out;
   for (int k = 1; k < starts.count; ++k) {
     std::vector<double> x = problem.start;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      // Drawn for every coordinate, frozen or not, so that screening does not reshuffle the others.
       const double unit = parameters[i].log_scale ? 1.0 : 0.1 * (problem.upper[i] - problem.lower[i]);
-      const double step = starts.spread * unit * rng.normal();
-      if (!frozen[i]) x[i] = std::clamp(x[i] + step, problem.lower[i], problem.upper[i]);
+      x[i] = std::clamp(x[i] + starts.spread * unit * rng.normal(), problem.lower[i], problem.upper[i]);
     }
     out.push_back(std::move(x));
   }
@@ -113,7 +82,10 @@ namespace {
 void put_start(parallel::ByteWriter& out, const StartOutcome& s) {
   const optim::Result& r = s.result;
   out.put(s.origin).put(s.start).put(r.x).put(r.value).put(std::uint8_t{r.success}).put(std::uint8_t{r.converged});
-  out.put(r.status).put(r.iterations).put(r.evaluations);
+  out.put(r.criterion).put(r.status).put(r.iterations).put(r.evaluations).put(r.plateau_stalls).put(r.plateau_escapes);
+  const optim::Stationarity& st = r.stationarity;
+  std::vector<double> bounds(st.bound.begin(), st.bound.end());
+  out.put(st.elasticities).put(bounds).put(st.largest).put(st.largest_index).put(std::uint8_t{st.from_differences});
 }
 
 StartOutcome get_start(parallel::ByteReader& in) {
@@ -125,33 +97,27 @@ StartOutcome get_start(parallel::ByteReader& in) {
   r.value = in.get<double>();
   r.success = in.get<std::uint8_t>() != 0;
   r.converged = in.get<std::uint8_t>() != 0;
+  r.criterion = in.text();
   r.status = in.text();
   r.iterations = in.get<int>();
   r.evaluations = in.get<int>();
+  r.plateau_stalls = in.get<int>();
+  r.plateau_escapes = in.get<int>();
+  optim::Stationarity& st = r.stationarity;
+  st.elasticities = in.doubles();
+  for (double b : in.doubles()) st.bound.push_back(static_cast<int>(b));
+  st.largest = in.get<double>();
+  st.largest_index = in.get<int>();
+  st.from_differences = in.get<std::uint8_t>() != 0;
   return s;
 }
 
-// One start to its end, in the full coordinates.
-StartOutcome run_start(const optim::Problem& problem, const std::vector<bool>& frozen, const std::string& origin,
-                       const std::vector<double>& start, const optim::Settings& settings,
-                       const optim::Observer& observer) {
-  StartOutcome s{origin, start, {}};
-  Reduced reduced;
-  reduced.full_start = start;  // a warm start keeps its own values of the frozen parameters
-  for (std::size_t i = 0; i < frozen.size(); ++i)
-    if (!frozen[i]) reduced.free.push_back(i);
-  if (reduced.free.empty()) {
-    s.result.x = start;
-    s.result.value = problem.objective(start, nullptr);
-    s.result.evaluations = 1;
-    s.result.success = s.result.converged = true;
-    s.result.status = "converged: every parameter was screened out (nothing to optimise)";
-    return s;
-  }
-  const optim::Problem p = reduced_problem(problem, reduced);
-  s.result = optim::minimise(p, settings, observer);
-  s.result.x = reduced.expand(s.result.x);
-  return s;
+// One start to its end.
+StartOutcome run_start(const optim::Problem& problem, const std::string& origin, const std::vector<double>& start,
+                       const optim::Settings& settings, const optim::Observer& observer) {
+  optim::Problem p = problem;
+  p.start = start;
+  return {origin, start, optim::minimise(p, settings, observer)};
 }
 
 // Starts `first`, `first + 1`, ... spread over the ranks (see StartSpread), in order on every rank.
@@ -189,19 +155,19 @@ SearchOutcome search(const optim::Problem& problem, const std::vector<FreeParame
     throw InvalidArgument("search: the parameters and the start point differ in size");
   if (starts.count < 1) throw InvalidArgument("starts.count must be at least 1");
   SearchOutcome outcome;
-  // The configured start first, every parameter free (on every rank: its optimum decides the
-  // screening, which the other starts need).
-  const std::vector<bool> none_frozen(parameters.size(), false);
+  optim::Problem scaled = problem;
+  scaled.log_scaled = log_scales(parameters);
+  // The configured start first (on every rank: the screening reports its optimum).
   if (spread && spread->begin) spread->begin(0);
-  outcome.starts.push_back(run_start(problem, none_frozen, "configured", problem.start, settings, observer));
+  outcome.starts.push_back(run_start(scaled, "configured", scaled.start, settings, observer));
   if (spread && spread->merge) spread->merge(0, spread->finish ? spread->finish(0) : std::string());
-  const std::vector<bool> frozen = screen(problem, parameters, screening, outcome.starts[0].result.x, outcome);
+  screen(scaled, parameters, screening, outcome.starts[0].result.x, outcome);
 
   std::vector<std::pair<std::string, std::vector<double>>> points;
   for (const auto& w : warm) points.push_back({"warm", w});
-  for (auto& p : perturbed_starts(problem, parameters, frozen, starts)) points.push_back({"perturbed", std::move(p)});
+  for (auto& p : perturbed_starts(scaled, parameters, starts)) points.push_back({"perturbed", std::move(p)});
   const auto run = [&](std::size_t i) {
-    return run_start(problem, frozen, points[i - 1].first, points[i - 1].second, settings, observer);
+    return run_start(scaled, points[i - 1].first, points[i - 1].second, settings, observer);
   };
   if (spread) {
     for (auto& s : run_spread(*spread, 1, points.size(), run)) outcome.starts.push_back(std::move(s));

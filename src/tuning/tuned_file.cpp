@@ -8,15 +8,26 @@
 #include <limits>
 
 namespace navtune::tuning {
-SearchRecord make_search_record(const SearchOutcome& outcome, const Screening& screening) {
+SearchRecord make_search_record(const SearchOutcome& outcome, const Screening& screening,
+                                const std::vector<FreeParameter>& parameters) {
   SearchRecord r;
-  r.converged = outcome.best().result.converged;
+  const optim::Result& best = outcome.best().result;
+  r.converged = best.converged;
+  r.criterion = best.criterion;
+  const optim::Stationarity& st = best.stationarity;
+  const auto name = [&](std::size_t i) { return i < parameters.size() ? parameters[i].name : std::to_string(i); };
+  if (st.largest_index >= 0) {
+    r.largest_elasticity = st.largest;
+    r.largest_elasticity_parameter = name(static_cast<std::size_t>(st.largest_index));
+  }
+  for (std::size_t i = 0; i < st.bound.size(); ++i)
+    if (st.bound[i] != 0) r.at_bounds.push_back({name(i), st.bound[i] > 0, st.elasticities[i]});
   r.elasticity_below = screening.elasticity_below;
   r.screening_note = outcome.screening_note;
   r.screening = outcome.screening;
   for (const auto& s : outcome.starts)
-    r.starts.push_back(
-        {s.origin, s.result.status, s.result.converged, s.result.iterations, s.result.evaluations, s.result.value});
+    r.starts.push_back({s.origin, s.result.status, s.result.converged, s.result.criterion, s.result.iterations,
+                        s.result.evaluations, s.result.value});
   r.chosen_start = static_cast<int>(outcome.chosen);
   return r;
 }
@@ -39,7 +50,7 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
   r.success = c.optimizer.success;
   r.iterations = c.optimizer.iterations;
   r.evaluations = c.optimizer.evaluations;
-  r.search = make_search_record(c.search, spec.screening);
+  r.search = make_search_record(c.search, spec.screening, result.parameters);
   r.training_before = c.training_before;
   r.training_after = c.training_after;
   for (int k = 0; k < 6; ++k) {

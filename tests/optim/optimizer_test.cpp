@@ -109,7 +109,8 @@ TEST(Optimizer, LimitsAndFailuresAreReportedInWords) {
   s.max_evaluations = 5;
   r = minimise(bowl(), s);
   EXPECT_NE(r.status.find("evaluation limit"), std::string::npos) << r.status;
-  EXPECT_EQ(r.evaluations, 5);
+  EXPECT_EQ(r.evaluations, 6);  // 5 by NLopt, then the first-order test's gradient at its point
+  EXPECT_FALSE(r.converged);
 }
 
 TEST(Optimizer, BadRequestsAreRejected) {
@@ -181,6 +182,9 @@ TEST(StagnationRule, StallsAtTheFirstIterationWhoseWindowImprovedTooLittle) {
   EXPECT_EQ(stalled, (std::vector<bool>{false, false, false, false, true}));
   EXPECT_NE(rule.describe().find("less than 0.0001 relative over the last 3 iterations"), std::string::npos)
       << rule.describe();
+  rule.restart();  // a new window: three more values before it can fire again
+  for (double b : {8.9997, 8.9997, 8.9997}) EXPECT_FALSE(rule.stalled(b));
+  EXPECT_TRUE(rule.stalled(8.9997));
 }
 
 TEST(StagnationRule, OffNeverStalls) {
@@ -188,25 +192,67 @@ TEST(StagnationRule, OffNeverStalls) {
   for (int i = 0; i < 50; ++i) EXPECT_FALSE(rule.stalled(1.0));
 }
 
-TEST(Stagnation, IpoptStopsAtTheIterationTheRuleNamesAndCallsItConverged) {
+// A plateau: J = 2 + (x0 - 1)^2 - 0.5 s(x1), s the logistic step 1 / (1 + e^(-8 (x1 - 3))), on
+// [-5, 5]^2 from x1 = -4. There J's slope in x1 is 4 e^(-56) ~ 2e-24 (nothing an optimiser can
+// follow) and x0's elasticity 2|x0 - 1| x0 / J (linear coordinates) falls below 1e-3 only
+// within about 1e-3 of x0 = 1. Past x1 ~ 2 it falls by 0.5.
+Problem plateau() {
+  Problem p;
+  p.lower = {-5, -5};
+  p.upper = {5, 5};
+  p.start = {4, -4};
+  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
+    const double s = 1.0 / (1.0 + std::exp(-8.0 * (x[1] - 3.0)));
+    if (g) *g = {2 * (x[0] - 1), -0.5 * 8.0 * s * (1 - s)};
+    return 2.0 + (x[0] - 1) * (x[0] - 1) - 0.5 * s;
+  };
+  return p;
+}
+
+TEST(Stagnation, AStallWhereTheFirstOrderTestFailsIsAPlateauAndTheSearchGoesOn) {
+  // Rosenbrock's valley: L-BFGS creeps, the window improves by less than 1e-3 long before the
+  // gradient is small; each such stall is a plateau and the run goes on to a converged end.
   Settings s;
   s.max_iterations = 500;
   s.max_evaluations = 5000;
-  s.relative_tolerance = 1e-14;  // Ipopt's own test would not stop it first
-  s.stagnation = {5, 1e-3};
-  std::vector<double> seen;
-  const Result r = minimise(valley(), s, [&](int, double, double best) {
-    seen.push_back(best);
-    return true;
-  });
-  ASSERT_NE(r.status.find("stagnation"), std::string::npos) << r.status;
-  EXPECT_TRUE(r.converged);
-  EXPECT_TRUE(r.success);
-  // The rule replayed over what the observer saw fires at the last iteration and not before.
-  StagnationRule replay(s.stagnation.iterations, s.stagnation.relative_improvement);
-  for (std::size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(replay.stalled(seen[i])) << "iteration " << i;
-  EXPECT_TRUE(replay.stalled(seen.back()));
-  EXPECT_GT(seen.size(), 6u);
+  s.relative_tolerance = 1e-10;
+  s.stagnation = {3, 1e-2};
+  const Result r = minimise(valley(), s);
+  EXPECT_GE(r.plateau_stalls, 1) << r.status;
+  EXPECT_NE(r.status.find("on a plateau"), std::string::npos) << r.status;
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_NEAR(r.x[0], 1.0, 1e-3) << r.status;
+  EXPECT_NEAR(r.x[1], 1.0, 2e-3) << r.status;
+}
+
+TEST(Stagnation, APlateauStallAtALimitIsReportedStalledNotConverged) {
+  // Ipopt on the valley with too few iterations to finish: the rule fires on the way, the test
+  // fails there, and the run then ends at the limit: stalled on a plateau, never converged.
+  Settings s;
+  s.max_iterations = 12;
+  s.relative_tolerance = 1e-14;
+  s.stagnation = {2, 0.5};
+  const Result r = minimise(valley(), s);
+  EXPECT_FALSE(r.converged) << r.status;
+  EXPECT_TRUE(r.criterion.empty());
+  EXPECT_GE(r.plateau_stalls, 1) << r.status;
+  EXPECT_NE(r.status.find("iteration limit"), std::string::npos) << r.status;
+  EXPECT_NE(r.status.find("stall"), std::string::npos) << r.status;
+  EXPECT_GT(r.stationarity.largest, s.first_order.elasticity_below);
+}
+
+TEST(Stagnation, AStallWhereTheFirstOrderTestHoldsEndsTheRunConvergedByIt) {
+  // The bowl at a tolerance Ipopt cannot reach: near the minimum the window stops improving and
+  // every elasticity there is far below 1e-3, so the run ends converged by navtune's test.
+  Settings s;
+  s.max_iterations = 1000;
+  s.relative_tolerance = 1e-30;
+  s.stagnation = {3, 1e-6};
+  const Result r = minimise(bowl(), s);
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_NE(r.status.find("stopped at a stall"), std::string::npos) << r.status;
+  EXPECT_NE(r.criterion.find("navtune's first-order test"), std::string::npos) << r.criterion;
+  EXPECT_LE(r.stationarity.largest, 1e-3);
 }
 
 TEST(Stagnation, TheIterationLimitIsNotConvergence) {
@@ -224,27 +270,94 @@ TEST(Stagnation, IpoptsOwnOptimalityIsConvergence) {
   const Result r = minimise(bowl(), s);
   EXPECT_TRUE(r.converged) << r.status;
   EXPECT_EQ(r.status, "Ipopt: optimal solution found");
+  EXPECT_NE(r.criterion.find("Ipopt's optimality"), std::string::npos) << r.criterion;
 }
 
-TEST(Stagnation, NloptCountsIterationsTimesNPlusOneEvaluations) {
+TEST(FirstOrder, NloptConvergesOnlyByNavtunesTest) {
   Settings s;
   s.optimizer = "nlopt:LN_BOBYQA";
-  s.max_evaluations = 5000;
-  s.relative_tolerance = 1e-15;
-  // The valley's floor is 1: once near it, 60 evaluations (20 x (2 + 1)) cannot halve the best.
-  s.stagnation = {20, 0.5};
-  std::vector<double> seen;
-  const Result r = minimise(valley(), s, [&](int, double, double best) {
-    seen.push_back(best);
-    return true;
-  });
-  ASSERT_NE(r.status.find("NLopt: converged: stagnation"), std::string::npos) << r.status;
-  EXPECT_NE(r.status.find("over the last 60 evaluations"), std::string::npos) << r.status;
-  EXPECT_TRUE(r.converged);
-  EXPECT_EQ(static_cast<std::size_t>(r.evaluations), seen.size());
-  StagnationRule replay(60, s.stagnation.relative_improvement);
-  for (std::size_t i = 0; i + 1 < seen.size(); ++i) EXPECT_FALSE(replay.stalled(seen[i])) << "evaluation " << i;
-  EXPECT_TRUE(replay.stalled(seen.back()));
+  s.max_evaluations = 2000;
+  s.relative_tolerance = 1e-12;
+  Result r = minimise(bowl(), s);
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_NE(r.criterion.find("navtune's first-order test"), std::string::npos) << r.criterion;
+  // NLopt's own tolerance stops it far from the minimum: a step test is no first-order test.
+  s.relative_tolerance = 0.5;
+  r = minimise(bowl(), s);
+  EXPECT_NE(r.status.find("tolerance"), std::string::npos) << r.status;
+  EXPECT_FALSE(r.converged) << r.status << " at " << r.x[0] << ", " << r.x[1];
+}
+
+TEST(FirstOrder, StationarityHoldsABoundOnlyAgainstAnOutwardGradient) {
+  // f = x0 + (x1 - 1)^2 + 1 at x = (lower, 3): x0's gradient pushes into its lower bound (held),
+  // x1 sits inside. Elasticities (linear): x0 * 1 / f and x1 * 4 / f with f = x0 + 5.
+  Problem p;
+  p.lower = {0.5, -5};
+  p.upper = {5, 5};
+  p.start = {0.5, 3};
+  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
+    if (g) *g = {1.0, 2 * (x[1] - 1)};
+    return x[0] + (x[1] - 1) * (x[1] - 1) + 1;
+  };
+  const double f = 0.5 + 5.0;
+  Stationarity st = stationarity_at(p, {0.5, 3}, f);
+  ASSERT_EQ(st.bound.size(), 2u);
+  EXPECT_EQ(st.bound[0], -1);
+  EXPECT_EQ(st.bound[1], 0);
+  EXPECT_DOUBLE_EQ(st.elasticities[0], 0.5 / f);
+  EXPECT_DOUBLE_EQ(st.elasticities[1], 3 * 4 / f);
+  EXPECT_EQ(st.largest_index, 1);
+  EXPECT_DOUBLE_EQ(st.largest, 12 / f);
+  // At the upper bound the same gradient points into the box: not held there.
+  st = stationarity_at(p, {5, 1}, 6.0);
+  EXPECT_EQ(st.bound[0], 0);
+  EXPECT_EQ(st.largest_index, 0);
+  // Log-scaled coordinates: the elasticity is the gradient over |f|.
+  p.log_scaled = {true, true};
+  st = stationarity_at(p, {0.5, 3}, f);
+  EXPECT_DOUBLE_EQ(st.elasticities[1], 4 / f);
+  // Without a gradient, central differences: exact for this quadratic up to rounding.
+  p.has_gradient = false;
+  int evaluations = 0;
+  st = stationarity_at(p, {2, 3}, 7.0, &evaluations);
+  EXPECT_TRUE(st.from_differences);
+  EXPECT_EQ(evaluations, 4);
+  EXPECT_NEAR(st.elasticities[0], 1.0 / 7.0, 1e-9);
+  EXPECT_NEAR(st.elasticities[1], 4.0 / 7.0, 1e-9);
+}
+
+TEST(PlateauEscape, AFarProbeLeavesAPlateauTheLocalTestCannotSee) {
+  Settings s;
+  s.max_iterations = 500;
+  s.max_evaluations = 2000;
+  Result r = minimise(plateau(), s);
+  // Without the escape: converged (x1's elasticity is ~0 on the plateau) at the plateau's 2.
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_NEAR(r.value, 2.0, 1e-6);
+  EXPECT_EQ(r.plateau_escapes, 0);
+  s.plateau.rounds = 3;
+  r = minimise(plateau(), s);
+  ASSERT_TRUE(r.converged) << r.status;
+  EXPECT_EQ(r.plateau_escapes, 1) << r.status;  // x1's probe at its upper bound, then nothing flat
+  EXPECT_NEAR(r.value, 1.5, 1e-6) << r.status;
+  EXPECT_NEAR(r.x[0], 1.0, 1e-3);
+  EXPECT_GT(r.x[1], 4.0);
+  EXPECT_NE(r.status.find("plateau escape"), std::string::npos) << r.status;
+}
+
+TEST(PlateauEscape, NoBudgetLeftAfterABetterProbeIsNotConvergence) {
+  // The plain run's own evaluation count as the budget: the local run fits in it exactly, and a
+  // better far probe then finds nothing left to search from: that is not convergence.
+  Settings plain;
+  plain.max_iterations = 500;
+  const Result alone = minimise(plateau(), plain);
+  Settings tight = plain;
+  tight.plateau.rounds = 3;
+  tight.max_evaluations = alone.evaluations;
+  const Result r = minimise(plateau(), tight);
+  EXPECT_EQ(r.plateau_escapes, 0);
+  EXPECT_FALSE(r.converged) << r.status;
+  EXPECT_NE(r.status.find("no budget left"), std::string::npos) << r.status;
 }
 
 TEST(Stagnation, NegativeSettingsAreRefused) {

@@ -67,7 +67,7 @@ TEST(Elasticities, AreTheLogDerivativeForLogAndLinearParameters) {
   EXPECT_THROW(elasticities(p, {0.5, 2.0}, 0.0, {2.0, 3.0}), InvalidArgument);
 }
 
-TEST(Screening, FreezesExactlyTheParametersBelowTheThreshold) {
+TEST(Screening, FlagsExactlyTheParametersBelowTheThresholdAsFlat) {
   // J(0) = 1 + 0.5 + 1e-8 + 2.5e-6 + 0.25: elasticities 0.29, 5.7e-9, 1.43e-6, 0.14, 0 at the
   // start; at the first optimum every theta is at its lower bound 1e-6, so all are below 1e-6.
   const std::vector<double> c = {0.5, 1e-8, 2.5e-6, 0.25, 0.0};
@@ -77,19 +77,16 @@ TEST(Screening, FreezesExactlyTheParametersBelowTheThreshold) {
   const std::vector<bool> expected = {false, true, false, false, true};
   const double j0 = problem.objective(problem.start, nullptr);
   for (std::size_t i = 0; i < c.size(); ++i) {
-    EXPECT_EQ(out.screening[i].frozen, expected[i]) << out.screening[i].name << " " << out.screening[i].at_start;
+    EXPECT_EQ(out.screening[i].flat, expected[i]) << out.screening[i].name << " " << out.screening[i].at_start;
     EXPECT_NEAR(out.screening[i].at_start, c[i] / j0, 1e-15);
     EXPECT_LT(std::abs(out.screening[i].at_first_optimum), 1e-6);
   }
-  // The other starts hold the frozen ones exactly at the start and move the rest (down, to their
-  // lower bounds).
+  // The other starts search every parameter, the flat ones too: each starts perturbed (off 0).
   ASSERT_EQ(out.starts.size(), 3u);
   for (std::size_t k = 1; k < out.starts.size(); ++k) {
-    const std::vector<double>& x = out.starts[k].result.x;
-    EXPECT_EQ(x[1], 0.0);
-    EXPECT_EQ(x[4], 0.0);
-    EXPECT_LT(x[0], -5.0);
-    EXPECT_LT(x[2], -1.0);  // its share of J is 2.5e-6: the stagnation rule stops it early
+    EXPECT_NE(out.starts[k].start[1], 0.0);
+    EXPECT_NE(out.starts[k].start[4], 0.0);
+    EXPECT_LT(out.starts[k].result.x[0], -5.0);
   }
 }
 
@@ -109,40 +106,40 @@ TEST(Screening, KeepsAParameterThatMattersOnlyAtTheFirstOptimum) {
   ASSERT_EQ(out.screening.size(), 2u);
   EXPECT_LT(std::abs(out.screening[1].at_start), 1e-6);
   EXPECT_GT(std::abs(out.screening[1].at_first_optimum), 1e-6);
-  EXPECT_FALSE(out.screening[1].frozen);
+  EXPECT_FALSE(out.screening[1].flat);
 }
 
-TEST(Screening, OffFreezesNothingAndRecordsNothing) {
+TEST(Screening, OffRecordsNothing) {
   const optim::Problem problem = linear_in_theta({0.5, 1e-8});
   const SearchOutcome out = search(problem, log_parameters(2), {}, {0.0}, {2, 1.0, 1}, ipopt());
   EXPECT_TRUE(out.screening.empty());
   EXPECT_NE(out.starts[1].result.x[1], out.starts[1].start[1]);
 }
 
-TEST(Screening, EverythingScreenedOutLeavesTheOtherStartsNothingToOptimise) {
-  const optim::Problem problem = linear_in_theta({1e-9, 1e-9});
-  const SearchOutcome out = search(problem, log_parameters(2), {}, {1e-6}, {2, 1.0, 1}, ipopt());
-  ASSERT_EQ(out.starts.size(), 2u);
-  EXPECT_TRUE(out.starts[1].result.converged);
-  EXPECT_NE(out.starts[1].result.status.find("screened out"), std::string::npos);
-  EXPECT_EQ(out.starts[1].result.x, problem.start);  // every coordinate frozen, so not perturbed either
+TEST(Search, EveryStartIsJudgedByAFirstOrderCriterionAtItsOptimum) {
+  const SearchOutcome out = search(double_well(0.9), log_parameters(1), {}, {0.0}, {3, 1.0, 1}, ipopt());
+  for (const auto& s : out.starts) {
+    ASSERT_TRUE(s.result.converged) << s.result.status;
+    EXPECT_FALSE(s.result.criterion.empty());
+    EXPECT_LE(s.result.stationarity.largest, 1e-3);
+    ASSERT_EQ(s.result.stationarity.elasticities.size(), 1u);
+  }
 }
 
-TEST(MultiStart, PerturbedStartsAreDeterministicInsideTheBoundsAndSparedFrozenOnes) {
+TEST(MultiStart, PerturbedStartsAreDeterministicInsideTheBounds) {
   optim::Problem problem = linear_in_theta({1, 1, 1});
   problem.upper[2] = 0.5;
   const MultiStart ms{6, 2.0, 42};
-  const std::vector<bool> frozen = {false, true, false};
-  const auto a = perturbed_starts(problem, log_parameters(3), frozen, ms);
-  const auto b = perturbed_starts(problem, log_parameters(3), frozen, ms);
+  const auto a = perturbed_starts(problem, log_parameters(3), ms);
+  const auto b = perturbed_starts(problem, log_parameters(3), ms);
   ASSERT_EQ(a.size(), 5u);
   EXPECT_EQ(a, b);
   for (const auto& x : a) {
-    EXPECT_EQ(x[1], 0.0);
     EXPECT_LE(x[2], 0.5);
     EXPECT_NE(x[0], 0.0);
+    EXPECT_NE(x[1], 0.0);
   }
-  EXPECT_NE(a, perturbed_starts(problem, log_parameters(3), frozen, {6, 2.0, 43}));
+  EXPECT_NE(a, perturbed_starts(problem, log_parameters(3), {6, 2.0, 43}));
 }
 
 TEST(MultiStart, PicksTheBestBasinAndRepeatsBitForBit) {

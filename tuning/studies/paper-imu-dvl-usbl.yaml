@@ -1,22 +1,20 @@
 # IMU+DVL+USBL (Table II), as-run preset: tune Q's diagonal and every measurement part's R scale for the
-# horizontal MSE on 4 training seeds; validate on 200 held-out seeds (enough to resolve the paired differences between studies; see tuning/tuned/README.md). It starts from the tuned
-# IMU+DVL filter with the USBL's R scaled far up (the USBL all but ignored), so the search begins
-# where IMU+DVL ended and can only improve on it by trusting the USBL where that helps.
+# horizontal MSE on 4 training seeds; validate on 200 held-out seeds (enough to resolve the
+# paired differences between studies; see tuning/tuned/README.md). It starts from the paper's
+# filter, as a new user's study would.
 name: paper-imu-dvl-usbl
 scenario: ../../configs/scenarios/paper.yaml
 preset: as-run
 filter: ../../configs/filters/paper-imu-dvl-usbl.yaml
-start_from: ../tuned/paper-imu-dvl/tuned.yaml
-start_values: {R.pose1: 1.0e4}
 free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
 objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 200, max_evaluations: 2000, relative_tolerance: 1.0e-6,
+optimizer: {name: ipopt, max_iterations: 500, max_evaluations: 2000, relative_tolerance: 1.0e-6,
             stagnation: {iterations: 10, relative_improvement: 1.0e-5}}
-# Parameters the objective barely depends on (at the start and at the first optimum) are frozen
-# in the other starts (listed in tuned.yaml); three starts: the configured one, then two perturbed
-# by a factor e^N(0,1) per parameter.
+# Parameters the objective barely depends on (at the start and at the first optimum) are reported
+# in tuned.yaml; three starts: the configured one, then two perturbed by a factor e^N(0,1) per
+# parameter.
 screening: {elasticity_below: 1.0e-6}
 starts: {count: 3, spread: 1.0, seed: 1}
 training_seeds: {first: 101, count: 4}

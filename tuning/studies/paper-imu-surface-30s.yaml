@@ -11,10 +11,11 @@ free:
 # x, y and z: with x and y alone the optimiser traded the depth estimate away (nothing penalised
 # it): the 10 s filter tuned that way had a depth MSE of 1.5 m², against 5e-10 m² configured.
 objective: {kind: mse, weights: {x: 1, y: 1, z: 1}}
-optimizer: {name: ipopt, max_iterations: 200, max_evaluations: 2000, relative_tolerance: 1.0e-6,
+optimizer: {name: ipopt, max_iterations: 500, max_evaluations: 2000, relative_tolerance: 1.0e-6,
             stagnation: {iterations: 10, relative_improvement: 1.0e-5}}
-# Parameters the objective barely depends on at the start are frozen there (listed in tuned.yaml);
-# three starts, the configured one and two perturbed by a factor e^N(0,1) per parameter.
+# Parameters the objective barely depends on (at the start and at the first optimum) are reported
+# in tuned.yaml; three starts, the configured one and two perturbed by a factor e^N(0,1) per
+# parameter.
 screening: {elasticity_below: 1.0e-6}
 starts: {count: 3, spread: 1.0, seed: 1}
 training_seeds: {first: 101, count: 4}

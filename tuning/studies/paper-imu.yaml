@@ -8,11 +8,11 @@ free:
   process_noise: {entries: all, bounds: [1.0e-8, 1.0e2]}
   measurement_scale: {entries: all, bounds: [1.0e-3, 1.0e4]}
 objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: ipopt, max_iterations: 200, max_evaluations: 2000, relative_tolerance: 1.0e-6,
+optimizer: {name: ipopt, max_iterations: 500, max_evaluations: 2000, relative_tolerance: 1.0e-6,
             stagnation: {iterations: 10, relative_improvement: 1.0e-5}}
-# Parameters the objective barely depends on (at the start and at the first optimum) are frozen
-# in the other starts (listed in tuned.yaml); three starts: the configured one, then two perturbed
-# by a factor e^N(0,1) per parameter.
+# Parameters the objective barely depends on (at the start and at the first optimum) are reported
+# in tuned.yaml; three starts: the configured one, then two perturbed by a factor e^N(0,1) per
+# parameter.
 screening: {elasticity_below: 1.0e-6}
 starts: {count: 3, spread: 1.0, seed: 1}
 training_seeds: {first: 101, count: 4}

@@ -1,8 +1,8 @@
 #pragma once
-// The optimisation of a study's free parameters, shared by simulated and recording studies:
-// screening of the parameters the objective barely depends on (frozen at their start, reported),
-// then a deterministic multi-start, each start run to the optimiser's stopping rule, the best
-// training objective chosen.
+// The optimisation of a study's free parameters, shared by simulated and recording studies: a
+// deterministic multi-start, each start run until a first-order criterion holds (or a limit),
+// the best training objective chosen; and the screening report of the parameters the objective
+// barely depends on.
 #include "navtune/optim/optimizer.hpp"
 #include "navtune/parallel/cluster.hpp"
 #include "navtune/tuning/study.hpp"
@@ -19,7 +19,7 @@ struct ScreenedParameter {
   std::string name;
   // d log J / d log theta at the configured start and at the first start's optimum.
   double at_start = 0.0, at_first_optimum = 0.0;
-  bool frozen = false;  // both below the threshold: held at its start value in the other starts
+  bool flat = false;  // both below the threshold (reported; no start holds it)
 };
 
 struct StartOutcome {
@@ -45,12 +45,15 @@ struct SearchOutcome {
 std::vector<double> elasticities(const std::vector<FreeParameter>& parameters, const std::vector<double>& x,
                                  double value, const std::vector<double>& gradient);
 
-/// The perturbed starts (count - 1 of them) around `start`: each free (not frozen) coordinate
-/// moved by spread x N(0, 1) (a log-scaled parameter's unit is a factor e, a linear one's a tenth
-/// of its bound range), clamped into the bounds. The draws depend on the seed alone.
+/// Whether each parameter is searched in log scale (optim::Problem::log_scaled).
+std::vector<bool> log_scales(const std::vector<FreeParameter>& parameters);
+
+/// The perturbed starts (count - 1 of them) around `start`: every coordinate moved by spread x
+/// N(0, 1) (a log-scaled parameter's unit is a factor e, a linear one's a tenth of its bound
+/// range), clamped into the bounds. The draws depend on the seed alone.
 std::vector<std::vector<double>> perturbed_starts(const optim::Problem& problem,
                                                   const std::vector<FreeParameter>& parameters,
-                                                  const std::vector<bool>& frozen, const MultiStart& starts);
+                                                  const MultiStart& starts);
 
 /// How search() spreads the starts over the ranks of a job: start i runs on rank i % size with
 /// `begin(i)` before it and `finish(i)` after it (the caller's bytes for that start, e.g. its new
@@ -64,12 +67,12 @@ struct StartSpread {
   std::function<void(std::size_t, const std::string&)> merge;
 };
 
-/// Runs the optimiser from problem.start with every parameter free; then screens (when the
-/// optimiser uses gradients): a parameter whose elasticity is below the threshold both at the
-/// start and at that first optimum is frozen; then runs from each of `warm` and from the
-/// perturbed starts, in that order, with the frozen parameters held at the start's values (a
-/// warm start's own), and chooses the lowest objective (the first of equals; NaN loses). The
-/// observer sees every run on its rank. Without `spread` the starts run one after another here.
+/// Runs the optimiser from problem.start; then screens (when the optimiser uses gradients: the
+/// elasticities at the start and at that first optimum, a parameter below the threshold at both
+/// reported flat); then runs from each of `warm` and from the perturbed starts, in that order,
+/// every parameter free, and chooses the lowest objective (the first of equals; NaN loses). The
+/// problem's log_scaled comes from `parameters`. The observer sees every run on its rank.
+/// Without `spread` the starts run one after another here.
 SearchOutcome search(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,
                      const std::vector<std::vector<double>>& warm, const Screening& screening, const MultiStart& starts,
                      const optim::Settings& settings, const optim::Observer& observer = {},

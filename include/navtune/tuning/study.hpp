@@ -83,16 +83,18 @@ struct RecordingData {
 };
 
 /// The optimiser settings a study starts from: the stagnation rule on (the best objective improved
-/// by less than 1e-5, relative, over 10 iterations), as the iteration limit is not convergence.
+/// by less than 1e-5, relative, over 10 iterations), which ends a run only where navtune's
+/// first-order test holds (largest elasticity 1e-3), and three rounds of plateau escape.
 inline optim::Settings default_optimizer_settings() {
   optim::Settings s;
   s.stagnation = {10, 1e-5};
+  s.plateau.rounds = 3;
   return s;
 }
 
-/// Screening: parameters whose elasticity |d log J / d log theta| is below the threshold both at
-/// the configured start and at the optimum reached from it are frozen at their start values in
-/// the other starts (and reported); 0 turns it off.
+/// Screening: the elasticities |d log J / d log theta| of every parameter at the configured start
+/// and at the optimum reached from it, those below the threshold at both reported as flat (a
+/// parameter the data barely constrain); 0 turns it off.
 struct Screening {
   double elasticity_below = 1e-6;
 };

@@ -15,13 +15,25 @@ namespace navtune::tuning {
 
 /// How the optimisation ended: screening, every start, the chosen one (both tuned formats).
 struct SearchRecord {
-  bool converged = false;                    // the chosen start converged by a stated criterion
+  bool converged = false;  // a first-order criterion holds at the chosen start's optimum
+  std::string criterion;   // which ("" when it did not converge)
+  // At the tuned point: the largest |elasticity| of a parameter free to move, and which ("" none).
+  double largest_elasticity = 0.0;
+  std::string largest_elasticity_parameter;
+  // The parameters a bound holds at the tuned point (the gradient points out of the box there).
+  struct AtBound {
+    std::string name;
+    bool upper = false;
+    double elasticity = 0.0;
+  };
+  std::vector<AtBound> at_bounds;
   double elasticity_below = 0.0;             // the screening threshold; 0: screening off
   std::string screening_note;                // why screening did not apply ("" when it did or was off)
   std::vector<ScreenedParameter> screening;  // every free parameter when screening applied
   struct Start {
     std::string origin, status;
     bool converged = false;
+    std::string criterion;
     int iterations = 0, evaluations = 0;
     double value = 0.0;  // training objective at its end
   };
@@ -29,7 +41,9 @@ struct SearchRecord {
   int chosen_start = 0;
 };
 
-SearchRecord make_search_record(const SearchOutcome& outcome, const Screening& screening);
+/// `parameters`: the free parameters in the optimiser's order (names for the elasticities).
+SearchRecord make_search_record(const SearchOutcome& outcome, const Screening& screening,
+                                const std::vector<FreeParameter>& parameters);
 
 struct TunedRecord {
   std::string name;

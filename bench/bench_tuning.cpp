@@ -1,15 +1,16 @@
 // A whole tuning study's cost: tuning/studies/paper-imu-usbl-surface-10s.yaml (IMU+USBL with a
 // surface fix every 10 s) with 16 training seeds in place of its 4, tuned from the paper's filter
-// (the study's start_values, its optimum from before the stopping rule, are dropped: a cold start
-// is the cost a new study pays), run as `navtune tune` runs it (simulation of the training seeds,
-// screening, every start to the stagnation rule, validation on the 200 held-out seeds), in one
-// process with the machine's threads. Figures, not a timed test.
+// (a cold start, as a new user's study starts), run as `navtune tune` runs it (simulation of the
+// training seeds, every start to a first-order criterion with the plateau escape, validation on
+// the 200 held-out seeds), in one process with the machine's threads. Figures, not a timed test.
 //   BM_Study16Seeds/<starts>: the study's own settings with starts.count = <starts> (1, the
 //   configured start alone, is the committed study's; 3 adds two perturbed starts). Counters:
 //   evaluations (objective calls), iterations (Ipopt's, summed over the starts), converged (1
-//   when the chosen start converged), training (the objective at the optimum), seconds (wall),
-//   tuning_s (to the last objective call: the training seeds' simulation and every start) and
-//   validation_s (the rest: 2 x 200 seeds).
+//   when the chosen start converged by a first-order criterion), escapes (plateau escapes of the
+//   chosen start), training (the objective at the optimum), validation_x and validation_y (the
+//   tuned filter's mean MSE on the validation seeds, m^2), seconds (wall), tuning_s (to the last
+//   objective call: the training seeds' simulation and every start) and validation_s (the rest:
+//   2 x 200 seeds).
 #include "navtune/config/study_loader.hpp"
 #include "navtune/tuning/tuner.hpp"
 
@@ -27,7 +28,6 @@ void BM_Study16Seeds(benchmark::State& state) {
   tuning::StudySpec study = config::load_study(root / "tuning/studies/paper-imu-usbl-surface-10s.yaml");
   study.training_seeds.clear();
   for (std::uint64_t s = 101; s < 101 + 16; ++s) study.training_seeds.push_back(s);
-  study.start_values.clear();
   study.starts.count = static_cast<int>(state.range(0));
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "navtune-bench-tuning";
   for (auto _ : state) {
@@ -46,6 +46,9 @@ void BM_Study16Seeds(benchmark::State& state) {
     state.counters["evaluations"] = static_cast<double>(c.history.size());
     state.counters["iterations"] = c.optimizer.iterations;
     state.counters["converged"] = c.optimizer.converged ? 1 : 0;
+    state.counters["escapes"] = c.search.best().result.plateau_escapes;
+    state.counters["validation_x"] = c.validation_after.mse[0].mean;
+    state.counters["validation_y"] = c.validation_after.mse[1].mean;
     state.counters["training"] = c.training_after;
     state.counters["seconds"] = seconds;
   }

@@ -159,6 +159,7 @@ void register_filter_commands(CLI::App& app) {
     }
     config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir,
                               log.manifest.transforms);
+    if (const auto why = eval::tuned_elsewhere(config, log.manifest)) std::cerr << "warning: " << *why << "\n";
     const eval::FilterRun result = eval::run_filter(config, log, !run->trace.empty());
     PairedFiles files;
     log::write_table_file(files.add(out), eval::estimate_table(result.replay.estimate));
@@ -194,6 +195,7 @@ void register_filter_commands(CLI::App& app) {
       const filter::FilterConfig config = config::load_filter(ev->filter);
       config::check_filter_fits(ev->filter, config, log.sensors, time_span(log), "the log " + ev->log_dir,
                                 log.manifest.transforms);
+      if (const auto why = eval::tuned_elsewhere(config, log.manifest)) std::cerr << "warning: " << *why << "\n";
       const eval::FilterRun result = eval::run_filter(config, log);
       if (const auto t = first_non_finite_row(result.replay.estimate))
         throw Error("filter '" + config.name + "' over " + ev->log_dir + ": the estimate is not finite from t = " +

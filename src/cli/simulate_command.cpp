@@ -22,6 +22,7 @@ namespace {
 struct SimulateOptions {
   std::string scenario;
   std::string seed;  // text: parsed with overflow checks (integer_option)
+  std::string preset;  // "": the scenario's own
   std::string out;
   bool overwrite = false;
   bool quiet = false;
@@ -78,6 +79,8 @@ void register_simulate(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("simulate", "Simulate a scenario into a measurement-log directory");
   sub->add_option("scenario", opts->scenario, "Scenario YAML (configs/scenarios/*.yaml)")->required();
   sub->add_option("--seed", opts->seed, "Random seed (default: the scenario's seed)");
+  sub->add_option("--preset", opts->preset,
+                  "The paper's sensor preset instead of the scenario's: as-intended or as-run (the tuning studies')");
   sub->add_option("--out", opts->out, "Output directory (must not exist, or be empty)")->required();
   sub->add_flag("--overwrite", opts->overwrite, "Replace an existing output directory");
   sub->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
@@ -92,7 +95,12 @@ void register_simulate(CLI::App& app) {
       throw InvalidArgument("--out '" + opts->out +
                             "': --overwrite replaces a measurement log only, and this non-empty directory has no "
                             "manifest.yaml");
-    const sim::ScenarioSpec spec = config::load_scenario(opts->scenario);
+    sim::ScenarioSpec spec = config::load_scenario(opts->scenario);
+    if (!opts->preset.empty()) {
+      if (opts->preset != "as-intended" && opts->preset != "as-run")
+        throw InvalidArgument("--preset '" + opts->preset + "': expected as-intended or as-run");
+      sim::apply_preset(spec, opts->preset);
+    }
     const log::MeasurementLog log = sim::simulate(spec, seed.value_or(spec.seed));
     log::write_log(log, opts->out, opts->overwrite);
     if (!opts->quiet) print_summary(log, opts->out);

@@ -121,6 +121,24 @@ filter::FrameNames read_frames(const YamlReader& r, const YAML::Node& root) {
   return f;
 }
 
+// tuned_on: {study, scenario, preset, recordings: [files]}, navtune's record of where it tuned.
+filter::TunedOn read_tuned_on(const YamlReader& r, const YAML::Node& n) {
+  if (!n.IsMap()) r.fail(n, "tuned_on", "expected {study, scenario, preset, recordings}");
+  r.expect_map(n, "tuned_on", {"study", "scenario", "preset", "recordings"});
+  filter::TunedOn t;
+  t.study = r.get_string(n, "tuned_on", "study", "");
+  t.scenario = r.get_string(n, "tuned_on", "scenario", "");
+  t.preset = r.get_string(n, "tuned_on", "preset", "");
+  if (const YAML::Node list = n["recordings"]; list.IsDefined()) {
+    if (!list.IsSequence()) r.fail(list, "tuned_on.recordings", "expected a list of recording files");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsScalar()) r.fail(list[i], "tuned_on.recordings", "expected a file name");
+      t.recordings.push_back(list[i].Scalar());
+    }
+  }
+  return t;
+}
+
 // static_transforms: [{parent, child, translation: [x, y, z], rpy: [roll, pitch, yaw] or
 // rotation: [x, y, z, w]}]: what a launch file's static_transform_publisher lines give.
 std::vector<log::FrameTransform> read_static_transforms(const YamlReader& r, const YAML::Node& list) {
@@ -221,7 +239,8 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
                                         "odom_frame",
                                         "base_link_frame",
                                         "world_frame",
-                                        "static_transforms"};
+                                        "static_transforms",
+                                        "tuned_on"};
     allowed.insert(allowed.end(), kPlumbingKeys.begin(), kPlumbingKeys.end());
     std::vector<std::string> input_names;
     for (const auto& kv : root) {
@@ -275,6 +294,7 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
     cfg.frames = read_frames(r, root);
     if (const YAML::Node t = root["static_transforms"]; t.IsDefined())
       cfg.static_transforms = read_static_transforms(r, t);
+    if (const YAML::Node t = root["tuned_on"]; t.IsDefined()) cfg.tuned_on = read_tuned_on(r, t);
 
     for (const std::string& base : input_names) {
       InputConfig in;

@@ -88,6 +88,18 @@ std::string filter_to_yaml(const filter::FilterConfig& c, const std::string& hea
     line("kappa", shortest(c.ukf.kappa));
     line("beta", shortest(c.ukf.beta));
   }
+  // navtune's own record, never in a robot_localization parameter file (the nested export).
+  if (c.tuned_on && !nested) {
+    const filter::TunedOn& t = *c.tuned_on;
+    std::string v = "{study: " + log::yaml_quoted(t.study) + ", scenario: " + log::yaml_quoted(t.scenario);
+    if (!t.preset.empty()) v += ", preset: " + log::yaml_quoted(t.preset);
+    if (!t.recordings.empty()) {
+      v += ", recordings: [";
+      for (std::size_t i = 0; i < t.recordings.size(); ++i) v += (i ? ", " : "") + log::yaml_quoted(t.recordings[i]);
+      v += "]";
+    }
+    line("tuned_on", v + "}");
+  }
   line("frequency", shortest(c.frequency));
   line("sensor_timeout", shortest(c.sensor_timeout));
   line("two_d_mode", flag(c.two_d_mode));

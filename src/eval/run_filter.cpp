@@ -76,4 +76,17 @@ void read_part_statistics(const std::filesystem::path& path, std::vector<filter:
   }
 }
 
+std::optional<std::string> tuned_elsewhere(const filter::FilterConfig& config, const log::Manifest& manifest) {
+  if (!config.tuned_on) return std::nullopt;
+  const filter::TunedOn& t = *config.tuned_on;
+  const auto preset = manifest.mission.find("preset");
+  const std::string log_preset = preset == manifest.mission.end() || preset->second == "none" ? "" : preset->second;
+  const auto where = [](const std::string& scenario, const std::string& p) {
+    return "'" + scenario + "'" + (p.empty() ? std::string() : " (preset " + p + ")");
+  };
+  if (t.scenario == manifest.scenario && t.preset == log_preset) return std::nullopt;
+  return "this filter was tuned by study '" + t.study + "' on " + where(t.scenario, t.preset) + ", the log is " +
+         where(manifest.scenario, log_preset) + ": the tuning may not carry over (tune on this scenario and preset)";
+}
+
 }  // namespace navtune::eval

@@ -73,6 +73,9 @@ std::string convergence_section(const tuning::SearchRecord& s) {
 std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
                           const std::filesystem::path& dir) {
   std::string md = "# Tuning study: " + spec.name + "\n\n";
+  md += "Scenario `" + spec.scenario.name + "`, preset `" + (spec.scenario.preset.empty() ? "none" : spec.scenario.preset) +
+        "`: the tuned filter is tuned for this scenario and these sensor models (`navtune run` warns on a log of "
+        "another).\n\n";
   md += "Inputs hash `" + result.input_hash + "`; optimiser `" + spec.optimizer.optimizer + "`; " +
         std::to_string(spec.training_seeds.size()) + " training seeds, " +
         std::to_string(spec.validation_seeds.size()) + " held-out validation seeds. Objective: " +

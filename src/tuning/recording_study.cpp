@@ -403,6 +403,9 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
   result.tuned = space.from_x(result.optimizer.x);
   result.training_after = result.optimizer.value;
   result.tuned_filter = tuned_filter(spec.filter, stream, training_logs.front().sensors, result.tuned);
+  filter::TunedOn on{spec.name, rd.train.front().log.manifest.scenario, "", {}};
+  for (const auto& t : rd.train) on.recordings.push_back(t.name);
+  result.tuned_filter.tuned_on = on;
 
   // Held-out parts: the rest of a split recording (the filter runs the whole recording, the
   // alignment is the training part's), or whole validation recordings.

@@ -310,6 +310,7 @@ class CandidateTuner {
     r.training_after = r.optimizer.value;
     r.gradient_memory = training.planned_memory();
     r.tuned_filter = tuned_filter(spec_.filter, training.stream(), training.sensors(), r.tuned);
+    r.tuned_filter.tuned_on = filter::TunedOn{spec_.name, scenario.name, scenario.preset, {}};
 
     // Held-out validation: the configured (hand-set) filter and the tuned one, same seeds.
     eval::ExperimentSpec validation;

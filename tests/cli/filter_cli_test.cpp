@@ -67,6 +67,35 @@ TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
   EXPECT_NE(b.find("\"from_diagonal\": false"), std::string::npos);
 }
 
+TEST_F(FilterCli, ATunedFilterWarnsOnALogOfAnotherPresetOrScenarioAndNotOnItsOwn) {
+  // The fixture's log is the paper scenario as-intended; the filter says it was tuned as-run.
+  const std::string filter = testing::read_file(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));
+  testing::write_file(dir / "tuned.yaml", filter + "\ntuned_on: {study: t, scenario: paper, preset: as-run}\n");
+  const std::string tuned = (dir / "tuned.yaml").string();
+  Result r = run("run " + tuned + " --log " + log_dir() + " -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: this filter was tuned by study 't' on 'paper' (preset as-run)"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("the log is 'paper' (preset as-intended)"), std::string::npos) << r.err;
+  r = run("evaluate --log " + log_dir() + " --filter " + tuned, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: this filter was tuned"), std::string::npos) << r.err;
+  // The same scenario simulated with the tuned preset: no warning.
+  const std::string as_run = (dir / "as-run").string();
+  ASSERT_EQ(run("simulate configs/scenarios/paper.yaml --preset as-run --seed 3 --out " + as_run + " -q", dir).exit_code,
+            0);
+  r = run("run " + tuned + " --log " + as_run + " -q", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  // An untuned configuration never warns.
+  r = run("run configs/filters/paper-imu-dvl-usbl.yaml --log " + as_run + " -q", dir);
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  // A preset that does not exist is bad input.
+  r = run("simulate configs/scenarios/paper.yaml --preset as-sailed --out " + (dir / "x").string(), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--preset 'as-sailed'"), std::string::npos) << r.err;
+}
+
 TEST_F(FilterCli, EvaluatePrintsTheHorizontalAccuracyAndTheErrorAtGivenTimes) {
   ASSERT_EQ(run("run configs/filters/paper-imu-dvl-usbl.yaml -q --log " + log_dir(), dir).exit_code, 0);
   const Result r = run("evaluate --log " + log_dir() + " --at 10,100 --json " + (dir / "m.json").string(), dir);

@@ -51,6 +51,11 @@ TEST(FilterLoader, RosTwoParameterFileNestingAndFullMatrices) {
   EXPECT_DOUBLE_EQ(cfg.inputs[0].rejection, 3.0);
 }
 
+const std::string kTunedBase =
+    "frequency: 20\npose0: usbl\n"
+    "pose0_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, "
+    "false]\n";
+
 TEST(FilterLoader, NodeInputKindsFramesAndStaticTransformsSurviveAWriteAndReload) {
   TempDir dir("filter");
   const std::string mask =
@@ -91,6 +96,28 @@ TEST(FilterLoader, NodeInputKindsFramesAndStaticTransformsSurviveAWriteAndReload
   EXPECT_EQ(again.static_transforms[0].rotation, cfg.static_transforms[0].rotation);
   EXPECT_EQ(again.inputs[0].queue_size, 10);
   EXPECT_EQ(again.frames.world, "map");
+}
+
+TEST(FilterLoader, WhereATunedFilterWasTunedSurvivesAWriteAndStaysOutOfTheRosExport) {
+  TempDir dir("filter");
+  testing::write_file(dir / "f.yaml",
+                      kTunedBase + "tuned_on: {study: s10, scenario: paper-surface, preset: as-run}\n");
+  const auto cfg = load_filter(dir / "f.yaml");
+  ASSERT_TRUE(cfg.tuned_on.has_value());
+  EXPECT_EQ(cfg.tuned_on->study, "s10");
+  EXPECT_EQ(cfg.tuned_on->scenario, "paper-surface");
+  EXPECT_EQ(cfg.tuned_on->preset, "as-run");
+  EXPECT_TRUE(cfg.tuned_on->recordings.empty());
+  testing::write_file(dir / "g.yaml", filter_to_yaml(cfg, "rewritten"));
+  const auto again = load_filter(dir / "g.yaml");
+  ASSERT_TRUE(again.tuned_on.has_value());
+  EXPECT_EQ(again.tuned_on->preset, "as-run");
+  // robot_localization's parameter file does not carry navtune's record.
+  EXPECT_EQ(filter_to_yaml(cfg, "x", "ekf_filter_node").find("tuned_on"), std::string::npos);
+  testing::write_file(dir / "h.yaml", kTunedBase + "tuned_on: {study: r, scenario: pool, recordings: [a.bag, b.bag]}\n");
+  EXPECT_EQ(load_filter(dir / "h.yaml").tuned_on->recordings, (std::vector<std::string>{"a.bag", "b.bag"}));
+  testing::write_file(dir / "bad.yaml", kTunedBase + "tuned_on: {study: r, scenery: pool}\n");
+  EXPECT_THROW(load_filter(dir / "bad.yaml"), ConfigError);
 }
 
 struct Case {

@@ -540,6 +540,12 @@ TEST(TunedRegression, EveryCommittedStudyConvergedOnItsCurrentInputs) {
     const auto& chosen = r.search.starts[static_cast<std::size_t>(r.search.chosen_start)];
     EXPECT_TRUE(chosen.converged) << r.name;
     EXPECT_EQ(r.status.find("limit"), std::string::npos) << r.name << ": " << r.status;
+    // Converged means a first-order criterion, named, held at the tuned point; a stall never is.
+    const bool ipopts = r.search.criterion.rfind("Ipopt's", 0) == 0;
+    const bool navtunes = r.search.criterion.rfind("navtune's first-order test", 0) == 0;
+    EXPECT_TRUE(ipopts || navtunes) << r.name << ": criterion '" << r.search.criterion << "'";
+    if (navtunes) EXPECT_LE(r.search.largest_elasticity, 1e-3) << r.name;
+    EXPECT_EQ(r.status.find("converged: stagnation"), std::string::npos) << r.name << ": " << r.status;
   }
 }
 
@@ -587,18 +593,25 @@ TEST(TunedRegression, PeriodSearchAnswerIsTheLongestFeasibleCandidate) {
   }
 }
 
-TEST(TunedRegression, AShortReTuningFromThePapersQReachesTheRecordedOptimum) {
+TEST(TunedRegression, AShortReTuningFromThePapersQSaysItDidNotConvergeAndDoesNotBeatTheRecordedOptimum) {
+  // 25 iterations are far from the recorded run's: the short run must stop at its limit, say it
+  // did not converge, and (the recorded optimum being a first-order point the full run reached
+  // from the same start) end no lower than it.
   const TunedRecord r = config::load_tuned(testing::source_path("tuning/tuned/paper-imu-usbl/tuned.yaml"));
   StudySpec study = config::load_study(testing::source_path(r.study));
   study.optimizer.max_iterations = 25;
   study.optimizer.max_evaluations = 400;  // the iterations bind
+  study.starts.count = 1;
   TempDir dir("retune");
   RunOptions options;
   options.out = dir.path();
   const StudyResult result = run_study(study, options);
-  const double reached = result.candidates[0].training_after;
-  EXPECT_LE(reached, r.training_after * 1.05)
-      << "re-tuning reached " << reached << ", recorded optimum " << r.training_after;
+  const TuneResult& c = result.candidates[0];
+  EXPECT_FALSE(c.optimizer.converged) << c.optimizer.status;
+  EXPECT_NE(c.optimizer.status.find("iteration limit"), std::string::npos) << c.optimizer.status;
+  EXPECT_GE(c.training_after, r.training_after * (1 - 1e-9))
+      << "a 25-iteration run reached " << c.training_after << ", below the recorded optimum " << r.training_after;
+  EXPECT_LT(c.training_after, c.training_before);
 }
 
 }  // namespace

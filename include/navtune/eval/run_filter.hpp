@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace navtune::eval {
 
@@ -19,6 +20,11 @@ struct FilterRun {
 /// Prepares the measurements from the log's sensors only (the filter never sees truth),
 /// replays them, and scores the estimate if the log carries truth.
 FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementLog& log, bool keep_trace = false);
+
+/// Why a tuned configuration may not carry over to `manifest`'s log: it was tuned on another
+/// scenario, or on the same scenario with another preset (e.g. a noise-free IMU). Nothing when
+/// the configuration is not a tuned one or the log matches.
+std::optional<std::string> tuned_elsewhere(const filter::FilterConfig& config, const log::Manifest& manifest);
 
 /// Writes the trace as CSV: t, part, initialized, accepted, d2, m, mask (15 characters 0/1),
 /// then z_<state>, r_<state> (variance), nu_<state> (innovation), s_<state> (diag S) for the

@@ -6,6 +6,7 @@
 #include "navtune/filter/measurement.hpp"
 #include "navtune/log/measurement_log.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,15 @@ struct FrameNames {
   std::string world = "odom";  // world_frame: = odom_frame unless given
 };
 
+/// Where navtune tuned a configuration (its `tuned_on` key, which robot_localization's parameter
+/// files never carry), so that a run on other data can say the tuning may not carry over.
+struct TunedOn {
+  std::string study;
+  std::string scenario;                 // the scenario's (or the training recording's) name
+  std::string preset;                   // the scenario's preset; "" for recordings
+  std::vector<std::string> recordings;  // the training recordings' files; empty for a scenario
+};
+
 struct FilterConfig {
   std::string name;
   FilterType type = FilterType::Ekf;
@@ -91,6 +101,7 @@ struct FilterConfig {
   FrameNames frames;
   // The launch file's static_transform_publisher equivalents, beside a log's own /tf_static.
   std::vector<log::FrameTransform> static_transforms;
+  std::optional<TunedOn> tuned_on;  // set in a tuned configuration
 };
 
 }  // namespace navtune::filter

@@ -2,6 +2,7 @@
 // Sub-commands of the navtune executable. CLI11 stays inside src/cli.
 #include <CLI/CLI.hpp>
 
+#include "navtune/check/preflight.hpp"
 #include "navtune/tuning/tuner.hpp"
 
 #include <cstdint>
@@ -24,6 +25,10 @@ void register_tuning_commands(CLI::App& app);
 
 void register_selection_commands(CLI::App& app);
 void register_import(CLI::App& app);
+void register_check(CLI::App& app);
+
+/// A pre-flight finding on one line: "imu (imu0) accelerometer: evidence; fix: ...".
+std::string finding_line(const check::Finding& finding);
 
 /// Writes a study's report.md and, when a candidate was chosen, its filter.yaml, ekf.yaml
 /// (robot_localization export) and tuned.yaml into `out` (each file atomically). The export names

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   navtune::cli::register_tuning_commands(app);
   navtune::cli::register_selection_commands(app);
   navtune::cli::register_import(app);
+  navtune::cli::register_check(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 // navtune export-rl <tuned.yaml> --out ekf.yaml
 #include "commands.hpp"
 
+#include "navtune/check/preflight.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/filter_writer.hpp"
 #include "navtune/config/study_loader.hpp"
@@ -34,9 +35,20 @@ namespace fs = std::filesystem;
 
 struct TuneOptions {
   std::string study, out;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, ignore_check = false;
   std::string threads;
 };
+
+// The pre-flight checks of every training and validation recording: their failures, one line each
+// ("recording: input (parameter) check: evidence; fix: ...").
+std::vector<std::string> failed_checks(const tuning::StudySpec& spec) {
+  std::vector<std::string> out;
+  for (const auto* set : {&spec.recordings->train, &spec.recordings->validate})
+    for (const tuning::RecordingLog& r : *set)
+      for (const check::Finding& f : check::check_log(spec.filter, r.log).failures())
+        out.push_back(r.name + ": " + finding_line(f));
+  return out;
+}
 
 // The robot_localization parameter file beside a tuned result: ekf.yaml or ukf.yaml, after the node.
 std::string rl_file_name(const filter::FilterConfig& cfg) {
@@ -129,7 +141,20 @@ int tune(const TuneOptions& o) {
     };
   }
   if (spec.recordings) {
-    const tuning::RecordingStudyResult result = tuning::run_recording_study(spec, run);
+    // A recording that breaks the filter's conventions would have Q fitted to the error: refused
+    // unless the user says to go on, and then the result says so.
+    std::vector<std::string> failed;
+    if (cluster.is_root()) failed = failed_checks(spec);
+    if (!failed.empty() && !o.ignore_check) {
+      std::string message = "study '" + spec.name + "': pre-flight checks failed (navtune check explains them; " +
+                            "--ignore-check tunes anyway):";
+      for (const auto& f : failed) message += "\n  " + f;
+      throw InvalidArgument(message);
+    }
+    for (const auto& f : failed)
+      std::cerr << "navtune: warning: pre-flight check failed, tuning anyway (--ignore-check): " << f << "\n";
+    tuning::RecordingStudyResult result = tuning::run_recording_study(spec, run);
+    result.checks_overridden = failed;
     if (!o.quiet) std::fprintf(stderr, "\n");
     log::write_text_file_atomically(out / "report.md", report::recording_tuning_report(spec, result, o.study));
     log::write_text_file_atomically(
@@ -213,6 +238,8 @@ void register_tuning_commands(CLI::App& app) {
       ->required();
   sub->add_flag("--resume", t->resume, "Continue an interrupted run from its evaluation log");
   sub->add_flag("-q,--quiet", t->quiet, "No progress line");
+  sub->add_flag("--ignore-check", t->ignore_check,
+                "Tune a recording study although a pre-flight check fails (recorded in tuned.yaml and the report)");
   sub->add_option("--threads", t->threads, "Worker threads (default: all cores); results do not depend on it");
   set_action(
       sub, [t]() { return tune(*t); }, true);

@@ -256,8 +256,13 @@ filter::FilterConfig load_filter(const std::filesystem::path& file) {
         r.get_double(root, "", "sensor_timeout", 1.0 / cfg.frequency, Range::up_to(limits::kMaxDuration));
     cfg.two_d_mode = r.get_bool(root, "", "two_d_mode", false);
     cfg.base.dynamic_process_noise_covariance = r.get_bool(root, "", "dynamic_process_noise_covariance", false);
-    cfg.gravitational_acceleration =
-        r.get_double(root, "", "gravitational_acceleration", 9.80665, Range::positive_up_to(limits::kMaxSpeed));
+    // robot_localization removes g R(q)^T z from an IMU's acceleration with the message's own q; an
+    // IMU whose q is relative to a z-down (NED) world needs g < 0 there, so only 0 is refused.
+    cfg.gravitational_acceleration = r.get_double(root, "", "gravitational_acceleration", 9.80665,
+                                                  Range::within(-limits::kMaxSpeed, limits::kMaxSpeed));
+    if (cfg.gravitational_acceleration == 0.0)
+      r.fail(root["gravitational_acceleration"], "gravitational_acceleration",
+             "expected a non-zero number (9.80665; negative for an IMU whose orientation is relative to NED)");
     if (root["process_noise_covariance"].IsDefined())
       cfg.base.process_noise_covariance =
           read_covariance(r, root["process_noise_covariance"], "process_noise_covariance");

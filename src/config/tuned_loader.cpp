@@ -110,7 +110,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
         root["format"].Scalar() == "navtune-tuned-recording/1")
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer",
-                    "objective", "held_out", "values", "starts", "screening"});
+                    "objective", "held_out", "preflight", "values", "starts", "screening"});
     else
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",

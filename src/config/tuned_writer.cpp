@@ -157,6 +157,10 @@ std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning:
        "\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) +
        "\n";
   o += recording_held_out_yaml(r.before, r.after);
+  if (!r.checks_overridden.empty()) {
+    o += "preflight:  # failed pre-flight checks, tuned past with --ignore-check\n  overridden:\n";
+    for (const auto& c : r.checks_overridden) o += "    - " + log::yaml_quoted(c) + "\n";
+  }
   o += "values:\n";
   const std::vector<double> flat = tuning::to_vector(r.tuned);
   for (const auto& p : r.parameters) o += "  " + log::yaml_quoted(p.name) + ": " + shortest(p.value_in(flat)) + "\n";

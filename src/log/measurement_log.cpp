@@ -408,6 +408,23 @@ std::vector<std::string> table_columns(const SensorInfo& info) {
   return columns;
 }
 
+MeasurementLog truncate_log(const MeasurementLog& log, double t_end) {
+  MeasurementLog out = log;
+  for (auto& s : out.sensors) {
+    const std::size_t keep =
+        static_cast<std::size_t>(std::upper_bound(s.table.t.begin(), s.table.t.end(), t_end) - s.table.t.begin());
+    s.table.t.resize(keep);
+    s.table.data.resize(keep * s.table.cols());
+  }
+  if (out.truth) {
+    const std::size_t keep = static_cast<std::size_t>(
+        std::upper_bound(out.truth->t.begin(), out.truth->t.end(), t_end) - out.truth->t.begin());
+    out.truth->t.resize(keep);
+    out.truth->data.resize(keep * out.truth->cols());
+  }
+  return out;
+}
+
 const SensorSeries* MeasurementLog::find(std::string_view name) const {
   for (const auto& sensor : sensors) {
     if (sensor.info.name == name) return &sensor;

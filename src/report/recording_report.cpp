@@ -36,7 +36,13 @@ std::string recording_tuning_report(const tuning::StudySpec& spec, const tuning:
        "): " + r.optimizer.status + "; " + std::to_string(r.optimizer.evaluations) +
        " evaluations. Training objective " + sig(r.training_before, 6) + " -> " + sig(r.training_after, 6) + ".\n";
   o += "- **Free:** Q's diagonal (R is each message's covariance, as robot_localization takes it, so it is not "
-       "tuned: a tuned R could not be written to robot_localization's parameter file).\n\n";
+       "tuned: a tuned R could not be written to robot_localization's parameter file).\n";
+  if (!r.checks_overridden.empty()) {
+    o += "- **Pre-flight checks overridden** (`--ignore-check`): these failed and were tuned past, so the result "
+         "fits Q to them:\n";
+    for (const auto& c : r.checks_overridden) o += "  - " + c + "\n";
+  }
+  o += "\n";
   o += convergence_section(tuning::make_search_record(r.search, spec.screening)) + "\n";
   for (std::size_t i = 0; i < r.before.size(); ++i) {
     const tuning::WindowScore& b = r.before[i];

@@ -138,23 +138,6 @@ std::pair<double, double> log_span(const log::MeasurementLog& log) {
   return {a, b};
 }
 
-log::MeasurementLog truncate_log(const log::MeasurementLog& log, double t_end) {
-  log::MeasurementLog out = log;
-  for (auto& s : out.sensors) {
-    const std::size_t keep =
-        static_cast<std::size_t>(std::upper_bound(s.table.t.begin(), s.table.t.end(), t_end) - s.table.t.begin());
-    s.table.t.resize(keep);
-    s.table.data.resize(keep * s.table.cols());
-  }
-  if (out.truth) {
-    const std::size_t keep = static_cast<std::size_t>(
-        std::upper_bound(out.truth->t.begin(), out.truth->t.end(), t_end) - out.truth->t.begin());
-    out.truth->t.resize(keep);
-    out.truth->data.resize(keep * out.truth->cols());
-  }
-  return out;
-}
-
 std::pair<double, double> Alignment2D::apply(double x, double y) const {
   const double c = std::cos(theta), s = std::sin(theta);
   return {c * x - s * y + tx, s * x + c * y + ty};
@@ -305,7 +288,7 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
   if (rd.train_until > 0.0) {
     const auto [a, b] = log_span(rd.train.front().log);
     result.split_time = a + rd.train_until * (b - a);
-    training_logs.push_back(truncate_log(rd.train.front().log, result.split_time));
+    training_logs.push_back(log::truncate_log(rd.train.front().log, result.split_time));
   } else {
     for (const auto& r : rd.train) training_logs.push_back(r.log);
   }

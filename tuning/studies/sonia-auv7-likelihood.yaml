@@ -1,7 +1,9 @@
 # SONIA AUV7, IMU + DVL + depth in robot_localization's EKF (configs/filters/sonia-auv7-ekf.yaml),
 # Q tuned by the innovation likelihood on the y10 pool run and checked on the x15 run (NIS per
 # input before and after). No truth: the recordings are real. R is each message's covariance
-# (the mapping's for the DVL and depth), as robot_localization takes it, so only Q is free.
+# (the mapping's for the DVL and depth), as robot_localization takes it, so only Q is free. The
+# filter's frames were fixed after `navtune check` (see its comments); `navtune tune` runs those
+# checks on both recordings first.
 name: sonia-auv7-likelihood
 filter: ../../configs/filters/sonia-auv7-ekf.yaml
 recordings:
@@ -11,4 +13,6 @@ recordings:
 free:
   process_noise: {entries: all, bounds: [1e-6, 10]}
 objective: {kind: innovation_nll}
-optimizer: {name: ipopt, max_iterations: 40, max_evaluations: 200}
+# Ipopt runs to its own optimality test (stagnation off): with the fixed frames the likelihood is
+# flat enough near the optimum that the stagnation rule would stop it first.
+optimizer: {name: ipopt, max_iterations: 500, max_evaluations: 3000, stagnation: off}

@@ -147,6 +147,10 @@ struct MeasurementLog {
   const SensorSeries* find(std::string_view name) const;
 };
 
+/// The log with every sample (and truth row) stamped after t_end removed: the training part of a
+/// time split, or the first seconds of a log.
+MeasurementLog truncate_log(const MeasurementLog& log, double t_end);
+
 /// Writes the directory atomically: everything goes to a sibling temporary directory that is
 /// renamed to `dir` at the end, so an interrupted or failed write leaves no `dir` behind.
 /// `dir` must not exist (or be an empty directory) unless `overwrite` is set. Throws IoError.

@@ -31,9 +31,6 @@ namespace navtune::tuning {
 /// without samples.
 std::pair<double, double> log_span(const log::MeasurementLog& log);
 
-/// The log with every sample stamped after t_end removed (the training part of a time split).
-log::MeasurementLog truncate_log(const log::MeasurementLog& log, double t_end);
-
 /// A 2-D rigid transform p = R(theta) q + t, taking reference (ENU) positions q to the filter's
 /// world frame.
 struct Alignment2D {
@@ -102,6 +99,9 @@ struct RecordingStudyResult {
   std::vector<WindowScore> before, after;  // per held-out part: the configured and the tuned filter
   double split_time = 0.0;                 // the absolute split time (time split only)
   bool gradient = false;                   // the optimiser used the exact gradient
+  // Failed pre-flight checks the caller chose to tune past (navtune tune --ignore-check), one line
+  // each ("recording: input (parameter) check: evidence"); written to tuned.yaml and the report.
+  std::vector<std::string> checks_overridden;
 };
 
 /// Tunes the study's free parameters on the training part(s) and scores the configured and the

@@ -3,12 +3,12 @@ frequency: 30
 sensor_timeout: 0.1
 two_d_mode: false
 dynamic_process_noise_covariance: false
-gravitational_acceleration: 9.80665
-process_noise_covariance: [0.047735169091085036, 0.047735169091085036, 0.12481190198483297, 1.1542284327936687e-06, 9.610908366165111e-06, 5.2832992073101185e-05, 0.7012653036938281, 0.2192426107175963, 10.000000000000002, 0.0042625848507031475, 0.006487882897723603, 0.004272203209004721, 0.20121236097447553, 0.13828468429087853, 10.000000000000002]
+gravitational_acceleration: -9.80665
+process_noise_covariance: [0.03560503973172267, 0.03560503973172267, 0.0996135019897311, 1.9017581378647648e-06, 3.272931231042253e-06, 0.04158972694145786, 0.0005076328550635037, 0.00033044687405310016, 9.541367802921592e-05, 0.004139351306190706, 0.0061369550264603724, 0.004309040205330352, 0.006169845327910736, 0.002165253172948317, 0.060747205531162835]
 initial_estimate_covariance: [1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09]
 
 imu0: imu
-imu0_config: [false, false, false, true, true, true, false, false, false, true, true, true, true, true, true]
+imu0_config: [false, false, false, false, false, false, false, false, false, true, true, true, true, true, true]
 imu0_remove_gravitational_acceleration: true
 
 twist0: dvl
@@ -19,5 +19,5 @@ pose0_config: [false, false, true, false, false, false, false, false, false, fal
 
 static_transforms:
   - {parent: /ENU, child: odom, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}
-  - {parent: /ENU, child: base_link, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}
-  - {parent: base_link, child: imu, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}
+  - {parent: /ENU, child: base_link, translation: [0, 0, 0], rotation: [1, 0, 0, 6.123233995736766e-17]}
+  - {parent: base_link, child: imu, translation: [0, 0, 0], rotation: [1, 0, 0, 6.123233995736766e-17]}

@@ -23,9 +23,11 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDegree = kPi / 180.0;
 
 // --- Thresholds (docs/recordings.md, "Pre-flight checks", gives the reasons) ---
-// Still window: accelerometer scatter (total sd over the axes) and mean gyro rate.
-constexpr double kStillAccelSd = 0.5;   // m/s^2
-constexpr double kStillGyroRate = 0.1;  // rad/s
+// Still window: accelerometer and gyro scatter (total sd over the axes). The gyro's is loose
+// enough to hold in deg/s too (a MEMS gyro's noise is ~0.3 deg/s), so that a gyro in the wrong
+// unit still gets its window; a constant rate (a bias) is no motion.
+constexpr double kStillAccelSd = 0.5;  // m/s^2
+constexpr double kStillGyroSd = 0.5;   // rad/s (or deg/s)
 // Gravity: a MEMS accelerometer's bias and a vehicle's tilt at rest, per horizontal axis.
 constexpr double kTiltAllowance = 0.2;  // m/s^2
 constexpr double kLocalGravityLow = 9.78, kLocalGravityHigh = 9.83;
@@ -125,7 +127,7 @@ struct StillWindow {
   double from = 0.0, to = 0.0;
   bool still = false;                              // met both criteria; otherwise the log's first seconds
   double accel_sd = 0.0;                           // total sd of the three axes, m/s^2
-  double gyro_rate = 0.0;                          // mean |omega|, in the file's unit
+  double gyro_sd = 0.0;                            // total sd of the three axes, in the file's unit
   Vec3 accel = Vec3::Zero(), gyro = Vec3::Zero();  // means, sensor frame
   std::size_t samples = 0;
 };
@@ -141,15 +143,18 @@ StillWindow find_still_window(const log::Table& table, double seconds) {
   Vec3 centre = Vec3::Zero();
   for (std::size_t r = 0; r < n; ++r) centre += Vec3(table.row(r) + kA);
   centre /= static_cast<double>(n);
-  std::vector<Vec3> sa(n + 1, Vec3::Zero()), sa2(n + 1, Vec3::Zero()), sw(n + 1, Vec3::Zero());
-  std::vector<double> swn(n + 1, 0.0);
+  Vec3 centre_w = Vec3::Zero();
+  for (std::size_t r = 0; r < n; ++r) centre_w += Vec3(table.row(r) + kW);
+  centre_w /= static_cast<double>(n);
+  std::vector<Vec3> sa(n + 1, Vec3::Zero()), sa2(n + 1, Vec3::Zero()), sw(n + 1, Vec3::Zero()),
+      sw2(n + 1, Vec3::Zero());
   for (std::size_t r = 0; r < n; ++r) {
     const Vec3 a = Vec3(table.row(r) + kA) - centre;
-    const Vec3 g(table.row(r) + kW);
+    const Vec3 g = Vec3(table.row(r) + kW) - centre_w;
     sa[r + 1] = sa[r] + a;
     sa2[r + 1] = sa2[r] + a.cwiseProduct(a);
     sw[r + 1] = sw[r] + g;
-    swn[r + 1] = swn[r] + g.norm();
+    sw2[r + 1] = sw2[r] + g.cwiseProduct(g);
   }
   const auto measure = [&](std::size_t i, std::size_t j) {  // rows [i, j]
     StillWindow m;
@@ -159,11 +164,12 @@ StillWindow find_still_window(const log::Table& table, double seconds) {
     m.from = table.t[i];
     m.to = table.t[j];
     m.accel_sd = std::sqrt(var.sum());
-    m.gyro_rate = (swn[j + 1] - swn[i]) / count;
+    const Vec3 mean_w = (sw[j + 1] - sw[i]) / count;
+    m.gyro_sd = std::sqrt(((sw2[j + 1] - sw2[i]) / count - mean_w.cwiseProduct(mean_w)).cwiseMax(0.0).sum());
     m.accel = mean + centre;
-    m.gyro = (sw[j + 1] - sw[i]) / count;
+    m.gyro = mean_w + centre_w;
     m.samples = j - i + 1;
-    m.still = m.accel_sd <= kStillAccelSd && m.gyro_rate <= kStillGyroRate;
+    m.still = m.accel_sd <= kStillAccelSd && m.gyro_sd <= kStillGyroSd;
     return m;
   };
   std::optional<StillWindow> best;
@@ -186,7 +192,7 @@ StillWindow find_still_window(const log::Table& table, double seconds) {
 std::string window_text(const StillWindow& w, double t0) {
   return (w.still ? "at rest (still window " : "in the first seconds (no still window found; ") + num(w.from - t0) +
          " to " + num(w.to - t0) + " s, " + std::to_string(w.samples) + " samples, accelerometer sd " +
-         num(w.accel_sd, 2) + " m/s^2, mean |gyro| " + num(w.gyro_rate, 2) + ")";
+         num(w.accel_sd, 2) + " m/s^2, gyro sd " + num(w.gyro_sd, 2) + ")";
 }
 
 // The rotation that brings the measured specific force onto base_link's +z, composed with the
@@ -388,9 +394,11 @@ void check_gyro(const InputContext& c, const StillWindow& w, std::vector<Finding
                window_text(w, c.t0) + "; largest |rate| in the log " + num(peak) + " rad/s";
   Severity s = Severity::Pass;
   if (bias > kGyroBiasFail) {
-    s = w.still ? Severity::Fail : Severity::Warn;
+    // A warning only: a slow turn looks alike; orientation-rate tells deg/s for sure.
+    s = Severity::Warn;
     f.fix = "a bias of " + num(bias) +
-            " rad/s is no MEMS bias (< 0.01 rad/s); values ~57x too large are deg/s: " + "convert the rates to rad/s";
+            " rad/s is no MEMS bias (< 0.01 rad/s); values ~57x too large are deg/s: convert the rates to rad/s (or "
+            "the vehicle was turning: see orientation-rate)";
   } else if (bias > kGyroBiasWarn) {
     s = Severity::Warn;
     f.fix =
@@ -480,6 +488,7 @@ void check_orientation(const InputContext& c, const filter::MeasurementStream& p
                    num(pitch_g) + " rad (off by " + num(d) + " rad)";
       // Gravity removal with this orientation is judged by what it leaves (gravity-removal).
       const bool matters = any_of(in.config, kRoll, kPitch);
+      if (!matters) t.evidence += "; " + in.parameter + "_config fuses neither roll nor pitch";
       if (d > kTiltDisagreeFail) {
         t.severity = unless_unfused(Severity::Fail, matters);
         t.fix =
@@ -598,7 +607,7 @@ void check_depth(const InputContext& c, std::vector<Finding>& out) {
     f.fix = "the log starts " + num(-first) +
             " m deep: a run usually starts at the surface; check the surface pressure (gauge vs absolute) and the "
             "water density";
-  } else if (hi > 0.5) {
+  } else if (hi > 1.0) {
     f.severity = Severity::Warn;
     f.fix = "readings " + num(hi) +
             " m above the surface: a surface pressure set too high, or waves in a shallow "
@@ -723,8 +732,11 @@ void check_stamps(const InputContext& c, std::vector<Finding>& out) {
   }
   std::size_t zeros = 0, backwards = 0, duplicates = 0;
   std::vector<double> dt;
+  // The node drops data stamped at or before 0; as the front end, only a recording is held to it
+  // (a simulated log's clock starts at 0 with the mission).
+  const bool recorded = c.sensor.info.receive_times;
   for (std::size_t r = 0; r < n; ++r) {
-    zeros += !(table.t[r] > 0.0);
+    zeros += recorded && !(table.t[r] > 0.0);
     if (r == 0) continue;
     const double d = table.t[r] - table.t[r - 1];
     backwards += d < 0.0;

@@ -5,6 +5,7 @@
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/config/import_mapping_loader.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/core/number_text.hpp"
 #include "navtune/log/measurement_log.hpp"
 #include "navtune/recording/import.hpp"
 
@@ -39,10 +40,10 @@ double log_span(const log::MeasurementLog& log) {
 int run_check(const CheckOptions& o) {
   if (!(o.replay_seconds > 0.0 && o.replay_seconds <= 1e6))
     throw InvalidArgument("--replay-seconds: expected a number of seconds in (0, 1e+06], found " +
-                          std::to_string(o.replay_seconds));
+                          shortest(o.replay_seconds));
   if (!(o.still_seconds > 0.0 && o.still_seconds <= 3600.0))
     throw InvalidArgument("--still-seconds: expected a number of seconds in (0, 3600], found " +
-                          std::to_string(o.still_seconds));
+                          shortest(o.still_seconds));
   std::error_code ec;
   if (!fs::exists(o.input, ec)) throw InvalidArgument("'" + o.input + "': no such file or directory");
   // A log directory is read as it is; anything else is a recording, imported in memory.

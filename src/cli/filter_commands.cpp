@@ -161,8 +161,12 @@ void register_filter_commands(CLI::App& app) {
     config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir,
                               log.manifest.transforms);
     // The pre-flight checks' failures as warnings: the run goes ahead (navtune check explains them).
-    for (const check::Finding& f : check::check_log(config, log).failures())
-      std::cerr << "navtune: warning: pre-flight check failed: " << finding_line(f) << "\n";
+    try {
+      for (const check::Finding& f : check::check_log(config, log).failures())
+        std::cerr << "navtune: warning: pre-flight check failed: " << finding_line(f) << "\n";
+    } catch (const Error& e) {  // the run itself reports what is wrong with the input
+      std::cerr << "navtune: warning: pre-flight checks not run: " << e.what() << "\n";
+    }
     const eval::FilterRun result = eval::run_filter(config, log, !run->trace.empty());
     PairedFiles files;
     log::write_table_file(files.add(out), eval::estimate_table(result.replay.estimate));

@@ -2,6 +2,7 @@
 // navtune evaluate --log DIR [--filter FILE | --estimate FILE] [--json FILE]
 #include "commands.hpp"
 
+#include "navtune/check/preflight.hpp"
 #include "navtune/config/filter_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/eval/metrics.hpp"
@@ -159,7 +160,15 @@ void register_filter_commands(CLI::App& app) {
     }
     config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir,
                               log.manifest.transforms);
-    if (const auto why = eval::tuned_elsewhere(config, log.manifest)) std::cerr << "warning: " << *why << "\n";
+    if (const auto why = eval::tuned_elsewhere(config, log.manifest))
+      std::cerr << "navtune: warning: " << *why << "\n";
+    // The pre-flight checks' failures as warnings: the run goes ahead (navtune check explains them).
+    try {
+      for (const check::Finding& f : check::check_log(config, log).failures())
+        std::cerr << "navtune: warning: pre-flight check failed: " << finding_line(f) << "\n";
+    } catch (const Error& e) {  // the run itself reports what is wrong with the input
+      std::cerr << "navtune: warning: pre-flight checks not run: " << e.what() << "\n";
+    }
     const eval::FilterRun result = eval::run_filter(config, log, !run->trace.empty());
     PairedFiles files;
     log::write_table_file(files.add(out), eval::estimate_table(result.replay.estimate));
@@ -195,7 +204,8 @@ void register_filter_commands(CLI::App& app) {
       const filter::FilterConfig config = config::load_filter(ev->filter);
       config::check_filter_fits(ev->filter, config, log.sensors, time_span(log), "the log " + ev->log_dir,
                                 log.manifest.transforms);
-      if (const auto why = eval::tuned_elsewhere(config, log.manifest)) std::cerr << "warning: " << *why << "\n";
+      if (const auto why = eval::tuned_elsewhere(config, log.manifest))
+        std::cerr << "navtune: warning: " << *why << "\n";
       const eval::FilterRun result = eval::run_filter(config, log);
       if (const auto t = first_non_finite_row(result.replay.estimate))
         throw Error("filter '" + config.name + "' over " + ev->log_dir + ": the estimate is not finite from t = " +

@@ -51,6 +51,35 @@ void print_metrics(const eval::Metrics& m) {
   }
 }
 
+// The consistency tests of one run (docs/consistency.md).
+void print_consistency(const eval::Consistency& c) {
+  std::printf("consistency: %s", eval::verdict_name(c.verdict));
+  if (!c.innovations) std::printf(" (from an estimate file: NIS only; mean and whiteness need --filter)");
+  std::printf("\n%-28s %9s %8s %10s %21s %9s\n", "input", "verdict", "updates", "NIS mean", "95 % band", "NIS");
+  for (const auto& in : c.inputs)
+    std::printf("%-28s %9s %8llu %10.4g %10.4g..%-10.4g %8s\n", in.name.c_str(), eval::verdict_name(in.verdict),
+                static_cast<unsigned long long>(in.nis.updates), in.nis.mean, in.nis.band.lower, in.nis.band.upper,
+                eval::verdict_name(in.nis.verdict));
+  if (c.innovations) {
+    std::printf("%-28s %-6s %10s %8s %8s %10s %9s %10s\n", "input", "entry", "mean (sd)", "+-limit", "mean",
+                "lag-1 rho", "L-B", "whiteness");
+    for (const auto& in : c.inputs)
+      for (const auto& x : in.components)
+        std::printf("%-28s %-6s %10.3g %8.2g %8s %10.3g %9.4g %10s\n", in.name.c_str(), x.component.c_str(),
+                    x.mean_sigma, x.mean_limit, eval::verdict_name(x.mean), x.rho.empty() ? 0.0 : x.rho.front(),
+                    x.ljung_box, eval::verdict_name(x.whiteness));
+  }
+  for (const auto* e : {&c.nees_horizontal, &c.nees_pose}) {
+    if (!*e) continue;
+    const eval::NeesResult& n = **e;
+    std::printf(
+        "NEES %s (%d dof): %.1f%% of %zu times inside %.4g..%.4g (%.1f%% below, %.1f%% above; a time average "
+        "has no valid band): %s\n",
+        n.block.c_str(), n.dof, 100.0 * n.inside, n.times, n.band.lower, n.band.upper, 100.0 * n.below, 100.0 * n.above,
+        eval::verdict_name(n.verdict));
+  }
+}
+
 // The first score that is not finite ("mse.x", "nees", "nis.pose1"), or nothing: evaluate never
 // prints NaN or infinity as a score.
 std::optional<std::string> non_finite_score(const eval::Metrics& m) {
@@ -218,6 +247,7 @@ void register_filter_commands(CLI::App& app) {
     std::vector<double> at_errors;
     for (double t : ev->at) at_errors.push_back(eval::horizontal_error_at(metrics, t));
     print_metrics(metrics);
+    print_consistency(eval::consistency({&metrics}));
     for (std::size_t i = 0; i < ev->at.size(); ++i)
       std::printf("horizontal error at t = %.6g s: %.4g m\n", ev->at[i], at_errors[i]);
     if (!ev->json.empty()) log::write_text_file_atomically(ev->json, eval::to_json(metrics));

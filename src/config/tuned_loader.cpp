@@ -81,6 +81,117 @@ void read_search(const YamlReader& r, const YAML::Node& root, tuning::SearchReco
   }
 }
 
+eval::Verdict read_verdict(const YamlReader& r, const YAML::Node& map, const std::string& path) {
+  const YAML::Node n = map["verdict"];
+  const auto v = n.IsScalar() ? eval::verdict_from_name(n.Scalar()) : std::nullopt;
+  if (!v) r.fail(n.IsDefined() ? n : map, path + ".verdict", "expected untested, pass, low, high or fail");
+  return *v;
+}
+
+eval::Band read_band(const YamlReader& r, const YAML::Node& map, const std::string& path) {
+  const YAML::Node n = map["band"];
+  if (!n.IsSequence() || n.size() != 2) r.fail(n.IsDefined() ? n : map, path + ".band", "expected [lower, upper]");
+  return {r.as_double(n[0], path + ".band[0]"), r.as_double(n[1], path + ".band[1]")};
+}
+
+std::vector<double> read_numbers(const YamlReader& r, const YAML::Node& map, const std::string& path, const char* key) {
+  const YAML::Node n = map[key];
+  if (!n.IsSequence()) r.fail(n.IsDefined() ? n : map, path + "." + key, "expected a list of numbers");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    v.push_back(r.as_double(n[i], path + "." + key + "[" + std::to_string(i) + "]"));
+  return v;
+}
+
+eval::ComponentResult read_component(const YamlReader& r, const std::string& name, const YAML::Node& n,
+                                     const std::string& path, std::size_t lags) {
+  r.expect_map(
+      n, path,
+      {"samples", "mean_sigma", "mean_limit", "mean", "rho", "rho_limit", "ljung_box", "ljung_box_limit", "whiteness"});
+  eval::ComponentResult x;
+  x.component = name;
+  x.samples = r.get_uint(n, path, "samples", 0, 0, UINT64_MAX);
+  x.mean_sigma = r.require_double(n, path, "mean_sigma");
+  x.mean_limit = r.require_double(n, path, "mean_limit", Range::non_negative());
+  const auto verdict_at = [&](const char* key) {
+    const YAML::Node v = n[key];
+    const auto parsed = v.IsScalar() ? eval::verdict_from_name(v.Scalar()) : std::nullopt;
+    if (!parsed) r.fail(v.IsDefined() ? v : n, path + "." + key, "expected untested, pass, low, high or fail");
+    return *parsed;
+  };
+  x.mean = verdict_at("mean");
+  x.rho = read_numbers(r, n, path, "rho");
+  x.rho_limit = read_numbers(r, n, path, "rho_limit");
+  if (x.rho.size() != x.rho_limit.size() || (!x.rho.empty() && x.rho.size() != lags))
+    r.fail(n["rho"], path + ".rho", "expected one value per lag in rho and rho_limit");
+  x.ljung_box = r.require_double(n, path, "ljung_box", Range::non_negative());
+  x.ljung_box_limit = r.require_double(n, path, "ljung_box_limit", Range::non_negative());
+  x.whiteness = verdict_at("whiteness");
+  return x;
+}
+
+// `consistency` (both formats; absent in records written before navtune recorded it).
+std::optional<eval::Consistency> read_consistency(const YamlReader& r, const YAML::Node& root) {
+  const YAML::Node c = root["consistency"];
+  if (!c.IsDefined()) return std::nullopt;
+  r.expect_map(c, "consistency", {"verdict", "runs", "lags", "innovations", "inputs", "nees"});
+  eval::Consistency out;
+  out.verdict = read_verdict(r, c, "consistency");
+  out.runs = r.get_uint(c, "consistency", "runs", 0, 0, limits::kMaxSeeds);
+  out.lags = static_cast<int>(r.get_uint(c, "consistency", "lags", eval::kDefaultLags, 1, 100));
+  out.innovations = r.get_bool(c, "consistency", "innovations", false);
+  const YAML::Node inputs = c["inputs"];
+  if (!inputs.IsMap()) r.fail(inputs.IsDefined() ? inputs : c, "consistency.inputs", "expected a mapping of parts");
+  for (const auto& kv : inputs) {
+    const std::string path = "consistency.inputs." + kv.first.Scalar();
+    r.expect_map(kv.second, path, {"verdict", "nis", "components"});
+    eval::InputResult in;
+    in.name = kv.first.Scalar();
+    in.verdict = read_verdict(r, kv.second, path);
+    const YAML::Node nis = kv.second["nis"];
+    const std::string np = path + ".nis";
+    r.expect_map(nis, np, {"mean", "dof_sum", "updates", "rejected", "band", "verdict"});
+    in.nis.mean = r.require_double(nis, np, "mean", Range::non_negative());
+    in.nis.dof_sum = r.get_uint(nis, np, "dof_sum", 0, 0, UINT64_MAX);
+    in.nis.updates = r.get_uint(nis, np, "updates", 0, 0, UINT64_MAX);
+    in.nis.rejected = r.get_uint(nis, np, "rejected", 0, 0, in.nis.updates);
+    in.nis.band = read_band(r, nis, np);
+    in.nis.verdict = read_verdict(r, nis, np);
+    if (const YAML::Node comps = kv.second["components"]; comps.IsDefined()) {
+      if (!comps.IsMap()) r.fail(comps, path + ".components", "expected a mapping of state names");
+      for (const auto& ck : comps) {
+        const std::string name = ck.first.Scalar();
+        if (std::find(kStateNames.begin(), kStateNames.end(), name) == kStateNames.end())
+          r.fail(ck.first, path + ".components." + name, "expected a state name (x ... az)");
+        in.components.push_back(
+            read_component(r, name, ck.second, path + ".components." + name, static_cast<std::size_t>(out.lags)));
+      }
+    }
+    out.inputs.push_back(std::move(in));
+  }
+  if (const YAML::Node nees = c["nees"]; nees.IsDefined()) {
+    r.expect_map(nees, "consistency.nees", {"horizontal", "pose"});
+    for (const char* block : {"horizontal", "pose"}) {
+      const YAML::Node n = nees[block];
+      if (!n.IsDefined()) continue;
+      const std::string path = std::string("consistency.nees.") + block;
+      r.expect_map(n, path, {"dof", "runs", "times", "band", "inside", "below", "above", "verdict"});
+      eval::NeesResult e;
+      e.block = block;
+      e.dof = static_cast<int>(r.get_uint(n, path, "dof", 0, 1, kStateSize));
+      e.runs = r.get_uint(n, path, "runs", 0, 0, limits::kMaxSeeds);
+      e.times = r.get_uint(n, path, "times", 0, 0, UINT64_MAX);
+      e.band = read_band(r, n, path);
+      e.inside = r.require_double(n, path, "inside", Range::probability());
+      e.below = r.require_double(n, path, "below", Range::probability());
+      e.above = r.require_double(n, path, "above", Range::probability());
+      e.verdict = read_verdict(r, n, path);
+      (e.block == "horizontal" ? out.nees_horizontal : out.nees_pose) = e;
+    }
+  }
+  return out;
+}
+
 // The optimizer's outcome and the training objective before and after, which both formats keep.
 void read_optimizer_and_objective(const YamlReader& r, const YAML::Node& root,
                                   std::initializer_list<const char*> objective_keys, tuning::TunedRecord& t) {
@@ -110,12 +221,12 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
         root["format"].Scalar() == "navtune-tuned-recording/1")
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer",
-                    "objective", "held_out", "values", "starts", "screening"});
+                    "objective", "held_out", "values", "starts", "screening", "consistency"});
     else
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
                     "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search",
-                    "starts", "screening"});
+                    "starts", "screening", "consistency"});
     const bool on_recordings = r.get_string(root, "", "format", "") == "navtune-tuned-recording/1";
     if (r.get_string(root, "", "format", "") != "navtune-tuned/1" && !on_recordings)
       r.fail(root["format"], "format", "expected navtune-tuned/1 or navtune-tuned-recording/1");
@@ -191,6 +302,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       t.values[name] = r.as_double(kv.second, key, range);
     }
     if (t.values.empty()) r.fail(vals, "values", "no values; expected the tuned value of every free parameter");
+    t.consistency = read_consistency(r, root);
     if (const YAML::Node ps = root["period_search"]; ps.IsDefined()) {
       r.expect_map(ps, "period_search", {"method", "target_horizontal_mse", "candidates"});
       t.period_method = r.get_string(ps, "period_search", "method", "");

@@ -59,7 +59,43 @@ std::string search_yaml(const tuning::SearchRecord& s) {
   return o;
 }
 
+std::string verdict(eval::Verdict v) { return eval::verdict_name(v); }
+
+std::string band(const eval::Band& b) { return "[" + shortest(b.lower) + ", " + shortest(b.upper) + "]"; }
+
 }  // namespace
+
+std::string consistency_yaml(const eval::Consistency& c, const std::string& what) {
+  std::string o = "consistency:  # " + what + " (docs/consistency.md)\n";
+  o += "  verdict: " + verdict(c.verdict) + "\n  runs: " + std::to_string(c.runs) +
+       "\n  lags: " + std::to_string(c.lags) + "\n  innovations: " + (c.innovations ? "true" : "false") +
+       "\n  inputs:\n";
+  for (const eval::InputResult& in : c.inputs) {
+    const eval::NisResult& n = in.nis;
+    o += "    " + log::yaml_quoted(in.name) + ":\n      verdict: " + verdict(in.verdict) +
+         "\n      nis: {mean: " + shortest(n.mean) + ", dof_sum: " + std::to_string(n.dof_sum) +
+         ", updates: " + std::to_string(n.updates) + ", rejected: " + std::to_string(n.rejected) +
+         ", band: " + band(n.band) + ", verdict: " + verdict(n.verdict) + "}\n";
+    if (in.components.empty()) continue;
+    o += "      components:\n";
+    for (const eval::ComponentResult& x : in.components)
+      o += "        " + log::yaml_quoted(x.component) + ": {samples: " + std::to_string(x.samples) +
+           ", mean_sigma: " + shortest(x.mean_sigma) + ", mean_limit: " + shortest(x.mean_limit) +
+           ", mean: " + verdict(x.mean) + ", rho: " + numbers(x.rho) + ", rho_limit: " + numbers(x.rho_limit) +
+           ", ljung_box: " + shortest(x.ljung_box) + ", ljung_box_limit: " + shortest(x.ljung_box_limit) +
+           ", whiteness: " + verdict(x.whiteness) + "}\n";
+  }
+  if (!c.nees_horizontal && !c.nees_pose) return o;
+  o += "  nees:\n";
+  for (const auto* e : {&c.nees_horizontal, &c.nees_pose}) {
+    if (!*e) continue;
+    const eval::NeesResult& n = **e;
+    o += "    " + n.block + ": {dof: " + std::to_string(n.dof) + ", runs: " + std::to_string(n.runs) +
+         ", times: " + std::to_string(n.times) + ", band: " + band(n.band) + ", inside: " + shortest(n.inside) +
+         ", below: " + shortest(n.below) + ", above: " + shortest(n.above) + ", verdict: " + verdict(n.verdict) + "}\n";
+  }
+  return o;
+}
 
 std::string tuned_to_yaml(const tuning::TunedRecord& r) {
   std::string o = "# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.\n";
@@ -89,6 +125,8 @@ std::string tuned_to_yaml(const tuning::TunedRecord& r) {
       o += "    - {period: " + shortest(c.period) + ", horizontal_upper: " + shortest(c.horizontal_upper) +
            ", feasible: " + (c.feasible ? "true" : "false") + "}\n";
   }
+  if (r.consistency)
+    o += consistency_yaml(*r.consistency, "the tuned filter on the validation seeds, pooled over them");
   o += "values:\n";
   for (const auto& [k, v] : r.values) o += "  " + log::yaml_quoted(k) + ": " + shortest(v) + "\n";
   return o;
@@ -157,6 +195,8 @@ std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning:
        "\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) +
        "\n";
   o += recording_held_out_yaml(r.before, r.after);
+  o += consistency_yaml(r.consistency,
+                        "the tuned filter on the held-out data, pooled; innovation tests only (no truth)");
   o += "values:\n";
   const std::vector<double> flat = tuning::to_vector(r.tuned);
   for (const auto& p : r.parameters) o += "  " + log::yaml_quoted(p.name) + ": " + shortest(p.value_in(flat)) + "\n";

@@ -36,6 +36,9 @@ RunSummary summarise(std::string label, std::string group, std::vector<Metrics> 
   for (const auto& m : s.per_seed) runs.push_back(&m.horizontal_errors);
   if (!s.per_seed.empty()) s.horizontal = pooled_horizontal_accuracy(runs);
   s.nees = mean_ci95(nees);
+  std::vector<const Metrics*> seeds;
+  for (const auto& m : s.per_seed) seeds.push_back(&m);
+  s.consistency = consistency(seeds);
   return s;
 }
 

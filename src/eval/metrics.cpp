@@ -46,6 +46,8 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
   bool full_covariance = true;
   m.horizontal_errors.reserve(estimate.size());
   m.error_times.reserve(estimate.size());
+  m.nees_horizontal.reserve(estimate.size());
+  m.nees_pose.reserve(estimate.size());
   for (const filter::EstimateRow& row : estimate) {
     bool interpolated = false;
     const Pose e = pose_error(row.state.head<6>(), truth_at(truth, row.t, &interpolated).head<6>());
@@ -57,7 +59,12 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
     // filter) scores as infinity rather than a silently wrong number.
     const bool has_full = row.pose_covariance.allFinite() && !row.pose_covariance.isZero(0.0);
     full_covariance = full_covariance && has_full;
-    sums.add_nees(e, has_full ? row.pose_covariance : PoseMatrix(row.variance.head<6>().asDiagonal()));
+    const PoseMatrix p = has_full ? row.pose_covariance : PoseMatrix(row.variance.head<6>().asDiagonal());
+    double nees = 0.0, nees_xy = 0.0;
+    sums.add_nees(e, p, nullptr, &nees);
+    mahalanobis_squared<2>(e.head<2>(), p.topLeftCorner<2, 2>(), nees_xy);
+    m.nees_pose.push_back(nees);
+    m.nees_horizontal.push_back(nees_xy);
   }
   for (int k = 0; k < 6; ++k) {
     m.mse[k] = sums.mse(k);
@@ -80,8 +87,27 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
       ps.rejected_fraction = static_cast<double>(s.rejected) / static_cast<double>(s.updates);
     }
     m.parts.push_back(ps);
+    // NIS sums only; run_filter replaces them with the replay's innovation sums.
+    m.innovations.push_back({parts[p].name, s, false, {}});
   }
   return m;
+}
+
+Consistency consistency(const std::vector<const Metrics*>& runs, int lags) {
+  std::vector<const std::vector<PartSums>*> innovations;
+  std::vector<NeesSeries> horizontal, pose;
+  for (const Metrics* m : runs) {
+    innovations.push_back(&m->innovations);
+    horizontal.push_back({&m->error_times, &m->nees_horizontal});
+    pose.push_back({&m->error_times, &m->nees_pose});
+  }
+  Consistency c = assess_innovations(innovations, lags);
+  if (!runs.empty()) {
+    c.nees_horizontal = assess_nees(horizontal, 2, "horizontal");
+    c.nees_pose = assess_nees(pose, 6, "pose");
+  }
+  settle_verdict(c);
+  return c;
 }
 
 double horizontal_error_at(const Metrics& m, double t) {
@@ -124,7 +150,7 @@ std::string to_json(const Metrics& m) {
     out += (i ? ", " : "") + double_quoted(metric_name(all[i])) + ": ";
     append(out, metric_value(h, all[i]));
   }
-  out += "}\n}\n";
+  out += "},\n  \"consistency\": " + consistency_json(consistency({&m}), 2) + "\n}\n";
   return out;
 }
 

@@ -64,18 +64,13 @@ void PoseErrorSums::add(const Pose& error) {
   }
 }
 
-bool PoseErrorSums::add_nees(const Pose& error, const PoseMatrix& covariance, Pose* solution) {
+bool PoseErrorSums::add_nees(const Pose& error, const PoseMatrix& covariance, Pose* solution, double* nees) {
   ++nees_rows_;
-  const Eigen::LLT<PoseMatrix> llt(covariance);
-  if (llt.info() != Eigen::Success) {
-    nees_sum_ = std::numeric_limits<double>::infinity();
-    if (solution) solution->setZero();
-    return false;
-  }
-  const Pose u = llt.solve(error);
-  nees_sum_ += error.dot(u);
-  if (solution) *solution = u;
-  return true;
+  double d2 = 0.0;
+  const bool ok = mahalanobis_squared<6>(error, covariance, d2, solution);
+  if (nees) *nees = d2;
+  nees_sum_ = ok ? nees_sum_ + d2 : std::numeric_limits<double>::infinity();
+  return ok;
 }
 
 }  // namespace navtune::eval

@@ -13,9 +13,12 @@ namespace {}  // namespace
 FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementLog& log, bool keep_trace) {
   FilterRun run;
   run.stream = filter::prepare_measurements(config, log.sensors, log.manifest.transforms);
-  run.replay = filter::replay(config, run.stream, keep_trace);
-  if (log.truth && !run.replay.estimate.empty())
+  InnovationRecorder innovations(run.stream);
+  run.replay = filter::replay(config, run.stream, keep_trace, &innovations);
+  if (log.truth && !run.replay.estimate.empty()) {
     run.metrics = score(run.replay.estimate, *log.truth, run.stream.parts, run.replay.statistics);
+    run.metrics->innovations = innovations.finish(run.replay.statistics);
+  }
   return run;
 }
 

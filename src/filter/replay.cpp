@@ -11,8 +11,9 @@ namespace {
 // Keeps what replay() returns: the published estimate, per-part statistics, the trace.
 class ReplayRecorder final : public ScheduleObserver {
  public:
-  ReplayRecorder(const MeasurementStream& stream, MeasurementFeed& feed, ReplayResult& result, bool keep_trace)
-      : stream_(stream), feed_(feed), result_(result), keep_trace_(keep_trace) {}
+  ReplayRecorder(const MeasurementStream& stream, MeasurementFeed& feed, ReplayResult& result, bool keep_trace,
+                 ScheduleObserver* corrections)
+      : stream_(stream), feed_(feed), result_(result), keep_trace_(keep_trace), corrections_(corrections) {}
 
   void initialized(std::size_t i) override {
     last_measurement_ = i;
@@ -27,6 +28,7 @@ class ReplayRecorder final : public ScheduleObserver {
     s.nis_sum += r.mahalanobis_squared;
     s.dof_sum += static_cast<std::uint64_t>(r.measured_count);
     if (keep_trace_) result_.trace.push_back(trace_row(i, &r));
+    if (corrections_) corrections_->corrected(i, r);
   }
 
   void published(std::size_t row, const StateFilter& filter) override {
@@ -83,6 +85,7 @@ class ReplayRecorder final : public ScheduleObserver {
   MeasurementFeed& feed_;
   ReplayResult& result_;
   bool keep_trace_;
+  ScheduleObserver* corrections_;
   std::size_t last_measurement_ = 0;
 };
 
@@ -134,7 +137,8 @@ void run_steps(const Schedule& schedule, std::size_t first, std::size_t last, Me
   }
 }
 
-ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace) {
+ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace,
+                    ScheduleObserver* corrections) {
   ReplayResult result;
   result.statistics.resize(stream.parts.size());
   result.schedule = make_schedule(stream, config.frequency, config.sensor_timeout);
@@ -142,7 +146,7 @@ ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream,
   if (keep_trace) result.trace.reserve(stream.size());
   MeasurementFeed feed(stream);
   const std::unique_ptr<StateFilter> filter = make_filter(config);
-  ReplayRecorder recorder(stream, feed, result, keep_trace);
+  ReplayRecorder recorder(stream, feed, result, keep_trace, corrections);
   run_schedule(result.schedule, feed, *filter, recorder);
   return result;
 }

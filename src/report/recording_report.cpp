@@ -61,6 +61,7 @@ std::string recording_tuning_report(const tuning::StudySpec& spec, const tuning:
            sig(b.parts[k].rejected_fraction, 3) + " | " + sig(a.parts[k].rejected_fraction, 3) + " |\n";
     o += "\n";
   }
+  o += consistency_section(r.consistency, "the held-out data, tuned filter (innovation tests only: no truth)") + "\n";
   o += "## Tuned values\n\n| parameter | configured | tuned |\n|---|---|---|\n";
   const std::vector<double> before = tuning::to_vector(r.initial), after = tuning::to_vector(r.tuned);
   for (const auto& p : r.parameters) {

@@ -55,6 +55,50 @@ std::string convergence_section(const tuning::SearchRecord& s) {
   return md;
 }
 
+std::string consistency_section(const eval::Consistency& c, const std::string& what) {
+  const auto v = [](eval::Verdict x) { return std::string(eval::verdict_name(x)); };
+  std::string md = "\n## Consistency\n\n**" +
+                   std::string(c.verdict == eval::Verdict::Pass   ? "Consistent"
+                               : c.verdict == eval::Verdict::Fail ? "Not consistent"
+                                                                  : "Untested") +
+                   "** on " + what + " (" + std::to_string(c.runs) +
+                   " runs pooled; tests and bands in docs/consistency.md). Innovations standardised per component "
+                   "by diag(S); whiteness over lags 1-" +
+                   std::to_string(c.lags) + " in samples of each input.\n\n";
+  md +=
+      "| input | verdict | updates (gated) | NIS mean | 95 % band | NIS | component | mean (σ) | ± limit | mean | "
+      "lag-1 ρ "
+      "| Ljung–Box (limit) | whiteness |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const eval::InputResult& in : c.inputs) {
+    const eval::NisResult& n = in.nis;
+    const std::string head = "| " + in.name + " | " + v(in.verdict) + " | " + std::to_string(n.updates) + " (" +
+                             std::to_string(n.rejected) + ") | " + sig(n.mean, 4) + " | " + sig(n.band.lower, 4) + "–" +
+                             sig(n.band.upper, 4) + " | " + v(n.verdict) + " | ";
+    if (in.components.empty()) md += head + "– | | | | | | |\n";
+    for (std::size_t j = 0; j < in.components.size(); ++j) {
+      const eval::ComponentResult& x = in.components[j];
+      md += (j == 0 ? head : std::string("| | | | | | | ")) + x.component + " | " + sig(x.mean_sigma, 3) + " | " +
+            sig(x.mean_limit, 2) + " | " + v(x.mean) + " | " + (x.rho.empty() ? "–" : sig(x.rho.front(), 3)) + " | " +
+            (x.rho.empty() ? "–" : sig(x.ljung_box, 4) + " (" + sig(x.ljung_box_limit, 4) + ")") + " | " +
+            v(x.whiteness) + " |\n";
+    }
+  }
+  if (!c.nees_horizontal && !c.nees_pose) return md;
+  md +=
+      "\nNEES against truth, per time over the runs (a time average has no valid band: the errors are correlated "
+      "in time):\n\n| block | dof | runs | times | band (all runs) | inside | below | above | verdict |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto* e : {&c.nees_horizontal, &c.nees_pose}) {
+    if (!*e) continue;
+    const eval::NeesResult& n = **e;
+    md += "| " + n.block + " | " + std::to_string(n.dof) + " | " + std::to_string(n.runs) + " | " +
+          std::to_string(n.times) + " | " + sig(n.band.lower, 4) + "–" + sig(n.band.upper, 4) + " | " +
+          sig(100.0 * n.inside, 3) + " % | " + sig(100.0 * n.below, 3) + " % | " + sig(100.0 * n.above, 3) + " % | " +
+          v(n.verdict) + " |\n";
+  }
+  return md;
+}
+
 std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
                           const std::filesystem::path& dir) {
   std::string md = "# Tuning study: " + spec.name + "\n\n";
@@ -88,6 +132,7 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
     const std::vector<double> a = tuning::to_vector(c.initial), b = tuning::to_vector(c.tuned);
     for (const auto& p : result.parameters)
       md += "| " + p.name + " | " + sig(p.value_in(a)) + " | " + sig(p.value_in(b)) + " |\n";
+    md += consistency_section(c.validation_after.consistency, "the validation seeds, tuned filter");
     md += convergence_section(tuning::make_search_record(c.search, spec.screening));
   }
   // Convergence of the chosen candidate.

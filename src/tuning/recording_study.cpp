@@ -38,7 +38,7 @@ using Model = RecordingEvaluator::Model;
 class WindowObserver final : public filter::ScheduleObserver {
  public:
   WindowObserver(const Model& model, double from, double to)
-      : model_(model), from_(from), to_(to), parts_(model.stream.parts.size()) {
+      : model_(model), from_(from), to_(to), parts_(model.stream.parts.size()), innovations_(model.stream) {
     x_.resize(model.schedule.publish_times.size());
     y_.resize(model.schedule.publish_times.size());
   }
@@ -50,6 +50,7 @@ class WindowObserver final : public filter::ScheduleObserver {
     if (!r.accepted) ++s.rejected;
     s.nis_sum += r.mahalanobis_squared;
     s.dof_sum += static_cast<std::uint64_t>(r.measured_count);
+    innovations_.add(model_.stream.part[measurement], r);
     if (!r.accepted) return;
     // As ReplayObjective's InnovationNll: an accepted update without finite entries counts with 0.
     ++accepted_;
@@ -66,6 +67,7 @@ class WindowObserver final : public filter::ScheduleObserver {
   void mark_undefined() { defined_ = false; }
   bool defined() const { return defined_; }
   const std::vector<filter::PartStatistics>& parts() const { return parts_; }
+  std::vector<eval::PartSums> innovations() const { return innovations_.finish(parts_); }
   std::size_t accepted() const { return accepted_; }
   double nll() const { return accepted_ > 0 ? nll_sum_ / static_cast<double>(accepted_) : 0.0; }
   const std::vector<double>& x() const { return x_; }
@@ -75,6 +77,7 @@ class WindowObserver final : public filter::ScheduleObserver {
   const Model& model_;
   double from_, to_;
   std::vector<filter::PartStatistics> parts_;
+  eval::InnovationRecorder innovations_;  // the consistency tests' sums over the window
   std::vector<double> x_, y_;
   std::size_t accepted_ = 0;
   double nll_sum_ = 0.0;
@@ -261,6 +264,7 @@ WindowScore RecordingEvaluator::score(const FilterParameters& p, double from, do
     }
     w.parts.push_back(ps);
   }
+  w.innovations = r.innovations();
   w.corrections = r.accepted();
   w.nll = r.nll();
   if (!m.ref_t.empty()) {
@@ -436,6 +440,9 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     result.before.push_back(std::move(before));
     result.after.push_back(std::move(after));
   }
+  std::vector<const std::vector<eval::PartSums>*> held_out_sums;
+  for (const WindowScore& w : result.after) held_out_sums.push_back(&w.innovations);
+  result.consistency = eval::assess_innovations(held_out_sums);
   return result;
 }
 

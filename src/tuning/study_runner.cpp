@@ -40,6 +40,17 @@ void put_metrics(parallel::ByteWriter& out, const eval::Metrics& m) {
   out.put(m.horizontal_errors).put(m.error_times);
   const eval::HorizontalAccuracy& h = m.horizontal;
   out.put(static_cast<std::uint64_t>(h.samples)).put(h.drms2).put(h.cep50).put(h.cep95).put(h.max).put(h.final);
+  // The consistency sums, pooled over the seeds after the gather.
+  out.put(m.nees_horizontal).put(m.nees_pose).put(static_cast<std::uint64_t>(m.innovations.size()));
+  for (const auto& p : m.innovations) {
+    out.put(p.name).put(p.nis.updates).put(p.nis.rejected).put(p.nis.nis_sum).put(p.nis.dof_sum);
+    out.put(std::uint8_t{p.innovations}).put(static_cast<std::uint64_t>(p.components.size()));
+    for (const auto& c : p.components) {
+      out.put(c.state).put(c.samples).put(c.sum).put(c.squares).put(c.lag_products).put(c.first_sums).put(c.last_sums);
+      out.put(static_cast<std::uint64_t>(c.lag_pairs.size()));
+      for (std::uint64_t n : c.lag_pairs) out.put(n);
+    }
+  }
 }
 
 eval::Metrics get_metrics(parallel::ByteReader& in) {
@@ -69,6 +80,29 @@ eval::Metrics get_metrics(parallel::ByteReader& in) {
   h.cep95 = in.get<double>();
   h.max = in.get<double>();
   h.final = in.get<double>();
+  m.nees_horizontal = in.doubles();
+  m.nees_pose = in.doubles();
+  m.innovations.resize(in.get<std::uint64_t>());
+  for (auto& p : m.innovations) {
+    p.name = in.text();
+    p.nis.updates = in.get<std::uint64_t>();
+    p.nis.rejected = in.get<std::uint64_t>();
+    p.nis.nis_sum = in.get<double>();
+    p.nis.dof_sum = in.get<std::uint64_t>();
+    p.innovations = in.get<std::uint8_t>() != 0;
+    p.components.resize(in.get<std::uint64_t>());
+    for (auto& c : p.components) {
+      c.state = in.get<int>();
+      c.samples = in.get<std::uint64_t>();
+      c.sum = in.get<double>();
+      c.squares = in.get<double>();
+      c.lag_products = in.doubles();
+      c.first_sums = in.doubles();
+      c.last_sums = in.doubles();
+      c.lag_pairs.resize(in.get<std::uint64_t>());
+      for (std::uint64_t& n : c.lag_pairs) n = in.get<std::uint64_t>();
+    }
+  }
   return m;
 }
 

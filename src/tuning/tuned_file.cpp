@@ -49,6 +49,7 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
   }
   for (const eval::Metrics& m : c.validation_after.per_seed)
     for (int k = 0; k < 2; ++k) r.validation_tuned_per_seed[k].push_back(m.mse[k]);
+  r.consistency = c.validation_after.consistency;
   r.scenario = spec.scenario.name + (spec.scenario.preset.empty() ? "" : " (" + spec.scenario.preset + ")");
   const std::vector<double> flat = to_vector(c.tuned);
   for (const FreeParameter& p : result.parameters) r.values[p.name] = p.value_in(flat);

@@ -65,6 +65,18 @@ TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
     EXPECT_NE(a.find(key), std::string::npos) << key;
   EXPECT_NE(a.find("\"from_diagonal\": true"), std::string::npos);
   EXPECT_NE(b.find("\"from_diagonal\": false"), std::string::npos);
+  // The consistency tests: from the files the NIS only (the innovations are not in them), in-process
+  // every test; the USBL's entries are tested one by one, and the NEES on both blocks.
+  EXPECT_NE(a.find("\"consistency\": {\"verdict\": "), std::string::npos) << a;
+  EXPECT_NE(a.find("\"innovations\": false"), std::string::npos) << a;
+  EXPECT_NE(b.find("\"innovations\": true"), std::string::npos) << b;
+  EXPECT_NE(b.find("\"pose1\": {\"verdict\": "), std::string::npos) << b;
+  EXPECT_NE(b.find("\"ljung_box\": "), std::string::npos) << b;
+  EXPECT_NE(b.find("\"horizontal\": {\"dof\": 2, \"runs\": 1, "), std::string::npos) << b;
+  const Result printed = run("evaluate --log " + log_dir() + " --filter configs/filters/paper-imu-dvl-usbl.yaml", dir);
+  EXPECT_NE(printed.out.find("consistency: "), std::string::npos) << printed.out;
+  EXPECT_NE(printed.out.find("lag-1 rho"), std::string::npos) << printed.out;
+  EXPECT_NE(printed.out.find("NEES horizontal (2 dof): "), std::string::npos) << printed.out;
 }
 
 TEST_F(FilterCli, EvaluatePrintsTheHorizontalAccuracyAndTheErrorAtGivenTimes) {

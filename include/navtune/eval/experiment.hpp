@@ -36,6 +36,7 @@ struct RunSummary {
   MeanCi final_position_error;
   MeanCi nees;
   HorizontalAccuracy horizontal;  // pooled over every time sample of every seed
+  Consistency consistency;        // pooled over the seeds, in seed order
 };
 
 struct ExperimentResult {

@@ -3,6 +3,7 @@
 // wrapped), RMSE, max error, final position error, NEES, and per measurement part the NIS and
 // the fraction of rejected updates.
 #include "navtune/eval/accuracy.hpp"
+#include "navtune/eval/consistency.hpp"
 #include "navtune/filter/replay.hpp"
 #include "navtune/log/measurement_log.hpp"
 
@@ -39,7 +40,17 @@ struct Metrics {
   std::vector<double> horizontal_errors;
   std::vector<double> error_times;
   HorizontalAccuracy horizontal;
+  // NEES at every estimate row: of the horizontal position (x, y; 2 dof) and of the pose (6 dof).
+  std::vector<double> nees_horizontal, nees_pose;
+  // Per part: the NIS sums (from the statistics given to score) and, after a replay in-process
+  // (run_filter), the standardised innovations' sums for the mean and whiteness tests.
+  std::vector<PartSums> innovations;
 };
+
+/// The consistency tests pooled over runs (seeds), given in seed order: the innovation tests on
+/// every part, and the NEES ensemble tests on the horizontal position and the pose. Throws
+/// InvalidArgument when the runs fuse different parts.
+Consistency consistency(const std::vector<const Metrics*>& runs, int lags = kDefaultLags);
 
 /// The horizontal error at time t: that of the last estimate at or before t (what the vehicle
 /// knew then). Throws InvalidArgument when t precedes the first estimate.
@@ -53,8 +64,9 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
               const std::vector<filter::PartStatistics>& statistics = {});
 
 /// The metrics as JSON with keys mse, rmse, max_abs, final_position_error, nees, nis,
-/// rejected_fraction (per-axis objects keyed x..yaw; per-part objects keyed by part name), and
-/// horizontal ({2drms, cep50, cep95, max_error, final_error} in m).
+/// rejected_fraction (per-axis objects keyed x..yaw; per-part objects keyed by part name),
+/// horizontal ({2drms, cep50, cep95, max_error, final_error} in m) and consistency (this run's
+/// tests, consistency_json).
 std::string to_json(const Metrics& metrics);
 
 /// Estimate rows from an estimate.csv table (diagonal variances only).

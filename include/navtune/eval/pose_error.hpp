@@ -5,10 +5,12 @@
 #include "navtune/core/state.hpp"
 #include "navtune/log/measurement_log.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <array>
 #include <cstddef>
+#include <limits>
 
 namespace navtune::eval {
 
@@ -23,14 +25,31 @@ StateVector truth_at(const log::Table& truth, double t, bool* interpolated = nul
 /// estimate - truth on x y z roll pitch yaw, the angle errors wrapped.
 Pose pose_error(const Pose& estimate, const Pose& truth);
 
+/// d2 = e^T P^-1 e by the Cholesky factor of P's lower triangle (never an explicit inverse), with
+/// P^-1 e in `solution` when given. False (d2 infinite) when P is not positive definite.
+template <int N>
+bool mahalanobis_squared(const Eigen::Matrix<double, N, 1>& e, const Eigen::Matrix<double, N, N>& p, double& d2,
+                         Eigen::Matrix<double, N, 1>* solution = nullptr) {
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(p);
+  if (llt.info() != Eigen::Success) {
+    if (solution) solution->setZero();
+    d2 = std::numeric_limits<double>::infinity();
+    return false;
+  }
+  const Eigen::Matrix<double, N, 1> u = llt.solve(e);
+  if (solution) *solution = u;
+  d2 = e.dot(u);
+  return true;
+}
+
 /// Sums over estimate rows.
 class PoseErrorSums {
  public:
   /// Adds a row's error to the squared and maximum errors.
   void add(const Pose& error);
-  /// Adds the row's NEES e^T P^-1 e (P the pose covariance, Cholesky of its lower triangle);
+  /// Adds the row's NEES (mahalanobis_squared on the pose) and, when given, stores it in `nees`;
   /// returns P^-1 e, or nothing (and an infinite NEES) when P is not positive definite.
-  bool add_nees(const Pose& error, const PoseMatrix& covariance, Pose* solution = nullptr);
+  bool add_nees(const Pose& error, const PoseMatrix& covariance, Pose* solution = nullptr, double* nees = nullptr);
 
   std::size_t rows() const { return rows_; }
   double mse(int axis) const { return sum_squared_[axis] / static_cast<double>(rows_); }

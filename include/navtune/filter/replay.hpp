@@ -85,6 +85,8 @@ struct ReplayResult {
 /// The node over the whole stream (see schedule.hpp): the configured filter, the estimate
 /// published after every tick that advanced t_last, per-part statistics and, when asked, every
 /// measurement as fused. Throws FilterDivergence rather than publish an unhealthy estimate.
-ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace = false);
+/// `corrections`, when given, also sees every correction (eval's consistency statistics).
+ReplayResult replay(const FilterConfig& config, const MeasurementStream& stream, bool keep_trace = false,
+                    ScheduleObserver* corrections = nullptr);
 
 }  // namespace navtune::filter

@@ -49,14 +49,15 @@ Alignment2D fit_alignment(const std::vector<std::pair<double, double>>& referenc
 
 /// What one run of a filter over a log gives in a window of time.
 struct WindowScore {
-  std::string label;                    // the recording, and the window when split
-  double from = 0.0, to = 0.0;          // the scored window (s, the log's clock)
-  std::vector<eval::PartScore> parts;   // NIS per measurement part over its attempted updates
-  std::size_t corrections = 0;          // accepted corrections scored by the likelihood
-  double nll = 0.0;                     // mean 0.5 (log det S + d^2) over them
-  std::size_t reference_samples = 0;    // 0: no reference
-  double horizontal_rms = 0.0;          // m, against the aligned reference
-  double final_horizontal_error = 0.0;  // m, at the window's last reference sample
+  std::string label;                        // the recording, and the window when split
+  double from = 0.0, to = 0.0;              // the scored window (s, the log's clock)
+  std::vector<eval::PartScore> parts;       // NIS per measurement part over its attempted updates
+  std::size_t corrections = 0;              // accepted corrections scored by the likelihood
+  double nll = 0.0;                         // mean 0.5 (log det S + d^2) over them
+  std::size_t reference_samples = 0;        // 0: no reference
+  double horizontal_rms = 0.0;              // m, against the aligned reference
+  double final_horizontal_error = 0.0;      // m, at the window's last reference sample
+  std::vector<eval::PartSums> innovations;  // the consistency tests' sums over the window
 };
 
 /// The runs of one filter (its parameters varied) over one log: the training objective, and the
@@ -100,6 +101,7 @@ struct RecordingStudyResult {
   double training_before = 0.0, training_after = 0.0;
   std::vector<std::pair<int, double>> history;
   std::vector<WindowScore> before, after;  // per held-out part: the configured and the tuned filter
+  eval::Consistency consistency;           // the tuned filter's innovation tests, pooled over `after`
   double split_time = 0.0;                 // the absolute split time (time split only)
   bool gradient = false;                   // the optimiser used the exact gradient
 };

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct TunedRecord {
   std::vector<Candidate> candidates;  // every period tuned, in search order
   // A study on recordings: each log sensor's topic, which export-rl writes in place of the sensor name.
   std::map<std::string, std::string> topics;
+  // The tuned filter's consistency tests on the validation seeds (or held-out recordings: the
+  // innovation tests only), pooled; absent in records written before navtune recorded them.
+  std::optional<eval::Consistency> consistency;
 };
 
 /// The record of the chosen candidate of a study. Throws InvalidArgument when no candidate met

@@ -105,12 +105,13 @@ std::vector<double> read_numbers(const YamlReader& r, const YAML::Node& map, con
 
 eval::ComponentResult read_component(const YamlReader& r, const std::string& name, const YAML::Node& n,
                                      const std::string& path, std::size_t lags) {
-  r.expect_map(
-      n, path,
-      {"samples", "mean_sigma", "mean_limit", "mean", "rho", "rho_limit", "ljung_box", "ljung_box_limit", "whiteness"});
+  r.expect_map(n, path,
+               {"samples", "skipped", "mean_sigma", "mean_limit", "mean", "rho", "rho_limit", "ljung_box",
+                "ljung_box_limit", "whiteness"});
   eval::ComponentResult x;
   x.component = name;
   x.samples = r.get_uint(n, path, "samples", 0, 0, UINT64_MAX);
+  x.skipped = r.get_uint(n, path, "skipped", 0, 0, UINT64_MAX);
   x.mean_sigma = r.require_double(n, path, "mean_sigma");
   x.mean_limit = r.require_double(n, path, "mean_limit", Range::non_negative());
   const auto verdict_at = [&](const char* key) {

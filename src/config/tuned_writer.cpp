@@ -80,10 +80,10 @@ std::string consistency_yaml(const eval::Consistency& c, const std::string& what
     o += "      components:\n";
     for (const eval::ComponentResult& x : in.components)
       o += "        " + log::yaml_quoted(x.component) + ": {samples: " + std::to_string(x.samples) +
-           ", mean_sigma: " + shortest(x.mean_sigma) + ", mean_limit: " + shortest(x.mean_limit) +
-           ", mean: " + verdict(x.mean) + ", rho: " + numbers(x.rho) + ", rho_limit: " + numbers(x.rho_limit) +
-           ", ljung_box: " + shortest(x.ljung_box) + ", ljung_box_limit: " + shortest(x.ljung_box_limit) +
-           ", whiteness: " + verdict(x.whiteness) + "}\n";
+           ", skipped: " + std::to_string(x.skipped) + ", mean_sigma: " + shortest(x.mean_sigma) +
+           ", mean_limit: " + shortest(x.mean_limit) + ", mean: " + verdict(x.mean) + ", rho: " + numbers(x.rho) +
+           ", rho_limit: " + numbers(x.rho_limit) + ", ljung_box: " + shortest(x.ljung_box) +
+           ", ljung_box_limit: " + shortest(x.ljung_box_limit) + ", whiteness: " + verdict(x.whiteness) + "}\n";
   }
   if (!c.nees_horizontal && !c.nees_pose) return o;
   o += "  nees:\n";

@@ -74,7 +74,7 @@ Verdict all_of(const std::vector<Verdict>& verdicts) {
 
 // A component's sums over every run, in run order.
 struct PooledComponent {
-  std::uint64_t samples = 0;
+  std::uint64_t skipped = 0, samples = 0;
   double sum = 0.0, squares = 0.0;
   std::vector<double> products, first_sums, last_sums;  // per lag: sum u_k u_{k+l}, sum u_k, sum u_{k+l}
   std::vector<std::uint64_t> pairs;
@@ -84,6 +84,7 @@ ComponentResult assess_component(const std::string& name, const PooledComponent&
   ComponentResult r;
   r.component = name;
   r.samples = p.samples;
+  r.skipped = p.skipped;
   if (p.samples == 0) return r;
   const double k = static_cast<double>(p.samples), m = p.sum / k;
   r.mean_sigma = m;
@@ -264,9 +265,10 @@ Verdict band_verdict(double value, const Band& band) {
 
 // --- InnovationRecorder ---
 
-InnovationRecorder::InnovationRecorder(const filter::MeasurementStream& stream, int lags)
-    : stream_(stream), lags_(lags) {
+InnovationRecorder::InnovationRecorder(const filter::MeasurementStream& stream, int lags, int burn_in)
+    : stream_(stream), lags_(lags), burn_in_(burn_in) {
   if (lags < 1 || lags > 100) throw InvalidArgument("whiteness lags: expected 1 to 100, not " + std::to_string(lags));
+  if (burn_in < 0) throw InvalidArgument("burn-in: expected a count >= 0, not " + std::to_string(burn_in));
   const auto l = static_cast<std::size_t>(lags);
   for (const filter::MeasurementPart& part : stream.parts) {
     std::array<int, kStateSize> of;
@@ -297,6 +299,10 @@ void InnovationRecorder::add(std::size_t part, const filter::CorrectionResult& r
     const double s = r.innovation_variance[j], u = r.innovation[j] / std::sqrt(s);
     if (c < 0 || !(s > 0.0) || !std::isfinite(u)) continue;
     Series& x = series_[part][static_cast<std::size_t>(c)];
+    if (x.skipped < static_cast<std::uint64_t>(burn_in_)) {
+      ++x.skipped;
+      continue;
+    }
     const std::uint64_t k = x.count;
     // The ring holds u_{k-L} .. u_{k-1} at their index mod L: products before u_{k-L} is overwritten.
     for (std::uint64_t lag = 1; lag <= l && lag <= k; ++lag) x.lag_products[lag - 1] += u * x.ring[(k - lag) % l];
@@ -312,6 +318,7 @@ ComponentSums InnovationRecorder::sums_of(const Series& s) const {
   const auto l = static_cast<std::uint64_t>(lags_);
   ComponentSums c;
   c.state = s.state;
+  c.skipped = s.skipped;
   c.samples = s.count;
   c.sum = s.sum;
   c.squares = s.sum_squares;
@@ -383,6 +390,7 @@ Consistency assess_innovations(const std::vector<const std::vector<PartSums>*>& 
         if (s.lag_products.size() != l || s.state != first[p].components[c].state)
           throw InvalidArgument("consistency: the runs' innovation sums of " + ps.name + " differ in shape");
         PooledComponent& x = pooled[c];
+        x.skipped += s.skipped;
         x.samples += s.samples;
         x.sum += s.sum;
         x.squares += s.squares;
@@ -487,7 +495,7 @@ std::string consistency_json(const Consistency& c, int indent) {
     for (std::size_t j = 0; j < in.components.size(); ++j) {
       const ComponentResult& x = in.components[j];
       o += std::string(j ? ", " : "") + double_quoted(x.component) + ": {\"samples\": " + std::to_string(x.samples) +
-           ", \"mean_sigma\": ";
+           ", \"skipped\": " + std::to_string(x.skipped) + ", \"mean_sigma\": ";
       append_number(o, x.mean_sigma);
       o += ", \"mean_limit\": ";
       append_number(o, x.mean_limit);

@@ -63,7 +63,10 @@ std::string consistency_section(const eval::Consistency& c, const std::string& w
                                                                   : "Untested") +
                    "** on " + what + " (" + std::to_string(c.runs) +
                    " runs pooled; tests and bands in docs/consistency.md). Innovations standardised per component "
-                   "by diag(S); whiteness over lags 1-" +
+                   "by diag(S), each entry's first " +
+                   std::to_string(eval::kDefaultBurnIn) +
+                   " samples per run (the start-up transient) left out of the mean and "
+                   "whiteness tests; whiteness over lags 1-" +
                    std::to_string(c.lags) + " in samples of each input.\n\n";
   md +=
       "| input | verdict | updates (gated) | NIS mean | 95 % band | NIS | component | mean (σ) | ± limit | mean | "

@@ -46,7 +46,14 @@ void put_metrics(parallel::ByteWriter& out, const eval::Metrics& m) {
     out.put(p.name).put(p.nis.updates).put(p.nis.rejected).put(p.nis.nis_sum).put(p.nis.dof_sum);
     out.put(std::uint8_t{p.innovations}).put(static_cast<std::uint64_t>(p.components.size()));
     for (const auto& c : p.components) {
-      out.put(c.state).put(c.samples).put(c.sum).put(c.squares).put(c.lag_products).put(c.first_sums).put(c.last_sums);
+      out.put(c.state)
+          .put(c.skipped)
+          .put(c.samples)
+          .put(c.sum)
+          .put(c.squares)
+          .put(c.lag_products)
+          .put(c.first_sums)
+          .put(c.last_sums);
       out.put(static_cast<std::uint64_t>(c.lag_pairs.size()));
       for (std::uint64_t n : c.lag_pairs) out.put(n);
     }
@@ -93,6 +100,7 @@ eval::Metrics get_metrics(parallel::ByteReader& in) {
     p.components.resize(in.get<std::uint64_t>());
     for (auto& c : p.components) {
       c.state = in.get<int>();
+      c.skipped = in.get<std::uint64_t>();
       c.samples = in.get<std::uint64_t>();
       c.sum = in.get<double>();
       c.squares = in.get<double>();

@@ -67,6 +67,7 @@ eval::Consistency sample_consistency() {
   eval::ComponentResult x;
   x.component = "yaw";
   x.samples = 1000;
+  x.skipped = 30;
   x.mean_sigma = -0.0123456789012345;
   x.mean_limit = 1.959963984540054 / std::sqrt(1000.0);
   x.mean = eval::Verdict::Pass;
@@ -121,6 +122,7 @@ TEST(TunedLoader, TheConsistencySectionRoundTrips) {
   EXPECT_EQ(c.inputs[0].components[1].component, "roll");  // in the file's order
   EXPECT_EQ(c.inputs[0].components[0].mean_sigma, want.inputs[0].components[0].mean_sigma);
   EXPECT_EQ(c.inputs[0].components[0].rho, want.inputs[0].components[0].rho);
+  EXPECT_EQ(c.inputs[0].components[0].skipped, 30u);
   EXPECT_EQ(c.inputs[0].components[0].whiteness, eval::Verdict::Fail);
   EXPECT_TRUE(c.inputs[1].components.empty());
   EXPECT_EQ(c.inputs[1].verdict, eval::Verdict::Untested);

@@ -174,7 +174,8 @@ TEST(Consistency, TheTrueQAndRPass) {
   const Consistency c = pooled_walk({}, {}, 4, kSamples, 7);
   EXPECT_EQ(c.runs, 4u);
   EXPECT_EQ(c.inputs[0].nis.updates, 4 * kSamples);
-  EXPECT_EQ(only_component(c).samples, 4 * kSamples);
+  EXPECT_EQ(only_component(c).samples, 4 * (kSamples - kDefaultBurnIn));  // each run's first 10 skipped
+  EXPECT_EQ(only_component(c).skipped, 4u * kDefaultBurnIn);
   ASSERT_EQ(only_component(c).rho.size(), static_cast<std::size_t>(kDefaultLags));
   EXPECT_NEAR(only_component(c).ljung_box_limit, 11.0704976935163519, 1e-9);  // chi2_5(0.95)
 }
@@ -204,7 +205,7 @@ TEST(Consistency, ABiasedSensorFailsTheMeanTest) {
   EXPECT_EQ(y.mean, Verdict::Low);
   EXPECT_GT(x.mean_sigma, 3.29 / std::sqrt(20000.0));  // outside the 99.9 % limit as well
   EXPECT_LT(y.mean_sigma, -3.29 / std::sqrt(20000.0));
-  EXPECT_NEAR(x.mean_limit, 1.959963984540054 / std::sqrt(20000.0), 1e-15);
+  EXPECT_NEAR(x.mean_limit, 1.959963984540054 / std::sqrt(4.0 * (kSamples - kDefaultBurnIn)), 1e-15);
   EXPECT_EQ(c.inputs[0].verdict, Verdict::Fail);
   EXPECT_EQ(c.verdict, Verdict::Fail);
   // The bias is the mean test's alone: whiteness is centred on the pooled mean, and a constant
@@ -238,7 +239,7 @@ TEST(Consistency, StreamingSumsMatchTheDefinition) {
   std::vector<std::vector<double>> series = {{}, {}, {}};
   std::vector<std::vector<PartSums>> sums;
   for (std::size_t run = 0; run < series.size(); ++run) {
-    InnovationRecorder recorder(stream, 3);
+    InnovationRecorder recorder(stream, 3, 0);
     const std::size_t n = 40 + 17 * run;
     for (std::size_t k = 0; k < n; ++k) {
       // A correlated series with a mean, so that the centring and every lag matter.
@@ -280,7 +281,7 @@ TEST(Consistency, StreamingSumsMatchTheDefinition) {
 
 TEST(Consistency, GatedUpdatesCountAndTooFewSamplesAreUntested) {
   const filter::MeasurementStream stream = two_part_stream();
-  InnovationRecorder recorder(stream);
+  InnovationRecorder recorder(stream, kDefaultLags, 0);
   filter::CorrectionResult c = scalar_correction(1.0, 1.0);
   c.accepted = false;  // gated: still an attempted update, in every test
   for (int k = 0; k < 10; ++k) recorder.add(0, c);
@@ -295,6 +296,30 @@ TEST(Consistency, GatedUpdatesCountAndTooFewSamplesAreUntested) {
   EXPECT_EQ(r.inputs[0].verdict, Verdict::Fail);
   EXPECT_EQ(r.inputs[1].verdict, Verdict::Untested);  // no updates at all
   EXPECT_THROW(InnovationRecorder(stream, 0), InvalidArgument);
+}
+
+TEST(Consistency, TheBurnInKeepsAStartUpOutlierFromHidingCorrelation) {
+  // u_k = (e_k - e_{k-1}) / sqrt(2), as the innovations of a filter whose gain is too large, has
+  // a lag-1 correlation of -1/2. A first sample of 30 sd (P0 far too small) adds 900 to the sum of
+  // squares of the other 2000 (~2000): without the burn-in rho_1 reads -0.5 / (1 + 900 / 2000).
+  const filter::MeasurementStream stream = two_part_stream();
+  const auto lag1 = [&](int burn_in) {
+    InnovationRecorder recorder(stream, kDefaultLags, burn_in);
+    RngStream rng(3, "burn-in");
+    double previous = rng.normal();
+    recorder.add(0, scalar_correction(30.0, 1.0));
+    for (int k = 0; k < 2000; ++k) {
+      const double e = rng.normal();
+      recorder.add(0, scalar_correction((e - previous) / std::sqrt(2.0), 1.0));
+      previous = e;
+    }
+    std::vector<filter::PartStatistics> nis(2);
+    const auto sums = recorder.finish(nis);
+    return assess_innovations({&sums}).inputs[0].components[0].rho[0];
+  };
+  // Sampling sd of rho_1 here ~ 1 / sqrt(2000) = 0.022; the tolerances are ~4 sd.
+  EXPECT_NEAR(lag1(kDefaultBurnIn), -0.5, 0.09);
+  EXPECT_NEAR(lag1(0), -0.5 / (1.0 + 900.0 / 2000.0), 0.09);
 }
 
 TEST(Nees, EnsembleBandPerTime) {

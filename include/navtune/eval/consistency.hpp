@@ -68,6 +68,12 @@ Verdict band_verdict(double value, const Band& band);
 // --- What one run keeps ---
 
 inline constexpr int kDefaultLags = 5;
+/// The first samples of each entry in each run that the mean and whiteness tests skip: the
+/// start-up transient, where the innovations reflect P0 and the initialising measurement rather
+/// than the running filter. One such sample can be 30 sd out and, squared, dominate the variance
+/// that normalises the autocorrelation (a lag-1 rho of -0.49 read as -0.005). The NIS test keeps
+/// every attempted update.
+inline constexpr int kDefaultBurnIn = 10;
 
 /// One innovation component of one part over one run: sufficient statistics of its standardised
 /// innovations u, in samples of that part (a sample where the entry was not finite is skipped).
@@ -75,6 +81,7 @@ inline constexpr int kDefaultLags = 5;
 /// |m| / sd beyond ~1e6 would cost the centred sums their digits; the mean test fails long before).
 struct ComponentSums {
   int state = 0;                         // the state index it measures
+  std::uint64_t skipped = 0;             // the burn-in samples, in none of the sums
   std::uint64_t samples = 0;             // K
   double sum = 0.0, squares = 0.0;       // sum of u, of u^2
   std::vector<double> lag_products;      // lag l = 1..L: sum over k of u_k u_{k+l}, within the run
@@ -97,8 +104,8 @@ struct PartSums {
 /// Memory O(L) per component: lagged products are summed on the fly.
 class InnovationRecorder final : public filter::ScheduleObserver {
  public:
-  /// Throws InvalidArgument unless 1 <= lags <= 100.
-  InnovationRecorder(const filter::MeasurementStream& stream, int lags = kDefaultLags);
+  /// Throws InvalidArgument unless 1 <= lags <= 100 and burn_in >= 0.
+  InnovationRecorder(const filter::MeasurementStream& stream, int lags = kDefaultLags, int burn_in = kDefaultBurnIn);
   void corrected(std::size_t measurement, const filter::CorrectionResult& result) override;
   /// One attempted correction of `part` (accepted or gated: both count).
   void add(std::size_t part, const filter::CorrectionResult& result);
@@ -108,7 +115,7 @@ class InnovationRecorder final : public filter::ScheduleObserver {
  private:
   struct Series {
     int state = 0;
-    std::uint64_t count = 0;
+    std::uint64_t skipped = 0, count = 0;
     double sum = 0.0, sum_squares = 0.0;
     std::vector<double> lag_products;  // sum of u_k u_{k+l}
     std::vector<double> head, ring;    // the first L values; the last L (u_k at k mod L)
@@ -116,7 +123,7 @@ class InnovationRecorder final : public filter::ScheduleObserver {
   ComponentSums sums_of(const Series& s) const;
 
   const filter::MeasurementStream& stream_;
-  int lags_;
+  int lags_, burn_in_;
   std::vector<std::vector<Series>> series_;                // per part, per component
   std::vector<std::array<int, kStateSize>> component_of_;  // per part: state -> component (-1: none)
 };
@@ -133,6 +140,7 @@ struct NisResult {
 struct ComponentResult {
   std::string component;      // the state's name
   std::uint64_t samples = 0;  // K over every run
+  std::uint64_t skipped = 0;  // burn-in samples left out, over every run
   double mean_sigma = 0.0;    // mean of u (in standard deviations)
   double mean_limit = 0.0;    // 1.96 / sqrt(K)
   Verdict mean = Verdict::Untested;

@@ -289,6 +289,15 @@ TEST(RecordingStudyCli, TuneAndExport) {
   ASSERT_EQ(record.values.count("Q.vx"), 1u);
   EXPECT_EQ(record.values.at("Q.vx"), tuned.base.process_noise_covariance(6, 6));
   EXPECT_EQ(record.topics.at("depth"), "/provider_dvl/dvl_pressure");
+  // The tuned filter's consistency on the held-out part: the innovation tests, no NEES (no truth);
+  // and the report's table.
+  ASSERT_TRUE(record.consistency);
+  EXPECT_TRUE(record.consistency->innovations);
+  EXPECT_FALSE(record.consistency->nees_horizontal || record.consistency->nees_pose);
+  ASSERT_FALSE(record.consistency->inputs.empty());
+  EXPECT_FALSE(record.consistency->inputs.front().components.empty());
+  EXPECT_GT(record.consistency->inputs.front().nis.updates, 0u);
+  EXPECT_NE(testing::read_file(dir / "t" / "report.md").find("## Consistency"), std::string::npos);
 
   // --ros1: the same parameters flat, as a ROS 1 launch loads them inside the node.
   const auto f = testing::run_cli(

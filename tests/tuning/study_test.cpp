@@ -255,6 +255,32 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
     for (double v : rec.validation_tuned_per_seed[k]) sum += v;
     EXPECT_NEAR(sum / 3, rec.validation_tuned[k], 1e-15 * rec.validation_tuned[k]) << k;
   }
+  // The consistency section is the tuned filter's on the validation seeds, pooled: the written
+  // filter.yaml replayed over them gives the same tests (to rounding: its R is written as
+  // variances) and verdicts; the report has the table.
+  ASSERT_TRUE(rec.consistency);
+  EXPECT_EQ(rec.consistency->runs, 3u);
+  ASSERT_TRUE(rec.consistency->nees_horizontal && rec.consistency->nees_pose);
+  EXPECT_EQ(rec.consistency->nees_pose->runs, 3u);
+  {
+    eval::ExperimentSpec spec;
+    spec.seeds = rec.validation_seeds;
+    spec.runs.push_back(
+        {"tuned", "", config::load_study(s.file).scenario, config::load_filter(s.dir / "a" / "filter.yaml")});
+    const eval::Consistency again = eval::run_experiment(spec).runs[0].consistency;
+    ASSERT_EQ(again.inputs.size(), rec.consistency->inputs.size());
+    for (std::size_t i = 0; i < again.inputs.size(); ++i) {
+      const eval::InputResult &a = again.inputs[i], &b = rec.consistency->inputs[i];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.nis.updates, b.nis.updates) << a.name;
+      EXPECT_NEAR(a.nis.mean, b.nis.mean, 1e-9 * b.nis.mean) << a.name;
+      EXPECT_EQ(a.nis.verdict, b.nis.verdict) << a.name;
+      EXPECT_EQ(a.verdict, b.verdict) << a.name;
+      ASSERT_EQ(a.components.size(), b.components.size()) << a.name;
+    }
+    EXPECT_EQ(again.verdict, rec.consistency->verdict);
+  }
+  EXPECT_NE(testing::read_file(s.dir / "a" / "report.md").find("## Consistency"), std::string::npos);
 
   // Interrupt: keep the header and the first half of the evaluations plus a torn line.
   const std::string log = testing::read_file(s.dir / "a" / "evaluations.csv");

@@ -34,6 +34,9 @@ TEST(Experiment, ResultsAreBitIdenticalWhateverTheThreadCount) {
       EXPECT_EQ(one.runs[r].per_seed[s].nees_mean, many.runs[r].per_seed[s].nees_mean);
     }
     EXPECT_EQ(one.runs[r].mse[0].mean, two.runs[r].mse[0].mean);
+    // The pooled consistency tests too, to the last digit (summed in seed order).
+    EXPECT_EQ(consistency_json(one.runs[r].consistency, 0), consistency_json(many.runs[r].consistency, 0));
+    EXPECT_EQ(one.runs[r].consistency.runs, 3u);
   }
   // Different seeds give different noise, hence different errors.
   EXPECT_NE(one.runs[0].per_seed[0].mse[0], one.runs[0].per_seed[1].mse[0]);

@@ -35,7 +35,7 @@ double chi2_cdf(double dof, double x);
 /// series and continued fraction take O(sqrt(dof)) terms each.
 inline constexpr double kExactChi2DofLimit = 1e6;
 /// The p-quantile of chi2_dof (0 < p < 1, dof > 0): the exact inversion of chi2_cdf by Newton
-/// steps safeguarded by bisection (relative accuracy ~1e-13), Wilson-Hilferty above
+/// steps safeguarded by bisection (better than 1e-11 relative), Wilson-Hilferty above
 /// kExactChi2DofLimit. Throws InvalidArgument outside the domain.
 double chi2_quantile(double dof, double p);
 /// Wilson-Hilferty: dof (1 - 2 / (9 dof) + z_p sqrt(2 / (9 dof)))^3, floored at 0.

@@ -145,7 +145,7 @@ struct ComponentResult {
   double mean_limit = 0.0;    // 1.96 / sqrt(K)
   Verdict mean = Verdict::Untested;
   std::vector<double> rho;        // pooled autocorrelation at lags 1..L
-  std::vector<double> rho_limit;  // 1.96 times its standard deviation under whiteness (~1.96 / sqrt(K_l))
+  std::vector<double> rho_limit;  // 1.96 times its standard deviation under whiteness (~1.96 / sqrt(K))
   double ljung_box = 0.0;         // sum over l of rho_l^2 / var(rho_l)
   double ljung_box_limit = 0.0;   // chi2_L(0.95)
   Verdict whiteness = Verdict::Untested;

@@ -21,13 +21,14 @@ echo
 echo
 echo "== sensor-suite selection (configs/selection/quick.yaml: the litter survey for 10 minutes) =="
 # Resume a previous run; if its outcomes belong to other inputs (the selection, catalog, scenario
-# or filter changed since), keep them aside as selection.stale/ and start afresh.
+# or filter changed since) or were recorded before the log said whether each suite's tuning
+# converged, keep them aside as selection.stale/ and start afresh.
 run_selection() { "$BUILD_DIR/navtune" select configs/selection/quick.yaml --out "$OUT/selection" "$@" 2>&1 | tee "$OUT/select.log"; }
 if ! run_selection --resume; then
-  grep -q "belong to other inputs" "$OUT/select.log" || exit 1
+  grep -qE "belong to other inputs|whether each suite's tuning converged" "$OUT/select.log" || exit 1
   rm -rf "$OUT/selection.stale"
   mv "$OUT/selection" "$OUT/selection.stale"
-  echo "the inputs changed since $OUT/selection was written: kept it as $OUT/selection.stale, starting afresh"
+  echo "$OUT/selection was written for other inputs or by an older navtune: kept it as $OUT/selection.stale, starting afresh"
   run_selection
 fi
 rm -f "$OUT/select.log"

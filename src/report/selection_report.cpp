@@ -29,9 +29,36 @@ using selection::SuiteStatus;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool is_tuned(const SuiteOutcome& o) {
-  return o.status == SuiteStatus::Feasible || o.status == SuiteStatus::Infeasible;
+bool is_tuned(const SuiteOutcome& o) { return selection::is_tuned(o.status); }
+
+bool tuning_limited(const SuiteOutcome& o) { return o.status == SuiteStatus::TuningLimited; }
+
+// "1 of 2 periods", or "" for a suite tuned at one period only.
+std::string unconverged_periods(const SuiteOutcome& o) {
+  return o.candidates > 1 ? std::to_string(o.unconverged) + " of " + std::to_string(o.candidates) + " periods" : "";
 }
+
+// Whether a suite meets the target, for the tables: a miss says whether it is proven.
+std::string meets_text(const SuiteOutcome& o) {
+  switch (o.status) {
+    case SuiteStatus::Feasible:
+      return "yes";
+    case SuiteStatus::Infeasible:
+      return "no";
+    case SuiteStatus::TuningLimited:
+      return "no (tuning-limited)";
+    case SuiteStatus::InferredInfeasible:
+      return "no (inferred)";
+    default:
+      return "—";
+  }
+}
+
+// The sentence every report section that lists tuning-limited suites refers to.
+const char* kTuningLimitedMeaning =
+    "**Tuning-limited**: the suite missed the target, but the tuning of a period it was judged on did not converge "
+    "(no first-order criterion held at the tuned point: the optimiser stopped at a limit), so the sensors may still "
+    "meet it with a longer tuning. Only a suite whose every tuning converged is called infeasible.";
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -248,9 +275,15 @@ std::string status_words(const SelectionSpec& spec, const SelectionResult& r, co
   const std::string cur = currency_of(spec, r);
   switch (o.status) {
     case SuiteStatus::Feasible:
-      return i == r.chosen ? "tuned, **chosen**" : "tuned";
+      return std::string(i == r.chosen ? "tuned, **chosen**" : "tuned") +
+             (o.converged ? "" : "; its tuning did not converge");
     case SuiteStatus::Infeasible:
-      return "tuned";
+      return "tuned, infeasible (its tuning converged)";
+    case SuiteStatus::TuningLimited: {
+      const std::string periods = unconverged_periods(o);
+      return "tuned, **tuning-limited**: its tuning did not converge" + (periods.empty() ? "" : " at " + periods) +
+             ", so it may still meet the target";
+    }
     case SuiteStatus::InferredInfeasible: {
       const int from = names.index_of(o.inferred_from);
       return "not tuned: inferred infeasible (every option at or below those of " +
@@ -406,7 +439,9 @@ std::string selection_csv(const SelectionSpec& spec, const SelectionResult& resu
       ",hardware_cost,operations_cost,total_cost,cost_lower_bound,period,mse_x,ci95_x,mse_y,ci95_y,mse_z,ci95_z,"
       "horizontal_mse,ci95_horizontal,horizontal_upper95,";
   if (metrics) out += "drms2,cep50,cep95,max_error,final_error,";
-  out += "status,meets_target,pareto,chosen,optimizer_status,candidates,evaluations,directory\n";
+  out +=
+      "status,meets_target,pareto,chosen,optimizer_status,converged,unconverged,largest_elasticity,criterion,"
+      "candidates,evaluations,directory\n";
   const std::set<int> pareto(result.pareto.begin(), result.pareto.end());
   for (std::size_t i = 0; i < result.suites.size(); ++i) {
     const SuiteOutcome& o = result.suites[i];
@@ -432,6 +467,10 @@ std::string selection_csv(const SelectionSpec& spec, const SelectionResult& resu
     out += "," + yes_no(pareto.count(static_cast<int>(i)) > 0);
     out += "," + yes_no(static_cast<int>(i) == result.chosen);
     out += "," + (tuned ? csv_field(o.optimizer_status) : "");
+    out += "," + (tuned ? yes_no(o.converged) : "");
+    out += "," + (tuned ? std::to_string(o.unconverged) : "");
+    out += "," + (tuned ? shortest(o.largest_elasticity) : "");
+    out += "," + (tuned ? csv_field(o.criterion) : "");
     out += "," + (tuned ? std::to_string(o.candidates) : "");
     out += "," + (tuned ? std::to_string(o.evaluations) : "");
     out += "," + (tuned ? csv_field(o.directory) : "");
@@ -589,14 +628,16 @@ class ParetoPlot {
     base.y_max = std::pow(10.0, l1);
   }
 
-  // The points: feasible, infeasible, the front's staircase and the chosen suite circled; returns
-  // every point's position (the labels avoid them).
+  // The points: feasible, infeasible, tuning-limited, the front's staircase and the chosen suite
+  // circled; returns every point's position (the labels avoid them).
   std::vector<std::array<double, 2>> add_series(Panel& base) const {
     Series feasible{"tuned, meets the target", {}, {}, "points pt 7 ps 1.1 lc rgb \"#1f77b4\""};
     Series infeasible{"tuned, misses the target", {}, {}, "points pt 6 ps 1.1 lc rgb \"#7f7f7f\""};
+    Series limited{
+        "misses it, tuning did not converge (tuning-limited)", {}, {}, "points pt 8 ps 1.3 lc rgb \"#ff7f0e\""};
     std::vector<std::array<double, 2>> points;
     for (int i : shown_) {
-      Series& s = at(i).status == SuiteStatus::Feasible ? feasible : infeasible;
+      Series& s = at(i).status == SuiteStatus::Feasible ? feasible : tuning_limited(at(i)) ? limited : infeasible;
       s.x.push_back(at(i).total_cost);
       s.y.push_back(y(at(i)));
       points.push_back({at(i).total_cost, y(at(i))});
@@ -608,6 +649,7 @@ class ParetoPlot {
     }
     if (!feasible.x.empty()) base.series.push_back(feasible);
     if (!infeasible.x.empty()) base.series.push_back(infeasible);
+    if (!limited.x.empty()) base.series.push_back(limited);
     if (!line.x.empty()) base.series.push_back(line);
     if (plottable(result_.chosen))
       base.series.push_back({"chosen: " + names_.name(at(result_.chosen).suite),
@@ -778,6 +820,10 @@ class SelectionReport {
                                   "of a tuned infeasible suite is inferred infeasible without tuning (an assumption)."
                                 : "") +
         "\n";
+    md +=
+        "- **Verdicts:** a tuned suite is feasible when it meets the target on the held-out seeds; one that misses "
+        "it is infeasible only when the tuning of every period it was judged on converged (a first-order criterion "
+        "held at the tuned point), and tuning-limited otherwise (the sensors may still meet it).\n";
     return md;
   }
 
@@ -790,10 +836,11 @@ class SelectionReport {
   // The chosen suite: its parts and prices, its validation MSE, the optimiser, its files.
   std::string chosen_suite(const SuiteOutcome& c) const {
     std::string md;
-    md += "**" + names.name(c.suite) + "** (" + code(c.suite.id) +
-          ") is the cheapest suite that meets the target: " + money(c.total_cost) + " " + cur + " in total, " +
-          money(c.suite.hardware_cost) + " " + cur + " of hardware and " + money(c.operations_cost) + " " + cur +
-          " of operations" + (c.period > 0 ? " (resurfacing every " + sig(c.period) + " s)" : std::string()) + ".\n\n";
+    md += "**" + names.name(c.suite) + "** (" + code(c.suite.id) + ") is the cheapest suite " +
+          (cheaper_limited(c) > 0 ? "found to meet" : "that meets") + " the target: " + money(c.total_cost) + " " +
+          cur + " in total, " + money(c.suite.hardware_cost) + " " + cur + " of hardware and " +
+          money(c.operations_cost) + " " + cur + " of operations" +
+          (c.period > 0 ? " (resurfacing every " + sig(c.period) + " s)" : std::string()) + ".\n\n";
     md += "| kind | option | device | price (" + cur + ") | price source |\n|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < kKindCount; ++k) {
       const SensorOption* o = c.suite.options[k];
@@ -817,8 +864,32 @@ class SelectionReport {
           " objective evaluations. Files: [tuned parameters](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/tuned.yaml), [robot_localization export](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/ekf.yaml), [tuning report](" +
-          (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n";
-    return md;
+          (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n\n";
+    return md + convergence_text(c);
+  }
+
+  // Whether the chosen suite's tuning converged, by which criterion, and what follows if not.
+  std::string convergence_text(const SuiteOutcome& c) const {
+    const std::string elasticity = "; largest remaining elasticity |d log J / d log θ| of a parameter free to move: " +
+                                   sig(c.largest_elasticity, 3);
+    if (c.converged)
+      return "Its tuning **converged**" + std::string(c.candidates > 1 ? " at every period tuned" : "") + ", by " +
+             c.criterion + elasticity + ".\n";
+    const std::string periods = unconverged_periods(c);
+    return "Its tuning **did not converge**" + (periods.empty() ? "" : " at " + periods) +
+           (c.criterion.empty() ? " (the reported period's run: " + c.optimizer_status + ")"
+                                : " (the reported period's converged, by " + c.criterion + ")") +
+           elasticity +
+           ". It met the target on the held-out seeds all the same, so the verdict stands; a longer tuning might make "
+           "it more accurate" +
+           (c.candidates > 1 ? " or let it resurface less often" : "") + ".\n";
+  }
+
+  // Tuned suites cheaper than `c` whose miss is not proven (their tuning did not converge).
+  int cheaper_limited(const SuiteOutcome& c) const {
+    int n = 0;
+    for (const SuiteOutcome& o : result.suites) n += tuning_limited(o) && o.total_cost < c.total_cost ? 1 : 0;
+    return n;
   }
 
   // The horizontal error statistics of a tuned suite, pooled over the validation seeds.
@@ -853,14 +924,22 @@ class SelectionReport {
     });
     int tuned_cheaper = 0, inferred_cheaper = 0;
     for (int i : cheaper) (is_tuned(at(i)) ? tuned_cheaper : inferred_cheaper)++;
+    const int limited = cheaper_limited(c);
     md += "\n**Why:** it meets the target, and every cheaper suite misses it: " + std::to_string(cheaper.size()) +
           (cheaper.size() == 1 ? " suite costs" : " suites cost") + " less (" + std::to_string(tuned_cheaper) +
-          " tuned and missing the target, " + std::to_string(inferred_cheaper) + " inferred infeasible)";
+          " tuned and missing the target" +
+          (limited > 0 ? ", " + std::to_string(limited) + " of them tuning-limited" : std::string()) + ", " +
+          std::to_string(inferred_cheaper) + " inferred infeasible)";
     if (result.pruned > 0)
       md += "; the " + std::to_string(result.pruned) +
             (result.pruned == 1 ? " pruned suite costs" : " pruned suites cost") +
             " more than it at any period, so it was not tuned";
     md += ".";
+    if (limited > 0)
+      md += std::string(" **") + (limited == 1 ? "One cheaper suite is" : "Some cheaper suites are") +
+            " tuning-limited**: its tuning did not converge, so it may still meet the target for less; the answer is "
+            "the cheapest suite found, not proven the cheapest. " +
+            kTuningLimitedMeaning;
     if (!cheaper.empty()) {
       const bool metrics = spec.target.metric.has_value();
       md += std::string(" The cheaper ones") + (cheaper.size() > 8 ? ", nearest first" : "") +
@@ -876,7 +955,8 @@ class SelectionReport {
           for (double v : {a.drms2, a.cep50, a.cep95, a.max, a.final})
             md += " " + (is_tuned(o) && o.accuracy_known ? sig(v) : std::string("—")) + " |";
         }
-        md += " " + (is_tuned(o) ? missed_by(spec.target, o) : std::string("inferred infeasible, not tuned")) + " |\n";
+        md += " " + (is_tuned(o) ? missed_by(spec.target, o) : std::string("inferred infeasible, not tuned")) +
+              (tuning_limited(o) ? " (tuning-limited)" : "") + " |\n";
       }
     } else {
       md += "\n";
@@ -892,6 +972,10 @@ class SelectionReport {
     for (const auto& o : result.suites) tuned += is_tuned(o) ? 1 : 0;
     md += "Of " + std::to_string(count) + " suites, " + std::to_string(tuned) +
           (tuned == 1 ? " was tuned and misses it" : " were tuned and all miss it");
+    if (result.tuning_limited > 0)
+      md += " (" + std::to_string(result.tuning_limited) +
+            " of them tuning-limited: their tuning did not converge, "
+            "so these sensors may still meet it)";
     if (result.inferred > 0)
       md += ", " + std::to_string(result.inferred) + (result.inferred == 1 ? " was" : " were") + " inferred infeasible";
     if (result.over_budget > 0)
@@ -915,8 +999,9 @@ class SelectionReport {
         const SuiteOutcome& o = at(best[j]);
         md += "| " + cell(names.name(o.suite)) + " | " + money(o.total_cost) + " | " + mean_pm(o.mse[0]) + " | " +
               mean_pm(o.mse[1]) + " | " + sig(o.horizontal_upper) + " | " + period_text(o) + " | " +
-              missed_by(spec.target, o) + " |\n";
+              missed_by(spec.target, o) + (tuning_limited(o) ? " (tuning-limited)" : "") + " |\n";
       }
+      if (result.tuning_limited > 0) md += "\n" + std::string(kTuningLimitedMeaning) + "\n";
     } else {
       md += "\n";
     }
@@ -934,10 +1019,15 @@ class SelectionReport {
     md += "[SVG](pareto.svg). Each point is a tuned suite at its total cost and the " +
           (spec.target.metric ? measure + " of its tuned filter, pooled over the validation seeds (log axis)"
                               : "mean horizontal MSE of its tuned filter on the validation seeds (log axis)") +
-          "; filled points meet the target, open ones miss it" +
+          "; filled points meet the target" +
           (spec.target.horizontal_mse || spec.target.x_mse || spec.target.y_mse || spec.target.z_mse
                ? " (an MSE bound is judged on the upper 95 % bound, so a mean below the line can still miss it)"
                : "") +
+          ", open circles miss it with converged tunings (infeasible)" +
+          (result.tuning_limited > 0
+               ? std::string(", orange triangles miss it with a tuning that did not converge (tuning-limited: the "
+                             "sensors may still meet it)")
+               : std::string()) +
           ". The staircase joins the Pareto front (no other tuned suite is both cheaper and more accurate), whose "
           "points are labelled";
     md += result.chosen >= 0 ? "; the chosen suite is circled in red." : ".";
@@ -974,7 +1064,7 @@ class SelectionReport {
               money(o.suite.hardware_cost) + " | " + money(o.operations_cost) + " | " + money(o.total_cost) + " | " +
               mean_pm(o.horizontal) + " | " + sig(o.horizontal_upper) + " | " +
               (spec.target.metric ? sig(selection::accuracy_measure(spec, o)) + " | " : std::string()) +
-              period_text(o) + " | " + yes_no(o.status == SuiteStatus::Feasible) + " |\n";
+              period_text(o) + " | " + meets_text(o) + " |\n";
       }
     }
     return md;
@@ -1003,11 +1093,9 @@ class SelectionReport {
       md += " " + (tuned ? mean_pm(o.mse[0]) : "—") + " | " + (tuned ? mean_pm(o.mse[1]) : "—") + " |";
       if (z_column) md += " " + (tuned ? mean_pm(o.mse[2]) : "—") + " |";
       md += " " + (tuned ? sig(o.horizontal_upper) : "—") + " | " + (tuned ? period_text(o) : "—") + " | ";
-      md += tuned                                         ? yes_no(o.status == SuiteStatus::Feasible)
-            : o.status == SuiteStatus::InferredInfeasible ? "no (inferred)"
-                                                          : "—";
-      md += " | " + status_words(spec, result, names, i) + " |\n";
+      md += meets_text(o) + " | " + status_words(spec, result, names, i) + " |\n";
     }
+    if (result.tuning_limited > 0) md += "\n" + std::string(kTuningLimitedMeaning) + "\n";
     return md;
   }
 
@@ -1021,12 +1109,17 @@ class SelectionReport {
         candidates += o.candidates;
       }
     md +=
-        "\n## Counts\n\n| suites | tuned | of them from a previous run | pruned | inferred infeasible | over budget | "
-        "periods tuned | objective evaluations |\n|---|---|---|---|---|---|---|---|\n";
+        "\n## Counts\n\n| suites | tuned | of them from a previous run | tuning converged | tuning-limited | pruned "
+        "| inferred infeasible | over budget | periods tuned | objective evaluations |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
     md += "| " + std::to_string(count) + " | " + std::to_string(result.tuned) + " | " +
-          std::to_string(result.tuned_from_log) + " | " + std::to_string(result.pruned) + " | " +
+          std::to_string(result.tuned_from_log) + " | " + std::to_string(result.converged) + " | " +
+          std::to_string(result.tuning_limited) + " | " + std::to_string(result.pruned) + " | " +
           std::to_string(result.inferred) + " | " + std::to_string(result.over_budget) + " | " +
           std::to_string(candidates) + " | " + std::to_string(evaluations) + " |\n";
+    md +=
+        "\n\"Tuning converged\": a first-order criterion held at the tuned point of every period a suite was judged "
+        "on; a feasible suite whose tuning did not converge still met the target on the held-out seeds.\n";
     return md;
   }
 

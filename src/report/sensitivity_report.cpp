@@ -58,6 +58,36 @@ std::string no_answer_text(const SensitivityResult& s, const std::string& curren
   return "none";
 }
 
+// A cell's text in the table: its answer, or none; "known" where a cheaper miss is not proven.
+std::string cell_text(const selection::SelectionResult& selection, const SensitivityResult& s, const SensitivityCell& c,
+                      const std::string& currency) {
+  const std::string unproven = c.unproven_by < 0 ? "" : "cheapest known: ";
+  if (c.point < 0) return c.unproven_by < 0 ? no_answer_text(s, currency) : "none known";
+  const SensitivityPoint& p = s.points[static_cast<std::size_t>(c.point)];
+  return unproven + "**" + point_name(selection, p) + "**, " + money(p.total_cost) + " " + currency + " (" +
+         sig(p.value) + " m)";
+}
+
+// The points that keep cells from being proven, and why.
+std::string unproven_note(const selection::SelectionResult& selection, const SensitivityResult& s,
+                          const std::string& currency) {
+  std::set<int> by;
+  for (const SensitivityCell& c : s.cells)
+    if (c.unproven_by >= 0) by.insert(c.unproven_by);
+  if (by.empty()) return "";
+  std::string md =
+      "\n\"Cheapest known\" (or \"none known\"): a cheaper candidate missed the bound with a tuning that did not "
+      "converge (tuning-limited: no first-order criterion held at its tuned point), so better tuned it might meet "
+      "it for less; the answer rests on ";
+  std::string list;
+  for (int i : by) {
+    const SensitivityPoint& p = s.points[static_cast<std::size_t>(i)];
+    list += (list.empty() ? "" : "; ") + point_name(selection, p) + " at " + duration_text(p.duration) + ", " +
+            money(p.total_cost) + " " + currency + " (" + sig(p.value) + " m)";
+  }
+  return md + list + ".\n";
+}
+
 }  // namespace
 
 std::string sensitivity_csv(const selection::SelectionResult& selection, const SensitivityResult& sens) {
@@ -160,8 +190,12 @@ std::string sensitivity_section(const selection::SelectionSpec& spec, const sele
         "Suites were taken in ascending cost lower bound";
   if (sens.stop_reason == "bound")
     md +=
-        " until the next one could not be cheaper than any cell's answer: every cell is exact for these tuned "
-        "filters";
+        std::string(
+            " until the next one could not be cheaper than any cell's answer: every cell is exact for these "
+            "tuned filters") +
+        (std::any_of(sens.cells.begin(), sens.cells.end(), [](const SensitivityCell& c) { return c.unproven_by >= 0; })
+             ? " except those marked cheapest known (below the table)"
+             : "");
   else if (sens.stop_reason == "max_cost")
     md += " up to the table's cost limit of " + money(sens.max_cost) + " " + cur +
           ": a cell that says none has no suite up to that cost meeting its bound";
@@ -178,16 +212,11 @@ std::string sensitivity_section(const selection::SelectionSpec& spec, const sele
   for (std::size_t d = 0; d < sens.durations.size(); ++d) {
     md += "| " + duration_text(sens.durations[d]) + " |";
     for (std::size_t t = 0; t < sens.targets.size(); ++t) {
-      const SensitivityCell& c = sens.cell(d, t);
-      if (c.point < 0) {
-        md += " " + no_answer_text(sens, cur) + " |";
-        continue;
-      }
-      const SensitivityPoint& p = sens.points[static_cast<std::size_t>(c.point)];
-      md += " **" + point_name(selection, p) + "**, " + money(p.total_cost) + " " + cur + " (" + sig(p.value) + " m) |";
+      md += " " + cell_text(selection, sens, sens.cell(d, t), cur) + " |";
     }
     md += "\n";
   }
+  md += unproven_note(selection, sens, cur);
 
   write_sensitivity_plot(spec, selection, sens, out_dir / "sensitivity");
   md +=
@@ -207,7 +236,8 @@ std::string sensitivity_section(const selection::SelectionSpec& spec, const sele
   md += "\n";
   for (std::size_t i = 0; i < sens.points.size(); i += sens.durations.size()) {
     const SensitivityPoint& first = sens.points[i];
-    md += "| " + point_name(selection, first) + " | " + money(first.total_cost) + " |";
+    md += "| " + point_name(selection, first) + (first.converged ? "" : " (tuning did not converge)") + " | " +
+          money(first.total_cost) + " |";
     for (std::size_t d = 0; d < sens.durations.size() && i + d < sens.points.size(); ++d) {
       const double v = sens.points[i + d].value;
       const std::string text = sig(v);

@@ -35,7 +35,9 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool is_tuned(SuiteStatus s) { return s == SuiteStatus::Feasible || s == SuiteStatus::Infeasible; }
+// What the monotonicity shortcut may infer from: a suite shown not to meet the target by converged
+// tunings, or one inferred from such a suite. A tuning-limited suite proves nothing.
+bool proves_infeasible(SuiteStatus s) { return s == SuiteStatus::Infeasible || s == SuiteStatus::InferredInfeasible; }
 
 // `a` is graded at or below `b` in every kind (b's options are all at least as good).
 bool graded_at_or_below(const Suite& a, const Suite& b) {
@@ -48,12 +50,20 @@ bool graded_at_or_below(const Suite& a, const Suite& b) {
 
 const char* kOutcomeColumns =
     "id,status,period,operations_cost,total_cost,mse_x,ci_x,sd_x,n_x,mse_y,ci_y,sd_y,n_y,mse_z,ci_z,sd_z,n_z,"
-    "horizontal,ci_horizontal,sd_horizontal,n_horizontal,horizontal_upper,candidates,evaluations";
+    "horizontal,ci_horizontal,sd_horizontal,n_horizontal,horizontal_upper,candidates,evaluations,converged,unconverged,"
+    "largest_elasticity";
 // Recorded only when the target bounds one of them, so that MSE-only selections keep their files.
 const char* kAccuracyColumns = ",drms2,cep50,cep95,max_error,final_error";
 
 std::string outcome_header(bool accuracy) {
-  return std::string(kOutcomeColumns) + (accuracy ? kAccuracyColumns : "") + ",optimizer_status";
+  return std::string(kOutcomeColumns) + (accuracy ? kAccuracyColumns : "") + ",criterion,optimizer_status";
+}
+
+// A free-text field, quoted (it may contain commas); a quote or line break in it is replaced.
+std::string quoted(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '"', '\'');
+  return '"' + text + '"';
 }
 
 void append_ci(std::string& line, const eval::MeanCi& c) {
@@ -74,16 +84,39 @@ std::string outcome_line(const SuiteOutcome& o, bool accuracy) {
   append_ci(line, o.horizontal);
   line += ',';
   append_shortest(line, o.horizontal_upper);
-  line += "," + std::to_string(o.candidates) + "," + std::to_string(o.evaluations) + ",";
+  line += "," + std::to_string(o.candidates) + "," + std::to_string(o.evaluations) + "," + (o.converged ? "1" : "0") +
+          "," + std::to_string(o.unconverged) + ",";
+  append_shortest(line, o.largest_elasticity);
+  line += ',';
   if (accuracy)
     for (double v : {o.accuracy.drms2, o.accuracy.cep50, o.accuracy.cep95, o.accuracy.max, o.accuracy.final}) {
       append_shortest(line, v);
       line += ',';
     }
-  std::string status = o.optimizer_status;
-  std::replace(status.begin(), status.end(), '\n', ' ');
-  std::replace(status.begin(), status.end(), '"', '\'');
-  return line + '"' + status + '"';  // last, quoted: it may contain commas, and a cut line lacks the closing quote
+  // The status last: a cut line lacks its closing quote.
+  return line + quoted(o.criterion) + "," + quoted(o.optimizer_status);
+}
+
+SuiteStatus recorded_status(const log::CsvFile& csv, const log::CsvRecord& rec) {
+  for (SuiteStatus s :
+       {SuiteStatus::Feasible, SuiteStatus::Infeasible, SuiteStatus::TuningLimited, SuiteStatus::OverBudget})
+    if (rec.fields[1] == status_name(s)) return s;
+  csv.fail(rec, "column 'status': expected feasible, infeasible, tuning-limited or over-budget, found '" +
+                    rec.fields[1] + "'");
+}
+
+// The log must have this version's columns. One written before the log recorded convergence
+// would read its tuning-limited suites as infeasible: refused, with what to do instead.
+void check_outcome_header(const log::CsvFile& csv, const std::string& header) {
+  std::string found;
+  for (const std::string& f : csv.header) found += (found.empty() ? "" : ",") + f;
+  if (found == header) return;
+  if (std::find(csv.header.begin(), csv.header.end(), "converged") == csv.header.end())
+    throw DataError(csv.file, 2,
+                    "these outcomes were recorded before the log said whether each suite's tuning converged, so an "
+                    "'infeasible' in them cannot be told from a tuning-limited suite; start a new run (or remove this "
+                    "file and run again with --resume: each suite's tuning continues from its evaluation log)");
+  throw DataError(csv.file, 2, "expected the header '" + header + "', found '" + found + "'; start a new run");
 }
 
 // Reads the recorded outcomes (the tuned fields and the status of each suite, by id); `kept` receives the complete
@@ -99,10 +132,7 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
   options.preamble_lines = 1;
   options.quoted_fields = true;
   options.complete_lines_only = true;
-  for (std::size_t start = 0, end = 0; end != std::string::npos; start = end + 1) {
-    end = std::string_view(header).find(',', start);
-    options.header.emplace_back(std::string_view(header).substr(start, end == std::string::npos ? end : end - start));
-  }
+  // The header is checked below, after the inputs: a log of other inputs is refused as such.
   const log::CsvFile csv = log::read_csv_file(file, options);
   if (csv.preamble.empty()) return out;  // killed before its first line was complete: nothing recorded
   if (csv.preamble.front().find("inputs " + hash) == std::string::npos)
@@ -110,6 +140,7 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
         file.string(), 1,
         "these outcomes belong to other inputs (selection, catalog, scenario or filter changed); start a new run");
   if (csv.header.empty()) return out;  // the header was cut short: nothing recorded either
+  check_outcome_header(csv, header);
   kept += csv.preamble.front() + "\n" + header + "\n";
   for (const log::CsvRecord& rec : csv.records) {
     const auto& f = rec.fields;
@@ -121,14 +152,8 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
       return v;
     };
     SuiteOutcome r;
-    if (f[1] == status_name(SuiteStatus::Feasible))
-      r.status = SuiteStatus::Feasible;
-    else if (f[1] == status_name(SuiteStatus::Infeasible))
-      r.status = SuiteStatus::Infeasible;
-    else if (f[1] == status_name(SuiteStatus::OverBudget))
-      r.status = SuiteStatus::OverBudget;
-    else
-      csv.fail(rec, "column 'status': expected feasible, infeasible or over-budget, found '" + f[1] + "'");
+    r.suite.id = f[0];
+    r.status = recorded_status(csv, rec);
     r.period = number_at(2);
     r.operations_cost = number_at(3);
     r.total_cost = number_at(4);
@@ -146,16 +171,25 @@ std::map<std::string, SuiteOutcome> read_outcomes(const fs::path& file, const st
     r.horizontal_upper = number_at(c++);
     r.candidates = static_cast<int>(count_at(c++));
     r.evaluations = static_cast<int>(count_at(c++));
+    const std::uint64_t converged = count_at(c++);
+    if (converged > 1) csv.fail(rec, "column 'converged': expected 0 or 1, found '" + f[c - 1] + "'");
+    r.converged = converged == 1;
+    r.unconverged = static_cast<int>(count_at(c++));
+    r.largest_elasticity = number_at(c++);
+    // An infeasible verdict stands only on converged tunings, a tuning-limited one on others (tune_suite).
+    if ((r.status == SuiteStatus::Infeasible && !r.converged) ||
+        (r.status == SuiteStatus::TuningLimited && r.converged) || r.converged != (r.unconverged == 0))
+      csv.fail(rec, "status '" + f[1] + "' contradicts columns 'converged' (" + f[c - 3] + ") and 'unconverged' (" +
+                        f[c - 2] + ")");
     if (accuracy) {
       for (double* v : {&r.accuracy.drms2, &r.accuracy.cep50, &r.accuracy.cep95, &r.accuracy.max, &r.accuracy.final})
         *v = number_at(c++);
       r.accuracy_known = true;
     }
+    r.criterion = f[c++];
     r.optimizer_status = f[c];
-    out[f[0]] = r;
-    std::string line;
-    for (std::size_t i = 0; i + 1 < f.size(); ++i) line += f[i] + ",";
-    kept += line + '"' + f.back() + "\"\n";
+    kept += outcome_line(r, accuracy) + "\n";  // the same line, as written
+    out[f[0]] = std::move(r);
   }
   return out;
 }
@@ -168,6 +202,8 @@ const char* status_name(SuiteStatus s) {
       return "feasible";
     case SuiteStatus::Infeasible:
       return "infeasible";
+    case SuiteStatus::TuningLimited:
+      return "tuning-limited";
     case SuiteStatus::InferredInfeasible:
       return "inferred-infeasible";
     case SuiteStatus::Pruned:
@@ -176,6 +212,10 @@ const char* status_name(SuiteStatus s) {
       return "over-budget";
   }
   return "?";
+}
+
+bool is_tuned(SuiteStatus s) {
+  return s == SuiteStatus::Feasible || s == SuiteStatus::Infeasible || s == SuiteStatus::TuningLimited;
 }
 
 std::vector<Suite> enumerate_suites(const SelectionSpec& spec) {
@@ -395,6 +435,19 @@ unsigned threads_per_suite(const SelectionSpec& spec, const SearchOptions& optio
   return optim::solves_serialised(spec.optimizer.optimizer) ? hardware : std::max(1u, hardware / jobs);
 }
 
+// Whether the tunings the verdict rests on converged: every candidate period's (the reported one
+// is judged, and the others are why it was chosen), with the reported one's criterion.
+void record_convergence(const tuning::StudyResult& r, int pick, SuiteOutcome& o) {
+  o.unconverged = 0;
+  o.largest_elasticity = 0.0;
+  for (const tuning::TuneResult& c : r.candidates) {
+    o.unconverged += c.optimizer.converged ? 0 : 1;
+    o.largest_elasticity = std::fmax(o.largest_elasticity, c.optimizer.stationarity.largest);
+  }
+  o.converged = o.unconverged == 0;
+  o.criterion = r.candidates[static_cast<std::size_t>(pick)].optimizer.criterion;
+}
+
 // Tunes one suite (continuing its evaluation log if interrupted), reports its chosen candidate
 // into `o` and returns its status: the longest feasible period, or else the most accurate one.
 // `dir` is where its files go: the suite's own directory, or a rank's scratch directory in an
@@ -426,11 +479,13 @@ SuiteStatus tune_suite(const SelectionSpec& spec, const SearchOptions& options, 
   o.candidates = static_cast<int>(r.candidates.size());
   o.evaluations = 0;
   for (const auto& c : r.candidates) o.evaluations += static_cast<int>(c.history.size());
+  record_convergence(r, pick, o);
   // A feasible suite whose total (operations at the chosen period included) exceeds the budget
-  // is not a candidate answer.
+  // is not a candidate answer. Missing the target proves nothing where a tuning stopped short.
   o.status = spec.budget && o.total_cost > *spec.budget ? SuiteStatus::OverBudget
              : feasible                                 ? SuiteStatus::Feasible
-                                                        : SuiteStatus::Infeasible;
+             : o.converged                              ? SuiteStatus::Infeasible
+                                                        : SuiteStatus::TuningLimited;
   if (options.write_suite) {
     static std::mutex write_mutex;
     const std::lock_guard lock(write_mutex);
@@ -506,7 +561,8 @@ class Search {
   }
 
   // Waits (the mutex held) for every earlier suite graded at or above suite i, so that the
-  // inference does not depend on timing; returns a tuned or inferred infeasible one among them.
+  // inference does not depend on timing; returns a proven or inferred infeasible one among them
+  // (never a tuning-limited one: its sensors may still meet the target).
   const SuiteOutcome* dominating_infeasible(std::size_t i, std::unique_lock<std::mutex>& lock) {
     const Suite& suite = result_.suites[i].suite;
     const auto dominating = [&](std::size_t j) { return graded_at_or_below(suite, result_.suites[j].suite); };
@@ -518,8 +574,7 @@ class Search {
     });
     for (std::size_t j = 0; j < i && !failure_; ++j) {
       const SuiteStatus sj = result_.suites[j].status;
-      if ((sj == SuiteStatus::Infeasible || sj == SuiteStatus::InferredInfeasible) && dominating(j))
-        return &result_.suites[j];
+      if (proves_infeasible(sj) && dominating(j)) return &result_.suites[j];
     }
     return nullptr;
   }
@@ -600,6 +655,7 @@ std::string encode_tuned(const TunedSuite& t) {
   for (const auto& c : o.mse) put_ci(out, c);
   put_ci(out, o.horizontal);
   out.put(o.horizontal_upper).put(o.optimizer_status).put(o.candidates).put(o.evaluations);
+  out.put(std::uint8_t{o.converged}).put(o.unconverged).put(o.criterion).put(o.largest_elasticity);
   const eval::HorizontalAccuracy& a = o.accuracy;
   out.put(std::uint8_t{o.accuracy_known}).put(static_cast<std::uint64_t>(a.samples));
   out.put(a.drms2).put(a.cep50).put(a.cep95).put(a.max).put(a.final);
@@ -626,6 +682,10 @@ TunedSuite decode_tuned(const std::string& bytes, const std::vector<SuiteOutcome
   o.optimizer_status = in.text();
   o.candidates = in.get<int>();
   o.evaluations = in.get<int>();
+  o.converged = in.get<std::uint8_t>() != 0;
+  o.unconverged = in.get<int>();
+  o.criterion = in.text();
+  o.largest_elasticity = in.get<double>();
   o.accuracy_known = in.get<std::uint8_t>() != 0;
   eval::HorizontalAccuracy& a = o.accuracy;
   a.samples = in.get<std::uint64_t>();
@@ -845,8 +905,7 @@ class DistributedSearch {
     if (spec_.monotone_shortcut)
       for (std::size_t j = 0; j < i; ++j) {
         const SuiteOutcome& d = result_.suites[j];
-        if ((d.status == SuiteStatus::Infeasible || d.status == SuiteStatus::InferredInfeasible) &&
-            graded_at_or_below(o.suite, d.suite)) {
+        if (proves_infeasible(d.status) && graded_at_or_below(o.suite, d.suite)) {
           o.inferred_from = d.status == SuiteStatus::Infeasible ? d.suite.id : d.inferred_from;
           return decide(i, SuiteStatus::InferredInfeasible);
         }
@@ -974,7 +1033,9 @@ void classify(const SelectionSpec& spec, const std::map<std::string, SuiteOutcom
     if (is_tuned(o.status)) {
       ++result.tuned;
       if (recorded.count(o.suite.id)) ++result.tuned_from_log;
+      if (o.converged) ++result.converged;
     }
+    if (o.status == SuiteStatus::TuningLimited) ++result.tuning_limited;
     if (o.status == SuiteStatus::Pruned) ++result.pruned;
     if (o.status == SuiteStatus::InferredInfeasible) ++result.inferred;
     if (o.status == SuiteStatus::OverBudget) ++result.over_budget;

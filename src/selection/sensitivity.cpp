@@ -13,8 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool was_tuned(SuiteStatus s) { return s == SuiteStatus::Feasible || s == SuiteStatus::Infeasible; }
-
 // The dearest answer over the cells; infinity while a cell has none.
 double dearest_answer(const SensitivityResult& r) {
   double worst = 0.0;
@@ -56,6 +54,21 @@ void offer(SensitivityResult& r, std::size_t point) {
   }
 }
 
+// Every cell's cheapest unconverged point that misses its bound below the answer's cost: a "no"
+// that a tuning limit, not the sensors, may have given.
+void mark_unproven(SensitivityResult& r) {
+  for (SensitivityCell& c : r.cells) {
+    const double answer =
+        c.point < 0 ? std::numeric_limits<double>::infinity() : r.points[static_cast<std::size_t>(c.point)].total_cost;
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const SensitivityPoint& p = r.points[i];
+      if (p.converged || p.duration != c.duration || p.value <= c.target || !(p.total_cost < answer)) continue;
+      if (c.unproven_by < 0 || p.total_cost < r.points[static_cast<std::size_t>(c.unproven_by)].total_cost)
+        c.unproven_by = static_cast<int>(i);
+    }
+  }
+}
+
 }  // namespace
 
 SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions& options,
@@ -70,7 +83,7 @@ SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions
   r.durations = sens.durations;
   r.targets = sens.targets;
   for (double d : sens.durations)
-    for (double t : sens.targets) r.cells.push_back({d, t, -1});
+    for (double t : sens.targets) r.cells.push_back({d, t, -1, -1});
 
   for (std::size_t i = 0; i < selection.suites.size(); ++i) {
     const SuiteOutcome& o = selection.suites[i];
@@ -85,7 +98,7 @@ SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions
       r.stop_reason = "bound";
       break;
     }
-    const bool tuned_before = was_tuned(o.status);
+    const bool tuned_before = is_tuned(o.status);
     const tuning::StudySpec study = suite_study(spec, o.suite);
     tuning::RunOptions run;
     run.out = options.out / (tuned_before ? fs::path(o.directory) : fs::path("sensitivity") / o.directory);
@@ -116,6 +129,7 @@ SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions
         p.period = c.period;
         p.total_cost = cost;
         p.duration = d;
+        p.converged = c.optimizer.converged;
         p.accuracy = validate_at(spec, study, c, d, options.threads);
         p.value = eval::metric_value(p.accuracy, r.metric);
         r.points.push_back(p);
@@ -123,6 +137,7 @@ SensitivityResult run_sensitivity(const SelectionSpec& spec, const SearchOptions
       }
     }
   }
+  mark_unproven(r);
   return r;
 }
 

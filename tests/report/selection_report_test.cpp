@@ -103,6 +103,9 @@ SuiteOutcome tuned(const Suite& s, bool feasible, double period, double ops, dou
   o.horizontal = {mx + my, hci, hci, 5};
   o.horizontal_upper = o.horizontal.mean + o.horizontal.half_width;
   o.optimizer_status = "Solve_Succeeded";
+  o.converged = true;
+  o.criterion = "Ipopt's optimality (scaled KKT error below 1e-06)";
+  o.largest_elasticity = 2.5e-4;
   o.candidates = period > 0 ? 4 : 1;
   o.evaluations = period > 0 ? 120 : 30;
   o.directory = "suites/" + s.id;
@@ -154,6 +157,7 @@ struct Fixture {
     result.chosen = 4;
     result.pareto = {0, 1, 4};
     result.tuned = 4;
+    result.converged = 4;
     result.pruned = 1;
     result.inferred = 1;
     result.over_budget = 1;
@@ -173,6 +177,7 @@ struct Fixture {
     result.chosen = -1;
     result.pareto = {0, 1, 4};
     result.tuned = 5;
+    result.converged = 5;
     result.pruned = 0;
   }
 };
@@ -244,6 +249,10 @@ const std::vector<std::string> kHeader = {"id",
                                           "pareto",
                                           "chosen",
                                           "optimizer_status",
+                                          "converged",
+                                          "unconverged",
+                                          "largest_elasticity",
+                                          "criterion",
                                           "candidates",
                                           "evaluations",
                                           "directory"};
@@ -288,9 +297,9 @@ TEST(SelectionCsv, HeaderAndOneRowPerSuiteWithFlags) {
   EXPECT_EQ(rows[2][column("usbl")], "nano_usbl");
   // Not evaluated: empty numeric cells, but the hardware cost and the lower bound are known.
   for (std::size_t r : {2u, 5u, 6u}) {
-    for (const char* c :
-         {"operations_cost", "total_cost", "period", "mse_x", "ci95_x", "mse_y", "mse_z", "horizontal_mse",
-          "horizontal_upper95", "optimizer_status", "candidates", "evaluations", "directory"})
+    for (const char* c : {"operations_cost", "total_cost", "period", "mse_x", "ci95_x", "mse_y", "mse_z",
+                          "horizontal_mse", "horizontal_upper95", "optimizer_status", "converged", "unconverged",
+                          "largest_elasticity", "criterion", "candidates", "evaluations", "directory"})
       EXPECT_EQ(rows[r][column(c)], "") << r << " " << c;
     EXPECT_EQ(parse(rows[r][column("hardware_cost")]), f.result.suites[r].suite.hardware_cost);
     EXPECT_EQ(parse(rows[r][column("cost_lower_bound")]), f.result.suites[r].cost_lower_bound);
@@ -307,6 +316,10 @@ TEST(SelectionCsv, HeaderAndOneRowPerSuiteWithFlags) {
   EXPECT_EQ(parse(rows[1][column("total_cost")]), f.result.suites[1].total_cost);
   EXPECT_EQ(parse(rows[1][column("operations_cost")]), 400.0);
   EXPECT_EQ(rows[4][column("optimizer_status")], "Solve_Succeeded");
+  EXPECT_EQ(rows[4][column("converged")], "yes");
+  EXPECT_EQ(rows[4][column("unconverged")], "0");
+  EXPECT_EQ(parse(rows[4][column("largest_elasticity")]), 2.5e-4);
+  EXPECT_EQ(rows[4][column("criterion")], "Ipopt's optimality (scaled KKT error below 1e-06)");
   EXPECT_EQ(rows[1][column("candidates")], "4");
   EXPECT_EQ(rows[1][column("evaluations")], "120");
   EXPECT_EQ(rows[4][column("directory")], "suites/" + f.ids[4]);
@@ -396,10 +409,11 @@ TEST(SelectionReport, SectionsAnswerAndTables) {
       << rows[5];
   EXPECT_NE(rows[5].find("| ≥ 8,170 |"), std::string::npos) << rows[5];
   EXPECT_NE(rows[6].find("over budget: costs at least 28,770 USD > 25,000"), std::string::npos) << rows[6];
-  for (std::size_t i : {0u, 1u, 3u}) EXPECT_NE(rows[i].find("| no | tuned |"), std::string::npos) << rows[i];
+  for (std::size_t i : {0u, 1u, 3u})
+    EXPECT_NE(rows[i].find("| no | tuned, infeasible (its tuning converged) |"), std::string::npos) << rows[i];
 
   // Counts.
-  EXPECT_NE(section(md, "Counts").find("| 7 | 4 | 2 | 1 | 1 | 1 | 7 | 210 |"), std::string::npos)
+  EXPECT_NE(section(md, "Counts").find("| 7 | 4 | 2 | 4 | 0 | 1 | 1 | 1 | 7 | 210 |"), std::string::npos)
       << section(md, "Counts");
 
   // The catalog, with its estimates flagged and the '|' of a label escaped.
@@ -432,6 +446,66 @@ TEST(SelectionReport, IdenticalAcrossRuns) {
   const Fixture f;
   const TempDir a("selection-a"), b("selection-b");
   EXPECT_EQ(selection_report(f.spec, f.result, a.path()), selection_report(f.spec, f.result, b.path()));
+}
+
+// mems+seatrac (cheaper than the answer) missed the target with a tuning that stopped at a limit,
+// and the chosen suite's own tuning did not converge at its one period either.
+TEST(SelectionReport, TuningLimitedSuitesAreShownAsSuchAndTheAnswerIsTheCheapestFound) {
+  Fixture f;
+  for (const int i : {3, 4}) {
+    SuiteOutcome& o = f.result.suites[static_cast<std::size_t>(i)];
+    o.converged = false;
+    o.unconverged = 1;
+    o.criterion.clear();
+    o.largest_elasticity = 0.31;
+    o.optimizer_status = "Ipopt: Maximum_Iterations_Exceeded";
+  }
+  f.result.suites[3].status = SuiteStatus::TuningLimited;
+  f.result.converged = 2;
+  f.result.tuning_limited = 1;
+  const TempDir dir("selection-limited");
+  const std::string md = selection_report(f.spec, f.result, dir.path());
+  const std::string answer = section(md, "The answer");
+  EXPECT_NE(answer.find("is the cheapest suite found to meet the target"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("3 tuned and missing the target, 1 of them tuning-limited, 1 inferred infeasible"),
+            std::string::npos)
+      << answer;
+  EXPECT_NE(answer.find("**One cheaper suite is tuning-limited**"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("| mems+seatrac | 3,170 | horizontal 3.5 m² > 1 m² (3.5×) (tuning-limited) |"),
+            std::string::npos)
+      << answer;
+  // The chosen suite's tuning: not converged, why, and the elasticity left.
+  EXPECT_NE(answer.find("Its tuning **did not converge** (the reported period's run: Ipopt: "
+                        "Maximum_Iterations_Exceeded); largest remaining elasticity |d log J / d log θ| of a parameter "
+                        "free to move: 0.31. It met the target on the held-out seeds all the same"),
+            std::string::npos)
+      << answer;
+  const auto rows = suite_rows(md);
+  ASSERT_EQ(rows.size(), f.result.suites.size());
+  EXPECT_NE(rows[3].find("| no (tuning-limited) | tuned, **tuning-limited**: its tuning did not converge, so it may "
+                         "still meet the target |"),
+            std::string::npos)
+      << rows[3];
+  EXPECT_NE(rows[4].find("tuned, **chosen**; its tuning did not converge"), std::string::npos) << rows[4];
+  EXPECT_NE(section(md, "Every suite").find("**Tuning-limited**: the suite missed the target, but"), std::string::npos);
+  EXPECT_NE(section(md, "Counts").find("| 7 | 4 | 2 | 2 | 1 | 1 | 1 | 1 | 7 | 210 |"), std::string::npos)
+      << section(md, "Counts");
+  EXPECT_NE(section(md, "Cost versus accuracy").find("orange triangles miss it with a tuning that did not converge"),
+            std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "pareto.svg").find("tuning did not converge (tuning-limited)"), std::string::npos);
+  const auto lines = lines_of(selection_csv(f.spec, f.result));
+  const auto row = split(lines[4], ',');
+  EXPECT_EQ(row[column("status")], "tuning-limited");
+  EXPECT_EQ(row[column("meets_target")], "no");
+  EXPECT_EQ(row[column("converged")], "no");
+  EXPECT_EQ(row[column("unconverged")], "1");
+  EXPECT_EQ(row[column("criterion")], "");
+  // A converged chosen suite names its criterion instead.
+  f.result.suites[4].converged = true;
+  f.result.suites[4].criterion = "navtune's first-order test";
+  EXPECT_NE(section(selection_report(f.spec, f.result, dir.path()), "The answer")
+                .find("Its tuning **converged**, by navtune's first-order test; largest remaining elasticity"),
+            std::string::npos);
 }
 
 TEST(SelectionReport, NoFeasibleSuite) {

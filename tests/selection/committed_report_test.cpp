@@ -58,7 +58,7 @@ void expect_reproduced(const std::string& report, const std::string& selection) 
       ++chosen;
       EXPECT_EQ(status, "feasible");
     }
-    if (status != "feasible" && status != "infeasible") continue;
+    if (status != "feasible" && status != "infeasible" && status != "tuning-limited") continue;
     ++tuned;
     SCOPED_TRACE(row.at("id"));
     const auto suite = std::find_if(suites.begin(), suites.end(), [&](const Suite& s) { return s.id == row.at("id"); });

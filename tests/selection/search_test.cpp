@@ -6,6 +6,8 @@
 #include "navtune/core/error.hpp"
 #include "navtune/core/rng.hpp"
 #include "navtune/eval/experiment.hpp"
+#include "navtune/report/selection_report.hpp"
+#include "navtune/report/sensitivity_report.hpp"
 #include "navtune/selection/sensitivity.hpp"
 #include "navtune/sim/survey.hpp"
 #include "navtune/sim/trajectory.hpp"
@@ -287,6 +289,13 @@ const SuiteOutcome& outcome_of(const SelectionResult& r, const std::string& suff
   throw std::runtime_error("no suite ending in " + suffix);
 }
 
+// A tuned suite that misses the target: infeasible when every tuning it was judged on converged,
+// tuning-limited otherwise.
+void expect_miss(const SuiteOutcome& o) {
+  EXPECT_EQ(o.status, o.converged ? SuiteStatus::Infeasible : SuiteStatus::TuningLimited) << o.suite.id;
+  EXPECT_EQ(o.converged, o.unconverged == 0) << o.suite.id;
+}
+
 const char* kAnswer = "imu-grade2.dvl-none.usbl-good.depth-bar30.surface_fix-none";
 
 SelectionResult run(const SelectionSpec& spec, const fs::path& out, unsigned jobs = 1, unsigned threads = 2) {
@@ -309,8 +318,8 @@ TEST(SyntheticSearch, KnownAnswerAndPruningGivesTheExhaustiveAnswerAndFront) {
   ASSERT_GE(e.chosen, 0);
   EXPECT_EQ(e.suites[static_cast<std::size_t>(e.chosen)].suite.id, kAnswer);
   for (const char* imu : {"grade1", "grade2"}) {
-    EXPECT_EQ(outcome(e, imu, "none").status, SuiteStatus::Infeasible) << imu;
-    EXPECT_EQ(outcome(e, imu, "useless").status, SuiteStatus::Infeasible) << imu;
+    expect_miss(outcome(e, imu, "none"));
+    expect_miss(outcome(e, imu, "useless"));
     // The useless USBL's bound from its scatter (see synthetic_catalog).
     EXPECT_GT(outcome(e, imu, "useless").horizontal.mean, 1.0) << imu;
     EXPECT_EQ(outcome(e, imu, "good").status, SuiteStatus::Feasible) << imu;
@@ -391,14 +400,14 @@ TEST(SyntheticSearch, Cep95TargetChoosesByThePooledQuantileAndResumesIt) {
   ASSERT_GE(r.chosen, 0);
   EXPECT_EQ(r.suites[static_cast<std::size_t>(r.chosen)].suite.id, kAnswer);
   for (const SuiteOutcome& o : r.suites) {
-    if (o.status != SuiteStatus::Feasible && o.status != SuiteStatus::Infeasible) continue;
+    if (!is_tuned(o.status)) continue;
     ASSERT_TRUE(o.accuracy_known) << o.suite.id;
     EXPECT_EQ(o.status == SuiteStatus::Feasible, o.accuracy.cep95 <= 2.0) << o.suite.id;
   }
   // The outcome log records the statistics, and a resumed run reads them back unchanged.
   std::ifstream in(dir / "cep" / "outcomes.csv");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find(",drms2,cep50,cep95,max_error,final_error,optimizer_status"), std::string::npos);
+  EXPECT_NE(text.find(",drms2,cep50,cep95,max_error,final_error,criterion,optimizer_status"), std::string::npos);
   SearchOptions o;
   o.out = dir / "cep";
   o.resume = true;
@@ -416,14 +425,24 @@ TEST(SyntheticSearch, MonotonicityShortcutInfersAndKeepsTheAnswer) {
   SelectionSpec spec = synthetic_spec();
   spec.monotone_shortcut = true;
   spec.prune = false;
+  // Enough iterations for the tunings of the suites it infers from to converge: only a proven
+  // miss is inferred from.
+  spec.optimizer.max_iterations = 100;
+  spec.optimizer.max_evaluations = 200;
   const SelectionResult m = run(spec, dir / "monotone");
   ASSERT_GE(m.chosen, 0);
   EXPECT_EQ(m.suites[static_cast<std::size_t>(m.chosen)].suite.id, kAnswer);
-  // grade2 (cheaper, better) is tuned first; the grade1 suites it dominates inherit its infeasibility.
+  // grade2 (cheaper, better) is tuned first; the grade1 suites it dominates inherit its
+  // infeasibility where it is proven (its tuning converged), and are tuned where it is not.
+  const SuiteOutcome &none2 = outcome(m, "grade2", "none"), &useless2 = outcome(m, "grade2", "useless");
+  ASSERT_EQ(none2.status, SuiteStatus::Infeasible) << none2.optimizer_status;  // the premise: a proven miss
+  expect_miss(useless2);
   EXPECT_EQ(outcome(m, "grade1", "none").status, SuiteStatus::InferredInfeasible);
-  EXPECT_EQ(outcome(m, "grade1", "none").inferred_from, outcome(m, "grade2", "none").suite.id);
-  EXPECT_EQ(outcome(m, "grade1", "useless").status, SuiteStatus::InferredInfeasible);
-  EXPECT_EQ(m.inferred, 2);
+  EXPECT_EQ(outcome(m, "grade1", "none").inferred_from, none2.suite.id);
+  const bool proven = useless2.status == SuiteStatus::Infeasible;
+  EXPECT_EQ(outcome(m, "grade1", "useless").status == SuiteStatus::InferredInfeasible, proven);
+  if (!proven) expect_miss(outcome(m, "grade1", "useless"));  // tuned, and its own verdict
+  EXPECT_EQ(m.inferred, proven ? 2 : 1);
   EXPECT_EQ(outcome(m, "grade1", "good").status, SuiteStatus::Feasible);  // not dominated by an infeasible suite
   // Parallel jobs wait for the dominating suites, so the inference does not depend on timing.
   expect_same_outcomes(run(spec, dir / "monotone2", 2, 1), m);
@@ -470,7 +489,8 @@ TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
   ASSERT_EQ(r.suites.size(), 3u);
   for (const SuiteOutcome& o : r.suites) {
     SCOPED_TRACE(o.suite.id);
-    ASSERT_TRUE(o.status == SuiteStatus::Feasible || o.status == SuiteStatus::Infeasible);
+    ASSERT_TRUE(is_tuned(o.status));
+    if (o.status != SuiteStatus::Feasible) expect_miss(o);
     EXPECT_EQ(o.total_cost, o.suite.hardware_cost + o.operations_cost);
     if (!o.suite.has(SensorKind::SurfaceFix)) {
       EXPECT_EQ(o.period, 0.0);
@@ -481,7 +501,7 @@ TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
     // Bisection tunes the shortest period first; when even that misses the target no longer
     // one is tried, and the suite is reported at it (its most accurate candidate).
     EXPECT_GE(o.candidates, 1);
-    if (o.status == SuiteStatus::Infeasible && o.candidates == 1) {
+    if (o.status != SuiteStatus::Feasible && o.candidates == 1) {
       EXPECT_EQ(o.period, spec.period.lower);
     }
     if (o.status == SuiteStatus::Feasible) {
@@ -501,6 +521,93 @@ TEST(SyntheticSearch, SuitesWithASurfaceFixGetThePeriodSearchAndItsCost) {
   }
   // Fixes every few seconds at 5 cm bound the drift that the IMU alone cannot.
   EXPECT_LT(outcome_of(r, "surface_fix-drone").horizontal.mean, outcome_of(r, "surface_fix-none").horizontal.mean);
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_text(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::trunc) << text; }
+
+// One Ipopt iteration per suite: no tuning can reach a first-order point, so every miss is
+// tuning-limited, and the monotonicity shortcut (on) has no proven infeasible suite to infer from.
+TEST(TuningLimited, AMissWhoseTuningDidNotConvergeIsNotInfeasibleAndProvesNothingToTheShortcut) {
+  TempDir dir("selection");
+  SelectionSpec spec = synthetic_spec();
+  spec.optimizer.max_iterations = 1;
+  spec.monotone_shortcut = true;
+  spec.prune = false;
+  SearchOptions o;
+  o.out = dir / "limited";
+  o.threads = 2;
+  const SelectionResult r = run_selection(spec, o);
+  int limited = 0, converged = 0;
+  for (const SuiteOutcome& x : r.suites) {
+    SCOPED_TRACE(x.suite.id);
+    ASSERT_TRUE(is_tuned(x.status)) << status_name(x.status);  // nothing to infer from: everything tuned
+    // The verdict follows from the target and the convergence recorded with it.
+    const bool met = x.horizontal_upper <= 1.0;
+    EXPECT_EQ(x.status == SuiteStatus::Feasible, met);
+    if (!met) {
+      EXPECT_EQ(x.status, x.converged ? SuiteStatus::Infeasible : SuiteStatus::TuningLimited);
+    }
+    EXPECT_EQ(x.converged, x.unconverged == 0);
+    EXPECT_EQ(x.criterion.empty(), !x.converged);  // one period: the reported one is every one
+    EXPECT_FALSE(x.optimizer_status.empty());
+    EXPECT_GE(x.largest_elasticity, 0.0);
+    limited += x.status == SuiteStatus::TuningLimited ? 1 : 0;
+    converged += x.converged ? 1 : 0;
+  }
+  EXPECT_EQ(r.tuning_limited, limited);
+  EXPECT_EQ(r.converged, converged);
+  EXPECT_EQ(r.inferred, 0);
+  // Without a USBL nothing bounds the drift: a miss, and after one iteration not a proven one. With
+  // the shortcut its grade1 twin would be inferred from a proven miss; here it is tuned.
+  EXPECT_EQ(outcome(r, "grade2", "none").status, SuiteStatus::TuningLimited);
+  EXPECT_FALSE(outcome(r, "grade2", "none").converged);
+  EXPECT_NE(outcome(r, "grade1", "none").status, SuiteStatus::InferredInfeasible);
+
+  // Resumed: every status and its convergence read back from the outcome log.
+  o.resume = true;
+  const SelectionResult again = run_selection(spec, o);
+  EXPECT_EQ(again.tuned_from_log, again.tuned);
+  expect_same_outcomes(again, r);
+  for (std::size_t i = 0; i < r.suites.size(); ++i) {
+    const SuiteOutcome &a = again.suites[i], &b = r.suites[i];
+    EXPECT_EQ(a.converged, b.converged) << b.suite.id;
+    EXPECT_EQ(a.unconverged, b.unconverged) << b.suite.id;
+    EXPECT_EQ(a.criterion, b.criterion) << b.suite.id;
+    EXPECT_EQ(a.largest_elasticity, b.largest_elasticity) << b.suite.id;
+    EXPECT_EQ(a.optimizer_status, b.optimizer_status) << b.suite.id;
+  }
+  EXPECT_EQ(again.tuning_limited, r.tuning_limited);
+
+  // The report and the CSV say so.
+  const std::string md = report::selection_report(spec, r, dir / "limited");
+  EXPECT_NE(md.find("**tuning-limited**: its tuning did not converge"), std::string::npos);
+  EXPECT_NE(md.find("no (tuning-limited)"), std::string::npos);
+  EXPECT_NE(report::selection_csv(spec, r).find(",tuning-limited,no,"), std::string::npos);
+
+  // A log whose status contradicts its convergence column is corrupt.
+  const fs::path file = o.out / "outcomes.csv";
+  const std::string log = read_text(file);
+  const auto at = log.find(",tuning-limited,");
+  ASSERT_NE(at, std::string::npos);
+  write_text(file, log.substr(0, at) + ",infeasible," + log.substr(at + 16));
+  EXPECT_THROW(run_selection(spec, o), DataError);
+  // A log from before convergence was recorded (no 'converged' column) is refused, not misread.
+  const auto header_end = log.find('\n', log.find('\n') + 1);
+  std::string old_header = log.substr(log.find('\n') + 1, header_end - log.find('\n') - 1);
+  for (const char* column : {",converged", ",unconverged", ",largest_elasticity", ",criterion"})
+    old_header.erase(old_header.find(column), std::string(column).size());
+  write_text(file, log.substr(0, log.find('\n') + 1) + old_header + "\n");
+  try {
+    run_selection(spec, o);
+    ADD_FAILURE() << "an old outcome log was read";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("whether each suite's tuning converged"), std::string::npos) << e.what();
+  }
 }
 
 // The synthetic search on a small survey (16 m lanes 8 m apart, flown for `duration` s) with a
@@ -625,6 +732,41 @@ TEST(Sensitivity, MaxCostStopsTheTableAndSaysSo) {
   EXPECT_EQ(sens.stop_reason, "max_cost");
   for (int i : sens.considered) EXPECT_LE(sel.suites[static_cast<std::size_t>(i)].cost_lower_bound, 50.0);
   EXPECT_LT(sens.cell(1, 0).point, 0);  // 0.5 m needs a USBL
+}
+
+// One iteration per suite: a cell whose cheaper candidates missed their bound without converging
+// is only the cheapest known, and says so.
+TEST(Sensitivity, AnAnswerRestingOnATuningThatDidNotConvergeIsTheCheapestKnown) {
+  TempDir dir("selection");
+  SelectionSpec spec = survey_spec(80);
+  spec.optimizer.max_iterations = 1;
+  SearchOptions o = table_options(dir / "s");
+  const SelectionResult sel = run_selection(spec, o);
+  const SensitivityResult sens = run_sensitivity(spec, o, sel);
+  int unproven = 0;
+  for (const SensitivityCell& c : sens.cells) {
+    SCOPED_TRACE(std::to_string(c.duration) + " s, " + std::to_string(c.target) + " m");
+    const double answer = c.point < 0 ? std::numeric_limits<double>::infinity()
+                                      : sens.points[static_cast<std::size_t>(c.point)].total_cost;
+    // By definition: the cheapest unconverged point missing the bound below the answer's cost.
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (const SensitivityPoint& p : sens.points)
+      if (!p.converged && p.duration == c.duration && !(p.value <= c.target) && p.total_cost < answer)
+        cheapest = std::min(cheapest, p.total_cost);
+    if (c.unproven_by < 0) {
+      EXPECT_FALSE(std::isfinite(cheapest));
+      continue;
+    }
+    ++unproven;
+    const SensitivityPoint& by = sens.points[static_cast<std::size_t>(c.unproven_by)];
+    EXPECT_EQ(by.total_cost, cheapest);
+    EXPECT_FALSE(by.converged);
+  }
+  // The 0.5 m bound needs the good USBL, dearer than suites whose one-iteration tunings missed it.
+  EXPECT_GT(unproven, 0);
+  const std::string md = report::sensitivity_section(spec, sel, sens, dir / "s");
+  EXPECT_NE(md.find("cheapest known"), std::string::npos) << md;
+  EXPECT_NE(md.find("tuning did not converge"), std::string::npos);
 }
 
 }  // namespace

@@ -16,7 +16,9 @@ namespace navtune::report {
 ///   cost_lower_bound, period, mse_x, ci95_x, mse_y, ci95_y, mse_z, ci95_z, horizontal_mse,
 ///   ci95_horizontal, horizontal_upper95, [with a metric target: drms2, cep50, cep95, max_error,
 ///   final_error (m, pooled over the validation seeds)], status (selection::status_name), meets_target (yes/no),
-///   pareto (yes/no), chosen (yes/no), optimizer_status, candidates, evaluations, directory.
+///   pareto (yes/no), chosen (yes/no), optimizer_status, converged (yes/no: every period's tuning),
+///   unconverged (periods whose tuning did not), largest_elasticity, criterion, candidates,
+///   evaluations, directory.
 /// Cells that were not evaluated (suites not tuned; the period of a suite without a surface fix)
 /// are empty; meets_target is empty for suites that were not tuned. Numbers are in shortest
 /// round-trip form.
@@ -24,7 +26,7 @@ std::string selection_csv(const selection::SelectionSpec& spec, const selection:
 
 /// Draws <stem>.svg and <stem>.png: total cost against the mean horizontal MSE (log axis; the
 /// cost axis is logarithmic too when the costs span more than a factor of 50) of every tuned suite,
-/// feasible and infeasible ones in different styles, the Pareto front as a staircase with its
+/// feasible, infeasible and tuning-limited ones in different styles, the Pareto front as a staircase with its
 /// points labelled (the chosen one in bold and circled), and the horizontal target as a line.
 /// Labels are the suites' short names where they all fit without overlapping; otherwise the
 /// front's points are numbered (1-based position in result.pareto, as in the report's front

@@ -25,19 +25,24 @@ struct Suite {
 };
 
 enum class SuiteStatus {
-  Feasible,            // tuned and validated: meets the target
-  Infeasible,          // tuned and validated: does not meet it (at any period searched)
+  Feasible,    // tuned and validated: meets the target
+  Infeasible,  // tuned and validated: misses it at every period searched, each period's tuning converged
+  // Tuned and validated: misses the target, but the tuning of a period it was judged on did not
+  // converge (first order), so the sensors may still meet it: not a proven "no".
+  TuningLimited,
   InferredInfeasible,  // not tuned: dominated by an infeasible suite (monotonicity shortcut)
   Pruned,              // not tuned: its cost lower bound exceeds the chosen suite's cost
   OverBudget           // not tuned: its cost lower bound exceeds the budget
 };
 const char* status_name(SuiteStatus s);
+/// Tuned and validated (Feasible, Infeasible, TuningLimited): the suite has a measured outcome.
+bool is_tuned(SuiteStatus s);
 
 struct SuiteOutcome {
   Suite suite;
   SuiteStatus status = SuiteStatus::Pruned;
   double cost_lower_bound = 0.0;  // hardware + operations at the longest period allowed
-  // Tuned suites (Feasible, Infeasible) only:
+  // Tuned suites (Feasible, Infeasible, TuningLimited) only:
   double period = 0.0;                // resurfacing period (s) of the reported candidate; 0: no surface fix
   double operations_cost = 0.0;       // resurfacing cost at that period over the planned hours
   double total_cost = 0.0;            // hardware + operations
@@ -48,11 +53,17 @@ struct SuiteOutcome {
   // outcome log records it when the target bounds one of its statistics).
   eval::HorizontalAccuracy accuracy;
   bool accuracy_known = false;
-  std::string optimizer_status;
-  int candidates = 0;         // periods tuned (1 without a surface fix)
-  int evaluations = 0;        // objective evaluations over all candidates
-  std::string directory;      // relative to the output directory: "suites/<id>"
-  std::string inferred_from;  // InferredInfeasible: the id of the dominating infeasible suite
+  std::string optimizer_status;  // how the reported candidate's tuning ended (why not, when it did not converge)
+  // Whether the verdict rests on converged tunings: a first-order criterion held at the tuned
+  // point of every candidate period judged (an "infeasible" is proven only then).
+  bool converged = false;
+  int unconverged = 0;              // candidates whose tuning did not converge
+  std::string criterion;            // the reported candidate's criterion ("" when its tuning did not converge)
+  double largest_elasticity = 0.0;  // largest remaining |d log J / d log theta| free to move, over the candidates
+  int candidates = 0;               // periods tuned (1 without a surface fix)
+  int evaluations = 0;              // objective evaluations over all candidates
+  std::string directory;            // relative to the output directory: "suites/<id>"
+  std::string inferred_from;        // InferredInfeasible: the id of the dominating infeasible suite
 };
 
 struct SelectionResult {
@@ -63,6 +74,8 @@ struct SelectionResult {
   int chosen = -1;                   // index of the cheapest feasible suite; -1: none meets the target
   std::vector<int> pareto;           // Pareto-optimal tuned suites (total cost, horizontal MSE), ascending cost
   int tuned = 0, pruned = 0, inferred = 0, over_budget = 0;
+  int converged = 0;       // of the tuned ones, those whose every candidate's tuning converged
+  int tuning_limited = 0;  // of the tuned ones, TuningLimited
   int tuned_from_log = 0;  // of the tuned ones, read back from a previous run (--resume)
 };
 

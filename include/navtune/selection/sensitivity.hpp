@@ -24,6 +24,7 @@ struct SensitivityPoint {
   double duration = 0.0;              // s of survey
   eval::HorizontalAccuracy accuracy;  // pooled over the validation seeds
   double value = 0.0;                 // the target's statistic (m)
+  bool converged = false;             // the candidate's tuning converged (first order)
 };
 
 /// The answer for one duration and one bound: the cheapest point meeting it (ties: the earlier
@@ -31,6 +32,10 @@ struct SensitivityPoint {
 struct SensitivityCell {
   double duration = 0.0, target = 0.0;
   int point = -1;  // index into SensitivityResult::points; -1: no suite considered meets it
+  // The cheapest point that misses the bound at a lower cost than the answer (at any cost when
+  // there is none) with a tuning that did not converge: better tuned, it might meet the bound, so
+  // the answer is only the cheapest known. -1: the answer rests on converged tunings alone.
+  int unproven_by = -1;
 };
 
 struct SensitivityResult {

@@ -102,8 +102,8 @@ int select(const SelectOptions& o) {
                                   report::selection_report(spec, result, out, sensitivity ? &*sensitivity : nullptr));
 
   std::cout << "selection '" << spec.name << "': " << result.suites.size() << " suites, " << result.tuned << " tuned ("
-            << result.tuned_from_log << " from a previous run; " << result.converged << " converged, "
-            << result.tuning_limited << " tuning-limited), " << result.pruned << " pruned, " << result.inferred
+            << result.tuned_from_log << " from a previous run), " << result.converged << " with converged tunings, "
+            << result.tuning_limited << " tuning-limited, " << result.pruned << " pruned, " << result.inferred
             << " inferred infeasible, " << result.over_budget << " over budget; " << report::sig(elapsed(), 3)
             << " s\n";
   if (result.chosen < 0) {

@@ -282,7 +282,7 @@ std::string status_words(const SelectionSpec& spec, const SelectionResult& r, co
     case SuiteStatus::TuningLimited: {
       const std::string periods = unconverged_periods(o);
       return "tuned, **tuning-limited**: its tuning did not converge" + (periods.empty() ? "" : " at " + periods) +
-             ", so it may still meet the target";
+             " (largest elasticity " + sig(o.largest_elasticity, 2) + "), so it may still meet the target";
     }
     case SuiteStatus::InferredInfeasible: {
       const int from = names.index_of(o.inferred_from);
@@ -633,8 +633,7 @@ class ParetoPlot {
   std::vector<std::array<double, 2>> add_series(Panel& base) const {
     Series feasible{"tuned, meets the target", {}, {}, "points pt 7 ps 1.1 lc rgb \"#1f77b4\""};
     Series infeasible{"tuned, misses the target", {}, {}, "points pt 6 ps 1.1 lc rgb \"#7f7f7f\""};
-    Series limited{
-        "misses it, tuning did not converge (tuning-limited)", {}, {}, "points pt 8 ps 1.3 lc rgb \"#ff7f0e\""};
+    Series limited{"tuned, misses it, tuning-limited", {}, {}, "points pt 8 ps 1.3 lc rgb \"#ff7f0e\""};
     std::vector<std::array<double, 2>> points;
     for (int i : shown_) {
       Series& s = at(i).status == SuiteStatus::Feasible ? feasible : tuning_limited(at(i)) ? limited : infeasible;
@@ -877,8 +876,10 @@ class SelectionReport {
              c.criterion + elasticity + ".\n";
     const std::string periods = unconverged_periods(c);
     return "Its tuning **did not converge**" + (periods.empty() ? "" : " at " + periods) +
-           (c.criterion.empty() ? " (the reported period's run: " + c.optimizer_status + ")"
-                                : " (the reported period's converged, by " + c.criterion + ")") +
+           (c.criterion.empty()
+                ? std::string(" (no first-order criterion held at the tuned point; the run's end is the "
+                              "optimiser's status above)")
+                : " (the reported period's converged, by " + c.criterion + ")") +
            elasticity +
            ". It met the target on the held-out seeds all the same, so the verdict stands; a longer tuning might make "
            "it more accurate" +
@@ -932,14 +933,16 @@ class SelectionReport {
           std::to_string(inferred_cheaper) + " inferred infeasible)";
     if (result.pruned > 0)
       md += "; the " + std::to_string(result.pruned) +
-            (result.pruned == 1 ? " pruned suite costs" : " pruned suites cost") +
-            " more than it at any period, so it was not tuned";
+            (result.pruned == 1 ? " pruned suite costs" : " pruned suites cost") + " more than it at any period, so " +
+            (result.pruned == 1 ? "it was" : "they were") + " not tuned";
     md += ".";
     if (limited > 0)
-      md += std::string(" **") + (limited == 1 ? "One cheaper suite is" : "Some cheaper suites are") +
-            " tuning-limited**: its tuning did not converge, so it may still meet the target for less; the answer is "
-            "the cheapest suite found, not proven the cheapest. " +
-            kTuningLimitedMeaning;
+      md += " **" +
+            (limited == 1 ? std::string("One cheaper suite is tuning-limited**: its tuning did not converge, so it may")
+                          : std::to_string(limited) +
+                                " cheaper suites are tuning-limited**: their tuning did not converge, so they may") +
+            " still meet the target for less (a longer tuning would tell); the answer is the cheapest suite found, not "
+            "proven the cheapest.";
     if (!cheaper.empty()) {
       const bool metrics = spec.target.metric.has_value();
       md += std::string(" The cheaper ones") + (cheaper.size() > 8 ? ", nearest first" : "") +
@@ -956,7 +959,7 @@ class SelectionReport {
             md += " " + (is_tuned(o) && o.accuracy_known ? sig(v) : std::string("—")) + " |";
         }
         md += " " + (is_tuned(o) ? missed_by(spec.target, o) : std::string("inferred infeasible, not tuned")) +
-              (tuning_limited(o) ? " (tuning-limited)" : "") + " |\n";
+              (tuning_limited(o) ? ", tuning-limited" : "") + " |\n";
       }
     } else {
       md += "\n";
@@ -999,7 +1002,7 @@ class SelectionReport {
         const SuiteOutcome& o = at(best[j]);
         md += "| " + cell(names.name(o.suite)) + " | " + money(o.total_cost) + " | " + mean_pm(o.mse[0]) + " | " +
               mean_pm(o.mse[1]) + " | " + sig(o.horizontal_upper) + " | " + period_text(o) + " | " +
-              missed_by(spec.target, o) + (tuning_limited(o) ? " (tuning-limited)" : "") + " |\n";
+              missed_by(spec.target, o) + (tuning_limited(o) ? ", tuning-limited" : "") + " |\n";
       }
       if (result.tuning_limited > 0) md += "\n" + std::string(kTuningLimitedMeaning) + "\n";
     } else {

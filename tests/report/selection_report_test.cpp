@@ -471,19 +471,20 @@ TEST(SelectionReport, TuningLimitedSuitesAreShownAsSuchAndTheAnswerIsTheCheapest
             std::string::npos)
       << answer;
   EXPECT_NE(answer.find("**One cheaper suite is tuning-limited**"), std::string::npos) << answer;
-  EXPECT_NE(answer.find("| mems+seatrac | 3,170 | horizontal 3.5 m² > 1 m² (3.5×) (tuning-limited) |"),
+  EXPECT_NE(answer.find("| mems+seatrac | 3,170 | horizontal 3.5 m² > 1 m² (3.5×), tuning-limited |"),
             std::string::npos)
       << answer;
   // The chosen suite's tuning: not converged, why, and the elasticity left.
-  EXPECT_NE(answer.find("Its tuning **did not converge** (the reported period's run: Ipopt: "
-                        "Maximum_Iterations_Exceeded); largest remaining elasticity |d log J / d log θ| of a parameter "
-                        "free to move: 0.31. It met the target on the held-out seeds all the same"),
+  EXPECT_NE(answer.find("Optimiser: Ipopt: Maximum_Iterations_Exceeded;"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("Its tuning **did not converge** (no first-order criterion held at the tuned point; the run's "
+                        "end is the optimiser's status above); largest remaining elasticity |d log J / d log θ| of a "
+                        "parameter free to move: 0.31. It met the target on the held-out seeds all the same"),
             std::string::npos)
       << answer;
   const auto rows = suite_rows(md);
   ASSERT_EQ(rows.size(), f.result.suites.size());
-  EXPECT_NE(rows[3].find("| no (tuning-limited) | tuned, **tuning-limited**: its tuning did not converge, so it may "
-                         "still meet the target |"),
+  EXPECT_NE(rows[3].find("| no (tuning-limited) | tuned, **tuning-limited**: its tuning did not converge (largest "
+                         "elasticity 0.31), so it may still meet the target |"),
             std::string::npos)
       << rows[3];
   EXPECT_NE(rows[4].find("tuned, **chosen**; its tuning did not converge"), std::string::npos) << rows[4];
@@ -492,7 +493,7 @@ TEST(SelectionReport, TuningLimitedSuitesAreShownAsSuchAndTheAnswerIsTheCheapest
       << section(md, "Counts");
   EXPECT_NE(section(md, "Cost versus accuracy").find("orange triangles miss it with a tuning that did not converge"),
             std::string::npos);
-  EXPECT_NE(testing::read_file(dir / "pareto.svg").find("tuning did not converge (tuning-limited)"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "pareto.svg").find("tuned, misses it, tuning-limited"), std::string::npos);
   const auto lines = lines_of(selection_csv(f.spec, f.result));
   const auto row = split(lines[4], ',');
   EXPECT_EQ(row[column("status")], "tuning-limited");

@@ -78,7 +78,7 @@ std::string unproven_note(const selection::SelectionResult& selection, const Sen
   std::string md =
       "\n\"Cheapest known\" (or \"none known\"): a cheaper candidate missed the bound with a tuning that did not "
       "converge (tuning-limited: no first-order criterion held at its tuned point), so better tuned it might meet "
-      "it for less; the answer rests on ";
+      "it for less. The cheapest such candidate of each cell: ";
   std::string list;
   for (int i : by) {
     const SensitivityPoint& p = s.points[static_cast<std::size_t>(i)];
@@ -91,14 +91,14 @@ std::string unproven_note(const selection::SelectionResult& selection, const Sen
 }  // namespace
 
 std::string sensitivity_csv(const selection::SelectionResult& selection, const SensitivityResult& sens) {
-  std::string out = "id,period,total_cost,duration,samples,drms2,cep50,cep95,max_error,final_error\n";
+  std::string out = "id,period,total_cost,duration,samples,drms2,cep50,cep95,max_error,final_error,converged\n";
   for (const SensitivityPoint& p : sens.points) {
     out += suite_of(selection, p).id;
     for (double v : {p.period, p.total_cost, p.duration}) out += "," + shortest(v);
     out += "," + std::to_string(p.accuracy.samples);
     for (double v : {p.accuracy.drms2, p.accuracy.cep50, p.accuracy.cep95, p.accuracy.max, p.accuracy.final})
       out += "," + shortest(v);
-    out += "\n";
+    out += p.converged ? ",yes\n" : ",no\n";
   }
   return out;
 }

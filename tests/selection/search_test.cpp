@@ -767,6 +767,7 @@ TEST(Sensitivity, AnAnswerRestingOnATuningThatDidNotConvergeIsTheCheapestKnown) 
   const std::string md = report::sensitivity_section(spec, sel, sens, dir / "s");
   EXPECT_NE(md.find("cheapest known"), std::string::npos) << md;
   EXPECT_NE(md.find("tuning did not converge"), std::string::npos);
+  EXPECT_NE(report::sensitivity_csv(sel, sens).find(",no\n"), std::string::npos);
 }
 
 }  // namespace

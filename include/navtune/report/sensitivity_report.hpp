@@ -11,7 +11,8 @@
 namespace navtune::report {
 
 /// One row per validated point, in the result's order: id, period, total_cost, duration,
-/// samples, drms2, cep50, cep95, max_error, final_error (m; shortest round-trip numbers).
+/// samples, drms2, cep50, cep95, max_error, final_error (m; shortest round-trip numbers),
+/// converged (yes/no: the candidate's tuning).
 std::string sensitivity_csv(const selection::SelectionResult& selection, const selection::SensitivityResult& sens);
 
 /// Draws <stem>.svg and <stem>.png: the total cost of the cheapest suite meeting each bound

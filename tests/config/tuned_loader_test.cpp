@@ -99,7 +99,7 @@ TEST(TunedLoader, TheConsistencySectionRoundTrips) {
   TempDir dir("tuned");
   testing::write_file(dir / "old.yaml", kRecord);
   tuning::TunedRecord r = load_tuned(dir / "old.yaml");
-  r.search.starts.push_back({"configured", "ok", true, 1, 2, 1.0});  // the writer always lists the starts
+  r.search.starts.push_back({"configured", "ok", true, "", 1, 2, 1.0});  // the writer always lists the starts
   r.consistency = sample_consistency();
   const std::string text = tuned_to_yaml(r);
   testing::write_file(dir / "tuned.yaml", text);
@@ -136,7 +136,7 @@ TEST(TunedLoader, AWrongVerdictInTheConsistencySectionNamesTheKey) {
   TempDir dir("tuned");
   testing::write_file(dir / "old.yaml", kRecord);
   tuning::TunedRecord r = load_tuned(dir / "old.yaml");
-  r.search.starts.push_back({"configured", "ok", true, 1, 2, 1.0});  // the writer always lists the starts
+  r.search.starts.push_back({"configured", "ok", true, "", 1, 2, 1.0});  // the writer always lists the starts
   r.consistency = sample_consistency();
   std::string text = tuned_to_yaml(r);
   text.replace(text.find("whiteness: fail"), 15, "whiteness: maybe");

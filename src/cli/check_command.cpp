@@ -27,16 +27,6 @@ struct CheckOptions {
   double replay_seconds = 60.0, still_seconds = 1.0;
 };
 
-double log_span(const log::MeasurementLog& log) {
-  double first = std::numeric_limits<double>::infinity(), last = -first;
-  for (const auto& s : log.sensors) {
-    if (s.table.rows() == 0) continue;
-    first = std::min(first, s.table.t.front());
-    last = std::max(last, s.table.t.back());
-  }
-  return last >= first ? last - first : 0.0;
-}
-
 int run_check(const CheckOptions& o) {
   if (!(o.replay_seconds > 0.0 && o.replay_seconds <= 1e6))
     throw InvalidArgument("--replay-seconds: expected a number of seconds in (0, 1e+06], found " +
@@ -58,7 +48,7 @@ int run_check(const CheckOptions& o) {
   const log::MeasurementLog log =
       is_log ? log::read_log(o.input)
              : recording::import_recording(o.input, config::load_import_mapping(o.mapping)).log;
-  config::check_filter_fits(o.filter, config, log.sensors, log_span(log), "the log " + o.input,
+  config::check_filter_fits(o.filter, config, log.sensors, time_span(log), "the log " + o.input,
                             log.manifest.transforms);
   check::Options options;
   options.replay_seconds = o.replay_seconds;

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "navtune/check/preflight.hpp"
+#include "navtune/log/measurement_log.hpp"
 #include "navtune/tuning/tuner.hpp"
 
 #include <cstdint>
@@ -61,6 +62,9 @@ void check_output_directory(const std::string& option, const std::filesystem::pa
 /// would overwrite).
 void check_output_file(const std::string& option, const std::filesystem::path& file,
                        const std::vector<std::filesystem::path>& protected_files = {});
+/// A log's time span (its sensors' first to last stamp; 0 without samples), for the estimate's size.
+double time_span(const log::MeasurementLog& log);
+
 /// An input directory that must exist.
 void check_input_directory(const std::string& what, const std::filesystem::path& dir);
 

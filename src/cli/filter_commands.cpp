@@ -106,17 +106,6 @@ std::optional<double> first_non_finite_row(const std::vector<filter::EstimateRow
   return std::nullopt;
 }
 
-// The log's time span (first to last stamp over its sensors), for the estimate's size.
-double time_span(const log::MeasurementLog& log) {
-  double first = std::numeric_limits<double>::infinity(), last = -first;
-  for (const auto& s : log.sensors) {
-    if (s.table.rows() == 0) continue;
-    first = std::min(first, s.table.t.front());
-    last = std::max(last, s.table.t.back());
-  }
-  return last >= first ? last - first : 0.0;
-}
-
 // Every file of a log directory: an estimate or trace written over one would destroy the data.
 std::vector<fs::path> log_files(const fs::path& dir, const log::MeasurementLog& log) {
   std::vector<fs::path> files = {dir / "manifest.yaml", dir / "truth.csv", dir / "truth_events.csv"};
@@ -163,6 +152,16 @@ struct EvaluateOptions {
 
 }  // namespace
 
+double time_span(const log::MeasurementLog& log) {
+  double first = std::numeric_limits<double>::infinity(), last = -first;
+  for (const auto& s : log.sensors) {
+    if (s.table.rows() == 0) continue;
+    first = std::min(first, s.table.t.front());
+    last = std::max(last, s.table.t.back());
+  }
+  return last >= first ? last - first : 0.0;
+}
+
 void register_filter_commands(CLI::App& app) {
   auto run = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand("run", "Run a filter configuration over a measurement log");
@@ -189,8 +188,7 @@ void register_filter_commands(CLI::App& app) {
     }
     config::check_filter_fits(run->filter, config, log.sensors, time_span(log), "the log " + run->log_dir,
                               log.manifest.transforms);
-    if (const auto why = eval::tuned_elsewhere(config, log.manifest))
-      std::cerr << "navtune: warning: " << *why << "\n";
+    if (const auto why = eval::tuned_elsewhere(config, log.manifest)) std::cerr << "navtune: warning: " << *why << "\n";
     // The pre-flight checks' failures as warnings: the run goes ahead (navtune check explains them).
     try {
       for (const check::Finding& f : check::check_log(config, log).failures())

@@ -21,7 +21,7 @@ namespace {
 
 struct SimulateOptions {
   std::string scenario;
-  std::string seed;  // text: parsed with overflow checks (integer_option)
+  std::string seed;    // text: parsed with overflow checks (integer_option)
   std::string preset;  // "": the scenario's own
   std::string out;
   bool overwrite = false;

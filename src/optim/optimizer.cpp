@@ -237,7 +237,8 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
     }
     Settings rest = settings;
     rest.max_evaluations = settings.max_evaluations - r.evaluations;
-    rest.max_iterations = settings.max_iterations - r.iterations;
+    // NLopt counts no iterations apart from its evaluations (max_iterations does not bind it).
+    if (has_iteration_limit(settings.optimizer)) rest.max_iterations = settings.max_iterations - r.iterations;
     if (settings.max_seconds > 0)
       rest.max_seconds =
           settings.max_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -120,7 +120,8 @@ std::string consistency_section(const eval::Consistency& c, const std::string& w
 std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResult& result,
                           const std::filesystem::path& dir) {
   std::string md = "# Tuning study: " + spec.name + "\n\n";
-  md += "Scenario `" + spec.scenario.name + "`, preset `" + (spec.scenario.preset.empty() ? "none" : spec.scenario.preset) +
+  md += "Scenario `" + spec.scenario.name + "`, preset `" +
+        (spec.scenario.preset.empty() ? "none" : spec.scenario.preset) +
         "`: the tuned filter is tuned for this scenario and these sensor models (`navtune run` warns on a log of "
         "another).\n\n";
   md += "Inputs hash `" + result.input_hash + "`; optimiser `" + spec.optimizer.optimizer + "`; " +

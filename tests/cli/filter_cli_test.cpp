@@ -94,8 +94,8 @@ TEST_F(FilterCli, ATunedFilterWarnsOnALogOfAnotherPresetOrScenarioAndNotOnItsOwn
   EXPECT_NE(r.err.find("warning: this filter was tuned"), std::string::npos) << r.err;
   // The same scenario simulated with the tuned preset: no warning.
   const std::string as_run = (dir / "as-run").string();
-  ASSERT_EQ(run("simulate configs/scenarios/paper.yaml --preset as-run --seed 3 --out " + as_run + " -q", dir).exit_code,
-            0);
+  ASSERT_EQ(
+      run("simulate configs/scenarios/paper.yaml --preset as-run --seed 3 --out " + as_run + " -q", dir).exit_code, 0);
   r = run("run " + tuned + " --log " + as_run + " -q", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;

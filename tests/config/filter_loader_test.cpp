@@ -100,8 +100,7 @@ TEST(FilterLoader, NodeInputKindsFramesAndStaticTransformsSurviveAWriteAndReload
 
 TEST(FilterLoader, WhereATunedFilterWasTunedSurvivesAWriteAndStaysOutOfTheRosExport) {
   TempDir dir("filter");
-  testing::write_file(dir / "f.yaml",
-                      kTunedBase + "tuned_on: {study: s10, scenario: paper-surface, preset: as-run}\n");
+  testing::write_file(dir / "f.yaml", kTunedBase + "tuned_on: {study: s10, scenario: paper-surface, preset: as-run}\n");
   const auto cfg = load_filter(dir / "f.yaml");
   ASSERT_TRUE(cfg.tuned_on.has_value());
   EXPECT_EQ(cfg.tuned_on->study, "s10");
@@ -114,7 +113,8 @@ TEST(FilterLoader, WhereATunedFilterWasTunedSurvivesAWriteAndStaysOutOfTheRosExp
   EXPECT_EQ(again.tuned_on->preset, "as-run");
   // robot_localization's parameter file does not carry navtune's record.
   EXPECT_EQ(filter_to_yaml(cfg, "x", "ekf_filter_node").find("tuned_on"), std::string::npos);
-  testing::write_file(dir / "h.yaml", kTunedBase + "tuned_on: {study: r, scenario: pool, recordings: [a.bag, b.bag]}\n");
+  testing::write_file(dir / "h.yaml",
+                      kTunedBase + "tuned_on: {study: r, scenario: pool, recordings: [a.bag, b.bag]}\n");
   EXPECT_EQ(load_filter(dir / "h.yaml").tuned_on->recordings, (std::vector<std::string>{"a.bag", "b.bag"}));
   testing::write_file(dir / "bad.yaml", kTunedBase + "tuned_on: {study: r, scenery: pool}\n");
   EXPECT_THROW(load_filter(dir / "bad.yaml"), ConfigError);

@@ -345,6 +345,21 @@ TEST(PlateauEscape, AFarProbeLeavesAPlateauTheLocalTestCannotSee) {
   EXPECT_NE(r.status.find("plateau escape"), std::string::npos) << r.status;
 }
 
+TEST(PlateauEscape, NloptsBudgetIsItsEvaluationsAlone) {
+  // NLopt counts no iterations of its own (Result::iterations is its evaluations): a small
+  // max_iterations must not starve its plateau escape.
+  Settings s;
+  s.optimizer = "nlopt:LN_BOBYQA";
+  s.max_iterations = 5;
+  s.max_evaluations = 3000;
+  s.relative_tolerance = 1e-12;
+  s.plateau.rounds = 3;
+  const Result r = minimise(plateau(), s);
+  EXPECT_EQ(r.plateau_escapes, 1) << r.status;
+  EXPECT_NEAR(r.value, 1.5, 1e-6) << r.status;
+  EXPECT_TRUE(r.converged) << r.status;
+}
+
 TEST(PlateauEscape, NoBudgetLeftAfterABetterProbeIsNotConvergence) {
   // The plain run's own evaluation count as the budget: the local run fits in it exactly, and a
   // better far probe then finds nothing left to search from: that is not convergence.

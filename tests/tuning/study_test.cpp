@@ -570,7 +570,9 @@ TEST(TunedRegression, EveryCommittedStudyConvergedOnItsCurrentInputs) {
     const bool ipopts = r.search.criterion.rfind("Ipopt's", 0) == 0;
     const bool navtunes = r.search.criterion.rfind("navtune's first-order test", 0) == 0;
     EXPECT_TRUE(ipopts || navtunes) << r.name << ": criterion '" << r.search.criterion << "'";
-    if (navtunes) EXPECT_LE(r.search.largest_elasticity, 1e-3) << r.name;
+    if (navtunes) {
+      EXPECT_LE(r.search.largest_elasticity, 1e-3) << r.name;
+    }
     EXPECT_EQ(r.status.find("converged: stagnation"), std::string::npos) << r.name << ": " << r.status;
   }
 }

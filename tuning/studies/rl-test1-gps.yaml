@@ -15,4 +15,4 @@ recordings:
 free:
   process_noise: {entries: all, bounds: [1e-6, 10]}
 objective: {kind: mse, weights: {x: 1, y: 1}}
-optimizer: {name: "nlopt:LN_BOBYQA", max_evaluations: 300, relative_tolerance: 1e-6}
+optimizer: {name: "nlopt:LN_BOBYQA", max_evaluations: 1500, relative_tolerance: 1e-6}

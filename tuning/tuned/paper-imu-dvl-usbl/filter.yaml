@@ -1,29 +1,30 @@
 # navtune filter configuration tuned by study 'paper-imu-dvl-usbl' (navtune 0.1.0)
+tuned_on: {study: "paper-imu-dvl-usbl", scenario: "paper", preset: "as-run"}
 frequency: 20
 sensor_timeout: 0.05
 two_d_mode: false
 dynamic_process_noise_covariance: false
 gravitational_acceleration: 9.8
-process_noise_covariance: [1.015518361280163e-08, 0.5203779423073505, 9.999999999999982e-09, 0.3, 0.12210222848756432, 0.3, 1.0000294263385002e-08, 8.377075998261716, 1.983365444422902e-05, 0.3, 0.3, 0.3, 1.0236457704433141e-05, 0.3, 0.3]
+process_noise_covariance: [1.0245376766314634e-08, 0.5198020400505111, 0.00026941176040011066, 0.038305332908969286, 0.08663239442041733, 0.4295023215508128, 1.0000000767686335e-08, 8.461314102384588, 0.08241002303203503, 0.10271607264412214, 0.10042653224819695, 0.08272644488613441, 9.598681845968342e-06, 0.055603145152206726, 0.03570841531118758]
 initial_estimate_covariance: [1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09]
 
 imu0: imu
 imu0_config: [false, false, false, true, true, true, false, false, false, true, true, true, true, true, true]
 imu0_remove_gravitational_acceleration: true
 imu0_covariance_source: variances
-imu0_variances: [8.185501310156978e-06, 8.185501310156978e-06, 8.185501310156978e-06, 1.1519236000000001e-07, 1.1519236000000001e-07, 1.1519236000000001e-07, 7.459010560860767e-08, 7.459010560860767e-08, 7.459010560860767e-08]
+imu0_variances: [0.00011888681837196393, 0.00011888681837196393, 0.00011888681837196393, 1.2553635154526274e-07, 1.2553635154526274e-07, 1.2553635154526274e-07, 6.843958679132169e-08, 6.843958679132169e-08, 6.843958679132169e-08]
 
 pose0: depth
 pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
 pose0_covariance_source: variances
-pose0_variances: [9.35980442429162e-05]
+pose0_variances: [0.13331631293589802]
 
 twist0: dvl
 twist0_config: [false, false, false, false, false, false, true, true, true, false, false, false, false, false, false]
 twist0_covariance_source: variances
-twist0_variances: [1.30174252582618, 1.30174252582618, 1.30174252582618]
+twist0_variances: [1.3007525486350215, 1.3007525486350215, 1.3007525486350215]
 
 pose1: usbl
 pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
 pose1_covariance_source: variances
-pose1_variances: [2499.9556868640157, 2499.9556868640157, 0.25]
+pose1_variances: [2499.9996636527594, 2499.9996636527594, 0.25]

@@ -1,29 +1,30 @@
 # navtune filter configuration tuned by study 'paper-imu-usbl-surface-5s' (navtune 0.1.0)
+tuned_on: {study: "paper-imu-usbl-surface-5s", scenario: "paper-surface", preset: "as-run"}
 frequency: 20
 sensor_timeout: 0.05
 two_d_mode: false
 dynamic_process_noise_covariance: false
 gravitational_acceleration: 9.8
-process_noise_covariance: [1.1469125887832437e-08, 8.887549900045258e-06, 0.0010018286145812788, 0.21953336716602878, 0.20340893201066998, 0.0053845733147026625, 3.869658575965611e-08, 0.012484085407383902, 0.021661482223373472, 0.20476734308197744, 0.20476734308197686, 0.2047662597443114, 0.7191726454757127, 9.999999999999982e-09, 0.3040513201349702]
+process_noise_covariance: [6.101228941739784e-07, 1.553560449742822e-05, 0.001027894929103111, 0.00026999005102252855, 0.00020792480845192784, 0.0020138919881038646, 1.5505802701098396e-07, 0.012576839360795896, 0.03348936801833707, 0.00030538124277580485, 0.0003053811268353155, 1.687329016056708e-05, 0.7958534171848298, 1.0000020795452689e-08, 0.773266921231083]
 initial_estimate_covariance: [1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09, 1e-09]
 
 imu0: imu
 imu0_config: [false, false, false, true, true, true, false, false, false, true, true, true, true, true, true]
 imu0_remove_gravitational_acceleration: true
 imu0_covariance_source: variances
-imu0_variances: [0.00032420735535337663, 0.00032420735535337663, 0.00032420735535337663, 1.299792059451852e-07, 1.299792059451852e-07, 1.299792059451852e-07, 0.15999999484269772, 0.15999999484269772, 0.15999999484269772]
+imu0_variances: [1.4261703014047651e-05, 1.4261703014047651e-05, 1.4261703014047651e-05, 0.0001700406550440636, 0.0001700406550440636, 0.0001700406550440636, 0.15999934964438467, 0.15999934964438467, 0.15999934964438467]
 
 pose0: depth
 pose0_config: [false, false, true, false, false, false, false, false, false, false, false, false, false, false, false]
 pose0_covariance_source: variances
-pose0_variances: [0.014555833974406527]
+pose0_variances: [0.0297712183056016]
 
 pose1: usbl
 pose1_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
 pose1_covariance_source: variances
-pose1_variances: [2499.9998613227276, 2499.9998613227276, 0.25]
+pose1_variances: [2499.9878269387527, 2499.9878269387527, 0.25]
 
 pose2: surface_fix
 pose2_config: [true, true, false, false, false, false, false, false, false, false, false, false, false, false, false]
 pose2_covariance_source: variances
-pose2_variances: [6.1035005093560555, 6.1035005093560555]
+pose2_variances: [6.115364375262427, 6.115364375262427]

@@ -1,4 +1,5 @@
 # navtune filter configuration tuned by study 'sonia-auv7-likelihood' (navtune 0.1.0)
+tuned_on: {study: "sonia-auv7-likelihood", scenario: "SONIA AUV7 pool run", recordings: ["../../tests/data/recordings/y10_2017-11-18-22-52-01.bag"]}
 frequency: 30
 sensor_timeout: 0.1
 two_d_mode: false

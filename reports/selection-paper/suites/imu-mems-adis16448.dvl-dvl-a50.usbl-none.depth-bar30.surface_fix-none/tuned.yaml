@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vy", value: 0.08060298912609584}
   iterations: 60
-  evaluations: 270
+  evaluations: 271
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 4.644159625176507, converged: false, iterations: 60, evaluations: 270, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 4.644159625176507, converged: false, iterations: 60, evaluations: 271, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.z": {at_start: -0.01677294785939899, at_first_optimum: -0.013525296230796957, frozen: false}
-    "Q.roll": {at_start: -0.0003108813194523227, at_first_optimum: -0.008283723293074316, frozen: false}
-    "Q.pitch": {at_start: 0.000963249120712801, at_first_optimum: -0.0006586616498513837, frozen: false}
-    "Q.yaw": {at_start: 4.089384661543867e-06, at_first_optimum: -0.0006147986021118249, frozen: false}
-    "Q.vx": {at_start: 0.11546576655987065, at_first_optimum: -0.00020072240945363294, frozen: false}
-    "Q.vy": {at_start: 0.16247295780696197, at_first_optimum: 0.08060298912609584, frozen: false}
-    "Q.vz": {at_start: -0.00918343789863773, at_first_optimum: -0.06305025722619721, frozen: false}
-    "Q.vroll": {at_start: 2.7283041248629158e-09, at_first_optimum: 9.420245725595336e-08, frozen: true}
-    "Q.vpitch": {at_start: 7.212380146851575e-09, at_first_optimum: -2.0022359839930845e-08, frozen: true}
-    "Q.vyaw": {at_start: -1.714681008386149e-08, at_first_optimum: -1.2508017602381075e-08, frozen: true}
-    "Q.ax": {at_start: -1.6206872364367495e-06, at_first_optimum: -1.8935495970853902e-05, frozen: false}
-    "Q.ay": {at_start: -1.4651709961200158e-05, at_first_optimum: 2.587933765381718e-05, frozen: false}
-    "Q.az": {at_start: -2.4307139549262523e-08, at_first_optimum: -3.7663067759400075e-06, frozen: false}
-    "R.imu0.orientation": {at_start: -0.0006486196873428919, at_first_optimum: 0.013679759413379271, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 7.2120935512042504e-09, at_first_optimum: -3.329395269654245e-07, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.643407625056408e-05, at_first_optimum: 1.3967402084983483e-06, frozen: false}
-    "R.pose0": {at_start: -0.25203517394854724, at_first_optimum: -0.007947997307737646, frozen: false}
-    "R.twist0": {at_start: 4.485763603787692e-05, at_first_optimum: -2.646525459094155e-06, frozen: false}
+    "Q.x": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.z": {at_start: -0.01677294785939899, at_first_optimum: -0.013525296230796957, flat: false}
+    "Q.roll": {at_start: -0.0003108813194523227, at_first_optimum: -0.008283723293074316, flat: false}
+    "Q.pitch": {at_start: 0.000963249120712801, at_first_optimum: -0.0006586616498513837, flat: false}
+    "Q.yaw": {at_start: 4.089384661543867e-06, at_first_optimum: -0.0006147986021118249, flat: false}
+    "Q.vx": {at_start: 0.11546576655987065, at_first_optimum: -0.00020072240945363294, flat: false}
+    "Q.vy": {at_start: 0.16247295780696197, at_first_optimum: 0.08060298912609584, flat: false}
+    "Q.vz": {at_start: -0.00918343789863773, at_first_optimum: -0.06305025722619721, flat: false}
+    "Q.vroll": {at_start: 2.7283041248629158e-09, at_first_optimum: 9.420245725595336e-08, flat: true}
+    "Q.vpitch": {at_start: 7.212380146851575e-09, at_first_optimum: -2.0022359839930845e-08, flat: true}
+    "Q.vyaw": {at_start: -1.714681008386149e-08, at_first_optimum: -1.2508017602381075e-08, flat: true}
+    "Q.ax": {at_start: -1.6206872364367495e-06, at_first_optimum: -1.8935495970853902e-05, flat: false}
+    "Q.ay": {at_start: -1.4651709961200158e-05, at_first_optimum: 2.587933765381718e-05, flat: false}
+    "Q.az": {at_start: -2.4307139549262523e-08, at_first_optimum: -3.7663067759400075e-06, flat: false}
+    "R.imu0.orientation": {at_start: -0.0006486196873428919, at_first_optimum: 0.013679759413379271, flat: false}
+    "R.imu0.angular_velocity": {at_start: 7.2120935512042504e-09, at_first_optimum: -3.329395269654245e-07, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.643407625056408e-05, at_first_optimum: 1.3967402084983483e-06, flat: false}
+    "R.pose0": {at_start: -0.25203517394854724, at_first_optimum: -0.007947997307737646, flat: false}
+    "R.twist0": {at_start: 4.485763603787692e-05, at_first_optimum: -2.646525459094155e-06, flat: false}
 objective:
   training_before: 13.45978646865843
   training_after: 4.644159625176507
@@ -55,6 +57,48 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.6661201001383089, 4.936099994401031, 0.3755620840194387, 1.1626870505060702, 4.268289009687748, 0.5062722042339189, 2.3091772875058334, 0.47723430123294397, 4.74093869812722, 7.9137510158260955, 0.638139102131768, 3.2492065512539856, 0.23853252302808187, 0.4710842447200836, 0.9146228279963261, 3.567966663962747, 0.13655266348692136, 1.4390628563968202, 0.1737234220594255, 0.8979725514503644]
   y: [0.3827187301444455, 2.5312021600365293, 2.5774885478258045, 4.759910204938716, 7.3774468711618155, 13.026177708189042, 0.7237193071160725, 0.048133699973861375, 17.63098914753561, 16.72522102110389, 3.1448343606879163, 0.9704870423947197, 3.0159797989323422, 7.72057823322783, 16.069645928745864, 3.554711752336418, 1.1500245126202604, 14.190214679911646, 10.64230026238698, 0.734422269829723]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.137558946020137, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: low}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: -0.00028691435385020184, mean_limit: 0.004235842050100097, mean: pass, rho: [0.658477779401053, 0.6589857804630062, 0.6586561394119161, 0.6596468812922149, 0.6586641591699778], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 464872.0257212464, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -0.05272038993011765, mean_limit: 0.004235842050100097, mean: low, rho: [0.9881985278863017, 0.9881516553667072, 0.9880878946670465, 0.9880509157413186, 0.9879546864336312], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 1045452.6108507531, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.0003479554789315033, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.10233302303726105, -0.0736986726749735, -0.0532176533638487, -0.0389928321704111, -0.025705160938741544], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 4479.125414801026, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.22262443163516976, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: 2.6691815119365484e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.49840568457453654, -0.0020913675210562604, 0.0010969473924738438, -0.0015794719891903555, -3.215906286657293e-05], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53196.36395940224, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 9.219434957816385e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.502237877042809, 0.003413698917434902, -0.0009490956326063579, -0.0017400111866869561, 0.003344417612278187], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 54021.52968913527, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -9.217700126819747e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.47615297785843685, 0.012697670829669045, 0.02244537517935469, 0.007186361272481608, 0.019611406941349913], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 48786.51670884606, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 11.192688646728465, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: high}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: -4.705467530483976e-06, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.49905487321134717, -0.0015843325216500072, -0.0011757468092227824, 0.004241544382315928, -0.0038846492814755278], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53341.220469719396, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 4.856707969764582e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.49969284740062564, 0.0010298032968983192, -0.002413234136292895, 0.002220491531706136, -0.0018723621035083404], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53473.02804083558, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: -2.7239639092886232e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.4970337321257154, -0.002773095794834521, 6.325398247060097e-05, -0.0025154435827333755, 0.004373006628797652], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 52909.281891432525, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.07791304808709054, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: low}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: 0.02658075460790892, mean_limit: 0.009487152587312558, mean: high, rho: [0.1303277107821771, 0.16089729875108064, 0.17506418464123133, 0.18955635222266515, 0.19188496399043178], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 6252.977643341386, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 14.213906673712764, dof_sum: 62091, updates: 20697, rejected: 0, band: [2.9667205586042638, 3.0334624922238036], verdict: high}
+      components:
+        "vx": {samples: 20497, skipped: 200, mean_sigma: -0.5766961499845698, mean_limit: 0.013689983996996898, mean: low, rho: [0.8406004027617554, 0.8805619680327977, 0.8809453886759874, 0.8786745723969615, 0.8789178246454916], rho_limit: [0.013682635821486792, 0.013675952235790293, 0.013669265382155746, 0.013662575255784886, 0.013655881851867694], ljung_box: 78181.66787607825, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 20497, skipped: 200, mean_sigma: -0.001941739321347994, mean_limit: 0.013689983996996898, mean: pass, rho: [0.5292423052416715, 0.5777623199927312, 0.5775332286894818, 0.5805153208092021, 0.5735388117695807], rho_limit: [0.013682635821486792, 0.013675952235790293, 0.013669265382155746, 0.013662575255784886, 0.013655881851867694], ljung_box: 33172.196170410076, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 20497, skipped: 200, mean_sigma: 0.03880394158003729, mean_limit: 0.013689983996996898, mean: high, rho: [0.6215076468548513, 0.6827992041630262, 0.6853996981335612, 0.6923482197132554, 0.6894822553554456], rho_limit: [0.013682635821486792, 0.013675952235790293, 0.013669265382155746, 0.013662575255784886, 0.013655881851867694], ljung_box: 46817.0108923297, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0.061362575828278115, below: 0.7501166588894074, above: 0.1885207652823145, verdict: low}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0.006999533364442371, below: 0.031031264582361176, above: 0.9619692020531965, verdict: high}
 values:
   "Q.ax": 0.213323251251177
   "Q.ay": 0.2061332543832009

@@ -15,36 +15,44 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 0.006723406736557724}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "Q.yaw": {bound: lower, elasticity: 0.00010764913347999478}
+    "Q.vyaw": {bound: lower, elasticity: 0.001315585620801151}
+    "Q.ax": {bound: lower, elasticity: 0.04023674736884168}
+    "Q.ay": {bound: lower, elasticity: 0.09460090472212086}
+    "R.imu0.linear_acceleration": {bound: upper, elasticity: -0.13133964172917229}
   iterations: 60
-  evaluations: 301
+  evaluations: 302
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 6.035454483996659, converged: false, iterations: 60, evaluations: 301, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 6.035454483996659, converged: false, iterations: 60, evaluations: 302, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -3.784689652605994e-06, at_first_optimum: 0.0003389772149579591, frozen: false}
-    "Q.y": {at_start: -1.1471596226066e-06, at_first_optimum: 1.0951949525325536e-05, frozen: false}
-    "Q.z": {at_start: 6.27445554331995e-05, at_first_optimum: 2.2934103217236422e-05, frozen: false}
-    "Q.roll": {at_start: -1.9216169034875896e-05, at_first_optimum: -0.0005681832186722572, frozen: false}
-    "Q.pitch": {at_start: -3.110904871055988e-05, at_first_optimum: -8.933343756850707e-05, frozen: false}
-    "Q.yaw": {at_start: -5.507623179079347e-07, at_first_optimum: 0.00010764913347999478, frozen: false}
-    "Q.vx": {at_start: -0.011806914391567792, at_first_optimum: -0.006723406736557724, frozen: false}
-    "Q.vy": {at_start: -0.012896413318374182, at_first_optimum: 9.923437481073149e-05, frozen: false}
-    "Q.vz": {at_start: 0.000555553122704414, at_first_optimum: 0.0019623129181890304, frozen: false}
-    "Q.vroll": {at_start: 4.9466560090303486e-14, at_first_optimum: -9.305652316756415e-09, frozen: true}
-    "Q.vpitch": {at_start: -1.1743722710939585e-12, at_first_optimum: -2.5439247694817114e-07, frozen: true}
-    "Q.vyaw": {at_start: -1.2963350666071393e-13, at_first_optimum: 0.001315585620801151, frozen: false}
-    "Q.ax": {at_start: 2.008679479445445e-08, at_first_optimum: 0.04023674736884168, frozen: false}
-    "Q.ay": {at_start: 5.0827486965632e-08, at_first_optimum: 0.09460090472212086, frozen: false}
-    "Q.az": {at_start: 4.020439703732969e-10, at_first_optimum: -2.5549257082152162e-06, frozen: false}
-    "R.imu0.orientation": {at_start: 5.1300231015810085e-05, at_first_optimum: -0.0006350526680482642, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 1.6706749417103772e-12, at_first_optimum: -0.00011980877670788071, frozen: false}
-    "R.imu0.linear_acceleration": {at_start: -8.658164178016713e-08, at_first_optimum: -0.13133964172917229, frozen: false}
-    "R.pose0": {at_start: -0.0006800985096555407, at_first_optimum: 0.0018037778497455982, frozen: false}
-    "R.pose1": {at_start: 0.024769650195692963, at_first_optimum: -0.0012603790787783606, frozen: false}
+    "Q.x": {at_start: -3.784689652605994e-06, at_first_optimum: 0.0003389772149579591, flat: false}
+    "Q.y": {at_start: -1.1471596226066e-06, at_first_optimum: 1.0951949525325536e-05, flat: false}
+    "Q.z": {at_start: 6.27445554331995e-05, at_first_optimum: 2.2934103217236422e-05, flat: false}
+    "Q.roll": {at_start: -1.9216169034875896e-05, at_first_optimum: -0.0005681832186722572, flat: false}
+    "Q.pitch": {at_start: -3.110904871055988e-05, at_first_optimum: -8.933343756850707e-05, flat: false}
+    "Q.yaw": {at_start: -5.507623179079347e-07, at_first_optimum: 0.00010764913347999478, flat: false}
+    "Q.vx": {at_start: -0.011806914391567792, at_first_optimum: -0.006723406736557724, flat: false}
+    "Q.vy": {at_start: -0.012896413318374182, at_first_optimum: 9.923437481073149e-05, flat: false}
+    "Q.vz": {at_start: 0.000555553122704414, at_first_optimum: 0.0019623129181890304, flat: false}
+    "Q.vroll": {at_start: 4.9466560090303486e-14, at_first_optimum: -9.305652316756415e-09, flat: true}
+    "Q.vpitch": {at_start: -1.1743722710939585e-12, at_first_optimum: -2.5439247694817114e-07, flat: true}
+    "Q.vyaw": {at_start: -1.2963350666071393e-13, at_first_optimum: 0.001315585620801151, flat: false}
+    "Q.ax": {at_start: 2.008679479445445e-08, at_first_optimum: 0.04023674736884168, flat: false}
+    "Q.ay": {at_start: 5.0827486965632e-08, at_first_optimum: 0.09460090472212086, flat: false}
+    "Q.az": {at_start: 4.020439703732969e-10, at_first_optimum: -2.5549257082152162e-06, flat: false}
+    "R.imu0.orientation": {at_start: 5.1300231015810085e-05, at_first_optimum: -0.0006350526680482642, flat: false}
+    "R.imu0.angular_velocity": {at_start: 1.6706749417103772e-12, at_first_optimum: -0.00011980877670788071, flat: false}
+    "R.imu0.linear_acceleration": {at_start: -8.658164178016713e-08, at_first_optimum: -0.13133964172917229, flat: false}
+    "R.pose0": {at_start: -0.0006800985096555407, at_first_optimum: 0.0018037778497455982, flat: false}
+    "R.pose1": {at_start: 0.024769650195692963, at_first_optimum: -0.0012603790787783606, flat: false}
 objective:
   training_before: 15.235074148797237
   training_after: 6.035454483996659
@@ -55,6 +63,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [1.333348308222904, 3.6956723607743114, 3.468744670711331, 1.4844990218890415, 2.232909535894505, 5.468658393318833, 5.531247298851498, 1.6123810260446414, 1.1718074331170685, 2.7323079237346266, 1.6557679803390506, 1.1425889878553828, 1.413767172381491, 1.9583809515440131, 2.416690458471027, 2.7124396766130925, 2.5249559912318458, 1.5910078071594769, 4.150288223762351, 1.9440648897954695]
   y: [2.7052137010422572, 1.8973925323537695, 2.34122638188662, 1.0852766542850036, 1.0018760839026293, 2.0817603084883896, 3.6953389129406244, 1.2066728297353055, 1.7506241896229002, 1.9869164074682863, 2.6947997586212686, 8.663122458345262, 1.7541509008669687, 1.8687943265162605, 1.5255587366018506, 7.7706513800075125, 1.2641330976074956, 1.209278870572799, 2.6629185900367673, 1.1231302850531844]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 365.69857268087264, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: high}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: 0.0013315642899291802, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.3177126068050684, -0.11443805193883282, -0.0429443613603746, -0.012296596986834545, -0.006630725447132427], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 24854.936471758916, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -0.0010576911221408009, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.49748317785698193, -0.0022635965722967153, -0.0009219076770072383, 0.00288832997215467, -0.003413007874909179], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 52998.511067478015, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.12192076444756285, mean_limit: 0.004235842050100097, mean: high, rho: [0.9304466418951168, 0.9304333755723571, 0.9302033908366505, 0.9297817878614703, 0.929432939292168], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 926262.4911674992, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 96.04854204685093, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: high}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: -0.0007428589118035678, mean_limit: 0.004235644219866231, mean: pass, rho: [0.1010013695560669, 0.09773416718965676, 0.09831090152026604, 0.09659641771662682, 0.0978668036293626], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 10350.757289537522, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 0.004268771999930885, mean_limit: 0.004235644219866231, mean: high, rho: [0.08820601514195883, 0.09195565740118986, 0.08936501579873717, 0.08850314903714386, 0.09083535003465537], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 8632.852251577111, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -0.27314504239909687, mean_limit: 0.004235644219866231, mean: low, rho: [0.9962538573620834, 0.9960742481198216, 0.9958025904133988, 0.9953652684544672, 0.9948777771181825], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 1061666.3565903297, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 0.9856425613324327, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: 0.10090418460023438, mean_limit: 0.004235644219866231, mean: high, rho: [0.826154307153818, 0.8263074104933344, 0.8264518365844765, 0.8270299315855087, 0.8261296260026294], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 731390.1117873753, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 0.060302843543635166, mean_limit: 0.004235644219866231, mean: high, rho: [0.7929095803229236, 0.7934078343815333, 0.7928055316038298, 0.7931944480176135, 0.7926817990153484], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 673440.5290003351, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: -0.2129128442732934, mean_limit: 0.004235644219866231, mean: low, rho: [0.9788451363897515, 0.9787030810610996, 0.9786026651934504, 0.978507193383345, 0.9785104877789932], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 1025636.2333337546, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 59.29843753082192, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: high}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: -0.06586260551919777, mean_limit: 0.009487152587312558, mean: low, rho: [-0.0008772824848496378, 0.002588212262127014, 0.0059671683959987894, 0.00787488554278756, 0.005893470483422073], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 5.97877436057832, ljung_box_limit: 11.070497693516351, whiteness: pass}
+    "pose1":
+      verdict: fail
+      nis: {mean: 5.778089863260808, dof_sum: 8330, updates: 4165, rejected: 0, band: [1.939716674854139, 2.0611929401166575], verdict: high}
+      components:
+        "x": {samples: 3965, skipped: 200, mean_sigma: 0.18387779632011786, mean_limit: 0.031126228061155076, mean: high, rho: [0.4891553798012573, 0.3934134747750625, 0.3328731062434483, 0.2682396139277868, 0.20706858171776168], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 2486.3784478751113, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 3965, skipped: 200, mean_sigma: 0.005473930010910179, mean_limit: 0.031126228061155076, mean: pass, rho: [0.2952852506654379, 0.24884469480914104, 0.21042473158443079, 0.1584186019638275, 0.11441766900165778], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 929.0414088110001, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0.01773215118992067, below: 0.0790947270181988, above: 0.9031731217918806, verdict: high}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 1.0000851904212982e-08
   "Q.ay": 1.0000379339845573e-08

@@ -14,37 +14,47 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
-  converged: false
+  converged: true
+  criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.00049 <= 0.001)"
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 0.0004897940937919283}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "Q.z": {bound: lower, elasticity: 8.589429722340659e-07}
+    "Q.vy": {bound: lower, elasticity: 0.00012596871115616844}
+    "Q.ax": {bound: lower, elasticity: 0.049390409180682375}
+    "Q.ay": {bound: lower, elasticity: 0.05030781992247516}
+    "R.imu0.orientation": {bound: lower, elasticity: 7.293556025386402e-05}
+    "R.imu0.linear_acceleration": {bound: upper, elasticity: -0.10155625504906679}
   iterations: 60
-  evaluations: 218
+  evaluations: 219
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 1.3835221987286523, converged: false, iterations: 60, evaluations: 218, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 1.3835221987286523, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.00049 <= 0.001)", iterations: 60, evaluations: 219, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 8.446785310816447e-06, at_first_optimum: -4.621724823638707e-09, frozen: false}
-    "Q.y": {at_start: 2.644442573341015e-05, at_first_optimum: 2.0069520129108247e-06, frozen: false}
-    "Q.z": {at_start: -3.241422738831257e-05, at_first_optimum: 8.589429487116556e-07, frozen: false}
-    "Q.roll": {at_start: -1.105318686871863e-05, at_first_optimum: -3.306333997084497e-10, frozen: false}
-    "Q.pitch": {at_start: -8.198844209060925e-06, at_first_optimum: -7.261667368979263e-05, frozen: false}
-    "Q.yaw": {at_start: -9.727420681051718e-07, at_first_optimum: -2.779276558356088e-07, frozen: true}
-    "Q.vx": {at_start: 0.034600666447743095, at_first_optimum: 0.0004897940803787706, frozen: false}
-    "Q.vy": {at_start: 0.05787145459939884, at_first_optimum: 0.0001259687077064776, frozen: false}
-    "Q.vz": {at_start: 0.0007786609837130419, at_first_optimum: 0.00033249056808153197, frozen: false}
-    "Q.vroll": {at_start: 1.863971099994436e-12, at_first_optimum: -1.856894198519671e-15, frozen: true}
-    "Q.vpitch": {at_start: -2.7796943257786066e-13, at_first_optimum: 5.458719968969689e-08, frozen: true}
-    "Q.vyaw": {at_start: -5.0810056431282376e-14, at_first_optimum: -2.09540754659101e-09, frozen: true}
-    "Q.ax": {at_start: 2.0931666263283385e-08, at_first_optimum: 0.049390407828111244, frozen: false}
-    "Q.ay": {at_start: 5.283502663719572e-08, at_first_optimum: 0.05030781854478046, frozen: false}
-    "Q.az": {at_start: -1.9887500097002964e-10, at_first_optimum: 7.594133513903559e-05, frozen: false}
-    "R.imu0.orientation": {at_start: 2.2775723074493284e-05, at_first_optimum: 7.293555825650188e-05, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -1.3322559978529757e-12, at_first_optimum: -6.252485980602516e-08, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -1.3019313653222504e-08, at_first_optimum: -0.10155625226791835, frozen: false}
-    "R.pose0": {at_start: -0.00210061508146355, at_first_optimum: 0.00016864669868264592, frozen: false}
-    "R.pose1": {at_start: -0.09115525654556536, at_first_optimum: 0.00040029358019394966, frozen: false}
+    "Q.x": {at_start: 8.446785310816447e-06, at_first_optimum: -4.621724823638707e-09, flat: false}
+    "Q.y": {at_start: 2.644442573341015e-05, at_first_optimum: 2.0069520129108247e-06, flat: false}
+    "Q.z": {at_start: -3.241422738831257e-05, at_first_optimum: 8.589429487116556e-07, flat: false}
+    "Q.roll": {at_start: -1.105318686871863e-05, at_first_optimum: -3.306333997084497e-10, flat: false}
+    "Q.pitch": {at_start: -8.198844209060925e-06, at_first_optimum: -7.261667368979263e-05, flat: false}
+    "Q.yaw": {at_start: -9.727420681051718e-07, at_first_optimum: -2.779276558356088e-07, flat: true}
+    "Q.vx": {at_start: 0.034600666447743095, at_first_optimum: 0.0004897940803787706, flat: false}
+    "Q.vy": {at_start: 0.05787145459939884, at_first_optimum: 0.0001259687077064776, flat: false}
+    "Q.vz": {at_start: 0.0007786609837130419, at_first_optimum: 0.00033249056808153197, flat: false}
+    "Q.vroll": {at_start: 1.863971099994436e-12, at_first_optimum: -1.856894198519671e-15, flat: true}
+    "Q.vpitch": {at_start: -2.7796943257786066e-13, at_first_optimum: 5.458719968969689e-08, flat: true}
+    "Q.vyaw": {at_start: -5.0810056431282376e-14, at_first_optimum: -2.09540754659101e-09, flat: true}
+    "Q.ax": {at_start: 2.0931666263283385e-08, at_first_optimum: 0.049390407828111244, flat: false}
+    "Q.ay": {at_start: 5.283502663719572e-08, at_first_optimum: 0.05030781854478046, flat: false}
+    "Q.az": {at_start: -1.9887500097002964e-10, at_first_optimum: 7.594133513903559e-05, flat: false}
+    "R.imu0.orientation": {at_start: 2.2775723074493284e-05, at_first_optimum: 7.293555825650188e-05, flat: false}
+    "R.imu0.angular_velocity": {at_start: -1.3322559978529757e-12, at_first_optimum: -6.252485980602516e-08, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -1.3019313653222504e-08, at_first_optimum: -0.10155625226791835, flat: false}
+    "R.pose0": {at_start: -0.00210061508146355, at_first_optimum: 0.00016864669868264592, flat: false}
+    "R.pose1": {at_start: -0.09115525654556536, at_first_optimum: 0.00040029358019394966, flat: false}
 objective:
   training_before: 4.439538396570292
   training_after: 1.3835221987286523
@@ -55,6 +65,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.47537295636253507, 0.7731904268978996, 1.0271302292426527, 1.00462292533965, 0.7270868935705205, 0.7033541350587296, 1.6335792880290905, 0.49002786363442846, 0.5326351083232487, 1.0599733185255606, 1.0678903557146346, 0.5339695009188866, 0.6664151764624006, 1.411498008176093, 0.7114898030825438, 2.6430106682400516, 0.8570487386921961, 0.5483676969599117, 3.6364548654933047, 0.5178478200591989]
   y: [0.15453948664585912, 0.4531086495456069, 0.520964829526923, 0.33898883120204965, 0.5597599984884695, 0.3702541962963853, 0.3590999914246374, 0.6457238437468515, 0.5488673510940022, 0.5183629545528845, 0.5466050072086158, 0.42174398677645747, 0.4820919750600514, 0.8407407407658244, 0.4020954852569037, 0.868115002114118, 0.36680994255734684, 0.9423530117719415, 2.411844409538486, 0.13510656526115955]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 122.00708014180452, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: high}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: 8.037934348450557e-06, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.5004159508486535, 0.001397336266802003, -0.0017677286945796818, 0.003038837333020528, -0.002279963372037466], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53623.78048169735, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -0.02208483528621877, mean_limit: 0.004235842050100097, mean: low, rho: [-0.4708130352775498, -0.027229498913953664, -0.002413553067193804, 0.002727111804468566, -0.003337472161636329], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 47627.336246088744, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.005336610009462165, mean_limit: 0.004235842050100097, mean: high, rho: [-0.4980254088257235, -0.0009007376830126451, 0.0010780905658049301, -0.0007737187921312215, 0.002967281792513713], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53110.968833783765, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 6.387431822842403, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: high}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: 1.5781686781747277e-06, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.31528793436986485, -0.11783198544643568, -0.04223626270172013, -0.017276163183853287, -0.005452650379234757], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 24712.989799356725, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 0.0002789458661999534, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.3197148769043972, -0.11276245947641339, -0.04306788791748696, -0.01675760188807243, -0.0022847946252546017], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 25070.775631497705, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -3.0044075874103738e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.2501321863344046, -0.06090039648256735, 0.015673624998419948, 0.028560719168162566, 0.04695002553403609], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 14891.883675774132, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 0.971148511158237, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: 0.10094286407861813, mean_limit: 0.004235644219866231, mean: high, rho: [0.8261723578071373, 0.8263253622352149, 0.8264696936870302, 0.8270476577746796, 0.8261474469062747], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 731421.7625486689, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 0.060257596060078605, mean_limit: 0.004235644219866231, mean: high, rho: [0.79349675453017, 0.7939933594888738, 0.7933924629665747, 0.7937801317817871, 0.7932687298949455], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 674436.9590107369, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: -0.2051345997024518, mean_limit: 0.004235644219866231, mean: low, rho: [0.9773221133621574, 0.9768114389471038, 0.9763385905604498, 0.9758854623030723, 0.9755348859624382], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 1020914.8969299287, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 20.02462634046974, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: high}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: 0.10089969987515118, mean_limit: 0.009487152587312558, mean: high, rho: [-0.06425515350251688, -0.059569509920925516, -0.05444052547258839, -0.05046752323991102, -0.05044032625759773], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 672.3445572660049, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 10.12935808596727, dof_sum: 8330, updates: 4165, rejected: 0, band: [1.939716674854139, 2.0611929401166575], verdict: high}
+      components:
+        "x": {samples: 3965, skipped: 200, mean_sigma: 0.17390926678035726, mean_limit: 0.031126228061155076, mean: high, rho: [0.28979383542085363, 0.21480195402877295, 0.18001222955940094, 0.14579936633617852, 0.08740320933642295], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 767.4192287437226, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 3965, skipped: 200, mean_sigma: 0.02362594941452977, mean_limit: 0.031126228061155076, mean: pass, rho: [0.047412564798526964, 0.048826991535175175, 0.055018116821741465, 0.046101464007788334, 0.03302906240406031], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 43.75393338215724, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0.038964069062062526, below: 0.05576294913672422, above: 0.9052729818012133, verdict: high}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 9.999999999999982e-09
   "Q.ay": 9.999999999999982e-09

@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose0", value: 0.0029089835416080704}
   iterations: 60
-  evaluations: 217
+  evaluations: 218
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 0.5110267253775682, converged: false, iterations: 60, evaluations: 217, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 0.5110267253775682, converged: false, iterations: 60, evaluations: 218, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.z": {at_start: -0.03746452210817131, at_first_optimum: 2.5147393022945665e-07, frozen: false}
-    "Q.roll": {at_start: -6.560519332306377e-05, at_first_optimum: 0.00242313666503701, frozen: false}
-    "Q.pitch": {at_start: 0.000732444446951002, at_first_optimum: -0.00013990413877650344, frozen: false}
-    "Q.yaw": {at_start: 1.7084798819243652e-06, at_first_optimum: -0.00017776948281861464, frozen: false}
-    "Q.vx": {at_start: 0.2858131644558197, at_first_optimum: -0.0025607387495743482, frozen: false}
-    "Q.vy": {at_start: 0.37920977556179325, at_first_optimum: -0.0019291600236542206, frozen: false}
-    "Q.vz": {at_start: 0.0032560519730211453, at_first_optimum: -8.907656461074547e-05, frozen: false}
-    "Q.vroll": {at_start: 6.319218521826555e-10, at_first_optimum: 8.513828287674963e-09, frozen: true}
-    "Q.vpitch": {at_start: 1.3199113391823491e-09, at_first_optimum: -1.206932523130924e-09, frozen: true}
-    "Q.vyaw": {at_start: -1.7112027099047964e-09, at_first_optimum: -1.4170500565359e-09, frozen: true}
-    "Q.ax": {at_start: -1.5607838115187075e-06, at_first_optimum: -4.3266032622599396e-06, frozen: false}
-    "Q.ay": {at_start: -1.6204725523551416e-06, at_first_optimum: 1.149337360998637e-06, frozen: false}
-    "Q.az": {at_start: 1.6653400027845374e-09, at_first_optimum: 1.160969209524072e-06, frozen: false}
-    "R.imu0.orientation": {at_start: -0.0006725085199875366, at_first_optimum: -0.0026907769599132216, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -2.4072203748320213e-10, at_first_optimum: -1.706664868604876e-07, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 3.214251027901776e-06, at_first_optimum: -7.776404709982615e-06, frozen: false}
-    "R.pose0": {at_start: -0.6308238657042128, at_first_optimum: 0.0029089835416080704, frozen: false}
-    "R.twist0": {at_start: 1.3326328046650775e-05, at_first_optimum: 0.0022655869156952826, frozen: false}
+    "Q.x": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.z": {at_start: -0.03746452210817131, at_first_optimum: 2.5147393022945665e-07, flat: false}
+    "Q.roll": {at_start: -6.560519332306377e-05, at_first_optimum: 0.00242313666503701, flat: false}
+    "Q.pitch": {at_start: 0.000732444446951002, at_first_optimum: -0.00013990413877650344, flat: false}
+    "Q.yaw": {at_start: 1.7084798819243652e-06, at_first_optimum: -0.00017776948281861464, flat: false}
+    "Q.vx": {at_start: 0.2858131644558197, at_first_optimum: -0.0025607387495743482, flat: false}
+    "Q.vy": {at_start: 0.37920977556179325, at_first_optimum: -0.0019291600236542206, flat: false}
+    "Q.vz": {at_start: 0.0032560519730211453, at_first_optimum: -8.907656461074547e-05, flat: false}
+    "Q.vroll": {at_start: 6.319218521826555e-10, at_first_optimum: 8.513828287674963e-09, flat: true}
+    "Q.vpitch": {at_start: 1.3199113391823491e-09, at_first_optimum: -1.206932523130924e-09, flat: true}
+    "Q.vyaw": {at_start: -1.7112027099047964e-09, at_first_optimum: -1.4170500565359e-09, flat: true}
+    "Q.ax": {at_start: -1.5607838115187075e-06, at_first_optimum: -4.3266032622599396e-06, flat: false}
+    "Q.ay": {at_start: -1.6204725523551416e-06, at_first_optimum: 1.149337360998637e-06, flat: false}
+    "Q.az": {at_start: 1.6653400027845374e-09, at_first_optimum: 1.160969209524072e-06, flat: false}
+    "R.imu0.orientation": {at_start: -0.0006725085199875366, at_first_optimum: -0.0026907769599132216, flat: false}
+    "R.imu0.angular_velocity": {at_start: -2.4072203748320213e-10, at_first_optimum: -1.706664868604876e-07, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 3.214251027901776e-06, at_first_optimum: -7.776404709982615e-06, flat: false}
+    "R.pose0": {at_start: -0.6308238657042128, at_first_optimum: 0.0029089835416080704, flat: false}
+    "R.twist0": {at_start: 1.3326328046650775e-05, at_first_optimum: 0.0022655869156952826, flat: false}
 objective:
   training_before: 1.468353205009673
   training_after: 0.5110267253775682
@@ -55,6 +57,48 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.1179381457837338, 0.16514514334371772, 0.03862921030974804, 0.22094685558148244, 0.05213747000677868, 0.043471135543114534, 0.14595109084856797, 0.015092796831238875, 0.3423829442296813, 0.219253509448708, 0.42705658450843725, 0.2974164441561768, 0.010175914964125404, 0.04864312234954027, 0.03386623757623866, 0.14116839940933373, 0.01923966871646631, 0.08826367951298349, 0.01771622229348394, 0.10178478133524028]
   y: [0.03050736842734525, 0.17970659201990946, 0.15505813035731128, 0.6000033246782409, 0.45532744620490656, 0.8307570712456275, 0.03745968408274518, 0.042609452739611545, 0.4615930955612794, 0.7008983538691925, 0.22086930541737296, 0.19666018875678914, 0.238338887921048, 0.5811365370847849, 0.8758245880115344, 0.21254674939321572, 0.02760865604125315, 0.7489243460946682, 0.6497144845817767, 0.13159525628091875]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.0019421909733652203, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: low}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: 0.0001018614442237408, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.0069656467088450415, -0.0024832375201422376, -0.0006430047591366446, 0.004817976856112113, 0.004304205740706017], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 20.738429479589016, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -0.00020756720925125155, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.12460022892430882, -0.09134221016178128, -0.0676927133497303, -0.047527363239679515, -0.03798527737502637], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 6885.19145968029, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.0001492902398045169, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.15170439195891583, -0.10209535488313191, -0.06862383463118822, -0.04704960563747749, -0.029786455814632084], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 8832.665183673753, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.23811072831148977, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: 8.156633748119152e-08, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.49842516940124965, -0.00206988067644874, 0.0011003650774720638, -0.0015838002886257023, -3.335581843336456e-05], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53200.50866521612, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 3.6927480561869207e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5022561091665109, 0.003429450543880798, -0.0009484314974486135, -0.0017452781159692783, 0.003348689950153174], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 54025.48437086129, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -3.6638145474450354e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.3375600346919679, 0.10535379034109324, 0.11406576698058342, 0.10010594702799616, 0.11117695651842577], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 34359.0009873828, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 3.204363143762896, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: high}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: -1.4980450026340344e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5005941584056867, 0.00015008489574922583, -0.0011926855297187393, 0.0037680701356357866, -0.0037905654043757365], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53669.239220415686, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 3.4592610790511454e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.500905330053231, 0.0019403192164605004, -0.002282616298749566, 0.0025944387688899926, -0.002209615616264324], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53733.95520138309, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: 1.780754233629576e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.4987655278649038, -0.000854089121280861, 0.0001947836067405701, -0.0022117550835110966, 0.004512929984004817], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53277.049673196394, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.003230898201645634, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: low}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: -0.0041798963680247945, mean_limit: 0.009487152587312558, mean: pass, rho: [0.3201836380084773, 0.3195945360328753, 0.3185146824861197, 0.3163619477103482, 0.3110580847653829], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 21496.9488182263, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 66.46748571829097, dof_sum: 62091, updates: 20697, rejected: 0, band: [2.9667205586042638, 3.0334624922238036], verdict: high}
+      components:
+        "vx": {samples: 20497, skipped: 200, mean_sigma: -0.9533346657100948, mean_limit: 0.013689983996996898, mean: low, rho: [0.4762909212421703, 0.47959096745175595, 0.48544692417092145, 0.48532663716127805, 0.4935844655734918], rho_limit: [0.013682635821486792, 0.013675952235790293, 0.013669265382155746, 0.013662575255784886, 0.013655881851867694], ljung_box: 24089.755161860874, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 20497, skipped: 200, mean_sigma: -0.0012775309649960878, mean_limit: 0.013689983996996898, mean: pass, rho: [-0.17704992696318034, 0.1891832035165792, 0.19178000393205152, 0.19243128268843873, 0.18253271339093483], rho_limit: [0.013682635821486792, 0.013675952235790293, 0.013669265382155746, 0.013662575255784886, 0.013655881851867694], ljung_box: 3582.8468059735196, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 20497, skipped: 200, mean_sigma: 0.036527727769501285, mean_limit: 0.013689983996996898, mean: high, rho: [-0.38824419573069263, 0.07718497112552448, 0.05897993048463234, 0.090082664040185, 0.05369527849203405], rho_limit: [0.013682635821486792, 0.013675952235790293, 0.013669265382155746, 0.013662575255784886, 0.013655881851867694], ljung_box: 3513.1758656869606, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0.0811945870275315, below: 0.9188054129724685, above: 0, verdict: low}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0.047363509099393374, below: 0.9526364909006066, above: 0, verdict: low}
 values:
   "Q.ax": 0.19183115318346175
   "Q.ay": 0.17374309465562326

@@ -15,35 +15,38 @@ optimizer:
   status: "Ipopt: optimal solution found"
   success: true
   converged: true
+  criterion: "Ipopt's optimality (scaled KKT error below 1e-06)"
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 8.85780796927486e-05}
   iterations: 49
-  evaluations: 193
+  evaluations: 194
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 7050.052846799337, converged: true, iterations: 49, evaluations: 193, status: "Ipopt: optimal solution found"}
+    - {origin: configured, value: 7050.052846799337, converged: true, criterion: "Ipopt's optimality (scaled KKT error below 1e-06)", iterations: 49, evaluations: 194, status: "Ipopt: optimal solution found"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.z": {at_start: -0.07929113718432915, at_first_optimum: 6.922616561483927e-05, frozen: false}
-    "Q.roll": {at_start: -0.0004214034231138587, at_first_optimum: 3.493240404056079e-08, frozen: false}
-    "Q.pitch": {at_start: -0.0002533005258071801, at_first_optimum: -1.2891373554658218e-08, frozen: false}
-    "Q.yaw": {at_start: -1.814171882576811e-07, at_first_optimum: -1.2100490796197658e-09, frozen: true}
-    "Q.vx": {at_start: 0.1574615696152775, at_first_optimum: -8.85780796927486e-05, frozen: false}
-    "Q.vy": {at_start: 0.5953594587552994, at_first_optimum: 6.457695975444587e-08, frozen: false}
-    "Q.vz": {at_start: -0.059814162644392904, at_first_optimum: 1.8389479691078955e-05, frozen: false}
-    "Q.vroll": {at_start: 1.5014538255868442e-11, at_first_optimum: -1.2450575539764526e-15, frozen: true}
-    "Q.vpitch": {at_start: 7.674014784670668e-14, at_first_optimum: -1.8232785498596888e-17, frozen: true}
-    "Q.vyaw": {at_start: 8.944425487326753e-14, at_first_optimum: -2.1354062571298404e-17, frozen: true}
-    "Q.ax": {at_start: -2.8053490359591907e-08, at_first_optimum: -4.2522717462400006e-08, frozen: true}
-    "Q.ay": {at_start: 2.0515680843075097e-08, at_first_optimum: 5.998351618022745e-05, frozen: false}
-    "Q.az": {at_start: 4.122875774194115e-09, at_first_optimum: 8.763888312124107e-08, frozen: true}
-    "R.imu0.orientation": {at_start: -0.00022951326562654743, at_first_optimum: -2.079328978320957e-08, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -2.925452193006578e-12, at_first_optimum: 1.4866265447984323e-15, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -8.887233423608918e-08, at_first_optimum: -6.0050842588863796e-05, frozen: false}
-    "R.pose0": {at_start: -0.6128113552135799, at_first_optimum: 8.955014984795186e-07, frozen: false}
+    "Q.x": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.z": {at_start: -0.07929113718432915, at_first_optimum: 6.922616561483927e-05, flat: false}
+    "Q.roll": {at_start: -0.0004214034231138587, at_first_optimum: 3.493240404056079e-08, flat: false}
+    "Q.pitch": {at_start: -0.0002533005258071801, at_first_optimum: -1.2891373554658218e-08, flat: false}
+    "Q.yaw": {at_start: -1.814171882576811e-07, at_first_optimum: -1.2100490796197658e-09, flat: true}
+    "Q.vx": {at_start: 0.1574615696152775, at_first_optimum: -8.85780796927486e-05, flat: false}
+    "Q.vy": {at_start: 0.5953594587552994, at_first_optimum: 6.457695975444587e-08, flat: false}
+    "Q.vz": {at_start: -0.059814162644392904, at_first_optimum: 1.8389479691078955e-05, flat: false}
+    "Q.vroll": {at_start: 1.5014538255868442e-11, at_first_optimum: -1.2450575539764526e-15, flat: true}
+    "Q.vpitch": {at_start: 7.674014784670668e-14, at_first_optimum: -1.8232785498596888e-17, flat: true}
+    "Q.vyaw": {at_start: 8.944425487326753e-14, at_first_optimum: -2.1354062571298404e-17, flat: true}
+    "Q.ax": {at_start: -2.8053490359591907e-08, at_first_optimum: -4.2522717462400006e-08, flat: true}
+    "Q.ay": {at_start: 2.0515680843075097e-08, at_first_optimum: 5.998351618022745e-05, flat: false}
+    "Q.az": {at_start: 4.122875774194115e-09, at_first_optimum: 8.763888312124107e-08, flat: true}
+    "R.imu0.orientation": {at_start: -0.00022951326562654743, at_first_optimum: -2.079328978320957e-08, flat: false}
+    "R.imu0.angular_velocity": {at_start: -2.925452193006578e-12, at_first_optimum: 1.4866265447984323e-15, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -8.887233423608918e-08, at_first_optimum: -6.0050842588863796e-05, flat: false}
+    "R.pose0": {at_start: -0.6128113552135799, at_first_optimum: 8.955014984795186e-07, flat: false}
 objective:
   training_before: 40438.725683126046
   training_after: 7050.052846799337
@@ -54,6 +57,41 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [13009.965533579672, 1853.039866486355, 8181.348248731656, 2996.9977900180506, 665.1619500082053, 3861.361243662309, 12106.488369990466, 4302.815465630353, 1748.53497839802, 14000.18022946274, 14066.932093356498, 1177.6228560814009, 2107.8045065455262, 6801.491417934442, 6342.372821663563, 7382.364672445955, 8655.791300255501, 3175.9950371742757, 3184.039865376462, 2244.6091190247803]
   y: [25182.593160223005, 7769.694025291564, 1937.5524336707995, 6118.4724636731125, 3971.119632804117, 12793.907925001822, 10340.690670001444, 9261.276223391642, 6920.4960733340085, 28167.530521077584, 8216.419987813148, 1402.4443446606217, 1437.0121571810184, 9280.648946278878, 5173.3782832815305, 4197.842534428903, 11750.59374005554, 5921.019918126246, 12708.210976767516, 1419.52534744306]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.059073027287018166, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: low}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: 3.961214152989372e-05, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.5004968411409361, 0.0013076649620704086, -0.0018068979433276831, 0.002978364261207609, -0.002359833785999973], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53641.09616969732, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -1.216695142044642e-05, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.5007459457855976, 0.0008469480418893679, -0.0009535224544041209, 0.0028556703694487275, -0.0035044542402004743], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53695.06867072867, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.00022647788088918017, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.5012877075596197, 0.0010490943279854294, 0.001112955806430566, -0.000800772956979345, 0.0026598877109329836], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53808.7358719046, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.21183892274274252, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: 1.014007397107032e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.4984229074963358, -0.0020721333428750256, 0.0011003469488511891, -0.00158379443740502, -3.3360572467860055e-05], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53200.0278088705, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 4.5910500861204296e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.502253856389819, 0.0034271935314039484, -0.0009484280274253871, -0.0017452753731180173, 0.003348687552735945], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 54024.996459908245, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -4.556322171020372e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.3375560690438602, 0.10535309479554987, 0.1140670478945529, 0.1001072767078061, 0.1111782152406281], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 34358.575853923176, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 16.2570474569467, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: high}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: -2.0818640753229324e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.494411720648907, -0.005987586382028742, -0.001237068566271395, 0.003752221570810554, -0.003777675693894078], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 52359.58124470547, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 0.00010929940209086822, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.4618363879372696, -0.034154615415173485, -0.004936062424798076, 0.0022339920585225897, -0.0020777524867532735], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 45931.99813844255, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: 2.2251732995958704e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.4924724777852941, -0.0070392004480066975, 7.939902355817446e-05, -0.0021813990027454303, 0.004523180596315677], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 51951.69112658018, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.07491140322256716, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: low}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: 0.010153872112242718, mean_limit: 0.009487152587312558, mean: high, rho: [-0.05653321118826683, 0.2961505504080078, 0.29631344142190075, 0.297459129598302, 0.2944880845965452], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 15130.136792613821, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0.008866075594960336, below: 0.6343910405972936, above: 0.35674288380774616, verdict: low}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.09997037931932877
   "Q.ay": 0.014072449328151682

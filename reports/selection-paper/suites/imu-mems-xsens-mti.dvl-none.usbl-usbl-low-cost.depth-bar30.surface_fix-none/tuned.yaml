@@ -15,36 +15,40 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose0", value: 0.033504660273833455}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "R.imu0.orientation": {bound: upper, elasticity: -0.011282185175901004}
   iterations: 60
-  evaluations: 333
+  evaluations: 334
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 5.666901526449403, converged: false, iterations: 60, evaluations: 333, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 5.666901526449403, converged: false, iterations: 60, evaluations: 334, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -5.5633078642867955e-06, at_first_optimum: -3.7373980294268574e-05, frozen: false}
-    "Q.y": {at_start: -3.1886095577635596e-06, at_first_optimum: 7.690911546281644e-05, frozen: false}
-    "Q.z": {at_start: 0.0001254578478575269, at_first_optimum: 0.009310546237575717, frozen: false}
-    "Q.roll": {at_start: -4.867110493737827e-06, at_first_optimum: -0.026076563507819582, frozen: false}
-    "Q.pitch": {at_start: -3.2865101154218073e-06, at_first_optimum: 0.00023296444394108208, frozen: false}
-    "Q.yaw": {at_start: -5.157606418169112e-08, at_first_optimum: 5.9337975920497814e-05, frozen: false}
-    "Q.vx": {at_start: 0.02528475708681392, at_first_optimum: 0.005651347828033618, frozen: false}
-    "Q.vy": {at_start: 0.051897688123154366, at_first_optimum: -0.008894418328965956, frozen: false}
-    "Q.vz": {at_start: 0.0004678989818941898, at_first_optimum: 0.028656834561777943, frozen: false}
-    "Q.vroll": {at_start: -2.1946092259151145e-14, at_first_optimum: -8.245963616890236e-11, frozen: true}
-    "Q.vpitch": {at_start: -2.1095854084764778e-14, at_first_optimum: -4.29877867336012e-10, frozen: true}
-    "Q.vyaw": {at_start: -8.252511809939745e-16, at_first_optimum: 1.3831521789286725e-10, frozen: true}
-    "Q.ax": {at_start: 2.9796854276909915e-10, at_first_optimum: -4.3730556525886933e-10, frozen: true}
-    "Q.ay": {at_start: 3.3194912445136585e-10, at_first_optimum: 2.048148767610531e-07, frozen: true}
-    "Q.az": {at_start: -6.661609551706259e-12, at_first_optimum: -1.0404191837986591e-09, frozen: true}
-    "R.imu0.orientation": {at_start: 8.38401900696202e-06, at_first_optimum: -0.011282185164240267, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 5.399089891887636e-13, at_first_optimum: 2.274225112337847e-08, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 3.548882890589593e-09, at_first_optimum: -5.196423120998074e-07, frozen: true}
-    "R.pose0": {at_start: 0.0006059376030808177, at_first_optimum: 0.03350466023920461, frozen: false}
-    "R.pose1": {at_start: -0.07837317095239747, at_first_optimum: -0.03120186672901986, frozen: false}
+    "Q.x": {at_start: -5.5633078642867955e-06, at_first_optimum: -3.7373980294268574e-05, flat: false}
+    "Q.y": {at_start: -3.1886095577635596e-06, at_first_optimum: 7.690911546281644e-05, flat: false}
+    "Q.z": {at_start: 0.0001254578478575269, at_first_optimum: 0.009310546237575717, flat: false}
+    "Q.roll": {at_start: -4.867110493737827e-06, at_first_optimum: -0.026076563507819582, flat: false}
+    "Q.pitch": {at_start: -3.2865101154218073e-06, at_first_optimum: 0.00023296444394108208, flat: false}
+    "Q.yaw": {at_start: -5.157606418169112e-08, at_first_optimum: 5.9337975920497814e-05, flat: false}
+    "Q.vx": {at_start: 0.02528475708681392, at_first_optimum: 0.005651347828033618, flat: false}
+    "Q.vy": {at_start: 0.051897688123154366, at_first_optimum: -0.008894418328965956, flat: false}
+    "Q.vz": {at_start: 0.0004678989818941898, at_first_optimum: 0.028656834561777943, flat: false}
+    "Q.vroll": {at_start: -2.1946092259151145e-14, at_first_optimum: -8.245963616890236e-11, flat: true}
+    "Q.vpitch": {at_start: -2.1095854084764778e-14, at_first_optimum: -4.29877867336012e-10, flat: true}
+    "Q.vyaw": {at_start: -8.252511809939745e-16, at_first_optimum: 1.3831521789286725e-10, flat: true}
+    "Q.ax": {at_start: 2.9796854276909915e-10, at_first_optimum: -4.3730556525886933e-10, flat: true}
+    "Q.ay": {at_start: 3.3194912445136585e-10, at_first_optimum: 2.048148767610531e-07, flat: true}
+    "Q.az": {at_start: -6.661609551706259e-12, at_first_optimum: -1.0404191837986591e-09, flat: true}
+    "R.imu0.orientation": {at_start: 8.38401900696202e-06, at_first_optimum: -0.011282185164240267, flat: false}
+    "R.imu0.angular_velocity": {at_start: 5.399089891887636e-13, at_first_optimum: 2.274225112337847e-08, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 3.548882890589593e-09, at_first_optimum: -5.196423120998074e-07, flat: true}
+    "R.pose0": {at_start: 0.0006059376030808177, at_first_optimum: 0.03350466023920461, flat: false}
+    "R.pose1": {at_start: -0.07837317095239747, at_first_optimum: -0.03120186672901986, flat: false}
 objective:
   training_before: 13.587925715390913
   training_after: 5.666901526449403
@@ -55,6 +59,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [2.408229335962809, 2.8416216095570452, 4.699255865596694, 1.080840808062555, 1.777285350326313, 3.293486219879225, 9.97715820699096, 1.0107428258513578, 1.3546695299663933, 3.394325176131664, 2.026767135684496, 0.6629041000659888, 1.1728277215222689, 2.147153453427233, 3.1241131707887253, 2.7982618037411875, 5.919219695860945, 1.7638129574389882, 4.313425854783617, 1.3774035044261765]
   y: [4.381818041440082, 3.6895177302931854, 3.786896684472948, 1.2012497371285373, 1.408707818662987, 2.1804734599193067, 6.218702591434362, 2.4593704045267257, 3.582856294207869, 3.6952296802509457, 5.003395784498291, 10.26885754757106, 1.5073322605721067, 2.347058913249413, 2.3333780254584493, 6.200939958145078, 2.8883485585169866, 1.5686641760234064, 4.123122906549308, 1.4442204071983449]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.020210473713824017, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: low}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: -0.00032731025934356776, mean_limit: 0.004235842050100097, mean: pass, rho: [0.6226239268842867, 0.4966826885754321, 0.3707517002686249, 0.24657022590905897, 0.12223203789875657], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 181494.08811646557, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -0.020453246554667074, mean_limit: 0.004235842050100097, mean: low, rho: [0.9947526669732573, 0.9946959475601025, 0.9946316836660766, 0.9945799335692315, 0.9945023665341061], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 1059345.83472073, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.00016179446032848636, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.025998229174411046, -0.0175119290004396, -0.011380499958017752, -0.007745627411510696, -0.0025124814219318263], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 252.33650553159242, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.24306661427662757, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: 7.842484440494256e-08, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.498425456864711, -0.0020695940485189984, 0.0011003666173808335, -0.0015838001376802197, -3.335637689892607e-05], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53200.56977587862, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 3.5527435722156186e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.502256395360807, 0.0034297372243795713, -0.0009484317959194885, -0.0017452784426697009, 0.003348690046685783], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 54025.5463552664, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -3.522998867421097e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.3375605364750513, 0.10535387760949175, 0.11406560535157996, 0.10010577945958611, 0.11117679626494893], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 34359.05475191617, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 3.295335420521635, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: high}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: -1.6074484437131173e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5004877477087779, 4.3148631466033225e-05, -0.0011921632722884188, 0.003767814231962705, -0.003790355119357153], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53646.42212062404, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 3.528349263089133e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5008137376270846, 0.0018485559618225608, -0.0022822469803126318, 0.002594089990818682, -0.0022092563472927464], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53714.23214989894, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: 1.7078758547112047e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.4986941736069394, -0.0009251031382994535, 0.00019434101995924246, -0.002211399489236578, 0.004513044016826693], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53261.83545070809, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 10.23773532675234, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: high}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: 0.004091104306545198, mean_limit: 0.009487152587312558, mean: pass, rho: [-0.5198646238242743, -0.041924827333828504, 0.04030489733094794, 0.022301748778298887, 0.0022345424598605858], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 11706.620469003656, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.20319768573173486, dof_sum: 8330, updates: 4165, rejected: 0, band: [1.939716674854139, 2.0611929401166575], verdict: low}
+      components:
+        "x": {samples: 3965, skipped: 200, mean_sigma: 0.002544382794019349, mean_limit: 0.031126228061155076, mean: pass, rho: [0.5734544692456519, 0.4907447426136355, 0.4357623509612194, 0.3784897970632421, 0.32294158520910154], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 4045.556218849103, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 3965, skipped: 200, mean_sigma: 0.00776667841717496, mean_limit: 0.031126228061155076, mean: pass, rho: [0.30656797239504546, 0.2632900315828977, 0.22716358882390383, 0.17702186124455446, 0.13577568104754176], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 1062.278134599347, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0.08282781147923472, below: 0.9171721885207653, above: 0, verdict: low}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0.0011665888940737283, below: 0.0002333177788147457, above: 0.9986000933271115, verdict: high}
 values:
   "Q.ax": 0.16672432168683218
   "Q.ay": 0.16692235901138622

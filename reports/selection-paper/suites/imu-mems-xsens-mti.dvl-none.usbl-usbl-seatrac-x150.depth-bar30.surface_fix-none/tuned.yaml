@@ -14,37 +14,42 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
-  converged: false
+  converged: true
+  criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000198 <= 0.001)"
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 0.0001979570153457675}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "Q.y": {bound: lower, elasticity: 1.9607748522361227e-12}
   iterations: 60
-  evaluations: 396
+  evaluations: 397
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 2.0851009909172284, converged: false, iterations: 60, evaluations: 396, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 2.0851009909172284, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000198 <= 0.001)", iterations: 60, evaluations: 397, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 3.722993626017395e-06, at_first_optimum: -1.586097513441579e-05, frozen: false}
-    "Q.y": {at_start: 2.27507894408106e-05, at_first_optimum: 1.9607748522361227e-12, frozen: false}
-    "Q.z": {at_start: 5.3036513666777446e-05, at_first_optimum: 1.1387452293563554e-08, frozen: false}
-    "Q.roll": {at_start: -2.9189136498908855e-06, at_first_optimum: -7.039570192674653e-10, frozen: false}
-    "Q.pitch": {at_start: -3.1132175601277937e-07, at_first_optimum: -7.701503965245715e-10, frozen: true}
-    "Q.yaw": {at_start: -8.148482650036953e-08, at_first_optimum: -1.815723994967007e-10, frozen: true}
-    "Q.vx": {at_start: 0.07846218694345897, at_first_optimum: -0.0001979570153457675, frozen: false}
-    "Q.vy": {at_start: 0.11376271026295538, at_first_optimum: 0.0001151298559399313, frozen: false}
-    "Q.vz": {at_start: 0.00040194767046386834, at_first_optimum: 1.750981051162953e-05, frozen: false}
-    "Q.vroll": {at_start: 9.408403189656983e-15, at_first_optimum: 9.674564435309254e-18, frozen: true}
-    "Q.vpitch": {at_start: -6.403667848927214e-15, at_first_optimum: 1.9264821635605404e-18, frozen: true}
-    "Q.vyaw": {at_start: -4.953683693741523e-16, at_first_optimum: -5.434290029033632e-20, frozen: true}
-    "Q.ax": {at_start: 4.2996476065801115e-10, at_first_optimum: 5.387524961421162e-09, frozen: true}
-    "Q.ay": {at_start: 6.384437017954904e-10, at_first_optimum: 2.7750001987523814e-08, frozen: true}
-    "Q.az": {at_start: -1.2999770544927488e-11, at_first_optimum: -2.696927791000344e-09, frozen: true}
-    "R.imu0.orientation": {at_start: 3.79609662204514e-06, at_first_optimum: 1.6630529111026902e-09, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 1.7922474427955943e-13, at_first_optimum: 3.0586993884042863e-17, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 9.573643270292094e-09, at_first_optimum: -4.8387608970252257e-08, frozen: true}
-    "R.pose0": {at_start: -0.0004429507460994136, at_first_optimum: -4.259241032262687e-05, frozen: false}
-    "R.pose1": {at_start: -0.19226389956617504, at_first_optimum: 0.00012375931351071306, frozen: false}
+    "Q.x": {at_start: 3.722993626017395e-06, at_first_optimum: -1.586097513441579e-05, flat: false}
+    "Q.y": {at_start: 2.27507894408106e-05, at_first_optimum: 1.9607748522361227e-12, flat: false}
+    "Q.z": {at_start: 5.3036513666777446e-05, at_first_optimum: 1.1387452293563554e-08, flat: false}
+    "Q.roll": {at_start: -2.9189136498908855e-06, at_first_optimum: -7.039570192674653e-10, flat: false}
+    "Q.pitch": {at_start: -3.1132175601277937e-07, at_first_optimum: -7.701503965245715e-10, flat: true}
+    "Q.yaw": {at_start: -8.148482650036953e-08, at_first_optimum: -1.815723994967007e-10, flat: true}
+    "Q.vx": {at_start: 0.07846218694345897, at_first_optimum: -0.0001979570153457675, flat: false}
+    "Q.vy": {at_start: 0.11376271026295538, at_first_optimum: 0.0001151298559399313, flat: false}
+    "Q.vz": {at_start: 0.00040194767046386834, at_first_optimum: 1.750981051162953e-05, flat: false}
+    "Q.vroll": {at_start: 9.408403189656983e-15, at_first_optimum: 9.674564435309254e-18, flat: true}
+    "Q.vpitch": {at_start: -6.403667848927214e-15, at_first_optimum: 1.9264821635605404e-18, flat: true}
+    "Q.vyaw": {at_start: -4.953683693741523e-16, at_first_optimum: -5.434290029033632e-20, flat: true}
+    "Q.ax": {at_start: 4.2996476065801115e-10, at_first_optimum: 5.387524961421162e-09, flat: true}
+    "Q.ay": {at_start: 6.384437017954904e-10, at_first_optimum: 2.7750001987523814e-08, flat: true}
+    "Q.az": {at_start: -1.2999770544927488e-11, at_first_optimum: -2.696927791000344e-09, flat: true}
+    "R.imu0.orientation": {at_start: 3.79609662204514e-06, at_first_optimum: 1.6630529111026902e-09, flat: false}
+    "R.imu0.angular_velocity": {at_start: 1.7922474427955943e-13, at_first_optimum: 3.0586993884042863e-17, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 9.573643270292094e-09, at_first_optimum: -4.8387608970252257e-08, flat: true}
+    "R.pose0": {at_start: -0.0004429507460994136, at_first_optimum: -4.259241032262687e-05, flat: false}
+    "R.pose1": {at_start: -0.19226389956617504, at_first_optimum: 0.00012375931351071306, flat: false}
 objective:
   training_before: 4.020841975123775
   training_after: 2.0851009909172284
@@ -55,6 +60,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.8902794750315333, 1.018792441119639, 1.4892128529236153, 1.0923333389746457, 0.8227547648966734, 1.213047004165512, 2.832273410988262, 0.6966419608175429, 0.7975042430766868, 1.6654363035275193, 1.2293169344197683, 0.78315449309483, 0.7005936978481394, 1.1061028942794364, 0.8356286842779692, 2.974558668679773, 1.7569766717163764, 0.5704799183952344, 6.315102396083794, 0.3981358669019277]
   y: [0.6274909077072252, 1.2287525662075105, 1.4657214045329516, 0.6124590643040134, 1.0633115275506317, 1.2403356460909039, 1.4194489920170705, 1.1671894581668318, 1.120118055713363, 2.146392600633972, 1.4830673801963048, 1.4665207347228764, 0.7418200951871561, 1.4824808328013663, 1.3241835399447635, 1.6068728639599612, 1.3563882860086152, 1.4917694404712223, 3.901673971865356, 0.5854956491618717]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 20
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.011598004416707459, dof_sum: 642900, updates: 214300, rejected: 0, band: [2.989638033458381, 3.0103796455470455], verdict: low}
+      components:
+        "roll": {samples: 214100, skipped: 200, mean_sigma: 4.71033672597158e-06, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.5005053883936594, 0.00131622457624924, -0.0018069401810724005, 0.0029783844534629067, -0.0023598831001009966], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53642.933076623216, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 214100, skipped: 200, mean_sigma: -3.320955835369503e-05, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.5007457842449345, 0.0008467859151939622, -0.0009535214799604473, 0.0028556700221318778, -0.0035044541194035484], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53695.03396991293, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 214100, skipped: 200, mean_sigma: 0.00014909750031897044, mean_limit: 0.004235842050100097, mean: pass, rho: [-0.501289851801858, 0.001051241589422827, 0.0011129499259665467, -0.0008007857478078349, 0.002659890640577727], rho_limit: [0.004235624418038938, 0.004235426561006573, 0.004235228694730928, 0.004235030819210708, 0.0042348329344446154], ljung_box: 53809.19715547573, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.24866994426075573, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "vroll": {samples: 214120, skipped: 200, mean_sigma: 7.424900669942578e-08, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.49842579624265426, -0.002069255681411631, 0.001100368241526443, -0.0015837997188049308, -3.335726779276249e-05], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53200.6419226862, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 214120, skipped: 200, mean_sigma: 3.3613350132366926e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5022567332771183, 0.003430075782491858, -0.0009484323179633501, -0.0017452788451899277, 0.0033486904172763724], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 54025.61954234547, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 214120, skipped: 200, mean_sigma: -3.3356866175579575e-07, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.3375611304326163, 0.10535397825274148, 0.11406541556033233, 0.100105583478866, 0.11117660298441975], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 34359.11827828689, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 2.9657991757573305, dof_sum: 642960, updates: 214320, rejected: 0, band: [2.9896385165379673, 3.0103791608181547], verdict: low}
+      components:
+        "ax": {samples: 214120, skipped: 200, mean_sigma: -1.5148051586140055e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5005440882336674, 9.976248658790446e-05, -0.001192434188149214, 0.0037679496737044143, -0.003790466274782003], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53658.501712629084, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 214120, skipped: 200, mean_sigma: 3.274137675050913e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.5008760302580925, 0.0019109611229448868, -0.002282494502426649, 0.0025943271884922357, -0.0022095006835568995], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53727.645141371526, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 214120, skipped: 200, mean_sigma: 1.625222391004305e-05, mean_limit: 0.004235644219866231, mean: pass, rho: [-0.49874707350627934, -0.0008724574207072632, 0.0001946710728170666, -0.002211663122351685, 0.004512959472618341], rho_limit: [0.0042354266182967615, 0.00423522878898638, 0.004235030950434878, 0.004234833102640959, 0.004234635245603326], ljung_box: 53273.114402100124, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.014478557172439458, dof_sum: 42880, updates: 42880, rejected: 0, band: [0.9866586975689422, 1.0134296559538156], verdict: low}
+      components:
+        "z": {samples: 42680, skipped: 200, mean_sigma: 0.011990920416589284, mean_limit: 0.009487152587312558, mean: high, rho: [0.03993776765084453, 0.04309464074708285, 0.046104408925863705, 0.04786829988943473, 0.04576271397099373], rho_limit: [0.009484707244320656, 0.00948248365801784, 0.009480259550174881, 0.00947803492042463, 0.0094758097683995], ljung_box: 425.88499729221417, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.005383375431475377, dof_sum: 8330, updates: 4165, rejected: 0, band: [1.939716674854139, 2.0611929401166575], verdict: low}
+      components:
+        "x": {samples: 3965, skipped: 200, mean_sigma: 0.0009746751006242256, mean_limit: 0.031126228061155076, mean: pass, rho: [0.2746743528361966, 0.20852764989883166, 0.18345413806134744, 0.16231309965907034, 0.11465290953972221], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 770.7936591610728, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 3965, skipped: 200, mean_sigma: 0.0019855178392104785, mean_limit: 0.031126228061155076, mean: pass, rho: [0.03397185045956233, 0.0428064506583038, 0.054338816399844864, 0.05221833366704984, 0.046017017398221505], rho_limit: [0.03103979888797209, 0.030961017545485463, 0.030882035229206704, 0.030802850393170902, 0.030723461471490708], ljung_box: 43.49552386266051, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 20, times: 4286, band: [1.2216519585403947, 2.967085357158556], inside: 0, below: 1, above: 0, verdict: low}
+    pose: {dof: 6, runs: 20, times: 4286, band: [4.578632095000716, 7.61057013625759], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.18773011842485718
   "Q.ay": 0.19391485260358313

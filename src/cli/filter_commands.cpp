@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -153,13 +154,11 @@ struct EvaluateOptions {
 }  // namespace
 
 double time_span(const log::MeasurementLog& log) {
-  double first = std::numeric_limits<double>::infinity(), last = -first;
-  for (const auto& s : log.sensors) {
-    if (s.table.rows() == 0) continue;
-    first = std::min(first, s.table.t.front());
-    last = std::max(last, s.table.t.back());
-  }
-  return last >= first ? last - first : 0.0;
+  const bool any =
+      std::any_of(log.sensors.begin(), log.sensors.end(), [](const auto& s) { return s.table.rows() > 0; });
+  if (!any) return 0.0;
+  const auto [first, last] = log::log_span(log);
+  return last - first;
 }
 
 void register_filter_commands(CLI::App& app) {

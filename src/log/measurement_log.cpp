@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <system_error>
 
@@ -406,6 +407,17 @@ std::vector<std::string> table_columns(const SensorInfo& info) {
   }
   if (info.receive_times) columns.emplace_back("t_receive");
   return columns;
+}
+
+std::pair<double, double> log_span(const MeasurementLog& log) {
+  double a = std::numeric_limits<double>::infinity(), b = -a;
+  for (const auto& s : log.sensors) {
+    if (s.table.rows() == 0) continue;
+    a = std::min(a, s.table.t.front());
+    b = std::max(b, s.table.t.back());
+  }
+  if (!(a <= b)) throw InvalidArgument("the log '" + log.manifest.scenario + "' has no samples");
+  return {a, b};
 }
 
 MeasurementLog truncate_log(const MeasurementLog& log, double t_end) {

@@ -4,6 +4,9 @@
 
 namespace navtune::optim::detail {
 
+/// A number in the module's status texts: three significant digits.
+std::string short_number(double v);
+
 /// What a back-end reports after each iteration (Ipopt) or evaluation (NLopt): the Observer's
 /// arguments and the best point so far (empty with constraints, where feasibility is the
 /// back-end's to judge); false stops the run.

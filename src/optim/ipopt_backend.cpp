@@ -62,12 +62,6 @@ std::string describe(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
-std::string tolerance_text(double tol) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", tol);
-  return buf;
-}
-
 // MUMPS, Ipopt's only linear solver in Debian's build, is not thread-safe.
 std::mutex& ipopt_mutex() {
   static std::mutex m;
@@ -255,7 +249,7 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Wa
       r.converged = true;
       r.criterion =
           status == Ipopt::Solve_Succeeded
-              ? "Ipopt's optimality (scaled KKT error below " + tolerance_text(settings.relative_tolerance) + ")"
+              ? "Ipopt's optimality (scaled KKT error below " + short_number(settings.relative_tolerance) + ")"
               : "Ipopt's acceptable level (scaled KKT error below its acceptable tolerance)";
     }
   } else if (!nlp->best_x_.empty()) {

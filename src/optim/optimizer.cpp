@@ -12,15 +12,14 @@
 #include <utility>
 
 namespace navtune::optim {
-namespace {
 
-std::string number(double v) {
+std::string detail::short_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
 
-}  // namespace
+using detail::short_number;
 
 const std::vector<std::string>& supported_optimizers() {
   static const std::vector<std::string> names = [] {
@@ -123,7 +122,7 @@ bool StagnationRule::stalled(double best) {
 }
 
 std::string StagnationRule::describe() const {
-  return "best objective improved by less than " + number(relative_improvement_) + " relative over the last " +
+  return "best objective improved by less than " + short_number(relative_improvement_) + " relative over the last " +
          std::to_string(window_) + " " + unit_;
 }
 
@@ -141,8 +140,9 @@ bool first_order_holds(const Stationarity& s, const FirstOrder& criterion) {
 }
 
 std::string navtune_criterion(const Stationarity& s, const FirstOrder& criterion) {
-  return "navtune's first-order test (largest elasticity of a parameter free to move " + number(s.largest) +
-         " <= " + number(criterion.elasticity_below) + (s.from_differences ? ", by central differences" : "") + ")";
+  return "navtune's first-order test (largest elasticity of a parameter free to move " + short_number(s.largest) +
+         " <= " + short_number(criterion.elasticity_below) + (s.from_differences ? ", by central differences" : "") +
+         ")";
 }
 
 }  // namespace
@@ -224,16 +224,17 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
        ++round) {
     std::vector<double> from;
     std::string why;
-    if (r.converged) {
+    const bool escape = r.converged;
+    if (escape) {
       int probes = 0;
       const auto better = probe_plateau(problem, r.x, r.value, r.stationarity, settings.plateau, probes);
       r.evaluations += probes;
       if (!better) break;
       from = better->first;
-      why = "a plateau escape from " + number(r.value) + " by a far probe at " + number(better->second);
+      why = "a plateau escape from " + short_number(r.value) + " by a far probe at " + short_number(better->second);
     } else {
       from = r.x;
-      why = "a restart from " + number(r.value) + ", where the first-order test failed";
+      why = "a restart from " + short_number(r.value) + ", where the first-order test failed";
     }
     Settings rest = settings;
     rest.max_evaluations = settings.max_evaluations - r.evaluations;
@@ -257,7 +258,7 @@ Result minimise(const Problem& problem, const Settings& settings, const Observer
     r.evaluations += evaluations;
     r.iterations += iterations;
     r.plateau_stalls += stalls;
-    if (why.rfind("a plateau", 0) == 0) ++escapes;
+    if (escape) ++escapes;
     r.plateau_escapes = escapes;
     r.status += " (after " + why + ")";
   }

@@ -130,17 +130,6 @@ Pairs pairs_in(const Model& model, const WindowObserver& run, double from, doubl
 
 }  // namespace
 
-std::pair<double, double> log_span(const log::MeasurementLog& log) {
-  double a = kInf, b = -kInf;
-  for (const auto& s : log.sensors) {
-    if (s.table.rows() == 0) continue;
-    a = std::min(a, s.table.t.front());
-    b = std::max(b, s.table.t.back());
-  }
-  if (!(a <= b)) throw InvalidArgument("the log '" + log.manifest.scenario + "' has no samples");
-  return {a, b};
-}
-
 std::pair<double, double> Alignment2D::apply(double x, double y) const {
   const double c = std::cos(theta), s = std::sin(theta);
   return {c * x - s * y + tx, s * x + c * y + ty};
@@ -290,7 +279,7 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
   // the training objective cannot see it).
   std::vector<log::MeasurementLog> training_logs;
   if (rd.train_until > 0.0) {
-    const auto [a, b] = log_span(rd.train.front().log);
+    const auto [a, b] = log::log_span(rd.train.front().log);
     result.split_time = a + rd.train_until * (b - a);
     training_logs.push_back(log::truncate_log(rd.train.front().log, result.split_time));
   } else {
@@ -413,7 +402,7 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     if (tuned.measurement_scale.size() != own.measurement_scale.size())
       throw InvalidArgument("recording '" + part.log->name +
                             "' gives the filter other measurement parts than training");
-    const auto [a, b] = log_span(part.log->log);
+    const auto [a, b] = log::log_span(part.log->log);
     const std::string label =
         part.log->name + (rd.train_until > 0.0 ? ", after the first " +
                                                      shortest(std::round((result.split_time - a) * 10.0) / 10.0) + " s"

@@ -330,7 +330,7 @@ TEST_P(CommittedRecordingStudy, Reproduces) {
   auto score = [&](const tuning::RecordingLog& r, double from, double split) {
     const RecordingEvaluator configured(spec.filter, r.log, d.reference);
     const RecordingEvaluator own(tuned, r.log, d.reference);
-    const auto [a, b] = tuning::log_span(r.log);
+    const auto [a, b] = log::log_span(r.log);
     const double inf = std::numeric_limits<double>::infinity();
     tuning::WindowScore x =
         configured.score(tuning::parameters_of(spec.filter, configured.stream()), from, inf, -inf, split);
@@ -344,7 +344,7 @@ TEST_P(CommittedRecordingStudy, Reproduces) {
     after.push_back(y);
   };
   if (d.train_until > 0.0) {
-    const auto [a, b] = tuning::log_span(d.train.front().log);
+    const auto [a, b] = log::log_span(d.train.front().log);
     const double split = a + d.train_until * (b - a);
     score(d.train.front(), std::nextafter(split, std::numeric_limits<double>::infinity()), split);
   } else {

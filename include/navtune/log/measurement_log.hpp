@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace navtune::log {
@@ -146,6 +147,10 @@ struct MeasurementLog {
 
   const SensorSeries* find(std::string_view name) const;
 };
+
+/// The first and last sample stamps over the log's sensors. Throws InvalidArgument when no
+/// sensor has a sample.
+std::pair<double, double> log_span(const MeasurementLog& log);
 
 /// The log with every sample (and truth row) stamped after t_end removed: the training part of a
 /// time split, or the first seconds of a log.

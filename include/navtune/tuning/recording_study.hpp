@@ -27,10 +27,6 @@
 
 namespace navtune::tuning {
 
-/// The first and last sample stamps over every sensor of a log. Throws InvalidArgument for a log
-/// without samples.
-std::pair<double, double> log_span(const log::MeasurementLog& log);
-
 /// A 2-D rigid transform p = R(theta) q + t, taking reference (ENU) positions q to the filter's
 /// world frame.
 struct Alignment2D {

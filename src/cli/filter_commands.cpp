@@ -40,8 +40,8 @@ void print_metrics(const eval::Metrics& m) {
     std::printf("%-8s %14.6g %14.6g %14.6g\n", eval::kPoseAxes[k], m.mse[k], m.rmse[k], m.max_abs[k]);
   std::printf("final position error %.4g m over %zu estimates", m.final_position_error, m.samples);
   if (m.interpolated) std::printf(" (%zu against interpolated truth)", m.interpolated);
-  std::printf("\nNEES (6-dof pose%s) mean %.4g (consistent: %d)\n", m.nees_from_diagonal ? ", diagonal P" : "",
-              m.nees_mean, m.nees_dof);
+  std::printf("\nNEES (6-dof pose%s) mean %.4g (expected %d for a consistent filter; the verdict is below)\n",
+              m.nees_from_diagonal ? ", diagonal P" : "", m.nees_mean, m.nees_dof);
   const eval::HorizontalAccuracy& h = m.horizontal;
   std::printf("horizontal error (m): 2DRMS %.4g, CEP50 %.4g, CEP95 %.4g, max %.4g, final %.4g\n", h.drms2, h.cep50,
               h.cep95, h.max, h.final);

@@ -198,7 +198,12 @@ int tune(const TuneOptions& o) {
             << report::sig(c.validation_before.mse[0].mean) << " -> " << report::sig(c.validation_after.mse[0].mean)
             << ", y " << report::sig(c.validation_before.mse[1].mean) << " -> "
             << report::sig(c.validation_after.mse[1].mean)
-            << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string()) << "\nwrote "
+            << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string());
+  for (const tuning::ConsistencyConstraint& k : c.constraints)
+    std::cout << "; training NEES/dof (" << tuning::block_name(k.measure) << ") " << report::sig(k.training, 3)
+              << (k.satisfied() ? " inside " : " OUTSIDE ") << "its band " << report::sig(k.band.lower, 3) << "-"
+              << report::sig(k.band.upper, 3);
+  std::cout << "\nwrote "
             << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(c.tuned_filter) << ", report.md\n";
   return kExitOk;
 }

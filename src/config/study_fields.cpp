@@ -101,8 +101,32 @@ std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& r
   return groups;
 }
 
+// objective.subject_to: {nees: [horizontal, pose]}: the mean NEES per degree of freedom of each
+// block held inside its band while the objective is minimised.
+void read_consistency_constraints(const YamlReader& r, const YAML::Node& c, std::vector<tuning::Measure>& out) {
+  r.expect_map(c, "objective.subject_to", {"nees"});
+  const YAML::Node nees = c["nees"];
+  if (!nees.IsDefined()) r.fail(c, "objective.subject_to", "expected a list of blocks under nees (horizontal, pose)");
+  if (!nees.IsSequence() || nees.size() == 0)
+    r.fail(nees, "objective.subject_to.nees", "expected a non-empty list of blocks: horizontal, pose");
+  for (std::size_t i = 0; i < nees.size(); ++i) {
+    const std::string key = "objective.subject_to.nees[" + std::to_string(i) + "]";
+    if (!nees[i].IsScalar()) r.fail(nees[i], key, "expected horizontal or pose");
+    const std::string block = nees[i].Scalar();
+    tuning::Measure m;
+    if (block == "horizontal")
+      m = tuning::Measure::NeesHorizontal;
+    else if (block == "pose")
+      m = tuning::Measure::NeesPose;
+    else
+      r.fail(nees[i], key, "expected horizontal or pose, found '" + block + "'");
+    if (std::find(out.begin(), out.end(), m) != out.end()) r.fail(nees[i], key, "'" + block + "' is listed twice");
+    out.push_back(m);
+  }
+}
+
 void read_objective(const YamlReader& r, const YAML::Node& o, tuning::ObjectiveOptions& out) {
-  r.expect_map(o, "objective", {"kind", "weights", "nees_weight"});
+  r.expect_map(o, "objective", {"kind", "weights", "nees_weight", "subject_to"});
   const std::string kind = r.get_string(o, "objective", "kind", "mse");
   if (kind == "mse")
     out.kind = tuning::ObjectiveOptions::Kind::Mse;
@@ -117,6 +141,7 @@ void read_objective(const YamlReader& r, const YAML::Node& o, tuning::ObjectiveO
       out.axis_weights[k] = r.get_double(w, "objective.weights", axes[k], 0.0, Range::non_negative());
   }
   out.nees_weight = r.get_double(o, "objective", "nees_weight", 0.0, Range::non_negative());
+  if (const YAML::Node c = o["subject_to"]; c.IsDefined()) read_consistency_constraints(r, c, out.measures);
   // An MSE objective with every weight zero is constant: the optimiser would run to its limits
   // for nothing (and the convergence plot of a zero objective cannot be drawn on a log axis).
   if (out.kind == tuning::ObjectiveOptions::Kind::Mse &&

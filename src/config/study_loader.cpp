@@ -91,6 +91,9 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
   }
   if (s.objective.nees_weight > 0.0)
     r.fail(root["objective"], "objective.nees_weight", "a recording has no truth to compute the NEES with");
+  if (!s.objective.measures.empty())
+    r.fail(root["objective"]["subject_to"], "objective.subject_to",
+           "a recording has no truth to compute the NEES with, so it cannot be held in a band");
   for (const tuning::FreeGroup& g : s.free)
     if (g.kind == tuning::FreeGroup::Kind::MeasurementScale || g.kind == tuning::FreeGroup::Kind::MeasurementVariance)
       r.fail(root["free"], "free",
@@ -117,6 +120,10 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
 void read_search_keys(const YamlReader& r, const YAML::Node& root, tuning::StudySpec& s) {
   if (const YAML::Node o = root["objective"]; o.IsDefined()) read_objective(r, o, s.objective);
   if (const YAML::Node o = root["optimizer"]; o.IsDefined()) read_optimizer(r, o, s.optimizer);
+  if (!s.objective.measures.empty() && !optim::handles_constraints(s.optimizer.optimizer))
+    r.fail(root["optimizer"], "optimizer.name",
+           "objective.subject_to needs an optimiser that takes constraints (ipopt, nlopt:LD_MMA, nlopt:LD_SLSQP, "
+           "nlopt:LN_COBYLA, nlopt:GN_ISRES), found '" + s.optimizer.optimizer + "'");
   if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
     read_gradient(r, o, s.gradient);
     s.gradient_given = true;

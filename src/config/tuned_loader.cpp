@@ -96,6 +96,24 @@ eval::Band read_band(const YamlReader& r, const YAML::Node& map, const std::stri
   return {r.as_double(n[0], path + ".band[0]"), r.as_double(n[1], path + ".band[1]")};
 }
 
+std::vector<tuning::TunedRecord::Constraint> read_constraints(const YamlReader& r, const YAML::Node& st) {
+  r.expect_map(st, "subject_to", {"nees_horizontal", "nees_pose"});
+  std::vector<tuning::TunedRecord::Constraint> out;
+  for (const char* measure : {"nees_horizontal", "nees_pose"}) {
+    const YAML::Node c = st[measure];
+    if (!c.IsDefined()) continue;
+    const std::string path = std::string("subject_to.") + measure;
+    r.expect_map(c, path, {"band", "training", "satisfied"});
+    tuning::TunedRecord::Constraint k;
+    k.measure = measure;
+    k.band = read_band(r, c, path);
+    k.training = r.require_double(c, path, "training", Range::non_negative());
+    k.satisfied = r.get_bool(c, path, "satisfied", false);
+    out.push_back(k);
+  }
+  return out;
+}
+
 std::vector<double> read_numbers(const YamlReader& r, const YAML::Node& map, const std::string& path, const char* key) {
   const YAML::Node n = map[key];
   if (!n.IsSequence()) r.fail(n.IsDefined() ? n : map, path + "." + key, "expected a list of numbers");
@@ -247,8 +265,8 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
     else
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
-                    "optimizer", "objective", "validation_mse", "validation_per_seed", "values", "period_search",
-                    "starts", "screening", "consistency"});
+                    "optimizer", "objective", "subject_to", "validation_mse", "validation_per_seed", "values",
+                    "period_search", "starts", "screening", "consistency"});
     const bool on_recordings = r.get_string(root, "", "format", "") == "navtune-tuned-recording/1";
     if (r.get_string(root, "", "format", "") != "navtune-tuned/1" && !on_recordings)
       r.fail(root["format"], "format", "expected navtune-tuned/1 or navtune-tuned-recording/1");
@@ -284,6 +302,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       t.training_seeds = r.seed_list(seeds["training"], "seeds.training");
       t.validation_seeds = r.seed_list(seeds["validation"], "seeds.validation");
       read_optimizer_and_objective(r, root, {"training_before", "training_after"}, t);
+      if (const YAML::Node st = root["subject_to"]; st.IsDefined()) t.constraints = read_constraints(r, st);
       const YAML::Node v = root["validation_mse"];
       r.expect_map(v, "validation_mse", {"configured", "tuned", "tuned_ci95"});
       t.validation_configured = read_axes(r, v["configured"], "validation_mse.configured");

@@ -127,6 +127,12 @@ std::string tuned_to_yaml(const tuning::TunedRecord& r) {
   o += search_yaml(r.search);
   o += "objective:\n  training_before: " + shortest(r.training_before) +
        "\n  training_after: " + shortest(r.training_after) + "\n";
+  if (!r.constraints.empty()) {
+    o += "subject_to:  # the mean NEES per dof over the training seeds at the tuned point, held in its band\n";
+    for (const auto& c : r.constraints)
+      o += "  " + c.measure + ": {band: " + band(c.band) + ", training: " + shortest(c.training) +
+           ", satisfied: " + (c.satisfied ? "true" : "false") + "}\n";
+  }
   o += "validation_mse:\n  configured: " + axes(r.validation_configured) + "\n  tuned: " + axes(r.validation_tuned) +
        "\n  tuned_ci95: " + axes(r.validation_tuned_ci) + "\n";
   if (!r.validation_tuned_per_seed[0].empty())

@@ -117,8 +117,12 @@ class Nlp : public Ipopt::TNLP {
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     return guarded([&] {
       const std::vector<double> xv(x, x + n);
-      for (Index j = 0; j < m; ++j) g[j] = problem_.constraints[j](xv, nullptr);
-      return true;
+      bool finite = true;  // an undefined constraint is an evaluation error: Ipopt cuts the step
+      for (Index j = 0; j < m; ++j) {
+        g[j] = problem_.constraints[j](xv, nullptr);
+        finite = finite && std::isfinite(g[j]);
+      }
+      return finite;
     });
   }
   bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* cols, Number* values) override {
@@ -132,12 +136,16 @@ class Nlp : public Ipopt::TNLP {
         return true;
       }
       const std::vector<double> xv(x, x + n);
+      bool finite = true;
       for (Index j = 0; j < m; ++j) {
         std::vector<double> grad;
         problem_.constraints[j](xv, &grad);
-        for (Index i = 0; i < n; ++i) values[j * n + i] = grad[i];
+        for (Index i = 0; i < n; ++i) {
+          values[j * n + i] = grad[i];
+          finite = finite && std::isfinite(grad[i]);
+        }
       }
-      return true;
+      return finite;
     });
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number, Number, Number, Number, Number,

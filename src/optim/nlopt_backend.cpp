@@ -19,10 +19,6 @@ const std::map<std::string, nlopt::algorithm>& algorithm_table() {
   return table;
 }
 
-bool supports_constraints(const std::string& a) {
-  return a == "LD_MMA" || a == "LD_SLSQP" || a == "LN_COBYLA" || a == "GN_ISRES";
-}
-
 std::string describe(nlopt::result r) {
   switch (r) {
     case nlopt::SUCCESS:
@@ -103,7 +99,7 @@ Result minimise_nlopt(const Problem& problem, const Settings& settings, const Wa
                       const std::string& algorithm) {
   const auto it = algorithm_table().find(algorithm);
   if (it == algorithm_table().end()) throw InvalidArgument("unknown NLopt algorithm '" + algorithm + "'");
-  if (!problem.constraints.empty() && !supports_constraints(algorithm))
+  if (!problem.constraints.empty() && !handles_constraints("nlopt:" + algorithm))
     throw InvalidArgument("nlopt:" + algorithm +
                           " cannot handle constraints; use LN_COBYLA, GN_ISRES, LD_MMA or LD_SLSQP");
   const unsigned n = static_cast<unsigned>(problem.start.size());

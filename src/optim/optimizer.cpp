@@ -35,6 +35,11 @@ bool uses_gradient(const std::string& optimizer) {
   return optimizer.rfind("nlopt:LD_", 0) == 0 || optimizer.rfind("nlopt:GD_", 0) == 0;
 }
 
+bool handles_constraints(const std::string& optimizer) {
+  return optimizer == "ipopt" || optimizer == "nlopt:LD_MMA" || optimizer == "nlopt:LD_SLSQP" ||
+         optimizer == "nlopt:LN_COBYLA" || optimizer == "nlopt:GN_ISRES";
+}
+
 bool solves_serialised(const std::string& optimizer) { return optimizer == "ipopt"; }
 bool has_iteration_limit(const std::string& optimizer) { return optimizer == "ipopt"; }
 

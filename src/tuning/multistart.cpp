@@ -86,6 +86,7 @@ void put_start(parallel::ByteWriter& out, const StartOutcome& s) {
   const optim::Stationarity& st = r.stationarity;
   std::vector<double> bounds(st.bound.begin(), st.bound.end());
   out.put(st.elasticities).put(bounds).put(st.largest).put(st.largest_index).put(std::uint8_t{st.from_differences});
+  out.put(s.constraint_violation);
 }
 
 StartOutcome get_start(parallel::ByteReader& in) {
@@ -109,6 +110,7 @@ StartOutcome get_start(parallel::ByteReader& in) {
   st.largest = in.get<double>();
   st.largest_index = in.get<int>();
   st.from_differences = in.get<std::uint8_t>() != 0;
+  s.constraint_violation = in.get<double>();
   return s;
 }
 
@@ -117,7 +119,13 @@ StartOutcome run_start(const optim::Problem& problem, const std::string& origin,
                        const optim::Settings& settings, const optim::Observer& observer) {
   optim::Problem p = problem;
   p.start = start;
-  return {origin, start, optim::minimise(p, settings, observer)};
+  StartOutcome s{origin, start, optim::minimise(p, settings, observer)};
+  for (const optim::Function& g : problem.constraints) {
+    const double v = g(s.result.x, nullptr);
+    s.constraint_violation = std::isnan(v) ? v : std::max(s.constraint_violation, v);
+    if (std::isnan(v)) break;
+  }
+  return s;
 }
 
 // Starts `first`, `first + 1`, ... spread over the ranks (see StartSpread), in order on every rank.
@@ -174,8 +182,14 @@ SearchOutcome search(const optim::Problem& problem, const std::vector<FreeParame
   } else {
     for (std::size_t i = 1; i <= points.size(); ++i) outcome.starts.push_back(run(i));
   }
+  // A feasible start beats any infeasible one; among equals in that, the lowest objective.
   for (std::size_t i = 1; i < outcome.starts.size(); ++i) {
-    const double v = outcome.starts[i].result.value, best = outcome.starts[outcome.chosen].result.value;
+    const StartOutcome &candidate = outcome.starts[i], &chosen = outcome.starts[outcome.chosen];
+    const double v = candidate.result.value, best = chosen.result.value;
+    if (candidate.feasible() != chosen.feasible()) {
+      if (candidate.feasible()) outcome.chosen = i;
+      continue;
+    }
     if (v < best || (std::isnan(best) && !std::isnan(v))) outcome.chosen = i;
   }
   return outcome;

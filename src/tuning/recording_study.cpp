@@ -350,7 +350,7 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
       if (grad) *grad = cached->gradient;
     } else {
       const FilterParameters p = space.from_x(x);
-      Evaluation e{0, 0.0, x, 0.0, {}};
+      Evaluation e{0, 0.0, x, 0.0, {}, {}, {}};
       if (grad) {
         FilterParameters g;
         value = evaluate(p, &g);

@@ -75,7 +75,10 @@ class ForwardSums final : public filter::ScheduleObserver {
     if (record_) {
       errors_.reserve(model.schedule.publish_times.size());
       if (model.uses_nees) solutions_.reserve(model.schedule.publish_times.size());
+      measure_solutions_.resize(model.options.measures.size());
+      for (auto& u : measure_solutions_) u.reserve(model.schedule.publish_times.size());
     }
+    measure_sums_.assign(model.options.measures.size(), 0.0);
   }
 
   void corrected(std::size_t /*measurement*/, const filter::CorrectionResult& r) override {
@@ -100,6 +103,7 @@ class ForwardSums final : public filter::ScheduleObserver {
       if (!sums_.add_nees(e, filter.covariance().topLeftCorner<6, 6>(), &u)) defined_ = false;
       if (record_) solutions_.push_back(u);
     }
+    for (std::size_t k = 0; k < model_.options.measures.size(); ++k) add_measure(k, e, filter.covariance());
   }
 
   // The objective and the coefficients its backward pass needs.
@@ -126,19 +130,55 @@ class ForwardSums final : public filter::ScheduleObserver {
     return value;
   }
 
+  // The measures (+infinity each where undefined) and the coefficient 1 / (rows dof) of each.
+  std::vector<double> measures() const {
+    std::vector<double> out(measure_sums_.size());
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const double m = measure_sums_[k] * measure_coefficient(k);
+      out[k] = defined_ && measures_defined_ && std::isfinite(m) ? m : std::numeric_limits<double>::infinity();
+    }
+    return out;
+  }
+  double measure_coefficient(std::size_t k) const {
+    return 1.0 / (static_cast<double>(model_.schedule.publish_times.size()) *
+                  static_cast<double>(block_dof(model_.options.measures[k])));
+  }
+  bool measures_defined() const { return defined_ && measures_defined_; }
+
   void mark_undefined() { defined_ = false; }
   bool defined() const { return defined_; }
   double likelihood_weight() const { return likelihood_weight_; }
   double nees_coefficient() const { return nees_coefficient_; }
   const std::vector<eval::Pose>& errors() const { return errors_; }
   const std::vector<eval::Pose>& solutions() const { return solutions_; }
+  const std::vector<eval::Pose>& measure_solutions(std::size_t k) const { return measure_solutions_[k]; }
 
  private:
+  // The row's NEES of measure k's block; u = P_B^-1 e_B kept (in a pose-sized vector) when recording.
+  void add_measure(std::size_t k, const eval::Pose& e, const StateMatrix& p) {
+    eval::Pose u = eval::Pose::Zero();
+    double d2 = 0.0;
+    bool ok = false;
+    if (model_.options.measures[k] == Measure::NeesHorizontal) {
+      Eigen::Vector2d u2;
+      ok = eval::mahalanobis_squared<2>(e.head<2>(), p.topLeftCorner<2, 2>(), d2, &u2);
+      u.head<2>() = u2;
+    } else {
+      ok = eval::mahalanobis_squared<6>(e, p.topLeftCorner<6, 6>(), d2, &u);
+    }
+    if (!ok) measures_defined_ = false;
+    measure_sums_[k] += d2;
+    if (record_) measure_solutions_[k].push_back(u);
+  }
+
   const Model& model_;
   bool record_;
   std::vector<bool>* decisions_;
   eval::PoseErrorSums sums_;
   std::vector<eval::Pose> errors_, solutions_;
+  std::vector<double> measure_sums_;
+  std::vector<std::vector<eval::Pose>> measure_solutions_;
+  bool measures_defined_ = true;
   std::size_t accepted_ = 0;
   double nll_sum_ = 0.0;
   bool defined_ = true;
@@ -146,11 +186,15 @@ class ForwardSums final : public filter::ScheduleObserver {
   double nees_coefficient_ = 0.0;
 };
 
-// The objective's cotangents at each row, the likelihood weight of each correction, and the
-// measurement covariances' cotangents summed into the parts' scales.
+// The cotangents of one output (the objective, or measure k) at each row, the likelihood weight of
+// each correction, and the measurement covariances' cotangents summed into the parts' scales.
+// Measure k (M = c sum_rows e_B^T u_B, c = 1 / (rows dof)): xbar_B += 2c u_B, Pbar_B -= c u_B u_B^T.
 class BackwardTerms final : public filter::AdjointObserver {
  public:
-  BackwardTerms(const Model& model, const ForwardSums& forward) : model_(model), forward_(forward) {
+  static constexpr std::size_t kObjective = static_cast<std::size_t>(-1);
+
+  BackwardTerms(const Model& model, const ForwardSums& forward, std::size_t output = kObjective)
+      : model_(model), forward_(forward), output_(output) {
     const double inverse_rows = 1.0 / static_cast<double>(model.schedule.publish_times.size());
     const bool mse = model.options.kind == ObjectiveOptions::Kind::Mse;
     for (int k = 0; k < 6; ++k)
@@ -161,6 +205,13 @@ class BackwardTerms final : public filter::AdjointObserver {
   }
 
   void published(std::size_t row, StateVector& x_bar, StateMatrix& p_bar) override {
+    if (output_ != kObjective) {
+      const double c = forward_.measure_coefficient(output_);
+      const eval::Pose& u = forward_.measure_solutions(output_)[row];
+      x_bar.head<6>() += (2.0 * c) * u;
+      p_bar.topLeftCorner<6, 6>().noalias() -= c * (u * u.transpose());
+      return;
+    }
     if (!model_.uses_errors) return;
     const eval::Pose& e = forward_.errors()[row];
     for (int k = 0; k < 6; ++k) x_bar[k] += error_weight_[static_cast<std::size_t>(k)] * e[k];
@@ -172,7 +223,7 @@ class BackwardTerms final : public filter::AdjointObserver {
   }
 
   double likelihood_weight(std::size_t /*measurement*/) override {
-    return model_.uses_nll ? forward_.likelihood_weight() : 0.0;
+    return model_.uses_nll && output_ == kObjective ? forward_.likelihood_weight() : 0.0;
   }
 
   void measurement_covariance(std::size_t measurement, const filter::TapeRecord& record,
@@ -207,6 +258,7 @@ class BackwardTerms final : public filter::AdjointObserver {
  private:
   const Model& model_;
   const ForwardSums& forward_;
+  std::size_t output_;
   std::array<double, 6> error_weight_{};
   double nees_weight_ = 0.0;
   std::vector<double> scale_bar_;
@@ -241,6 +293,9 @@ void set_undefined(const FilterParameters& p, FilterParameters& gradient) {
 
 }  // namespace
 
+const char* block_name(Measure m) { return m == Measure::NeesHorizontal ? "horizontal" : "pose"; }
+int block_dof(Measure m) { return m == Measure::NeesHorizontal ? 2 : 6; }
+
 filter::FilterConfig ReplayObjective::Model::configured(const FilterParameters& p) const {
   filter::FilterConfig c = config;
   c.base.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
@@ -266,9 +321,12 @@ ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filte
   if (stream.size() == 0) throw InvalidArgument("objective: the measurement stream is empty");
   md.uses_nll = options.kind == ObjectiveOptions::Kind::InnovationNll;
   md.uses_nees = options.nees_weight > 0.0;
-  md.uses_errors = !md.uses_nll || md.uses_nees;
+  md.uses_errors = !md.uses_nll || md.uses_nees || !options.measures.empty();
   if (md.uses_errors && truth.rows() == 0)
-    throw InvalidArgument(std::string("objective: ") + (md.uses_nll ? "the NEES term" : "the MSE objective") +
+    throw InvalidArgument(std::string("objective: ") +
+                          (!md.uses_nll ? "the MSE objective"
+                           : md.uses_nees ? "the NEES term"
+                                          : "a consistency measure") +
                           " needs truth");
   if (md.uses_errors && truth.cols() != kStateSize) throw DataError("truth", 0, "expected the 15 state columns");
   md.config = config;
@@ -289,12 +347,12 @@ ReplayObjective::~ReplayObjective() = default;
 ReplayObjective::ReplayObjective(ReplayObjective&&) noexcept = default;
 ReplayObjective& ReplayObjective::operator=(ReplayObjective&&) noexcept = default;
 
-double ReplayObjective::value(const FilterParameters& p) const {
-  check_parameters(*model_, p);
-  ForwardSums sums(*model_, false, nullptr);
-  filter::MeasurementFeed feed(model_->stream, p.measurement_scale);
-  run_forward(*model_, p, feed, sums);
-  return sums.value();
+double ReplayObjective::value(const FilterParameters& p) const { return evaluate(p, false).value; }
+
+double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
+  ReplayOutputs out = evaluate(p, true);
+  gradient = std::move(out.gradient);
+  return out.value;
 }
 
 std::vector<bool> ReplayObjective::gate_decisions(const FilterParameters& p) const {
@@ -306,9 +364,29 @@ std::vector<bool> ReplayObjective::gate_decisions(const FilterParameters& p) con
   return decisions;
 }
 
-double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
+namespace {
+
+void take_gradient(filter::FilterAdjoint& adjoint, BackwardTerms& terms, FilterParameters& gradient) {
+  gradient.process_noise_diagonal = adjoint.process_noise_bar().diagonal();
+  gradient.initial_covariance_diagonal = adjoint.covariance_bar().diagonal();
+  gradient.measurement_scale = std::move(terms.scale_bar());
+  gradient.sigma_points = adjoint.sigma_point_bar();
+}
+
+}  // namespace
+
+ReplayOutputs ReplayObjective::evaluate(const FilterParameters& p, bool with_gradients) const {
   check_parameters(*model_, p);
   const Model& model = *model_;
+  ReplayOutputs out;
+  if (!with_gradients) {
+    ForwardSums sums(model, false, nullptr);
+    filter::MeasurementFeed feed(model.stream, p.measurement_scale);
+    run_forward(model, p, feed, sums);
+    out.value = sums.value();
+    out.measures = sums.measures();
+    return out;
+  }
   // The shared tape stays allocated between calls; a concurrent call records into its own.
   std::unique_lock<std::mutex> lock(tape_->mutex, std::try_to_lock);
   filter::Tape local;
@@ -328,29 +406,37 @@ double ReplayObjective::value_and_gradient(const FilterParameters& p, FilterPara
   std::vector<filter::Checkpoint> checkpoints;
   run_forward(model, *filter, feed, sums, &tape, checkpointed ? &model.segments : nullptr, &checkpoints);
   memory.checkpoint_bytes = checkpoints.size() * sizeof(filter::Checkpoint);
-  const double value = sums.value();
-  if (!sums.defined()) {
-    memory.peak_tape_bytes = tape.bytes();
-    if (lock.owns_lock()) tape_->last = memory;
-    set_undefined(p, gradient);
-    return value;
-  }
-  const std::unique_ptr<filter::FilterAdjoint> adjoint = filter::make_adjoint(config);
-  BackwardTerms terms(model, sums);
-  filter::AdjointSweep sweep(*adjoint, terms, &feed);
-  if (checkpointed) {
-    memory.peak_tape_bytes =
-        filter::take_back_segments(model.schedule, model.segments, checkpoints, feed, *filter, tape, sweep);
+  out.value = sums.value();
+  out.measures = sums.measures();
+  out.measure_gradients.resize(out.measures.size());
+  memory.peak_tape_bytes = tape.bytes();
+  // One backward sweep per output on the same run (a checkpointed run re-records its segments).
+  const auto sweep_back = [&](std::size_t output, FilterParameters& gradient) {
+    const std::unique_ptr<filter::FilterAdjoint> adjoint = filter::make_adjoint(config);
+    BackwardTerms terms(model, sums, output);
+    filter::AdjointSweep sweep(*adjoint, terms, &feed);
+    if (checkpointed) {
+      memory.peak_tape_bytes =
+          filter::take_back_segments(model.schedule, model.segments, checkpoints, feed, *filter, tape, sweep);
+    } else {
+      sweep.take_back(model.schedule, 0, model.schedule.steps.size(), tape);
+    }
+    take_gradient(*adjoint, terms, gradient);
+  };
+  if (sums.defined()) {
+    sweep_back(BackwardTerms::kObjective, out.gradient);
   } else {
-    memory.peak_tape_bytes = tape.bytes();
-    sweep.take_back(model.schedule, 0, model.schedule.steps.size(), tape);
+    set_undefined(p, out.gradient);
+  }
+  for (std::size_t k = 0; k < out.measures.size(); ++k) {
+    if (sums.measures_defined()) {
+      sweep_back(k, out.measure_gradients[k]);
+    } else {
+      set_undefined(p, out.measure_gradients[k]);
+    }
   }
   if (lock.owns_lock()) tape_->last = memory;
-  gradient.process_noise_diagonal = adjoint->process_noise_bar().diagonal();
-  gradient.initial_covariance_diagonal = adjoint->covariance_bar().diagonal();
-  gradient.measurement_scale = std::move(terms.scale_bar());
-  gradient.sigma_points = adjoint->sigma_point_bar();
-  return value;
+  return out;
 }
 
 const ObjectiveOptions& ReplayObjective::options() const { return model_->options; }

@@ -160,7 +160,11 @@ struct StartBuffer {
   std::string bytes() const {
     parallel::ByteWriter out;
     out.put(static_cast<std::uint64_t>(records.size()));
-    for (const Evaluation& e : records) out.put(e.candidate).put(e.period).put(e.x).put(e.value).put(e.gradient);
+    for (const Evaluation& e : records) {
+      out.put(e.candidate).put(e.period).put(e.x).put(e.value).put(e.gradient).put(e.measures);
+      out.put(static_cast<std::uint64_t>(e.measure_gradients.size()));
+      for (const auto& g : e.measure_gradients) out.put(g);
+    }
     out.put(static_cast<std::uint64_t>(calls.size()));
     for (const auto& [x, v] : calls) out.put(x).put(v);
     return out.take();
@@ -175,6 +179,9 @@ struct StartBuffer {
       e.x = in.doubles();
       e.value = in.get<double>();
       e.gradient = in.doubles();
+      e.measures = in.doubles();
+      e.measure_gradients.resize(in.get<std::uint64_t>());
+      for (auto& g : e.measure_gradients) g = in.doubles();
     }
     b.calls.resize(in.get<std::uint64_t>());
     for (auto& [x, v] : b.calls) {
@@ -228,8 +235,10 @@ class CandidateTuner {
       parameters_ = space.parameters();
       std::vector<std::string> names;
       for (const auto& p : parameters_) names.push_back(p.name);
-      owned_ =
-          std::make_unique<EvaluationLog>(options_.out / "evaluations.csv", names, hash_, options_.resume, cluster);
+      std::vector<std::string> measures;
+      for (Measure m : spec_.objective.measures) measures.push_back(measure_column(m));
+      owned_ = std::make_unique<EvaluationLog>(options_.out / "evaluations.csv", names, hash_, options_.resume, cluster,
+                                               measures);
       log_ = owned_.get();
     }
     optim::Problem problem;
@@ -272,31 +281,31 @@ class CandidateTuner {
       report.max_iterations = max_iterations;
       options_.progress(report);
     };
-    problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
-      const Evaluation* cached = log_->find(candidate, x, grad != nullptr);
-      if (!cached && buffer) cached = buffer->find(x, grad != nullptr);
-      double value;
-      if (cached) {
-        log_->count_replay();
-        value = cached->value;
-        if (grad) *grad = cached->gradient;
-      } else {
-        const FilterParameters p = space.from_x(x);
-        Evaluation e{candidate, r.period, x, 0.0, {}};
-        if (grad) {
-          FilterParameters g;
-          value = training.value_and_gradient(p, g);
-          *grad = space.gradient_in_x(x, g);
-          e.gradient = *grad;
-        } else {
-          value = training.value(p);
-        }
-        e.value = value;
-        if (buffer)
-          buffer->records.push_back(std::move(e));
-        else
-          log_->append(e);
+    // The evaluation at x (objective and measures): recorded in the log or this start's buffer, or
+    // computed and recorded there. The objective and every constraint at one x share it.
+    const auto evaluation_at = [&](const std::vector<double>& x, bool need_gradient, bool& reused) {
+      const Evaluation* cached = log_->find(candidate, x, need_gradient);
+      if (!cached && buffer) cached = buffer->find(x, need_gradient);
+      reused = cached != nullptr;
+      if (cached) return *cached;
+      const ReplayOutputs out = training.evaluate(space.from_x(x), need_gradient);
+      Evaluation e{candidate, r.period, x, out.value, {}, out.measures, {}};
+      if (need_gradient) {
+        e.gradient = space.gradient_in_x(x, out.gradient);
+        for (const FilterParameters& g : out.measure_gradients) e.measure_gradients.push_back(space.gradient_in_x(x, g));
       }
+      if (buffer)
+        buffer->records.push_back(e);
+      else
+        log_->append(e);
+      return e;
+    };
+    problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
+      bool reused = false;
+      const Evaluation e = evaluation_at(x, grad != nullptr, reused);
+      if (reused) log_->count_replay();
+      const double value = e.value;
+      if (grad) *grad = e.gradient;
       if (buffer)
         buffer->calls.push_back({x, value});
       else
@@ -304,6 +313,25 @@ class CandidateTuner {
       report_progress(value);
       return value;
     };
+    // Consistency constraints: log(lower) - log(M) <= 0 and log(M) - log(upper) <= 0 for each
+    // measure M (in log: M spans decades between an overconfident and a timid filter).
+    r.constraints = consistency_constraints(spec_.objective.measures, spec_.training_seeds.size());
+    for (std::size_t k = 0; k < r.constraints.size(); ++k) {
+      for (const bool lower : {true, false}) {
+        const double edge = std::log(lower ? r.constraints[k].band.lower : r.constraints[k].band.upper);
+        const double sign = lower ? -1.0 : 1.0;
+        problem.constraints.push_back([&, k, edge, sign](const std::vector<double>& x, std::vector<double>* grad) {
+          bool reused = false;
+          const Evaluation e = evaluation_at(x, grad != nullptr, reused);
+          const double m = e.measures[k];
+          if (grad) {
+            grad->resize(x.size());
+            for (std::size_t i = 0; i < x.size(); ++i) (*grad)[i] = sign * e.measure_gradients[k][i] / m;
+          }
+          return sign * (std::log(m) - edge);
+        });
+      }
+    }
     // The best warm start at this period (one evaluation each; the first of equals wins).
     std::vector<double> warm_x;
     double warm_value = std::numeric_limits<double>::infinity();
@@ -341,8 +369,12 @@ class CandidateTuner {
     };
     std::vector<std::vector<double>> warm_starts;
     if (!warm_x.empty()) warm_starts.push_back(warm_x);
-    r.search = search(problem, space.parameters(), warm_starts, spec_.screening, spec_.starts, spec_.optimizer,
-                      observer, spread_starts ? &spread : nullptr);
+    // Under constraints the best objective so far may be an infeasible point's, so a stall of it
+    // says nothing: the run ends by Ipopt's own test (feasibility included) or a limit.
+    optim::Settings settings = spec_.optimizer;
+    if (!problem.constraints.empty()) settings.stagnation.iterations = 0;
+    r.search = search(problem, space.parameters(), warm_starts, spec_.screening, spec_.starts, settings, observer,
+                      spread_starts ? &spread : nullptr);
     r.optimizer = r.search.chosen_with_totals();
     const std::vector<double> chosen_start = r.search.best().start;
     r.initial = space.from_x(chosen_start);
@@ -350,6 +382,11 @@ class CandidateTuner {
     const auto before = value_at.find(chosen_start);
     r.training_before = before != value_at.end() ? before->second : problem.objective(chosen_start, nullptr);
     r.training_after = r.optimizer.value;
+    if (!r.constraints.empty()) {
+      bool reused = false;
+      const Evaluation at = evaluation_at(r.optimizer.x, false, reused);
+      for (std::size_t k = 0; k < r.constraints.size(); ++k) r.constraints[k].training = at.measures[k];
+    }
     r.gradient_memory = training.planned_memory();
     r.tuned_filter = tuned_filter(spec_.filter, training.stream(), training.sensors(), r.tuned);
     r.tuned_filter.tuned_on = filter::TunedOn{spec_.name, scenario.name, scenario.preset, {}};

@@ -40,11 +40,15 @@ std::string read_whole_file(const std::filesystem::path& file) {
   return text.str();
 }
 
-std::string format_line(const Evaluation& e, std::size_t names) {
+std::string format_line(const Evaluation& e, std::size_t names, std::size_t measures) {
   std::string line = std::to_string(e.candidate) + "," + shortest(e.period) + "," + shortest(e.value) + "," +
                      (e.gradient.empty() ? "0" : "1");
   for (double v : e.x) line += "," + shortest(v);
   for (std::size_t i = 0; i < names; ++i) line += "," + (e.gradient.empty() ? std::string() : shortest(e.gradient[i]));
+  for (std::size_t k = 0; k < measures; ++k) line += "," + shortest(e.measures[k]);
+  for (std::size_t k = 0; k < measures; ++k)
+    for (std::size_t i = 0; i < names; ++i)
+      line += "," + (e.gradient.empty() ? std::string() : shortest(e.measure_gradients[k][i]));
   return line + "\n";
 }
 
@@ -197,7 +201,11 @@ std::vector<std::size_t> seeds_of_rank(std::size_t seeds, int rank, int size) {
 TrainingObjective::TrainingObjective(const sim::ScenarioSpec& scenario, const filter::FilterConfig& filter,
                                      const std::vector<std::uint64_t>& seeds, const ObjectiveOptions& options,
                                      unsigned threads, const parallel::Cluster& cluster, GradientOptions gradient)
-    : filter_(filter), cluster_(cluster), seed_count_(seeds.size()), threads_(threads) {
+    : filter_(filter),
+      cluster_(cluster),
+      seed_count_(seeds.size()),
+      threads_(threads),
+      measure_count_(options.measures.size()) {
   if (seeds.empty()) throw InvalidArgument("no training seeds");
   const std::vector<std::size_t> mine = seeds_of_rank(seeds.size(), cluster.rank(), cluster.size());
   std::vector<log::MeasurementLog> logs(mine.size());
@@ -242,18 +250,20 @@ FilterParameters TrainingObjective::base() const { return parameters_of(filter_,
 GradientMemory TrainingObjective::planned_memory() const { return memory_; }
 
 std::vector<std::vector<double>> TrainingObjective::gather(const FilterParameters& p, bool with_gradient) const {
-  // This rank's seeds: value first, then the flat gradient.
   std::vector<std::vector<double>> local(objectives_.size());
   const auto replay_mine = [&] {
     parallel_for(objectives_.size(), threads_, [&](std::size_t i) {
-      if (!with_gradient) {
-        local[i] = {objectives_[i].value(p)};
-        return;
-      }
-      FilterParameters g;
-      const double v = objectives_[i].value_and_gradient(p, g);
-      local[i] = to_vector(g);
-      local[i].insert(local[i].begin(), v);
+      const ReplayOutputs out = objectives_[i].evaluate(p, with_gradient);
+      std::vector<double>& v = local[i];
+      v.push_back(out.value);
+      v.insert(v.end(), out.measures.begin(), out.measures.end());
+      if (!with_gradient) return;
+      const auto append = [&](const FilterParameters& g) {
+        const std::vector<double> flat = to_vector(g);
+        v.insert(v.end(), flat.begin(), flat.end());
+      };
+      append(out.gradient);
+      for (const FilterParameters& g : out.measure_gradients) append(g);
     });
   };
   if (!cluster_.distributed()) {
@@ -282,36 +292,62 @@ std::vector<std::vector<double>> TrainingObjective::gather(const FilterParameter
   return by_seed;
 }
 
-double TrainingObjective::value(const FilterParameters& p) const {
-  const std::vector<std::vector<double>> v = gather(p, false);
-  double sum = 0.0;
-  for (const auto& x : v) sum += x[0];  // in seed order: independent of the thread and rank counts
-  return sum / static_cast<double>(v.size());
+ReplayOutputs TrainingObjective::evaluate(const FilterParameters& p, bool with_gradients) const {
+  const std::vector<std::vector<double>> by_seed = gather(p, with_gradients);
+  const std::size_t outputs = 1 + measure_count_;
+  const std::size_t flat = with_gradients ? parameter_count(p) : 0;
+  std::vector<double> sum(outputs * (1 + flat), 0.0);
+  for (const auto& seed : by_seed)  // in seed order: independent of the thread and rank counts
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += seed[k];
+  const double n = static_cast<double>(by_seed.size());
+  for (double& s : sum) s /= n;
+  ReplayOutputs out;
+  out.value = sum[0];
+  out.measures.assign(sum.begin() + 1, sum.begin() + static_cast<std::ptrdiff_t>(outputs));
+  if (!with_gradients) return out;
+  const auto gradient_of = [&](std::size_t output) {
+    const auto first = sum.begin() + static_cast<std::ptrdiff_t>(outputs + output * flat);
+    return from_vector(std::vector<double>(first, first + static_cast<std::ptrdiff_t>(flat)), p);
+  };
+  out.gradient = gradient_of(0);
+  for (std::size_t k = 0; k < measure_count_; ++k) out.measure_gradients.push_back(gradient_of(1 + k));
+  return out;
 }
 
+double TrainingObjective::value(const FilterParameters& p) const { return evaluate(p, false).value; }
+
 double TrainingObjective::value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const {
-  const std::vector<std::vector<double>> v = gather(p, true);
-  const double n = static_cast<double>(v.size());
-  std::vector<double> sum(parameter_count(p), 0.0);
-  double value = 0.0;
-  for (const auto& seed : v) {  // in seed order, as the values
-    value += seed[0];
-    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += seed[k + 1];
-  }
-  for (double& s : sum) s /= n;
-  gradient = from_vector(sum, p);
-  return value / n;
+  ReplayOutputs out = evaluate(p, true);
+  gradient = std::move(out.gradient);
+  return out.value;
 }
+
+// --- Consistency constraints ---
+
+std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Measure>& measures,
+                                                           std::size_t training_seeds) {
+  std::vector<ConsistencyConstraint> out;
+  for (Measure m : measures) {
+    const double terms = static_cast<double>(training_seeds) * static_cast<double>(block_dof(m));
+    out.push_back({m, eval::chi2_mean_band(terms, terms)});
+  }
+  return out;
+}
+
+std::string measure_column(Measure m) { return std::string("nees_") + block_name(m); }
 
 // --- EvaluationLog ---
 
 EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string hash,
-                             bool resume, const parallel::Cluster& cluster)
-    : file_(file), writes_(cluster.is_root()), names_(std::move(names)) {
+                             bool resume, const parallel::Cluster& cluster, std::vector<std::string> measures)
+    : file_(file), writes_(cluster.is_root()), names_(std::move(names)), measures_(std::move(measures)) {
   namespace fs = std::filesystem;
   std::string header = "candidate,period,value,has_gradient";
   for (const auto& n : names_) header += ",x:" + n;
   for (const auto& n : names_) header += ",g:" + n;
+  for (const auto& m : measures_) header += ",m:" + m;
+  for (const auto& m : measures_)
+    for (const auto& n : names_) header += ",gm:" + m + ":" + n;
   const std::string comment = "# navtune " + std::string(kVersion) + " evaluations; inputs " + hash;
   // The root reads the file (if any) and every rank parses the same text.
   const std::string found = parallel::broadcast_checked(cluster, [&] {
@@ -360,17 +396,28 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
       const std::uint64_t has_gradient = csv.count(r, 3);
       if (has_gradient > 1) csv.fail(r, "column 'has_gradient': expected 0 or 1, found '" + r.fields[3] + "'");
       for (std::size_t i = 0; i < n; ++i) e.x.push_back(csv.number(r, 4 + i));
-      if (has_gradient)
-        for (std::size_t i = 0; i < n; ++i) e.gradient.push_back(value_at(r, 4 + n + i));
-      else
-        for (std::size_t i = 0; i < n; ++i)
-          if (!r.fields[4 + n + i].empty()) csv.fail(r, "a gradient entry on a row without a gradient");
+      const std::size_t measures_at = 4 + 2 * n, measure_gradients_at = measures_at + measures_.size();
+      for (std::size_t k = 0; k < measures_.size(); ++k) e.measures.push_back(value_at(r, measures_at + k));
+      const auto gradient_field = [&](std::size_t column) {
+        if (!has_gradient && !r.fields[column].empty()) csv.fail(r, "a gradient entry on a row without a gradient");
+        return has_gradient ? value_at(r, column) : 0.0;
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        const double g = gradient_field(4 + n + i);
+        if (has_gradient) e.gradient.push_back(g);
+      }
+      for (std::size_t k = 0; k < measures_.size() && has_gradient; ++k) e.measure_gradients.emplace_back(n);
+      for (std::size_t k = 0; k < measures_.size(); ++k)
+        for (std::size_t i = 0; i < n; ++i) {
+          const double g = gradient_field(measure_gradients_at + k * n + i);
+          if (has_gradient) e.measure_gradients[k][i] = g;
+        }
       index_[{e.candidate, e.x}] = records_.size();
       records_.push_back(std::move(e));
     }
     // Rewrite the complete records (atomically) so that a torn last line does not stay behind.
     std::string text = comment + "\n" + header + "\n";
-    for (const auto& e : records_) text += format_line(e, names_.size());
+    for (const auto& e : records_) text += format_line(e, names_.size(), measures_.size());
     if (writes_) log::write_text_file_atomically(file, text);
   }
   if (!writes_) return;
@@ -398,7 +445,7 @@ const Evaluation* EvaluationLog::find(int candidate, const std::vector<double>& 
 }
 
 void EvaluationLog::append(const Evaluation& e) {
-  const std::string line = format_line(e, names_.size());
+  const std::string line = format_line(e, names_.size(), measures_.size());
   if (writes_ && (std::fputs(line.c_str(), out_) < 0 || std::fflush(out_) != 0))
     throw IoError("cannot append to " + file_.string());
   const auto key = std::make_pair(e.candidate, e.x);

@@ -84,6 +84,27 @@ TEST(CheckpointedGradient, EkfMseWithNeesIsBitIdentical) {
   expect_bit_identical(short_ekf_log(), options, "ekf mse + nees");
 }
 
+// Each consistency measure's sweep re-runs the segments again: the same bits as from the whole tape.
+TEST(CheckpointedGradient, ConsistencyMeasureGradientsAreBitIdentical) {
+  ObjectiveOptions options;
+  options.measures = {tuning::Measure::NeesHorizontal, tuning::Measure::NeesPose};
+  for (const LogFixture& f : {short_ekf_log(), with_ukf(lever_arm_log())}) {
+    const FilterParameters p = perturbed(f);
+    const tuning::ReplayOutputs want = objective(f, options, kWholeTape).evaluate(p, true);
+    const tuning::ReplayOutputs got = objective(f, options, kSmall).evaluate(p, true);
+    ASSERT_EQ(got.measures.size(), 2u);
+    expect_same_bits(got.value, want.value, "objective");
+    for (std::size_t k = 0; k < 2; ++k) {
+      expect_same_bits(got.measures[k], want.measures[k], "measure " + std::to_string(k));
+      const std::vector<double> a = tuning::to_vector(got.measure_gradients[k]);
+      const std::vector<double> b = tuning::to_vector(want.measure_gradients[k]);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i)
+        expect_same_bits(a[i], b[i], "measure " + std::to_string(k) + ": d/d " + parameter_name(p, f.stream, i));
+    }
+  }
+}
+
 TEST(CheckpointedGradient, EkfWithLeverArmsIsBitIdentical) {
   expect_bit_identical(lever_arm_log(), ObjectiveOptions{}, "ekf lever arms mse");
   ObjectiveOptions nll;

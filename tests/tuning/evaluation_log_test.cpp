@@ -17,9 +17,9 @@ using testing::TempDir;
 
 void write_three(const fs::path& f) {
   EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", false);
-  log.append({0, 0.0, {0.1, 0.2}, 0.5, {}});
-  log.append({0, 0.0, {0.3, 0.4}, 0.25, {}});
-  log.append({1, 5.0, {0.2, 0.3}, 4.0, {0.125, 1.0 / 3.0}});  // last number: 0.3333333333333333
+  log.append({0, 0.0, {0.1, 0.2}, 0.5, {}, {}, {}});
+  log.append({0, 0.0, {0.3, 0.4}, 0.25, {}, {}, {}});
+  log.append({1, 5.0, {0.2, 0.3}, 4.0, {0.125, 1.0 / 3.0}, {}, {}});  // last number: 0.3333333333333333
 }
 
 TEST(EvaluationLogResume, ATearInsideTheLastNumberIsDroppedNotParsed) {
@@ -72,13 +72,44 @@ TEST(EvaluationLogResume, InfiniteAndNanObjectivesReadBack) {
   const fs::path f = dir / "evaluations.csv";
   {
     EvaluationLog log(f, {"Q.x"}, "abc", false);
-    log.append({0, 0.0, {0.1}, std::numeric_limits<double>::infinity(), {}});
-    log.append({0, 0.0, {0.2}, std::numeric_limits<double>::quiet_NaN(), {}});
+    log.append({0, 0.0, {0.1}, std::numeric_limits<double>::infinity(), {}, {}, {}});
+    log.append({0, 0.0, {0.2}, std::numeric_limits<double>::quiet_NaN(), {}, {}, {}});
   }
   EvaluationLog log(f, {"Q.x"}, "abc", true);
   ASSERT_EQ(log.recorded(), 2u);
   EXPECT_TRUE(std::isinf(log.find(0, {0.1}, false)->value));
   EXPECT_TRUE(std::isnan(log.find(0, {0.2}, false)->value));
+}
+
+// A constrained study's log carries each evaluation's measures and their gradients; a resumed run
+// reads them back exactly, and a log written without them (other columns) is refused.
+TEST(EvaluationLogResume, MeasuresAndTheirGradientsReadBack) {
+  TempDir dir("evalmeasures");
+  const fs::path f = dir / "evaluations.csv";
+  const std::vector<std::string> measures = {"nees_horizontal", "nees_pose"};
+  {
+    EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", false, parallel::Cluster::single(), measures);
+    log.append({0, 0.0, {0.1, 0.2}, 0.5, {}, {0.7, 1.0 / 3.0}, {}});
+    log.append({0, 0.0, {0.3, 0.4}, 0.25, {1.5, -2.5}, {2.0, 0.9}, {{0.1, -0.2}, {1e-300, 1.0 / 7.0}}});
+  }
+  const std::string header = testing::read_file(f);
+  EXPECT_NE(header.find(",m:nees_horizontal,m:nees_pose,gm:nees_horizontal:Q.x,gm:nees_horizontal:R.pose1,"
+                        "gm:nees_pose:Q.x,gm:nees_pose:R.pose1\n"),
+            std::string::npos)
+      << header;
+  EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", true, parallel::Cluster::single(), measures);
+  ASSERT_EQ(log.recorded(), 2u);
+  const Evaluation* a = log.find(0, {0.1, 0.2}, false);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(a->measures, (std::vector<double>{0.7, 1.0 / 3.0}));
+  EXPECT_TRUE(a->measure_gradients.empty());
+  const Evaluation* b = log.find(0, {0.3, 0.4}, true);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->measures, (std::vector<double>{2.0, 0.9}));
+  ASSERT_EQ(b->measure_gradients.size(), 2u);
+  EXPECT_EQ(b->measure_gradients[0], (std::vector<double>{0.1, -0.2}));
+  EXPECT_EQ(b->measure_gradients[1], (std::vector<double>{1e-300, 1.0 / 7.0}));
+  EXPECT_THROW(EvaluationLog(f, {"Q.x", "R.pose1"}, "abc", true), DataError);
 }
 
 TEST(EvaluationLogResume, ALogCutShortBeforeItsFirstRecordResumesEmpty) {

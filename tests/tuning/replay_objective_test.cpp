@@ -5,6 +5,7 @@
 
 #include "navtune/core/error.hpp"
 #include "navtune/eval/metrics.hpp"
+#include "navtune/eval/pose_error.hpp"
 #include "navtune/filter/ekf15.hpp"
 
 #include <gtest/gtest.h>
@@ -23,6 +24,8 @@ namespace {
 using tuning::FilterParameters;
 using tuning::ObjectiveOptions;
 using tuning::ReplayObjective;
+using tuning::Measure;
+using tuning::ReplayOutputs;
 
 constexpr double kGradientTolerance = 1e-5;
 
@@ -127,8 +130,9 @@ std::vector<NamedPoint> parameter_points(const LogFixture& f) {
 
 void expect_gradient_matches(const ReplayObjective& objective, const NamedPoint& point,
                              const filter::MeasurementStream& stream, bool hold_decisions, const std::string& what,
-                             double evaluation_noise = kEvaluationNoise) {
-  const GradientCheck c = check_gradient(objective, point.parameters, stream, hold_decisions, evaluation_noise);
+                             double evaluation_noise = kEvaluationNoise, int measure = -1) {
+  const GradientCheck c =
+      check_gradient(objective, point.parameters, stream, hold_decisions, evaluation_noise, measure);
   std::printf("  [%s | %s] worst error %.3g (%s), worst relative %.3g; %d checked, %d of them absolutely; %d skipped\n",
               what.c_str(), point.name.c_str(), c.worst_error, c.worst_parameter.c_str(), c.worst_relative_error,
               c.checked, c.below_floor, c.skipped);
@@ -319,6 +323,55 @@ TEST(ReplayObjective, NeesPenaltyGradientMatchesCentralDifferences) {
   nll.nees_weight = 2.0;
   const ReplayObjective with_nll(f.config, f.stream, f.truth, nll);
   expect_gradient_matches(with_nll, points[2], f.stream, true, "nll + nees");
+}
+
+// The consistency measures' gradients (their own backward sweeps on the objective's tape), on the
+// gated log so that rejected updates are in the run, at points where P moves the NEES both ways.
+TEST(ReplayObjective, ConsistencyMeasureGradientsMatchCentralDifferences) {
+  const LogFixture& f = gated_short_log();
+  const std::vector<NamedPoint> points = parameter_points(f);
+  ObjectiveOptions options;
+  options.measures = {Measure::NeesHorizontal, Measure::NeesPose};
+  const ReplayObjective objective(f.config, f.stream, f.truth, options);
+  for (std::size_t k : {1u, 2u, 4u}) {
+    expect_gradient_matches(objective, points[k], f.stream, true, "nees horizontal", kEvaluationNoise, 0);
+    expect_gradient_matches(objective, points[k], f.stream, true, "nees pose", kEvaluationNoise, 1);
+  }
+}
+
+// A measure is the mean over rows of e_B^T P_B^-1 e_B / dof: recomputed here from a replay's
+// estimates (an LU solve per row, not the Cholesky the objective uses), it must agree to rounding; and computing measures
+// leaves the objective and its gradient bit for bit as they are without them.
+TEST(ReplayObjective, ConsistencyMeasuresAreTheMeanNeesPerDofAndLeaveTheObjectiveAlone) {
+  const LogFixture& f = short_log();
+  const FilterParameters p = parameter_points(f)[1].parameters;
+  ObjectiveOptions plain;
+  ObjectiveOptions measured = plain;
+  measured.measures = {Measure::NeesPose, Measure::NeesHorizontal};
+  const ReplayObjective without(f.config, f.stream, f.truth, plain);
+  const ReplayObjective with(f.config, f.stream, f.truth, measured);
+  FilterParameters g_without;
+  const double v_without = without.value_and_gradient(p, g_without);
+  const ReplayOutputs out = with.evaluate(p, true);
+  EXPECT_EQ(out.value, v_without);
+  EXPECT_EQ(to_vector(out.gradient), to_vector(g_without));
+  ASSERT_EQ(out.measures.size(), 2u);
+  EXPECT_EQ(with.evaluate(p, false).measures, out.measures);
+
+  filter::FilterConfig config = f.config;
+  config.base.process_noise_covariance = p.process_noise_diagonal.asDiagonal();
+  config.base.initial_estimate_covariance.diagonal() = p.initial_covariance_diagonal;
+  const filter::ReplayResult replay = filter::replay(config, f.stream);
+  double pose = 0.0, horizontal = 0.0;
+  for (const filter::EstimateRow& row : replay.estimate) {
+    const eval::Pose e = eval::pose_error(row.state.head<6>(), eval::truth_at(f.truth, row.t).head<6>());
+    pose += e.dot(row.pose_covariance.partialPivLu().solve(e));
+    const Eigen::Vector2d e2 = e.head<2>();
+    horizontal += e2.dot(Eigen::Matrix2d(row.pose_covariance.topLeftCorner<2, 2>()).partialPivLu().solve(e2));
+  }
+  const double rows = static_cast<double>(replay.estimate.size());
+  EXPECT_NEAR(out.measures[0], pose / (6.0 * rows), 1e-9 * out.measures[0]);
+  EXPECT_NEAR(out.measures[1], horizontal / (2.0 * rows), 1e-9 * out.measures[1]);
 }
 
 TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {

@@ -160,9 +160,9 @@ TEST(EvaluationLog, RecordsReadBackBitExactlyAndForeignLogsAreRefused) {
   const fs::path f = dir / "evaluations.csv";
   {
     EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", false);
-    log.append({0, 0.0, {0.1, -2.0 / 3.0}, 1.0 / 3.0, {}});
-    log.append({0, 0.0, {0.1, -2.0 / 3.0}, 1.0 / 3.0, {1e-300, -0.0}});
-    log.append({1, 5.0, {0.2, 0.3}, 4.0, {}});
+    log.append({0, 0.0, {0.1, -2.0 / 3.0}, 1.0 / 3.0, {}, {}, {}});
+    log.append({0, 0.0, {0.1, -2.0 / 3.0}, 1.0 / 3.0, {1e-300, -0.0}, {}, {}});
+    log.append({1, 5.0, {0.2, 0.3}, 4.0, {}, {}, {}});
   }
   EXPECT_THROW(EvaluationLog(f, {"Q.x", "R.pose1"}, "abc", false), IoError);
   EXPECT_THROW(EvaluationLog(f, {"Q.x", "R.pose1"}, "other-inputs", true), DataError);

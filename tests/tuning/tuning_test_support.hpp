@@ -152,14 +152,21 @@ inline double measured_noise(const tuning::ReplayObjective& objective, const tun
 /// passes its own, and the floor of the relative measure rises with it: the rounding error of the
 /// quotient at the largest step is about 50 eps_f |f| / |p_i|, so elasticities below
 /// max(1e-6, 50 eps_f / 1e-5) are checked absolutely, against 1e-5 of that floor.
+///
+/// `measure` >= 0 checks that consistency measure (ObjectiveOptions::measures) instead of the
+/// objective, with the same steps and measures of error.
 inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, const tuning::FilterParameters& p,
                                     const filter::MeasurementStream& stream, bool hold_decisions,
-                                    double evaluation_noise = kEvaluationNoise) {
+                                    double evaluation_noise = kEvaluationNoise, int measure = -1) {
   const double floor_elasticity = std::max(1e-6, 50.0 * evaluation_noise / 1e-5);
   GradientCheck result;
-  tuning::FilterParameters gradient;
-  const double f = objective.value_and_gradient(p, gradient);
-  const std::vector<double> g = tuning::to_vector(gradient);
+  const auto value_of = [&](const tuning::FilterParameters& q) {
+    return measure < 0 ? objective.value(q) : objective.evaluate(q, false).measures[static_cast<std::size_t>(measure)];
+  };
+  const tuning::ReplayOutputs at = objective.evaluate(p, true);
+  const double f = measure < 0 ? at.value : at.measures[static_cast<std::size_t>(measure)];
+  const std::vector<double> g =
+      tuning::to_vector(measure < 0 ? at.gradient : at.measure_gradients[static_cast<std::size_t>(measure)]);
   const std::vector<double> x = tuning::to_vector(p);
   const std::vector<bool> decisions = hold_decisions ? objective.gate_decisions(p) : std::vector<bool>{};
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -181,7 +188,7 @@ inline GradientCheck check_gradient(const tuning::ReplayObjective& objective, co
         if (hold_decisions && (objective.gate_decisions(pp) != decisions || objective.gate_decisions(pm) != decisions))
           same = false;
         else
-          quotient[k] = (objective.value(pp) - objective.value(pm)) / (plus[i] - minus[i]);
+          quotient[k] = (value_of(pp) - value_of(pm)) / (plus[i] - minus[i]);
       }
       if (!same) continue;
       fd = (4.0 * quotient[0] - quotient[1]) / 3.0;

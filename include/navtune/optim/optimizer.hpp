@@ -103,6 +103,9 @@ using Observer = std::function<bool(int iteration, double value, double best)>;
 const std::vector<std::string>& supported_optimizers();
 /// Whether the optimiser uses gradients.
 bool uses_gradient(const std::string& optimizer);
+/// Whether the optimiser takes inequality constraints (Ipopt; NLopt's LD_MMA, LD_SLSQP, LN_COBYLA,
+/// GN_ISRES).
+bool handles_constraints(const std::string& optimizer);
 /// Whether minimise() runs one such solve at a time per process (Ipopt: see minimise()).
 bool solves_serialised(const std::string& optimizer);
 /// Whether the optimiser counts iterations apart from evaluations (Ipopt's max_iterations).

@@ -22,10 +22,18 @@ struct ScreenedParameter {
   bool flat = false;  // both below the threshold (reported; no start holds it)
 };
 
+/// A constrained run's point is feasible when no constraint g(x) <= 0 exceeds this: Ipopt's
+/// default constr_viol_tol (its own convergence test applies the same tolerance).
+inline constexpr double kConstraintTolerance = 1e-4;
+
 struct StartOutcome {
   std::string origin;         // "configured", "warm", or "perturbed"
   std::vector<double> start;  // optimiser coordinates, every free parameter
   optim::Result result;       // result.x in the same coordinates
+  // The largest constraint value g(result.x) (0 without constraints, or when all are below 0;
+  // NaN where one is undefined).
+  double constraint_violation = 0.0;
+  bool feasible() const { return constraint_violation <= kConstraintTolerance; }
 };
 
 struct SearchOutcome {
@@ -70,7 +78,8 @@ struct StartSpread {
 /// Runs the optimiser from problem.start; then screens (when the optimiser uses gradients: the
 /// elasticities at the start and at that first optimum, a parameter below the threshold at both
 /// reported flat); then runs from each of `warm` and from the perturbed starts, in that order,
-/// every parameter free, and chooses the lowest objective (the first of equals; NaN loses). The
+/// every parameter free, and chooses the lowest objective (the first of equals; NaN loses) among
+/// the feasible starts when the problem has constraints (any start when none is feasible). The
 /// problem's log_scaled comes from `parameters`. The observer sees every run on its rank.
 /// Without `spread` the starts run one after another here.
 SearchOutcome search(const optim::Problem& problem, const std::vector<FreeParameter>& parameters,

@@ -11,6 +11,11 @@
 // plus, when nees_weight > 0, nees_weight * (log(mean NEES / 6))^2 with the NEES of each row
 // e^T P_pose^-1 e on the 6-dof pose block (needs truth).
 //
+// Beside the objective it computes consistency measures (ObjectiveOptions::measures, for
+// constraints): the mean over estimate rows of a block's NEES per degree of freedom,
+// e_B^T P_B^-1 e_B / dof_B, with each one's exact gradient from the same tape (one more backward
+// sweep each; a checkpointed run re-runs its segments once per sweep).
+//
 // value_and_gradient() differentiates the run exactly (to rounding) with respect to every
 // parameter in natural units: the filter records its steps on a tape as it runs them, then the
 // steps are taken back (filter/adjoint.hpp). Cost: a few value() calls whatever the number of
@@ -36,10 +41,31 @@
 
 namespace navtune::tuning {
 
+/// A consistency measure: the mean over estimate rows of the NEES of a block of the pose error,
+/// per degree of freedom (about 1 for a consistent filter). Needs truth.
+enum class Measure {
+  NeesHorizontal,  // x, y (2 dof)
+  NeesPose         // x y z roll pitch yaw (6 dof)
+};
+/// "horizontal" or "pose", as studies and reports name the block.
+const char* block_name(Measure m);
+/// The block's degrees of freedom (2 or 6).
+int block_dof(Measure m);
+
 struct ObjectiveOptions {
   std::array<double, 6> axis_weights = {1, 1, 0, 0, 0, 0};  // x y z roll pitch yaw (Mse)
   enum class Kind { Mse, InnovationNll } kind = Kind::Mse;
-  double nees_weight = 0.0;  // weight of the NEES-consistency penalty; 0 = none
+  double nees_weight = 0.0;       // weight of the NEES-consistency penalty; 0 = none
+  std::vector<Measure> measures;  // computed beside the objective (constraints); none by default
+};
+
+/// An evaluation's objective and measures (in ObjectiveOptions::measures' order) and, when asked
+/// for, their gradients in natural units (NaN where the value is +infinity).
+struct ReplayOutputs {
+  double value = 0.0;
+  std::vector<double> measures;
+  FilterParameters gradient;
+  std::vector<FilterParameters> measure_gradients;
 };
 
 /// One megabyte of the memory bound, as the study key and the report count it.
@@ -84,6 +110,10 @@ class ReplayObjective {
   /// The objective and d value / d parameter (natural units, not log), written into `gradient`
   /// (resized to p's layout). Where value is +infinity the gradient is NaN.
   double value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const;
+
+  /// The objective and the measures, with every gradient when `with_gradients` (a measure that is
+  /// undefined, as the objective, is +infinity). value() and value_and_gradient() are this.
+  ReplayOutputs evaluate(const FilterParameters& p, bool with_gradients) const;
 
   /// The gate's decision for every attempted correction (initialisation excluded), in processing
   /// order: true = fused. The gradient is exact where these do not change.

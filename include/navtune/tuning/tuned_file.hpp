@@ -75,6 +75,14 @@ struct TunedRecord {
   std::string period_method;  // empty when the period was not searched
   double target_horizontal_mse = 0.0;
   std::vector<Candidate> candidates;  // every period tuned, in search order
+  // objective.subject_to: each measure's band and its training value at the tuned point.
+  struct Constraint {
+    std::string measure;  // "nees_horizontal", "nees_pose"
+    eval::Band band;
+    double training = 0.0;
+    bool satisfied = false;
+  };
+  std::vector<Constraint> constraints;
   // A study on recordings: each log sensor's topic, which export-rl writes in place of the sensor name.
   std::map<std::string, std::string> topics;
   // The tuned filter's consistency tests on the validation seeds (or held-out recordings: the

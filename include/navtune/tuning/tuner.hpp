@@ -3,6 +3,7 @@
 // the objective averaged over training seeds (simulated once, replayed at every evaluation), an
 // evaluation log that makes interrupted runs resumable, validation on held-out seeds, and the
 // search for the longest resurfacing period that meets an accuracy target.
+#include "navtune/eval/consistency.hpp"
 #include "navtune/eval/experiment.hpp"
 #include "navtune/log/measurement_log.hpp"
 #include "navtune/optim/optimizer.hpp"
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -86,6 +88,9 @@ class TrainingObjective {
                     const parallel::Cluster& cluster = parallel::Cluster::single(), GradientOptions gradient = {});
   double value(const FilterParameters& p) const;
   double value_and_gradient(const FilterParameters& p, FilterParameters& gradient) const;
+  /// The objective and the consistency measures (ObjectiveOptions::measures), each averaged over
+  /// the seeds in seed order, with their gradients when `with_gradients`.
+  ReplayOutputs evaluate(const FilterParameters& p, bool with_gradients) const;
   /// The first seed's measurement stream (every rank has it, whichever seeds it replays).
   const filter::MeasurementStream& stream() const { return first_stream_ ? *first_stream_ : streams_.front(); }
   /// The first seed's sensors (their declared noise gives the base R of each part).
@@ -96,7 +101,8 @@ class TrainingObjective {
   GradientMemory planned_memory() const;
 
  private:
-  // Per-seed (value, gradient or empty) of this rank's seeds, then all seeds' in seed order.
+  // Per seed: the value, the measures, then with gradients the objective's flat gradient and each
+  // measure's; this rank's seeds, or in an MPI job all seeds' in seed order.
   std::vector<std::vector<double>> gather(const FilterParameters& p, bool with_gradient) const;
 
   filter::FilterConfig filter_;
@@ -107,6 +113,7 @@ class TrainingObjective {
   std::unique_ptr<filter::MeasurementStream> first_stream_;  // when the first seed is another rank's
   std::vector<log::SensorSeries> sensors_;
   unsigned threads_;
+  std::size_t measure_count_;
   GradientMemory memory_;  // planned_memory()
 };
 
@@ -117,6 +124,10 @@ struct Evaluation {
   std::vector<double> x;
   double value = 0.0;
   std::vector<double> gradient;  // empty when not computed
+  // The consistency measures (the study's objective.subject_to order) and, with the gradient,
+  // theirs (in optimiser coordinates, as `gradient`); empty in a study without constraints.
+  std::vector<double> measures;
+  std::vector<std::vector<double>> measure_gradients;
 };
 
 /// Every evaluation appended to <dir>/evaluations.csv as it happens (flushed), so an interrupted
@@ -130,8 +141,11 @@ class EvaluationLog {
   /// In an MPI job only the root rank reads and writes the file; it sends what it read to the
   /// others, which keep the same records in memory (so every rank answers the same requests from
   /// the log and the ranks stay in step).
+  /// `measures` names the consistency measures each evaluation carries (columns m:NAME and, per
+  /// parameter, gm:NAME:PARAMETER; none, and the columns are absent, without constraints).
   EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string input_hash, bool resume,
-                const parallel::Cluster& cluster = parallel::Cluster::single());
+                const parallel::Cluster& cluster = parallel::Cluster::single(),
+                std::vector<std::string> measures = {});
   EvaluationLog(const EvaluationLog&) = delete;
   ~EvaluationLog();
 
@@ -145,6 +159,7 @@ class EvaluationLog {
   std::filesystem::path file_;
   bool writes_ = true;  // false on the ranks of an MPI job other than the root
   std::vector<std::string> names_;
+  std::vector<std::string> measures_;
   std::vector<Evaluation> records_;
   std::map<std::pair<int, std::vector<double>>, std::size_t> index_;
   std::FILE* out_ = nullptr;
@@ -164,6 +179,25 @@ struct ProgressReport {
 };
 using ProgressCallback = std::function<void(const ProgressReport&)>;
 
+/// A consistency measure held inside its band while the objective is minimised
+/// (objective.subject_to), and where the tuned filter left it on the training seeds.
+struct ConsistencyConstraint {
+  Measure measure = Measure::NeesHorizontal;
+  eval::Band band;
+  double training = std::numeric_limits<double>::quiet_NaN();  // at the tuned point
+  bool satisfied() const { return training >= band.lower && training <= band.upper; }
+};
+
+/// The band of each measure's mean NEES per degree of freedom over `training_seeds` seeds: the
+/// two-sided 95 % band of a mean of seeds x dof unit chi-square terms, i.e. as if each seed's
+/// time-averaged NEES were one draw of chi2_dof / dof. The rows of one run are correlated, so they
+/// add no degrees of freedom here: the band a consistent filter's per-time ensemble test has,
+/// the widest (least demanding) reading of the time average.
+std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Measure>& measures,
+                                                           std::size_t training_seeds);
+/// The evaluation log's column name of a measure ("nees_horizontal", "nees_pose").
+std::string measure_column(Measure m);
+
 struct TuneResult {
   double period = 0.0;  // 0 for a scenario without resurfacing
   // The chosen start's result, its iterations and evaluations summed over every start.
@@ -177,6 +211,7 @@ struct TuneResult {
   double horizontal_upper = 0.0;  // upper 95 % bound of mse_x + mse_y, validation, tuned
   bool feasible = true;
   GradientMemory gradient_memory;  // the last gradient's tape (the largest seed's)
+  std::vector<ConsistencyConstraint> constraints;  // objective.subject_to (empty: none)
 };
 
 struct StudyResult {

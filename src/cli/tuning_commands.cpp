@@ -114,6 +114,14 @@ void write_study_outputs(const tuning::StudySpec& spec, const tuning::StudyResul
 
 namespace {
 
+// objective.subject_to: each measure at the tuned point against its band, on the summary line.
+void print_constraints(const std::vector<tuning::ConsistencyConstraint>& constraints) {
+  for (const tuning::ConsistencyConstraint& k : constraints)
+    std::cout << "; training " << tuning::measure_label(k.measure) << " " << report::sig(k.training, 3)
+              << (k.satisfied() ? " inside " : " OUTSIDE ") << "its band " << report::sig(k.band.lower, 3) << "-"
+              << report::sig(k.band.upper, 3);
+}
+
 int tune(const TuneOptions& o) {
   const unsigned threads = threads_option("--threads", o.threads);
   check_output_directory("--out", o.out);
@@ -180,6 +188,8 @@ int tune(const TuneOptions& o) {
         std::cout << "\n  NIS " << b.parts[k].name << " " << report::sig(b.parts[k].nis_mean, 4) << " -> "
                   << report::sig(a.parts[k].nis_mean, 4) << " (dof " << report::sig(b.parts[k].nis_dof, 3) << ")";
     }
+    if (!result.constraints.empty()) std::cout << "\nsubject to";
+    print_constraints(result.constraints);
     std::cout << "\nwrote " << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(result.tuned_filter)
               << ", report.md\n";
     return kExitOk;
@@ -199,10 +209,7 @@ int tune(const TuneOptions& o) {
             << ", y " << report::sig(c.validation_before.mse[1].mean) << " -> "
             << report::sig(c.validation_after.mse[1].mean)
             << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string());
-  for (const tuning::ConsistencyConstraint& k : c.constraints)
-    std::cout << "; training NEES/dof (" << tuning::block_name(k.measure) << ") " << report::sig(k.training, 3)
-              << (k.satisfied() ? " inside " : " OUTSIDE ") << "its band " << report::sig(k.band.lower, 3) << "-"
-              << report::sig(k.band.upper, 3);
+  print_constraints(c.constraints);
   std::cout << "\nwrote "
             << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(c.tuned_filter) << ", report.md\n";
   return kExitOk;

@@ -101,27 +101,56 @@ std::vector<FreeGroup> read_free_groups(const YamlReader& r, const YAML::Node& r
   return groups;
 }
 
-// objective.subject_to: {nees: [horizontal, pose]}: the mean NEES per degree of freedom of each
-// block held inside its band while the objective is minimised.
-void read_consistency_constraints(const YamlReader& r, const YAML::Node& c, std::vector<tuning::Measure>& out) {
-  r.expect_map(c, "objective.subject_to", {"nees"});
-  const YAML::Node nees = c["nees"];
-  if (!nees.IsDefined()) r.fail(c, "objective.subject_to", "expected a list of blocks under nees (horizontal, pose)");
-  if (!nees.IsSequence() || nees.size() == 0)
-    r.fail(nees, "objective.subject_to.nees", "expected a non-empty list of blocks: horizontal, pose");
-  for (std::size_t i = 0; i < nees.size(); ++i) {
-    const std::string key = "objective.subject_to.nees[" + std::to_string(i) + "]";
-    if (!nees[i].IsScalar()) r.fail(nees[i], key, "expected horizontal or pose");
-    const std::string block = nees[i].Scalar();
-    tuning::Measure m;
-    if (block == "horizontal")
-      m = tuning::Measure::NeesHorizontal;
-    else if (block == "pose")
-      m = tuning::Measure::NeesPose;
-    else
-      r.fail(nees[i], key, "expected horizontal or pose, found '" + block + "'");
-    if (std::find(out.begin(), out.end(), m) != out.end()) r.fail(nees[i], key, "'" + block + "' is listed twice");
+// objective.subject_to: {nees: [horizontal, pose], nis: [parts] | all, band: [lower, upper]}: the
+// mean NEES per degree of freedom of each block (simulation) or each part's NIS per dof (a
+// recording) held inside its band while the objective is minimised.
+void read_consistency_constraints(const YamlReader& r, const YAML::Node& c, tuning::ObjectiveOptions& objective) {
+  std::vector<tuning::Measure>& out = objective.measures;
+  r.expect_map(c, "objective.subject_to", {"nees", "nis", "band"});
+  if (const YAML::Node b = c["band"]; b.IsDefined()) {
+    if (!b.IsSequence() || b.size() != 2)
+      r.fail(b, "objective.subject_to.band", "expected [lower, upper], the band of the mean NEES per dof");
+    const double lower = r.as_double(b[0], "objective.subject_to.band[0]", Range::positive());
+    const double upper = r.as_double(b[1], "objective.subject_to.band[1]", Range::positive());
+    if (!(lower < 1.0 && upper > 1.0))
+      r.fail(b, "objective.subject_to.band",
+             "expected lower < 1 < upper (a consistent filter's mean NEES per dof is 1), found [" + shortest(lower) +
+                 ", " + shortest(upper) + "]");
+    objective.measure_band = std::array<double, 2>{lower, upper};
+  }
+  const YAML::Node nees = c["nees"], nis = c["nis"];
+  if (!nees.IsDefined() && !nis.IsDefined())
+    r.fail(c, "objective.subject_to", "expected nees: [horizontal, pose] or nis: [parts] (or nis: all)");
+  const auto add = [&](const YAML::Node& at, const std::string& key, const tuning::Measure& m, const std::string& what) {
+    if (std::find(out.begin(), out.end(), m) != out.end()) r.fail(at, key, "'" + what + "' is listed twice");
     out.push_back(m);
+  };
+  if (nees.IsDefined()) {
+    if (!nees.IsSequence() || nees.size() == 0)
+      r.fail(nees, "objective.subject_to.nees", "expected a non-empty list of blocks: horizontal, pose");
+    for (std::size_t i = 0; i < nees.size(); ++i) {
+      const std::string key = "objective.subject_to.nees[" + std::to_string(i) + "]";
+      if (!nees[i].IsScalar()) r.fail(nees[i], key, "expected horizontal or pose");
+      const std::string block = nees[i].Scalar();
+      if (block != "horizontal" && block != "pose")
+        r.fail(nees[i], key, "expected horizontal or pose, found '" + block + "'");
+      add(nees[i], key, block == "horizontal" ? tuning::Measure::nees_horizontal() : tuning::Measure::nees_pose(),
+          block);
+    }
+  }
+  if (!nis.IsDefined()) return;
+  // A list of measurement parts (pose0, twist0, imu0.orientation, ...), or all of the filter's.
+  if (nis.IsScalar() && nis.Scalar() == "all") {
+    out.push_back(tuning::Measure::nis(tuning::kEveryPart));
+    return;
+  }
+  if (!nis.IsSequence() || nis.size() == 0)
+    r.fail(nis, "objective.subject_to.nis", "expected all, or a non-empty list of measurement parts (pose0, ...)");
+  for (std::size_t i = 0; i < nis.size(); ++i) {
+    const std::string key = "objective.subject_to.nis[" + std::to_string(i) + "]";
+    if (!nis[i].IsScalar() || nis[i].Scalar().empty() || nis[i].Scalar() == tuning::kEveryPart)
+      r.fail(nis[i], key, "expected a measurement part's name (pose0, twist0, imu0.orientation, ...)");
+    add(nis[i], key, tuning::Measure::nis(nis[i].Scalar()), nis[i].Scalar());
   }
 }
 
@@ -141,7 +170,7 @@ void read_objective(const YamlReader& r, const YAML::Node& o, tuning::ObjectiveO
       out.axis_weights[k] = r.get_double(w, "objective.weights", axes[k], 0.0, Range::non_negative());
   }
   out.nees_weight = r.get_double(o, "objective", "nees_weight", 0.0, Range::non_negative());
-  if (const YAML::Node c = o["subject_to"]; c.IsDefined()) read_consistency_constraints(r, c, out.measures);
+  if (const YAML::Node c = o["subject_to"]; c.IsDefined()) read_consistency_constraints(r, c, out);
   // An MSE objective with every weight zero is constant: the optimiser would run to its limits
   // for nothing (and the convergence plot of a zero objective cannot be drawn on a log axis).
   if (out.kind == tuning::ObjectiveOptions::Kind::Mse &&

@@ -91,9 +91,15 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
   }
   if (s.objective.nees_weight > 0.0)
     r.fail(root["objective"], "objective.nees_weight", "a recording has no truth to compute the NEES with");
-  if (!s.objective.measures.empty())
-    r.fail(root["objective"]["subject_to"], "objective.subject_to",
-           "a recording has no truth to compute the NEES with, so it cannot be held in a band");
+  for (const tuning::Measure& m : s.objective.measures) {
+    if (tuning::nees_dof(m) > 0)
+      r.fail(root["objective"]["subject_to"], "objective.subject_to.nees",
+             "a recording has no truth to compute the NEES with; hold each input's NIS instead (nis: [parts] or all)");
+    if (!d.reference.empty())
+      r.fail(root["objective"]["subject_to"], "objective.subject_to.nis",
+             "NIS constraints go with the innovation likelihood (objective.kind: innovation_nll), whose replay "
+             "computes them with their gradients; the reference objective has neither");
+  }
   for (const tuning::FreeGroup& g : s.free)
     if (g.kind == tuning::FreeGroup::Kind::MeasurementScale || g.kind == tuning::FreeGroup::Kind::MeasurementVariance)
       r.fail(root["free"], "free",
@@ -179,6 +185,11 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
                       r.get_double(root, "", "resurfacing_period", 0.0, Range::positive_up_to(limits::kMaxDuration)));
 
     s.free = read_free_groups(r, root);
+    for (const tuning::Measure& m : s.objective.measures)
+      if (tuning::nees_dof(m) == 0)
+        r.fail(root["objective"]["subject_to"], "objective.subject_to.nis",
+               "NIS constraints are for studies on recordings; a simulated study has truth: hold the NEES "
+               "instead (nees: [horizontal, pose])");
     for (const tuning::FreeGroup& g : s.free) {
       if (g.kind == tuning::FreeGroup::Kind::SigmaPoints && s.filter.type != filter::FilterType::Ukf)
         r.fail(root["free"]["ukf"], "free.ukf",

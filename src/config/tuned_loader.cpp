@@ -97,12 +97,14 @@ eval::Band read_band(const YamlReader& r, const YAML::Node& map, const std::stri
 }
 
 std::vector<tuning::TunedRecord::Constraint> read_constraints(const YamlReader& r, const YAML::Node& st) {
-  r.expect_map(st, "subject_to", {"nees_horizontal", "nees_pose"});
+  if (!st.IsMap()) r.fail(st, "subject_to", "expected a mapping of measures (nees_horizontal, nis_pose0, ...)");
   std::vector<tuning::TunedRecord::Constraint> out;
-  for (const char* measure : {"nees_horizontal", "nees_pose"}) {
-    const YAML::Node c = st[measure];
-    if (!c.IsDefined()) continue;
-    const std::string path = std::string("subject_to.") + measure;
+  for (const auto& kv : st) {
+    const std::string measure = kv.first.Scalar();
+    const YAML::Node c = kv.second;
+    const std::string path = "subject_to." + measure;
+    if (measure != "nees_horizontal" && measure != "nees_pose" && (measure.rfind("nis_", 0) != 0 || measure.size() == 4))
+      r.fail(kv.first, path, "unknown measure; expected nees_horizontal, nees_pose or nis_<part>");
     r.expect_map(c, path, {"band", "training", "satisfied"});
     tuning::TunedRecord::Constraint k;
     k.measure = measure;
@@ -261,7 +263,8 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
         root["format"].Scalar() == "navtune-tuned-recording/1")
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer",
-                    "objective", "held_out", "preflight", "values", "starts", "screening", "consistency"});
+                    "objective", "subject_to", "held_out", "preflight", "values", "starts", "screening",
+                    "consistency"});
     else
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",
@@ -283,6 +286,7 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
       // regression tests), the filter and the values are what export-rl needs.
       t.scenario = "recordings";
       read_optimizer_and_objective(r, root, {"kind", "training_before", "training_after"}, t);
+      if (const YAML::Node st = root["subject_to"]; st.IsDefined()) t.constraints = read_constraints(r, st);
       const YAML::Node rec = root["recordings"];
       r.expect_map(rec, "recordings", {"mapping", "train", "validate", "split", "reference", "topics"});
       if (const YAML::Node topics = rec["topics"]; topics.IsDefined()) {

@@ -111,6 +111,20 @@ std::string consistency_yaml(const eval::Consistency& c, const std::string& what
   return o;
 }
 
+namespace {
+
+// objective.subject_to: each measure's band and its training value at the tuned point.
+std::string subject_to_yaml(const std::vector<tuning::TunedRecord::Constraint>& constraints, const std::string& what) {
+  if (constraints.empty()) return "";
+  std::string o = "subject_to:  # " + what + ", held in its band\n";
+  for (const auto& c : constraints)
+    o += "  " + log::yaml_quoted(c.measure) + ": {band: " + band(c.band) + ", training: " + shortest(c.training) +
+         ", satisfied: " + (c.satisfied ? "true" : "false") + "}\n";
+  return o;
+}
+
+}  // namespace
+
 std::string tuned_to_yaml(const tuning::TunedRecord& r) {
   std::string o = "# A tuned filter written by navtune tune; filter.yaml holds the configuration itself.\n";
   o += "format: navtune-tuned/1\n";
@@ -127,12 +141,7 @@ std::string tuned_to_yaml(const tuning::TunedRecord& r) {
   o += search_yaml(r.search);
   o += "objective:\n  training_before: " + shortest(r.training_before) +
        "\n  training_after: " + shortest(r.training_after) + "\n";
-  if (!r.constraints.empty()) {
-    o += "subject_to:  # the mean NEES per dof over the training seeds at the tuned point, held in its band\n";
-    for (const auto& c : r.constraints)
-      o += "  " + c.measure + ": {band: " + band(c.band) + ", training: " + shortest(c.training) +
-           ", satisfied: " + (c.satisfied ? "true" : "false") + "}\n";
-  }
+  o += subject_to_yaml(r.constraints, "the mean NEES per dof over the training seeds at the tuned point");
   o += "validation_mse:\n  configured: " + axes(r.validation_configured) + "\n  tuned: " + axes(r.validation_tuned) +
        "\n  tuned_ci95: " + axes(r.validation_tuned_ci) + "\n";
   if (!r.validation_tuned_per_seed[0].empty())
@@ -214,6 +223,10 @@ std::string recording_tuned_to_yaml(const tuning::StudySpec& spec, const tuning:
   o += std::string("objective:\n  kind: ") + (d.reference.empty() ? "innovation_nll" : "reference_mse") +
        "\n  training_before: " + shortest(r.training_before) + "\n  training_after: " + shortest(r.training_after) +
        "\n";
+  std::vector<tuning::TunedRecord::Constraint> constraints;
+  for (const tuning::ConsistencyConstraint& k : r.constraints)
+    constraints.push_back({tuning::measure_name(k.measure), k.band, k.training, k.satisfied()});
+  o += subject_to_yaml(constraints, "each input's NIS per dof over the training recordings at the tuned point");
   o += recording_held_out_yaml(r.before, r.after);
   if (!r.checks_overridden.empty()) {
     o += "preflight:  # failed pre-flight checks, tuned past with --ignore-check\n  overridden:\n";

@@ -123,7 +123,7 @@ void AdjointSweep::take_back(const Schedule& schedule, std::size_t first, std::s
       case StepKind::Correct: {
         const TapeRecord& record = previous_record();
         if (record.kind != TapeEntry::Correct) break;  // x and P did not change
-        adjoint_.correct(tape, record, observer_.likelihood_weight(step.index), r_bar_);
+        adjoint_.correct(tape, record, observer_.likelihood_weights(step.index), r_bar_);
         observer_.measurement_covariance(step.index, record, r_bar_);
         terms_->fused(step.index, record, adjoint_.measurement_bar());
         break;

@@ -51,7 +51,7 @@ void Ekf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   multiply_by_jacobian_transpose(jacobian, g);
 }
 
-void Ekf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double likelihood_weight,
+void Ekf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const LikelihoodWeights& likelihood,
                            MeasurementMatrix& r_bar) {
   std::array<int, kN> idx;
   const int m = indices_of(record.measured, idx);
@@ -63,7 +63,7 @@ void Ekf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
   const double* slope = w + m + m * m;
   StateVector& xbar = state_bar_;
   StateMatrix& g = covariance_bar_;
-  const double c = likelihood_weight;
+  const double c = likelihood.mahalanobis, c_det = likelihood.log_det;
 
   using Columns = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kN>;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kN, 1> a(m);  // K^T xbar+
@@ -89,7 +89,11 @@ void Ekf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
   for (int k = 0; k < m; ++k) {
     for (int l = 0; l < m; ++l) {
       double s_bar = -0.5 * (a[k] * w[l] + w[k] * a[l]);
-      if (c != 0.0) s_bar += 0.5 * c * (0.5 * (s_inv(k, l) + s_inv(l, k)) - w[k] * w[l]);
+      // The likelihood's 0.5 (log det S + d^2) with one weight as before; a different log-det
+      // weight (a NIS: none) corrects it, so the likelihood's gradient keeps its bits.
+      const double s_inv_sym = 0.5 * (s_inv(k, l) + s_inv(l, k));
+      if (c != 0.0) s_bar += 0.5 * c * (s_inv_sym - w[k] * w[l]);
+      if (c_det != c) s_bar += 0.5 * (c_det - c) * s_inv_sym;
       g(idx[k], idx[l]) += kt_gk(k, l) + s_bar;
       r_bar(k, l) = kt_gk(k, l) + s_bar;
     }

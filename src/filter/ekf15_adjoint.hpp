@@ -22,7 +22,8 @@ class Ekf15Adjoint final : public FilterAdjoint {
  public:
   explicit Ekf15Adjoint(const FilterBaseParams& params) : FilterAdjoint(params) {}
   void predict(const Tape& tape, const TapeRecord& record) override;
-  void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight, MeasurementMatrix& r_bar) override;
+  void correct(const Tape& tape, const TapeRecord& record, const LikelihoodWeights& likelihood,
+               MeasurementMatrix& r_bar) override;
 };
 
 }  // namespace navtune::filter

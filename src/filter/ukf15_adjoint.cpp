@@ -96,7 +96,7 @@ void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   sigma_points_adjoint(factor, sigma_bar);
 }
 
-void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double likelihood_weight,
+void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const LikelihoodWeights& likelihood,
                            MeasurementMatrix& r_bar) {
   std::array<int, kN> idx;
   const int m = indices_of(record.measured, idx);
@@ -109,7 +109,7 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
   const Eigen::Map<const Eigen::MatrixXd> r(rest + m, m, m);
   const double* slope = rest + m + m * m;
   const Eigen::Map<const StateMatrix> factor(slope + m);  // valid for fresh points only
-  const double c = likelihood_weight;
+  const double c = likelihood.mahalanobis, c_det = likelihood.log_det;
 
   // The forward correction again.
   std::array<bool, kN> angle_rows{};
@@ -152,7 +152,9 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, double li
   Square pzz_bar = -gain.transpose() * g_gain;
   const Columns pxz_bar = gain_bar * s_inv.transpose();
   Square s_bar = -s_inv.transpose() * (pxz.transpose() * gain_bar) * s_inv.transpose();
+  // As the EKF's: the likelihood's terms with one weight, then a different log-det weight's share.
   if (c != 0.0) s_bar += 0.5 * c * (s_inv - w * w.transpose());
+  if (c_det != c) s_bar += 0.5 * (c_det - c) * s_inv;
   s_bar = 0.5 * (s_bar + s_bar.transpose()).eval();
   pzz_bar += s_bar;
   r_bar = s_bar;

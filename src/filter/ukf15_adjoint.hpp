@@ -26,7 +26,8 @@ class Ukf15Adjoint final : public FilterAdjoint {
   Ukf15Adjoint(const FilterBaseParams& params, const UkfParams& ukf)
       : FilterAdjoint(params), ukf_(ukf), weights_(ukf) {}
   void predict(const Tape& tape, const TapeRecord& record) override;
-  void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight, MeasurementMatrix& r_bar) override;
+  void correct(const Tape& tape, const TapeRecord& record, const LikelihoodWeights& likelihood,
+               MeasurementMatrix& r_bar) override;
   /// Through the weights and the scale n + lambda: lambda = alpha^2 (n + kappa) - n,
   /// Wm_0 = lambda / (n + lambda), Wc_0 = Wm_0 + 1 - alpha^2 + beta, W_i = 1 / (2 (n + lambda)).
   std::array<double, 3> sigma_point_bar() const override;

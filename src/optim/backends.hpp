@@ -8,8 +8,8 @@ namespace navtune::optim::detail {
 std::string short_number(double v);
 
 /// What a back-end reports after each iteration (Ipopt) or evaluation (NLopt): the Observer's
-/// arguments and the best point so far (empty with constraints, where feasibility is the
-/// back-end's to judge); false stops the run.
+/// arguments and the best point so far (with constraints the best feasible one; empty where the
+/// back-end tracks none, NLopt's constrained methods); false stops the run.
 using Watch = std::function<bool(int iteration, double value, double best, const std::vector<double>& best_x)>;
 
 /// Each sets Result::converged and criterion for its own first-order test only (Ipopt's

@@ -70,8 +70,8 @@ std::mutex& ipopt_mutex() {
 
 class Nlp : public Ipopt::TNLP {
  public:
-  Nlp(const Problem& p, const Watch& o, int max_evaluations)
-      : problem_(p), observer_(o), max_evaluations_(max_evaluations) {}
+  Nlp(const Problem& p, const Watch& o, int max_evaluations, double feasible_within)
+      : problem_(p), observer_(o), max_evaluations_(max_evaluations), feasible_within_(feasible_within) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = static_cast<Index>(problem_.start.size());
@@ -196,22 +196,34 @@ class Nlp : public Ipopt::TNLP {
     remember(xv, f);
     return f;
   }
+  // The best feasible point so far (every point without constraints); with constraints the
+  // feasibility check evaluates them (a caller that caches its evaluations answers from the cache).
   void remember(const std::vector<double>& x, double f) {
-    if (problem_.constraints.empty() && f < best_) {
-      best_ = f;
-      best_x_ = x;
-    }
+    if (!(f < best_) || !feasible(x)) return;
+    best_ = f;
+    best_x_ = x;
   }
+
+ public:
+  bool feasible(const std::vector<double>& x) const {
+    for (const Function& g : problem_.constraints)
+      if (!(g(x, nullptr) <= feasible_within_)) return false;
+    return true;
+  }
+
+ private:
   const Problem& problem_;
   const Watch& observer_;
   const int max_evaluations_;
+  const double feasible_within_;
 };
 
 }  // namespace
 
 Result minimise_ipopt(const Problem& problem, const Settings& settings, const Watch& observer) {
   std::lock_guard<std::mutex> lock(ipopt_mutex());
-  Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, observer, settings.max_evaluations);
+  Ipopt::SmartPtr<Nlp> nlp =
+      new Nlp(problem, observer, settings.max_evaluations, settings.first_order.constraint_tolerance);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
   app->Options()->SetIntegerValue("print_level", 0);
@@ -246,9 +258,11 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Wa
   r.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   r.iterations = nlp->iterations_;
   r.evaluations = nlp->evaluations_;
-  // Ipopt's final point, unless an earlier evaluated point was better (possible when it stops
-  // early); with constraints its final point is the answer.
-  if (!nlp->final_x_.empty() && (problem.constraints.empty() ? !(nlp->best_ < nlp->final_value_) : true)) {
+  // Ipopt's final point, unless an earlier evaluated (feasible) point was better, possible when it
+  // stops early; with constraints also when its final point is infeasible and a feasible one was seen.
+  const bool final_usable = !nlp->final_x_.empty() && (problem.constraints.empty() || nlp->best_x_.empty() ||
+                                                       nlp->feasible(nlp->final_x_));
+  if (final_usable && !(nlp->best_ < nlp->final_value_)) {
     r.x = nlp->final_x_;
     r.value = nlp->final_value_;
     // Ipopt's optimality test (scaled KKT error below tol, or below acceptable_tol for 15

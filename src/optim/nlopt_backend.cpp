@@ -26,9 +26,9 @@ std::string describe(nlopt::result r) {
     case nlopt::STOPVAL_REACHED:
       return "NLopt: stop value reached";
     case nlopt::FTOL_REACHED:
-      return "NLopt: converged (relative objective tolerance reached)";
+      return "NLopt: stopped (the objective changed by less than its relative tolerance)";  // a step test
     case nlopt::XTOL_REACHED:
-      return "NLopt: converged (parameter tolerance reached)";
+      return "NLopt: stopped (the step fell below the parameter tolerance)";
     case nlopt::MAXEVAL_REACHED:
       return "NLopt: stopped at the evaluation limit before converging";
     case nlopt::MAXTIME_REACHED:

@@ -77,9 +77,82 @@ std::vector<double> difference_gradient(const Problem& problem, const std::vecto
   return g;
 }
 
+// Solves the m x m system a y = b (row-major) by Gaussian elimination with partial pivoting;
+// false when a pivot vanishes (relative to the largest entry).
+bool solve_small(std::vector<double> a, std::vector<double> b, std::size_t m, std::vector<double>& y) {
+  double scale = 0.0;
+  for (double v : a) scale = std::max(scale, std::abs(v));
+  if (!(scale > 0.0)) return false;
+  for (std::size_t c = 0; c < m; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < m; ++r)
+      if (std::abs(a[r * m + c]) > std::abs(a[pivot * m + c])) pivot = r;
+    if (!(std::abs(a[pivot * m + c]) > 1e-12 * scale)) return false;
+    for (std::size_t k = 0; k < m; ++k) std::swap(a[c * m + k], a[pivot * m + k]);
+    std::swap(b[c], b[pivot]);
+    for (std::size_t r = c + 1; r < m; ++r) {
+      const double f = a[r * m + c] / a[c * m + c];
+      for (std::size_t k = c; k < m; ++k) a[r * m + k] -= f * a[c * m + k];
+      b[r] -= f * b[c];
+    }
+  }
+  y.assign(m, 0.0);
+  for (std::size_t c = m; c-- > 0;) {
+    double v = b[c];
+    for (std::size_t k = c + 1; k < m; ++k) v -= a[c * m + k] * y[k];
+    y[c] = v / a[c * m + c];
+  }
+  return true;
+}
+
+// Multipliers lambda >= 0 for the constraints in `active` minimising |gf + sum lambda_j gg_j| over
+// the coordinates in `use`: the least-squares fit on every subset of the active set (a handful of
+// constraints: at most 2^m small solves), the best whose multipliers are all non-negative.
+std::vector<double> kkt_multipliers(const std::vector<double>& gf, const std::vector<std::vector<double>>& gg,
+                                    const std::vector<std::size_t>& active, const std::vector<bool>& use) {
+  std::vector<double> best(gg.size(), 0.0);
+  const auto residual = [&](const std::vector<double>& lambda) {
+    double r2 = 0.0;
+    for (std::size_t i = 0; i < gf.size(); ++i) {
+      if (!use[i]) continue;
+      double r = gf[i];
+      for (std::size_t j = 0; j < gg.size(); ++j) r += lambda[j] * gg[j][i];
+      r2 += r * r;
+    }
+    return r2;
+  };
+  double best_r2 = residual(best);
+  const std::size_t m = std::min<std::size_t>(active.size(), 12);
+  for (std::size_t mask = 1; mask < (std::size_t{1} << m); ++mask) {
+    std::vector<std::size_t> subset;
+    for (std::size_t k = 0; k < m; ++k)
+      if (mask & (std::size_t{1} << k)) subset.push_back(active[k]);
+    const std::size_t q = subset.size();
+    std::vector<double> ata(q * q, 0.0), atb(q, 0.0), y;
+    for (std::size_t i = 0; i < gf.size(); ++i) {
+      if (!use[i]) continue;
+      for (std::size_t a = 0; a < q; ++a) {
+        atb[a] -= gg[subset[a]][i] * gf[i];
+        for (std::size_t b = 0; b < q; ++b) ata[a * q + b] += gg[subset[a]][i] * gg[subset[b]][i];
+      }
+    }
+    if (!solve_small(ata, atb, q, y)) continue;
+    if (std::any_of(y.begin(), y.end(), [](double v) { return !(v >= 0.0); })) continue;
+    std::vector<double> lambda(gg.size(), 0.0);
+    for (std::size_t a = 0; a < q; ++a) lambda[subset[a]] = y[a];
+    const double r2 = residual(lambda);
+    if (r2 < best_r2) {
+      best_r2 = r2;
+      best = lambda;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
-Stationarity stationarity_at(const Problem& problem, const std::vector<double>& x, double value, int* evaluations) {
+Stationarity stationarity_at(const Problem& problem, const std::vector<double>& x, double value, int* evaluations,
+                             const FirstOrder& criterion) {
   Stationarity s;
   int count = 0;
   std::vector<double> g;
@@ -90,8 +163,29 @@ Stationarity stationarity_at(const Problem& problem, const std::vector<double>& 
     g = difference_gradient(problem, x, count);
     s.from_differences = true;
   }
-  if (evaluations) *evaluations += count;
   const std::size_t n = x.size();
+  if (!problem.constraints.empty()) {
+    // The Lagrangian's gradient in place of J's: multipliers on the constraints active at x,
+    // fitted over the coordinates away from their bounds.
+    std::vector<std::vector<double>> gg(problem.constraints.size());
+    std::vector<std::size_t> active;
+    for (std::size_t j = 0; j < problem.constraints.size(); ++j) {
+      const double v = problem.constraints[j](x, problem.has_gradient ? &gg[j] : nullptr);
+      ++count;
+      if (!problem.has_gradient) gg[j].assign(n, 0.0);  // derivative-free: feasibility only
+      s.constraint_violation = std::isnan(v) ? v : std::max(s.constraint_violation, v);
+      if (v >= -criterion.active_within && problem.has_gradient) active.push_back(j);
+    }
+    std::vector<bool> use(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double near = 1e-3 * (problem.upper[i] - problem.lower[i]);
+      use[i] = x[i] - problem.lower[i] > near && problem.upper[i] - x[i] > near;
+    }
+    s.multipliers = kkt_multipliers(g, gg, active, use);
+    for (std::size_t j = 0; j < gg.size(); ++j)
+      for (std::size_t i = 0; i < n; ++i) g[i] += s.multipliers[j] * gg[j][i];
+  }
+  if (evaluations) *evaluations += count;
   s.bound.assign(n, 0);
   if (value != 0.0 && std::isfinite(value)) {
     s.elasticities = elasticities(problem.log_scaled, x, value, g);
@@ -141,10 +235,18 @@ Result run_backend(const Problem& problem, const Settings& settings, const detai
 Result local_run(const Problem& problem, const Settings& settings, const Observer& observer);
 
 bool first_order_holds(const Stationarity& s, const FirstOrder& criterion) {
-  return s.largest <= criterion.elasticity_below;
+  return s.largest <= criterion.elasticity_below && s.constraint_violation <= criterion.constraint_tolerance;
 }
 
 std::string navtune_criterion(const Stationarity& s, const FirstOrder& criterion) {
+  if (!s.multipliers.empty()) {
+    std::size_t active = 0;
+    for (double l : s.multipliers) active += l > 0.0 ? 1 : 0;
+    return "navtune's first-order (KKT) test (feasible to " + short_number(criterion.constraint_tolerance) +
+           "; largest elasticity of the Lagrangian's gradient in a parameter free to move " + short_number(s.largest) +
+           " <= " + short_number(criterion.elasticity_below) + ", " + std::to_string(active) + " of " +
+           std::to_string(s.multipliers.size()) + " constraints active)";
+  }
   return "navtune's first-order test (largest elasticity of a parameter free to move " + short_number(s.largest) +
          " <= " + short_number(criterion.elasticity_below) + (s.from_differences ? ", by central differences" : "") +
          ")";
@@ -286,11 +388,12 @@ Result local_run(const Problem& problem, const Settings& settings, const Observe
   const detail::Watch watch = [&](int iteration, double value, double best, const std::vector<double>& best_x) {
     if (observer && !observer(iteration, value, best)) return false;
     if (settings.stagnation.iterations == 0 || !rule.stalled(best)) return true;
-    if (!problem.constraints.empty() || best_x.empty()) {
-      stopped_at_stall = true;  // feasibility is the back-end's to judge: a stall just stops
+    if (best_x.empty()) {
+      stopped_at_stall = true;  // no best point to judge (a back-end that tracks none): a stall just stops
       return false;
     }
-    if (first_order_holds(stationarity_at(problem, best_x, best, &checks), settings.first_order)) {
+    if (first_order_holds(stationarity_at(problem, best_x, best, &checks, settings.first_order),
+                          settings.first_order)) {
       stopped_at_stall = true;
       return false;
     }
@@ -302,8 +405,8 @@ Result local_run(const Problem& problem, const Settings& settings, const Observe
   r.evaluations += checks;
   r.plateau_stalls = plateau_stalls;
   if (std::isfinite(r.value)) {
-    r.stationarity = stationarity_at(problem, r.x, r.value, &r.evaluations);
-    if (!r.converged && problem.constraints.empty() && first_order_holds(r.stationarity, settings.first_order)) {
+    r.stationarity = stationarity_at(problem, r.x, r.value, &r.evaluations, settings.first_order);
+    if (!r.converged && first_order_holds(r.stationarity, settings.first_order)) {
       r.converged = true;
       r.criterion = navtune_criterion(r.stationarity, settings.first_order);
     }

@@ -43,6 +43,7 @@ std::string recording_tuning_report(const tuning::StudySpec& spec, const tuning:
     for (const auto& c : r.checks_overridden) o += "  - " + c + "\n";
   }
   o += "\n";
+  o += subject_to_text(r.constraints, "the training recordings", spec.objective.measure_band.has_value());
   o += convergence_section(tuning::make_search_record(r.search, spec.screening, r.parameters)) + "\n";
   for (std::size_t i = 0; i < r.before.size(); ++i) {
     const tuning::WindowScore& b = r.before[i];

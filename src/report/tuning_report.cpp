@@ -26,21 +26,22 @@ std::string gradient_memory_text(const tuning::StudySpec& spec, const tuning::Gr
          megabytes(m.checkpoint_bytes) + "); each gradient re-runs the forward replay once more.\n";
 }
 
-// objective.subject_to: each measure's band and where the tuned filter left it on the training seeds.
-std::string constraints_text(const std::vector<tuning::ConsistencyConstraint>& constraints, std::size_t seeds) {
+}  // namespace
+
+std::string subject_to_text(const std::vector<tuning::ConsistencyConstraint>& constraints, const std::string& over,
+                            bool band_given) {
   if (constraints.empty()) return "";
-  std::string md = "Subject to the mean NEES per degree of freedom over the " + std::to_string(seeds) +
-                   " training seeds staying in its 95 % band (the band of one draw per seed; docs/tuning.md):\n\n"
-                   "| block | band | training, tuned | inside |\n|---|---|---|---|\n";
+  std::string md = "Subject to each measure over " + over + " staying in " +
+                   (band_given ? std::string("the study's band (a calibration target, not a test)")
+                               : std::string("its 95 % chi-square band")) +
+                   " (docs/tuning.md):\n\n| measure | band | training, tuned | inside |\n|---|---|---|---|\n";
   for (const auto& k : constraints)
-    md += std::string("| ") + tuning::block_name(k.measure) + " | " + sig(k.band.lower, 4) + "–" +
-          sig(k.band.upper, 4) + " | " + sig(k.training, 4) + " | " + (k.satisfied() ? "yes" : "**no**") + " |\n";
+    md += "| " + tuning::measure_label(k.measure) + " | " + sig(k.band.lower, 4) + "–" + sig(k.band.upper, 4) + " | " +
+          sig(k.training, 4) + " | " + (k.satisfied() ? "yes" : "**no**") + " |\n";
   return md +
          "\nAt a constrained optimum the objective's own elasticities need not vanish (an active constraint "
-         "balances them); convergence is Ipopt's test on the constrained problem, feasibility included.\n\n";
+         "balances them); convergence is judged on the constrained problem, feasibility included.\n\n";
 }
-
-}  // namespace
 
 std::string convergence_section(const tuning::SearchRecord& s) {
   std::string md = "\n## Convergence\n\n";
@@ -157,7 +158,8 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
     md += "Optimiser: " + c.optimizer.status + " after " + std::to_string(c.optimizer.iterations) + " iterations and " +
           std::to_string(c.optimizer.evaluations) + " evaluations. Training objective " + sig(c.training_before, 4) +
           " → " + sig(c.training_after, 4) + ".\n\n";
-    md += constraints_text(c.constraints, spec.training_seeds.size());
+    md += subject_to_text(c.constraints, "the " + std::to_string(spec.training_seeds.size()) + " training seeds",
+                          spec.objective.measure_band.has_value());
     md +=
         "Validation seeds, MSE per axis (mean ± 95 % CI half-width):\n\n| axis | configured filter | tuned filter | "
         "ratio |\n|---|---|---|---|\n";

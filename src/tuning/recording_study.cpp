@@ -286,52 +286,92 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     for (const auto& r : rd.train) training_logs.push_back(r.log);
   }
   std::vector<RecordingEvaluator> evaluators;
-  std::vector<ReplayObjective> likelihoods;
-  for (const auto& l : training_logs) {
-    evaluators.emplace_back(spec.filter, l, rd.reference);
-    if (!reference)
-      likelihoods.emplace_back(spec.filter, evaluators.back().stream(), log::Table{}, spec.objective, spec.gradient);
-  }
+  for (const auto& l : training_logs) evaluators.emplace_back(spec.filter, l, rd.reference);
   const filter::MeasurementStream& stream = evaluators.front().stream();
+  // NIS constraints: `all` stands for every part of the filter; each band over the part's fused
+  // entries in every training recording.
+  ObjectiveOptions objective = spec.objective;
+  objective.measures.clear();
+  for (const Measure& m : spec.objective.measures) {
+    if (m.part != kEveryPart) {
+      objective.measures.push_back(m);
+      continue;
+    }
+    for (const filter::MeasurementPart& part : stream.parts)
+      if (std::find(objective.measures.begin(), objective.measures.end(), Measure::nis(part.name)) ==
+          objective.measures.end())
+        objective.measures.push_back(Measure::nis(part.name));
+  }
+  std::vector<ReplayObjective> likelihoods;
+  if (!reference)
+    for (const RecordingEvaluator& e : evaluators)
+      likelihoods.emplace_back(spec.filter, e.stream(), log::Table{}, objective, spec.gradient);
+  std::vector<double> nis_entries(objective.measures.size(), 0.0);
+  for (std::size_t k = 0; k < objective.measures.size(); ++k)
+    for (const RecordingEvaluator& e : evaluators)
+      for (std::size_t i = 0; i < e.stream().size(); ++i)
+        if (e.stream().parts[e.stream().part[i]].name == objective.measures[k].part)
+          nis_entries[k] += static_cast<double>(e.stream().parts[e.stream().part[i]].indices.size());
+  result.constraints =
+      consistency_constraints(objective.measures, training_logs.size(), objective.measure_band, nis_entries);
   const FilterParameters configured = parameters_of(spec.filter, stream);
   const ParameterSpace space(configured, spec.free, stream, spec.start_values);
   result.parameters = space.parameters();
   std::vector<std::string> names;
   for (const auto& p : result.parameters) names.push_back(p.name);
-  EvaluationLog elog(options.out / "evaluations.csv", names, result.input_hash, options.resume);
+  std::vector<std::string> measure_names;
+  for (const Measure& m : objective.measures) measure_names.push_back(measure_name(m));
+  EvaluationLog elog(options.out / "evaluations.csv", names, result.input_hash, options.resume,
+                     parallel::Cluster::single(), measure_names);
 
   result.gradient = optim::uses_gradient(spec.optimizer.optimizer);
   if (result.gradient && reference)
     throw InvalidArgument(
         "the reference objective has no exact gradient: use a derivative-free optimiser (nlopt:LN_*)");
+  // The objective and the measures averaged over the training recordings (in their order), with
+  // the gradients when asked.
   const double n = static_cast<double>(training_logs.size());
-  auto evaluate = [&](const FilterParameters& p, FilterParameters* g) {
-    double v = 0.0;
-    if (g) {
-      FilterParameters sum;
-      for (std::size_t i = 0; i < likelihoods.size(); ++i) {
-        FilterParameters gi;
-        v += likelihoods[i].value_and_gradient(p, gi);
-        if (i == 0) {
-          sum = gi;
-        } else {
-          sum.process_noise_diagonal += gi.process_noise_diagonal;
-          sum.initial_covariance_diagonal += gi.initial_covariance_diagonal;
-          for (std::size_t k = 0; k < sum.measurement_scale.size(); ++k)
-            sum.measurement_scale[k] += gi.measurement_scale[k];
-          for (std::size_t k = 0; k < 3; ++k) sum.sigma_points[k] += gi.sigma_points[k];
-        }
-      }
-      sum.process_noise_diagonal /= n;
-      sum.initial_covariance_diagonal /= n;
-      for (double& s : sum.measurement_scale) s /= n;
-      for (double& s : sum.sigma_points) s /= n;
-      *g = sum;
-    } else {
+  const auto add_into = [](FilterParameters& sum, const FilterParameters& g) {
+    sum.process_noise_diagonal += g.process_noise_diagonal;
+    sum.initial_covariance_diagonal += g.initial_covariance_diagonal;
+    for (std::size_t k = 0; k < sum.measurement_scale.size(); ++k) sum.measurement_scale[k] += g.measurement_scale[k];
+    for (std::size_t k = 0; k < 3; ++k) sum.sigma_points[k] += g.sigma_points[k];
+  };
+  const auto divide = [n](FilterParameters& sum) {
+    sum.process_noise_diagonal /= n;
+    sum.initial_covariance_diagonal /= n;
+    for (double& s : sum.measurement_scale) s /= n;
+    for (double& s : sum.sigma_points) s /= n;
+  };
+  auto evaluate = [&](const FilterParameters& p, bool with_gradient) {
+    ReplayOutputs out;
+    if (reference) {
       for (std::size_t i = 0; i < training_logs.size(); ++i)
-        v += reference ? evaluators[i].reference_objective(p, -kInf, kInf) : likelihoods[i].value(p);
+        out.value += evaluators[i].reference_objective(p, -kInf, kInf);
+      out.value /= n;
+      return out;
     }
-    return v / n;
+    for (std::size_t i = 0; i < likelihoods.size(); ++i) {
+      const ReplayOutputs one = likelihoods[i].evaluate(p, with_gradient);
+      out.value += one.value;
+      if (i == 0) {
+        out.measures = one.measures;
+        out.gradient = one.gradient;
+        out.measure_gradients = one.measure_gradients;
+        continue;
+      }
+      for (std::size_t k = 0; k < one.measures.size(); ++k) out.measures[k] += one.measures[k];
+      if (!with_gradient) continue;
+      add_into(out.gradient, one.gradient);
+      for (std::size_t k = 0; k < one.measures.size(); ++k) add_into(out.measure_gradients[k], one.measure_gradients[k]);
+    }
+    out.value /= n;
+    for (double& m : out.measures) m /= n;
+    if (with_gradient) {
+      divide(out.gradient);
+      for (FilterParameters& g : out.measure_gradients) divide(g);
+    }
+    return out;
   };
 
   optim::Problem problem;
@@ -341,27 +381,27 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
   problem.has_gradient = result.gradient;
   int evaluations = 0;
   double best = kInf;
-  problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
-    const Evaluation* cached = elog.find(0, x, grad != nullptr);
-    double value;
-    if (cached) {
-      elog.count_replay();
-      value = cached->value;
-      if (grad) *grad = cached->gradient;
-    } else {
-      const FilterParameters p = space.from_x(x);
-      Evaluation e{0, 0.0, x, 0.0, {}, {}, {}};
-      if (grad) {
-        FilterParameters g;
-        value = evaluate(p, &g);
-        *grad = space.gradient_in_x(x, g);
-        e.gradient = *grad;
-      } else {
-        value = evaluate(p, nullptr);
-      }
-      e.value = value;
-      elog.append(e);
+  // The evaluation at x (objective and measures), from the log or computed and logged: the
+  // objective and every constraint at one x share it.
+  const auto evaluation_at = [&](const std::vector<double>& x, bool need_gradient, bool& reused) {
+    const Evaluation* cached = elog.find(0, x, need_gradient);
+    reused = cached != nullptr;
+    if (cached) return *cached;
+    const ReplayOutputs out = evaluate(space.from_x(x), need_gradient);
+    Evaluation e{0, 0.0, x, out.value, {}, out.measures, {}};
+    if (need_gradient) {
+      e.gradient = space.gradient_in_x(x, out.gradient);
+      for (const FilterParameters& g : out.measure_gradients) e.measure_gradients.push_back(space.gradient_in_x(x, g));
     }
+    elog.append(e);
+    return e;
+  };
+  problem.objective = [&](const std::vector<double>& x, std::vector<double>* grad) {
+    bool reused = false;
+    const Evaluation e = evaluation_at(x, grad != nullptr, reused);
+    if (reused) elog.count_replay();
+    const double value = e.value;
+    if (grad) *grad = e.gradient;
     ++evaluations;
     best = std::min(best, value);
     result.history.push_back({evaluations, value});
@@ -372,12 +412,34 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     }
     return value;
   };
+  // Each measure in its band, in log: log(lower) - log(M) <= 0 and log(M) - log(upper) <= 0.
+  for (std::size_t k = 0; k < result.constraints.size(); ++k) {
+    for (const bool lower : {true, false}) {
+      const double edge = std::log(lower ? result.constraints[k].band.lower : result.constraints[k].band.upper);
+      const double sign = lower ? -1.0 : 1.0;
+      problem.constraints.push_back([&, k, edge, sign](const std::vector<double>& x, std::vector<double>* grad) {
+        bool reused = false;
+        const Evaluation e = evaluation_at(x, grad != nullptr, reused);
+        const double m = e.measures[k];
+        if (grad) {
+          grad->resize(x.size());
+          for (std::size_t i = 0; i < x.size(); ++i) (*grad)[i] = sign * e.measure_gradients[k][i] / m;
+        }
+        return sign * (std::log(m) - edge);
+      });
+    }
+  }
   result.training_before = problem.objective(problem.start, nullptr);
   result.search = search(problem, space.parameters(), {}, spec.screening, spec.starts, spec.optimizer);
   result.optimizer = result.search.chosen_with_totals();
   result.initial = space.from_x(problem.start);
   result.tuned = space.from_x(result.optimizer.x);
   result.training_after = result.optimizer.value;
+  if (!result.constraints.empty()) {
+    bool reused = false;
+    const Evaluation at = evaluation_at(result.optimizer.x, false, reused);
+    for (std::size_t k = 0; k < result.constraints.size(); ++k) result.constraints[k].training = at.measures[k];
+  }
   result.tuned_filter = tuned_filter(spec.filter, stream, training_logs.front().sensors, result.tuned);
   filter::TunedOn on{spec.name, rd.train.front().log.manifest.scenario, "", {}};
   for (const auto& t : rd.train) on.recordings.push_back(t.name);

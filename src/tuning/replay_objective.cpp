@@ -35,6 +35,8 @@ struct ReplayObjective::Model {
   GradientOptions gradient;
   filter::SegmentPlan segments;        // of the gradient's tape under gradient.tape_memory_bytes
   std::vector<eval::Pose> truth_pose;  // per estimate row
+  // Per measure: the part index of a NIS (the stream's parts), none for a NEES.
+  std::vector<std::size_t> measure_parts;
   bool uses_errors = false;            // Mse or NEES: needs truth
   bool uses_nees = false;
   bool uses_nll = false;
@@ -79,15 +81,22 @@ class ForwardSums final : public filter::ScheduleObserver {
       for (auto& u : measure_solutions_) u.reserve(model.schedule.publish_times.size());
     }
     measure_sums_.assign(model.options.measures.size(), 0.0);
+    measure_dofs_.assign(model.options.measures.size(), 0.0);
   }
 
-  void corrected(std::size_t /*measurement*/, const filter::CorrectionResult& r) override {
+  void corrected(std::size_t measurement, const filter::CorrectionResult& r) override {
     if (decisions_) decisions_->push_back(r.accepted);
     if (!r.accepted) return;
     ++accepted_;
     if (r.measured_count > 0) {
       if (!std::isfinite(r.log_det_innovation_covariance)) defined_ = false;
       nll_sum_ += 0.5 * (r.log_det_innovation_covariance + r.mahalanobis_squared);
+      for (std::size_t k = 0; k < model_.measure_parts.size(); ++k) {
+        if (model_.measure_parts[k] != model_.stream.part[measurement]) continue;
+        if (!std::isfinite(r.mahalanobis_squared)) measures_defined_ = false;
+        measure_sums_[k] += r.mahalanobis_squared;
+        measure_dofs_[k] += r.measured_count;
+      }
     }
   }
 
@@ -103,7 +112,8 @@ class ForwardSums final : public filter::ScheduleObserver {
       if (!sums_.add_nees(e, filter.covariance().topLeftCorner<6, 6>(), &u)) defined_ = false;
       if (record_) solutions_.push_back(u);
     }
-    for (std::size_t k = 0; k < model_.options.measures.size(); ++k) add_measure(k, e, filter.covariance());
+    for (std::size_t k = 0; k < model_.options.measures.size(); ++k)
+      if (nees_dof(model_.options.measures[k]) > 0) add_measure(k, e, filter.covariance());
   }
 
   // The objective and the coefficients its backward pass needs.
@@ -130,18 +140,20 @@ class ForwardSums final : public filter::ScheduleObserver {
     return value;
   }
 
-  // The measures (+infinity each where undefined) and the coefficient 1 / (rows dof) of each.
+  // The measures (+infinity each where undefined) and the coefficient of each sum: 1 / (rows dof)
+  // for a NEES, 1 / (the part's fused entries) for a NIS.
   std::vector<double> measures() const {
     std::vector<double> out(measure_sums_.size());
     for (std::size_t k = 0; k < out.size(); ++k) {
       const double m = measure_sums_[k] * measure_coefficient(k);
-      out[k] = defined_ && measures_defined_ && std::isfinite(m) ? m : std::numeric_limits<double>::infinity();
+      out[k] = measures_defined() && std::isfinite(m) ? m : std::numeric_limits<double>::infinity();
     }
     return out;
   }
   double measure_coefficient(std::size_t k) const {
-    return 1.0 / (static_cast<double>(model_.schedule.publish_times.size()) *
-                  static_cast<double>(block_dof(model_.options.measures[k])));
+    const int dof = nees_dof(model_.options.measures[k]);
+    if (dof == 0) return 1.0 / measure_dofs_[k];  // no accepted correction of the part: infinite
+    return 1.0 / (static_cast<double>(model_.schedule.publish_times.size()) * static_cast<double>(dof));
   }
   bool measures_defined() const { return defined_ && measures_defined_; }
 
@@ -159,7 +171,7 @@ class ForwardSums final : public filter::ScheduleObserver {
     eval::Pose u = eval::Pose::Zero();
     double d2 = 0.0;
     bool ok = false;
-    if (model_.options.measures[k] == Measure::NeesHorizontal) {
+    if (model_.options.measures[k].kind == Measure::Kind::NeesHorizontal) {
       Eigen::Vector2d u2;
       ok = eval::mahalanobis_squared<2>(e.head<2>(), p.topLeftCorner<2, 2>(), d2, &u2);
       u.head<2>() = u2;
@@ -176,7 +188,7 @@ class ForwardSums final : public filter::ScheduleObserver {
   std::vector<bool>* decisions_;
   eval::PoseErrorSums sums_;
   std::vector<eval::Pose> errors_, solutions_;
-  std::vector<double> measure_sums_;
+  std::vector<double> measure_sums_, measure_dofs_;
   std::vector<std::vector<eval::Pose>> measure_solutions_;
   bool measures_defined_ = true;
   std::size_t accepted_ = 0;
@@ -206,6 +218,7 @@ class BackwardTerms final : public filter::AdjointObserver {
 
   void published(std::size_t row, StateVector& x_bar, StateMatrix& p_bar) override {
     if (output_ != kObjective) {
+      if (nees_dof(model_.options.measures[output_]) == 0) return;  // a NIS: its terms are the corrections'
       const double c = forward_.measure_coefficient(output_);
       const eval::Pose& u = forward_.measure_solutions(output_)[row];
       x_bar.head<6>() += (2.0 * c) * u;
@@ -222,8 +235,14 @@ class BackwardTerms final : public filter::AdjointObserver {
     }
   }
 
-  double likelihood_weight(std::size_t /*measurement*/) override {
-    return model_.uses_nll && output_ == kObjective ? forward_.likelihood_weight() : 0.0;
+  // The objective's likelihood, or a NIS measure's d^2 terms (M = c sum d^2: weight 2c on 0.5 d^2).
+  filter::LikelihoodWeights likelihood_weights(std::size_t measurement) override {
+    if (output_ == kObjective) {
+      if (!model_.uses_nll) return {};
+      return {forward_.likelihood_weight(), forward_.likelihood_weight()};
+    }
+    if (model_.measure_parts[output_] != model_.stream.part[measurement]) return {};
+    return {0.0, 2.0 * forward_.measure_coefficient(output_)};
   }
 
   void measurement_covariance(std::size_t measurement, const filter::TapeRecord& record,
@@ -293,8 +312,33 @@ void set_undefined(const FilterParameters& p, FilterParameters& gradient) {
 
 }  // namespace
 
-const char* block_name(Measure m) { return m == Measure::NeesHorizontal ? "horizontal" : "pose"; }
-int block_dof(Measure m) { return m == Measure::NeesHorizontal ? 2 : 6; }
+std::string measure_name(const Measure& m) {
+  switch (m.kind) {
+    case Measure::Kind::NeesHorizontal:
+      return "nees_horizontal";
+    case Measure::Kind::NeesPose:
+      return "nees_pose";
+    case Measure::Kind::Nis:
+      break;
+  }
+  return "nis_" + m.part;
+}
+
+std::string measure_label(const Measure& m) {
+  switch (m.kind) {
+    case Measure::Kind::NeesHorizontal:
+      return "NEES/dof horizontal";
+    case Measure::Kind::NeesPose:
+      return "NEES/dof pose";
+    case Measure::Kind::Nis:
+      break;
+  }
+  return "NIS/dof " + m.part;
+}
+
+int nees_dof(const Measure& m) {
+  return m.kind == Measure::Kind::NeesHorizontal ? 2 : m.kind == Measure::Kind::NeesPose ? 6 : 0;
+}
 
 filter::FilterConfig ReplayObjective::Model::configured(const FilterParameters& p) const {
   filter::FilterConfig c = config;
@@ -321,7 +365,24 @@ ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filte
   if (stream.size() == 0) throw InvalidArgument("objective: the measurement stream is empty");
   md.uses_nll = options.kind == ObjectiveOptions::Kind::InnovationNll;
   md.uses_nees = options.nees_weight > 0.0;
-  md.uses_errors = !md.uses_nll || md.uses_nees || !options.measures.empty();
+  const bool nees_measures = std::any_of(options.measures.begin(), options.measures.end(),
+                                         [](const Measure& m) { return nees_dof(m) > 0; });
+  md.uses_errors = !md.uses_nll || md.uses_nees || nees_measures;
+  for (const Measure& m : options.measures) {
+    if (nees_dof(m) > 0) {
+      md.measure_parts.push_back(static_cast<std::size_t>(-1));
+      continue;
+    }
+    std::size_t part = 0;
+    while (part < stream.parts.size() && stream.parts[part].name != m.part) ++part;
+    if (part == stream.parts.size()) {
+      std::string list;
+      for (const auto& q : stream.parts) list += (list.empty() ? "" : ", ") + q.name;
+      throw InvalidArgument("objective: no measurement part '" + m.part + "' for its NIS (the filter has " + list +
+                            ")");
+    }
+    md.measure_parts.push_back(part);
+  }
   if (md.uses_errors && truth.rows() == 0)
     throw InvalidArgument(std::string("objective: ") +
                           (!md.uses_nll ? "the MSE objective"

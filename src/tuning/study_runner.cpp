@@ -236,7 +236,7 @@ class CandidateTuner {
       std::vector<std::string> names;
       for (const auto& p : parameters_) names.push_back(p.name);
       std::vector<std::string> measures;
-      for (Measure m : spec_.objective.measures) measures.push_back(measure_column(m));
+      for (const Measure& m : spec_.objective.measures) measures.push_back(measure_name(m));
       owned_ = std::make_unique<EvaluationLog>(options_.out / "evaluations.csv", names, hash_, options_.resume, cluster,
                                                measures);
       log_ = owned_.get();
@@ -315,7 +315,8 @@ class CandidateTuner {
     };
     // Consistency constraints: log(lower) - log(M) <= 0 and log(M) - log(upper) <= 0 for each
     // measure M (in log: M spans decades between an overconfident and a timid filter).
-    r.constraints = consistency_constraints(spec_.objective.measures, spec_.training_seeds.size());
+    r.constraints =
+        consistency_constraints(spec_.objective.measures, spec_.training_seeds.size(), spec_.objective.measure_band);
     for (std::size_t k = 0; k < r.constraints.size(); ++k) {
       for (const bool lower : {true, false}) {
         const double edge = std::log(lower ? r.constraints[k].band.lower : r.constraints[k].band.upper);
@@ -369,12 +370,8 @@ class CandidateTuner {
     };
     std::vector<std::vector<double>> warm_starts;
     if (!warm_x.empty()) warm_starts.push_back(warm_x);
-    // Under constraints the best objective so far may be an infeasible point's, so a stall of it
-    // says nothing: the run ends by Ipopt's own test (feasibility included) or a limit.
-    optim::Settings settings = spec_.optimizer;
-    if (!problem.constraints.empty()) settings.stagnation.iterations = 0;
-    r.search = search(problem, space.parameters(), warm_starts, spec_.screening, spec_.starts, settings, observer,
-                      spread_starts ? &spread : nullptr);
+    r.search = search(problem, space.parameters(), warm_starts, spec_.screening, spec_.starts, spec_.optimizer,
+                      observer, spread_starts ? &spread : nullptr);
     r.optimizer = r.search.chosen_with_totals();
     const std::vector<double> chosen_start = r.search.best().start;
     r.initial = space.from_x(chosen_start);

@@ -54,7 +54,7 @@ TunedRecord make_record(const StudySpec& spec, const StudyResult& result, const 
   r.training_before = c.training_before;
   r.training_after = c.training_after;
   for (const ConsistencyConstraint& k : c.constraints)
-    r.constraints.push_back({measure_column(k.measure), k.band, k.training, k.satisfied()});
+    r.constraints.push_back({measure_name(k.measure), k.band, k.training, k.satisfied()});
   for (int k = 0; k < 6; ++k) {
     r.validation_configured[k] = c.validation_before.mse[k].mean;
     r.validation_tuned[k] = c.validation_after.mse[k].mean;

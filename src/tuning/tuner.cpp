@@ -325,16 +325,26 @@ double TrainingObjective::value_and_gradient(const FilterParameters& p, FilterPa
 // --- Consistency constraints ---
 
 std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Measure>& measures,
-                                                           std::size_t training_seeds) {
+                                                           std::size_t training_seeds,
+                                                           const std::optional<std::array<double, 2>>& band,
+                                                           const std::vector<double>& nis_dof_sums) {
   std::vector<ConsistencyConstraint> out;
-  for (Measure m : measures) {
-    const double terms = static_cast<double>(training_seeds) * static_cast<double>(block_dof(m));
+  for (std::size_t k = 0; k < measures.size(); ++k) {
+    const Measure& m = measures[k];
+    if (band) {
+      out.push_back({m, eval::Band{(*band)[0], (*band)[1]}});
+      continue;
+    }
+    double terms = static_cast<double>(training_seeds) * static_cast<double>(nees_dof(m));
+    if (nees_dof(m) == 0) {
+      if (k >= nis_dof_sums.size() || !(nis_dof_sums[k] > 0.0))
+        throw InvalidArgument("consistency constraints: the NIS of '" + m.part + "' has no fused entries to band");
+      terms = nis_dof_sums[k];
+    }
     out.push_back({m, eval::chi2_mean_band(terms, terms)});
   }
   return out;
 }
-
-std::string measure_column(Measure m) { return std::string("nees_") + block_name(m); }
 
 // --- EvaluationLog ---
 

@@ -90,6 +90,57 @@ TEST(Optimizer, InequalityConstraintIsHonoured) {
   EXPECT_THROW(minimise(p, bad), InvalidArgument);  // BOBYQA has no constraints
 }
 
+// The first-order test under constraints is the KKT one: min x + y on the unit disc has its optimum
+// at x = y = -1/sqrt(2) with multiplier 1/sqrt(2) (grad f = (1, 1) = -lambda grad g, grad g = 2x).
+// There the Lagrangian's gradient vanishes (the objective's does not); inside the disc, at a
+// point that is not optimal, the objective's own gradient counts; outside it, nothing converges.
+TEST(Optimizer, TheFirstOrderTestUnderConstraintsIsKarushKuhnTucker) {
+  Problem p;
+  p.lower = {-2, -2};
+  p.upper = {2, 2};
+  p.start = {0.1, 0.2};
+  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
+    if (g) *g = {1.0, 1.0};
+    return 3.0 + x[0] + x[1];  // positive at the optimum, so elasticities are defined
+  };
+  p.constraints.push_back([](const std::vector<double>& x, std::vector<double>* g) {
+    if (g) *g = {2 * x[0], 2 * x[1]};
+    return x[0] * x[0] + x[1] * x[1] - 1.0;
+  });
+  p.constraints.push_back([](const std::vector<double>& x, std::vector<double>* g) {  // x <= 1.5, never active
+    if (g) *g = {1.0, 0.0};
+    return x[0] - 1.5;
+  });
+  const double c = -std::sqrt(0.5);
+  const FirstOrder criterion;
+  const Stationarity at_optimum = stationarity_at(p, {c, c}, 3.0 + 2 * c, nullptr, criterion);
+  ASSERT_EQ(at_optimum.multipliers.size(), 2u);
+  EXPECT_NEAR(at_optimum.multipliers[0], std::sqrt(0.5), 1e-12);
+  EXPECT_EQ(at_optimum.multipliers[1], 0.0);
+  EXPECT_LT(at_optimum.largest, 1e-12);
+  EXPECT_NEAR(at_optimum.constraint_violation, 0.0, 1e-15);
+
+  const Stationarity inside = stationarity_at(p, {0.1, 0.2}, 3.3, nullptr, criterion);
+  EXPECT_EQ(inside.multipliers, (std::vector<double>{0.0, 0.0}));  // no constraint active there
+  EXPECT_NEAR(inside.largest, 0.2 / 3.3, 1e-12);  // the objective's own elasticity, x dJ/dx / J
+
+  // Outside the disc a negative multiplier would cancel the gradient; it is not allowed, and the
+  // violation alone fails the test.
+  const Stationarity outside = stationarity_at(p, {1.0, 1.0}, 5.0, nullptr, criterion);
+  EXPECT_NEAR(outside.constraint_violation, 1.0, 1e-15);
+  EXPECT_GT(outside.largest, criterion.elasticity_below);
+
+  // Ipopt stopped by a stall reaches the optimum converged by the KKT test or its own optimality,
+  // and the criterion names which.
+  Settings s;
+  s.optimizer = "ipopt";
+  s.stagnation = {5, 1e-6};
+  const Result r = minimise(p, s);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_NEAR(r.x[0], c, 1e-3) << r.status;
+  EXPECT_TRUE(r.criterion.rfind("Ipopt's", 0) == 0 || r.criterion.find("(KKT)") != std::string::npos) << r.criterion;
+}
+
 TEST(Optimizer, LimitsAndFailuresAreReportedInWords) {
   Settings s;
   s.optimizer = "ipopt";

@@ -87,7 +87,7 @@ TEST(CheckpointedGradient, EkfMseWithNeesIsBitIdentical) {
 // Each consistency measure's sweep re-runs the segments again: the same bits as from the whole tape.
 TEST(CheckpointedGradient, ConsistencyMeasureGradientsAreBitIdentical) {
   ObjectiveOptions options;
-  options.measures = {tuning::Measure::NeesHorizontal, tuning::Measure::NeesPose};
+  options.measures = {tuning::Measure::nees_horizontal(), tuning::Measure::nees_pose()};
   for (const LogFixture& f : {short_ekf_log(), with_ukf(lever_arm_log())}) {
     const FilterParameters p = perturbed(f);
     const tuning::ReplayOutputs want = objective(f, options, kWholeTape).evaluate(p, true);

@@ -331,7 +331,7 @@ TEST(ReplayObjective, ConsistencyMeasureGradientsMatchCentralDifferences) {
   const LogFixture& f = gated_short_log();
   const std::vector<NamedPoint> points = parameter_points(f);
   ObjectiveOptions options;
-  options.measures = {Measure::NeesHorizontal, Measure::NeesPose};
+  options.measures = {Measure::nees_horizontal(), Measure::nees_pose()};
   const ReplayObjective objective(f.config, f.stream, f.truth, options);
   for (std::size_t k : {1u, 2u, 4u}) {
     expect_gradient_matches(objective, points[k], f.stream, true, "nees horizontal", kEvaluationNoise, 0);
@@ -347,7 +347,7 @@ TEST(ReplayObjective, ConsistencyMeasuresAreTheMeanNeesPerDofAndLeaveTheObjectiv
   const FilterParameters p = parameter_points(f)[1].parameters;
   ObjectiveOptions plain;
   ObjectiveOptions measured = plain;
-  measured.measures = {Measure::NeesPose, Measure::NeesHorizontal};
+  measured.measures = {Measure::nees_pose(), Measure::nees_horizontal()};
   const ReplayObjective without(f.config, f.stream, f.truth, plain);
   const ReplayObjective with(f.config, f.stream, f.truth, measured);
   FilterParameters g_without;
@@ -372,6 +372,50 @@ TEST(ReplayObjective, ConsistencyMeasuresAreTheMeanNeesPerDofAndLeaveTheObjectiv
   const double rows = static_cast<double>(replay.estimate.size());
   EXPECT_NEAR(out.measures[0], pose / (6.0 * rows), 1e-9 * out.measures[0]);
   EXPECT_NEAR(out.measures[1], horizontal / (2.0 * rows), 1e-9 * out.measures[1]);
+}
+
+// A part's NIS per dof (its own sweep: the d^2 terms of that part's corrections, no log det): the
+// gradient against central differences (gated: rejected updates do not count), with the
+// likelihood objective and no truth.
+TEST(ReplayObjective, NisMeasureGradientsMatchCentralDifferences) {
+  ObjectiveOptions options;
+  options.kind = ObjectiveOptions::Kind::InnovationNll;
+  options.measures = {Measure::nis("pose1"), Measure::nis("twist0"), Measure::nis("imu0.linear_acceleration")};
+  {
+    const LogFixture& f = gated_short_log();
+    const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
+    const std::vector<NamedPoint> points = parameter_points(f);
+    for (std::size_t k : {1u, 4u})
+      for (int m = 0; m < 3; ++m)
+        expect_gradient_matches(objective, points[k], f.stream, true, "nis " + options.measures[m].part,
+                                kEvaluationNoise, m);
+  }
+}
+
+// Without a gate every attempted correction is accepted, so a part's NIS per dof is the replay's
+// own per-part statistics, sum d^2 / sum m; an unknown part is refused by name.
+TEST(ReplayObjective, NisMeasureIsThePartsNisPerDof) {
+  const LogFixture& f = short_log();
+  ObjectiveOptions options;
+  options.kind = ObjectiveOptions::Kind::InnovationNll;
+  options.measures = {Measure::nis("pose1"), Measure::nis("twist0")};
+  const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
+  const std::vector<double> measures = objective.evaluate(tuning::parameters_of(f.config, f.stream), false).measures;
+  const filter::ReplayResult replay = filter::replay(f.config, f.stream);
+  for (std::size_t m = 0; m < 2; ++m) {
+    const filter::PartStatistics& s = replay.statistics[part_index(f.stream, options.measures[m].part)];
+    ASSERT_EQ(s.rejected, 0u);
+    ASSERT_GT(s.dof_sum, 0u);
+    EXPECT_NEAR(measures[m], s.nis_sum / static_cast<double>(s.dof_sum), 1e-12 * measures[m]) << m;
+  }
+  options.measures = {Measure::nis("sonar")};
+  try {
+    ReplayObjective(f.config, f.stream, log::Table{}, options);
+    ADD_FAILURE() << "an unknown part was accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("no measurement part 'sonar' for its NIS (the filter has "), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ReplayObjective, DynamicProcessNoiseGradientMatchesCentralDifferences) {
@@ -457,6 +501,19 @@ TEST(ReplayObjective, UkfInnovationNllGradientMatchesCentralDifferences) {
   const std::vector<NamedPoint> points = parameter_points(f);
   expect_gradient_matches(objective, points[2], f.stream, false, "ukf nll",
                           2.0 * measured_noise(objective, points[2].parameters));
+}
+
+// The UKF's NIS measures: its adjoint weighs the d^2 terms alone as the EKF's does.
+TEST(ReplayObjective, UkfNisMeasureGradientsMatchCentralDifferences) {
+  const LogFixture f = ukf_log(0.3);
+  ObjectiveOptions options;
+  options.kind = ObjectiveOptions::Kind::InnovationNll;
+  options.measures = {Measure::nis("pose1"), Measure::nis("twist0")};
+  const ReplayObjective objective(f.config, f.stream, log::Table{}, options);
+  const std::vector<NamedPoint> points = parameter_points(f);
+  const double noise = 2.0 * measured_noise(objective, points[2].parameters);
+  for (int m = 0; m < 2; ++m)
+    expect_gradient_matches(objective, points[2], f.stream, false, "ukf nis " + options.measures[m].part, noise, m);
 }
 
 TEST(ReplayObjective, DirectionalDerivativeAlongAllParametersAtOnce) {

@@ -5,8 +5,10 @@
 #include "navtune/config/study_loader.hpp"
 #include "navtune/config/tuned_loader.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/eval/consistency.hpp"
 #include "navtune/eval/experiment.hpp"
 #include "navtune/sim/simulator.hpp"
+#include "navtune/tuning/tuned_file.hpp"
 #include "navtune/tuning/tuner.hpp"
 #include "support/cli_runner.hpp"
 
@@ -300,6 +302,63 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   EXPECT_EQ(testing::read_file(s.dir / "b" / "evaluations.csv"), log);
 }
 
+// The study subject to the horizontal NEES band: where the free optimum is overconfident (its
+// training NEES per dof below the band), the constrained one stays inside; the record's band is
+// the chi-square band of 2 seeds x 2 dof and its training value is what the tuned filter gives
+// (recomputed here); and a run resumed from half its log (measures and their gradients read back)
+// writes the same files.
+TEST(TuneCli, AStudySubjectToTheNeesBandEndsInsideItWhereTheFreeOptimumDoesNot) {
+  SmallStudy constrained("ipopt", "objective: {kind: mse, weights: {x: 1, y: 1}, subject_to: {nees: [horizontal]}}\n");
+  SmallStudy free("ipopt");
+  for (SmallStudy* s : {&constrained, &free}) {
+    std::string text = testing::read_file(s->file);
+    text.replace(text.find("max_iterations: 6, max_evaluations: 10"), 38, "max_iterations: 60, max_evaluations: 200");
+    testing::write_file(s->file, text);
+    const auto r = testing::run_cli("tune " + s->file.string() + " -q --threads 1 --out " + (s->dir / "a").string(),
+                                    s->dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const TunedRecord with = config::load_tuned(constrained.dir / "a" / "tuned.yaml");
+  const TunedRecord without = config::load_tuned(free.dir / "a" / "tuned.yaml");
+  EXPECT_TRUE(without.constraints.empty());
+  ASSERT_EQ(with.constraints.size(), 1u);
+  const TunedRecord::Constraint& c = with.constraints[0];
+  EXPECT_EQ(c.measure, "nees_horizontal");
+  const eval::Band band = eval::chi2_mean_band(4, 4);
+  EXPECT_EQ(c.band.lower, band.lower);
+  EXPECT_EQ(c.band.upper, band.upper);
+  EXPECT_TRUE(c.satisfied);
+  EXPECT_GE(std::log(c.training), std::log(c.band.lower) - kConstraintTolerance);
+  EXPECT_LE(std::log(c.training), std::log(c.band.upper) + kConstraintTolerance);
+
+  // The training measure of each tuned filter, from its written filter.yaml.
+  const StudySpec spec = config::load_study(constrained.file);
+  const auto training_nees = [&](const fs::path& filter_file) {
+    const TrainingObjective t(spec.scenario, config::load_filter(filter_file), spec.training_seeds, spec.objective, 1);
+    return t.evaluate(t.base(), false).measures.at(0);
+  };
+  EXPECT_NEAR(training_nees(constrained.dir / "a" / "filter.yaml"), c.training, 1e-9 * c.training);
+  const double free_nees = training_nees(free.dir / "a" / "filter.yaml");
+  EXPECT_LT(free_nees, c.band.lower) << "the free optimum is inside the band: the constraint is not tested here";
+  EXPECT_GE(with.training_after, without.training_after * (1 - 1e-9));  // consistency costs, it never pays
+
+  const std::string log = testing::read_file(constrained.dir / "a" / "evaluations.csv");
+  EXPECT_NE(log.find(",m:nees_horizontal,gm:nees_horizontal:Q.x,"), std::string::npos);
+  std::vector<std::size_t> ends;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i] == '\n') ends.push_back(i);
+  fs::create_directories(constrained.dir / "b");
+  testing::write_file(constrained.dir / "b" / "evaluations.csv", log.substr(0, ends[2 + (ends.size() - 2) / 2] + 1));
+  const auto resumed = testing::run_cli(
+      "tune " + constrained.file.string() + " -q --resume --threads 1 --out " + (constrained.dir / "b").string(),
+      constrained.dir);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  for (const char* f : {"tuned.yaml", "report.md", "evaluations.csv"})
+    EXPECT_EQ(testing::read_file(constrained.dir / "b" / f), testing::read_file(constrained.dir / "a" / f)) << f;
+  EXPECT_NE(testing::read_file(constrained.dir / "a" / "report.md").find("Subject to the mean NEES per degree"),
+            std::string::npos);
+}
+
 // A bound far below the tape checkpoints every gradient: the same optimiser path (every value and
 // gradient bit), so the same tuned values, and the report states the bound and its segments.
 TEST(TuneCli, ACheckpointedStudyTunesToTheSameValuesAndReportsItsMemory) {
@@ -575,6 +634,36 @@ TEST(TunedRegression, EveryCommittedStudyConvergedOnItsCurrentInputs) {
     }
     EXPECT_EQ(r.status.find("converged: stagnation"), std::string::npos) << r.name << ": " << r.status;
   }
+}
+
+// A study subject to consistency keeps what it records: its tuned filter, replayed on the training
+// seeds, gives the recorded NEES per dof of each block (to rounding: the written R is variances),
+// inside the recorded band, which is the chi-square band of its seeds unless the study sets one.
+TEST(TunedRegression, EveryConstrainedStudysTunedFilterStaysInItsBandOnItsTrainingSeeds) {
+  std::size_t constrained = 0;
+  for (const fs::path& f : committed_records()) {
+    const TunedRecord r = config::load_tuned(f);
+    const StudySpec study = config::load_study(testing::source_path(r.study));
+    ASSERT_EQ(r.constraints.size(), study.objective.measures.size()) << r.name;
+    if (r.constraints.empty()) continue;
+    ++constrained;
+    const std::vector<ConsistencyConstraint> expected = consistency_constraints(
+        study.objective.measures, study.training_seeds.size(), study.objective.measure_band);
+    const TrainingObjective training(study.scenario, config::load_filter(f.parent_path() / r.filter_file),
+                                     study.training_seeds, study.objective, 0);
+    const std::vector<double> measures = training.evaluate(training.base(), false).measures;
+    for (std::size_t k = 0; k < r.constraints.size(); ++k) {
+      const TunedRecord::Constraint& c = r.constraints[k];
+      EXPECT_EQ(c.measure, measure_name(expected[k].measure)) << r.name;
+      EXPECT_EQ(c.band.lower, expected[k].band.lower) << r.name << " " << c.measure;
+      EXPECT_EQ(c.band.upper, expected[k].band.upper) << r.name << " " << c.measure;
+      EXPECT_NEAR(measures[k], c.training, 1e-9 * c.training) << r.name << " " << c.measure;
+      EXPECT_TRUE(c.satisfied) << r.name << " " << c.measure;
+      EXPECT_GE(std::log(measures[k]), std::log(c.band.lower) - kConstraintTolerance) << r.name << " " << c.measure;
+      EXPECT_LE(std::log(measures[k]), std::log(c.band.upper) + kConstraintTolerance) << r.name << " " << c.measure;
+    }
+  }
+  EXPECT_GE(constrained, 3u) << "tuning/tuned should hold the -consistent studies";
 }
 
 TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnEveryHorizontalAxis) {

@@ -26,6 +26,13 @@ using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kStateSize
 
 class MeasurementFeed;
 
+/// The weights of a correction's terms 0.5 log det S and 0.5 d^2 in the objective: both 1 / count
+/// for the innovation likelihood; the d^2 term alone for a NIS.
+struct LikelihoodWeights {
+  double log_det = 0.0;
+  double mahalanobis = 0.0;
+};
+
 class FilterAdjoint {
  public:
   explicit FilterAdjoint(const FilterBaseParams& params) : params_(params) {}
@@ -41,10 +48,10 @@ class FilterAdjoint {
 
   /// Takes back one predict.
   virtual void predict(const Tape& tape, const TapeRecord& record) = 0;
-  /// Takes back an accepted correction whose log-likelihood term 0.5 (log det S + d^2) has
-  /// weight `likelihood_weight` in the objective; r_bar (m x m, in the record's measured order)
-  /// gets d objective / d R_S as given to the filter (before the repair of its diagonal).
-  virtual void correct(const Tape& tape, const TapeRecord& record, double likelihood_weight,
+  /// Takes back an accepted correction whose terms 0.5 log det S and 0.5 d^2 (d^2 = nu^T S^-1 nu)
+  /// have the weights `likelihood` in the objective; r_bar (m x m, in the record's measured
+  /// order) gets d objective / d R_S as given to the filter (before the repair of its diagonal).
+  virtual void correct(const Tape& tape, const TapeRecord& record, const LikelihoodWeights& likelihood,
                        MeasurementMatrix& r_bar) = 0;
   /// Takes back the initialisation; r_bar as for correct().
   void initialize(const TapeRecord& record, MeasurementMatrix& r_bar);
@@ -73,8 +80,8 @@ class AdjointObserver {
   virtual ~AdjointObserver() = default;
   /// Add d objective / d (x, P) at estimate row `row` to the cotangents.
   virtual void published(std::size_t /*row*/, StateVector& /*x_bar*/, StateMatrix& /*p_bar*/) {}
-  /// The weight of measurement i's log-likelihood term in the objective (0: none).
-  virtual double likelihood_weight(std::size_t /*measurement*/) { return 0.0; }
+  /// The weights of measurement i's likelihood terms in the objective (0: none).
+  virtual LikelihoodWeights likelihood_weights(std::size_t /*measurement*/) { return {}; }
   /// d objective / d R of measurement i (its measured entries `record.measured`, R as given).
   virtual void measurement_covariance(std::size_t /*measurement*/, const TapeRecord& /*record*/,
                                       const MeasurementMatrix& /*r_bar*/) {}

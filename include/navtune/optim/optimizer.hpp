@@ -27,8 +27,16 @@ struct Problem {
 /// elasticity |d log J / d log theta| at most `elasticity_below`: a factor e on such a parameter
 /// changes J by at most that fraction, to first order. Scale-free, so one threshold serves every
 /// study's units.
+///
+/// With inequality constraints g_j(x) <= 0 the test is the Karush-Kuhn-Tucker one: the point is
+/// feasible (every g_j at most `constraint_tolerance`), and the same elasticity bound holds for
+/// the gradient of the Lagrangian, grad J + sum_j lambda_j grad g_j, with multipliers lambda >= 0
+/// on the active constraints (g_j within `active_within` of 0) fitted by non-negative least
+/// squares over the coordinates free to move.
 struct FirstOrder {
   double elasticity_below = 1e-3;
+  double constraint_tolerance = 1e-4;  // Ipopt's default constr_viol_tol
+  double active_within = 1e-3;
 };
 
 /// Watches a run's best objective for a stall: after step k >= K, when
@@ -77,6 +85,10 @@ struct Stationarity {
   double largest = 0.0;              // largest |elasticity| of a coordinate free to move
   int largest_index = -1;            // which (-1: none free)
   bool from_differences = false;     // the problem has no gradient: central differences
+  // With constraints: the elasticities are the Lagrangian's; the largest g_j (0 when all are
+  // below it); each constraint's multiplier (0 where inactive).
+  double constraint_violation = 0.0;
+  std::vector<double> multipliers;
 };
 
 struct Result {
@@ -122,7 +134,7 @@ std::vector<double> elasticities(const std::vector<bool>& log_scaled, const std:
 /// gradient (`evaluations` counts them). A coordinate within 1e-3 of its bound range of a bound
 /// whose gradient points out of the box is held there.
 Stationarity stationarity_at(const Problem& problem, const std::vector<double>& x, double value,
-                             int* evaluations = nullptr);
+                             int* evaluations = nullptr, const FirstOrder& criterion = {});
 
 /// The stagnation rule, fed the best objective after every iteration.
 class StagnationRule {

@@ -100,6 +100,8 @@ struct RecordingStudyResult {
   // Failed pre-flight checks the caller chose to tune past (navtune tune --ignore-check), one line
   // each ("recording: input (parameter) check: evidence"); written to tuned.yaml and the report.
   std::vector<std::string> checks_overridden;
+  // objective.subject_to: each input's NIS band and its training value at the tuned point.
+  std::vector<ConsistencyConstraint> constraints;
 };
 
 /// Tunes the study's free parameters on the training part(s) and scores the configured and the

@@ -37,26 +37,45 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace navtune::tuning {
 
-/// A consistency measure: the mean over estimate rows of the NEES of a block of the pose error,
-/// per degree of freedom (about 1 for a consistent filter). Needs truth.
-enum class Measure {
-  NeesHorizontal,  // x, y (2 dof)
-  NeesPose         // x y z roll pitch yaw (6 dof)
+/// A consistency measure, about 1 for a consistent filter: the mean over estimate rows of the NEES
+/// of a block of the pose error per degree of freedom (needs truth), or a measurement part's NIS
+/// per degree of freedom over its accepted corrections, sum d^2 / sum m (needs none).
+struct Measure {
+  enum class Kind {
+    NeesHorizontal,  // x, y (2 dof)
+    NeesPose,        // x y z roll pitch yaw (6 dof)
+    Nis              // one measurement part's innovations
+  } kind = Kind::NeesHorizontal;
+  std::string part;  // Nis: the part, as the parameters name it ("pose1", "imu0.orientation")
+  static Measure nees_horizontal() { return {Kind::NeesHorizontal, {}}; }
+  static Measure nees_pose() { return {Kind::NeesPose, {}}; }
+  static Measure nis(std::string part) { return {Kind::Nis, std::move(part)}; }
+  bool operator==(const Measure&) const = default;
 };
-/// "horizontal" or "pose", as studies and reports name the block.
-const char* block_name(Measure m);
-/// The block's degrees of freedom (2 or 6).
-int block_dof(Measure m);
+/// The part name that stands for every part of the filter in a NIS constraint (`nis: all`),
+/// expanded by the study before the objective sees it.
+inline constexpr const char* kEveryPart = "all";
+/// "nees_horizontal", "nees_pose" or "nis_<part>": the evaluation log's columns, tuned.yaml's keys.
+std::string measure_name(const Measure& m);
+/// How reports name it: "NEES/dof horizontal", "NEES/dof pose", "NIS/dof <part>".
+std::string measure_label(const Measure& m);
+/// A NEES block's degrees of freedom (2 or 6; 0 for a NIS, whose dof vary per correction).
+int nees_dof(const Measure& m);
 
 struct ObjectiveOptions {
   std::array<double, 6> axis_weights = {1, 1, 0, 0, 0, 0};  // x y z roll pitch yaw (Mse)
   enum class Kind { Mse, InnovationNll } kind = Kind::Mse;
   double nees_weight = 0.0;       // weight of the NEES-consistency penalty; 0 = none
   std::vector<Measure> measures;  // computed beside the objective (constraints); none by default
+  // The band a tuning holds each measure in (objective.subject_to.band); none: the chi-square band
+  // of the training seeds (tuning::consistency_constraints).
+  std::optional<std::array<double, 2>> measure_band;
 };
 
 /// An evaluation's objective and measures (in ObjectiveOptions::measures' order) and, when asked

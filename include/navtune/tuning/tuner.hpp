@@ -13,6 +13,7 @@
 #include "navtune/tuning/replay_objective.hpp"
 #include "navtune/tuning/study.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -182,21 +183,28 @@ using ProgressCallback = std::function<void(const ProgressReport&)>;
 /// A consistency measure held inside its band while the objective is minimised
 /// (objective.subject_to), and where the tuned filter left it on the training seeds.
 struct ConsistencyConstraint {
-  Measure measure = Measure::NeesHorizontal;
+  Measure measure;
   eval::Band band;
   double training = std::numeric_limits<double>::quiet_NaN();  // at the tuned point
-  bool satisfied() const { return training >= band.lower && training <= band.upper; }
+  // Inside the band to the optimiser's tolerance (the constraints are on log M).
+  bool satisfied() const {
+    return std::log(training) >= std::log(band.lower) - kConstraintTolerance &&
+           std::log(training) <= std::log(band.upper) + kConstraintTolerance;
+  }
 };
 
-/// The band of each measure's mean NEES per degree of freedom over `training_seeds` seeds: the
+/// The band of each measure. A NEES block's mean per dof over `training_seeds` seeds: the
 /// two-sided 95 % band of a mean of seeds x dof unit chi-square terms, i.e. as if each seed's
 /// time-averaged NEES were one draw of chi2_dof / dof. The rows of one run are correlated, so they
 /// add no degrees of freedom here: the band a consistent filter's per-time ensemble test has,
-/// the widest (least demanding) reading of the time average.
+/// the widest (least demanding) reading of the time average. A part's NIS per dof over
+/// `nis_dof_sums[k]` fused entries (its innovations are white for a consistent filter): the band
+/// of a mean of that many unit chi-square terms.
+/// `band` (objective.subject_to.band), when given, replaces both: a calibration target, not a test.
 std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Measure>& measures,
-                                                           std::size_t training_seeds);
-/// The evaluation log's column name of a measure ("nees_horizontal", "nees_pose").
-std::string measure_column(Measure m);
+                                                           std::size_t training_seeds,
+                                                           const std::optional<std::array<double, 2>>& band = {},
+                                                           const std::vector<double>& nis_dof_sums = {});
 
 struct TuneResult {
   double period = 0.0;  // 0 for a scenario without resurfacing

@@ -210,8 +210,8 @@ int tune(const TuneOptions& o) {
             << report::sig(c.validation_after.mse[1].mean)
             << (c.period > 0 ? ", period " + report::sig(c.period) + " s" : std::string());
   print_constraints(c.constraints);
-  std::cout << "\nwrote "
-            << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(c.tuned_filter) << ", report.md\n";
+  std::cout << "\nwrote " << (out / "tuned.yaml").string() << ", filter.yaml, " << rl_file_name(c.tuned_filter)
+            << ", report.md\n";
   return kExitOk;
 }
 

@@ -121,7 +121,8 @@ void read_consistency_constraints(const YamlReader& r, const YAML::Node& c, tuni
   const YAML::Node nees = c["nees"], nis = c["nis"];
   if (!nees.IsDefined() && !nis.IsDefined())
     r.fail(c, "objective.subject_to", "expected nees: [horizontal, pose] or nis: [parts] (or nis: all)");
-  const auto add = [&](const YAML::Node& at, const std::string& key, const tuning::Measure& m, const std::string& what) {
+  const auto add = [&](const YAML::Node& at, const std::string& key, const tuning::Measure& m,
+                       const std::string& what) {
     if (std::find(out.begin(), out.end(), m) != out.end()) r.fail(at, key, "'" + what + "' is listed twice");
     out.push_back(m);
   };

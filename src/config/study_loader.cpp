@@ -129,7 +129,8 @@ void read_search_keys(const YamlReader& r, const YAML::Node& root, tuning::Study
   if (!s.objective.measures.empty() && !optim::handles_constraints(s.optimizer.optimizer))
     r.fail(root["optimizer"], "optimizer.name",
            "objective.subject_to needs an optimiser that takes constraints (ipopt, nlopt:LD_MMA, nlopt:LD_SLSQP, "
-           "nlopt:LN_COBYLA, nlopt:GN_ISRES), found '" + s.optimizer.optimizer + "'");
+           "nlopt:LN_COBYLA, nlopt:GN_ISRES), found '" +
+               s.optimizer.optimizer + "'");
   if (const YAML::Node o = root["gradient"]; o.IsDefined()) {
     read_gradient(r, o, s.gradient);
     s.gradient_given = true;
@@ -185,11 +186,6 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
                       r.get_double(root, "", "resurfacing_period", 0.0, Range::positive_up_to(limits::kMaxDuration)));
 
     s.free = read_free_groups(r, root);
-    for (const tuning::Measure& m : s.objective.measures)
-      if (tuning::nees_dof(m) == 0)
-        r.fail(root["objective"]["subject_to"], "objective.subject_to.nis",
-               "NIS constraints are for studies on recordings; a simulated study has truth: hold the NEES "
-               "instead (nees: [horizontal, pose])");
     for (const tuning::FreeGroup& g : s.free) {
       if (g.kind == tuning::FreeGroup::Kind::SigmaPoints && s.filter.type != filter::FilterType::Ukf)
         r.fail(root["free"]["ukf"], "free.ukf",
@@ -214,6 +210,11 @@ tuning::StudySpec load_study(const std::filesystem::path& file) {
     }
 
     read_search_keys(r, root, s);
+    for (const tuning::Measure& m : s.objective.measures)
+      if (tuning::nees_dof(m) == 0)
+        r.fail(root["objective"]["subject_to"], "objective.subject_to.nis",
+               "NIS constraints are for studies on recordings; a simulated study has truth: hold the NEES "
+               "instead (nees: [horizontal, pose])");
     read_seed_lists(r, root, s.training_seeds, s.validation_seeds);
     // Tuning simulates every training seed and keeps their logs while it prepares them.
     check_run_fits(r, s.scenario, root["scenario"], "scenario", root["resurfacing_period"], "resurfacing_period",

@@ -103,7 +103,8 @@ std::vector<tuning::TunedRecord::Constraint> read_constraints(const YamlReader& 
     const std::string measure = kv.first.Scalar();
     const YAML::Node c = kv.second;
     const std::string path = "subject_to." + measure;
-    if (measure != "nees_horizontal" && measure != "nees_pose" && (measure.rfind("nis_", 0) != 0 || measure.size() == 4))
+    if (measure != "nees_horizontal" && measure != "nees_pose" &&
+        (measure.rfind("nis_", 0) != 0 || measure.size() == 4))
       r.fail(kv.first, path, "unknown measure; expected nees_horizontal, nees_pose or nis_<part>");
     r.expect_map(c, path, {"band", "training", "satisfied"});
     tuning::TunedRecord::Constraint k;
@@ -261,10 +262,10 @@ tuning::TunedRecord load_tuned(const std::filesystem::path& file) {
     const YAML::Node& root = r.root();
     if (root.IsMap() && root["format"].IsDefined() && root["format"].IsScalar() &&
         root["format"].Scalar() == "navtune-tuned-recording/1")
-      r.expect_map(root, "",
-                   {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer",
-                    "objective", "subject_to", "held_out", "preflight", "values", "starts", "screening",
-                    "consistency"});
+      r.expect_map(
+          root, "",
+          {"format", "name", "navtune_version", "input_hash", "study", "filter", "recordings", "optimizer", "objective",
+           "subject_to", "held_out", "preflight", "values", "starts", "screening", "consistency"});
     else
       r.expect_map(root, "",
                    {"format", "name", "navtune_version", "input_hash", "study", "scenario", "filter", "period", "seeds",

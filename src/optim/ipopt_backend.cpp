@@ -260,8 +260,8 @@ Result minimise_ipopt(const Problem& problem, const Settings& settings, const Wa
   r.evaluations = nlp->evaluations_;
   // Ipopt's final point, unless an earlier evaluated (feasible) point was better, possible when it
   // stops early; with constraints also when its final point is infeasible and a feasible one was seen.
-  const bool final_usable = !nlp->final_x_.empty() && (problem.constraints.empty() || nlp->best_x_.empty() ||
-                                                       nlp->feasible(nlp->final_x_));
+  const bool final_usable =
+      !nlp->final_x_.empty() && (problem.constraints.empty() || nlp->best_x_.empty() || nlp->feasible(nlp->final_x_));
   if (final_usable && !(nlp->best_ < nlp->final_value_)) {
     r.x = nlp->final_x_;
     r.value = nlp->final_value_;

@@ -33,10 +33,29 @@ std::vector<std::string> identities(const filter::FilterConfig& f) {
   return ids;
 }
 
-bool comparable(const tuning::TunedRecord& a, const tuning::TunedRecord& b) {
+// The measures a study was held to (empty: none).
+std::vector<std::string> constraint_names(const tuning::TunedRecord& r) {
+  std::vector<std::string> names;
+  for (const auto& c : r.constraints) names.push_back(c.measure);
+  return names;
+}
+
+bool same_validation(const tuning::TunedRecord& a, const tuning::TunedRecord& b) {
   return !a.scenario.empty() && a.scenario == b.scenario && a.period == b.period &&
          a.validation_seeds == b.validation_seeds && !a.validation_tuned_per_seed[0].empty() &&
          a.validation_tuned_per_seed[0].size() == b.validation_tuned_per_seed[0].size();
+}
+
+// Sensor and filter comparisons pair studies tuned to the same objective (constraints included).
+bool comparable(const tuning::TunedRecord& a, const tuning::TunedRecord& b) {
+  return same_validation(a, b) && constraint_names(a) == constraint_names(b);
+}
+
+// The per-time NEES test's share of times inside the band, per block, of a tuned filter's validation.
+std::string nees_inside(const tuning::TunedRecord& r) {
+  if (!r.consistency || !r.consistency->nees_horizontal || !r.consistency->nees_pose) return "–";
+  return sig(100.0 * r.consistency->nees_horizontal->inside, 2) + " % / " +
+         sig(100.0 * r.consistency->nees_pose->inside, 2) + " %";
 }
 
 std::string verdict(const eval::MeanCi& d) {
@@ -44,6 +63,12 @@ std::string verdict(const eval::MeanCi& d) {
   if (d.mean <= 0) return "at least as good";
   if (d.mean - d.half_width > 0) return "**worse (significant)**";
   return "**worse** (within the CI)";
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
 }
 
 std::string signed_sig(double v, int digits = 3) { return (v > 0 ? "+" : "") + sig(v, digits); }
@@ -68,6 +93,34 @@ std::string paired_cells(const tuning::TunedRecord& b, const tuning::TunedRecord
     cells += " | " + sig(b.validation_tuned[k]) + " | " + sig(x.validation_tuned[k]) + " | " + signed_sig(d[k].mean) +
              " ± " + sig(d[k].half_width, 2) + ": " + verdict(d[k]);
   return cells + " |\n";
+}
+
+// Each (free, constrained) pair: the paired MSE difference and the per-time NEES test of both.
+std::string consistency_cost_section(const std::vector<TunedEntry>& entries,
+                                     const std::vector<ConsistencyCost>& costs) {
+  if (costs.empty()) return "";
+  std::string md =
+      "\n## What consistency costs in MSE\n\n"
+      "Pairs of studies of the same filter on the same scenario, period and validation seeds, one tuned for the "
+      "MSE alone and one subject to consistency (`objective.subject_to`, docs/tuning.md): the difference of their "
+      "MSE (constrained − free), seed by seed, as mean ± the 95 % CI half-width of the paired difference, and "
+      "how often the per-time NEES test on the validation seeds finds each filter inside its band "
+      "(horizontal / pose; a consistent filter: about 95 %).\n\n"
+      "| free | constrained | subject to | X free | X constrained | ΔX | Y free | Y constrained | ΔY | NEES inside, "
+      "free | NEES inside, constrained |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ConsistencyCost& c : costs) {
+    const tuning::TunedRecord& f = entries[c.free].record;
+    const tuning::TunedRecord& k = entries[c.constrained].record;
+    std::vector<std::string> measures;
+    for (const auto& m : k.constraints)
+      measures.push_back(m.measure + " in " + sig(m.band.lower, 3) + "–" + sig(m.band.upper, 3));
+    std::string cells = paired_cells(f, k, c.difference);
+    cells.pop_back();  // the row goes on past the paired cells' line end
+    md += "| " + f.name + " | " + k.name + " | " + joined(measures) + cells + " " + nees_inside(f) + " | " +
+          nees_inside(k) + " |\n";
+  }
+  return md;
 }
 
 }  // namespace
@@ -107,6 +160,21 @@ std::vector<FilterComparison> ukf_against_ekf(const std::vector<TunedEntry>& ent
   return out;
 }
 
+std::vector<ConsistencyCost> consistency_costs(const std::vector<TunedEntry>& entries) {
+  std::vector<ConsistencyCost> out;
+  for (std::size_t f = 0; f < entries.size(); ++f) {
+    if (!entries[f].record.constraints.empty()) continue;
+    for (std::size_t c = 0; c < entries.size(); ++c) {
+      if (entries[c].record.constraints.empty() || !same_validation(entries[f].record, entries[c].record) ||
+          entries[f].filter.type != entries[c].filter.type ||
+          identities(entries[f].filter) != identities(entries[c].filter))
+        continue;
+      out.push_back({f, c, paired_difference(entries[f].record, entries[c].record)});
+    }
+  }
+  return out;
+}
+
 std::string tuned_summary(const std::vector<TunedEntry>& entries) {
   std::string md =
       "# Tuned filters against the paper's hand-set filter\n\n"
@@ -134,6 +202,8 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
   }
   const std::vector<SensorAddition> additions = sensor_additions(entries);
   const std::vector<FilterComparison> filters = ukf_against_ekf(entries);
+  const std::vector<ConsistencyCost> costs = consistency_costs(entries);
+  md += consistency_cost_section(entries, costs);
   if (!filters.empty()) {
     md +=
         "\n## The UKF against the EKF, both tuned\n\n"
@@ -162,9 +232,7 @@ std::string tuned_summary(const std::vector<TunedEntry>& entries) {
   for (const SensorAddition& a : additions) {
     const tuning::TunedRecord& b = entries[a.base].record;
     const tuning::TunedRecord& x = entries[a.extended].record;
-    std::string added;
-    for (const auto& s : a.added) added += (added.empty() ? "" : ", ") + s;
-    md += "| " + b.name + " | " + x.name + " | " + added + paired_cells(b, x, a.difference);
+    md += "| " + b.name + " | " + x.name + " | " + joined(a.added) + paired_cells(b, x, a.difference);
   }
   return md;
 }

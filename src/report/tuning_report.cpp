@@ -40,7 +40,8 @@ std::string subject_to_text(const std::vector<tuning::ConsistencyConstraint>& co
           sig(k.training, 4) + " | " + (k.satisfied() ? "yes" : "**no**") + " |\n";
   return md +
          "\nAt a constrained optimum the objective's own elasticities need not vanish (an active constraint "
-         "balances them); convergence is judged on the constrained problem, feasibility included.\n\n";
+         "balances them): the elasticities below are those of the Lagrangian's gradient, and convergence is judged "
+         "on the constrained problem, feasibility included.\n\n";
 }
 
 std::string convergence_section(const tuning::SearchRecord& s) {

@@ -363,7 +363,8 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
       for (std::size_t k = 0; k < one.measures.size(); ++k) out.measures[k] += one.measures[k];
       if (!with_gradient) continue;
       add_into(out.gradient, one.gradient);
-      for (std::size_t k = 0; k < one.measures.size(); ++k) add_into(out.measure_gradients[k], one.measure_gradients[k]);
+      for (std::size_t k = 0; k < one.measures.size(); ++k)
+        add_into(out.measure_gradients[k], one.measure_gradients[k]);
     }
     out.value /= n;
     for (double& m : out.measures) m /= n;

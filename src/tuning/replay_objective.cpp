@@ -37,7 +37,7 @@ struct ReplayObjective::Model {
   std::vector<eval::Pose> truth_pose;  // per estimate row
   // Per measure: the part index of a NIS (the stream's parts), none for a NEES.
   std::vector<std::size_t> measure_parts;
-  bool uses_errors = false;            // Mse or NEES: needs truth
+  bool uses_errors = false;  // Mse or NEES: needs truth
   bool uses_nees = false;
   bool uses_nll = false;
 
@@ -365,8 +365,8 @@ ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filte
   if (stream.size() == 0) throw InvalidArgument("objective: the measurement stream is empty");
   md.uses_nll = options.kind == ObjectiveOptions::Kind::InnovationNll;
   md.uses_nees = options.nees_weight > 0.0;
-  const bool nees_measures = std::any_of(options.measures.begin(), options.measures.end(),
-                                         [](const Measure& m) { return nees_dof(m) > 0; });
+  const bool nees_measures =
+      std::any_of(options.measures.begin(), options.measures.end(), [](const Measure& m) { return nees_dof(m) > 0; });
   md.uses_errors = !md.uses_nll || md.uses_nees || nees_measures;
   for (const Measure& m : options.measures) {
     if (nees_dof(m) > 0) {
@@ -385,7 +385,7 @@ ReplayObjective::ReplayObjective(const filter::FilterConfig& config, const filte
   }
   if (md.uses_errors && truth.rows() == 0)
     throw InvalidArgument(std::string("objective: ") +
-                          (!md.uses_nll ? "the MSE objective"
+                          (!md.uses_nll   ? "the MSE objective"
                            : md.uses_nees ? "the NEES term"
                                           : "a consistency measure") +
                           " needs truth");

@@ -292,7 +292,8 @@ class CandidateTuner {
       Evaluation e{candidate, r.period, x, out.value, {}, out.measures, {}};
       if (need_gradient) {
         e.gradient = space.gradient_in_x(x, out.gradient);
-        for (const FilterParameters& g : out.measure_gradients) e.measure_gradients.push_back(space.gradient_in_x(x, g));
+        for (const FilterParameters& g : out.measure_gradients)
+          e.measure_gradients.push_back(space.gradient_in_x(x, g));
       }
       if (buffer)
         buffer->records.push_back(e);

@@ -122,7 +122,7 @@ TEST(Optimizer, TheFirstOrderTestUnderConstraintsIsKarushKuhnTucker) {
 
   const Stationarity inside = stationarity_at(p, {0.1, 0.2}, 3.3, nullptr, criterion);
   EXPECT_EQ(inside.multipliers, (std::vector<double>{0.0, 0.0}));  // no constraint active there
-  EXPECT_NEAR(inside.largest, 0.2 / 3.3, 1e-12);  // the objective's own elasticity, x dJ/dx / J
+  EXPECT_NEAR(inside.largest, 0.2 / 3.3, 1e-12);                   // the objective's own elasticity, x dJ/dx / J
 
   // Outside the disc a negative multiplier would cancel the gradient; it is not allowed, and the
   // violation alone fails the test.

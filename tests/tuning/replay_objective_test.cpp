@@ -22,9 +22,9 @@ namespace navtune::tuning_test {
 namespace {
 
 using tuning::FilterParameters;
+using tuning::Measure;
 using tuning::ObjectiveOptions;
 using tuning::ReplayObjective;
-using tuning::Measure;
 using tuning::ReplayOutputs;
 
 constexpr double kGradientTolerance = 1e-5;
@@ -340,8 +340,8 @@ TEST(ReplayObjective, ConsistencyMeasureGradientsMatchCentralDifferences) {
 }
 
 // A measure is the mean over rows of e_B^T P_B^-1 e_B / dof: recomputed here from a replay's
-// estimates (an LU solve per row, not the Cholesky the objective uses), it must agree to rounding; and computing measures
-// leaves the objective and its gradient bit for bit as they are without them.
+// estimates (an LU solve per row, not the Cholesky the objective uses), it must agree to rounding; and computing
+// measures leaves the objective and its gradient bit for bit as they are without them.
 TEST(ReplayObjective, ConsistencyMeasuresAreTheMeanNeesPerDofAndLeaveTheObjectiveAlone) {
   const LogFixture& f = short_log();
   const FilterParameters p = parameter_points(f)[1].parameters;

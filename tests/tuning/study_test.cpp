@@ -314,8 +314,8 @@ TEST(TuneCli, AStudySubjectToTheNeesBandEndsInsideItWhereTheFreeOptimumDoesNot) 
     std::string text = testing::read_file(s->file);
     text.replace(text.find("max_iterations: 6, max_evaluations: 10"), 38, "max_iterations: 60, max_evaluations: 200");
     testing::write_file(s->file, text);
-    const auto r = testing::run_cli("tune " + s->file.string() + " -q --threads 1 --out " + (s->dir / "a").string(),
-                                    s->dir);
+    const auto r =
+        testing::run_cli("tune " + s->file.string() + " -q --threads 1 --out " + (s->dir / "a").string(), s->dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const TunedRecord with = config::load_tuned(constrained.dir / "a" / "tuned.yaml");
@@ -647,8 +647,8 @@ TEST(TunedRegression, EveryConstrainedStudysTunedFilterStaysInItsBandOnItsTraini
     ASSERT_EQ(r.constraints.size(), study.objective.measures.size()) << r.name;
     if (r.constraints.empty()) continue;
     ++constrained;
-    const std::vector<ConsistencyConstraint> expected = consistency_constraints(
-        study.objective.measures, study.training_seeds.size(), study.objective.measure_band);
+    const std::vector<ConsistencyConstraint> expected =
+        consistency_constraints(study.objective.measures, study.training_seeds.size(), study.objective.measure_band);
     const TrainingObjective training(study.scenario, config::load_filter(f.parent_path() / r.filter_file),
                                      study.training_seeds, study.objective, 0);
     const std::vector<double> measures = training.evaluate(training.base(), false).measures;
@@ -663,7 +663,18 @@ TEST(TunedRegression, EveryConstrainedStudysTunedFilterStaysInItsBandOnItsTraini
       EXPECT_LE(std::log(measures[k]), std::log(c.band.upper) + kConstraintTolerance) << r.name << " " << c.measure;
     }
   }
-  EXPECT_GE(constrained, 3u) << "tuning/tuned should hold the -consistent studies";
+  EXPECT_GE(constrained, 6u) << "tuning/tuned should hold the -consistent and -calibrated studies";
+  // On recordings (no seeds to replay here): the record says each input's NIS ended in its band.
+  std::size_t on_recordings = 0;
+  for (const fs::path& f : committed_records("tuning/tuned/recordings")) {
+    const TunedRecord r = config::load_tuned(f);
+    for (const TunedRecord::Constraint& c : r.constraints) {
+      ++on_recordings;
+      EXPECT_EQ(c.measure.rfind("nis_", 0), 0u) << r.name << " " << c.measure;
+      EXPECT_TRUE(c.satisfied) << r.name << " " << c.measure;
+    }
+  }
+  EXPECT_GE(on_recordings, 4u) << "sonia-auv7-nis holds the NIS of its four inputs";
 }
 
 TEST(TunedRegression, TunedImuDvlUsblIsAtLeastAsGoodAsTunedImuDvlOnEveryHorizontalAxis) {

@@ -2,7 +2,8 @@
 // The comparison of committed tuned studies (tuning/tuned/README.md): each tuned filter against
 // the configured (hand-set) one, and, for every pair of studies where one adds sensors to the
 // other on the same scenario, period and validation seeds, the seed-by-seed (paired) difference
-// of their tuned filters' MSE: does adding the sensor help once both filters are tuned?
+// of their tuned filters' MSE: does adding the sensor help once both filters are tuned? And for
+// every study also tuned subject to consistency, what that costs.
 #include "navtune/eval/statistics.hpp"
 #include "navtune/filter/filter_config.hpp"
 #include "navtune/tuning/tuned_file.hpp"
@@ -39,6 +40,16 @@ struct FilterComparison {
 /// Every (EKF, UKF) pair of studies fusing the same inputs on the same scenario and preset,
 /// period and validation seeds. Sensor additions pair studies of the same filter only.
 std::vector<FilterComparison> ukf_against_ekf(const std::vector<TunedEntry>& entries);
+
+struct ConsistencyCost {
+  std::size_t free = 0, constrained = 0;   // indices into the entries
+  std::array<eval::MeanCi, 2> difference;  // constrained - free, per horizontal axis, seed by seed
+};
+
+/// Every (free, constrained) pair of studies of the same filter (same node and inputs) on the same
+/// scenario, period and validation seeds, the second tuned subject to consistency
+/// (objective.subject_to) and the first not: what consistency costs in MSE.
+std::vector<ConsistencyCost> consistency_costs(const std::vector<TunedEntry>& entries);
 
 /// The Markdown of tuning/tuned/README.md.
 std::string tuned_summary(const std::vector<TunedEntry>& entries);

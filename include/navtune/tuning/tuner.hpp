@@ -145,8 +145,7 @@ class EvaluationLog {
   /// `measures` names the consistency measures each evaluation carries (columns m:NAME and, per
   /// parameter, gm:NAME:PARAMETER; none, and the columns are absent, without constraints).
   EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string input_hash, bool resume,
-                const parallel::Cluster& cluster = parallel::Cluster::single(),
-                std::vector<std::string> measures = {});
+                const parallel::Cluster& cluster = parallel::Cluster::single(), std::vector<std::string> measures = {});
   EvaluationLog(const EvaluationLog&) = delete;
   ~EvaluationLog();
 
@@ -218,7 +217,7 @@ struct TuneResult {
   eval::RunSummary validation_before, validation_after;
   double horizontal_upper = 0.0;  // upper 95 % bound of mse_x + mse_y, validation, tuned
   bool feasible = true;
-  GradientMemory gradient_memory;  // the last gradient's tape (the largest seed's)
+  GradientMemory gradient_memory;                  // the last gradient's tape (the largest seed's)
   std::vector<ConsistencyConstraint> constraints;  // objective.subject_to (empty: none)
 };
 

@@ -56,8 +56,8 @@ objective:
   training_before: 0.2834496358350499
   training_after: 0.1376377214637296
 subject_to:  # the mean NEES per dof over the training seeds at the tuned point, held in its band
-  nees_horizontal: {band: [0.2724663434065814, 2.191818267435581], training: 0.2851155043094482, satisfied: true}
-  nees_pose: {band: [0.516714592393518, 1.6401698761084955], training: 0.5184471605633587, satisfied: true}
+  "nees_horizontal": {band: [0.2724663434065814, 2.191818267435581], training: 0.2851155043094482, satisfied: true}
+  "nees_pose": {band: [0.516714592393518, 1.6401698761084955], training: 0.5184471605633587, satisfied: true}
 validation_mse:
   configured: {x: 0.15632738186393116, y: 0.16828909255233845, z: 0.0017075327222390033, roll: 9.673347880955566e-09, pitch: 9.680877417417776e-09, yaw: 9.659429939307066e-09}
   tuned: {x: 0.037861922547406085, y: 0.12617363312178279, z: 8.625519128684159e-07, roll: 4.4309207173192815e-09, pitch: 4.6910149743402886e-09, yaw: 2.2077619007463114e-07}

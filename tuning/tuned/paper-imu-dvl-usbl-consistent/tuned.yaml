@@ -61,8 +61,8 @@ objective:
   training_before: 0.6942980200095527
   training_after: 0.08377004168156338
 subject_to:  # the mean NEES per dof over the training seeds at the tuned point, held in its band
-  nees_horizontal: {band: [0.2724663434065814, 2.191818267435581], training: 0.68730334588934, satisfied: true}
-  nees_pose: {band: [0.516714592393518, 1.6401698761084955], training: 0.5166783281212312, satisfied: true}
+  "nees_horizontal": {band: [0.2724663434065814, 2.191818267435581], training: 0.68730334588934, satisfied: true}
+  "nees_pose": {band: [0.516714592393518, 1.6401698761084955], training: 0.5166783281212312, satisfied: true}
 validation_mse:
   configured: {x: 0.49689631270045687, y: 0.3014766875863005, z: 0.0017075353319861352, roll: 9.673348002555184e-09, pitch: 9.68087821019705e-09, yaw: 9.659429488640218e-09}
   tuned: {x: 0.03607465421533925, y: 0.08053105034793002, z: 0.12645109513017025, roll: 9.952319448593084e-09, pitch: 9.94745224308805e-09, yaw: 9.938138787777873e-09}

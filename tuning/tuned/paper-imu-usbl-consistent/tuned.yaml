@@ -60,8 +60,8 @@ objective:
   training_before: 2.6241102778844283
   training_after: 0.5113098748916174
 subject_to:  # the mean NEES per dof over the training seeds at the tuned point, held in its band
-  nees_horizontal: {band: [0.2724663434065814, 2.191818267435581], training: 1.402142082464292, satisfied: true}
-  nees_pose: {band: [0.516714592393518, 1.6401698761084955], training: 0.5167123910254848, satisfied: true}
+  "nees_horizontal": {band: [0.2724663434065814, 2.191818267435581], training: 1.402142082464292, satisfied: true}
+  "nees_pose": {band: [0.516714592393518, 1.6401698761084955], training: 0.5167123910254848, satisfied: true}
 validation_mse:
   configured: {x: 1.836266898059558, y: 1.2716814603165454, z: 4.96280570225246e-10, roll: 9.673346753719704e-09, pitch: 9.680876435360895e-09, yaw: 9.659427619433994e-09}
   tuned: {x: 0.34033032495298604, y: 0.3650828170195448, z: 2.3719478339369673e-09, roll: 9.989889317850652e-09, pitch: 9.998116663793349e-09, yaw: 9.97579720180987e-09}

@@ -16,7 +16,7 @@ recordings:
     "odom": "/husky_velocity_controller/odom"
 optimizer:
   name: "nlopt:LN_BOBYQA"
-  status: "NLopt: converged (relative objective tolerance reached) (after a plateau escape from 17.1 by a far probe at 17)"
+  status: "NLopt: stopped (the objective changed by less than its relative tolerance) (after a plateau escape from 17.1 by a far probe at 17)"
   success: true
   converged: true
   criterion: "navtune's first-order test (largest elasticity of a parameter free to move 4.51e-06 <= 0.001, by central differences)"
@@ -32,7 +32,7 @@ optimizer:
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 16.998135093176924, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 4.51e-06 <= 0.001, by central differences)", iterations: 143, evaluations: 255, status: "NLopt: converged (relative objective tolerance reached) (after a plateau escape from 17.1 by a far probe at 17)"}
+    - {origin: configured, value: 16.998135093176924, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 4.51e-06 <= 0.001, by central differences)", iterations: 143, evaluations: 255, status: "NLopt: stopped (the objective changed by less than its relative tolerance) (after a plateau escape from 17.1 by a far probe at 17)"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
            # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06

@@ -184,11 +184,20 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
   p.xlabel = "evaluation";
   p.ylabel = "training objective";
   p.log_y = true;
-  Series values{"objective", {}, {}, "points pt 7 ps 0.5 lc rgb \"#1f77b4\""};
-  Series best{"best so far", {}, {}, "lines lw 2 lc rgb \"#d62728\""};
+  // Under constraints an infeasible point's objective is drawn apart and never counts as the best.
+  const bool constrained = !c.history_feasible.empty();
+  Series values{constrained ? "objective, feasible" : "objective", {}, {}, "points pt 7 ps 0.5 lc rgb \"#1f77b4\""};
+  Series infeasible{"objective, outside a band", {}, {}, "points pt 6 ps 0.5 lc rgb \"#aaaaaa\""};
+  Series best{constrained ? "best feasible so far" : "best so far", {}, {}, "lines lw 2 lc rgb \"#d62728\""};
   double b_so_far = INFINITY;
-  for (const auto& [i, v] : c.history) {
+  for (std::size_t k = 0; k < c.history.size(); ++k) {
+    const auto [i, v] = c.history[k];
     if (!(v > 0) || !std::isfinite(v)) continue;
+    if (constrained && !c.history_feasible[k]) {
+      infeasible.x.push_back(i);
+      infeasible.y.push_back(v);
+      continue;
+    }
     values.x.push_back(i);
     values.y.push_back(v);
     b_so_far = std::min(b_so_far, v);
@@ -196,6 +205,8 @@ std::string tuning_report(const tuning::StudySpec& spec, const tuning::StudyResu
     best.y.push_back(b_so_far);
   }
   p.series = {values, best};
+  if (!infeasible.x.empty()) p.series.insert(p.series.begin(), infeasible);
+  if (constrained && values.x.empty()) p.series = {infeasible};  // no feasible point at all
   conv.panels = {p};
   render(conv, dir / "convergence");
   md += "\n![convergence](convergence.png)\n";

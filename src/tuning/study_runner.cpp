@@ -259,6 +259,16 @@ class CandidateTuner {
       ++evaluations;
       value_at.emplace(x, value);
       r.history.push_back({evaluations, value});
+      if (r.constraints.empty()) return;
+      // The call's measures are in the log by now (merged or appended before the call returned).
+      const Evaluation* e = log_->find(candidate, x, false);
+      bool feasible = e != nullptr;
+      for (std::size_t k = 0; feasible && k < r.constraints.size(); ++k) {
+        ConsistencyConstraint at = r.constraints[k];
+        at.training = e->measures[k];
+        feasible = at.satisfied();
+      }
+      r.history_feasible.push_back(feasible);
     };
     const auto report_progress = [&](double value) {
       ++calls_here;

@@ -355,8 +355,9 @@ TEST(TuneCli, AStudySubjectToTheNeesBandEndsInsideItWhereTheFreeOptimumDoesNot) 
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   for (const char* f : {"tuned.yaml", "report.md", "evaluations.csv"})
     EXPECT_EQ(testing::read_file(constrained.dir / "b" / f), testing::read_file(constrained.dir / "a" / f)) << f;
-  EXPECT_NE(testing::read_file(constrained.dir / "a" / "report.md").find("Subject to the mean NEES per degree"),
-            std::string::npos);
+  EXPECT_NE(
+      testing::read_file(constrained.dir / "a" / "report.md").find("Subject to each measure over the 2 training seeds"),
+      std::string::npos);
 }
 
 // A bound far below the tape checkpoints every gradient: the same optimiser path (every value and
@@ -627,7 +628,10 @@ TEST(TunedRegression, EveryCommittedStudyConvergedOnItsCurrentInputs) {
     EXPECT_EQ(r.status.find("limit"), std::string::npos) << r.name << ": " << r.status;
     // Converged means a first-order criterion, named, held at the tuned point; a stall never is.
     const bool ipopts = r.search.criterion.rfind("Ipopt's", 0) == 0;
-    const bool navtunes = r.search.criterion.rfind("navtune's first-order test", 0) == 0;
+    // navtune's own: the elasticity test, or under constraints the KKT one (on the Lagrangian).
+    const bool navtunes =
+        r.search.criterion.rfind("navtune's first-order test", 0) == 0 ||
+        (!r.constraints.empty() && r.search.criterion.rfind("navtune's first-order (KKT) test", 0) == 0);
     EXPECT_TRUE(ipopts || navtunes) << r.name << ": criterion '" << r.search.criterion << "'";
     if (navtunes) {
       EXPECT_LE(r.search.largest_elasticity, 1e-3) << r.name;

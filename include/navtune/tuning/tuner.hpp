@@ -214,6 +214,7 @@ struct TuneResult {
   filter::FilterConfig tuned_filter;
   double training_before = 0.0, training_after = 0.0;
   std::vector<std::pair<int, double>> history;  // (evaluation, value) in order
+  std::vector<bool> history_feasible;           // with constraints: whether each one's point was feasible
   eval::RunSummary validation_before, validation_after;
   double horizontal_upper = 0.0;  // upper 95 % bound of mse_x + mse_y, validation, tuned
   bool feasible = true;

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "navtune/config/selection_loader.hpp"
+#include "navtune/config/tuned_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/core/limits.hpp"
 #include "navtune/log/table_file.hpp"
@@ -98,8 +99,16 @@ int select(const SelectOptions& o) {
     if (!o.quiet) std::fprintf(stderr, "\n");
     log::write_text_file_atomically(out / "sensitivity.csv", report::sensitivity_csv(result, *sensitivity));
   }
+  // The chosen suite's consistency, as its tuned.yaml records it (a resumed run's too).
+  std::optional<eval::Consistency> chosen_consistency;
+  if (result.chosen >= 0) {
+    const selection::SuiteOutcome& c = result.suites[static_cast<std::size_t>(result.chosen)];
+    const fs::path tuned = out / (c.directory.empty() ? "suites/" + c.suite.id : c.directory) / "tuned.yaml";
+    if (fs::exists(tuned)) chosen_consistency = config::load_tuned(tuned).consistency;
+  }
   log::write_text_file_atomically(out / "README.md",
-                                  report::selection_report(spec, result, out, sensitivity ? &*sensitivity : nullptr));
+                                  report::selection_report(spec, result, out, sensitivity ? &*sensitivity : nullptr,
+                                                           chosen_consistency ? &*chosen_consistency : nullptr));
 
   std::cout << "selection '" << spec.name << "': " << result.suites.size() << " suites, " << result.tuned << " tuned ("
             << result.tuned_from_log << " from a previous run), " << result.converged << " with converged tunings, "

@@ -4,6 +4,7 @@
 #include "navtune/report/plot.hpp"
 #include "navtune/report/sensitivity_report.hpp"
 #include "navtune/report/tables.hpp"
+#include "navtune/report/tuning_report.hpp"
 #include "navtune/sim/trajectory.hpp"
 
 #include <algorithm>
@@ -732,9 +733,10 @@ namespace {
 // The selection report, one member function per section.
 class SelectionReport {
  public:
-  SelectionReport(const SelectionSpec& spec, const SelectionResult& result)
+  SelectionReport(const SelectionSpec& spec, const SelectionResult& result, const eval::Consistency* chosen_consistency)
       : spec(spec),
         result(result),
+        chosen_consistency(chosen_consistency),
         names(result),
         cur(currency_of(spec, result)),
         count(static_cast<int>(result.suites.size())),
@@ -864,7 +866,14 @@ class SelectionReport {
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/tuned.yaml), [robot_localization export](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/ekf.yaml), [tuning report](" +
           (c.directory.empty() ? "suites/" + c.suite.id : c.directory) + "/report.md).\n\n";
-    return md + convergence_text(c);
+    return md + convergence_text(c) + consistency_text();
+  }
+
+  // How consistent the chosen suite's tuned filter is (from its tuned.yaml), when known.
+  std::string consistency_text() const {
+    if (!chosen_consistency)
+      return "\nIts consistency was not recorded (a tuned.yaml written before navtune recorded it).\n";
+    return consistency_section(*chosen_consistency, "the validation seeds, the chosen suite's tuned filter");
   }
 
   // Whether the chosen suite's tuning converged, by which criterion, and what follows if not.
@@ -1180,6 +1189,7 @@ class SelectionReport {
 
   const SelectionSpec& spec;
   const SelectionResult& result;
+  const eval::Consistency* chosen_consistency;  // the chosen suite's tuned filter on the validation seeds
   const Names names;
   const std::string cur;
   const int count;
@@ -1190,8 +1200,9 @@ class SelectionReport {
 }  // namespace
 
 std::string selection_report(const SelectionSpec& spec, const SelectionResult& result, const fs::path& out_dir,
-                             const selection::SensitivityResult* sensitivity) {
-  return SelectionReport(spec, result).markdown(out_dir, sensitivity);
+                             const selection::SensitivityResult* sensitivity,
+                             const eval::Consistency* chosen_consistency) {
+  return SelectionReport(spec, result, chosen_consistency).markdown(out_dir, sensitivity);
 }
 
 }  // namespace navtune::report

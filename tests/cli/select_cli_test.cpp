@@ -80,6 +80,12 @@ TEST(SelectCli, ChoosesTheCheapestFeasibleSuiteWritesTheReportAndResumes) {
   EXPECT_NE(report.find("**d1**"),
             std::string::npos);  // the chosen suite, by its short name (kinds common to all suites left out)
   EXPECT_NE(report.find("suites/" + chosen + "/ekf.yaml"), std::string::npos);
+  // The chosen suite's consistency tests follow its answer, as its tuned.yaml records them.
+  const std::size_t answer = report.find("## The answer");
+  const std::size_t consistency = report.find("## Consistency", answer);
+  ASSERT_NE(consistency, std::string::npos);
+  EXPECT_NE(report.find("on the validation seeds, the chosen suite's tuned filter (3 runs pooled", consistency),
+            std::string::npos);
   const std::string csv = read_file(dir / "out" / "suites.csv");
 
   // The same directory again: refused without --resume (a usage error), nothing overwritten.
@@ -93,6 +99,12 @@ TEST(SelectCli, ChoosesTheCheapestFeasibleSuiteWritesTheReportAndResumes) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("2 tuned (2 from a previous run)"), std::string::npos) << resumed.out;
   EXPECT_EQ(read_file(dir / "out" / "suites.csv"), csv);
+  // Its consistency section, read back from the suite's tuned.yaml, is the one the tuning wrote.
+  const auto section = [](const std::string& text) {
+    const std::size_t from = text.find("## Consistency");
+    return from == std::string::npos ? std::string() : text.substr(from, text.find("**Why:**", from) - from);
+  };
+  EXPECT_EQ(section(read_file(dir / "out" / "README.md")), section(report));
 }
 
 TEST(SelectCli, BadInputNamesTheFileAndKeyExitsTwoAndWritesNothing) {

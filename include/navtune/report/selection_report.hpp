@@ -2,6 +2,7 @@
 // The report of a sensor-suite selection: every suite as CSV, the cost-versus-accuracy (Pareto)
 // plot, and the Markdown report with the chosen suite and why. Everything here depends only on
 // the specification and the result (no timings), so a re-run writes identical bytes.
+#include "navtune/eval/consistency.hpp"
 #include "navtune/selection/search.hpp"
 #include "navtune/selection/selection.hpp"
 #include "navtune/selection/sensitivity.hpp"
@@ -37,10 +38,13 @@ void write_pareto_plot(const selection::SelectionSpec& spec, const selection::Se
 /// Draws the Pareto plot into out_dir/pareto.{svg,png} and returns the report's Markdown, whose
 /// links are relative to out_dir: pareto.png/.svg, suites.csv (the caller writes selection_csv
 /// there) and each tuned suite's <directory>/{tuned.yaml,ekf.yaml,report.md}. With a sensitivity
-/// result, its section (report/sensitivity_report.hpp) follows the Pareto front.
+/// result, its section (report/sensitivity_report.hpp) follows the Pareto front. The chosen suite's
+/// consistency tests (its tuned.yaml's, which the caller reads) follow its answer; without them the
+/// report says they were not recorded.
 std::string selection_report(const selection::SelectionSpec& spec, const selection::SelectionResult& result,
                              const std::filesystem::path& out_dir,
-                             const selection::SensitivityResult* sensitivity = nullptr);
+                             const selection::SensitivityResult* sensitivity = nullptr,
+                             const eval::Consistency* chosen_consistency = nullptr);
 
 /// The short name of a suite used in the report and the plot: the ids of its options that are
 /// not "none", joined by '+', leaving out kinds whose option is the same in every suite of the

@@ -385,8 +385,17 @@ Result local_run(const Problem& problem, const Settings& settings, const Observe
                       settings.stagnation.relative_improvement, ipopt ? "iterations" : "evaluations");
   int plateau_stalls = 0, checks = 0;
   bool stopped_at_stall = false;
+  // Under constraints Ipopt reports the best feasible point; none after ten stall windows is a
+  // start that is not finding the feasible set (seen: 500 iterations at one infeasible objective).
+  const int infeasible_limit = 10 * settings.stagnation.iterations;
+  bool stopped_infeasible = false;
   const detail::Watch watch = [&](int iteration, double value, double best, const std::vector<double>& best_x) {
     if (observer && !observer(iteration, value, best)) return false;
+    if (ipopt && !problem.constraints.empty() && infeasible_limit > 0 && best_x.empty() &&
+        iteration >= infeasible_limit) {
+      stopped_infeasible = true;
+      return false;
+    }
     if (settings.stagnation.iterations == 0 || !rule.stalled(best)) return true;
     if (best_x.empty()) {
       stopped_at_stall = true;  // no best point to judge (a back-end that tracks none): a stall just stops
@@ -410,6 +419,11 @@ Result local_run(const Problem& problem, const Settings& settings, const Observe
       r.converged = true;
       r.criterion = navtune_criterion(r.stationarity, settings.first_order);
     }
+  }
+  if (stopped_infeasible) {
+    r.success = false;
+    r.status = who + "stalled: no feasible point in " + std::to_string(infeasible_limit) +
+               " iterations (ten stagnation windows)";
   }
   if (stopped_at_stall) {
     r.success = r.converged;

@@ -141,6 +141,35 @@ TEST(Optimizer, TheFirstOrderTestUnderConstraintsIsKarushKuhnTucker) {
   EXPECT_TRUE(r.criterion.rfind("Ipopt's", 0) == 0 || r.criterion.find("(KKT)") != std::string::npos) << r.criterion;
 }
 
+// A constrained Ipopt run that finds no feasible point stops after ten stagnation windows (or
+// earlier, by Ipopt's own infeasibility test), never converged.
+TEST(Optimizer, AConstrainedRunThatFindsNoFeasiblePointStopsAndSaysSo) {
+  Problem p;
+  p.lower = {-2, -2};
+  p.upper = {2, 2};
+  p.start = {0.5, 0.5};
+  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
+    if (g) *g = {2 * x[0], 2 * x[1]};
+    return 1.0 + x[0] * x[0] + x[1] * x[1];
+  };
+  p.constraints.push_back([](const std::vector<double>& x, std::vector<double>* g) {  // never <= 0 in the box
+    if (g) *g = {-1.0, 0.0};
+    return 3.0 - x[0];
+  });
+  Settings s;
+  s.optimizer = "ipopt";
+  s.stagnation = {3, 1e-6};
+  s.max_iterations = 500;
+  const Result r = minimise(p, s);
+  EXPECT_FALSE(r.converged) << r.status;
+  EXPECT_FALSE(r.success) << r.status;
+  EXPECT_LE(r.iterations, 30) << r.status;
+  std::printf("  %s after %d iterations\n", r.status.c_str(), r.iterations);
+  EXPECT_TRUE(r.status.find("no feasible point in 30 iterations") != std::string::npos ||
+              r.status.find("infeasible") != std::string::npos)
+      << r.status;
+}
+
 TEST(Optimizer, LimitsAndFailuresAreReportedInWords) {
   Settings s;
   s.optimizer = "ipopt";

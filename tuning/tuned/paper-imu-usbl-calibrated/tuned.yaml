@@ -26,14 +26,14 @@ optimizer:
     "Q.az": {bound: lower, elasticity: 5.1146113194289775e-06}
     "R.imu0.orientation": {bound: lower, elasticity: 3.309562179994428e-07}
     "R.imu0.linear_acceleration": {bound: lower, elasticity: 8.53573182453653e-05}
-  iterations: 640
-  evaluations: 1000
+  iterations: 240
+  evaluations: 600
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
     - {origin: configured, value: 0.5100477886658841, converged: true, criterion: "navtune's first-order (KKT) test (feasible to 0.0001; largest elasticity of the Lagrangian's gradient in a parameter free to move 1.79e-06 <= 0.001, 1 of 4 constraints active)", iterations: 68, evaluations: 238, status: "Ipopt: stopped at a stall (best objective improved by less than 1e-05 relative over the last 10 iterations) where the first-order test holds"}
     - {origin: perturbed, value: 0.5100478033179701, converged: true, criterion: "navtune's first-order (KKT) test (feasible to 0.0001; largest elasticity of the Lagrangian's gradient in a parameter free to move 1.2e-05 <= 0.001, 1 of 4 constraints active)", iterations: 72, evaluations: 232, status: "Ipopt: stopped at a stall (best objective improved by less than 1e-05 relative over the last 10 iterations) where the first-order test holds"}
-    - {origin: perturbed, value: 2.5666481957812, converged: false, iterations: 500, evaluations: 530, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: perturbed, value: 2.566641421027025, converged: false, iterations: 100, evaluations: 130, status: "Ipopt: stalled: no feasible point in 100 iterations (ten stagnation windows)"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
            # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06

@@ -15,37 +15,42 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose0", value: 0.0022435444643798216}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "Q.vz": {bound: upper, elasticity: -0.0037880045725001395}
+    "R.twist0": {bound: lower, elasticity: 2.7959503447482747e-06}
   iterations: 20
-  evaluations: 43
+  evaluations: 44
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 139.49126943146217, converged: false, iterations: 20, evaluations: 43, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 139.49126943146217, converged: false, iterations: 20, evaluations: 44, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -9.010566440682215e-05, at_first_optimum: -1.1132661611802179e-09, frozen: false}
-    "Q.y": {at_start: -0.0007628034013635517, at_first_optimum: -1.813683763189395e-07, frozen: false}
-    "Q.z": {at_start: -0.015141243156512978, at_first_optimum: -6.076564443575238e-07, frozen: false}
-    "Q.roll": {at_start: 0.0018241841804944026, at_first_optimum: 2.2931266838023053e-05, frozen: false}
-    "Q.pitch": {at_start: 0.00026602136817653876, at_first_optimum: 7.460237314024082e-05, frozen: false}
-    "Q.yaw": {at_start: -6.314137007712006e-06, at_first_optimum: -5.010568303506308e-06, frozen: false}
-    "Q.vx": {at_start: 0.009939891256841199, at_first_optimum: 0.001538710175237824, frozen: false}
-    "Q.vy": {at_start: 0.22244222913400227, at_first_optimum: 1.3666871635948607e-05, frozen: false}
-    "Q.vz": {at_start: -0.011560439895913013, at_first_optimum: -0.0037880045725001395, frozen: false}
-    "Q.vroll": {at_start: -1.7406460210950354e-08, at_first_optimum: -4.025021013686176e-08, frozen: true}
-    "Q.vpitch": {at_start: 2.1419685650353524e-09, at_first_optimum: -2.405284276941969e-09, frozen: true}
-    "Q.vyaw": {at_start: -1.6365780677496218e-08, at_first_optimum: -3.6876416259835356e-08, frozen: true}
-    "Q.ax": {at_start: 1.848742986429446e-06, at_first_optimum: 6.037708755247475e-07, frozen: false}
-    "Q.ay": {at_start: -1.514778827937552e-05, at_first_optimum: -1.372111572501381e-06, frozen: false}
-    "Q.az": {at_start: 1.8525462041083628e-07, at_first_optimum: -5.997099001122683e-09, frozen: true}
-    "R.imu0.orientation": {at_start: -0.002409516236310302, at_first_optimum: -9.800573965164652e-05, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 3.164650232675069e-08, at_first_optimum: 7.953514958857677e-08, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.3206328992284631e-05, at_first_optimum: -3.859369937971651e-06, frozen: false}
-    "R.pose0": {at_start: -0.20677994022866109, at_first_optimum: 0.0022435444643798216, frozen: false}
-    "R.twist0": {at_start: -1.7305997228438983e-06, at_first_optimum: 2.7959503447482747e-06, frozen: false}
-    "R.pose2": {at_start: 0.0022796747270404038, at_first_optimum: 1.9362108896236388e-07, frozen: false}
+    "Q.x": {at_start: -9.010566440682215e-05, at_first_optimum: -1.1132661611802179e-09, flat: false}
+    "Q.y": {at_start: -0.0007628034013635517, at_first_optimum: -1.813683763189395e-07, flat: false}
+    "Q.z": {at_start: -0.015141243156512978, at_first_optimum: -6.076564443575238e-07, flat: false}
+    "Q.roll": {at_start: 0.0018241841804944026, at_first_optimum: 2.2931266838023053e-05, flat: false}
+    "Q.pitch": {at_start: 0.00026602136817653876, at_first_optimum: 7.460237314024082e-05, flat: false}
+    "Q.yaw": {at_start: -6.314137007712006e-06, at_first_optimum: -5.010568303506308e-06, flat: false}
+    "Q.vx": {at_start: 0.009939891256841199, at_first_optimum: 0.001538710175237824, flat: false}
+    "Q.vy": {at_start: 0.22244222913400227, at_first_optimum: 1.3666871635948607e-05, flat: false}
+    "Q.vz": {at_start: -0.011560439895913013, at_first_optimum: -0.0037880045725001395, flat: false}
+    "Q.vroll": {at_start: -1.7406460210950354e-08, at_first_optimum: -4.025021013686176e-08, flat: true}
+    "Q.vpitch": {at_start: 2.1419685650353524e-09, at_first_optimum: -2.405284276941969e-09, flat: true}
+    "Q.vyaw": {at_start: -1.6365780677496218e-08, at_first_optimum: -3.6876416259835356e-08, flat: true}
+    "Q.ax": {at_start: 1.848742986429446e-06, at_first_optimum: 6.037708755247475e-07, flat: false}
+    "Q.ay": {at_start: -1.514778827937552e-05, at_first_optimum: -1.372111572501381e-06, flat: false}
+    "Q.az": {at_start: 1.8525462041083628e-07, at_first_optimum: -5.997099001122683e-09, flat: true}
+    "R.imu0.orientation": {at_start: -0.002409516236310302, at_first_optimum: -9.800573965164652e-05, flat: false}
+    "R.imu0.angular_velocity": {at_start: 3.164650232675069e-08, at_first_optimum: 7.953514958857677e-08, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.3206328992284631e-05, at_first_optimum: -3.859369937971651e-06, flat: false}
+    "R.pose0": {at_start: -0.20677994022866109, at_first_optimum: 0.0022435444643798216, flat: false}
+    "R.twist0": {at_start: -1.7305997228438983e-06, at_first_optimum: 2.7959503447482747e-06, flat: false}
+    "R.pose2": {at_start: 0.0022796747270404038, at_first_optimum: 1.9362108896236388e-07, flat: false}
 objective:
   training_before: 182.9953105981341
   training_after: 139.49126943146217
@@ -61,6 +66,54 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 1719.225122365271, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.1941866962696678, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0020017533736358976, mean_limit: 0.0014756940922789476, mean: high, rho: [-0.4526048395753693, -0.04174039276485803, -0.004807964079879716, -0.00045923668510917216, -0.0002972133004571631], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 364478.69474338496, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.0012059791732338303, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.44974716014573063, -0.04375446782086749, -0.0053469673646639624, -0.00025416625803282444, 8.637292688227536e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 360242.9147235189, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 8.17693032370127e-06, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.48794417616011143, -0.00904442009423914, -0.001835430066398998, 0.0009325500648644919, 0.0001808585614013], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 420149.3663885631, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.022548729700547117, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -1.7216126431994706e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4998274258125088, -0.000600286112711422, 0.00030012967761069824, 0.0004489998064344668, -5.1943270658502725e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440707.2794040185, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -1.5795333223474684e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005434767246405, 0.0010777306247769802, -0.0010525386433727026, 0.0004396281301694254, 0.0007236259777584898], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441975.0047530558, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -1.1903628592073924e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49324820268337655, 0.0038156361425856627, 0.005145763790600117, 0.00456457718157704, 0.0031267767968274182], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 429306.8583564574, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 9.579531555629183, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -7.81802497924728e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5001508280878759, 0.0009777125374738932, -0.0011337665849429294, 0.00013733778537670789, 0.00010604756923005077], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441280.6142096729, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 1.7198368416908358e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5006623982476681, 0.0012576058401559873, -0.0006064567693318253, -0.00022606552042374922, 0.00014795512843498684], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442183.33990900416, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: -9.356272894452443e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.499557686852689, -0.0011186575750089345, 0.0018791891740603014, -0.0010383958022194863, 7.817766918392792e-06], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440240.92546240205, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.041824514584201854, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.004478176758566816, mean_limit: 0.0033000984173136086, mean: high, rho: [-0.4955517569671506, -0.028984929516942474, 0.03596274390282211, 0.0036903498021077703, -0.0029335872083429007], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 87383.8278661227, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 16.006360404844823, dof_sum: 505506, updates: 168502, rejected: 0, band: [2.9883156816535705, 3.011706802416458], verdict: high}
+      components:
+        "vx": {samples: 168402, skipped: 100, mean_sigma: 0.0021653884740287337, mean_limit: 0.004776111626590518, mean: pass, rho: [0.7842794518675509, 0.8359475788245806, 0.8361136011487703, 0.8359046857475803, 0.8352534267863443], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 574256.090089523, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 168402, skipped: 100, mean_sigma: -2.050314297382414, mean_limit: 0.004776111626590518, mean: low, rho: [0.7327477951249592, 0.7997893635361168, 0.7998025610659828, 0.7996884902808126, 0.7982539650613103], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 520964.60983315826, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 168402, skipped: 100, mean_sigma: 0.0032358597219100445, mean_limit: 0.004776111626590518, mean: pass, rho: [-0.10332234880920681, 0.003647730221916505, -0.00047663330830566465, 0.004759678232715304, -0.002536627126776465], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 1805.0842103184286, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 1.4397104459518275, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: low}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: -0.008534671716456197, mean_limit: 0.150322375554401, mean: pass, rho: [-0.22374574862421295, 0.08451305251642376, -0.042485136465690146, 0.031067787452077267, -0.04457516425202545], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 11.61939665286352, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.03062354152268979, mean_limit: 0.150322375554401, mean: pass, rho: [0.0617823845683174, 0.07106873039864225, 0.08000176350782824, -0.04141979567342019, 0.017423237713831263], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 3.478722876162255, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.2637709912846312, below: 0.08650180684475306, above: 0.6497272018706157, verdict: high}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.12894928850388862
   "Q.ay": 1.1214852194173772

@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vz", value: 0.0015504992701573374}
   iterations: 20
-  evaluations: 71
+  evaluations: 72
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 583.1013121898621, converged: false, iterations: 20, evaluations: 71, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 583.1013121898621, converged: false, iterations: 20, evaluations: 72, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.z": {at_start: -0.015158276764545158, at_first_optimum: 0.00025216070792189474, frozen: false}
-    "Q.roll": {at_start: 0.0020593584373515836, at_first_optimum: 1.1261616661116172e-05, frozen: false}
-    "Q.pitch": {at_start: 0.00013518429888131848, at_first_optimum: -0.00013552049712883308, frozen: false}
-    "Q.yaw": {at_start: -4.306909165529075e-06, at_first_optimum: -1.977266712818321e-06, frozen: false}
-    "Q.vx": {at_start: -0.0029146357992124354, at_first_optimum: 0.0009461045806359198, frozen: false}
-    "Q.vy": {at_start: 0.22415483686436594, at_first_optimum: 0.0010831977233657065, frozen: false}
-    "Q.vz": {at_start: -0.019693992674716002, at_first_optimum: -0.0015504992701573374, frozen: false}
-    "Q.vroll": {at_start: -4.724775455962969e-09, at_first_optimum: -1.1220749323034303e-08, frozen: true}
-    "Q.vpitch": {at_start: 1.0993358323281438e-09, at_first_optimum: -3.759411584912342e-09, frozen: true}
-    "Q.vyaw": {at_start: 4.722791323400322e-09, at_first_optimum: 2.6445753328763948e-08, frozen: true}
-    "Q.ax": {at_start: 8.73092372970417e-07, at_first_optimum: 4.1438365962562396e-07, frozen: true}
-    "Q.ay": {at_start: -9.923993668690381e-06, at_first_optimum: -1.032128330928895e-05, frozen: false}
-    "Q.az": {at_start: 1.436961196235094e-07, at_first_optimum: 1.0389289483764489e-07, frozen: true}
-    "R.imu0.orientation": {at_start: -0.0025001248103010947, at_first_optimum: 0.00012371102059568925, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -1.079789929436608e-09, at_first_optimum: -1.1469171214556255e-08, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 8.968475460700758e-06, at_first_optimum: -5.765080314452497e-05, frozen: false}
-    "R.pose0": {at_start: -0.1860959964695332, at_first_optimum: 0.0003425219425364052, frozen: false}
-    "R.twist0": {at_start: 1.789054333028163e-05, at_first_optimum: -0.0010034792688594146, frozen: false}
+    "Q.x": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.z": {at_start: -0.015158276764545158, at_first_optimum: 0.00025216070792189474, flat: false}
+    "Q.roll": {at_start: 0.0020593584373515836, at_first_optimum: 1.1261616661116172e-05, flat: false}
+    "Q.pitch": {at_start: 0.00013518429888131848, at_first_optimum: -0.00013552049712883308, flat: false}
+    "Q.yaw": {at_start: -4.306909165529075e-06, at_first_optimum: -1.977266712818321e-06, flat: false}
+    "Q.vx": {at_start: -0.0029146357992124354, at_first_optimum: 0.0009461045806359198, flat: false}
+    "Q.vy": {at_start: 0.22415483686436594, at_first_optimum: 0.0010831977233657065, flat: false}
+    "Q.vz": {at_start: -0.019693992674716002, at_first_optimum: -0.0015504992701573374, flat: false}
+    "Q.vroll": {at_start: -4.724775455962969e-09, at_first_optimum: -1.1220749323034303e-08, flat: true}
+    "Q.vpitch": {at_start: 1.0993358323281438e-09, at_first_optimum: -3.759411584912342e-09, flat: true}
+    "Q.vyaw": {at_start: 4.722791323400322e-09, at_first_optimum: 2.6445753328763948e-08, flat: true}
+    "Q.ax": {at_start: 8.73092372970417e-07, at_first_optimum: 4.1438365962562396e-07, flat: true}
+    "Q.ay": {at_start: -9.923993668690381e-06, at_first_optimum: -1.032128330928895e-05, flat: false}
+    "Q.az": {at_start: 1.436961196235094e-07, at_first_optimum: 1.0389289483764489e-07, flat: true}
+    "R.imu0.orientation": {at_start: -0.0025001248103010947, at_first_optimum: 0.00012371102059568925, flat: false}
+    "R.imu0.angular_velocity": {at_start: -1.079789929436608e-09, at_first_optimum: -1.1469171214556255e-08, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 8.968475460700758e-06, at_first_optimum: -5.765080314452497e-05, flat: false}
+    "R.pose0": {at_start: -0.1860959964695332, at_first_optimum: 0.0003425219425364052, flat: false}
+    "R.twist0": {at_start: 1.789054333028163e-05, at_first_optimum: -0.0010034792688594146, flat: false}
 objective:
   training_before: 803.1393247556881
   training_after: 583.1013121898621
@@ -55,6 +57,48 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [68.11490895267336, 299.57038040472, 1306.2694169567822, 126.3812727047842, 15230.595223858181, 53.12754686012341, 373.2894436045795, 68.58000799443911, 28.46981325210191, 21.50559649834001]
   y: [400.65159935236096, 51.45764918739211, 2149.941041836433, 5696.5917705804, 2754.0198171066577, 11734.573708248716, 109.79253987337671, 50.1554287977338, 6383.610270803369, 4977.286744704005]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.10541269052398554, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0013446357336636607, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.49675208605421173, -0.002239517984231168, -0.0007072416186227806, -3.162142735030333e-05, -0.0004081137819177348], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 416737.8940096983, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.00036938809087370906, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.49980584835337355, 0.0009865198053684218, -0.0007684376233070625, 0.00028564443082996013, -0.00017616209145881426], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 421870.5148740742, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 1.0962282608346135e-05, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4952389193760037, -0.0019582720742512623, -0.001719236982654453, 0.0009486504510977023, 0.00010306023568319448], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 414206.3595942272, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.022129269397005904, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -4.038840680721658e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49976618874952605, -0.0006001092101549464, 0.00026735393835708557, 0.00031439857592682454, -1.0521876906535429e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421804.12979505, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -5.925445411845879e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005638831078225, 0.0011052636062002191, -0.0009748327321874242, 0.00028348919652508526, 0.0007980113955557094], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423155.6974138638, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -1.1026445165498807e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4928231400313392, 0.0037622929514052874, 0.005499031350532012, 0.004739605950750018, 0.003227750004672043], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 410295.26711698365, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 9.72452983174501, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.31964475947274e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4986953195254741, -0.000545330837682206, -0.0010398826479322218, 0.0001517242471445715, -3.460914921979797e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 419999.9100489484, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 6.151682737884187e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4988504414420052, -0.0004885588448877949, -0.0006528423791201208, -0.00022538083455697842, 3.8321653462678514e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420260.07757766463, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: -4.532671214882997e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4980729603207349, -0.0027300913806793123, 0.002145644798405927, -0.0011686356484297315, -0.0002738682427767014], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 418972.697484443, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.18631619991969542, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.005631275685205166, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.5367945897676628, 0.11461994716229387, -0.004448088063802197, 0.003804115244549528, -0.0027933166652110387], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 101756.26301807314, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 55.979769500924995, dof_sum: 484176, updates: 161392, rejected: 0, band: [2.9880613341303706, 3.0119621404573866], verdict: high}
+      components:
+        "vx": {samples: 161292, skipped: 100, mean_sigma: 0.0026465842673445068, mean_limit: 0.004880245587428448, mean: pass, rho: [0.7532961375922419, 0.8032814423971415, 0.8033610530800538, 0.8028897424862377, 0.8026211613587859], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 507678.14466619643, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 161292, skipped: 100, mean_sigma: -4.081918295162628, mean_limit: 0.004880245587428448, mean: low, rho: [0.9478307810659781, 0.9435938871725844, 0.9418073017919985, 0.9409055319148979, 0.9402106016335964], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 717093.391770721, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 161292, skipped: 100, mean_sigma: 0.0032084457070822667, mean_limit: 0.004880245587428448, mean: pass, rho: [0.11923615531665688, 0.0019010361141670185, 0.0015265805295240993, 0.0016636452826848393, -0.005079727722146059], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 2298.869760765684, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.00821552808822441, below: 0.012671156835171341, above: 0.9791133150766043, verdict: high}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.20958236196583244
   "Q.ay": 0.2335886866376858

@@ -15,38 +15,43 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.004389390365447761}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "Q.x": {bound: lower, elasticity: 1.1112359854842992e-08}
+    "Q.vy": {bound: upper, elasticity: -0.0029733193001916383}
   iterations: 20
-  evaluations: 65
+  evaluations: 66
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 1.9122616679804199, converged: false, iterations: 20, evaluations: 65, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 1.9122616679804199, converged: false, iterations: 20, evaluations: 66, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0.004954404283183602, at_first_optimum: 1.1112359854842987e-08, frozen: false}
-    "Q.y": {at_start: -0.10840648581496888, at_first_optimum: 4.057448632655788e-06, frozen: false}
-    "Q.z": {at_start: -3.502947114814536e-05, at_first_optimum: 0.00021911810885082874, frozen: false}
-    "Q.roll": {at_start: 2.7437506505420962e-06, at_first_optimum: 3.582140573851002e-05, frozen: false}
-    "Q.pitch": {at_start: 1.7178169784885892e-05, at_first_optimum: 8.063575168176007e-05, frozen: false}
-    "Q.yaw": {at_start: 2.03115763672461e-05, at_first_optimum: 0.00010294935732209656, frozen: false}
-    "Q.vx": {at_start: 0.03250339599861655, at_first_optimum: -0.00025264026577797807, frozen: false}
-    "Q.vy": {at_start: -0.18936690378261503, at_first_optimum: -0.002973319300191637, frozen: false}
-    "Q.vz": {at_start: -0.00013366133530466905, at_first_optimum: -0.001046027068283023, frozen: false}
-    "Q.vroll": {at_start: -1.8449698598251242e-09, at_first_optimum: -9.990600907053272e-10, frozen: true}
-    "Q.vpitch": {at_start: -1.5578337536391304e-10, at_first_optimum: -1.2006960388873982e-09, frozen: true}
-    "Q.vyaw": {at_start: 6.157743952053526e-10, at_first_optimum: 1.5337656810165015e-09, frozen: true}
-    "Q.ax": {at_start: 1.211736129063547e-06, at_first_optimum: 3.4373659640241948e-06, frozen: false}
-    "Q.ay": {at_start: -4.342679425875837e-07, at_first_optimum: 4.28274692596605e-07, frozen: true}
-    "Q.az": {at_start: -2.678730288688912e-10, at_first_optimum: 1.4694685919199108e-08, frozen: true}
-    "R.imu0.orientation": {at_start: -9.897577896580171e-05, at_first_optimum: -0.0002965661657783008, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 1.3852815033821553e-09, at_first_optimum: 6.713898431207219e-10, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -8.700270269733616e-07, at_first_optimum: -3.885743708840939e-06, frozen: false}
-    "R.pose0": {at_start: -0.0006948688393063514, at_first_optimum: -0.00020446865595973043, frozen: false}
-    "R.twist0": {at_start: -0.0020666120025596762, at_first_optimum: 4.7923768066004015e-06, frozen: false}
-    "R.pose1": {at_start: 0.26342902265751755, at_first_optimum: 0.00438939036544776, frozen: false}
-    "R.pose2": {at_start: -0.0001244265808748736, at_first_optimum: -6.3749045456421e-05, frozen: false}
+    "Q.x": {at_start: 0.004954404283183602, at_first_optimum: 1.1112359854842987e-08, flat: false}
+    "Q.y": {at_start: -0.10840648581496888, at_first_optimum: 4.057448632655788e-06, flat: false}
+    "Q.z": {at_start: -3.502947114814536e-05, at_first_optimum: 0.00021911810885082874, flat: false}
+    "Q.roll": {at_start: 2.7437506505420962e-06, at_first_optimum: 3.582140573851002e-05, flat: false}
+    "Q.pitch": {at_start: 1.7178169784885892e-05, at_first_optimum: 8.063575168176007e-05, flat: false}
+    "Q.yaw": {at_start: 2.03115763672461e-05, at_first_optimum: 0.00010294935732209656, flat: false}
+    "Q.vx": {at_start: 0.03250339599861655, at_first_optimum: -0.00025264026577797807, flat: false}
+    "Q.vy": {at_start: -0.18936690378261503, at_first_optimum: -0.002973319300191637, flat: false}
+    "Q.vz": {at_start: -0.00013366133530466905, at_first_optimum: -0.001046027068283023, flat: false}
+    "Q.vroll": {at_start: -1.8449698598251242e-09, at_first_optimum: -9.990600907053272e-10, flat: true}
+    "Q.vpitch": {at_start: -1.5578337536391304e-10, at_first_optimum: -1.2006960388873982e-09, flat: true}
+    "Q.vyaw": {at_start: 6.157743952053526e-10, at_first_optimum: 1.5337656810165015e-09, flat: true}
+    "Q.ax": {at_start: 1.211736129063547e-06, at_first_optimum: 3.4373659640241948e-06, flat: false}
+    "Q.ay": {at_start: -4.342679425875837e-07, at_first_optimum: 4.28274692596605e-07, flat: true}
+    "Q.az": {at_start: -2.678730288688912e-10, at_first_optimum: 1.4694685919199108e-08, flat: true}
+    "R.imu0.orientation": {at_start: -9.897577896580171e-05, at_first_optimum: -0.0002965661657783008, flat: false}
+    "R.imu0.angular_velocity": {at_start: 1.3852815033821553e-09, at_first_optimum: 6.713898431207219e-10, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -8.700270269733616e-07, at_first_optimum: -3.885743708840939e-06, flat: false}
+    "R.pose0": {at_start: -0.0006948688393063514, at_first_optimum: -0.00020446865595973043, flat: false}
+    "R.twist0": {at_start: -0.0020666120025596762, at_first_optimum: 4.7923768066004015e-06, flat: false}
+    "R.pose1": {at_start: 0.26342902265751755, at_first_optimum: 0.00438939036544776, flat: false}
+    "R.pose2": {at_start: -0.0001244265808748736, at_first_optimum: -6.3749045456421e-05, flat: false}
 objective:
   training_before: 2.740836481063105
   training_after: 1.9122616679804199
@@ -62,6 +67,60 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 2.945390711021097, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.06090971499187597, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0014370268070187223, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.32345196247656155, -0.11241537739657129, -0.04084171590683866, -0.014478402686488652, -0.005190782415648671], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 210207.51802447694, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.001219453511901683, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.2582514632387401, -0.12226899256664264, -0.06002949730777752, -0.028374449857710832, -0.013150700441875114], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 152104.11591692836, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 1.5964376797385073e-05, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.2865841180225427, -0.11861221956853374, -0.051372991595044167, -0.01996493176285955, -0.00781568632669807], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 175165.38033058346, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.021346786607248164, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -1.5222549661484444e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4998323398445014, -0.0005953688751290596, 0.0003001313054409596, 0.0004489888113873055, -5.194098183271739e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440715.93462596304, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -1.408387253755295e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005484891150449, 0.001082745071914027, -0.0010525385701803192, 0.00043962477301742834, 0.0007236325853890303], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441983.87559789425, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -1.0602435049540506e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4932532961737645, 0.003820405442249234, 0.0051456315278639395, 0.004564451508543618, 0.003126653177789894], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 429315.7806571125, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 10.00699730477945, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -6.132721260580511e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4988066804750565, -0.0003593987715885389, -0.0011398439208567305, 0.00013492367593457793, 0.00010823449097134878], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 438910.5188565544, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 3.866121925419661e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49863838112517866, -0.000758132736895869, -0.0006133272725259387, -0.00022886043186810158, 0.00014847201011986705], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 438613.6264659948, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: -8.337268199397061e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4981160634445099, -0.002551389304486046, 0.001872321907437771, -0.0010359919205986683, 3.505662821877454e-06], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 437712.97846654983, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.01041113757984707, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.02141598720966655, mean_limit: 0.0033000984173136086, mean: high, rho: [0.24307436948081482, 0.24692059571845007, 0.2397769857545781, 0.2413257491241903, 0.23244953167704804], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 102236.94427914209, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 0.08350325669837196, dof_sum: 505506, updates: 168502, rejected: 0, band: [2.9883156816535705, 3.011706802416458], verdict: low}
+      components:
+        "vx": {samples: 168402, skipped: 100, mean_sigma: 0.015404630490514352, mean_limit: 0.004776111626590518, mean: high, rho: [0.7990061661403607, 0.8518515391550195, 0.8521417424965801, 0.851981527272938, 0.8512897873811995], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 596388.5266262707, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 168402, skipped: 100, mean_sigma: -0.005089883431466652, mean_limit: 0.004776111626590518, mean: low, rho: [0.6628937075134307, 0.723901704178149, 0.7245979790146235, 0.7237422600604807, 0.7229066491391593], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 426965.1701569735, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 168402, skipped: 100, mean_sigma: 0.17282289808127427, mean_limit: 0.004776111626590518, mean: high, rho: [0.745798286990469, 0.8285014674127241, 0.8285643384949084, 0.8291709881444317, 0.8267013074909773], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 555853.0050578348, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.0968565574153188, dof_sum: 68580, updates: 34290, rejected: 0, band: [1.9788865901300285, 2.021223897003658], verdict: low}
+      components:
+        "x": {samples: 34190, skipped: 100, mean_sigma: -0.0009438972981279013, mean_limit: 0.010599821226003144, mean: pass, rho: [0.5214427453074361, 0.42543129460798457, 0.33735017650067833, 0.2435063226093831, 0.17087249734511104], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 22415.928167405476, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 34190, skipped: 100, mean_sigma: 0.0005176313742186582, mean_limit: 0.010599821226003144, mean: pass, rho: [0.29178440654712845, 0.25976133623921216, 0.22172847164811849, 0.18271276187693458, 0.15839101899463937], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 8904.714866300132, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 11.534372534033318, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: high}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: -0.04507402974340024, mean_limit: 0.150322375554401, mean: pass, rho: [0.025228638643779895, 0.08630674698040787, 0.0059593508396825375, 0.04309413055281985, -0.0549920381571657], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 2.730348708357379, ljung_box_limit: 11.070497693516351, whiteness: pass}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.006514543986608628, mean_limit: 0.150322375554401, mean: pass, rho: [-0.09812343202475125, -0.023964889219151714, 0.040120698416095085, -0.06517361206093966, 0.009686263576379995], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 3.1859443858998326, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.3625593424502232, below: 0.6337277687238716, above: 0.0037128888259051938, verdict: low}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0.8750797137391058, below: 0.10988450364911784, above: 0.015035782611776377, verdict: low}
 values:
   "Q.ax": 0.20798358477473247
   "Q.ay": 0.22013010660939766

@@ -15,37 +15,39 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vy", value: 0.0018830093106811648}
   iterations: 20
-  evaluations: 89
+  evaluations: 90
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 2.06596475331622, converged: false, iterations: 20, evaluations: 89, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 2.06596475331622, converged: false, iterations: 20, evaluations: 90, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0.0014342621867002774, at_first_optimum: -0.0002069949028385977, frozen: false}
-    "Q.y": {at_start: -0.12321261886282533, at_first_optimum: 8.601041374218072e-06, frozen: false}
-    "Q.z": {at_start: -5.706288921944079e-05, at_first_optimum: 4.877985959899195e-05, frozen: false}
-    "Q.roll": {at_start: 3.011525968533285e-06, at_first_optimum: 5.6126249364608665e-06, frozen: false}
-    "Q.pitch": {at_start: 1.738869549580225e-05, at_first_optimum: 1.9642300173430914e-05, frozen: false}
-    "Q.yaw": {at_start: 2.0932449872637737e-05, at_first_optimum: -8.632157947909546e-06, frozen: false}
-    "Q.vx": {at_start: 0.027586467938583912, at_first_optimum: -0.0005091560444614149, frozen: false}
-    "Q.vy": {at_start: -0.21962320882035133, at_first_optimum: 0.0018830093106811648, frozen: false}
-    "Q.vz": {at_start: -0.0001992277871387199, at_first_optimum: 8.234249299166732e-05, frozen: false}
-    "Q.vroll": {at_start: -1.7022078735902836e-09, at_first_optimum: -1.2558637316326059e-09, frozen: true}
-    "Q.vpitch": {at_start: -2.1825638814963396e-10, at_first_optimum: -1.0994568591895391e-09, frozen: true}
-    "Q.vyaw": {at_start: 2.9693674795118526e-09, at_first_optimum: 1.8508264628587183e-09, frozen: true}
-    "Q.ax": {at_start: 1.067769786401402e-06, at_first_optimum: 3.746481022899823e-06, frozen: false}
-    "Q.ay": {at_start: 1.0938799161012661e-07, at_first_optimum: 5.721216723955367e-07, frozen: true}
-    "Q.az": {at_start: 8.941767933481986e-10, at_first_optimum: 2.7833079045928407e-09, frozen: true}
-    "R.imu0.orientation": {at_start: -0.00010826503486993389, at_first_optimum: -9.529955098172986e-05, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -1.0486163087202022e-09, at_first_optimum: 5.014002065477802e-10, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -1.294845763043189e-06, at_first_optimum: -4.35108329403421e-06, frozen: false}
-    "R.pose0": {at_start: -0.0005628463573822918, at_first_optimum: -3.405916652499118e-05, frozen: false}
-    "R.twist0": {at_start: -0.0024321387791872194, at_first_optimum: 1.8934219138776436e-05, frozen: false}
-    "R.pose1": {at_start: 0.31713342257905835, at_first_optimum: -0.0012127500891026418, frozen: false}
+    "Q.x": {at_start: 0.0014342621867002774, at_first_optimum: -0.0002069949028385977, flat: false}
+    "Q.y": {at_start: -0.12321261886282533, at_first_optimum: 8.601041374218072e-06, flat: false}
+    "Q.z": {at_start: -5.706288921944079e-05, at_first_optimum: 4.877985959899195e-05, flat: false}
+    "Q.roll": {at_start: 3.011525968533285e-06, at_first_optimum: 5.6126249364608665e-06, flat: false}
+    "Q.pitch": {at_start: 1.738869549580225e-05, at_first_optimum: 1.9642300173430914e-05, flat: false}
+    "Q.yaw": {at_start: 2.0932449872637737e-05, at_first_optimum: -8.632157947909546e-06, flat: false}
+    "Q.vx": {at_start: 0.027586467938583912, at_first_optimum: -0.0005091560444614149, flat: false}
+    "Q.vy": {at_start: -0.21962320882035133, at_first_optimum: 0.0018830093106811648, flat: false}
+    "Q.vz": {at_start: -0.0001992277871387199, at_first_optimum: 8.234249299166732e-05, flat: false}
+    "Q.vroll": {at_start: -1.7022078735902836e-09, at_first_optimum: -1.2558637316326059e-09, flat: true}
+    "Q.vpitch": {at_start: -2.1825638814963396e-10, at_first_optimum: -1.0994568591895391e-09, flat: true}
+    "Q.vyaw": {at_start: 2.9693674795118526e-09, at_first_optimum: 1.8508264628587183e-09, flat: true}
+    "Q.ax": {at_start: 1.067769786401402e-06, at_first_optimum: 3.746481022899823e-06, flat: false}
+    "Q.ay": {at_start: 1.0938799161012661e-07, at_first_optimum: 5.721216723955367e-07, flat: true}
+    "Q.az": {at_start: 8.941767933481986e-10, at_first_optimum: 2.7833079045928407e-09, flat: true}
+    "R.imu0.orientation": {at_start: -0.00010826503486993389, at_first_optimum: -9.529955098172986e-05, flat: false}
+    "R.imu0.angular_velocity": {at_start: -1.0486163087202022e-09, at_first_optimum: 5.014002065477802e-10, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -1.294845763043189e-06, at_first_optimum: -4.35108329403421e-06, flat: false}
+    "R.pose0": {at_start: -0.0005628463573822918, at_first_optimum: -3.405916652499118e-05, flat: false}
+    "R.twist0": {at_start: -0.0024321387791872194, at_first_optimum: 1.8934219138776436e-05, flat: false}
+    "R.pose1": {at_start: 0.31713342257905835, at_first_optimum: -0.0012127500891026418, flat: false}
 objective:
   training_before: 3.085781033077802
   training_after: 2.06596475331622
@@ -56,6 +58,54 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.8291893058671855, 0.8873379032819468, 0.8484548107204044, 1.188778459434469, 0.8609411938623069, 0.8452931414703871, 2.395764434979238, 1.2666843232671374, 0.5297237286681394, 0.9790640803623535]
   y: [1.1885688468318818, 1.887669805601889, 1.5742574849589308, 2.3842230637405084, 1.375468969197621, 1.6449640234178613, 1.327685943809058, 1.1847492518143106, 1.9449388870772446, 1.869680058204628]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.05724689720132491, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0011055644014700704, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.35140493675119283, -0.10274502240098715, -0.03164016551340956, -0.009543784858629422, -0.0030296643541548643], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 228227.75515112482, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.0017539585335253963, mean_limit: 0.0015082135503357431, mean: low, rho: [-0.1854396539520871, -0.11348169601949933, -0.07179459208006739, -0.04408621385393228, -0.02693600766205577], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 93034.58801481908, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 2.429865988121027e-05, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.1897992301205327, -0.11319292702319589, -0.07004495873800541, -0.04032538872002737, -0.02342788246789886], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 94433.07755256761, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.021716227628529667, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -3.752407482533453e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49976847612831127, -0.000597820989159916, 0.00026735533149554205, 0.0003143937553410581, -1.052049854576858e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421807.98627136316, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -5.4943760006557076e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.500566172554224, 0.0011075535311707834, -0.0009748341436035193, 0.0002834887523311288, 0.0007980114253065481], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423159.5767436517, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -1.0361926285145967e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.492825512614316, 0.0037645068116647297, 0.005498967101716487, 0.004739546876237336, 0.003227690002455326], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 410299.24176097097, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 9.249861485966834, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.2689529864572398e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4988824181623771, -0.0003596430398357138, -0.001038605643876081, 0.00015207219993874165, -3.4939284609909234e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420314.82731039915, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 5.54621846742665e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4989023967921165, -0.00043698310402913253, -0.0006525022783432909, -0.00022529365309241492, 3.829974356559226e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420347.54075255775, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: -4.260246285412654e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.498346649718212, -0.002458790635636349, 0.002147638213552581, -0.0011690128903691283, -0.00027312968966381536], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 419430.8849306791, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.042683254770180735, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.02281095920105539, mean_limit: 0.0033728375282347073, mean: high, rho: [0.006112480396779709, 0.01627554269028962, 0.011821102844634656, 0.018658045114135123, 0.011898546191633275], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 314.6465657943903, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 0.18080825321014943, dof_sum: 484176, updates: 161392, rejected: 0, band: [2.9880613341303706, 3.0119621404573866], verdict: low}
+      components:
+        "vx": {samples: 161292, skipped: 100, mean_sigma: 0.046323437055992456, mean_limit: 0.004880245587428448, mean: high, rho: [0.8008199508528628, 0.8531209709540093, 0.8536858357282263, 0.8533666999645837, 0.8528380602120347], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 573262.5471675594, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 161292, skipped: 100, mean_sigma: -0.015476819521776148, mean_limit: 0.004880245587428448, mean: low, rho: [0.645172993949337, 0.7044543159994769, 0.7048781518266181, 0.7043606676382871, 0.7040764349340326], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 387373.5789238313, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 161292, skipped: 100, mean_sigma: 0.13953190401675225, mean_limit: 0.004880245587428448, mean: high, rho: [0.720835093618586, 0.8053684539804865, 0.8050636585051995, 0.8057662954618975, 0.8035534625242629], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 501930.97149140545, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 1.0470692638355004, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: -0.0014335439338655164, mean_limit: 0.01083564372382444, mean: pass, rho: [0.5170573281229908, 0.42051682569041743, 0.328062490308423, 0.2312165762094441, 0.15690269542000013], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 20622.730001265965, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: -0.0014518853910888319, mean_limit: 0.01083564372382444, mean: pass, rho: [0.2873108512165558, 0.2505123454962432, 0.21431795628865344, 0.1745897553655739, 0.1461282084753995], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 7959.040371287301, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.06886240840796388, below: 0.007667826215676116, above: 0.92346976537636, verdict: high}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.08172600103619274, below: 0, above: 0.9182739989638072, verdict: high}
 values:
   "Q.ax": 0.2267242128328841
   "Q.ay": 0.23722375077256938

@@ -15,37 +15,41 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vy", value: 0.004574851628265812}
+  at_bounds:  # held there by a gradient pointing out of the box: the bound or the model limits the fit
+    "R.twist0": {bound: lower, elasticity: 9.075869715006947e-08}
   iterations: 20
-  evaluations: 68
+  evaluations: 69
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 0.6509159458623787, converged: false, iterations: 20, evaluations: 68, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 0.6509159458623787, converged: false, iterations: 20, evaluations: 69, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0.007830489856078102, at_first_optimum: 0.004009258755932656, frozen: false}
-    "Q.y": {at_start: -0.13802048446124449, at_first_optimum: -0.001829568837976872, frozen: false}
-    "Q.z": {at_start: 5.8186718816139385e-05, at_first_optimum: 7.176931833973396e-07, frozen: false}
-    "Q.roll": {at_start: -1.2662350045020398e-06, at_first_optimum: -1.0655327380319863e-05, frozen: false}
-    "Q.pitch": {at_start: 6.9546369376812745e-06, at_first_optimum: -3.222836041700268e-05, frozen: false}
-    "Q.yaw": {at_start: 1.1973002561166323e-05, at_first_optimum: 0.00012174846751116466, frozen: false}
-    "Q.vx": {at_start: 0.05014367386439592, at_first_optimum: -0.003958128430332357, frozen: false}
-    "Q.vy": {at_start: -0.21859989712112546, at_first_optimum: 0.004574851628265812, frozen: false}
-    "Q.vz": {at_start: 1.6620000078857578e-05, at_first_optimum: 6.497400070809002e-05, frozen: false}
-    "Q.vroll": {at_start: -1.9520543629975893e-09, at_first_optimum: -6.88993451379922e-10, frozen: true}
-    "Q.vpitch": {at_start: -2.978693264918255e-10, at_first_optimum: -7.920217372600787e-10, frozen: true}
-    "Q.vyaw": {at_start: 1.6502919081901633e-09, at_first_optimum: -6.153214472709331e-10, frozen: true}
-    "Q.ax": {at_start: 6.238044833412863e-07, at_first_optimum: 1.5259743762190854e-06, frozen: false}
-    "Q.ay": {at_start: 3.9345353984198367e-07, at_first_optimum: -9.901567721139459e-09, frozen: true}
-    "Q.az": {at_start: 3.121874240261581e-11, at_first_optimum: -4.141818094673331e-10, frozen: true}
-    "R.imu0.orientation": {at_start: -9.062741611442189e-05, at_first_optimum: -0.0012219176097593338, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 5.997295183103478e-10, at_first_optimum: 2.1084556651239224e-09, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -1.1174944218182665e-06, at_first_optimum: -1.5309675287422382e-06, frozen: false}
-    "R.pose0": {at_start: 9.881015193823251e-05, at_first_optimum: 0.0013129931785246184, frozen: false}
-    "R.twist0": {at_start: -0.002594055450450257, at_first_optimum: 9.075869715006947e-08, frozen: false}
-    "R.pose1": {at_start: 0.3011397227363088, at_first_optimum: -0.003032087810427197, frozen: false}
+    "Q.x": {at_start: 0.007830489856078102, at_first_optimum: 0.004009258755932656, flat: false}
+    "Q.y": {at_start: -0.13802048446124449, at_first_optimum: -0.001829568837976872, flat: false}
+    "Q.z": {at_start: 5.8186718816139385e-05, at_first_optimum: 7.176931833973396e-07, flat: false}
+    "Q.roll": {at_start: -1.2662350045020398e-06, at_first_optimum: -1.0655327380319863e-05, flat: false}
+    "Q.pitch": {at_start: 6.9546369376812745e-06, at_first_optimum: -3.222836041700268e-05, flat: false}
+    "Q.yaw": {at_start: 1.1973002561166323e-05, at_first_optimum: 0.00012174846751116466, flat: false}
+    "Q.vx": {at_start: 0.05014367386439592, at_first_optimum: -0.003958128430332357, flat: false}
+    "Q.vy": {at_start: -0.21859989712112546, at_first_optimum: 0.004574851628265812, flat: false}
+    "Q.vz": {at_start: 1.6620000078857578e-05, at_first_optimum: 6.497400070809002e-05, flat: false}
+    "Q.vroll": {at_start: -1.9520543629975893e-09, at_first_optimum: -6.88993451379922e-10, flat: true}
+    "Q.vpitch": {at_start: -2.978693264918255e-10, at_first_optimum: -7.920217372600787e-10, flat: true}
+    "Q.vyaw": {at_start: 1.6502919081901633e-09, at_first_optimum: -6.153214472709331e-10, flat: true}
+    "Q.ax": {at_start: 6.238044833412863e-07, at_first_optimum: 1.5259743762190854e-06, flat: false}
+    "Q.ay": {at_start: 3.9345353984198367e-07, at_first_optimum: -9.901567721139459e-09, flat: true}
+    "Q.az": {at_start: 3.121874240261581e-11, at_first_optimum: -4.141818094673331e-10, flat: true}
+    "R.imu0.orientation": {at_start: -9.062741611442189e-05, at_first_optimum: -0.0012219176097593338, flat: false}
+    "R.imu0.angular_velocity": {at_start: 5.997295183103478e-10, at_first_optimum: 2.1084556651239224e-09, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -1.1174944218182665e-06, at_first_optimum: -1.5309675287422382e-06, flat: false}
+    "R.pose0": {at_start: 9.881015193823251e-05, at_first_optimum: 0.0013129931785246184, flat: false}
+    "R.twist0": {at_start: -0.002594055450450257, at_first_optimum: 9.075869715006947e-08, flat: false}
+    "R.pose1": {at_start: 0.3011397227363088, at_first_optimum: -0.003032087810427197, flat: false}
 objective:
   training_before: 1.0117325673861859
   training_after: 0.6509159458623787
@@ -56,6 +60,54 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.1305215140393172, 0.30327599177337033, 0.22975765316765276, 0.5810890680789516, 0.23647603812863788, 0.24418226518607658, 0.6794131083217839, 0.25525779824965333, 0.20503666933699233, 0.3042450878718454]
   y: [0.2678135978351953, 0.49240794704806423, 0.3675681543107846, 0.5331218183001338, 0.40778450783495923, 0.5192496855332418, 0.4135030520848839, 0.291318800904045, 0.5604565078968201, 0.5651383818470006]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.015694842783396203, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0009983558261309727, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.23832866340383177, -0.12245285246640314, -0.06525644700127646, -0.03420877645727072, -0.017850008861787708], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 130952.69491440858, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.002053935529325593, mean_limit: 0.0015082135503357431, mean: low, rho: [-0.07095590983868845, -0.05559316623559557, -0.04629335203168097, -0.03678958111932436, -0.02915902117666233], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 21062.86971572086, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 3.3934400174095105e-05, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.04654491540879022, -0.035787783631580805, -0.02969220077306846, -0.020837196097421816, -0.01459890574585623], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 8403.66458838737, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.02134597207537181, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -3.401242007211396e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4997712885965953, -0.0005950072501841064, 0.0002673558495199136, 0.00031438986479680707, -1.052120320843425e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421812.7280875572, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -5.0349434203966416e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005689841751882, 0.0011103681718496183, -0.0009748362477627019, 0.00028348806863917635, 0.0007980132395238348], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423164.34093041124, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -9.435776131143151e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4928284252250024, 0.003767225938552613, 0.0054988877591819795, 0.004739472580269411, 0.0032276158418601303], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 410304.12110399455, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 7.794231759531388, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.1752617392200028e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4992182134527922, -2.602868822000898e-05, -0.0010366610795234448, 0.00015269366313184167, -3.5532339665261004e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420880.6148852358, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 5.023112771415012e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4992968790116857, -4.508093393642655e-05, -0.0006502802244738282, -0.00022462786630623655, 3.81440175155807e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421012.2150629174, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: -3.878466487377332e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4987202415958391, -0.0020879731232419435, 0.002149878925501196, -0.001169533050308619, -0.0002721211294152348], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420057.12338567147, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.2103506417748724, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.017594430099025015, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.3528739483562186, -0.0923750671715639, -0.020891300933775073, -0.011369885469426284, -0.005068352285586879], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 45130.80635948425, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 0.3807562076754993, dof_sum: 484176, updates: 161392, rejected: 0, band: [2.9880613341303706, 3.0119621404573866], verdict: low}
+      components:
+        "vx": {samples: 161292, skipped: 100, mean_sigma: 0.03886227457624475, mean_limit: 0.004880245587428448, mean: high, rho: [0.8017359710596229, 0.855129778614907, 0.8554969846226169, 0.8551715835386287, 0.8547388976463073], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 575573.4882704916, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 161292, skipped: 100, mean_sigma: -0.0553419463791972, mean_limit: 0.004880245587428448, mean: low, rho: [0.7377114673621846, 0.8064050294424494, 0.8064248876218291, 0.8061920872450785, 0.8046462507110151], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 506919.14067808434, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 161292, skipped: 100, mean_sigma: 0.01925956301875803, mean_limit: 0.004880245587428448, mean: high, rho: [-0.22319879002013754, -0.04044616794017083, -0.008459849809936684, 0.004664035298002949, 0.0033545242471496603], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 8316.557583298138, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.9155696668846807, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: 0.00310301449188237, mean_limit: 0.01083564372382444, mean: pass, rho: [0.283012798649937, 0.2328446933843109, 0.18496891783345085, 0.12368598764677624, 0.08056749528347198], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 6230.98255704112, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: -0.0015083019649855085, mean_limit: 0.01083564372382444, mean: pass, rho: [0.043671269027935035, 0.036564158728505554, 0.028349817448899327, 0.024991062194764296, 0.026348068495480995], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 175.725017370988, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.8102583080452964, below: 0.10680186514691732, above: 0.08293982680778625, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.798978610021464, below: 0.17559025978832063, above: 0.02543113019021538, verdict: low}
 values:
   "Q.ax": 0.26369811919161806
   "Q.ay": 0.28933766871883704

@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vz", value: 0.00605190418086095}
   iterations: 20
-  evaluations: 86
+  evaluations: 87
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 145879.19389215612, converged: false, iterations: 20, evaluations: 86, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 145879.19389215612, converged: false, iterations: 20, evaluations: 87, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 9.64225923308648e-07, at_first_optimum: -1.0505669465704823e-05, frozen: false}
-    "Q.y": {at_start: -4.78282862954407e-05, at_first_optimum: -3.905857039590195e-06, frozen: false}
-    "Q.z": {at_start: 0.027038793632532303, at_first_optimum: 0.00023227991152410707, frozen: false}
-    "Q.roll": {at_start: -0.009611556350540092, at_first_optimum: -0.0001811982658387363, frozen: false}
-    "Q.pitch": {at_start: -0.0030191950953600217, at_first_optimum: -0.00015655952778700026, frozen: false}
-    "Q.yaw": {at_start: -2.297898519358359e-06, at_first_optimum: -2.1651669368241075e-06, frozen: false}
-    "Q.vx": {at_start: -0.06854013552022895, at_first_optimum: 0.0018441261457205027, frozen: false}
-    "Q.vy": {at_start: -0.1687858283079741, at_first_optimum: -0.001812972045831119, frozen: false}
-    "Q.vz": {at_start: 0.2670168129053449, at_first_optimum: -0.00605190418086095, frozen: false}
-    "Q.vroll": {at_start: -1.282319307789744e-09, at_first_optimum: -6.484628155684572e-09, frozen: true}
-    "Q.vpitch": {at_start: 6.176181094774326e-11, at_first_optimum: -3.5100242149366707e-09, frozen: true}
-    "Q.vyaw": {at_start: 3.7991768908132794e-12, at_first_optimum: 1.8640028863150494e-09, frozen: true}
-    "Q.ax": {at_start: -9.423457959812702e-11, at_first_optimum: 7.115810332246433e-07, frozen: true}
-    "Q.ay": {at_start: -1.4981559278347318e-08, at_first_optimum: 2.6664707246874108e-06, frozen: false}
-    "Q.az": {at_start: -1.7916341755632717e-07, at_first_optimum: 9.487101904776264e-05, frozen: false}
-    "R.imu0.orientation": {at_start: 0.02269599075410271, at_first_optimum: 0.0010819494008009892, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 1.1211793522141564e-09, at_first_optimum: 7.910766838697296e-09, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 8.96295319875597e-07, at_first_optimum: -0.00010120853871309941, frozen: false}
-    "R.pose0": {at_start: -0.0666285284388653, at_first_optimum: 0.005199275956331631, frozen: false}
-    "R.pose2": {at_start: -0.00011789321112598984, at_first_optimum: -0.00013546096412232113, frozen: false}
+    "Q.x": {at_start: 9.64225923308648e-07, at_first_optimum: -1.0505669465704823e-05, flat: false}
+    "Q.y": {at_start: -4.78282862954407e-05, at_first_optimum: -3.905857039590195e-06, flat: false}
+    "Q.z": {at_start: 0.027038793632532303, at_first_optimum: 0.00023227991152410707, flat: false}
+    "Q.roll": {at_start: -0.009611556350540092, at_first_optimum: -0.0001811982658387363, flat: false}
+    "Q.pitch": {at_start: -0.0030191950953600217, at_first_optimum: -0.00015655952778700026, flat: false}
+    "Q.yaw": {at_start: -2.297898519358359e-06, at_first_optimum: -2.1651669368241075e-06, flat: false}
+    "Q.vx": {at_start: -0.06854013552022895, at_first_optimum: 0.0018441261457205027, flat: false}
+    "Q.vy": {at_start: -0.1687858283079741, at_first_optimum: -0.001812972045831119, flat: false}
+    "Q.vz": {at_start: 0.2670168129053449, at_first_optimum: -0.00605190418086095, flat: false}
+    "Q.vroll": {at_start: -1.282319307789744e-09, at_first_optimum: -6.484628155684572e-09, flat: true}
+    "Q.vpitch": {at_start: 6.176181094774326e-11, at_first_optimum: -3.5100242149366707e-09, flat: true}
+    "Q.vyaw": {at_start: 3.7991768908132794e-12, at_first_optimum: 1.8640028863150494e-09, flat: true}
+    "Q.ax": {at_start: -9.423457959812702e-11, at_first_optimum: 7.115810332246433e-07, flat: true}
+    "Q.ay": {at_start: -1.4981559278347318e-08, at_first_optimum: 2.6664707246874108e-06, flat: false}
+    "Q.az": {at_start: -1.7916341755632717e-07, at_first_optimum: 9.487101904776264e-05, flat: false}
+    "R.imu0.orientation": {at_start: 0.02269599075410271, at_first_optimum: 0.0010819494008009892, flat: false}
+    "R.imu0.angular_velocity": {at_start: 1.1211793522141564e-09, at_first_optimum: 7.910766838697296e-09, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 8.96295319875597e-07, at_first_optimum: -0.00010120853871309941, flat: false}
+    "R.pose0": {at_start: -0.0666285284388653, at_first_optimum: 0.005199275956331631, flat: false}
+    "R.pose2": {at_start: -0.00011789321112598984, at_first_optimum: -0.00013546096412232113, flat: false}
 objective:
   training_before: 836223.8085074937
   training_after: 145879.19389215612
@@ -60,6 +62,47 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 470010.63806057227, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 4.1703905487649635, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: high}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.007631092697919516, mean_limit: 0.0014756940922789476, mean: high, rho: [-0.4934206503306683, -0.0055208080127781625, -0.0007886417019396288, 1.2436583589440068e-05, -0.0002958806732342018], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 429533.1964733234, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.0024915907987816638, mean_limit: 0.0014756940922789476, mean: low, rho: [-0.4984076983867772, -0.0003819304453385113, -0.0008289968250647193, 0.00025182988132627, 1.6818577199829752e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 438205.18360204046, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 8.219334646929397e-05, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.48875130580371423, -0.008279008859251981, -0.0018045103264785847, 0.0009343095335612648, 0.0001787237222174202], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 421516.4033816858, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.383593329216569, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -1.4943826176462751e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49816527629445245, -0.002258133608893728, 0.00029492268137324345, 0.0004515032431845053, -5.184606779420221e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 437789.4214701872, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -9.055891678623284e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4988807105083058, -0.0005811758314803462, -0.0010566375279441214, 0.00044001644976576125, 0.0007228175577976036], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 439042.06495306146, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -7.449638107095891e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49152798707690143, 0.0022111012604189824, 0.005185349974597134, 0.004606805461027416, 0.0031689328361991626], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 426303.3371970383, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 204.44499407370313, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -1.726180969269799e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.36902759672747637, -0.09545052704560936, -0.026580257197743953, -0.006772873248052951, -0.00151330100761981], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 257632.8703691972, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 2.2007298305279568e-05, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.36865659229252234, -0.09591193592876485, -0.026169899295924053, -0.007136211999456183, -0.0016395690785033753], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 257277.27118001867, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: -8.048560541048275e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.3658781094945395, -0.09846971118581017, -0.024471077243602132, -0.007936198443234423, -0.002251803042342622], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 254427.82257413928, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 3.06618269399238, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: high}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 1.161141152153432, mean_limit: 0.0033000984173136086, mean: high, rho: [0.7803756713653895, 0.7802922771642745, 0.7794993297519157, 0.77930602085277, 0.7786297889766832], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 1072059.0575536257, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 0.8466209455747532, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: low}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: 0.018232824397474867, mean_limit: 0.150322375554401, mean: pass, rho: [0.014480367384977114, 0.42455993894100436, 0.24360889767050856, 0.28583540995177115, 0.26182190891909146], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 82.65012595406515, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.10494518329979241, mean_limit: 0.150322375554401, mean: pass, rho: [-0.34815781864687806, 0.15786291016971454, 0.060110831063560986, 0.052989251342815, 0.08812665149426123], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 30.288317717102988, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.14100474739601784, below: 0.8573372068305818, above: 0.001658045773400411, verdict: low}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.0045335636750436946
   "Q.ay": 0.004530197292727867

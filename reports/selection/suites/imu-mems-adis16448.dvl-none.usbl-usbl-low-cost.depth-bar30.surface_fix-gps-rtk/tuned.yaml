@@ -14,38 +14,41 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
-  converged: false
+  converged: true
+  criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000239 <= 0.001)"
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vy", value: 0.00023906425687212759}
   iterations: 20
-  evaluations: 91
+  evaluations: 92
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 10.098097411772644, converged: false, iterations: 20, evaluations: 91, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 10.098097411772644, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000239 <= 0.001)", iterations: 20, evaluations: 92, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -3.6275080815973878e-06, at_first_optimum: -1.2031188273457443e-05, frozen: false}
-    "Q.y": {at_start: 8.967586590239924e-06, at_first_optimum: 5.859450293758932e-06, frozen: false}
-    "Q.z": {at_start: -5.75272555760484e-05, at_first_optimum: 1.6644512362786064e-05, frozen: false}
-    "Q.roll": {at_start: 9.563970743656144e-06, at_first_optimum: 5.1687482106903085e-06, frozen: false}
-    "Q.pitch": {at_start: -4.526074667129938e-06, at_first_optimum: -2.712267777956881e-06, frozen: false}
-    "Q.yaw": {at_start: -7.207621494745231e-07, at_first_optimum: -8.55813356448637e-07, frozen: true}
-    "Q.vx": {at_start: 0.02627977131509028, at_first_optimum: 0.00022472341187904874, frozen: false}
-    "Q.vy": {at_start: -0.00548529927433481, at_first_optimum: -0.00023906425687212759, frozen: false}
-    "Q.vz": {at_start: 5.0860554154821515e-05, at_first_optimum: -1.4705127192992119e-06, frozen: false}
-    "Q.vroll": {at_start: 1.4795220422487957e-12, at_first_optimum: 9.381796017506386e-13, frozen: true}
-    "Q.vpitch": {at_start: -1.1450715547831597e-12, at_first_optimum: -4.979927767829222e-13, frozen: true}
-    "Q.vyaw": {at_start: 3.1154961224296835e-14, at_first_optimum: 1.4138267373428159e-14, frozen: true}
-    "Q.ax": {at_start: 8.683769601404428e-10, at_first_optimum: 1.0064393863651083e-09, frozen: true}
-    "Q.ay": {at_start: 4.379812632219821e-10, at_first_optimum: 4.623823545716447e-10, frozen: true}
-    "Q.az": {at_start: -7.595110327957566e-11, at_first_optimum: -8.284751412775783e-11, frozen: true}
-    "R.imu0.orientation": {at_start: -4.1869569381823875e-06, at_first_optimum: -5.398826907326673e-07, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -3.3016011121771515e-13, at_first_optimum: -4.323638423365935e-13, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.2245461787438536e-08, at_first_optimum: -1.129050287379081e-09, frozen: true}
-    "R.pose0": {at_start: -0.0010476837194941296, at_first_optimum: -4.766752659000845e-06, frozen: false}
-    "R.pose1": {at_start: -0.01974289373864977, at_first_optimum: 1.643055979924189e-05, frozen: false}
-    "R.pose2": {at_start: -2.711609615140351e-06, at_first_optimum: -7.386262141576112e-06, frozen: false}
+    "Q.x": {at_start: -3.6275080815973878e-06, at_first_optimum: -1.2031188273457443e-05, flat: false}
+    "Q.y": {at_start: 8.967586590239924e-06, at_first_optimum: 5.859450293758932e-06, flat: false}
+    "Q.z": {at_start: -5.75272555760484e-05, at_first_optimum: 1.6644512362786064e-05, flat: false}
+    "Q.roll": {at_start: 9.563970743656144e-06, at_first_optimum: 5.1687482106903085e-06, flat: false}
+    "Q.pitch": {at_start: -4.526074667129938e-06, at_first_optimum: -2.712267777956881e-06, flat: false}
+    "Q.yaw": {at_start: -7.207621494745231e-07, at_first_optimum: -8.55813356448637e-07, flat: true}
+    "Q.vx": {at_start: 0.02627977131509028, at_first_optimum: 0.00022472341187904874, flat: false}
+    "Q.vy": {at_start: -0.00548529927433481, at_first_optimum: -0.00023906425687212759, flat: false}
+    "Q.vz": {at_start: 5.0860554154821515e-05, at_first_optimum: -1.4705127192992119e-06, flat: false}
+    "Q.vroll": {at_start: 1.4795220422487957e-12, at_first_optimum: 9.381796017506386e-13, flat: true}
+    "Q.vpitch": {at_start: -1.1450715547831597e-12, at_first_optimum: -4.979927767829222e-13, flat: true}
+    "Q.vyaw": {at_start: 3.1154961224296835e-14, at_first_optimum: 1.4138267373428159e-14, flat: true}
+    "Q.ax": {at_start: 8.683769601404428e-10, at_first_optimum: 1.0064393863651083e-09, flat: true}
+    "Q.ay": {at_start: 4.379812632219821e-10, at_first_optimum: 4.623823545716447e-10, flat: true}
+    "Q.az": {at_start: -7.595110327957566e-11, at_first_optimum: -8.284751412775783e-11, flat: true}
+    "R.imu0.orientation": {at_start: -4.1869569381823875e-06, at_first_optimum: -5.398826907326673e-07, flat: false}
+    "R.imu0.angular_velocity": {at_start: -3.3016011121771515e-13, at_first_optimum: -4.323638423365935e-13, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.2245461787438536e-08, at_first_optimum: -1.129050287379081e-09, flat: true}
+    "R.pose0": {at_start: -0.0010476837194941296, at_first_optimum: -4.766752659000845e-06, flat: false}
+    "R.pose1": {at_start: -0.01974289373864977, at_first_optimum: 1.643055979924189e-05, flat: false}
+    "R.pose2": {at_start: -2.711609615140351e-06, at_first_optimum: -7.386262141576112e-06, flat: false}
 objective:
   training_before: 10.275887349002073
   training_after: 10.098097411772644
@@ -61,6 +64,53 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 13.759805912183403, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.10630575700575672, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0012034141471894543, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4907924341734524, -0.008054043283561102, -0.0008733566092953977, 5.1673736986649e-06, -0.00029344202454594626], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 425031.0392748843, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.000645939520545032, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4920897653644612, -0.006548954592552808, -0.0009490149700746194, 0.00024287014308581225, 3.207244205212977e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 427241.82395260845, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 1.0559293498564624e-05, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.48972484914337405, -0.007352352180211923, -0.0017703900786997686, 0.0009362750598328961, 0.00017613385530436772], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 423171.0384720263, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.020801178305835926, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -1.3799715882405771e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49983557173057064, -0.0005921342044501358, 0.00030012976858849, 0.00044898502046465026, -5.1942216340040986e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440721.6271319818, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -1.2794310640259165e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005517226896867, 0.0010859834800801078, -0.0010525426577248488, 0.0004396243119537924, 0.0007236338727316553], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441989.59844224906, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -9.610822707372256e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4932566424363323, 0.003823539344191494, 0.005145544658026141, 0.004564367779441875, 0.003126571843627162], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 429321.6424095857, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 7.984241069658792, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -5.393437980950779e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4995369541926559, 0.00036615599770874056, -0.0011356529740250362, 0.0001362408041658683, 0.00010704792654537574], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440196.610585776, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 3.4938965776101076e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4992455531325361, -0.00015516435418691966, -0.0006095571142943249, -0.00022801218046584036, 0.00014831927924257104], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 439681.45657777955, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: -7.5379179919059e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4987062159630865, -0.0019658862909173987, 0.0018761327658919445, -0.0010369672250411027, 5.269922219072189e-06], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 438746.0872075907, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.3994070653828853, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.2033403417945516, mean_limit: 0.0033000984173136086, mean: high, rho: [-0.02787218188493839, 0.0038734639378561605, 0.03152059011493118, 0.057872393589864866, 0.07545877567535522], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 3820.068194050068, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 1.3357255785048954, dof_sum: 68580, updates: 34290, rejected: 0, band: [1.9788865901300285, 2.021223897003658], verdict: low}
+      components:
+        "x": {samples: 34190, skipped: 100, mean_sigma: 0.015860634595028955, mean_limit: 0.010599821226003144, mean: high, rho: [0.38017792723689725, 0.31394999222225123, 0.2813751303056378, 0.25170794736474944, 0.24939444941708755], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 15323.52466671943, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 34190, skipped: 100, mean_sigma: -0.00298312631636721, mean_limit: 0.010599821226003144, mean: pass, rho: [-0.04966819115129733, -0.019789422783089525, 0.014383540375493865, 0.04330748875941462, 0.08441981990874951], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 413.0888778739044, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 2.930974136289745, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: high}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: 0.0536091749985487, mean_limit: 0.150322375554401, mean: pass, rho: [0.08809552599598869, 0.45860256232293994, 0.29473341664495806, 0.32910094147521735, 0.28484345618772994], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 104.68983627542471, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.14247648601046647, mean_limit: 0.150322375554401, mean: pass, rho: [-0.28834094325848286, 0.1809845864083978, 0.08891953687375474, 0.05808902825733838, 0.05523366966959695], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 24.73275099216261, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.6706582583433713, below: 0.0467087082831432, above: 0.28263303337348544, verdict: high}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.2699732725480165
   "Q.ay": 0.2699764814289688

@@ -1,4 +1,5 @@
 # navtune filter configuration tuned by study 'default: imu-mems-adis16448.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none' (navtune 0.1.0)
+tuned_on: {study: "default: imu-mems-adis16448.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none", scenario: "litter-survey-1h+imu-mems-adis16448.dvl-none.usbl-usbl-low-cost.depth-bar30.surface_fix-none"}
 frequency: 20
 sensor_timeout: 0.05
 two_d_mode: false

@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 0.004161682326009857}
   iterations: 20
-  evaluations: 99
+  evaluations: 100
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 10.119605681908343, converged: false, iterations: 20, evaluations: 99, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 10.119605681908343, converged: false, iterations: 20, evaluations: 100, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -3.1734813865016894e-06, at_first_optimum: -8.00573973460134e-06, frozen: false}
-    "Q.y": {at_start: 1.061964910746372e-05, at_first_optimum: 1.3033236465166637e-06, frozen: false}
-    "Q.z": {at_start: 1.4009488525179915e-05, at_first_optimum: -5.630692753805174e-06, frozen: false}
-    "Q.roll": {at_start: 6.872610122611094e-06, at_first_optimum: 0.00044135370480449636, frozen: false}
-    "Q.pitch": {at_start: -6.874999216936097e-08, at_first_optimum: 5.765263306309774e-05, frozen: false}
-    "Q.yaw": {at_start: -7.185871979912562e-07, at_first_optimum: -3.8076546930985475e-06, frozen: false}
-    "Q.vx": {at_start: 0.026720326161204008, at_first_optimum: 0.004161682326009857, frozen: false}
-    "Q.vy": {at_start: -0.0014043381572886198, at_first_optimum: -0.0030890143156560627, frozen: false}
-    "Q.vz": {at_start: 0.00016439931311956516, at_first_optimum: -0.00030543427356373963, frozen: false}
-    "Q.vroll": {at_start: 6.090538864360473e-13, at_first_optimum: 6.383689453381519e-11, frozen: true}
-    "Q.vpitch": {at_start: -8.046721603440674e-13, at_first_optimum: -1.1857857992047028e-11, frozen: true}
-    "Q.vyaw": {at_start: 3.975503722918767e-14, at_first_optimum: 2.783263263091317e-13, frozen: true}
-    "Q.ax": {at_start: 1.8531834198406577e-09, at_first_optimum: 2.3778725477448022e-09, frozen: true}
-    "Q.ay": {at_start: 5.885875556198208e-09, at_first_optimum: 6.454035633328615e-09, frozen: true}
-    "Q.az": {at_start: -2.1506183185928066e-10, at_first_optimum: -1.0356806107025254e-10, frozen: true}
-    "R.imu0.orientation": {at_start: -5.869468440750207e-06, at_first_optimum: -0.0017285381588399774, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 2.6188694339702265e-13, at_first_optimum: 1.0113349312446047e-10, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 9.085338215416504e-09, at_first_optimum: -8.08292703302333e-09, frozen: true}
-    "R.pose0": {at_start: -0.00044168750738204124, at_first_optimum: -2.3404761898923517e-05, frozen: false}
-    "R.pose1": {at_start: -0.025060387996948166, at_first_optimum: 0.0005018427107430403, frozen: false}
+    "Q.x": {at_start: -3.1734813865016894e-06, at_first_optimum: -8.00573973460134e-06, flat: false}
+    "Q.y": {at_start: 1.061964910746372e-05, at_first_optimum: 1.3033236465166637e-06, flat: false}
+    "Q.z": {at_start: 1.4009488525179915e-05, at_first_optimum: -5.630692753805174e-06, flat: false}
+    "Q.roll": {at_start: 6.872610122611094e-06, at_first_optimum: 0.00044135370480449636, flat: false}
+    "Q.pitch": {at_start: -6.874999216936097e-08, at_first_optimum: 5.765263306309774e-05, flat: false}
+    "Q.yaw": {at_start: -7.185871979912562e-07, at_first_optimum: -3.8076546930985475e-06, flat: false}
+    "Q.vx": {at_start: 0.026720326161204008, at_first_optimum: 0.004161682326009857, flat: false}
+    "Q.vy": {at_start: -0.0014043381572886198, at_first_optimum: -0.0030890143156560627, flat: false}
+    "Q.vz": {at_start: 0.00016439931311956516, at_first_optimum: -0.00030543427356373963, flat: false}
+    "Q.vroll": {at_start: 6.090538864360473e-13, at_first_optimum: 6.383689453381519e-11, flat: true}
+    "Q.vpitch": {at_start: -8.046721603440674e-13, at_first_optimum: -1.1857857992047028e-11, flat: true}
+    "Q.vyaw": {at_start: 3.975503722918767e-14, at_first_optimum: 2.783263263091317e-13, flat: true}
+    "Q.ax": {at_start: 1.8531834198406577e-09, at_first_optimum: 2.3778725477448022e-09, flat: true}
+    "Q.ay": {at_start: 5.885875556198208e-09, at_first_optimum: 6.454035633328615e-09, flat: true}
+    "Q.az": {at_start: -2.1506183185928066e-10, at_first_optimum: -1.0356806107025254e-10, flat: true}
+    "R.imu0.orientation": {at_start: -5.869468440750207e-06, at_first_optimum: -0.0017285381588399774, flat: false}
+    "R.imu0.angular_velocity": {at_start: 2.6188694339702265e-13, at_first_optimum: 1.0113349312446047e-10, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 9.085338215416504e-09, at_first_optimum: -8.08292703302333e-09, flat: true}
+    "R.pose0": {at_start: -0.00044168750738204124, at_first_optimum: -2.3404761898923517e-05, flat: false}
+    "R.pose1": {at_start: -0.025060387996948166, at_first_optimum: 0.0005018427107430403, flat: false}
 objective:
   training_before: 10.297515503075282
   training_after: 10.119605681908343
@@ -55,6 +57,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [6.459517912824238, 4.894070894297542, 7.074703426665545, 3.9804502645968083, 7.086167143494962, 4.484719397770876, 12.48722620263449, 4.087287682608156, 5.227245309271493, 5.544907879575196]
   y: [6.352774678281156, 5.565762598202514, 5.894780062126488, 6.368551348752562, 4.917950711383156, 6.12087053226448, 6.162313139826545, 5.791761082496479, 5.783066781656244, 7.993406618473743]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.10117262920311305, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.006375384658124509, mean_limit: 0.0015082135503357431, mean: high, rho: [-0.1497506367091829, -0.10203194944545124, -0.07236325511890501, -0.05038994299554892, -0.03485581384278114], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 70635.81373579134, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.0005773310994184505, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.43162769636202253, -0.05750685917223799, -0.008770667713128004, -0.000885111470203778, -0.00014313898861618437], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 320340.42382908036, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 8.57137235397821e-06, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4304817108296313, -0.056757841363965965, -0.009487502448248985, -0.00018207006818752648, 0.0001480874922701743], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 318548.2675821555, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.021349227860985826, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -3.849091805545393e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.499771229023831, -0.0005950719065540935, 0.00026735458666451376, 0.0003143963287515463, -1.0524206180698582e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421812.6276633522, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -5.073659972996449e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005689190971969, 0.0011103042981595926, -0.000974836944128161, 0.0002834879673382079, 0.0007980128227582718], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423164.23066368944, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -9.457479404806823e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4928283586011733, 0.0037671645721597618, 0.005498890061682658, 0.004739473173132491, 0.003227617680518873], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 410304.00949548295, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 7.522611316068747, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.1254201481548807e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4994745228422933, 0.00022891938469726277, -0.0010354775117458286, 0.0001531658613355207, -3.598548179415396e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421312.98579120415, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 5.045797893844409e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49940557987038314, 6.301837198130231e-05, -0.0006497763736778733, -0.0002244452361049731, 3.810090679641795e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421195.55203412805, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: -3.8877728306861765e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49883496318630977, -0.001973990871078177, 0.002150455545047839, -0.0011696937998995748, -0.00027181134378595565], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420249.61326972174, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.6361495976862672, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.14083206341013915, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.17979955690259347, -0.11722609775126555, -0.060660868734629246, -0.013174549645151504, 0.012751204744064566], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 16913.777030620215, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.45347326447618436, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: 0.004726018635469094, mean_limit: 0.01083564372382444, mean: pass, rho: [0.36249437023510317, 0.29650458803483837, 0.26030041413489424, 0.22958741119903983, 0.228205911231964], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 12831.54468727421, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: -0.0007709783715976895, mean_limit: 0.01083564372382444, mean: pass, rho: [-0.024638009794766526, -0.007521383925566269, 0.02495615060642667, 0.05049283512676687, 0.08489104451745601], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 361.797162740025, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.409177707053512, below: 0.5784175856709348, above: 0.012404707275553253, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.4298719561838502, below: 0.00034046332617866925, above: 0.5697875804899711, verdict: high}
 values:
   "Q.ax": 0.2869724859552078
   "Q.ay": 0.2867522105940995

@@ -15,37 +15,39 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.0031986615196350067}
   iterations: 20
-  evaluations: 100
+  evaluations: 101
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 3.8960120760281507, converged: false, iterations: 20, evaluations: 100, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 3.8960120760281507, converged: false, iterations: 20, evaluations: 101, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 1.155070673543425e-05, at_first_optimum: 1.5807578597960222e-06, frozen: false}
-    "Q.y": {at_start: 3.161561222927917e-05, at_first_optimum: 4.6346925067688757e-07, frozen: false}
-    "Q.z": {at_start: 3.71357551894062e-05, at_first_optimum: 4.23916446304514e-06, frozen: false}
-    "Q.roll": {at_start: 1.26058782729017e-06, at_first_optimum: 2.346317517917185e-06, frozen: false}
-    "Q.pitch": {at_start: -4.975017306883651e-06, at_first_optimum: -7.910094449708766e-07, frozen: false}
-    "Q.yaw": {at_start: -1.098361171864882e-06, at_first_optimum: -3.4954542050781045e-07, frozen: false}
-    "Q.vx": {at_start: 0.07332184777705074, at_first_optimum: -0.0014884421182745592, frozen: false}
-    "Q.vy": {at_start: 0.08436944833450329, at_first_optimum: -0.001981676156399494, frozen: false}
-    "Q.vz": {at_start: 0.00023485393353781854, at_first_optimum: 0.00011222587143850751, frozen: false}
-    "Q.vroll": {at_start: 7.729342432052323e-13, at_first_optimum: 9.50143090508944e-13, frozen: true}
-    "Q.vpitch": {at_start: -4.642273741206493e-13, at_first_optimum: -4.8733363968802076e-14, frozen: true}
-    "Q.vyaw": {at_start: -6.701233587101918e-15, at_first_optimum: -7.159577054549301e-15, frozen: true}
-    "Q.ax": {at_start: 3.7458204234655093e-10, at_first_optimum: 4.990175667934357e-10, frozen: true}
-    "Q.ay": {at_start: 5.377888089155488e-10, at_first_optimum: 1.1808015883953525e-09, frozen: true}
-    "Q.az": {at_start: 2.0798010791606198e-11, at_first_optimum: 4.258202170796318e-11, frozen: true}
-    "R.imu0.orientation": {at_start: 6.030962661035698e-06, at_first_optimum: -8.119637292610434e-07, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -3.4599549919908734e-13, at_first_optimum: -8.618124414913107e-13, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.0074460003388607e-07, at_first_optimum: -3.1641045510942202e-09, frozen: true}
-    "R.pose0": {at_start: -1.2055762417099079e-06, at_first_optimum: 0.00018281577870522537, frozen: false}
-    "R.pose1": {at_start: -0.15800089137841428, at_first_optimum: 0.0031986615196350067, frozen: false}
-    "R.pose2": {at_start: -5.675007989725695e-06, at_first_optimum: -3.0260650110518385e-05, frozen: false}
+    "Q.x": {at_start: 1.155070673543425e-05, at_first_optimum: 1.5807578597960222e-06, flat: false}
+    "Q.y": {at_start: 3.161561222927917e-05, at_first_optimum: 4.6346925067688757e-07, flat: false}
+    "Q.z": {at_start: 3.71357551894062e-05, at_first_optimum: 4.23916446304514e-06, flat: false}
+    "Q.roll": {at_start: 1.26058782729017e-06, at_first_optimum: 2.346317517917185e-06, flat: false}
+    "Q.pitch": {at_start: -4.975017306883651e-06, at_first_optimum: -7.910094449708766e-07, flat: false}
+    "Q.yaw": {at_start: -1.098361171864882e-06, at_first_optimum: -3.4954542050781045e-07, flat: false}
+    "Q.vx": {at_start: 0.07332184777705074, at_first_optimum: -0.0014884421182745592, flat: false}
+    "Q.vy": {at_start: 0.08436944833450329, at_first_optimum: -0.001981676156399494, flat: false}
+    "Q.vz": {at_start: 0.00023485393353781854, at_first_optimum: 0.00011222587143850751, flat: false}
+    "Q.vroll": {at_start: 7.729342432052323e-13, at_first_optimum: 9.50143090508944e-13, flat: true}
+    "Q.vpitch": {at_start: -4.642273741206493e-13, at_first_optimum: -4.8733363968802076e-14, flat: true}
+    "Q.vyaw": {at_start: -6.701233587101918e-15, at_first_optimum: -7.159577054549301e-15, flat: true}
+    "Q.ax": {at_start: 3.7458204234655093e-10, at_first_optimum: 4.990175667934357e-10, flat: true}
+    "Q.ay": {at_start: 5.377888089155488e-10, at_first_optimum: 1.1808015883953525e-09, flat: true}
+    "Q.az": {at_start: 2.0798010791606198e-11, at_first_optimum: 4.258202170796318e-11, flat: true}
+    "R.imu0.orientation": {at_start: 6.030962661035698e-06, at_first_optimum: -8.119637292610434e-07, flat: false}
+    "R.imu0.angular_velocity": {at_start: -3.4599549919908734e-13, at_first_optimum: -8.618124414913107e-13, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.0074460003388607e-07, at_first_optimum: -3.1641045510942202e-09, flat: true}
+    "R.pose0": {at_start: -1.2055762417099079e-06, at_first_optimum: 0.00018281577870522537, flat: false}
+    "R.pose1": {at_start: -0.15800089137841428, at_first_optimum: 0.0031986615196350067, flat: false}
+    "R.pose2": {at_start: -5.675007989725695e-06, at_first_optimum: -3.0260650110518385e-05, flat: false}
 objective:
   training_before: 4.438938045753126
   training_after: 3.8960120760281507
@@ -61,6 +63,53 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 5.555543672640718, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.10396667693216279, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0015758953550888445, mean_limit: 0.0014756940922789476, mean: high, rho: [-0.4936022003804555, -0.005344785016978342, -0.0007837379119198863, 1.2866509817568312e-05, -0.0002960399311474995], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 429845.91319465626, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.00035563239751024725, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49971039118146526, 0.0009095380264777646, -0.0008235671667490103, 0.00025327311948202555, 1.3695056802298596e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 440500.0380507164, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 8.976418414849526e-06, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49606315713522353, -0.0012266836772034323, -0.0016351081702621582, 0.0009453916399289628, 0.00015927854459417144], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 434099.61567357037, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.020588159798559665, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -1.284882427342692e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49983751158317896, -0.0005901927627752454, 0.0003001282922741381, 0.0004489836750005749, -5.19434953110168e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440725.04394205555, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -1.189990864941085e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005536644238011, 0.001087926602649164, -0.0010525431798089756, 0.0004396231414566703, 0.0007236360021427204], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441993.03498628474, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -8.925335038170379e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49325865059611845, 0.003825419506173873, 0.0051454921689511645, 0.004564319065580665, 0.003126522820541548], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 429325.16020970757, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 6.906615539371347, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -5.013082057896986e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4998030625184989, 0.000631074779008593, -0.001134651325458497, 0.00013671711457031508, 0.00010661460553027723], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440666.1891264704, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 3.246229914551712e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49951161638769986, 0.00010952145895634401, -0.0006083655427164242, -0.00022764419051759426, 0.0001482517153456529], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440150.19581332593, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: -6.99989539784248e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4989720850480709, -0.0017016546178188062, 0.0018773973790479246, -0.0010374111039865017, 6.065165440604435e-06], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 439212.3030588249, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.26950161815771906, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.16162983921647892, mean_limit: 0.0033000984173136086, mean: high, rho: [-0.031497036160191144, -0.005079270895268016, 0.02036933724508944, 0.04641420552484151, 0.06463842685765481], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 2739.3443753852443, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.6350399190474363, dof_sum: 68580, updates: 34290, rejected: 0, band: [1.9788865901300285, 2.021223897003658], verdict: low}
+      components:
+        "x": {samples: 34190, skipped: 100, mean_sigma: 0.011966231856712375, mean_limit: 0.010599821226003144, mean: high, rho: [0.2358489619166982, 0.2392677003420679, 0.257000486751602, 0.25975974625926035, 0.2781305266023304], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 11080.083303715244, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 34190, skipped: 100, mean_sigma: -0.0030171608457514425, mean_limit: 0.010599821226003144, mean: pass, rho: [-0.05699660467552201, 0.005014384468712112, 0.056724366664583296, 0.09540660056587212, 0.13880196213666174], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 1193.3857226822984, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 0.7262765715483462, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: low}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: 0.04619879351998375, mean_limit: 0.150322375554401, mean: pass, rho: [0.6045006074057684, 0.6260168965692346, 0.5654642033441931, 0.547416813571838, 0.5011242129525779], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 338.5490454327234, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.11697317362312527, mean_limit: 0.150322375554401, mean: pass, rho: [0.04458379693180692, 0.14777179307561514, 0.20382762777320204, 0.16347092469211533, 0.12911916107700552], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 23.369947045697995, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.31219443066676117, below: 0.6758166229717282, above: 0.011988946361510664, verdict: low}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.31298306521699626
   "Q.ay": 0.3129685160767719

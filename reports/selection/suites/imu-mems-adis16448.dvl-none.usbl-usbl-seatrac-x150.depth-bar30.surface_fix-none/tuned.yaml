@@ -14,37 +14,40 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
-  converged: false
+  converged: true
+  criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000584 <= 0.001)"
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.0005843514408255998}
   iterations: 20
-  evaluations: 93
+  evaluations: 94
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 3.9082622266342395, converged: false, iterations: 20, evaluations: 93, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 3.9082622266342395, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000584 <= 0.001)", iterations: 20, evaluations: 94, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 1.1495561276792978e-05, at_first_optimum: 1.2514243181853648e-06, frozen: false}
-    "Q.y": {at_start: 3.236537705823322e-05, at_first_optimum: 9.236328140510633e-07, frozen: false}
-    "Q.z": {at_start: 4.702664750214424e-05, at_first_optimum: 9.579717593722478e-07, frozen: false}
-    "Q.roll": {at_start: 1.2656174699130936e-06, at_first_optimum: 1.4652586646626064e-05, frozen: false}
-    "Q.pitch": {at_start: -3.868705857950322e-06, at_first_optimum: -3.0299954002655516e-06, frozen: false}
-    "Q.yaw": {at_start: -1.1270316558511194e-06, at_first_optimum: -1.0023155289628e-06, frozen: false}
-    "Q.vx": {at_start: 0.07192237234431892, at_first_optimum: -6.320955999379282e-05, frozen: false}
-    "Q.vy": {at_start: 0.08852240928226497, at_first_optimum: -0.0005491623708014055, frozen: false}
-    "Q.vz": {at_start: 0.00015345443867018554, at_first_optimum: 6.1468732984301766e-06, frozen: false}
-    "Q.vroll": {at_start: 6.701193411743279e-13, at_first_optimum: 3.3285907682878555e-12, frozen: true}
-    "Q.vpitch": {at_start: -3.1168338281732275e-13, at_first_optimum: -3.0047807679819286e-13, frozen: true}
-    "Q.vyaw": {at_start: -2.11139928822881e-14, at_first_optimum: -6.279641305202385e-14, frozen: true}
-    "Q.ax": {at_start: 1.2343927782476562e-09, at_first_optimum: 2.8536710096342963e-09, frozen: true}
-    "Q.ay": {at_start: 2.3291528235257206e-09, at_first_optimum: 8.930645707369744e-09, frozen: true}
-    "Q.az": {at_start: 6.530282469793286e-11, at_first_optimum: 3.181320981653288e-10, frozen: true}
-    "R.imu0.orientation": {at_start: 4.940632729467161e-06, at_first_optimum: -1.0211168115679173e-05, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -3.798454242095611e-13, at_first_optimum: -2.5400258040597403e-12, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 9.950865684954251e-08, at_first_optimum: -1.2411020626515822e-08, frozen: true}
-    "R.pose0": {at_start: 0.00022929254030781485, at_first_optimum: 1.8331626562019964e-05, frozen: false}
-    "R.pose1": {at_start: -0.16091972987717684, at_first_optimum: 0.0005843514408255998, frozen: false}
+    "Q.x": {at_start: 1.1495561276792978e-05, at_first_optimum: 1.2514243181853648e-06, flat: false}
+    "Q.y": {at_start: 3.236537705823322e-05, at_first_optimum: 9.236328140510633e-07, flat: false}
+    "Q.z": {at_start: 4.702664750214424e-05, at_first_optimum: 9.579717593722478e-07, flat: false}
+    "Q.roll": {at_start: 1.2656174699130936e-06, at_first_optimum: 1.4652586646626064e-05, flat: false}
+    "Q.pitch": {at_start: -3.868705857950322e-06, at_first_optimum: -3.0299954002655516e-06, flat: false}
+    "Q.yaw": {at_start: -1.1270316558511194e-06, at_first_optimum: -1.0023155289628e-06, flat: false}
+    "Q.vx": {at_start: 0.07192237234431892, at_first_optimum: -6.320955999379282e-05, flat: false}
+    "Q.vy": {at_start: 0.08852240928226497, at_first_optimum: -0.0005491623708014055, flat: false}
+    "Q.vz": {at_start: 0.00015345443867018554, at_first_optimum: 6.1468732984301766e-06, flat: false}
+    "Q.vroll": {at_start: 6.701193411743279e-13, at_first_optimum: 3.3285907682878555e-12, flat: true}
+    "Q.vpitch": {at_start: -3.1168338281732275e-13, at_first_optimum: -3.0047807679819286e-13, flat: true}
+    "Q.vyaw": {at_start: -2.11139928822881e-14, at_first_optimum: -6.279641305202385e-14, flat: true}
+    "Q.ax": {at_start: 1.2343927782476562e-09, at_first_optimum: 2.8536710096342963e-09, flat: true}
+    "Q.ay": {at_start: 2.3291528235257206e-09, at_first_optimum: 8.930645707369744e-09, flat: true}
+    "Q.az": {at_start: 6.530282469793286e-11, at_first_optimum: 3.181320981653288e-10, flat: true}
+    "R.imu0.orientation": {at_start: 4.940632729467161e-06, at_first_optimum: -1.0211168115679173e-05, flat: false}
+    "R.imu0.angular_velocity": {at_start: -3.798454242095611e-13, at_first_optimum: -2.5400258040597403e-12, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 9.950865684954251e-08, at_first_optimum: -1.2411020626515822e-08, flat: true}
+    "R.pose0": {at_start: 0.00022929254030781485, at_first_optimum: 1.8331626562019964e-05, flat: false}
+    "R.pose1": {at_start: -0.16091972987717684, at_first_optimum: 0.0005843514408255998, flat: false}
 objective:
   training_before: 4.452374337928681
   training_after: 3.9082622266342395
@@ -55,6 +58,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [1.6139091490025617, 2.524305650719715, 2.6300299687166238, 2.282506648729157, 1.8084831565900772, 1.673660226713766, 5.729286202075228, 1.721494621219264, 2.1735016946075287, 2.276536547618106]
   y: [2.4794945425548085, 1.9587429666392309, 2.0635942304725368, 1.9535317910310106, 1.9276676634672445, 2.230504135204731, 2.2880840589698987, 1.8998611492225703, 2.072185973922978, 3.5299488963666388]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.12988252818929064, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0017618657328237618, mean_limit: 0.0015082135503357431, mean: high, rho: [-0.47927130168371107, -0.0188003284006686, -0.0015324069289981749, -0.00010635128074856243, -0.00039077834537785397], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 388516.0317257755, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.0005069419936939034, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.49518217516002827, -0.0035690893587364404, -0.0008145179626282643, 0.0002791655865516674, -0.00016394508525481227], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 414121.25313525094, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 9.410036612580202e-06, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4904047554559482, -0.006627601645277693, -0.0018243505432395395, 0.0009405157702043172, 0.00011661400894511709], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 406228.0257043249, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.021463266708704992, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -3.631302157149203e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49977022385468534, -0.0005960722169362054, 0.00026735331306189446, 0.00031439552275369344, -1.052538604355995e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421810.9329304008, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -5.2605085663174756e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005679206659142, 0.0011093050836227087, -0.0009748363361439774, 0.00028348829381086353, 0.0007980125659060418], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423162.5388561343, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -9.801718565683268e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4928273246176638, 0.0037661993760201447, 0.005498918345950003, 0.0047394989290601335, 0.003227643974760156], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 410302.27730492904, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 8.067451699156628, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.1667036385490112e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4993380330132696, 9.312182061037501e-05, -0.0010360753485825405, 0.00015291461170569435, -3.574412358823572e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421082.68464622786, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 5.228529845733021e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4992690615446539, -7.273685654858207e-05, -0.0006504166980424561, -0.00022467465584745941, 3.815503542182598e-05], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420965.31035568553, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: -4.029313117024594e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4986984345941099, -0.00210963360082674, 0.0021497633898009054, -0.0011695025430827689, -0.00027218000657257437], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 420020.5436034928, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.1979001872678752, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.10887741509886854, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.10315938754262473, -0.06558338799457093, -0.029339813804170365, 0.006131856759277819, 0.028587824266462187], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 5625.613260072235, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.40017814764225756, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: 0.005235463373009975, mean_limit: 0.01083564372382444, mean: pass, rho: [0.23591043292231856, 0.23853586422323508, 0.25639309789875936, 0.2602806934821963, 0.27617364996854754], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 10556.134558277738, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: -0.0008646709529038616, mean_limit: 0.01083564372382444, mean: pass, rho: [-0.04861063866836006, 0.006564955308564902, 0.05951397989566139, 0.10244461588460613, 0.13315479713073217], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 1119.5831461126681, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.1128561912515728, below: 0.8837687809932647, above: 0.0033750277551624604, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0, below: 0, above: 1, verdict: high}
 values:
   "Q.ax": 0.2672161718336635
   "Q.ay": 0.2670228313938178

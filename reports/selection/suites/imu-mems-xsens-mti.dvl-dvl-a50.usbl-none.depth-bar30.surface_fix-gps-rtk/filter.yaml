@@ -1,4 +1,5 @@
 # navtune filter configuration tuned by study 'default: imu-mems-xsens-mti.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-gps-rtk' (navtune 0.1.0)
+tuned_on: {study: "default: imu-mems-xsens-mti.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-gps-rtk", scenario: "litter-survey-1h+imu-mems-xsens-mti.dvl-dvl-a50.usbl-none.depth-bar30.surface_fix-gps-rtk"}
 frequency: 20
 sensor_timeout: 0.05
 two_d_mode: false

@@ -15,37 +15,39 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.twist0", value: 0.0070694837864546676}
   iterations: 20
-  evaluations: 56
+  evaluations: 57
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 5.721322469632652, converged: false, iterations: 20, evaluations: 56, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 5.721322469632652, converged: false, iterations: 20, evaluations: 57, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -0.0006520038857033793, at_first_optimum: 0.00017093573993315166, frozen: false}
-    "Q.y": {at_start: -0.0024221798840357643, at_first_optimum: 0.0017046158644429053, frozen: false}
-    "Q.z": {at_start: -0.035255001622891594, at_first_optimum: 5.572327434202299e-07, frozen: false}
-    "Q.roll": {at_start: 0.0010646572337108815, at_first_optimum: 1.1137327092024576e-06, frozen: false}
-    "Q.pitch": {at_start: 0.0002872351785451325, at_first_optimum: 8.916542086539317e-06, frozen: false}
-    "Q.yaw": {at_start: 2.402957913393702e-06, at_first_optimum: 8.492621787887813e-06, frozen: false}
-    "Q.vx": {at_start: 0.06979467729113126, at_first_optimum: 0.0013739001588351292, frozen: false}
-    "Q.vy": {at_start: 0.4699815363891733, at_first_optimum: 0.0037560872445661273, frozen: false}
-    "Q.vz": {at_start: -0.023719252312352536, at_first_optimum: -2.047663663393554e-05, frozen: false}
-    "Q.vroll": {at_start: -3.3817421430020667e-09, at_first_optimum: -7.271391191783542e-09, frozen: true}
-    "Q.vpitch": {at_start: 9.371920389046637e-10, at_first_optimum: 1.1863501885000053e-09, frozen: true}
-    "Q.vyaw": {at_start: -3.033768452331202e-09, at_first_optimum: -1.2034043505094144e-09, frozen: true}
-    "Q.ax": {at_start: 2.7855509539050937e-07, at_first_optimum: 7.151119561978856e-07, frozen: true}
-    "Q.ay": {at_start: -2.203080241776452e-06, at_first_optimum: -3.155965352208551e-06, frozen: false}
-    "Q.az": {at_start: 1.029621156794028e-08, at_first_optimum: 3.9430232177732206e-10, frozen: true}
-    "R.imu0.orientation": {at_start: -0.0013606561403149647, at_first_optimum: -1.8544869932697842e-05, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 5.479743721656404e-09, at_first_optimum: 7.2884813548149415e-09, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.9371089166244647e-06, at_first_optimum: 2.442350391060576e-06, frozen: false}
-    "R.pose0": {at_start: -0.48588345299591956, at_first_optimum: -0.00019549231749040795, frozen: false}
-    "R.twist0": {at_start: -5.51079880884725e-05, at_first_optimum: -0.0070694837864546676, frozen: false}
-    "R.pose2": {at_start: 0.008217122588232812, at_first_optimum: 0.00027937652803772516, frozen: false}
+    "Q.x": {at_start: -0.0006520038857033793, at_first_optimum: 0.00017093573993315166, flat: false}
+    "Q.y": {at_start: -0.0024221798840357643, at_first_optimum: 0.0017046158644429053, flat: false}
+    "Q.z": {at_start: -0.035255001622891594, at_first_optimum: 5.572327434202299e-07, flat: false}
+    "Q.roll": {at_start: 0.0010646572337108815, at_first_optimum: 1.1137327092024576e-06, flat: false}
+    "Q.pitch": {at_start: 0.0002872351785451325, at_first_optimum: 8.916542086539317e-06, flat: false}
+    "Q.yaw": {at_start: 2.402957913393702e-06, at_first_optimum: 8.492621787887813e-06, flat: false}
+    "Q.vx": {at_start: 0.06979467729113126, at_first_optimum: 0.0013739001588351292, flat: false}
+    "Q.vy": {at_start: 0.4699815363891733, at_first_optimum: 0.0037560872445661273, flat: false}
+    "Q.vz": {at_start: -0.023719252312352536, at_first_optimum: -2.047663663393554e-05, flat: false}
+    "Q.vroll": {at_start: -3.3817421430020667e-09, at_first_optimum: -7.271391191783542e-09, flat: true}
+    "Q.vpitch": {at_start: 9.371920389046637e-10, at_first_optimum: 1.1863501885000053e-09, flat: true}
+    "Q.vyaw": {at_start: -3.033768452331202e-09, at_first_optimum: -1.2034043505094144e-09, flat: true}
+    "Q.ax": {at_start: 2.7855509539050937e-07, at_first_optimum: 7.151119561978856e-07, flat: true}
+    "Q.ay": {at_start: -2.203080241776452e-06, at_first_optimum: -3.155965352208551e-06, flat: false}
+    "Q.az": {at_start: 1.029621156794028e-08, at_first_optimum: 3.9430232177732206e-10, flat: true}
+    "R.imu0.orientation": {at_start: -0.0013606561403149647, at_first_optimum: -1.8544869932697842e-05, flat: false}
+    "R.imu0.angular_velocity": {at_start: 5.479743721656404e-09, at_first_optimum: 7.2884813548149415e-09, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.9371089166244647e-06, at_first_optimum: 2.442350391060576e-06, flat: false}
+    "R.pose0": {at_start: -0.48588345299591956, at_first_optimum: -0.00019549231749040795, flat: false}
+    "R.twist0": {at_start: -5.51079880884725e-05, at_first_optimum: -0.0070694837864546676, flat: false}
+    "R.pose2": {at_start: 0.008217122588232812, at_first_optimum: 0.00027937652803772516, flat: false}
 objective:
   training_before: 10.276254299771203
   training_after: 5.721322469632652
@@ -61,6 +63,54 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 83.86568051801065, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.04047581332306014, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0005315204761144564, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49656430772772675, -0.0025129601563110052, -0.0007452570460068465, -2.3972871133641226e-06, -0.00032167738475040155], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 434980.4536958899, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.00032378409596161753, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4960162601147519, -0.0028780935743494955, -0.0009164301083787041, 0.00019817288193972965, -4.255050888719558e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 434024.71719817194, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 2.9638020529754424e-06, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4951627201357785, -0.003267689301108815, -0.0017370596501172105, 0.0008784653614637174, 1.4280200397961302e-06], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 432541.68083297444, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.0161424737336572, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -4.7587257130108986e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49984517694335073, -0.0005838199665830351, 0.0003006702459722373, 0.00044756790106989205, -5.078198897083602e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440738.5465952095, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -5.023968654007184e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005609944983008, 0.0010923115601747912, -0.0010520169502676619, 0.00044086332070367385, 0.0007240297430235269], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442005.9978016778, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -3.9952107386302674e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4505378770699325, 0.03231039566779107, 0.03356297540500818, 0.03295148975496461, 0.03150141678800244], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 365567.7391841596, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 2.5965177695027024, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -1.1142206241328552e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5008837967935253, 0.0016887643487383302, -0.0010758041574409107, 0.00014243211182317258, -1.5979474673651212e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442578.04139512475, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 1.764369004533746e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5007790381370889, 0.001447082642468702, -0.0006961414752940675, -0.00012650133123393592, -8.920370702715009e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442390.41777252924, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: 1.0621580002688848e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5002015443139886, -0.0006165112676317315, 0.0018668820292629023, -0.0009720351630546614, 3.9400262464679834e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441374.59251963726, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.0070891958180755695, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.0008226795142600152, mean_limit: 0.0033000984173136086, mean: pass, rho: [-0.0014920147972954597, 0.0020196399043662864, 0.0006671346109175831, 0.0008939068189300408, -0.0026220445519704173], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 5.0884083771865924, ljung_box_limit: 11.070497693516351, whiteness: pass}
+    "twist0":
+      verdict: fail
+      nis: {mean: 0.03601510286247785, dof_sum: 505506, updates: 168502, rejected: 0, band: [2.9883156816535705, 3.011706802416458], verdict: low}
+      components:
+        "vx": {samples: 168402, skipped: 100, mean_sigma: 0.004862769229307319, mean_limit: 0.004776111626590518, mean: high, rho: [0.1397022695772255, 0.15477691561647197, 0.1541179133797699, 0.13974427569396516, 0.09289007913849599], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 16065.306643819526, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 168402, skipped: 100, mean_sigma: -0.038074717526821886, mean_limit: 0.004776111626590518, mean: low, rho: [0.2718015556185849, 0.26663647869865825, 0.2508988292317873, 0.22598765615055277, 0.17164240584118579], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 48584.181386831886, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 168402, skipped: 100, mean_sigma: 0.012811516932458394, mean_limit: 0.004776111626590518, mean: high, rho: [-0.36862420829625286, 0.003667409226290009, 0.04653322948971555, 0.05425253393607425, 0.04344368935796496], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 24065.43792229196, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 80.15734695455494, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: high}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: -0.06360868595242694, mean_limit: 0.150322375554401, mean: pass, rho: [-0.28122415576173915, 0.10717959792694973, -0.05675925120484517, 0.023307587060773526, -0.02653240263094751], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 17.659022500887296, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.08339658863929131, mean_limit: 0.150322375554401, mean: pass, rho: [-0.17799778668555885, -0.0008628859952146715, 0.035603653372364194, -0.058156601750425314, 0.007266301649974999], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 6.828601711611974, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.22236236094381068, below: 0.04693544958548856, above: 0.7307021894707008, verdict: high}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 1.417133139658471e-05, below: 0, above: 0.9999858286686034, verdict: high}
 values:
   "Q.ax": 0.1911227082994539
   "Q.ay": 0.19819270881340975

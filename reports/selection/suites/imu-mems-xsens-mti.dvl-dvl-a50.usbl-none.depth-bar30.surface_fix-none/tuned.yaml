@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 0.006011651865456267}
   iterations: 20
-  evaluations: 79
+  evaluations: 80
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 27.640120859159612, converged: false, iterations: 20, evaluations: 79, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 27.640120859159612, converged: false, iterations: 20, evaluations: 80, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.z": {at_start: -0.03206181700758676, at_first_optimum: 1.5406651412441093e-05, frozen: false}
-    "Q.roll": {at_start: 0.001120092507715502, at_first_optimum: -7.135981397702243e-06, frozen: false}
-    "Q.pitch": {at_start: 9.319274003806555e-05, at_first_optimum: -0.00011288148120882213, frozen: false}
-    "Q.yaw": {at_start: 1.4762204644602382e-06, at_first_optimum: 3.788839964937766e-05, frozen: false}
-    "Q.vx": {at_start: 0.005059040772930062, at_first_optimum: -0.006011651865456267, frozen: false}
-    "Q.vy": {at_start: 0.46677707915925276, at_first_optimum: -0.001438210029510553, frozen: false}
-    "Q.vz": {at_start: -0.042204725065007664, at_first_optimum: 0.0011633024957184747, frozen: false}
-    "Q.vroll": {at_start: -9.118667457499265e-10, at_first_optimum: -2.2426259196654122e-09, frozen: true}
-    "Q.vpitch": {at_start: 3.647488190950212e-10, at_first_optimum: 1.5899326258724592e-09, frozen: true}
-    "Q.vyaw": {at_start: 2.366672969983782e-09, at_first_optimum: 1.352047541868825e-08, frozen: true}
-    "Q.ax": {at_start: 1.4835449312200874e-07, at_first_optimum: 5.249762089138219e-07, frozen: true}
-    "Q.ay": {at_start: -1.301706300055477e-06, at_first_optimum: -1.8215611415855145e-06, frozen: false}
-    "Q.az": {at_start: 7.574020548428097e-09, at_first_optimum: 1.319298523871064e-09, frozen: true}
-    "R.imu0.orientation": {at_start: -0.0012206664413221644, at_first_optimum: 6.0376408148219235e-05, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -1.8171419706016185e-09, at_first_optimum: -1.2902136763446908e-08, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.1583813630236966e-06, at_first_optimum: -8.741125417421892e-07, frozen: false}
-    "R.pose0": {at_start: -0.39759666957340284, at_first_optimum: 0.004840704158451344, frozen: false}
-    "R.twist0": {at_start: 3.297996911238268e-05, at_first_optimum: 0.001454359756726111, frozen: false}
+    "Q.x": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.z": {at_start: -0.03206181700758676, at_first_optimum: 1.5406651412441093e-05, flat: false}
+    "Q.roll": {at_start: 0.001120092507715502, at_first_optimum: -7.135981397702243e-06, flat: false}
+    "Q.pitch": {at_start: 9.319274003806555e-05, at_first_optimum: -0.00011288148120882213, flat: false}
+    "Q.yaw": {at_start: 1.4762204644602382e-06, at_first_optimum: 3.788839964937766e-05, flat: false}
+    "Q.vx": {at_start: 0.005059040772930062, at_first_optimum: -0.006011651865456267, flat: false}
+    "Q.vy": {at_start: 0.46677707915925276, at_first_optimum: -0.001438210029510553, flat: false}
+    "Q.vz": {at_start: -0.042204725065007664, at_first_optimum: 0.0011633024957184747, flat: false}
+    "Q.vroll": {at_start: -9.118667457499265e-10, at_first_optimum: -2.2426259196654122e-09, flat: true}
+    "Q.vpitch": {at_start: 3.647488190950212e-10, at_first_optimum: 1.5899326258724592e-09, flat: true}
+    "Q.vyaw": {at_start: 2.366672969983782e-09, at_first_optimum: 1.352047541868825e-08, flat: true}
+    "Q.ax": {at_start: 1.4835449312200874e-07, at_first_optimum: 5.249762089138219e-07, flat: true}
+    "Q.ay": {at_start: -1.301706300055477e-06, at_first_optimum: -1.8215611415855145e-06, flat: false}
+    "Q.az": {at_start: 7.574020548428097e-09, at_first_optimum: 1.319298523871064e-09, flat: true}
+    "R.imu0.orientation": {at_start: -0.0012206664413221644, at_first_optimum: 6.0376408148219235e-05, flat: false}
+    "R.imu0.angular_velocity": {at_start: -1.8171419706016185e-09, at_first_optimum: -1.2902136763446908e-08, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.1583813630236966e-06, at_first_optimum: -8.741125417421892e-07, flat: false}
+    "R.pose0": {at_start: -0.39759666957340284, at_first_optimum: 0.004840704158451344, flat: false}
+    "R.twist0": {at_start: 3.297996911238268e-05, at_first_optimum: 0.001454359756726111, flat: false}
 objective:
   training_before: 46.86345277655091
   training_after: 27.640120859159612
@@ -55,6 +57,48 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [1.265583343888502, 2.576173035161903, 2.1158498558942576, 8.694848592586835, 1.8319199958602304, 2.8041171109576055, 4.472174673948612, 0.4573749115620123, 4.039446370903792, 2.3205422129487556]
   y: [14.190646197245732, 5.304476040186361, 55.27804946550647, 255.26629667993183, 179.04593463949743, 608.5473887863471, 4.101830460078626, 0.5067917209911064, 296.88241255669476, 231.90375312432417]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.0595536453066491, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0005796696116072519, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4450808088947313, -0.04772468973286438, -0.006139115249342469, -0.0007758753589719422, -0.00045438994410935155], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 338454.0081530168, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.0012230815071483186, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.2572898003974722, -0.12272176918906938, -0.060631505869814, -0.02898707053304057, -0.013831700767359062], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 145178.79924589407, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 3.3055357769952753e-06, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.44055621299517594, -0.05065094783463247, -0.00786464147366469, 6.532079677649831e-05, -1.9888177219698064e-05], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 332212.4132635013, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.016237218638736423, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -1.1581461975131183e-09, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4997793482222132, -0.000588009999029702, 0.0002677666708745207, 0.00031257543308469364, -9.070035560354613e-06], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421826.31742492097, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -1.5941375627211414e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005765787810986, 0.0011151761109488617, -0.0009742650972744677, 0.0002843855690186287, 0.000798453098482005], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423177.1995700626, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -4.2461716500972954e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.448268239942263, 0.03348934559733218, 0.03513784500565309, 0.034351909434230145, 0.03282983607316955], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 347145.6161005072, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 3.104612530285176, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.0186368762616398e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5006775580558672, 0.0014297389845421957, -0.0009906309101305206, 0.00015645072454146814, -0.0001745236174554284], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423348.2322029298, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 3.2074232108151342e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5007347293272589, 0.0014502404933794102, -0.0007133190252204094, -0.000146849102335014, -0.0002038833741631614], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423444.23449690954, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: 1.3783736678523003e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5001958111304512, -0.0008026368869555165, 0.002114752355648148, -0.0011273148949448844, -0.00026031536855849747], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 422539.6503400538, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.05156566762645624, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.0010981318636362663, mean_limit: 0.0033728375282347073, mean: pass, rho: [-0.07379550352793596, -0.05320385761065004, -0.04666464289799399, -0.038401579878429126, -0.03661397437250591], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 4481.099506944018, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 1.8128562446744418, dof_sum: 484176, updates: 161392, rejected: 0, band: [2.9880613341303706, 3.0119621404573866], verdict: low}
+      components:
+        "vx": {samples: 161292, skipped: 100, mean_sigma: 0.00038302273542045235, mean_limit: 0.004880245587428448, mean: pass, rho: [-0.3916106990108891, 0.055072922156599036, 0.05683810555572814, 0.05551215814373365, 0.05404124527357433], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 26716.213692552985, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 161292, skipped: 100, mean_sigma: -0.38155883402666246, mean_limit: 0.004880245587428448, mean: low, rho: [0.1490260656955315, 0.22914036948747593, 0.2665486737175245, 0.2820309003414106, 0.2824483541598421], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 49218.275235875204, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 161292, skipped: 100, mean_sigma: 0.007037748465610687, mean_limit: 0.004880245587428448, mean: high, rho: [-0.16782001409729294, -0.03278697666302451, -0.027512711043470195, -0.01385261137210038, -0.009501679427797997], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 4883.944408069912, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.008407963881281918, below: 0.030123602990156168, above: 0.9614684331285619, verdict: high}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.01432906520612834, below: 0.03709569980016283, above: 0.9485752349937089, verdict: high}
 values:
   "Q.ax": 0.1597722122201285
   "Q.ay": 0.16505385368327904

@@ -15,37 +15,39 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.0021832540150929893}
   iterations: 20
-  evaluations: 72
+  evaluations: 73
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 0.7115621362781072, converged: false, iterations: 20, evaluations: 72, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 0.7115621362781072, converged: false, iterations: 20, evaluations: 73, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0.010066787552159766, at_first_optimum: 9.116577536264578e-05, frozen: false}
-    "Q.y": {at_start: 0.004504771816329146, at_first_optimum: 0.001782006087270994, frozen: false}
-    "Q.z": {at_start: -1.980701003753662e-05, at_first_optimum: 1.802607686002042e-05, frozen: false}
-    "Q.roll": {at_start: 1.1291654314240548e-06, at_first_optimum: -1.0240619924106848e-07, frozen: false}
-    "Q.pitch": {at_start: 2.1935608261530314e-06, at_first_optimum: 8.2694821397736e-05, frozen: false}
-    "Q.yaw": {at_start: 2.9156573962522726e-06, at_first_optimum: 8.163724164809488e-05, frozen: false}
-    "Q.vx": {at_start: 0.05461879500750675, at_first_optimum: 0.0006104566858752268, frozen: false}
-    "Q.vy": {at_start: 0.03490912664843371, at_first_optimum: 8.00223909595597e-05, frozen: false}
-    "Q.vz": {at_start: -0.0001327154140510962, at_first_optimum: 1.0549525551684716e-05, frozen: false}
-    "Q.vroll": {at_start: -3.8705619254283656e-11, at_first_optimum: -1.4032489583442624e-11, frozen: true}
-    "Q.vpitch": {at_start: -1.1028965888553745e-11, at_first_optimum: 1.5792836756810363e-09, frozen: true}
-    "Q.vyaw": {at_start: 1.6697638166648418e-10, at_first_optimum: 7.046338208537859e-10, frozen: true}
-    "Q.ax": {at_start: 1.1186210663308745e-07, at_first_optimum: -6.808663407856142e-07, frozen: true}
-    "Q.ay": {at_start: 3.1110805431763677e-08, at_first_optimum: -2.213284853515411e-07, frozen: true}
-    "Q.az": {at_start: 2.5253846292342286e-11, at_first_optimum: 1.5746459498211223e-10, frozen: true}
-    "R.imu0.orientation": {at_start: -6.212200165465661e-06, at_first_optimum: -0.0001643434687680364, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -1.172850205384717e-10, at_first_optimum: -2.269488022553706e-09, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -1.377969410289256e-07, at_first_optimum: 9.71621009187667e-07, frozen: true}
-    "R.pose0": {at_start: -0.0005206044677511871, at_first_optimum: -8.998989670611796e-05, frozen: false}
-    "R.twist0": {at_start: 0.0003106969487869605, at_first_optimum: -0.00031893328188905065, frozen: false}
-    "R.pose1": {at_start: -0.10373708235084689, at_first_optimum: -0.0021832540150929893, frozen: false}
+    "Q.x": {at_start: 0.010066787552159766, at_first_optimum: 9.116577536264578e-05, flat: false}
+    "Q.y": {at_start: 0.004504771816329146, at_first_optimum: 0.001782006087270994, flat: false}
+    "Q.z": {at_start: -1.980701003753662e-05, at_first_optimum: 1.802607686002042e-05, flat: false}
+    "Q.roll": {at_start: 1.1291654314240548e-06, at_first_optimum: -1.0240619924106848e-07, flat: false}
+    "Q.pitch": {at_start: 2.1935608261530314e-06, at_first_optimum: 8.2694821397736e-05, flat: false}
+    "Q.yaw": {at_start: 2.9156573962522726e-06, at_first_optimum: 8.163724164809488e-05, flat: false}
+    "Q.vx": {at_start: 0.05461879500750675, at_first_optimum: 0.0006104566858752268, flat: false}
+    "Q.vy": {at_start: 0.03490912664843371, at_first_optimum: 8.00223909595597e-05, flat: false}
+    "Q.vz": {at_start: -0.0001327154140510962, at_first_optimum: 1.0549525551684716e-05, flat: false}
+    "Q.vroll": {at_start: -3.8705619254283656e-11, at_first_optimum: -1.4032489583442624e-11, flat: true}
+    "Q.vpitch": {at_start: -1.1028965888553745e-11, at_first_optimum: 1.5792836756810363e-09, flat: true}
+    "Q.vyaw": {at_start: 1.6697638166648418e-10, at_first_optimum: 7.046338208537859e-10, flat: true}
+    "Q.ax": {at_start: 1.1186210663308745e-07, at_first_optimum: -6.808663407856142e-07, flat: true}
+    "Q.ay": {at_start: 3.1110805431763677e-08, at_first_optimum: -2.213284853515411e-07, flat: true}
+    "Q.az": {at_start: 2.5253846292342286e-11, at_first_optimum: 1.5746459498211223e-10, flat: true}
+    "R.imu0.orientation": {at_start: -6.212200165465661e-06, at_first_optimum: -0.0001643434687680364, flat: false}
+    "R.imu0.angular_velocity": {at_start: -1.172850205384717e-10, at_first_optimum: -2.269488022553706e-09, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -1.377969410289256e-07, at_first_optimum: 9.71621009187667e-07, flat: true}
+    "R.pose0": {at_start: -0.0005206044677511871, at_first_optimum: -8.998989670611796e-05, flat: false}
+    "R.twist0": {at_start: 0.0003106969487869605, at_first_optimum: -0.00031893328188905065, flat: false}
+    "R.pose1": {at_start: -0.10373708235084689, at_first_optimum: -0.0021832540150929893, flat: false}
 objective:
   training_before: 1.5243540717309512
   training_after: 0.7115621362781072
@@ -56,6 +58,54 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.24574150113526574, 0.3535838218325166, 0.2618503354248221, 2.5489070080657905, 0.08143682566156826, 1.0373883427191986, 1.733149010784692, 0.45483396425949196, 0.892304954305819, 0.3419638328807461]
   y: [0.4752337811251409, 0.7084766285801162, 0.4857465827154621, 0.7731453873235254, 0.3649005856806658, 0.6545622292552542, 0.3766317728380517, 0.5021351203289841, 0.7059246667246082, 0.6459943097458458]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.05697016738346004, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0006050619761791779, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4928678243639575, -0.006084160931165312, -0.0008160731890257443, -6.360088578171153e-05, -0.0004277779857246321], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 410300.66963951604, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.0003967762892180258, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4906399631468236, -0.00810718780699004, -0.0010040880978083896, 0.000216827437820906, -0.00021807772679973282], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 406649.2536712753, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 3.7234861555427824e-06, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.48981737459650754, -0.008369941104518197, -0.001959767875971212, 0.0008713458263592849, -4.639905592085578e-05], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 405300.4502249903, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.015942271531573522, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -1.235506748449173e-09, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4997789340418929, -0.0005884243769483453, 0.0002677665377036815, 0.000312576148569425, -9.070118836429147e-06], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421825.6190933842, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -1.701163706074815e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005761635825872, 0.0011147611537037476, -0.0009742648408475039, 0.0002843858303908222, 0.0007984539823656348], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423176.49601694767, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -4.473632656480859e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.448267717683956, 0.033489028977065335, 0.03513792748461903, 0.03435199057172926, 0.03282991758330958], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 347144.8177963324, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 3.470642280538813, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -1.0696637758049395e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5006394397552466, 0.0013916307249420166, -0.000990608529840425, 0.0001563739139755803, -0.00017445514932562292], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423283.5918099584, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 3.422180542857472e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5006877295851896, 0.0014032669367782745, -0.0007132916865680889, -0.00014694911257504247, -0.00020385783248112713], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423364.5224041403, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: 1.4522981237032857e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5001554104416235, -0.0008430199447454397, 0.002114743291807507, -0.0011272562506940461, -0.00026041953114590153], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 422471.5100523948, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.05537026302268255, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.0018802551517511099, mean_limit: 0.0033728375282347073, mean: pass, rho: [-0.03008946345838997, -0.024669319267457957, -0.024552917459005813, -0.021691377301379343, -0.02402403896807992], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 1068.670604092071, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 0.24200042090948282, dof_sum: 484176, updates: 161392, rejected: 0, band: [2.9880613341303706, 3.0119621404573866], verdict: low}
+      components:
+        "vx": {samples: 161292, skipped: 100, mean_sigma: 0.021793372414378294, mean_limit: 0.004880245587428448, mean: high, rho: [0.21499902105482144, 0.2553749396328849, 0.27943451487366555, 0.2914981401084058, 0.2984533720361703], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 58653.65131242429, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 161292, skipped: 100, mean_sigma: -0.04096846530796783, mean_limit: 0.004880245587428448, mean: low, rho: [-0.2112829178076002, 0.08084940161210281, 0.1229332292467843, 0.12964012297593594, 0.12281485075478235], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 15838.258075317348, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 161292, skipped: 100, mean_sigma: 0.028679463527351717, mean_limit: 0.004880245587428448, mean: high, rho: [-0.4047484240745034, 0.01774696624068643, 0.04243758181248481, 0.046145956545112575, 0.03549967617850141], rho_limit: [0.004880064043055019, 0.004879912750917946, 0.004879761454090211, 0.004879610152571378, 0.00487945884636101], ljung_box: 27313.254473201694, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.04715800366746133, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: 0.006544145916964756, mean_limit: 0.01083564372382444, mean: pass, rho: [0.6093840161103459, 0.5311106970900523, 0.45599115544998853, 0.3775839881103888, 0.31712202669675504], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 36165.310302998754, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: 0.00014711742320854413, mean_limit: 0.01083564372382444, mean: pass, rho: [0.32611183770119856, 0.28611452730079756, 0.24757038203411663, 0.2052019131462483, 0.1731430536117], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 10530.086283463343, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.4044556287469469, below: 0.30264229146621274, above: 0.29290207978684035, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.08563392791059136, below: 0, above: 0.9143660720894087, verdict: high}
 values:
   "Q.ax": 0.145189956449105
   "Q.ay": 0.14490051732854103

@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.pitch", value: 0.0052670477083554355}
   iterations: 20
-  evaluations: 63
+  evaluations: 64
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 102562.67437107285, converged: false, iterations: 20, evaluations: 63, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 102562.67437107285, converged: false, iterations: 20, evaluations: 64, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -1.4638658580669008e-05, at_first_optimum: 0.0003428958893402923, frozen: false}
-    "Q.y": {at_start: -7.191670615635589e-05, at_first_optimum: -0.00019353148615160756, frozen: false}
-    "Q.z": {at_start: -0.022747931359879986, at_first_optimum: 0.0037518078051760996, frozen: false}
-    "Q.roll": {at_start: -0.0025435875491674805, at_first_optimum: 0.0002028317851339989, frozen: false}
-    "Q.pitch": {at_start: -0.0004525009703825191, at_first_optimum: 0.0052670477083554355, frozen: false}
-    "Q.yaw": {at_start: -3.7012692308584573e-07, at_first_optimum: -2.29687031160695e-05, frozen: false}
-    "Q.vx": {at_start: 0.13828382616632146, at_first_optimum: -0.004089616230511089, frozen: false}
-    "Q.vy": {at_start: 0.39515164472744324, at_first_optimum: -0.0006362315588358059, frozen: false}
-    "Q.vz": {at_start: 0.19373811446910844, at_first_optimum: 0.0006293623752096154, frozen: false}
-    "Q.vroll": {at_start: -4.571545308642915e-11, at_first_optimum: -4.974589467510635e-07, frozen: true}
-    "Q.vpitch": {at_start: -2.262108615614468e-13, at_first_optimum: 2.5867455494309445e-08, frozen: true}
-    "Q.vyaw": {at_start: 3.0869885556498954e-14, at_first_optimum: 2.1204322216016228e-08, frozen: true}
-    "Q.ax": {at_start: -4.254484186148058e-10, at_first_optimum: 6.836445071226075e-06, frozen: false}
-    "Q.ay": {at_start: -1.3085285261634527e-09, at_first_optimum: 1.001040140332882e-06, frozen: false}
-    "Q.az": {at_start: -4.2746798315026996e-09, at_first_optimum: -1.0359525022724913e-06, frozen: false}
-    "R.imu0.orientation": {at_start: 0.0029470888328861715, at_first_optimum: -0.004355957028626393, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 4.333780868214113e-11, at_first_optimum: 4.6054554654057396e-07, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 8.911044135852146e-08, at_first_optimum: -6.520484686944308e-06, frozen: false}
-    "R.pose0": {at_start: -0.7040877586159279, at_first_optimum: 0.002669064136980391, frozen: false}
-    "R.pose2": {at_start: -0.00020205346477505712, at_first_optimum: -0.00356500011005503, frozen: false}
+    "Q.x": {at_start: -1.4638658580669008e-05, at_first_optimum: 0.0003428958893402923, flat: false}
+    "Q.y": {at_start: -7.191670615635589e-05, at_first_optimum: -0.00019353148615160756, flat: false}
+    "Q.z": {at_start: -0.022747931359879986, at_first_optimum: 0.0037518078051760996, flat: false}
+    "Q.roll": {at_start: -0.0025435875491674805, at_first_optimum: 0.0002028317851339989, flat: false}
+    "Q.pitch": {at_start: -0.0004525009703825191, at_first_optimum: 0.0052670477083554355, flat: false}
+    "Q.yaw": {at_start: -3.7012692308584573e-07, at_first_optimum: -2.29687031160695e-05, flat: false}
+    "Q.vx": {at_start: 0.13828382616632146, at_first_optimum: -0.004089616230511089, flat: false}
+    "Q.vy": {at_start: 0.39515164472744324, at_first_optimum: -0.0006362315588358059, flat: false}
+    "Q.vz": {at_start: 0.19373811446910844, at_first_optimum: 0.0006293623752096154, flat: false}
+    "Q.vroll": {at_start: -4.571545308642915e-11, at_first_optimum: -4.974589467510635e-07, flat: true}
+    "Q.vpitch": {at_start: -2.262108615614468e-13, at_first_optimum: 2.5867455494309445e-08, flat: true}
+    "Q.vyaw": {at_start: 3.0869885556498954e-14, at_first_optimum: 2.1204322216016228e-08, flat: true}
+    "Q.ax": {at_start: -4.254484186148058e-10, at_first_optimum: 6.836445071226075e-06, flat: false}
+    "Q.ay": {at_start: -1.3085285261634527e-09, at_first_optimum: 1.001040140332882e-06, flat: false}
+    "Q.az": {at_start: -4.2746798315026996e-09, at_first_optimum: -1.0359525022724913e-06, flat: false}
+    "R.imu0.orientation": {at_start: 0.0029470888328861715, at_first_optimum: -0.004355957028626393, flat: false}
+    "R.imu0.angular_velocity": {at_start: 4.333780868214113e-11, at_first_optimum: 4.6054554654057396e-07, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 8.911044135852146e-08, at_first_optimum: -6.520484686944308e-06, flat: false}
+    "R.pose0": {at_start: -0.7040877586159279, at_first_optimum: 0.002669064136980391, flat: false}
+    "R.pose2": {at_start: -0.00020205346477505712, at_first_optimum: -0.00356500011005503, flat: false}
 objective:
   training_before: 1672551.5366368059
   training_after: 102562.67437107285
@@ -60,6 +62,47 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 514520.8320909736, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.20522043232792672, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0026091687406584033, mean_limit: 0.0014756940922789476, mean: high, rho: [-0.23663526396195766, -0.12225916875390294, -0.06545754682458582, -0.03440732764644895, -0.018067576310439426], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 135369.53177827835, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.0054211688270786, mean_limit: 0.0014756940922789476, mean: low, rho: [-0.06878497448771347, -0.053291273502463016, -0.04405304089442175, -0.034484126316391514, -0.026691537964988497], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 20134.080190045668, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 3.8161513515088974e-05, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.10554005023103122, -0.08011606109722125, -0.06318256113811441, -0.046480337277165676, -0.03480824338294401], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 43962.32861637451, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.23464594592662355, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -6.863327339553415e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49858940874110375, -0.0018374625355460715, 0.000297932111650717, 0.00044931803322205053, -5.059888854659989e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 438532.14098204684, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -6.391868553606099e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4993044480119041, -0.00016248393442411355, -0.0010539663155776872, 0.00044114330686852133, 0.0007234600289607106], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 439787.6433115755, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -5.588844972128236e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4489626188237092, 0.03133992294265329, 0.03380089895519055, 0.03319055498781154, 0.03173990748180567], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 363041.9947034006, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 306.9000034429201, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -3.6051489777358483e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4190356566555554, -0.06679147400637726, -0.012188820918271188, -0.0018198438763427959, -0.00020608944718477693], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 317887.303284622, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 2.2899675390557553e-05, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.41897786158329975, -0.06696402158492942, -0.011822308806430214, -0.0020914310604655973, -0.0003730317127512963], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 317829.09827506816, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: 1.4446653265075354e-05, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4185690019098925, -0.06882263715352469, -0.009303022684568826, -0.0026636925405982338, -0.0004653032775384419], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 317581.27632362343, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 2.183278929480709, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: high}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.36767542515261925, mean_limit: 0.0033000984173136086, mean: high, rho: [-0.010257385416209968, -0.0008170680991745064, 0.0036460493416072483, 0.009403672141639048, 0.010751515558730114], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 114.01354211318966, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 5.978050183741417, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: high}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: 0.02954625979709601, mean_limit: 0.150322375554401, mean: pass, rho: [0.213430014583366, 0.13890876421793985, 0.04840836437723454, 0.09781187892099644, 0.07653340741319783], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 16.154609558232174, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.06516102939989166, mean_limit: 0.150322375554401, mean: pass, rho: [-0.21306714159453302, -0.08095294755498174, 0.03251222310259709, -0.04323585463599908, 0.02549185566444443], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 10.373456690936518, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.7696733508113087, below: 0.10223198469496209, above: 0.1280946644937292, verdict: high}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0.09772550131084816, below: 0, above: 0.9022744986891519, verdict: high}
 values:
   "Q.ax": 0.0009798311086308274
   "Q.ay": 0.000980711688426498

@@ -15,35 +15,37 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vz", value: 129.3833189441687}
   iterations: 20
-  evaluations: 147
+  evaluations: 148
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 130239.67239055343, converged: false, iterations: 20, evaluations: 147, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 130239.67239055343, converged: false, iterations: 20, evaluations: 148, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.y": {at_start: 0, at_first_optimum: 0, frozen: true}
-    "Q.z": {at_start: -0.02990447712456033, at_first_optimum: -3.702418812734801, frozen: false}
-    "Q.roll": {at_start: -0.0017472369931502228, at_first_optimum: 15.187210714036615, frozen: false}
-    "Q.pitch": {at_start: -0.0007321575457218274, at_first_optimum: -0.43511568778794013, frozen: false}
-    "Q.yaw": {at_start: -3.046875842864493e-07, at_first_optimum: -0.0002819025856662834, frozen: false}
-    "Q.vx": {at_start: 0.23903271936498416, at_first_optimum: -0.07744832107585514, frozen: false}
-    "Q.vy": {at_start: 0.45708565183010036, at_first_optimum: -18.018665461404908, frozen: false}
-    "Q.vz": {at_start: 0.18696001904578352, at_first_optimum: 129.3833189441687, frozen: false}
-    "Q.vroll": {at_start: -3.0952957642526856e-11, at_first_optimum: 0.00021763992607979504, frozen: false}
-    "Q.vpitch": {at_start: 3.444641448981042e-12, at_first_optimum: 1.988589428290574e-06, frozen: false}
-    "Q.vyaw": {at_start: 1.8325259323645838e-13, at_first_optimum: -7.991869673008147e-07, frozen: true}
-    "Q.ax": {at_start: -1.5756586075624363e-08, at_first_optimum: -0.00020641175094809783, frozen: false}
-    "Q.ay": {at_start: -1.145489469627286e-08, at_first_optimum: 1.2368152112488576e-06, frozen: false}
-    "Q.az": {at_start: 8.776835376961187e-09, at_first_optimum: 0.00012534272655476808, frozen: false}
-    "R.imu0.orientation": {at_start: 0.001586866241425584, at_first_optimum: -31.128678899255043, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 3.044129738087649e-11, at_first_optimum: -0.00017214348532898393, frozen: false}
-    "R.imu0.linear_acceleration": {at_start: 1.0651874891316761e-07, at_first_optimum: 0.11783269318529876, frozen: false}
-    "R.pose0": {at_start: -0.8522811704941742, at_first_optimum: -91.32571998659958, frozen: false}
+    "Q.x": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.y": {at_start: 0, at_first_optimum: 0, flat: true}
+    "Q.z": {at_start: -0.02990447712456033, at_first_optimum: -3.702418812734801, flat: false}
+    "Q.roll": {at_start: -0.0017472369931502228, at_first_optimum: 15.187210714036615, flat: false}
+    "Q.pitch": {at_start: -0.0007321575457218274, at_first_optimum: -0.43511568778794013, flat: false}
+    "Q.yaw": {at_start: -3.046875842864493e-07, at_first_optimum: -0.0002819025856662834, flat: false}
+    "Q.vx": {at_start: 0.23903271936498416, at_first_optimum: -0.07744832107585514, flat: false}
+    "Q.vy": {at_start: 0.45708565183010036, at_first_optimum: -18.018665461404908, flat: false}
+    "Q.vz": {at_start: 0.18696001904578352, at_first_optimum: 129.3833189441687, flat: false}
+    "Q.vroll": {at_start: -3.0952957642526856e-11, at_first_optimum: 0.00021763992607979504, flat: false}
+    "Q.vpitch": {at_start: 3.444641448981042e-12, at_first_optimum: 1.988589428290574e-06, flat: false}
+    "Q.vyaw": {at_start: 1.8325259323645838e-13, at_first_optimum: -7.991869673008147e-07, flat: true}
+    "Q.ax": {at_start: -1.5756586075624363e-08, at_first_optimum: -0.00020641175094809783, flat: false}
+    "Q.ay": {at_start: -1.145489469627286e-08, at_first_optimum: 1.2368152112488576e-06, flat: false}
+    "Q.az": {at_start: 8.776835376961187e-09, at_first_optimum: 0.00012534272655476808, flat: false}
+    "R.imu0.orientation": {at_start: 0.001586866241425584, at_first_optimum: -31.128678899255043, flat: false}
+    "R.imu0.angular_velocity": {at_start: 3.044129738087649e-11, at_first_optimum: -0.00017214348532898393, flat: false}
+    "R.imu0.linear_acceleration": {at_start: 1.0651874891316761e-07, at_first_optimum: 0.11783269318529876, flat: false}
+    "R.pose0": {at_start: -0.8522811704941742, at_first_optimum: -91.32571998659958, flat: false}
 objective:
   training_before: 2719554.325418112
   training_after: 130239.67239055343
@@ -54,6 +56,41 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [40271.65065646574, 484784.5054301116, 141897.7025655704, 38985.9496302355, 61496.24238980028, 183395.49027319576, 517031.3252621596, 360912.4596199538, 25372.51303773123, 82432.15204711973]
   y: [89729.57536498341, 129845.06974327323, 22723.005633314013, 58594.1122301175, 11973.179117393316, 145011.20600871032, 28869.6982498007, 131981.83522626042, 299946.90700924036, 81189.23947380272]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.1840335369212622, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.013670479687151411, mean_limit: 0.0015082135503357431, mean: high, rho: [-0.02759107796125334, -0.019607292666057798, -0.01603301841868912, -0.0115221035805188, -0.00729508578738668], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 2683.06468988305, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.003994007471335513, mean_limit: 0.0015082135503357431, mean: low, rho: [-0.08696825694419828, -0.06592743193076765, -0.05254084164154913, -0.040158331020547056, -0.030518746619913866], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 29071.77184704574, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 4.787362894894114e-05, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.06828099750288508, -0.05491814765461243, -0.04666741775454581, -0.03601930766283112, -0.028425122916707898], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 20200.55067592122, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.3847161897222431, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -2.4845478761142844e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4972219984921564, -0.0031335864704332425, 0.0002546921690977874, 0.0003154593575375359, -7.847394496297902e-06], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 417536.4268750948, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -2.0664814267226625e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49801867816322626, -0.0014321189231854016, -0.0009851201803962864, 0.00028489837216246367, 0.0007975294731391589], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 418864.90299777454, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -6.98212018220073e-07, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.44503199074500943, 0.03154732826036698, 0.03563762632859249, 0.034861206834122624, 0.033337551277902625], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 342226.1195720415, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 368.7586473452134, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: high}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -7.688001381916996e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.3701974065211583, -0.0949959762265507, -0.026041749173772662, -0.006608128202346947, -0.0017108556498974443], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 247906.53355920795, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 4.790841176176404e-05, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.3702136916855251, -0.09495072069647328, -0.02579378076266305, -0.00695317748516834, -0.001898632570103057], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 247899.71927912443, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: 2.15861833703612e-05, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.37001233433693625, -0.0968849293101591, -0.023068683861006672, -0.007537676712454058, -0.0022751702854139095], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 248066.71980091132, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 3.1437809845708204, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: high}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.42571957782186326, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.04615241756692724, -0.025607722027361845, -0.012823619777251554, 0.00030244896598017636, 0.005728472023412905], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 1007.398123081785, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.47080156909185106, below: 0.35239434534823477, above: 0.17680408555991414, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.040100658722522387, below: 1.4802753312116054e-05, above: 0.9598845385241654, verdict: high}
 values:
   "Q.ax": 0.0005874146239155425
   "Q.ay": 0.0005871142916678045

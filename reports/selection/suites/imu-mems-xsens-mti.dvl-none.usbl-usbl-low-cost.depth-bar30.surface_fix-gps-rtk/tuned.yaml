@@ -15,37 +15,39 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.0016629263765269291}
   iterations: 20
-  evaluations: 80
+  evaluations: 81
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 5.585348715551087, converged: false, iterations: 20, evaluations: 80, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 5.585348715551087, converged: false, iterations: 20, evaluations: 81, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -5.286817292964004e-06, at_first_optimum: -1.2080935336115666e-05, frozen: false}
-    "Q.y": {at_start: 5.300884318008106e-06, at_first_optimum: -4.481932764293644e-06, frozen: false}
-    "Q.z": {at_start: -3.51707319779809e-05, at_first_optimum: 1.4217733520867935e-06, frozen: false}
-    "Q.roll": {at_start: 1.4269464574542556e-06, at_first_optimum: 2.004047345044002e-06, frozen: false}
-    "Q.pitch": {at_start: -5.230713844070425e-07, at_first_optimum: -8.510235315787794e-07, frozen: true}
-    "Q.yaw": {at_start: -4.112030193665292e-08, at_first_optimum: -1.3069795045018793e-07, frozen: true}
-    "Q.vx": {at_start: 0.039450841662649797, at_first_optimum: 0.0009233711042991128, frozen: false}
-    "Q.vy": {at_start: 0.061456223668504666, at_first_optimum: 0.0007819596809824429, frozen: false}
-    "Q.vz": {at_start: -4.4612081049879355e-06, at_first_optimum: 5.293564551248247e-06, frozen: false}
-    "Q.vroll": {at_start: 1.2103919832838107e-14, at_first_optimum: 4.163413476744331e-14, frozen: true}
-    "Q.vpitch": {at_start: -1.5624602303680057e-14, at_first_optimum: -1.142627922443794e-14, frozen: true}
-    "Q.vyaw": {at_start: 2.1519588169356478e-16, at_first_optimum: 3.7493801087761234e-16, frozen: true}
-    "Q.ax": {at_start: 3.979009454410609e-11, at_first_optimum: 9.167976703020717e-12, frozen: true}
-    "Q.ay": {at_start: 2.4635889630660687e-11, at_first_optimum: 4.1943915547240276e-10, frozen: true}
-    "Q.az": {at_start: 7.895619557028961e-13, at_first_optimum: -9.314582900572602e-12, frozen: true}
-    "R.imu0.orientation": {at_start: -8.162513499025068e-07, at_first_optimum: -9.78618883964342e-07, frozen: true}
-    "R.imu0.angular_velocity": {at_start: 4.0597360730305045e-15, at_first_optimum: -3.2629849269198914e-14, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 5.524808786754892e-09, at_first_optimum: 6.717143898840455e-09, frozen: true}
-    "R.pose0": {at_start: -0.0005043360387319032, at_first_optimum: -2.358443105748619e-05, frozen: false}
-    "R.pose1": {at_start: -0.10035853766842147, at_first_optimum: -0.0016629263765269291, frozen: false}
-    "R.pose2": {at_start: -4.625842896556425e-06, at_first_optimum: -9.023290620621218e-06, frozen: false}
+    "Q.x": {at_start: -5.286817292964004e-06, at_first_optimum: -1.2080935336115666e-05, flat: false}
+    "Q.y": {at_start: 5.300884318008106e-06, at_first_optimum: -4.481932764293644e-06, flat: false}
+    "Q.z": {at_start: -3.51707319779809e-05, at_first_optimum: 1.4217733520867935e-06, flat: false}
+    "Q.roll": {at_start: 1.4269464574542556e-06, at_first_optimum: 2.004047345044002e-06, flat: false}
+    "Q.pitch": {at_start: -5.230713844070425e-07, at_first_optimum: -8.510235315787794e-07, flat: true}
+    "Q.yaw": {at_start: -4.112030193665292e-08, at_first_optimum: -1.3069795045018793e-07, flat: true}
+    "Q.vx": {at_start: 0.039450841662649797, at_first_optimum: 0.0009233711042991128, flat: false}
+    "Q.vy": {at_start: 0.061456223668504666, at_first_optimum: 0.0007819596809824429, flat: false}
+    "Q.vz": {at_start: -4.4612081049879355e-06, at_first_optimum: 5.293564551248247e-06, flat: false}
+    "Q.vroll": {at_start: 1.2103919832838107e-14, at_first_optimum: 4.163413476744331e-14, flat: true}
+    "Q.vpitch": {at_start: -1.5624602303680057e-14, at_first_optimum: -1.142627922443794e-14, flat: true}
+    "Q.vyaw": {at_start: 2.1519588169356478e-16, at_first_optimum: 3.7493801087761234e-16, flat: true}
+    "Q.ax": {at_start: 3.979009454410609e-11, at_first_optimum: 9.167976703020717e-12, flat: true}
+    "Q.ay": {at_start: 2.4635889630660687e-11, at_first_optimum: 4.1943915547240276e-10, flat: true}
+    "Q.az": {at_start: 7.895619557028961e-13, at_first_optimum: -9.314582900572602e-12, flat: true}
+    "R.imu0.orientation": {at_start: -8.162513499025068e-07, at_first_optimum: -9.78618883964342e-07, flat: true}
+    "R.imu0.angular_velocity": {at_start: 4.0597360730305045e-15, at_first_optimum: -3.2629849269198914e-14, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 5.524808786754892e-09, at_first_optimum: 6.717143898840455e-09, flat: true}
+    "R.pose0": {at_start: -0.0005043360387319032, at_first_optimum: -2.358443105748619e-05, flat: false}
+    "R.pose1": {at_start: -0.10035853766842147, at_first_optimum: -0.0016629263765269291, flat: false}
+    "R.pose2": {at_start: -4.625842896556425e-06, at_first_optimum: -9.023290620621218e-06, flat: false}
 objective:
   training_before: 9.472219506475062
   training_after: 5.585348715551087
@@ -61,6 +63,53 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 11.157473127423017, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.03461569058520982, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0005045561610572306, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49779421383691375, -0.0013022752641132958, -0.0007292504760495126, 3.0654015311748576e-07, -0.0003226748049936862], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 437129.61900780763, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.00029061954513532717, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49772042082250983, -0.0012026870167403017, -0.0008935410561321799, 0.00020088069331313757, -4.610632811569931e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 436999.9511516483, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 2.7165392837896135e-06, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49668647861526466, -0.0017725470900279174, -0.001715018138456932, 0.0008812118799014297, -1.8187174365562986e-06], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 435194.31124532514, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.01649765943524426, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -4.515997309697734e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49984546309257655, -0.0005835335867580213, 0.0003006701963243249, 0.0004475674347357735, -5.0781982966315346e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440739.05062777945, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -4.768742243624233e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005612809218324, 0.001092598230649146, -0.001052017092286133, 0.00044086317911667765, 0.0007240300004851737], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442006.50473773875, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -3.7918047978286275e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.450538235702268, 0.032310617669997245, 0.03356292065338177, 0.03295143565531287, 0.0315013626212654], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 365568.3157572436, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 2.3704981243782193, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -1.0547708601121414e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.500906251552977, 0.0017112267569511076, -0.0010758298274549773, 0.00014247479138866962, -1.601591775653954e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442617.85828485177, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 1.70064896372311e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5007942688677445, 0.001462312281883402, -0.0006961549453103565, -0.000126473565240521, -8.920964453472039e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442417.4058781614, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: 1.008075039873035e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5002228703207249, -0.0005951939907154413, 0.001866877690965043, -0.0009720748935227366, 3.9458874481835795e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441412.1830076015, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.3803340363564017, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.01662081377243223, mean_limit: 0.0033000984173136086, mean: high, rho: [-0.19065949480843988, -0.13837274716219547, -0.09484268980958493, -0.05743766139694663, -0.034497220112029256], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 24333.48628134084, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.3859435842307408, dof_sum: 68580, updates: 34290, rejected: 0, band: [1.9788865901300285, 2.021223897003658], verdict: low}
+      components:
+        "x": {samples: 34190, skipped: 100, mean_sigma: 0.004693802466208369, mean_limit: 0.010599821226003144, mean: pass, rho: [0.6191888620286164, 0.5444906406721435, 0.4764144366447647, 0.40495670343303114, 0.35106455137493386], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 40857.02879224413, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 34190, skipped: 100, mean_sigma: 0.0017167210365225615, mean_limit: 0.010599821226003144, mean: pass, rho: [0.1565806858326514, 0.12070400696325995, 0.08340956645784146, 0.048274534493780746, 0.033553160062094044], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 1693.412089739456, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 2.6272754722862888, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: high}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: 0.04807912864827691, mean_limit: 0.150322375554401, mean: pass, rho: [0.5626638835556994, 0.48515664191140484, 0.37047258909818137, 0.3537406397319345, 0.30862680222411015], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 183.75993355782552, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.06769883856828589, mean_limit: 0.150322375554401, mean: pass, rho: [0.02877689441668615, -0.1008875634247769, -0.02672119322588118, -0.04850852633281639, 0.03874423540432864], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 3.1795889292166883, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.708311485864097, below: 0.2564444129525969, above: 0.03524410118330617, verdict: low}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 4.251399418975413e-05, below: 0, above: 0.9999574860058102, verdict: high}
 values:
   "Q.ax": 0.21332876045588384
   "Q.ay": 0.21332758606243193

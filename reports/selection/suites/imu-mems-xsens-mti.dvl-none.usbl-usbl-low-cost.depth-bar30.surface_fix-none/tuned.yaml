@@ -15,36 +15,38 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vx", value: 0.009183784118043973}
   iterations: 20
-  evaluations: 94
+  evaluations: 95
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 5.471283475890042, converged: false, iterations: 20, evaluations: 94, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 5.471283475890042, converged: false, iterations: 20, evaluations: 95, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: -4.764685235959221e-06, at_first_optimum: 5.761505530566806e-07, frozen: false}
-    "Q.y": {at_start: 7.600289025025643e-06, at_first_optimum: -8.356122018416339e-08, frozen: false}
-    "Q.z": {at_start: 7.914676404341945e-06, at_first_optimum: 7.246775453300271e-05, frozen: false}
-    "Q.roll": {at_start: 8.467273882262609e-07, at_first_optimum: 0.0004916270007054264, frozen: false}
-    "Q.pitch": {at_start: 6.280306579842024e-08, at_first_optimum: -1.4917363310895154e-05, frozen: false}
-    "Q.yaw": {at_start: -4.006883972099946e-08, at_first_optimum: -1.919950360385755e-06, frozen: false}
-    "Q.vx": {at_start: 0.04119586830587335, at_first_optimum: 0.009183784118043973, frozen: false}
-    "Q.vy": {at_start: 0.06686823875090188, at_first_optimum: -0.002041807123596168, frozen: false}
-    "Q.vz": {at_start: 5.260662536257098e-05, at_first_optimum: 0.0005474232452639622, frozen: false}
-    "Q.vroll": {at_start: 3.004141503755e-17, at_first_optimum: 1.166553376166266e-11, frozen: true}
-    "Q.vpitch": {at_start: -1.1678159351194681e-14, at_first_optimum: 6.570307658463149e-13, frozen: true}
-    "Q.vyaw": {at_start: 2.3947303772445077e-16, at_first_optimum: 1.991422530294161e-13, frozen: true}
-    "Q.ax": {at_start: 4.5111443304778935e-11, at_first_optimum: 1.5502020739646588e-10, frozen: true}
-    "Q.ay": {at_start: 8.503002138635689e-11, at_first_optimum: 1.1200356994362058e-09, frozen: true}
-    "Q.az": {at_start: -1.9758863930436606e-12, at_first_optimum: -2.9970564044493784e-11, frozen: true}
-    "R.imu0.orientation": {at_start: -8.141225683543593e-07, at_first_optimum: -0.0014337405913425953, frozen: false}
-    "R.imu0.angular_velocity": {at_start: 4.5329477369434285e-14, at_first_optimum: 7.014339808038341e-11, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 5.828260427403428e-09, at_first_optimum: 1.2109906901122596e-08, frozen: true}
-    "R.pose0": {at_start: -0.00012411547290593067, at_first_optimum: 0.002264328672836465, frozen: false}
-    "R.pose1": {at_start: -0.10800340982911884, at_first_optimum: -0.009067752554402066, frozen: false}
+    "Q.x": {at_start: -4.764685235959221e-06, at_first_optimum: 5.761505530566806e-07, flat: false}
+    "Q.y": {at_start: 7.600289025025643e-06, at_first_optimum: -8.356122018416339e-08, flat: false}
+    "Q.z": {at_start: 7.914676404341945e-06, at_first_optimum: 7.246775453300271e-05, flat: false}
+    "Q.roll": {at_start: 8.467273882262609e-07, at_first_optimum: 0.0004916270007054264, flat: false}
+    "Q.pitch": {at_start: 6.280306579842024e-08, at_first_optimum: -1.4917363310895154e-05, flat: false}
+    "Q.yaw": {at_start: -4.006883972099946e-08, at_first_optimum: -1.919950360385755e-06, flat: false}
+    "Q.vx": {at_start: 0.04119586830587335, at_first_optimum: 0.009183784118043973, flat: false}
+    "Q.vy": {at_start: 0.06686823875090188, at_first_optimum: -0.002041807123596168, flat: false}
+    "Q.vz": {at_start: 5.260662536257098e-05, at_first_optimum: 0.0005474232452639622, flat: false}
+    "Q.vroll": {at_start: 3.004141503755e-17, at_first_optimum: 1.166553376166266e-11, flat: true}
+    "Q.vpitch": {at_start: -1.1678159351194681e-14, at_first_optimum: 6.570307658463149e-13, flat: true}
+    "Q.vyaw": {at_start: 2.3947303772445077e-16, at_first_optimum: 1.991422530294161e-13, flat: true}
+    "Q.ax": {at_start: 4.5111443304778935e-11, at_first_optimum: 1.5502020739646588e-10, flat: true}
+    "Q.ay": {at_start: 8.503002138635689e-11, at_first_optimum: 1.1200356994362058e-09, flat: true}
+    "Q.az": {at_start: -1.9758863930436606e-12, at_first_optimum: -2.9970564044493784e-11, flat: true}
+    "R.imu0.orientation": {at_start: -8.141225683543593e-07, at_first_optimum: -0.0014337405913425953, flat: false}
+    "R.imu0.angular_velocity": {at_start: 4.5329477369434285e-14, at_first_optimum: 7.014339808038341e-11, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 5.828260427403428e-09, at_first_optimum: 1.2109906901122596e-08, flat: true}
+    "R.pose0": {at_start: -0.00012411547290593067, at_first_optimum: 0.002264328672836465, flat: false}
+    "R.pose1": {at_start: -0.10800340982911884, at_first_optimum: -0.009067752554402066, flat: false}
 objective:
   training_before: 9.49604734307354
   training_after: 5.471283475890042
@@ -55,6 +57,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [4.829751662545285, 4.018033161418992, 6.660004035590134, 1.737574440552009, 5.16576598436841, 1.966670097788442, 14.119402952418119, 1.9298981460037998, 2.6470291562511212, 3.912391107053023]
   y: [3.768041245715972, 3.9628963290157655, 4.241207397084237, 4.454985355944653, 3.0414169244008593, 3.7477246907346364, 4.155352988258336, 3.8352067767140126, 3.719726110818531, 4.583741096861936]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.035213043073171926, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0032861901623192596, mean_limit: 0.0015082135503357431, mean: high, rho: [-0.13719160187657387, -0.09683814721633516, -0.07132233969459228, -0.05156020764591083, -0.03706309588172974], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 63022.57826991946, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.00024866656129871826, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.43919857681243585, -0.0521100360676171, -0.007318363951051969, -0.0006503387300493921, -0.00020043589422023196], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 330435.33418135555, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 2.6594746816922064e-06, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4232317421221282, -0.06321817198272858, -0.01155684940273143, -0.0007383725114065307, -0.00012353992388136191], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 309479.08173974586, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.01712064375773382, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -1.4319046676705315e-09, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49978018146291314, -0.0005871774195700908, 0.000267766509217278, 0.00031257566857546083, -9.070791907077256e-06], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421827.7223230718, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -1.4161514249086599e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005774101023039, 0.0011160084562950251, -0.0009742652769084503, 0.00028438550515577404, 0.0007984547446380735], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423178.6082600522, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -3.7156915038468414e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.4482692918908599, 0.03348998350300898, 0.03513767934184241, 0.03435174526163459, 0.032829672029117234], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 347147.2240755896, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 2.4099675624175996, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -8.874536513883364e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5007527153284836, 0.001504893449525415, -0.0009906920576613072, 0.00015660219550413197, -0.00017465864183687188], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423475.711571948, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 2.844330358963962e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5008015344018948, 0.0015170238516072382, -0.0007133730826442264, -0.00014670694163470307, -0.00020391974230095315], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423557.5624379704, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: 1.2062467003680377e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5002692822796118, -0.0007291809842886402, 0.0021147520238028266, -0.001127421558397329, -0.0002601259299960629], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 422663.59574809915, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.5289347180538164, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.008440371776633879, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.2847984162569918, -0.1632956257005801, -0.07384828844892295, -0.0171102673766113, 0.003056411378902685], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 38338.98722765807, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.08871016291906415, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: 0.0015748024575405488, mean_limit: 0.01083564372382444, mean: pass, rho: [0.6143936355164055, 0.5387681810355841, 0.4667642290427862, 0.39235761909700084, 0.33655058554969314], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 37748.5745803812, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: 0.0016343693141570596, mean_limit: 0.01083564372382444, mean: pass, rho: [0.16214775492259853, 0.12083979075697122, 0.0855802646048694, 0.04970025584433216, 0.029812082770574747], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 1688.5182962499307, ljung_box_limit: 11.070497693516351, whiteness: fail}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.01872548293982681, below: 0.9812745170601732, above: 0, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 1.4802753312116054e-05, below: 0.9999851972466879, above: 0, verdict: low}
 values:
   "Q.ax": 0.2098274545359338
   "Q.ay": 0.2097759235214823

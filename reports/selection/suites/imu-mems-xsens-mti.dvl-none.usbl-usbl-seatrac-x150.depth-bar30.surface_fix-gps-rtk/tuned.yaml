@@ -15,37 +15,39 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.0012090237693619726}
   iterations: 20
-  evaluations: 81
+  evaluations: 82
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 1.7677508941312152, converged: false, iterations: 20, evaluations: 81, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 1.7677508941312152, converged: false, iterations: 20, evaluations: 82, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 8.885383419321077e-06, at_first_optimum: 1.4735994751033273e-07, frozen: false}
-    "Q.y": {at_start: 2.376744080219516e-05, at_first_optimum: 8.73757888569733e-06, frozen: false}
-    "Q.z": {at_start: 1.3144448402970323e-05, at_first_optimum: -3.355895386267481e-06, frozen: false}
-    "Q.roll": {at_start: 2.5298610582395977e-07, at_first_optimum: 7.227107334880345e-07, frozen: true}
-    "Q.pitch": {at_start: -5.408452265011567e-07, at_first_optimum: -6.397165941248507e-07, frozen: true}
-    "Q.yaw": {at_start: -7.034019651047265e-08, at_first_optimum: -1.216696223482251e-07, frozen: true}
-    "Q.vx": {at_start: 0.08497372289451927, at_first_optimum: 0.0005291820558576073, frozen: false}
-    "Q.vy": {at_start: 0.125138117741758, at_first_optimum: 0.0007015139918265795, frozen: false}
-    "Q.vz": {at_start: 9.392532764242551e-05, at_first_optimum: 3.0281187592154372e-05, frozen: false}
-    "Q.vroll": {at_start: 6.5896401983434255e-15, at_first_optimum: 4.645082997606186e-14, frozen: true}
-    "Q.vpitch": {at_start: -6.557183466498238e-15, at_first_optimum: -8.974086989672829e-15, frozen: true}
-    "Q.vyaw": {at_start: -7.902581221585376e-17, at_first_optimum: 5.255011598062445e-16, frozen: true}
-    "Q.ax": {at_start: 1.9498503413804978e-11, at_first_optimum: 4.4747062724756036e-10, frozen: true}
-    "Q.ay": {at_start: 2.2449979753674566e-11, at_first_optimum: 3.4627099947229304e-10, frozen: true}
-    "Q.az": {at_start: 6.983973328620327e-13, at_first_optimum: -9.088749229169963e-12, frozen: true}
-    "R.imu0.orientation": {at_start: 5.193829315958105e-07, at_first_optimum: 7.102679051565282e-08, frozen: true}
-    "R.imu0.angular_velocity": {at_start: -8.026829437302431e-15, at_first_optimum: -4.1443909041867374e-14, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.1632195590266633e-08, at_first_optimum: 1.5866532527995796e-09, frozen: true}
-    "R.pose0": {at_start: -4.809212218825787e-05, at_first_optimum: -3.973491228116171e-05, frozen: false}
-    "R.pose1": {at_start: -0.21019634713087024, at_first_optimum: -0.0012090237693619726, frozen: false}
-    "R.pose2": {at_start: -7.296832267944883e-06, at_first_optimum: -1.7782452759256783e-05, frozen: false}
+    "Q.x": {at_start: 8.885383419321077e-06, at_first_optimum: 1.4735994751033273e-07, flat: false}
+    "Q.y": {at_start: 2.376744080219516e-05, at_first_optimum: 8.73757888569733e-06, flat: false}
+    "Q.z": {at_start: 1.3144448402970323e-05, at_first_optimum: -3.355895386267481e-06, flat: false}
+    "Q.roll": {at_start: 2.5298610582395977e-07, at_first_optimum: 7.227107334880345e-07, flat: true}
+    "Q.pitch": {at_start: -5.408452265011567e-07, at_first_optimum: -6.397165941248507e-07, flat: true}
+    "Q.yaw": {at_start: -7.034019651047265e-08, at_first_optimum: -1.216696223482251e-07, flat: true}
+    "Q.vx": {at_start: 0.08497372289451927, at_first_optimum: 0.0005291820558576073, flat: false}
+    "Q.vy": {at_start: 0.125138117741758, at_first_optimum: 0.0007015139918265795, flat: false}
+    "Q.vz": {at_start: 9.392532764242551e-05, at_first_optimum: 3.0281187592154372e-05, flat: false}
+    "Q.vroll": {at_start: 6.5896401983434255e-15, at_first_optimum: 4.645082997606186e-14, flat: true}
+    "Q.vpitch": {at_start: -6.557183466498238e-15, at_first_optimum: -8.974086989672829e-15, flat: true}
+    "Q.vyaw": {at_start: -7.902581221585376e-17, at_first_optimum: 5.255011598062445e-16, flat: true}
+    "Q.ax": {at_start: 1.9498503413804978e-11, at_first_optimum: 4.4747062724756036e-10, flat: true}
+    "Q.ay": {at_start: 2.2449979753674566e-11, at_first_optimum: 3.4627099947229304e-10, flat: true}
+    "Q.az": {at_start: 6.983973328620327e-13, at_first_optimum: -9.088749229169963e-12, flat: true}
+    "R.imu0.orientation": {at_start: 5.193829315958105e-07, at_first_optimum: 7.102679051565282e-08, flat: true}
+    "R.imu0.angular_velocity": {at_start: -8.026829437302431e-15, at_first_optimum: -4.1443909041867374e-14, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.1632195590266633e-08, at_first_optimum: 1.5866532527995796e-09, flat: true}
+    "R.pose0": {at_start: -4.809212218825787e-05, at_first_optimum: -3.973491228116171e-05, flat: false}
+    "R.pose1": {at_start: -0.21019634713087024, at_first_optimum: -0.0012090237693619726, flat: false}
+    "R.pose2": {at_start: -7.296832267944883e-06, at_first_optimum: -1.7782452759256783e-05, flat: false}
 objective:
   training_before: 4.230225304909489
   training_after: 1.7677508941312152
@@ -61,6 +63,53 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 3.195037453135083, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.03736050214627189, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0005237621669875161, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4975047115698981, -0.0015877980245360425, -0.0007324855584275342, -3.2021031099231386e-07, -0.000322439295822482], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 436622.7922715165, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.0003022435150553079, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4974270690276475, -0.001491917111388442, -0.0008966737349629612, 0.00020043070014362534, -4.549335595851101e-05], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 436486.3645849926, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 2.828950609928613e-06, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.49638046504318184, -0.0020735574024688726, -0.0017187223399793405, 0.0008806758879018925, -1.1664360658940859e-06], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 434660.29912819975, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.016216870113375123, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -4.7079417583755677e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49984523936753233, -0.0005837574924922386, 0.0003006702373927291, 0.00044756779649798763, -5.078198599040592e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440738.65655114606, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -4.9707208509638075e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005610571180146, 0.0010923742078365124, -0.0010520169314678022, 0.0004408632605385067, 0.000724029850087581], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442006.10863097693, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -3.952610660874928e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.4505379553799731, 0.03231044412074431, 0.033562963431120016, 0.03295147798534574, 0.03150140494644679], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 365567.8650818463, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 2.572972359962784, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -1.0993695631268815e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5008855317505055, 0.0016904998255268284, -0.0010758060689503158, 0.00014243540934680128, -1.598229042453523e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442581.11770179286, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 1.7727439914334657e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5007735498247279, 0.001441594951777763, -0.0006961368489340414, -0.00012651133632018402, -8.920156791053976e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442380.6931558375, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: 1.0508222478053207e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5002021912149102, -0.0006158646582811102, 0.00186688192455241, -0.0009720363682292408, 3.9402040492988465e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441375.7327387379, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.319006947968923, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.03887330465022059, mean_limit: 0.0033000984173136086, mean: high, rho: [-0.12098371193294921, -0.09710215318738093, -0.079248064248563, -0.06119696450553801, -0.04985339122182531], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 12902.524705054162, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.3313472586683957, dof_sum: 68580, updates: 34290, rejected: 0, band: [1.9788865901300285, 2.021223897003658], verdict: low}
+      components:
+        "x": {samples: 34190, skipped: 100, mean_sigma: 0.0043005793202431555, mean_limit: 0.010599821226003144, mean: pass, rho: [0.35395724674785917, 0.31266067580550444, 0.27462789380455843, 0.22544603206252561, 0.19642633671541107], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 13271.565930147248, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 34190, skipped: 100, mean_sigma: 0.0007334436748534291, mean_limit: 0.010599821226003144, mean: pass, rho: [0.010150391564934823, 0.005085463355210687, -0.003951150999389866, -0.007803966254265512, 0.011475325857388138], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 11.536796462172411, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 0.9620780154979027, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: low}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: 0.03761364037536786, mean_limit: 0.150322375554401, mean: pass, rho: [0.6480845753576474, 0.5695912582720839, 0.4574878548709075, 0.4298097774446285, 0.38616394203801924], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 261.60100726375697, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.06071519566704, mean_limit: 0.150322375554401, mean: pass, rho: [0.20402396734803455, -0.015167866486150493, -0.02540416575151929, -0.04164340799347327, 0.04906636043151912], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 8.763433817152135, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.14711259122794587, below: 0.8450223198469496, above: 0.007865088925104513, verdict: low}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0.0004109686105009566, below: 0, above: 0.9995890313894991, verdict: high}
 values:
   "Q.ax": 0.1963226280191311
   "Q.ay": 0.19632121653957263

@@ -14,37 +14,40 @@ optimizer:
   name: ipopt
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
-  converged: false
+  converged: true
+  criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000983 <= 0.001)"
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "Q.vy", value: 0.0009834369459545802}
   iterations: 20
-  evaluations: 76
+  evaluations: 77
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 1.7169143334330235, converged: false, iterations: 20, evaluations: 76, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 1.7169143334330235, converged: true, criterion: "navtune's first-order test (largest elasticity of a parameter free to move 0.000983 <= 0.001)", iterations: 20, evaluations: 77, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 9.089585282362955e-06, at_first_optimum: 3.934303906105332e-06, frozen: false}
-    "Q.y": {at_start: 2.466413833475034e-05, at_first_optimum: 4.687176772546732e-06, frozen: false}
-    "Q.z": {at_start: 1.928699430604601e-05, at_first_optimum: 2.2437891451287258e-07, frozen: false}
-    "Q.roll": {at_start: 1.9522280772300682e-07, at_first_optimum: 1.0530688786781647e-07, frozen: true}
-    "Q.pitch": {at_start: -3.904850422973843e-07, at_first_optimum: -4.6794032920850915e-08, frozen: true}
-    "Q.yaw": {at_start: -7.207416946530527e-08, at_first_optimum: -1.01402464076099e-07, frozen: true}
-    "Q.vx": {at_start: 0.08486982939805544, at_first_optimum: -0.0002087439486279411, frozen: false}
-    "Q.vy": {at_start: 0.13008559739459896, at_first_optimum: 0.0009834369459545802, frozen: false}
-    "Q.vz": {at_start: 6.932283895993341e-05, at_first_optimum: 3.2029559844235586e-07, frozen: false}
-    "Q.vroll": {at_start: 5.0309805775117626e-15, at_first_optimum: 1.7535374921372933e-15, frozen: true}
-    "Q.vpitch": {at_start: -4.6884603039183956e-15, at_first_optimum: -5.755446324661332e-17, frozen: true}
-    "Q.vyaw": {at_start: -2.3388649017838515e-16, at_first_optimum: -2.255431806306173e-16, frozen: true}
-    "Q.ax": {at_start: 4.202997531837724e-11, at_first_optimum: 6.24875988544592e-10, frozen: true}
-    "Q.ay": {at_start: 4.35517132626616e-11, at_first_optimum: 1.5117871659978438e-09, frozen: true}
-    "Q.az": {at_start: 8.472714767313966e-13, at_first_optimum: -6.665237594608327e-13, frozen: true}
-    "R.imu0.orientation": {at_start: 4.3169743324135954e-07, at_first_optimum: 4.996204149327861e-08, frozen: true}
-    "R.imu0.angular_velocity": {at_start: -1.5225136971924926e-14, at_first_optimum: 1.6563556237261156e-15, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: 1.1851815001464609e-08, at_first_optimum: -3.3538848473770776e-09, frozen: true}
-    "R.pose0": {at_start: 7.941493549706972e-05, at_first_optimum: -1.0181885576970342e-05, frozen: false}
-    "R.pose1": {at_start: -0.21515738157314354, at_first_optimum: -0.0007736841714466162, frozen: false}
+    "Q.x": {at_start: 9.089585282362955e-06, at_first_optimum: 3.934303906105332e-06, flat: false}
+    "Q.y": {at_start: 2.466413833475034e-05, at_first_optimum: 4.687176772546732e-06, flat: false}
+    "Q.z": {at_start: 1.928699430604601e-05, at_first_optimum: 2.2437891451287258e-07, flat: false}
+    "Q.roll": {at_start: 1.9522280772300682e-07, at_first_optimum: 1.0530688786781647e-07, flat: true}
+    "Q.pitch": {at_start: -3.904850422973843e-07, at_first_optimum: -4.6794032920850915e-08, flat: true}
+    "Q.yaw": {at_start: -7.207416946530527e-08, at_first_optimum: -1.01402464076099e-07, flat: true}
+    "Q.vx": {at_start: 0.08486982939805544, at_first_optimum: -0.0002087439486279411, flat: false}
+    "Q.vy": {at_start: 0.13008559739459896, at_first_optimum: 0.0009834369459545802, flat: false}
+    "Q.vz": {at_start: 6.932283895993341e-05, at_first_optimum: 3.2029559844235586e-07, flat: false}
+    "Q.vroll": {at_start: 5.0309805775117626e-15, at_first_optimum: 1.7535374921372933e-15, flat: true}
+    "Q.vpitch": {at_start: -4.6884603039183956e-15, at_first_optimum: -5.755446324661332e-17, flat: true}
+    "Q.vyaw": {at_start: -2.3388649017838515e-16, at_first_optimum: -2.255431806306173e-16, flat: true}
+    "Q.ax": {at_start: 4.202997531837724e-11, at_first_optimum: 6.24875988544592e-10, flat: true}
+    "Q.ay": {at_start: 4.35517132626616e-11, at_first_optimum: 1.5117871659978438e-09, flat: true}
+    "Q.az": {at_start: 8.472714767313966e-13, at_first_optimum: -6.665237594608327e-13, flat: true}
+    "R.imu0.orientation": {at_start: 4.3169743324135954e-07, at_first_optimum: 4.996204149327861e-08, flat: true}
+    "R.imu0.angular_velocity": {at_start: -1.5225136971924926e-14, at_first_optimum: 1.6563556237261156e-15, flat: true}
+    "R.imu0.linear_acceleration": {at_start: 1.1851815001464609e-08, at_first_optimum: -3.3538848473770776e-09, flat: true}
+    "R.pose0": {at_start: 7.941493549706972e-05, at_first_optimum: -1.0181885576970342e-05, flat: false}
+    "R.pose1": {at_start: -0.21515738157314354, at_first_optimum: -0.0007736841714466162, flat: false}
 objective:
   training_before: 4.236621830736232
   training_after: 1.7169143334330235
@@ -55,6 +58,47 @@ validation_mse:
 validation_per_seed:  # the tuned filter's MSE on each validation seed, in seed order
   x: [0.931185592948362, 1.8240070713463579, 1.6793194344285334, 1.379920524054525, 0.9625814420732804, 0.8413787190064507, 4.011564210997087, 0.9101939690128529, 1.1478952986414719, 1.169745192006952]
   y: [0.9626788480466443, 0.9090349308463659, 1.0575887741990897, 0.9145303535050092, 0.8786773806180449, 1.0417958301539765, 1.2528084558119115, 0.8807101181410104, 1.0542676882484976, 1.349475431351311]
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.03378171557759951, dof_sum: 5066610, updates: 1688870, rejected: 0, band: [2.9963068775112403, 3.003695365770714], verdict: low}
+      components:
+        "roll": {samples: 1688770, skipped: 100, mean_sigma: 0.0005007915815891197, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.49777236677586567, -0.0012931920271374903, -0.000717149487419238, -5.038121074572871e-05, -0.00043252094543138063], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 418445.90647553105, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1688770, skipped: 100, mean_sigma: -0.0002875132288138812, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.49765953200861707, -0.0012812797202645134, -0.0008386501008832006, 0.0002316838225503177, -0.00023421126582597114], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 418256.3541313065, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1688770, skipped: 100, mean_sigma: 2.6966722664773826e-06, mean_limit: 0.0015082135503357431, mean: pass, rho: [-0.4968300068335942, -0.0015634183696963532, -0.0017878108171445908, 0.0008881794734835361, -6.237674519272235e-05], rho_limit: [0.0015082081918282727, 0.0015082037263908377, 0.0015081992609401818, 0.0015081947954763042, 0.0015081903299992054], ljung_box: 416869.9074965769, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.017297229439622194, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "vroll": {samples: 1688780, skipped: 100, mean_sigma: -9.775794517745682e-10, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.49978030069771967, -0.000587057035268427, 0.00026776674492122205, 0.0003125742464328199, -9.07043398733536e-06], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 421827.9233573294, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1688780, skipped: 100, mean_sigma: -1.3821568188481307e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5005775303814584, 0.0011161289838354461, -0.0009742655767568251, 0.000284385506890637, 0.0007984547161188868], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423178.8120763817, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1688780, skipped: 100, mean_sigma: -3.628349974927937e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.44826944390919615, 0.03349007575655421, 0.035137655544680214, 0.034351721286258845, 0.032829648370807006], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 347147.4564474447, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 2.299208787051728, dof_sum: 5066640, updates: 1688880, rejected: 0, band: [2.996306888441578, 3.0036953548270935], verdict: low}
+      components:
+        "ax": {samples: 1688780, skipped: 100, mean_sigma: -8.66343437245905e-08, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.500763985830016, 0.0015161654776667582, -0.0009907031755010528, 0.00015662491371684677, -0.0001746788930794444], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423494.8315436752, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1688780, skipped: 100, mean_sigma: 2.7771110956936516e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5008128355762586, 0.0015283230971894035, -0.0007133839946415765, -0.00014668288983629924, -0.00020392589530315646], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 423576.7367121139, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1688780, skipped: 100, mean_sigma: 1.177900390296751e-06, mean_limit: 0.0015082090849353267, mean: pass, rho: [-0.5002805033347253, -0.0007179603472555495, 0.002114750062635472, -0.001127437850140928, -0.0002600969959210985], rho_limit: [0.0015082037264754513, 0.0015081992610776792, 0.001508194795666686, 0.0015081903302424718, 0.0015081858648050362], ljung_box: 422682.5287947617, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.016117780934647295, dof_sum: 337780, updates: 337780, rejected: 0, band: [0.9952364041248867, 1.0047748120813618], verdict: low}
+      components:
+        "z": {samples: 337680, skipped: 100, mean_sigma: 0.015018029131828496, mean_limit: 0.0033728375282347073, mean: high, rho: [-0.06671265403357839, -0.05916764410547302, -0.05524504640567829, -0.047452976806084575, -0.04470593756011904], rho_limit: [0.00337277759846362, 0.0033727276561742576, 0.003372677713145355, 0.003372627769376878, 0.003372577824868795], ljung_box: 5151.33296862264, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.23655721816957892, dof_sum: 65636, updates: 32818, rejected: 0, band: [1.9784195343961497, 2.021695908454065], verdict: low}
+      components:
+        "x": {samples: 32718, skipped: 100, mean_sigma: 0.0035126414377247197, mean_limit: 0.01083564372382444, mean: pass, rho: [0.3653913021025212, 0.32387626556682036, 0.28556376236286957, 0.23705814339044248, 0.20562555649907738], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 13701.33827606626, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 32718, skipped: 100, mean_sigma: 0.0026012279850326503, mean_limit: 0.01083564372382444, mean: pass, rho: [0.010959844254108606, 0.0017672194704893135, -0.004654932831494879, -0.0032944337199827104, 0.004080615697773747], rho_limit: [0.010833656565378078, 0.010832000321530914, 0.010830343824400594, 0.010828687073870885, 0.01082703006982546], ljung_box: 5.644581534654566, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 67555, band: [0.9590777392264874, 3.416960690283832], inside: 0.05363037524979646, below: 0.9421508400562505, above: 0.004218784693953075, verdict: low}
+    pose: {dof: 6, runs: 10, times: 67555, band: [4.048174804284185, 8.329767487717312], inside: 0.0009917844719117756, below: 0, above: 0.9990082155280883, verdict: high}
 values:
   "Q.ax": 0.22007235810332987
   "Q.ay": 0.22005625124986897

@@ -15,38 +15,40 @@ optimizer:
   status: "Ipopt: stopped at the iteration limit before converging"
   success: false
   converged: false
+  largest_elasticity:  # |d log J / d log theta| of a parameter free to move, at the tuned point
+    {parameter: "R.pose1", value: 0.001324444300875212}
   iterations: 20
-  evaluations: 91
+  evaluations: 92
 starts:  # every start in order; the chosen one's optimum is the tuned filter
   chosen: 0
   runs:
-    - {origin: configured, value: 0.6982475085492933, converged: false, iterations: 20, evaluations: 91, status: "Ipopt: stopped at the iteration limit before converging"}
+    - {origin: configured, value: 0.6982475085492933, converged: false, iterations: 20, evaluations: 92, status: "Ipopt: stopped at the iteration limit before converging"}
 screening:  # elasticity d log J / d log theta at the configured start and at the first start's optimum;
-           # frozen (both below the threshold): held at its start value in the other starts
+           # flat: both below the threshold (the training data barely constrain it)
   elasticity_below: 1e-06
   parameters:
-    "Q.x": {at_start: 0.0168194525317501, at_first_optimum: 0.0006424885574809297, frozen: false}
-    "Q.y": {at_start: 0.01119962056096895, at_first_optimum: 2.074664666773371e-05, frozen: false}
-    "Q.z": {at_start: 1.3955847774068538e-05, at_first_optimum: -2.6100738875517083e-05, frozen: false}
-    "Q.roll": {at_start: 9.174580714037239e-07, at_first_optimum: -5.310406072322717e-07, frozen: true}
-    "Q.pitch": {at_start: 2.0559744337229737e-06, at_first_optimum: 0.0002742177374541181, frozen: false}
-    "Q.yaw": {at_start: 2.631917230634527e-06, at_first_optimum: 0.0002675063972262836, frozen: false}
-    "Q.vx": {at_start: 0.062321301072897926, at_first_optimum: 0.00014483771783186864, frozen: false}
-    "Q.vy": {at_start: 0.05256675885143136, at_first_optimum: 0.0006640700539975256, frozen: false}
-    "Q.vz": {at_start: -4.2139702088032484e-05, at_first_optimum: -6.94802874432633e-05, frozen: false}
-    "Q.vroll": {at_start: 7.318076448157634e-12, at_first_optimum: 6.464108459037555e-11, frozen: true}
-    "Q.vpitch": {at_start: -1.5362760882815468e-11, at_first_optimum: 4.358414813174929e-09, frozen: true}
-    "Q.vyaw": {at_start: 1.508487067477861e-10, at_first_optimum: 9.160784761601994e-12, frozen: true}
-    "Q.ax": {at_start: 9.883811643587174e-08, at_first_optimum: -7.752344613959321e-07, frozen: true}
-    "Q.ay": {at_start: 1.9965812027630127e-08, at_first_optimum: -4.2840405583610203e-07, frozen: true}
-    "Q.az": {at_start: -3.926970177726053e-12, at_first_optimum: 1.0381296449149977e-09, frozen: true}
-    "R.imu0.orientation": {at_start: -4.5264611066842425e-06, at_first_optimum: -0.0005427343566485651, frozen: false}
-    "R.imu0.angular_velocity": {at_start: -1.4279992893892067e-10, at_first_optimum: -4.427078475040379e-09, frozen: true}
-    "R.imu0.linear_acceleration": {at_start: -1.1226690847948234e-07, at_first_optimum: -4.846954931671475e-07, frozen: true}
-    "R.pose0": {at_start: -0.000559684615515166, at_first_optimum: 7.158076456262002e-05, frozen: false}
-    "R.twist0": {at_start: 0.0005787310511346504, at_first_optimum: -0.00013717078415905455, frozen: false}
-    "R.pose1": {at_start: -0.14269952588018286, at_first_optimum: -0.001324444300875212, frozen: false}
-    "R.pose2": {at_start: -0.0001995551325932371, at_first_optimum: 1.6700932097442984e-05, frozen: false}
+    "Q.x": {at_start: 0.0168194525317501, at_first_optimum: 0.0006424885574809297, flat: false}
+    "Q.y": {at_start: 0.01119962056096895, at_first_optimum: 2.074664666773371e-05, flat: false}
+    "Q.z": {at_start: 1.3955847774068538e-05, at_first_optimum: -2.6100738875517083e-05, flat: false}
+    "Q.roll": {at_start: 9.174580714037239e-07, at_first_optimum: -5.310406072322717e-07, flat: true}
+    "Q.pitch": {at_start: 2.0559744337229737e-06, at_first_optimum: 0.0002742177374541181, flat: false}
+    "Q.yaw": {at_start: 2.631917230634527e-06, at_first_optimum: 0.0002675063972262836, flat: false}
+    "Q.vx": {at_start: 0.062321301072897926, at_first_optimum: 0.00014483771783186864, flat: false}
+    "Q.vy": {at_start: 0.05256675885143136, at_first_optimum: 0.0006640700539975256, flat: false}
+    "Q.vz": {at_start: -4.2139702088032484e-05, at_first_optimum: -6.94802874432633e-05, flat: false}
+    "Q.vroll": {at_start: 7.318076448157634e-12, at_first_optimum: 6.464108459037555e-11, flat: true}
+    "Q.vpitch": {at_start: -1.5362760882815468e-11, at_first_optimum: 4.358414813174929e-09, flat: true}
+    "Q.vyaw": {at_start: 1.508487067477861e-10, at_first_optimum: 9.160784761601994e-12, flat: true}
+    "Q.ax": {at_start: 9.883811643587174e-08, at_first_optimum: -7.752344613959321e-07, flat: true}
+    "Q.ay": {at_start: 1.9965812027630127e-08, at_first_optimum: -4.2840405583610203e-07, flat: true}
+    "Q.az": {at_start: -3.926970177726053e-12, at_first_optimum: 1.0381296449149977e-09, flat: true}
+    "R.imu0.orientation": {at_start: -4.5264611066842425e-06, at_first_optimum: -0.0005427343566485651, flat: false}
+    "R.imu0.angular_velocity": {at_start: -1.4279992893892067e-10, at_first_optimum: -4.427078475040379e-09, flat: true}
+    "R.imu0.linear_acceleration": {at_start: -1.1226690847948234e-07, at_first_optimum: -4.846954931671475e-07, flat: true}
+    "R.pose0": {at_start: -0.000559684615515166, at_first_optimum: 7.158076456262002e-05, flat: false}
+    "R.twist0": {at_start: 0.0005787310511346504, at_first_optimum: -0.00013717078415905455, flat: false}
+    "R.pose1": {at_start: -0.14269952588018286, at_first_optimum: -0.001324444300875212, flat: false}
+    "R.pose2": {at_start: -0.0001995551325932371, at_first_optimum: 1.6700932097442984e-05, flat: false}
 objective:
   training_before: 1.454196975956107
   training_after: 0.6982475085492933
@@ -62,6 +64,60 @@ period_search:
   target_horizontal_mse: inf
   candidates:
     - {period: 1800, horizontal_upper: 1.6153926261432439, feasible: false}
+consistency:  # the tuned filter on the validation seeds, pooled over them (docs/consistency.md)
+  verdict: fail
+  runs: 10
+  lags: 5
+  innovations: true
+  inputs:
+    "imu0.orientation":
+      verdict: fail
+      nis: {mean: 0.08053033817245382, dof_sum: 5292360, updates: 1764120, rejected: 0, band: [2.99638647881503, 3.003615668777877], verdict: low}
+      components:
+        "roll": {samples: 1764020, skipped: 100, mean_sigma: 0.0006772479161763922, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.45570510808994996, -0.03929092303137359, -0.00435267362743147, -0.00041314524497711614, -0.00032064485136751845], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 369088.6807082131, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "pitch": {samples: 1764020, skipped: 100, mean_sigma: -0.0006589319763142936, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.4028295452770259, -0.07679406409780493, -0.016058802284405458, -0.0028792161262833032, -0.00044292260597386625], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 297125.3976641137, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "yaw": {samples: 1764020, skipped: 100, mean_sigma: 6.004950945016784e-06, mean_limit: 0.0014756940922789476, mean: pass, rho: [-0.40267920395508977, -0.07666098257747408, -0.016676384728283106, -0.0021619154331571264, -0.0003580041988377915], rho_limit: [0.0014756890729653496, 0.0014756848901909766, 0.0014756807074047475, 0.0014756765246066626, 0.0014756723417967213], ljung_box: 296904.91029099876, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.angular_velocity":
+      verdict: fail
+      nis: {mean: 0.014839271035241802, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: low}
+      components:
+        "vroll": {samples: 1764030, skipped: 100, mean_sigma: -6.142454355840712e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.49984306187814975, -0.0005859367265614729, 0.0003006706954322399, 0.00044757117615768345, -5.0781877459046815e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 440734.8210681503, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vpitch": {samples: 1764030, skipped: 100, mean_sigma: -6.468490702629104e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005588787140804, 0.0010901937895226577, -0.0010520158169618338, 0.0004408643296536998, 0.000724027450522599], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442002.2531276887, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vyaw": {samples: 1764030, skipped: 100, mean_sigma: -5.153111911389472e-08, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.45053522805779816, 0.03230875640729797, 0.03356338005014615, 0.032951888868445994, 0.031501817209732476], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 365563.4804562934, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "imu0.linear_acceleration":
+      verdict: fail
+      nis: {mean: 4.324993366445781, dof_sum: 5292390, updates: 1764130, rejected: 0, band: [2.996386489053654, 3.0036156585270826], verdict: high}
+      components:
+        "ax": {samples: 1764030, skipped: 100, mean_sigma: -1.4561661636856744e-07, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5006883093165159, 0.0014932933918504105, -0.001075665732643315, 0.00014206048313692132, -1.5662343787444825e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442231.5531676621, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "ay": {samples: 1764030, skipped: 100, mean_sigma: 2.3060642561540183e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5005750136656796, 0.0012431622866165865, -0.000696050519417966, -0.00012687320798886517, -8.912429259881529e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 442029.0548687101, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "az": {samples: 1764030, skipped: 100, mean_sigma: 1.3698898865194497e-06, mean_limit: 0.0014756899095377707, mean: pass, rho: [-0.5000024209294799, -0.0008154649347866105, 0.0018668344689618582, -0.0009716643193747495, 3.885310799948512e-05], rho_limit: [0.0014756848902668532, 0.0014756807075280475, 0.0014756765247773856, 0.0014756723420148684, 0.0014756681592404948], ljung_box: 441023.7597735554, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose0":
+      verdict: fail
+      nis: {mean: 0.0064288656384509655, dof_sum: 352830, updates: 352830, rejected: 0, band: [0.9953389886906517, 1.0046717490874828], verdict: low}
+      components:
+        "z": {samples: 352730, skipped: 100, mean_sigma: 0.0009528407510746923, mean_limit: 0.0033000984173136086, mean: pass, rho: [0.0538584718985785, 0.05542193048506697, 0.05288213630122841, 0.05191885334542976, 0.047452235868059245], rho_limit: [0.003300042281893767, 0.0032999955016477906, 0.003299948720738655, 0.003299901939166331, 0.003299855156930792], ljung_box: 4838.511953395548, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "twist0":
+      verdict: fail
+      nis: {mean: 15.322238220650807, dof_sum: 505506, updates: 168502, rejected: 0, band: [2.9883156816535705, 3.011706802416458], verdict: high}
+      components:
+        "vx": {samples: 168402, skipped: 100, mean_sigma: 0.18649331034282354, mean_limit: 0.004776111626590518, mean: high, rho: [0.15798100434301865, 0.21274280811134835, 0.24199960363110057, 0.2570477890500086, 0.26370290116603073], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 44534.056836323776, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vy": {samples: 168402, skipped: 100, mean_sigma: -0.015267893234356433, mean_limit: 0.004776111626590518, mean: low, rho: [-0.33623526396402487, 0.0861923592504002, 0.08895886650884174, 0.09142813490397358, 0.08287749346764986], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 24189.175084316717, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "vz": {samples: 168402, skipped: 100, mean_sigma: 0.035848263245460976, mean_limit: 0.004776111626590518, mean: high, rho: [-0.44023360339350337, 0.035266048777614266, 0.03883428305184292, 0.042772397665406824, 0.030347682510808608], rho_limit: [0.004775941457352991, 0.0047757996450232916, 0.004775657828482499, 0.004775516007730238, 0.004775374182766135], ljung_box: 33566.37199751522, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose1":
+      verdict: fail
+      nis: {mean: 0.007258533112118168, dof_sum: 68580, updates: 34290, rejected: 0, band: [1.9788865901300285, 2.021223897003658], verdict: low}
+      components:
+        "x": {samples: 34190, skipped: 100, mean_sigma: 0.0005332901775976285, mean_limit: 0.010599821226003144, mean: pass, rho: [0.592136527848882, 0.5105681017043271, 0.4354577640801878, 0.35582146969782336, 0.294494946425278], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 34703.58467329491, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 34190, skipped: 100, mean_sigma: 0.00013063078995903128, mean_limit: 0.010599821226003144, mean: pass, rho: [0.32205062452520483, 0.28646694568487896, 0.2459268853476356, 0.20424325984042743, 0.17619364839476748], rho_limit: [0.01059796100991476, 0.010596410580382668, 0.010594859923963978, 0.010593309040559057, 0.010591757930068195], ljung_box: 10915.634554892098, ljung_box_limit: 11.070497693516351, whiteness: fail}
+    "pose2":
+      verdict: fail
+      nis: {mean: 12.987590617222063, dof_sum: 540, updates: 270, rejected: 0, band: [1.7685323206504904, 2.245495833199998], verdict: high}
+      components:
+        "x": {samples: 170, skipped: 100, mean_sigma: -0.03095480214858186, mean_limit: 0.150322375554401, mean: pass, rho: [-0.22943956586843847, 0.08862156827780554, -0.048567998414857545, 0.01934413027486771, -0.03397521585850123], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 12.009479584110801, ljung_box_limit: 11.070497693516351, whiteness: fail}
+        "y": {samples: 170, skipped: 100, mean_sigma: -0.0051190549731448005, mean_limit: 0.150322375554401, mean: pass, rho: [-0.09942040688668972, -0.016002149219047274, 0.032393577815882084, -0.06378137573680275, 0.009907938906966677], rho_limit: [0.14498377324542983, 0.14037993481246552, 0.13561990153153017, 0.1306866071366603, 0.12555963076706486], ljung_box: 3.0143781036496726, ljung_box_limit: 11.070497693516351, whiteness: pass}
+  nees:
+    horizontal: {dof: 2, runs: 10, times: 70565, band: [0.9590777392264874, 3.416960690283832], inside: 0.05876851130163679, below: 0.9361723233897825, above: 0.005059165308580741, verdict: low}
+    pose: {dof: 6, runs: 10, times: 70565, band: [4.048174804284185, 8.329767487717312], inside: 0.042202224899029264, below: 0.9546659108623256, above: 0.0031318642386452206, verdict: low}
 values:
   "Q.ax": 0.11635889960346407
   "Q.ay": 0.11597239314899446

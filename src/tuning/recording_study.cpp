@@ -413,23 +413,10 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     }
     return value;
   };
-  // Each measure in its band, in log: log(lower) - log(M) <= 0 and log(M) - log(upper) <= 0.
-  for (std::size_t k = 0; k < result.constraints.size(); ++k) {
-    for (const bool lower : {true, false}) {
-      const double edge = std::log(lower ? result.constraints[k].band.lower : result.constraints[k].band.upper);
-      const double sign = lower ? -1.0 : 1.0;
-      problem.constraints.push_back([&, k, edge, sign](const std::vector<double>& x, std::vector<double>* grad) {
-        bool reused = false;
-        const Evaluation e = evaluation_at(x, grad != nullptr, reused);
-        const double m = e.measures[k];
-        if (grad) {
-          grad->resize(x.size());
-          for (std::size_t i = 0; i < x.size(); ++i) (*grad)[i] = sign * e.measure_gradients[k][i] / m;
-        }
-        return sign * (std::log(m) - edge);
-      });
-    }
-  }
+  add_band_constraints(problem, result.constraints, [&](const std::vector<double>& x, bool with_gradient) {
+    bool reused = false;
+    return evaluation_at(x, with_gradient, reused);
+  });
   result.training_before = problem.objective(problem.start, nullptr);
   result.search = search(problem, space.parameters(), {}, spec.screening, spec.starts, spec.optimizer);
   result.optimizer = result.search.chosen_with_totals();

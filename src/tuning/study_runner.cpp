@@ -324,26 +324,12 @@ class CandidateTuner {
       report_progress(value);
       return value;
     };
-    // Consistency constraints: log(lower) - log(M) <= 0 and log(M) - log(upper) <= 0 for each
-    // measure M (in log: M spans decades between an overconfident and a timid filter).
     r.constraints =
         consistency_constraints(spec_.objective.measures, spec_.training_seeds.size(), spec_.objective.measure_band);
-    for (std::size_t k = 0; k < r.constraints.size(); ++k) {
-      for (const bool lower : {true, false}) {
-        const double edge = std::log(lower ? r.constraints[k].band.lower : r.constraints[k].band.upper);
-        const double sign = lower ? -1.0 : 1.0;
-        problem.constraints.push_back([&, k, edge, sign](const std::vector<double>& x, std::vector<double>* grad) {
-          bool reused = false;
-          const Evaluation e = evaluation_at(x, grad != nullptr, reused);
-          const double m = e.measures[k];
-          if (grad) {
-            grad->resize(x.size());
-            for (std::size_t i = 0; i < x.size(); ++i) (*grad)[i] = sign * e.measure_gradients[k][i] / m;
-          }
-          return sign * (std::log(m) - edge);
-        });
-      }
-    }
+    add_band_constraints(problem, r.constraints, [&](const std::vector<double>& x, bool with_gradient) {
+      bool reused = false;
+      return evaluation_at(x, with_gradient, reused);
+    });
     // The best warm start at this period (one evaluation each; the first of equals wins).
     std::vector<double> warm_x;
     double warm_value = std::numeric_limits<double>::infinity();

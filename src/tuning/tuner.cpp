@@ -346,6 +346,26 @@ std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Mea
   return out;
 }
 
+void add_band_constraints(optim::Problem& problem, const std::vector<ConsistencyConstraint>& constraints,
+                          std::function<Evaluation(const std::vector<double>&, bool)> evaluation_at) {
+  const auto shared = std::make_shared<decltype(evaluation_at)>(std::move(evaluation_at));
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    for (const bool lower : {true, false}) {
+      const double edge = std::log(lower ? constraints[k].band.lower : constraints[k].band.upper);
+      const double sign = lower ? -1.0 : 1.0;
+      problem.constraints.push_back([shared, k, edge, sign](const std::vector<double>& x, std::vector<double>* grad) {
+        const Evaluation e = (*shared)(x, grad != nullptr);
+        const double m = e.measures[k];
+        if (grad) {
+          grad->resize(x.size());
+          for (std::size_t i = 0; i < x.size(); ++i) (*grad)[i] = sign * e.measure_gradients[k][i] / m;
+        }
+        return sign * (std::log(m) - edge);
+      });
+    }
+  }
+}
+
 // --- EvaluationLog ---
 
 EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std::string> names, std::string hash,

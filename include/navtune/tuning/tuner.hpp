@@ -205,6 +205,13 @@ std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Mea
                                                            const std::optional<std::array<double, 2>>& band = {},
                                                            const std::vector<double>& nis_dof_sums = {});
 
+/// Adds to `problem` the constraints that hold each measure in its band, in log (M spans decades
+/// between an overconfident and a timid filter): log(lower) - log(M) <= 0 and log(M) - log(upper)
+/// <= 0, measure k of `evaluation_at(x, with_gradient)` (an Evaluation whose measures and, when
+/// asked, measure_gradients are in optimiser coordinates). The callback must outlive the problem.
+void add_band_constraints(optim::Problem& problem, const std::vector<ConsistencyConstraint>& constraints,
+                          std::function<Evaluation(const std::vector<double>&, bool)> evaluation_at);
+
 struct TuneResult {
   double period = 0.0;  // 0 for a scenario without resurfacing
   // The chosen start's result, its iterations and evaluations summed over every start.

@@ -61,7 +61,9 @@ void correct_entries(const Measurement& z, int m, const int* idx, StateVector& x
   }
   const Square s = hph + r;
 
-  // S^-1 as robot_localization forms it with inverse(): closed form for m <= 3, LU beyond.
+  // robot_localization forms S^-1 with MatrixXd::inverse(), a partial-pivot LU at every size. Here
+  // m <= 3 takes Eigen's fixed-size closed form (cofactors) instead, equal to rounding (the
+  // exactness tests against the LU reference hold it to 1e-14); larger m takes the same LU.
   Square s_inv(m, m);
   double det = 0.0;
   if constexpr (M != Eigen::Dynamic) {

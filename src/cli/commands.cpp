@@ -5,6 +5,7 @@
 #include "navtune/parallel/cluster.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -38,6 +39,29 @@ std::uint64_t integer_option(const std::string& option, const std::string& text,
   if (result.ec == std::errc::result_out_of_range || value < min || value > max)
     throw InvalidArgument(option + ": " + expected + ", found " + text);
   return value;
+}
+
+void refuse_empty_values(CLI::App& app) {
+  const CLI::Validator non_empty(
+      [](std::string& value) { return value.empty() ? std::string("expected a value, found an empty string") : ""; },
+      "VALUE");
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* option : sub->get_options())
+      if (option->get_expected_min() > 0) option->check(non_empty);
+    refuse_empty_values(*sub);
+  }
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& value) {
+        double v = 0.0;
+        const auto result = std::from_chars(value.data(), value.data() + value.size(), v);
+        if (value.empty() || result.ec != std::errc() || result.ptr != value.data() + value.size() || !std::isfinite(v))
+          return "expected a finite number, found '" + value + "'";
+        return std::string();
+      },
+      "NUMBER");
 }
 
 unsigned threads_option(const std::string& option, const std::string& text) {

@@ -47,6 +47,12 @@ int run_selected(CLI::App& app);
 /// alone does and the other ranks exit at once.
 void set_action(CLI::App* sub, std::function<int()> action, bool ranks_share_it = false);
 
+/// Every option and positional of every subcommand that takes a value refuses an empty one (exit
+/// 2, naming the option): `--seed ""` is not "the default seed". Called once all are registered.
+void refuse_empty_values(CLI::App& app);
+/// A value that must be a finite number (`--at nan` is refused, naming the option).
+CLI::Validator finite_number();
+
 // --- Usage checks (InvalidArgument: exit 2 with the option, the path and the reason) ---
 
 /// An integer option given as text, parsed with full consumption and overflow checks: "-1",

@@ -218,7 +218,8 @@ void register_filter_commands(CLI::App& app) {
   esub->add_option("--estimate", ev->estimate, "Estimate CSV to score (default: <log>/estimate.csv)")->excludes(f);
   esub->add_option("--json", ev->json, "Also write the metrics as JSON");
   esub->add_option("--at", ev->at, "Also print the horizontal error at these times (s; comma-separated)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(finite_number());
   set_action(esub, [ev]() {
     check_input_directory("--log", ev->log_dir);
     const log::MeasurementLog log = log::read_log(ev->log_dir);

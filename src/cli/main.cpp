@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   navtune::cli::register_selection_commands(app);
   navtune::cli::register_import(app);
   navtune::cli::register_check(app);
+  navtune::cli::refuse_empty_values(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

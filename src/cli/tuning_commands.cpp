@@ -219,21 +219,24 @@ int tune(const TuneOptions& o) {
 // and, where one study adds sensors to another, against each other.
 int summarise_tuned(const std::string& dir, const std::string& out_file) {
   check_input_directory("summarise-tuned: the directory", dir);
-  check_output_file("--out", out_file);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && fs::exists(e.path() / "tuned.yaml")) files.push_back(e.path() / "tuned.yaml");
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InvalidArgument("no */tuned.yaml under " + dir);
+  check_output_file("--out", out_file, files);
   std::vector<report::TunedEntry> entries;
+  std::vector<fs::path> filters;  // every file the summary reads is protected from --out
   for (const auto& f : files) {
     report::TunedEntry e;
     e.dir = f.parent_path().filename().string();
     e.record = config::load_tuned(f);
     e.filter = config::load_filter(f.parent_path() / e.record.filter_file);
     config::check_tuned_against_filter(f, e.record, e.filter, f.parent_path() / e.record.filter_file);
+    filters.push_back(f.parent_path() / e.record.filter_file);
     entries.push_back(std::move(e));
   }
+  check_output_file("--out", out_file, filters);
   const std::string md = report::tuned_summary(entries);
   log::write_text_file_atomically(out_file, md);
   std::cout << md;

@@ -580,6 +580,26 @@ std::vector<fs::path> committed_records(const std::string& dir_in_source = "tuni
   return out;
 }
 
+// summarise-tuned never writes over what it reads: a tuned.yaml or the filter it names.
+TEST(SummariseTuned, RefusesAnOutputThatIsOneOfItsInputs) {
+  TempDir dir("summarise");
+  fs::create_directories(dir / "tuned");
+  fs::copy(testing::source_path("tuning/tuned/paper-imu"), dir / "tuned" / "paper-imu", fs::copy_options::recursive);
+  for (const char* input : {"tuned.yaml", "filter.yaml"}) {
+    const fs::path target = dir / "tuned" / "paper-imu" / input;
+    const std::string before = testing::read_file(target);
+    const auto r = testing::run_cli("summarise-tuned " + (dir / "tuned").string() + " --out " + target.string(), dir);
+    EXPECT_EQ(r.exit_code, 2) << input;
+    EXPECT_NE(r.err.find("it is an input of this command"), std::string::npos) << r.err;
+    EXPECT_EQ(testing::read_file(target), before) << input;
+  }
+  const auto ok = testing::run_cli(
+      "summarise-tuned " + (dir / "tuned").string() + " --out " + (dir / "tuned" / "README.md").string(), dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(testing::read_file(dir / "tuned" / "README.md").find("[paper-imu](paper-imu/report.md)"),
+            std::string::npos);
+}
+
 TEST(TunedRegression, EveryCommittedFilterReproducesItsValidationMse) {
   const auto records = committed_records();
   ASSERT_GE(records.size(), 9u) << "tuning/tuned should hold a tuned filter for every row of the paper's Tables II-IV";

@@ -14,6 +14,22 @@
 namespace navtune::recording {
 namespace {
 
+// A recording is a regular file or a rosbag2 directory: a FIFO, socket or device would block the
+// read or never end, so it is refused before anything opens it.
+void require_regular_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw IoError(path.string() + ": no such file or directory");
+  if (std::filesystem::is_regular_file(status)) return;
+  const char* what = std::filesystem::is_fifo(status)     ? "a FIFO"
+                     : std::filesystem::is_socket(status) ? "a socket"
+                     : std::filesystem::is_block_file(status) || std::filesystem::is_character_file(status)
+                         ? "a device"
+                         : "not a regular file";
+  throw InvalidArgument(path.string() + ": " + what +
+                        "; expected a recording file (.bag, .db3, .mcap) or a rosbag2 directory");
+}
+
 constexpr std::array<const char*, 9> kTypeNames = {
     "",
     "sensor_msgs/Imu",
@@ -125,9 +141,11 @@ Rosbag2Directory read_rosbag2_directory(const std::filesystem::path& dir) {
     fail(e.mark.line + 1, "unexpected value: " + e.msg);
   }
   for (const auto& f : out.files) {
-    if (!std::filesystem::is_regular_file(f)) {
+    std::error_code ec;
+    if (!std::filesystem::exists(f, ec)) {
       throw RecordingError(file, "", std::nullopt, "lists '" + f.filename().string() + "', which does not exist");
     }
+    require_regular_file(f);
     if (detect_file(f) != out.format) {
       throw RecordingError(f.string(), "", std::nullopt,
                            std::string("expected a ") + format_name(out.format) + " file, as metadata.yaml says");
@@ -257,7 +275,7 @@ std::string normalise_type(const std::string& type) {
 Format detect_format(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return read_rosbag2_directory(path).format;
-  if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": no such file or directory");
+  require_regular_file(path);
   return detect_file(path);
 }
 
@@ -278,7 +296,7 @@ Reader::Reader(const std::filesystem::path& path) : path_(path) {
       backend_ = merge_backends(std::move(parts));
     }
   } else {
-    if (!std::filesystem::exists(path, ec)) throw IoError(path.string() + ": no such file or directory");
+    require_regular_file(path);
     format_ = detect_file(path);
     backend_ = open_file(format_, path);
   }

@@ -1,8 +1,10 @@
 // Malformed recordings give typed errors that name the file, and where known the topic, the
 // message's index in it and what was expected.
 #include <sqlite3.h>
+#include <sys/stat.h>
 
 #include <cstring>
+#include <functional>
 
 #include "recording/recording_test_support.hpp"
 
@@ -33,6 +35,37 @@ void expect_contains(const std::string& text, const std::string& part) {
 TEST(Errors, MissingPathIsAnIoError) {
   EXPECT_THROW(Reader("no/such/file.bag"), IoError);
   EXPECT_THROW(detect_format("no/such/file.bag"), IoError);
+}
+
+// A FIFO would block the read forever: refused by what it is before anything opens it, as a
+// recording and as a rosbag2 directory's storage file.
+TEST(Errors, AFifoIsRefusedBeforeItIsOpened) {
+  TempDir dir("recording-fifo");
+  const std::filesystem::path fifo = dir / "x.bag";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& open :
+       {std::function<void()>([&] { Reader r(fifo); }), std::function<void()>([&] { detect_format(fifo); })}) {
+    try {
+      open();
+      ADD_FAILURE() << "a FIFO was opened";
+    } catch (const InvalidArgument& e) {
+      expect_contains(e.what(), "x.bag: a FIFO; expected a recording file");
+    }
+  }
+  const std::filesystem::path bag2 = dir / "bag2";
+  std::filesystem::create_directories(bag2);
+  write_file(bag2 / "metadata.yaml",
+             "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n  relative_file_paths: "
+             "[x_0.db3]\n  topics_with_message_count: []\n");
+  ASSERT_EQ(mkfifo((bag2 / "x_0.db3").c_str(), 0600), 0);
+  try {
+    Reader r(bag2);
+    ADD_FAILURE() << "a FIFO storage file was opened";
+  } catch (const InvalidArgument& e) {
+    expect_contains(e.what(), "x_0.db3: a FIFO");
+  } catch (const Error& e) {
+    ADD_FAILURE() << "refused for another reason first: " << e.what();
+  }
 }
 
 TEST(Errors, WrongMagicSaysWhatWasExpected) {

@@ -241,7 +241,7 @@ void register_filter_commands(CLI::App& app) {
       metrics = *result.metrics;
     } else {
       const fs::path est = ev->estimate.empty() ? fs::path(ev->log_dir) / "estimate.csv" : fs::path(ev->estimate);
-      if (!fs::is_regular_file(est))
+      if (!fs::exists(est))
         throw InvalidArgument("--estimate '" + est.string() +
                               "': no such file (write one with navtune run, or score a filter with --filter)");
       const log::Table table = log::read_table_file(est, log::estimate_columns());

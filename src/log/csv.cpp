@@ -197,6 +197,14 @@ std::string describe(NumberProblem problem, std::string_view text) {
 }
 
 std::string read_text_file(const std::filesystem::path& path) {
+  // A FIFO, socket or device would block the read or never end: refused by what it is.
+  std::error_code status_error;
+  const std::filesystem::file_status status = std::filesystem::status(path, status_error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw DataError(path.string(), 0,
+                    std::filesystem::is_directory(status) ? "a directory; expected a file"
+                    : std::filesystem::is_fifo(status)    ? "a FIFO; expected a regular file"
+                                                          : "not a regular file (a socket or device); expected a file");
   errno = 0;
   FileHandle file(std::fopen(path.c_str(), "rb"));
   if (!file) throw IoError("cannot open '" + path.string() + "': " + system_reason(errno));

@@ -176,9 +176,13 @@ class ManifestReader {
   }
 
   void require_exists(const std::string& file, const YAML::Node& at, const std::string& context) const {
-    if (!std::filesystem::is_regular_file(dir_ / file)) {
-      fail(at, context, "file '" + file + "' does not exist in " + dir_.string());
-    }
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(dir_ / file, ec);
+    if (!std::filesystem::exists(status)) fail(at, context, "file '" + file + "' does not exist in " + dir_.string());
+    if (!std::filesystem::is_regular_file(status))
+      fail(at, context,
+           "file '" + file + "' in " + dir_.string() + " is " +
+               (std::filesystem::is_fifo(status) ? "a FIFO" : "not a regular file") + "; expected a regular file");
   }
 
   /// Every file a log uses must be distinct, or one would silently shadow another.

@@ -459,7 +459,7 @@ MeasurementLog read_log(const std::filesystem::path& dir) {
   if (!fs::is_directory(dir)) {
     throw DataError(dir.string(), 0, "measurement-log directory does not exist");
   }
-  if (!fs::is_regular_file(manifest_path)) {
+  if (!fs::exists(manifest_path)) {
     throw DataError(manifest_path.string(), 0, "missing manifest: this is not a measurement-log directory");
   }
   const detail::ParsedManifest parsed =

@@ -2,6 +2,8 @@
 // must be reported with the file, the line and the column or key at fault.
 #include "log/log_test_support.hpp"
 
+#include <sys/stat.h>
+
 namespace navtune::log::testing {
 namespace {
 
@@ -210,6 +212,20 @@ TEST_F(ReadLogTest, TrailingBlankLinesAreAllowed) {
 TEST_F(ReadLogTest, MissingManifestIsReported) {
   fs::remove(dir() / "manifest.yaml");
   read_error("manifest.yaml", 0, {"missing manifest"});
+}
+
+// A FIFO would block the read forever: a manifest or a sensor file that is one is refused by what
+// it is, before it is opened (a directory in place of the manifest too).
+TEST_F(ReadLogTest, AFifoOrDirectoryInPlaceOfAFileIsReportedAsSuch) {
+  fs::remove(dir() / "dvl.csv");
+  ASSERT_EQ(mkfifo((dir() / "dvl.csv").c_str(), 0600), 0);
+  read_error("manifest.yaml", 4, {"'dvl.csv'", "is a FIFO; expected a regular file"});  // its file: key
+  fs::remove(dir() / "manifest.yaml");
+  ASSERT_EQ(mkfifo((dir() / "manifest.yaml").c_str(), 0600), 0);
+  read_error("manifest.yaml", 0, {"a FIFO; expected a regular file"});
+  fs::remove(dir() / "manifest.yaml");
+  fs::create_directory(dir() / "manifest.yaml");
+  read_error("manifest.yaml", 0, {"a directory; expected a file"});
 }
 
 TEST_F(ReadLogTest, MissingDirectoryIsReported) {

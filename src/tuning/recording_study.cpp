@@ -388,12 +388,7 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
     const Evaluation* cached = elog.find(0, x, need_gradient);
     reused = cached != nullptr;
     if (cached) return *cached;
-    const ReplayOutputs out = evaluate(space.from_x(x), need_gradient);
-    Evaluation e{0, 0.0, x, out.value, {}, out.measures, {}};
-    if (need_gradient) {
-      e.gradient = space.gradient_in_x(x, out.gradient);
-      for (const FilterParameters& g : out.measure_gradients) e.measure_gradients.push_back(space.gradient_in_x(x, g));
-    }
+    const Evaluation e = evaluation_record(0, 0.0, x, evaluate(space.from_x(x), need_gradient), space, need_gradient);
     elog.append(e);
     return e;
   };

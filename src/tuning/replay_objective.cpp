@@ -12,6 +12,7 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <utility>
 
 // The objective runs the schedule's steps through the configured filter (filter::run_schedule,
 // as filter::replay does) and sums the errors with eval's PoseErrorSums; its gradient records the
@@ -312,28 +313,24 @@ void set_undefined(const FilterParameters& p, FilterParameters& gradient) {
 
 }  // namespace
 
+namespace {
+
+// The measure's quantity and what it is of: ("nees", "horizontal"), ("nis", "pose1").
+std::pair<std::string, std::string> measure_parts_of(const Measure& m) {
+  if (m.kind == Measure::Kind::Nis) return {"nis", m.part};
+  return {"nees", m.kind == Measure::Kind::NeesHorizontal ? "horizontal" : "pose"};
+}
+
+}  // namespace
+
 std::string measure_name(const Measure& m) {
-  switch (m.kind) {
-    case Measure::Kind::NeesHorizontal:
-      return "nees_horizontal";
-    case Measure::Kind::NeesPose:
-      return "nees_pose";
-    case Measure::Kind::Nis:
-      break;
-  }
-  return "nis_" + m.part;
+  const auto [quantity, of] = measure_parts_of(m);
+  return quantity + "_" + of;
 }
 
 std::string measure_label(const Measure& m) {
-  switch (m.kind) {
-    case Measure::Kind::NeesHorizontal:
-      return "NEES/dof horizontal";
-    case Measure::Kind::NeesPose:
-      return "NEES/dof pose";
-    case Measure::Kind::Nis:
-      break;
-  }
-  return "NIS/dof " + m.part;
+  const auto [quantity, of] = measure_parts_of(m);
+  return (quantity == "nis" ? "NIS/dof " : "NEES/dof ") + of;
 }
 
 int nees_dof(const Measure& m) {

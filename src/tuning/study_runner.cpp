@@ -298,13 +298,8 @@ class CandidateTuner {
       if (!cached && buffer) cached = buffer->find(x, need_gradient);
       reused = cached != nullptr;
       if (cached) return *cached;
-      const ReplayOutputs out = training.evaluate(space.from_x(x), need_gradient);
-      Evaluation e{candidate, r.period, x, out.value, {}, out.measures, {}};
-      if (need_gradient) {
-        e.gradient = space.gradient_in_x(x, out.gradient);
-        for (const FilterParameters& g : out.measure_gradients)
-          e.measure_gradients.push_back(space.gradient_in_x(x, g));
-      }
+      const Evaluation e = evaluation_record(candidate, r.period, x, training.evaluate(space.from_x(x), need_gradient),
+                                             space, need_gradient);
       if (buffer)
         buffer->records.push_back(e);
       else

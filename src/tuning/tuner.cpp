@@ -346,6 +346,15 @@ std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Mea
   return out;
 }
 
+Evaluation evaluation_record(int candidate, double period, const std::vector<double>& x, const ReplayOutputs& out,
+                             const ParameterSpace& space, bool with_gradients) {
+  Evaluation e{candidate, period, x, out.value, {}, out.measures, {}};
+  if (!with_gradients) return e;
+  e.gradient = space.gradient_in_x(x, out.gradient);
+  for (const FilterParameters& g : out.measure_gradients) e.measure_gradients.push_back(space.gradient_in_x(x, g));
+  return e;
+}
+
 void add_band_constraints(optim::Problem& problem, const std::vector<ConsistencyConstraint>& constraints,
                           std::function<Evaluation(const std::vector<double>&, bool)> evaluation_at) {
   const auto shared = std::make_shared<decltype(evaluation_at)>(std::move(evaluation_at));

@@ -62,20 +62,25 @@ TEST(Optimizer, BoundsAreRespected) {
   }
 }
 
-TEST(Optimizer, InequalityConstraintIsHonoured) {
-  // min x + y subject to x^2 + y^2 <= 1: x = y = -1/sqrt(2).
+// min offset + x + y subject to x^2 + y^2 <= 1 in [-2, 2]^2, from (0.1, 0.2): x = y = -1/sqrt(2).
+Problem unit_disc_problem(double offset) {
   Problem p;
   p.lower = {-2, -2};
   p.upper = {2, 2};
   p.start = {0.1, 0.2};
-  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
+  p.objective = [offset](const std::vector<double>& x, std::vector<double>* g) {
     if (g) *g = {1.0, 1.0};
-    return x[0] + x[1];
+    return offset + x[0] + x[1];
   };
   p.constraints.push_back([](const std::vector<double>& x, std::vector<double>* g) {
     if (g) *g = {2 * x[0], 2 * x[1]};
     return x[0] * x[0] + x[1] * x[1] - 1.0;
   });
+  return p;
+}
+
+TEST(Optimizer, InequalityConstraintIsHonoured) {
+  const Problem p = unit_disc_problem(0.0);
   for (const char* name : {"ipopt", "nlopt:LN_COBYLA", "nlopt:LD_SLSQP"}) {
     Settings s;
     s.optimizer = name;
@@ -95,18 +100,7 @@ TEST(Optimizer, InequalityConstraintIsHonoured) {
 // There the Lagrangian's gradient vanishes (the objective's does not); inside the disc, at a
 // point that is not optimal, the objective's own gradient counts; outside it, nothing converges.
 TEST(Optimizer, TheFirstOrderTestUnderConstraintsIsKarushKuhnTucker) {
-  Problem p;
-  p.lower = {-2, -2};
-  p.upper = {2, 2};
-  p.start = {0.1, 0.2};
-  p.objective = [](const std::vector<double>& x, std::vector<double>* g) {
-    if (g) *g = {1.0, 1.0};
-    return 3.0 + x[0] + x[1];  // positive at the optimum, so elasticities are defined
-  };
-  p.constraints.push_back([](const std::vector<double>& x, std::vector<double>* g) {
-    if (g) *g = {2 * x[0], 2 * x[1]};
-    return x[0] * x[0] + x[1] * x[1] - 1.0;
-  });
+  Problem p = unit_disc_problem(3.0);  // positive at the optimum, so elasticities are defined
   p.constraints.push_back([](const std::vector<double>& x, std::vector<double>* g) {  // x <= 1.5, never active
     if (g) *g = {1.0, 0.0};
     return x[0] - 1.5;

@@ -205,6 +205,11 @@ std::vector<ConsistencyConstraint> consistency_constraints(const std::vector<Mea
                                                            const std::optional<std::array<double, 2>>& band = {},
                                                            const std::vector<double>& nis_dof_sums = {});
 
+/// The log's record of an evaluation at optimiser point x: its outputs with every gradient taken
+/// to optimiser coordinates (none when `out` has none).
+Evaluation evaluation_record(int candidate, double period, const std::vector<double>& x, const ReplayOutputs& out,
+                             const ParameterSpace& space, bool with_gradients);
+
 /// Adds to `problem` the constraints that hold each measure in its band, in log (M spans decades
 /// between an overconfident and a timid filter): log(lower) - log(M) <= 0 and log(M) - log(upper)
 /// <= 0, measure k of `evaluation_at(x, with_gradient)` (an Evaluation whose measures and, when

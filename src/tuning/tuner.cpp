@@ -462,6 +462,8 @@ EvaluationLog::EvaluationLog(const std::filesystem::path& file, std::vector<std:
   if (!writes_) return;
   if (!exists) {
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
+    // A process killed while it replaced this log left only its partial copy: that goes too.
+    log::remove_stale_partials(file);
   }
   out_ = std::fopen(file.string().c_str(), exists ? "a" : "w");
   if (!out_) throw IoError("cannot write " + file.string());

@@ -124,5 +124,20 @@ TEST(EvaluationLogResume, ALogCutShortBeforeItsFirstRecordResumesEmpty) {
   }
 }
 
+// A process killed while it wrote the log through its partial sibling left no log, only the
+// partial: the run that starts the log afresh removes it (pid 2147483647 exceeds any pid_max).
+TEST(EvaluationLogResume, APartialLeftByADeadWriterGoesWhenTheLogStartsAfresh) {
+  TempDir dir("evalpartial");
+  const fs::path f = dir / "evaluations.csv";
+  const fs::path dead = dir / "evaluations.csv.partial-2147483647-10";
+  testing::write_file(dead, "# navtune\n");
+  {
+    EvaluationLog log(f, {"Q.x", "R.pose1"}, "abc", true);
+    EXPECT_EQ(log.recorded(), 0u);
+  }
+  EXPECT_TRUE(fs::exists(f));
+  EXPECT_FALSE(fs::exists(dead));
+}
+
 }  // namespace
 }  // namespace navtune::tuning

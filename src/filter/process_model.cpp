@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <bit>
+#include <cstdint>
 
 #include <cmath>
 #include <numbers>
@@ -13,20 +15,48 @@ namespace navtune::filter {
 
 namespace {
 
-// The model's step; the UKF propagates sigma points without wrapping and without J.
-ProcessStep model_step(const StateVector& x, double dt, bool wrap, bool with_jacobian) {
-  // One sin/cos per angle (the compiler fuses each pair into sincos) and tan = sin / cos; R is
-  // written out exactly as rotation_from_rpy writes it, so it is bitwise the same matrix.
-  const double sr = std::sin(x[kRoll]), cr = std::cos(x[kRoll]);
-  const double sp = std::sin(x[kPitch]), cp = std::cos(x[kPitch]), tp = sp / cp;
-  const double sy = std::sin(x[kYaw]), cy = std::cos(x[kYaw]);
-  Mat3 rot;
-  // clang-format off
-  rot << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-         sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-         -sp,     cp * sr,                cp * cr;
-  // clang-format on
+// The sines and cosines of roll, pitch and yaw the model uses.
+struct AttitudeTrig {
+  double sr, cr, sp, cp, sy, cy;
+};
 
+AttitudeTrig attitude_trig(const StateVector& x) {
+  // One sin/cos per angle (the compiler fuses each pair into sincos).
+  return {std::sin(x[kRoll]),  std::cos(x[kRoll]), std::sin(x[kPitch]),
+          std::cos(x[kPitch]), std::sin(x[kYaw]),  std::cos(x[kYaw])};
+}
+
+// R and T from the sines and cosines of roll, pitch and yaw.
+struct Attitude {
+  AttitudeTrig trig;
+  double tp;        // tan(pitch) = sin / cos
+  Mat3 rot;         // R, written out exactly as rotation_from_rpy writes it (bitwise the same)
+  Mat3 euler_rate;  // T: body rates -> Euler angle rates
+};
+
+Attitude attitude_of(const AttitudeTrig& trig) {
+  const double sr = trig.sr, cr = trig.cr, sp = trig.sp, cp = trig.cp, sy = trig.sy, cy = trig.cy;
+  Attitude a;
+  a.trig = trig;
+  a.tp = sp / cp;
+  // clang-format off
+  a.rot << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+           sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+           -sp,     cp * sr,                cp * cr;
+  a.euler_rate << 1.0, sr * a.tp, cr * a.tp,
+                  0.0, cr, -sr,
+                  0.0, sr / cp, cr / cp;
+  // clang-format on
+  return a;
+}
+
+// The model's step from x's attitude into `next` (not aliasing x), and J into `jacobian` when
+// given; the UKF propagates sigma points without wrapping and without J.
+void model_step(const StateVector& x, double dt, bool wrap, const Attitude& attitude, StateVector& next,
+                ProcessJacobianBlocks* jacobian) {
+  const double sr = attitude.trig.sr, cr = attitude.trig.cr, cp = attitude.trig.cp, tp = attitude.tp;
+  const Mat3& rot = attitude.rot;
+  const Mat3& euler_rate = attitude.euler_rate;
   const Vec3 rates = x.segment<3>(kVroll);
   const Vec3 accel = x.segment<3>(kAx);
   const double half_dt2 = 0.5 * dt * dt;
@@ -34,15 +64,6 @@ ProcessStep model_step(const StateVector& x, double dt, bool wrap, bool with_jac
   const Vec3 d_body = x.segment<3>(kVx) * dt + accel * half_dt2;
   const Vec3 d_world = rot * d_body;
 
-  Mat3 euler_rate;  // T: body rates -> Euler angle rates
-  // clang-format off
-  euler_rate << 1.0, sr * tp, cr * tp,
-                0.0, cr, -sr,
-                0.0, sr / cp, cr / cp;
-  // clang-format on
-
-  ProcessStep step;
-  StateVector& next = step.next_state;
   next = x;
   next.segment<3>(kX) += d_world;
   next.segment<3>(kRoll) += euler_rate * (rates * dt);
@@ -50,9 +71,9 @@ ProcessStep model_step(const StateVector& x, double dt, bool wrap, bool with_jac
   if (wrap) {
     for (int i = kRoll; i <= kYaw; ++i) next[i] = wrap_angle(next[i]);
   }
-  if (!with_jacobian) return step;
+  if (!jacobian) return;
 
-  ProcessJacobianBlocks& j = step.jacobian;
+  ProcessJacobianBlocks& j = *jacobian;
   // Derivatives of R d through the factors of R = Rz Ry Rx:
   //   dR/droll  = R [e_x]x,   dR/dpitch = R [Rx^T e_y]x,   dR/dyaw = [e_z]x R,
   // so each column is one cross product (Rx^T e_y = (0, cos r, -sin r)).
@@ -74,16 +95,62 @@ ProcessStep model_step(const StateVector& x, double dt, bool wrap, bool with_jac
   j.angles_angles(2, 1) = (sr * tp * sec_p * wy + cr * tp * sec_p * wz) * dt;
   j.angles_rates = euler_rate * dt;
   j.velocity_accel = dt;
-  return step;
 }
+
+// sin and cos of a + d from those of a, by the angle-addition formulas.
+void turn(double sin_a, double cos_a, double d, double& sin_sum, double& cos_sum) {
+  double sin_d, cos_d;
+  small_angle_sin_cos(d, sin_d, cos_d);
+  sin_sum = sin_a * cos_d + cos_a * sin_d;
+  cos_sum = cos_a * cos_d - sin_a * sin_d;
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 }  // namespace
 
-ProcessStep process_step(const StateVector& x, double dt) { return model_step(x, dt, true, true); }
+ProcessStep process_step(const StateVector& x, double dt) {
+  ProcessStep step;
+  model_step(x, dt, true, attitude_of(attitude_trig(x)), step.next_state, &step.jacobian);
+  return step;
+}
 
-StateVector process_model(const StateVector& x, double dt) { return model_step(x, dt, true, false).next_state; }
+StateVector process_model(const StateVector& x, double dt) {
+  StateVector next;
+  model_step(x, dt, true, attitude_of(attitude_trig(x)), next, nullptr);
+  return next;
+}
 
-StateVector transition(const StateVector& x, double dt) { return model_step(x, dt, false, false).next_state; }
+StateVector transition(const StateVector& x, double dt) {
+  StateVector next;
+  model_step(x, dt, false, attitude_of(attitude_trig(x)), next, nullptr);
+  return next;
+}
+
+void transition_columns(Eigen::Ref<Eigen::Matrix<double, kStateSize, Eigen::Dynamic>> points, double dt) {
+  if (points.cols() == 0) return;
+  // Sigma points x +- L_j share most of x's angles (L is lower triangular: columns 6..14 leave all
+  // three alone): those reuse the first column's R and T. The others turn its sines and cosines by
+  // their small deviations (equal in exact arithmetic, an ulp or two apart in floating point).
+  const StateVector first = points.col(0);
+  const Attitude shared = attitude_of(attitude_trig(first));
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const StateVector x = points.col(i);
+    const bool same_roll = same_bits(x[kRoll], first[kRoll]), same_pitch = same_bits(x[kPitch], first[kPitch]),
+               same_yaw = same_bits(x[kYaw], first[kYaw]);
+    StateVector next;
+    if (same_roll && same_pitch && same_yaw) {
+      model_step(x, dt, false, shared, next, nullptr);
+    } else {
+      AttitudeTrig trig = shared.trig;
+      if (!same_roll) turn(shared.trig.sr, shared.trig.cr, x[kRoll] - first[kRoll], trig.sr, trig.cr);
+      if (!same_pitch) turn(shared.trig.sp, shared.trig.cp, x[kPitch] - first[kPitch], trig.sp, trig.cp);
+      if (!same_yaw) turn(shared.trig.sy, shared.trig.cy, x[kYaw] - first[kYaw], trig.sy, trig.cy);
+      model_step(x, dt, false, attitude_of(trig), next, nullptr);
+    }
+    points.col(i) = next;
+  }
+}
 
 StateMatrix to_dense(const ProcessJacobianBlocks& jacobian) {
   StateMatrix j = StateMatrix::Identity();

@@ -1,5 +1,6 @@
 #pragma once
 // The UKF's weighted means over sigma points, and their adjoint (private to the filter module).
+#include "navtune/core/rotation.hpp"
 #include "navtune/filter/ukf15.hpp"
 
 #include <array>
@@ -21,6 +22,9 @@ inline constexpr std::array<bool, kStateSize> kStateAngles = {false, false, fals
 
 /// sum_i w_i v_i over the columns of `points`, with the rows in `angle_rows` replaced by the
 /// circular mean atan2(sum w_i sin v_i, sum w_i cos v_i) (robot_localization's mean of angles).
+/// That is computed as v_0 + atan2(sum w_i sin d_i, sum w_i cos d_i), d_i = v_i - v_0 (the sums
+/// rotated by -v_0; wrapped into (-pi, pi]): equal in exact arithmetic, closer to it in floating
+/// point (no weight of 1e6 multiplies a sine of order 1), and mostly without calls to sin and cos.
 template <class Points>
 SigmaMean<Points::RowsAtCompileTime> weighted_mean(const Points& points, const std::array<double, kSigmaPoints>& w,
                                                    const std::array<bool, kStateSize>& angle_rows) {
@@ -28,12 +32,15 @@ SigmaMean<Points::RowsAtCompileTime> weighted_mean(const Points& points, const s
   for (int i = 0; i < kSigmaPoints; ++i) mean.noalias() += w[i] * points.col(i);
   for (int k = 0; k < points.rows(); ++k) {
     if (!angle_rows[k]) continue;
+    const double reference = points(k, 0);
     double s = 0.0, c = 0.0;
     for (int i = 0; i < kSigmaPoints; ++i) {
-      s += w[i] * std::sin(points(k, i));
-      c += w[i] * std::cos(points(k, i));
+      double sin_d, cos_d;
+      small_angle_sin_cos(points(k, i) - reference, sin_d, cos_d);
+      s += w[i] * sin_d;
+      c += w[i] * cos_d;
     }
-    mean[k] = std::atan2(s, c);
+    mean[k] = wrap_angle(reference + std::atan2(s, c));
   }
   return mean;
 }

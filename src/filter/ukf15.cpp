@@ -11,11 +11,87 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace navtune::filter {
 namespace {
 
 constexpr int kN = kStateSize;
+
+// A deviation of a sigma point below this size is left alone by every wrap robot_localization
+// applies to one (|v| < pi), so its sums reduce to the moments they estimate.
+constexpr double kUnwrapped = 3.0;
+
+// Column K of the lower Cholesky factor, in place, given columns 0..K-1; false where Eigen::LLT
+// (robot_localization's) fails: x = a_KK - |L_K,0:K|^2 <= 0 (a NaN goes on, as there).
+template <int K>
+bool cholesky_column(StateMatrix& a) {
+  constexpr int below = kN - K;  // rows K..n-1
+  Eigen::Matrix<double, below, 1> column = a.col(K).template tail<below>();
+  for (int j = 0; j < K; ++j) column.noalias() -= a(K, j) * a.col(j).template tail<below>();
+  const double x = column[0];
+  if (x <= 0.0) return false;
+  const double root = std::sqrt(x);
+  a(K, K) = root;
+  if constexpr (below > 1) a.col(K).template tail<below - 1>() = column.template tail<below - 1>() / root;
+  return true;
+}
+
+// The lower Cholesky factor of a in place, upper triangle zeroed; whether it succeeded. Eigen::LLT's
+// algorithm (left-looking, column by column) on fixed-size columns, so equal to it up to the order
+// of the sums; where it fails, columns from the failing one on keep a's entries, as Eigen leaves
+// them.
+template <int... K>
+bool cholesky_columns(StateMatrix& a, std::integer_sequence<int, K...>) {
+  return (cholesky_column<K>(a) && ...);
+}
+
+bool cholesky_in_place(StateMatrix& a) {
+  const bool ok = cholesky_columns(a, std::make_integer_sequence<int, kN>{});
+  a.triangularView<Eigen::StrictlyUpper>().setZero();
+  return ok;
+}
+
+// sum_i d_i d_i^T over the points 1..2n (one shared weight), on the lower triangle and mirrored,
+// so exactly symmetric. Column B accumulates rows from B rounded down to even, in 16-row padded
+// columns, so that each sum runs on whole packets.
+using PaddedSpread = Eigen::Matrix<double, 16, kSigmaPoints - 1>;
+
+template <int B>
+void spread_column(const PaddedSpread& d, StateMatrix& out) {
+  constexpr int start = B & ~1, length = 16 - start;
+  Eigen::Matrix<double, length, 1> sum = Eigen::Matrix<double, length, 1>::Zero();
+  for (int i = 0; i < kSigmaPoints - 1; ++i) sum.noalias() += d(B, i) * d.col(i).template segment<length>(start);
+  out.col(B).template segment<kN - B>(B) = sum.template segment<kN - B>(B - start);
+}
+
+template <int... B>
+StateMatrix spread_products(const PaddedSpread& d, std::integer_sequence<int, B...>) {
+  StateMatrix out;
+  (spread_column<B>(d, out), ...);
+  out.triangularView<Eigen::StrictlyUpper>() = out.transpose();
+  return out;
+}
+
+void fill_sigma_points(const StateVector& x, const StateMatrix& factor, SigmaPoints& points) {
+  points.col(0) = x;
+  for (int i = 0; i < kN; ++i) {
+    points.col(1 + i) = x + factor.col(i);
+    points.col(1 + kN + i) = x - factor.col(i);
+  }
+}
+
+// Whether the sums over fresh points x +- L_j reduce to P's own blocks: every |L_kj| <=
+// sqrt(c P_kk) stays below kUnwrapped, and each measured angle's circular mean keeps a positive
+// resultant, sum_i W_i cos(L_ki) >= 1 - P_kk / 2 (from 1 - cos u <= u^2 / 2), so that it is x_k.
+// A NaN fails every comparison.
+bool fresh_points_reduce(const StateMatrix& p, double scale, const int* idx, int m) {
+  for (int i = 0; i < kN; ++i)
+    if (!(scale * p(i, i) < kUnwrapped * kUnwrapped)) return false;
+  for (int k = 0; k < m; ++k)
+    if (is_angle_state(idx[k]) && !(p(idx[k], idx[k]) < 1.5)) return false;
+  return true;
+}
 
 }  // namespace
 
@@ -29,14 +105,10 @@ UkfWeights::UkfWeights(const UkfParams& params) {
 }
 
 bool sigma_points(const StateVector& x, const StateMatrix& p, double scale, SigmaPoints& points, StateMatrix& factor) {
-  const Eigen::LLT<StateMatrix> llt(scale * p);
-  factor = llt.matrixL();
-  points.col(0) = x;
-  for (int i = 0; i < kN; ++i) {
-    points.col(1 + i) = x + factor.col(i);
-    points.col(1 + kN + i) = x - factor.col(i);
-  }
-  return llt.info() == Eigen::Success;
+  factor = scale * p;
+  const bool ok = cholesky_in_place(factor);
+  fill_sigma_points(x, factor, points);
+  return ok;
 }
 
 Ukf15::Ukf15(const FilterBaseParams& params, const UkfParams& ukf) : params_(params), weights_(ukf) { reset(); }
@@ -45,6 +117,9 @@ void Ukf15::reset() {
   state_ = params_.initial_state;
   covariance_ = params_.initial_estimate_covariance;
   sigma_.setZero();
+  kept_mean_.setZero();
+  kept_covariance_.setZero();
+  kept_moments_exact_ = false;
   uncorrected_ = true;
   cholesky_failures_ = 0;
 }
@@ -52,6 +127,7 @@ void Ukf15::reset() {
 void Ukf15::set_estimate(const StateVector& state, const StateMatrix& covariance) {
   state_ = state;
   covariance_ = covariance;
+  kept_moments_exact_ = false;  // the kept points' deviations are now taken from another mean
 }
 
 FilterSnapshot Ukf15::save_state() const {
@@ -59,6 +135,9 @@ FilterSnapshot Ukf15::save_state() const {
   s.state = state_;
   s.covariance = covariance_;
   s.sigma_points = sigma_;
+  s.kept_mean = kept_mean_;
+  s.kept_covariance = kept_covariance_;
+  s.kept_moments_exact = kept_moments_exact_;
   s.uncorrected = uncorrected_;
   s.failed_factorizations = cholesky_failures_;
   return s;
@@ -68,6 +147,9 @@ void Ukf15::restore_state(const FilterSnapshot& snapshot) {
   state_ = snapshot.state;
   covariance_ = snapshot.covariance;
   sigma_ = snapshot.sigma_points;
+  kept_mean_ = snapshot.kept_mean;
+  kept_covariance_ = snapshot.kept_covariance;
+  kept_moments_exact_ = snapshot.kept_moments_exact;
   uncorrected_ = snapshot.uncorrected;
   cholesky_failures_ = snapshot.failed_factorizations;
 }
@@ -75,6 +157,7 @@ void Ukf15::restore_state(const FilterSnapshot& snapshot) {
 void Ukf15::initialize(const Measurement& measurement, Tape* tape) {
   // FilterBase's initialisation; the sigma points and their flag are left as they are.
   initialize_from(measurement, state_, covariance_, tape);
+  kept_moments_exact_ = false;
 }
 
 void Ukf15::predict(double dt, Tape* tape) {
@@ -86,15 +169,24 @@ void Ukf15::predict(double dt, Tape* tape) {
   }
   StateMatrix factor;
   if (!sigma_points(state_, covariance_, weights_.scale, sigma_, factor)) ++cholesky_failures_;
-  for (int i = 0; i < kSigmaPoints; ++i) sigma_.col(i) = transition(sigma_.col(i), dt);
+  transition_columns(sigma_, dt);
 
-  state_ = weighted_mean(sigma_, weights_.mean, kStateAngles);
-  covariance_.setZero();
-  for (int i = 0; i < kSigmaPoints; ++i) {
-    StateVector d = sigma_.col(i) - state_;
-    wrap_state_angles(d);
-    covariance_.noalias() += weights_.covariance[i] * (d * d.transpose());
-  }
+  kept_mean_ = weighted_mean(sigma_, weights_.mean, kStateAngles);
+  SigmaPoints d = sigma_.colwise() - kept_mean_;
+  kept_moments_exact_ = (d.array().abs() < kUnwrapped).all();
+  for (int a = kRoll; a <= kYaw; ++a)
+    for (int i = 0; i < kSigmaPoints; ++i) d(a, i) = wrap_angle(d(a, i));
+  // sum_i Wc_i d_i d_i^T: the points 1..2n share one weight, so one product of them, exactly
+  // symmetric, and the centre's term.
+  PaddedSpread spread;
+  spread.topRows<kN>() = d.rightCols<kSigmaPoints - 1>();
+  spread.row(kN).setZero();
+  kept_covariance_ = spread_products(spread, std::make_integer_sequence<int, kN>{});
+  kept_covariance_ *= weights_.covariance[1];
+  kept_covariance_.noalias() += weights_.covariance[0] * (d.col(0) * d.col(0).transpose());
+
+  state_ = kept_mean_;
+  covariance_ = kept_covariance_;
   // The UKF scales the pose block of Q by the predicted mean's speed.
   add_process_noise(params_, dt, state_.segment<6>(kVx).squaredNorm(), covariance_);
   wrap_state_angles(state_);
@@ -105,7 +197,12 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
   CorrectionResult result;
   const bool kept = uncorrected_;
   StateMatrix factor;
-  if (!kept && !sigma_points(state_, covariance_, weights_.scale, sigma_, factor)) ++cholesky_failures_;
+  bool factored = true;
+  if (!kept) {
+    factor = weights_.scale * covariance_;
+    factored = cholesky_in_place(factor);
+    if (!factored) ++cholesky_failures_;
+  }
 
   const int* idx = result.measured_indices.data();
   const int m = measured_entries(measurement, result.measured_indices);
@@ -127,29 +224,50 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
   Square r(m, m);
   Vector slope(m), z(m);
   std::array<bool, kN> angle_rows{};
-  MeasuredPoints points(m, kSigmaPoints);
   for (int k = 0; k < m; ++k) {
     for (int l = 0; l < m; ++l) r(k, l) = measurement.covariance(idx[k], idx[l]);
     r(k, k) = repaired_variance(r(k, k), slope[k]);
     z[k] = measurement.values[idx[k]];
     angle_rows[k] = is_angle_state(idx[k]);
-    points.row(k) = sigma_.row(idx[k]);
   }
-  const Vector predicted = weighted_mean(points, weights_.mean, angle_rows);
 
-  Square pzz = Square::Zero(m, m);
-  Columns pxz = Columns::Zero(kN, m);
-  for (int i = 0; i < kSigmaPoints; ++i) {
-    Vector dz = points.col(i) - predicted;
-    StateVector dx = sigma_.col(i) - state_;
-    for (int k = 0; k < m; ++k) {
-      if (!angle_rows[k]) continue;
-      dz[k] = wrap_angle(dz[k]);
-      dx[k] = wrap_angle(dx[k]);  // robot_localization wraps position k, not state idx[k]
+  // z^, Pzz and Pxz. Where no wrap can act, robot_localization's sums over the points are the
+  // moments they were drawn from (to rounding; docs/filter.md derives it): the kept
+  // points' mean and sum_i Wc d d^T from the predict, or fresh points' x and P. Otherwise (points
+  // across +-pi, a failed factorisation) the sums themselves.
+  const bool reduces =
+      kept ? kept_moments_exact_ : factored && fresh_points_reduce(covariance_, weights_.scale, idx, m);
+  if (!kept && (!reduces || tape)) fill_sigma_points(state_, factor, sigma_);
+  Vector predicted(m);
+  Square pzz(m, m);
+  Columns pxz(kN, m);
+  if (reduces) {
+    const StateVector& mean = kept ? kept_mean_ : state_;
+    const StateMatrix& moments = kept ? kept_covariance_ : covariance_;
+    for (int l = 0; l < m; ++l) {
+      predicted[l] = mean[idx[l]];
+      pxz.col(l) = moments.col(idx[l]);
+      for (int k = 0; k < m; ++k) pzz(k, l) = moments(idx[k], idx[l]);
     }
-    pzz.noalias() += weights_.covariance[i] * (dz * dz.transpose());
-    pxz.noalias() += weights_.covariance[i] * (dx * dz.transpose());
+  } else {
+    MeasuredPoints points(m, kSigmaPoints);
+    for (int k = 0; k < m; ++k) points.row(k) = sigma_.row(idx[k]);
+    predicted = weighted_mean(points, weights_.mean, angle_rows);
+    pzz.setZero();
+    pxz.setZero();
+    for (int i = 0; i < kSigmaPoints; ++i) {
+      Vector dz = points.col(i) - predicted;
+      StateVector dx = sigma_.col(i) - state_;
+      for (int k = 0; k < m; ++k) {
+        if (!angle_rows[k]) continue;
+        dz[k] = wrap_angle(dz[k]);
+        dx[k] = wrap_angle(dx[k]);  // robot_localization wraps position k, not state idx[k]
+      }
+      pzz.noalias() += weights_.covariance[i] * (dz * dz.transpose());
+      pxz.noalias() += weights_.covariance[i] * (dx * dz.transpose());
+    }
   }
+
   const Square s = pzz + r;
   const Eigen::PartialPivLU<Square> lu(s);
   const Square s_inv = lu.inverse();
@@ -178,9 +296,20 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
     out = std::copy_n(slope.data(), m, out);
     if (!kept) std::copy_n(factor.data(), kN * kN, out);
   }
-  const Columns gain = pxz * s_inv;
-  state_.noalias() += gain * nu;
-  covariance_.noalias() -= gain * pzz * gain.transpose();
+  // K = Pxz S^-1, x += K nu, P -= (K Pzz) K^T, column by column on fixed-size 15-vectors (the
+  // blocked kernels cost more than they save at m <= 15).
+  Columns gain(kN, m), gain_pzz(kN, m);
+  for (int l = 0; l < m; ++l) {
+    StateVector g = StateVector::Zero();
+    for (int k = 0; k < m; ++k) g.noalias() += s_inv(k, l) * pxz.col(k);
+    gain.col(l) = g;
+  }
+  for (int l = 0; l < m; ++l) {
+    StateVector g = StateVector::Zero();
+    for (int k = 0; k < m; ++k) g.noalias() += pzz(k, l) * gain.col(k);
+    state_.noalias() += nu[l] * gain.col(l);
+    covariance_.noalias() -= g * gain.col(l).transpose();
+  }
   wrap_state_angles(state_);
   uncorrected_ = false;
   return result;

@@ -5,6 +5,7 @@
 #include "navtune/core/rotation.hpp"
 #include "navtune/filter/ekf15.hpp"
 #include "navtune/filter/process_model.hpp"
+#include "navtune/filter/ukf15.hpp"
 
 #include <gtest/gtest.h>
 
@@ -161,6 +162,51 @@ TEST(ProcessModel, WrapsTheAnglesIntoHalfOpenInterval) {
   EXPECT_NEAR(next[kYaw], -kPi + 0.01, 1e-12);
   EXPECT_GT(next[kYaw], -kPi);
   EXPECT_LE(next[kYaw], kPi);
+}
+
+TEST(SmallAngleSinCos, WithinTwoUlpsOfTheLibrary) {
+  // The polynomials' remainders are under a tenth of an ulp below 2^-5 and their Horner sums round
+  // about once (1 + t with |t| < 2e-4, then times d): with the library's own half ulp, two ulps.
+  TestRng rng(17);
+  std::vector<double> deviations = {0.0, -0.0, 1e-300, -1e-17, 0x1p-5, -0x1p-5, std::nextafter(0x1p-5, 0.0), 0.3, -2.0};
+  for (int i = 0; i < 20000; ++i) deviations.push_back(rng.uniform(-0x1p-5, 0x1p-5) * std::pow(10.0, -rng.index(8)));
+  for (double d : deviations) {
+    double s = 0.0, c = 0.0;
+    small_angle_sin_cos(d, s, c);
+    EXPECT_LE(std::fabs(s - std::sin(d)), 2.0 * kEps * std::fabs(std::sin(d))) << d;
+    EXPECT_LE(std::fabs(c - std::cos(d)), 2.0 * kEps) << d;
+  }
+}
+
+TEST(TransitionColumns, EqualsTransitionColumnByColumnToAFewUlps) {
+  // Sigma points of a full covariance: columns 0..5 move the angles, 6..14 share the centre's.
+  // The turned sines and cosines are an ulp or two off the library's, so R and T are a few eps
+  // off and each entry of f moves by a few eps times the terms summed into it (all O(1) here).
+  TestRng rng(29);
+  for (int trial = 0; trial < 50; ++trial) {
+    StateVector x;
+    for (int i = 0; i < kStateSize; ++i) x[i] = rng.uniform(-1.0, 1.0);
+    x[kYaw] = rng.uniform(-kPi, kPi);
+    StateMatrix a;
+    for (int i = 0; i < kStateSize * kStateSize; ++i) a.data()[i] = rng.uniform(-1.0, 1.0);
+    const StateMatrix p = 0.05 * (a * a.transpose()) + 0.01 * StateMatrix::Identity();
+    SigmaPoints points;
+    StateMatrix factor;
+    ASSERT_TRUE(sigma_points(x, p, trial % 2 ? 1.35 : 1.5e-5, points, factor));
+    SigmaPoints moved = points;
+    const double dt = 0.1;
+    transition_columns(moved, dt);
+    for (int i = 0; i < kSigmaPoints; ++i) {
+      const StateVector expected = transition(points.col(i), dt);
+      for (int k = 0; k < kStateSize; ++k)
+        ASSERT_LE(std::fabs(moved(k, i) - expected[k]), 32.0 * kEps * (1.0 + std::fabs(points(k, i))))
+            << "trial " << trial << ", point " << i << ", entry " << k;
+      const bool shares_attitude = (i >= 7 && i <= 15) || i >= 22;  // x +- L_j, j >= 6
+      if (shares_attitude) {
+        EXPECT_TRUE(moved.col(i) == expected) << "point " << i << " shares the centre's attitude";
+      }
+    }
+  }
 }
 
 TEST(PropagateCovariance, StructuredProductMatchesDenseFormula) {

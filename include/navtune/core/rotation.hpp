@@ -22,6 +22,20 @@ inline double wrap_angle(double a) {
   return r - std::numbers::pi;
 }
 
+/// sin d and cos d, by Taylor polynomials below |d| = 2^-5 (their remainders, below |d|^9 / 9! and
+/// d^10 / 10!, are under a tenth of an ulp; about an ulp in all), by the library's above: the
+/// small deviations of sigma points from their centre, mostly without a call to sin and cos.
+inline void small_angle_sin_cos(double d, double& sin_d, double& cos_d) {
+  if (std::fabs(d) < 0x1p-5) {
+    const double d2 = d * d;
+    sin_d = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
+    cos_d = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+  } else {
+    sin_d = std::sin(d);
+    cos_d = std::cos(d);
+  }
+}
+
 Mat3 rotation_from_rpy(double roll, double pitch, double yaw);
 inline Mat3 rotation_from_rpy(const Vec3& rpy) { return rotation_from_rpy(rpy[0], rpy[1], rpy[2]); }
 

@@ -42,6 +42,11 @@ StateVector process_model(const StateVector& x, double dt);
 /// f(x, dt) without wrapping the angles (the UKF's projection of a sigma point, F(x) x).
 StateVector transition(const StateVector& x, double dt);
 
+/// transition() applied to every column of `points` in place, the sines and cosines of the
+/// first column's angles computed once and those of the others' from their deviations from it
+/// (the UKF's sigma points; equal to column-by-column transition() up to an ulp or two).
+void transition_columns(Eigen::Ref<Eigen::Matrix<double, kStateSize, Eigen::Dynamic>> points, double dt);
+
 /// J(x, dt) as a dense 15x15 matrix (for tests and callers that need it explicitly).
 StateMatrix process_jacobian(const StateVector& x, double dt);
 StateMatrix to_dense(const ProcessJacobianBlocks& jacobian);

@@ -28,7 +28,10 @@ struct FilterSnapshot {
   StateMatrix covariance = StateMatrix::Zero();
   bool symmetric = true;                           // the EKF's: P is exactly symmetric
   SigmaPoints sigma_points = SigmaPoints::Zero();  // the UKF's kept points
-  bool uncorrected = true;                         // the UKF's: no correction accepted since the last predict
+  StateVector kept_mean = StateVector::Zero();     // the UKF's: their mean and moments
+  StateMatrix kept_covariance = StateMatrix::Zero();
+  bool kept_moments_exact = false;
+  bool uncorrected = true;  // the UKF's: no correction accepted since the last predict
   std::size_t failed_factorizations = 0;
 };
 

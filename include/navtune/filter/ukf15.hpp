@@ -73,6 +73,11 @@ class Ukf15 final : public StateFilter {
   StateVector state_;
   StateMatrix covariance_;
   SigmaPoints sigma_;
+  // The kept points' weighted mean and sum Wc d d^T (the predict's x and P before wrapping and Q),
+  // and whether every deviation of a kept point from that mean is too small for a wrap to act.
+  StateVector kept_mean_;
+  StateMatrix kept_covariance_;
+  bool kept_moments_exact_ = false;
   bool uncorrected_ = true;
   std::size_t cholesky_failures_ = 0;
 };

@@ -127,29 +127,54 @@ StateVector transition(const StateVector& x, double dt) {
   return next;
 }
 
-void transition_columns(Eigen::Ref<Eigen::Matrix<double, kStateSize, Eigen::Dynamic>> points, double dt) {
+namespace {
+
+using PointColumns = Eigen::Matrix<double, kStateSize, Eigen::Dynamic>;
+
+// Calls visit(i, x_i, attitude of x_i) for every column of `points`, in order, each column read
+// before the visit. Sigma points x +- L_j share most of x's angles (L is lower triangular: columns
+// 6..14 leave all three alone): those reuse the first column's R and T. The others turn its sines
+// and cosines by their small deviations (equal in exact arithmetic, an ulp or two apart in
+// floating point).
+template <class Visit>
+void visit_attitudes(const Eigen::Ref<const PointColumns>& points, Visit visit) {
   if (points.cols() == 0) return;
-  // Sigma points x +- L_j share most of x's angles (L is lower triangular: columns 6..14 leave all
-  // three alone): those reuse the first column's R and T. The others turn its sines and cosines by
-  // their small deviations (equal in exact arithmetic, an ulp or two apart in floating point).
   const StateVector first = points.col(0);
   const Attitude shared = attitude_of(attitude_trig(first));
   for (Eigen::Index i = 0; i < points.cols(); ++i) {
     const StateVector x = points.col(i);
     const bool same_roll = same_bits(x[kRoll], first[kRoll]), same_pitch = same_bits(x[kPitch], first[kPitch]),
                same_yaw = same_bits(x[kYaw], first[kYaw]);
-    StateVector next;
     if (same_roll && same_pitch && same_yaw) {
-      model_step(x, dt, false, shared, next, nullptr);
-    } else {
-      AttitudeTrig trig = shared.trig;
-      if (!same_roll) turn(shared.trig.sr, shared.trig.cr, x[kRoll] - first[kRoll], trig.sr, trig.cr);
-      if (!same_pitch) turn(shared.trig.sp, shared.trig.cp, x[kPitch] - first[kPitch], trig.sp, trig.cp);
-      if (!same_yaw) turn(shared.trig.sy, shared.trig.cy, x[kYaw] - first[kYaw], trig.sy, trig.cy);
-      model_step(x, dt, false, attitude_of(trig), next, nullptr);
+      visit(i, x, shared);
+      continue;
     }
-    points.col(i) = next;
+    AttitudeTrig trig = shared.trig;
+    if (!same_roll) turn(shared.trig.sr, shared.trig.cr, x[kRoll] - first[kRoll], trig.sr, trig.cr);
+    if (!same_pitch) turn(shared.trig.sp, shared.trig.cp, x[kPitch] - first[kPitch], trig.sp, trig.cp);
+    if (!same_yaw) turn(shared.trig.sy, shared.trig.cy, x[kYaw] - first[kYaw], trig.sy, trig.cy);
+    visit(i, x, attitude_of(trig));
   }
+}
+
+}  // namespace
+
+void transition_columns(Eigen::Ref<PointColumns> points, double dt) {
+  visit_attitudes(points, [&](Eigen::Index i, const StateVector& x, const Attitude& attitude) {
+    StateVector next;
+    model_step(x, dt, false, attitude, next, nullptr);
+    points.col(i) = next;
+  });
+}
+
+void jacobian_transpose_times_columns(const Eigen::Ref<const PointColumns>& points, double dt,
+                                      Eigen::Ref<PointColumns> cotangents) {
+  visit_attitudes(points, [&](Eigen::Index i, const StateVector& x, const Attitude& attitude) {
+    StateVector next;
+    ProcessJacobianBlocks jacobian;
+    model_step(x, dt, false, attitude, next, &jacobian);
+    cotangents.col(i) = jacobian_transpose_times(jacobian, cotangents.col(i));
+  });
 }
 
 StateMatrix to_dense(const ProcessJacobianBlocks& jacobian) {

@@ -15,7 +15,7 @@ using Columns = Eigen::Matrix<double, kStateSize, Eigen::Dynamic, 0, kStateSize,
 using MeasuredPoints = Eigen::Matrix<double, Eigen::Dynamic, kSigmaPoints, 0, kStateSize, kSigmaPoints>;
 
 template <int Rows>
-using SigmaMean = Eigen::Matrix<double, Rows, 1, 0, kStateSize, 1>;
+using SigmaMean = Eigen::Matrix<double, Rows, 1, 0, Rows == Eigen::Dynamic ? kStateSize : Rows, 1>;
 
 inline constexpr std::array<bool, kStateSize> kStateAngles = {false, false, false, true,  true,  true,  false, false,
                                                               false, false, false, false, false, false, false};
@@ -46,11 +46,15 @@ SigmaMean<Points::RowsAtCompileTime> weighted_mean(const Points& points, const s
 }
 
 /// points_bar += (d mean / d points)^T mean_bar for the mean above, and, when given,
-/// weights_bar += (d mean / d w)^T mean_bar.
+/// weights_bar += (d mean / d w)^T mean_bar. For an angle's mean, with the sums rotated as above
+/// (A = sum w_i cos d_i, B = sum w_i sin d_i, which the rotation leaves |(A, B)| = |(C, S)|):
+/// d mean / d v_i = w_i (A cos d_i + B sin d_i) / (A^2 + B^2), d mean / d w_i = (A sin d_i -
+/// B cos d_i) / (A^2 + B^2).
 template <class Points, class Bar, class MeanBar>
 void weighted_mean_adjoint(const Points& points, const std::array<double, kSigmaPoints>& w,
                            const std::array<bool, kStateSize>& angle_rows, const MeanBar& mean_bar, Bar& points_bar,
                            std::array<double, kSigmaPoints>* weights_bar = nullptr) {
+  std::array<double, kSigmaPoints> sin_d, cos_d;
   for (int k = 0; k < points.rows(); ++k) {
     if (!angle_rows[k]) {
       for (int i = 0; i < kSigmaPoints; ++i) points_bar(k, i) += w[i] * mean_bar[k];
@@ -59,16 +63,17 @@ void weighted_mean_adjoint(const Points& points, const std::array<double, kSigma
       }
       continue;
     }
-    double s = 0.0, c = 0.0;
+    const double reference = points(k, 0);
+    double b = 0.0, a = 0.0;
     for (int i = 0; i < kSigmaPoints; ++i) {
-      s += w[i] * std::sin(points(k, i));
-      c += w[i] * std::cos(points(k, i));
+      small_angle_sin_cos(points(k, i) - reference, sin_d[i], cos_d[i]);
+      b += w[i] * sin_d[i];
+      a += w[i] * cos_d[i];
     }
-    const double scale = mean_bar[k] / (s * s + c * c);
+    const double scale = mean_bar[k] / (a * a + b * b);
     for (int i = 0; i < kSigmaPoints; ++i) {
-      const double sin_i = std::sin(points(k, i)), cos_i = std::cos(points(k, i));
-      points_bar(k, i) += scale * w[i] * (c * cos_i + s * sin_i);
-      if (weights_bar) (*weights_bar)[i] += scale * (c * sin_i - s * cos_i);
+      points_bar(k, i) += scale * w[i] * (a * cos_d[i] + b * sin_d[i]);
+      if (weights_bar) (*weights_bar)[i] += scale * (a * sin_d[i] - b * cos_d[i]);
     }
   }
 }

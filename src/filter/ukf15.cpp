@@ -204,7 +204,6 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
     if (!factored) ++cholesky_failures_;
   }
 
-  const int* idx = result.measured_indices.data();
   const int m = measured_entries(measurement, result.measured_indices);
   result.measured_count = m;
   const double threshold_squared = measurement.rejection_threshold * measurement.rejection_threshold;
@@ -221,8 +220,41 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
     return result;
   }
 
-  Square r(m, m);
-  Vector slope(m), z(m);
+  // Sized at compile time for the common m (a depth, a USBL fix, an IMU or DVL triple).
+  switch (m) {
+    case 1:
+      return fuse<1>(measurement, tape, result, kept, factor, factored);
+    case 2:
+      return fuse<2>(measurement, tape, result, kept, factor, factored);
+    case 3:
+      return fuse<3>(measurement, tape, result, kept, factor, factored);
+    default:
+      return fuse<Eigen::Dynamic>(measurement, tape, result, kept, factor, factored);
+  }
+}
+
+template <int M>
+CorrectionResult Ukf15::fuse(const Measurement& measurement, Tape* tape, CorrectionResult result, bool kept,
+                             const StateMatrix& factor, bool factored) {
+  constexpr int kMax = M == Eigen::Dynamic ? kN : M;
+  using SquareM = Eigen::Matrix<double, M, M, 0, kMax, kMax>;
+  using VectorM = Eigen::Matrix<double, M, 1, 0, kMax, 1>;
+  using ColumnsM = Eigen::Matrix<double, kN, M, 0, kN, kMax>;
+  using PointsM =
+      Eigen::Matrix<double, M, kSigmaPoints, M == 1 ? Eigen::RowMajor : Eigen::ColMajor, kMax, kSigmaPoints>;
+  const int m = result.measured_count;
+  const int* idx = result.measured_indices.data();
+  const double threshold_squared = measurement.rejection_threshold * measurement.rejection_threshold;
+  SquareM r, pzz;
+  VectorM slope, z, predicted;
+  ColumnsM pxz;
+  // Zeros, not resize: every entry is written below, but GCC cannot see it for fixed sizes.
+  r.setZero(m, m);
+  slope.setZero(m);
+  z.setZero(m);
+  pzz.setZero(m, m);
+  predicted.setZero(m);
+  pxz.setZero(kN, m);
   std::array<bool, kN> angle_rows{};
   for (int k = 0; k < m; ++k) {
     for (int l = 0; l < m; ++l) r(k, l) = measurement.covariance(idx[k], idx[l]);
@@ -237,10 +269,7 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
   // across +-pi, a failed factorisation) the sums themselves.
   const bool reduces =
       kept ? kept_moments_exact_ : factored && fresh_points_reduce(covariance_, weights_.scale, idx, m);
-  if (!kept && (!reduces || tape)) fill_sigma_points(state_, factor, sigma_);
-  Vector predicted(m);
-  Square pzz(m, m);
-  Columns pxz(kN, m);
+  if (!kept && !reduces) fill_sigma_points(state_, factor, sigma_);
   if (reduces) {
     const StateVector& mean = kept ? kept_mean_ : state_;
     const StateMatrix& moments = kept ? kept_covariance_ : covariance_;
@@ -250,13 +279,12 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
       for (int k = 0; k < m; ++k) pzz(k, l) = moments(idx[k], idx[l]);
     }
   } else {
-    MeasuredPoints points(m, kSigmaPoints);
+    PointsM points;
+    points.resize(m, kSigmaPoints);
     for (int k = 0; k < m; ++k) points.row(k) = sigma_.row(idx[k]);
     predicted = weighted_mean(points, weights_.mean, angle_rows);
-    pzz.setZero();
-    pxz.setZero();
     for (int i = 0; i < kSigmaPoints; ++i) {
-      Vector dz = points.col(i) - predicted;
+      VectorM dz = points.col(i) - predicted;
       StateVector dx = sigma_.col(i) - state_;
       for (int k = 0; k < m; ++k) {
         if (!angle_rows[k]) continue;
@@ -268,10 +296,10 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
     }
   }
 
-  const Square s = pzz + r;
-  const Eigen::PartialPivLU<Square> lu(s);
-  const Square s_inv = lu.inverse();
-  Vector nu = z - predicted;
+  const SquareM s = pzz + r;
+  const Eigen::PartialPivLU<SquareM> lu(s);
+  const SquareM s_inv = lu.inverse();
+  VectorM nu = z - predicted;
   for (int k = 0; k < m; ++k) {
     if (angle_rows[k]) nu[k] = wrap_angle(nu[k]);
   }
@@ -287,18 +315,24 @@ CorrectionResult Ukf15::correct(const Measurement& measurement, Tape* tape) {
   result.accepted = true;
 
   if (tape) {
-    double* out = tape->append(TapeEntry::Correct, index_mask(idx, m), ukf_correction_record(m, !kept));
-    *out++ = kept ? 1.0 : 0.0;
+    double* out = tape->append(TapeEntry::Correct, index_mask(idx, m), ukf_correction_record(m, !kept, reduces));
+    *out++ = ukf_correction_kind(kept, reduces);
     out = std::copy_n(state_.data(), kN, out);
-    out = std::copy_n(sigma_.data(), kN * kSigmaPoints, out);
+    if (reduces) {
+      out = std::copy_n((kept ? kept_mean_ : state_).data(), kN, out);
+      out = std::copy_n((kept ? kept_covariance_ : covariance_).data(), kN * kN, out);
+    } else {
+      out = std::copy_n(sigma_.data(), kN * kSigmaPoints, out);
+    }
     out = std::copy_n(z.data(), m, out);
     out = std::copy_n(r.data(), m * m, out);
     out = std::copy_n(slope.data(), m, out);
-    if (!kept) std::copy_n(factor.data(), kN * kN, out);
+    if (!kept && !reduces) std::copy_n(factor.data(), kN * kN, out);
   }
   // K = Pxz S^-1, x += K nu, P -= (K Pzz) K^T, column by column on fixed-size 15-vectors (the
   // blocked kernels cost more than they save at m <= 15).
-  Columns gain(kN, m), gain_pzz(kN, m);
+  ColumnsM gain;
+  gain.resize(kN, m);
   for (int l = 0; l < m; ++l) {
     StateVector g = StateVector::Zero();
     for (int k = 0; k < m; ++k) g.noalias() += s_inv(k, l) * pxz.col(k);

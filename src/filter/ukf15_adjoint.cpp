@@ -28,14 +28,14 @@ StateMatrix cholesky_adjoint(const StateMatrix& factor, const StateMatrix& facto
 
 }  // namespace
 
-void Ukf15Adjoint::sigma_points_adjoint(const StateMatrix& factor, const SigmaPoints& sigma_bar) {
+void Ukf15Adjoint::sigma_points_adjoint(const StateMatrix& factor, const StateMatrix& p, const SigmaPoints& sigma_bar) {
   state_bar_ += sigma_bar.rowwise().sum();
   StateMatrix factor_bar;
   for (int j = 0; j < kN; ++j) factor_bar.col(j) = sigma_bar.col(1 + j) - sigma_bar.col(1 + kN + j);
   const StateMatrix a_bar = cholesky_adjoint(factor, factor_bar);  // d / d (c P)
   covariance_bar_ += weights_.scale * a_bar;
-  // <Abar, P> with P = L L^T / c.
-  scale_bar_ += a_bar.cwiseProduct(factor.triangularView<Eigen::Lower>() * factor.transpose()).sum() / weights_.scale;
+  // d/dc of A = c P: <Abar, P>.
+  scale_bar_ += a_bar.cwiseProduct(p).sum();
 }
 
 std::array<double, 3> Ukf15Adjoint::sigma_point_bar() const {
@@ -60,19 +60,24 @@ void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   SigmaPoints sigma, projected;
   StateMatrix factor;
   sigma_points(x, p, weights_.scale, sigma, factor);
-  for (int i = 0; i < kSigmaPoints; ++i) projected.col(i) = transition(sigma.col(i), dt);
+  projected = sigma;
+  transition_columns(projected, dt);
   const StateVector mean = weighted_mean(projected, weights_.mean, kStateAngles);
 
   // Cotangents of the projected points (those the next correction used, if it did) and of the
   // mean before wrapping (wrapping has derivative 1).
   SigmaPoints projected_bar = kept_points_bar_;
   kept_points_bar_.setZero();
-  StateVector mean_bar = state_bar_;
+  // The mean and sum Wc d d^T a correction took as its moments are this predict's x (before
+  // wrapping) and P (before Q).
+  StateVector mean_bar = state_bar_ + kept_mean_bar_;
+  kept_mean_bar_.setZero();
 
   // + dt Q', the pose block scaled by the predicted mean's speed squared when dynamic.
-  const StateMatrix& g = covariance_bar_;
   const double speed_squared_bar = add_process_noise_bar(dt, mean.segment<6>(kVx).squaredNorm());
   mean_bar.segment<6>(kVx) += (2.0 * speed_squared_bar) * mean.segment<6>(kVx);
+  const StateMatrix g = covariance_bar_ + kept_moments_bar_;
+  kept_moments_bar_.setZero();
   // P = sum Wc d d^T.
   for (int i = 0; i < kSigmaPoints; ++i) {
     StateVector d = projected.col(i) - mean;
@@ -86,14 +91,11 @@ void Ukf15Adjoint::predict(const Tape& tape, const TapeRecord& record) {
   weighted_mean_adjoint(projected, weights_.mean, kStateAngles, mean_bar, projected_bar, &mean_weights_bar_);
 
   // Back through the projection, then the sigma points: P enters only through L.
-  SigmaPoints sigma_bar;
-  for (int i = 0; i < kSigmaPoints; ++i) {
-    const ProcessStep step = process_step(sigma.col(i), dt);
-    sigma_bar.col(i) = jacobian_transpose_times(step.jacobian, projected_bar.col(i));
-  }
+  SigmaPoints sigma_bar = projected_bar;
+  jacobian_transpose_times_columns(sigma, dt, sigma_bar);
   state_bar_.setZero();
   covariance_bar_.setZero();
-  sigma_points_adjoint(factor, sigma_bar);
+  sigma_points_adjoint(factor, p, sigma_bar);
 }
 
 void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const LikelihoodWeights& likelihood,
@@ -101,38 +103,50 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const Lik
   std::array<int, kN> idx;
   const int m = indices_of(record.measured, idx);
   const double* data = tape.payload(record);
-  const bool kept = data[0] != 0.0;
+  const int kind = static_cast<int>(data[0]);
+  const bool kept = (kind & 1) != 0, moments = (kind & 2) != 0;
   const Eigen::Map<const StateVector> x(data + 1);
+  // Moments: their mean and matrix; sums: the sigma points (and, for fresh ones, L after z, R, slopes).
+  const Eigen::Map<const StateVector> mean(data + 1 + kN);
+  const Eigen::Map<const StateMatrix> moment_matrix(data + 1 + 2 * kN);
   const Eigen::Map<const SigmaPoints> sigma(data + 1 + kN);
-  const double* rest = data + 1 + kN + kN * kSigmaPoints;
+  const double* rest = data + 1 + kN + (moments ? kN + kN * kN : kN * kSigmaPoints);
   const Eigen::Map<const Vector> z(rest, m);
   const Eigen::Map<const Eigen::MatrixXd> r(rest + m, m, m);
   const double* slope = rest + m + m * m;
-  const Eigen::Map<const StateMatrix> factor(slope + m);  // valid for fresh points only
+  const Eigen::Map<const StateMatrix> factor(slope + m);  // valid for sums over fresh points only
   const double c = likelihood.mahalanobis, c_det = likelihood.log_det;
 
   // The forward correction again.
   std::array<bool, kN> angle_rows{};
-  MeasuredPoints points(m, kSigmaPoints);
-  for (int k = 0; k < m; ++k) {
-    angle_rows[k] = is_angle_state(idx[k]);
-    points.row(k) = sigma.row(idx[k]);
-  }
-  const Vector predicted = weighted_mean(points, weights_.mean, angle_rows);
-  MeasuredPoints dz(m, kSigmaPoints);
+  for (int k = 0; k < m; ++k) angle_rows[k] = is_angle_state(idx[k]);
+  Vector predicted(m);
+  Square pzz(m, m);
+  Columns pxz(kN, m);
+  MeasuredPoints points(m, kSigmaPoints), dz(m, kSigmaPoints);
   SigmaPoints dx;
-  Square pzz = Square::Zero(m, m);
-  Columns pxz = Columns::Zero(kN, m);
-  for (int i = 0; i < kSigmaPoints; ++i) {
-    dz.col(i) = points.col(i) - predicted;
-    dx.col(i) = sigma.col(i) - x;
-    for (int k = 0; k < m; ++k) {
-      if (!angle_rows[k]) continue;
-      dz(k, i) = wrap_angle(dz(k, i));
-      dx(k, i) = wrap_angle(dx(k, i));  // robot_localization's index quirk (ukf15.hpp)
+  if (moments) {
+    for (int l = 0; l < m; ++l) {
+      predicted[l] = mean[idx[l]];
+      pxz.col(l) = moment_matrix.col(idx[l]);
+      for (int k = 0; k < m; ++k) pzz(k, l) = moment_matrix(idx[k], idx[l]);
     }
-    pzz.noalias() += weights_.covariance[i] * (dz.col(i) * dz.col(i).transpose());
-    pxz.noalias() += weights_.covariance[i] * (dx.col(i) * dz.col(i).transpose());
+  } else {
+    for (int k = 0; k < m; ++k) points.row(k) = sigma.row(idx[k]);
+    predicted = weighted_mean(points, weights_.mean, angle_rows);
+    pzz.setZero();
+    pxz.setZero();
+    for (int i = 0; i < kSigmaPoints; ++i) {
+      dz.col(i) = points.col(i) - predicted;
+      dx.col(i) = sigma.col(i) - x;
+      for (int k = 0; k < m; ++k) {
+        if (!angle_rows[k]) continue;
+        dz(k, i) = wrap_angle(dz(k, i));
+        dx(k, i) = wrap_angle(dx(k, i));  // robot_localization's index quirk (ukf15.hpp)
+      }
+      pzz.noalias() += weights_.covariance[i] * (dz.col(i) * dz.col(i).transpose());
+      pxz.noalias() += weights_.covariance[i] * (dx.col(i) * dz.col(i).transpose());
+    }
   }
   const Square s_inv = (pzz + Square(r)).partialPivLu().inverse();
   const Columns gain = pxz * s_inv;
@@ -160,8 +174,28 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const Lik
   r_bar = s_bar;
   for (int k = 0; k < m; ++k) r_bar(k, k) *= slope[k];
 
-  // Back through the sums over the sigma points.
   Vector predicted_bar = -nu_bar;
+  if (moments) {
+    // z^ = mean_S, Pzz = M_SS, Pxz = M_:S, with M symmetric: its cotangent symmetrised.
+    StateMatrix m_bar = StateMatrix::Zero();
+    StateVector mean_bar = StateVector::Zero();
+    for (int l = 0; l < m; ++l) {
+      mean_bar[idx[l]] += predicted_bar[l];
+      m_bar.col(idx[l]) += pxz_bar.col(l);
+      for (int k = 0; k < m; ++k) m_bar(idx[k], idx[l]) += pzz_bar(k, l);
+    }
+    const StateMatrix m_bar_sym = 0.5 * (m_bar + m_bar.transpose());
+    if (kept) {
+      kept_mean_bar_ += mean_bar;
+      kept_moments_bar_ += m_bar_sym;
+    } else {
+      state_bar_ += mean_bar;
+      covariance_bar_ += m_bar_sym;
+    }
+    return;
+  }
+
+  // Back through the sums over the sigma points.
   SigmaPoints sigma_bar = SigmaPoints::Zero();
   MeasuredPoints points_bar(m, kSigmaPoints);
   const Square pzz_bar_sym = pzz_bar + pzz_bar.transpose();
@@ -182,7 +216,9 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const Lik
   if (kept) {
     kept_points_bar_ += sigma_bar;
   } else {
-    sigma_points_adjoint(factor, sigma_bar);
+    // The record holds L, not P: P = L L^T / c.
+    const StateMatrix p = (factor * factor.transpose()) / weights_.scale;
+    sigma_points_adjoint(factor, p, sigma_bar);
   }
 }
 

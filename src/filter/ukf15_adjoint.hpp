@@ -12,7 +12,9 @@
 //   the projection chi'_i = f(chi_i):  chibar_i = J(chi_i)^T chibar'_i;
 //   correction: Kbar = a nu^T - 2 G+ K Pzz, nubar = K^T a (+ c w), Pzzbar = -K^T G+ K,
 //     Pxzbar = Kbar S^-1, Sbar = -S^-1 Pxz^T Kbar S^-1 (+ 0.5 c (S^-1 - w w^T)), Pzzbar += Sbar,
-//     Rbar = Sbar, zhatbar = -nubar, then back through the sums over the sigma points.
+//     Rbar = Sbar, zhatbar = -nubar, then back through the sums over the sigma points, or, where
+//     the correction took the moments (z^ = mean_S, Pzz = M_SS, Pxz = M_:S), into the cotangents
+//     of the mean and of sym(M): x and P for fresh points, the kept mean and sum for kept ones.
 //
 // A correction that used the points a predict kept hands their cotangent to that predict's
 // adjoint (points kept before the first predict are constants: theirs is dropped).
@@ -34,11 +36,14 @@ class Ukf15Adjoint final : public FilterAdjoint {
 
  private:
   // xbar and Pbar of chi = x +- L_j, L L^T = c P, given chibar (and cbar += <Abar, P>).
-  void sigma_points_adjoint(const StateMatrix& factor, const SigmaPoints& sigma_bar);
+  void sigma_points_adjoint(const StateMatrix& factor, const StateMatrix& p, const SigmaPoints& sigma_bar);
 
   UkfParams ukf_;
   UkfWeights weights_;
   SigmaPoints kept_points_bar_ = SigmaPoints::Zero();  // of the points the last predict kept
+  // Of their mean and sum Wc d d^T, where a correction took those as its moments.
+  StateVector kept_mean_bar_ = StateVector::Zero();
+  StateMatrix kept_moments_bar_ = StateMatrix::Zero();
   // Cotangents of the weights (mean and covariance, each point) and of the scale n + lambda.
   std::array<double, kSigmaPoints> mean_weights_bar_{}, covariance_weights_bar_{};
   double scale_bar_ = 0.0;

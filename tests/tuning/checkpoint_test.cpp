@@ -165,6 +165,7 @@ TEST(CheckpointedGradient, TheTapeStaysWithinItsBound) {
   FilterParameters g;
   whole.value_and_gradient(p, g);
   const std::size_t whole_bytes = whole.gradient_memory().peak_tape_bytes;
+  const filter::Schedule schedule = filter::make_schedule(f.stream, f.config.frequency, f.config.sensor_timeout);
   for (std::size_t bound : {kSmall, std::size_t{1'000'000}}) {
     ASSERT_LT(bound, whole_bytes) << "the log must need more tape than the bound";
     const ReplayObjective cut = objective(f, ObjectiveOptions{}, bound);
@@ -172,13 +173,16 @@ TEST(CheckpointedGradient, TheTapeStaysWithinItsBound) {
     const GradientMemory m = cut.gradient_memory();
     EXPECT_EQ(m.bound_bytes, bound);
     EXPECT_GT(m.segments, whole_bytes / bound);
-    EXPECT_GT(m.peak_tape_bytes, bound / 2) << "segments as long as the bound allows";
+    // Segments are planned for the largest record a step can write (a UKF correction's sums over
+    // fresh points); most write less (its moments), so the tape used can stay well below.
+    const filter::SegmentPlan planned = filter::plan_segments(schedule, f.stream, f.config.type, bound);
+    EXPECT_GT(planned.tape_bytes(), bound / 2) << "segments as long as the bound allows";
+    EXPECT_LE(m.peak_tape_bytes, planned.tape_bytes());
     EXPECT_LE(m.peak_tape_bytes, bound);
     EXPECT_EQ(m.checkpoint_bytes, m.segments * sizeof(filter::Checkpoint));
     EXPECT_EQ(cut.tape_bytes(), m.peak_tape_bytes);
   }
   // What the tape allocates, not only what it uses, stays within the bound.
-  const filter::Schedule schedule = filter::make_schedule(f.stream, f.config.frequency, f.config.sensor_timeout);
   const filter::SegmentPlan plan = filter::plan_segments(schedule, f.stream, f.config.type, kSmall);
   EXPECT_LE(plan.tape_bytes(), kSmall);
   filter::MeasurementFeed feed(f.stream);

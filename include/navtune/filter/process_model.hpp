@@ -47,6 +47,12 @@ StateVector transition(const StateVector& x, double dt);
 /// (the UKF's sigma points; equal to column-by-column transition() up to an ulp or two).
 void transition_columns(Eigen::Ref<Eigen::Matrix<double, kStateSize, Eigen::Dynamic>> points, double dt);
 
+/// cotangents_i <- J(points_i, dt)^T cotangents_i for every column, the trigonometry shared as in
+/// transition_columns (the UKF adjoint's way back through its projection).
+void jacobian_transpose_times_columns(const Eigen::Ref<const Eigen::Matrix<double, kStateSize, Eigen::Dynamic>>& points,
+                                      double dt,
+                                      Eigen::Ref<Eigen::Matrix<double, kStateSize, Eigen::Dynamic>> cotangents);
+
 /// J(x, dt) as a dense 15x15 matrix (for tests and callers that need it explicitly).
 StateMatrix process_jacobian(const StateVector& x, double dt);
 StateMatrix to_dense(const ProcessJacobianBlocks& jacobian);

@@ -24,9 +24,15 @@
 // factorisation that fails (P not numerically positive definite) is used as Eigen leaves it, as
 // robot_localization does, and counted (failed_factorizations()).
 //
-// Tape records (filter/adjoint.hpp): Predict: dt, x and P before it; Correct: whether the kept
-// points were used (1) or fresh ones (0), x, the 31 sigma points, z_S, R_S, the repair's slopes
-// and, for fresh points, L.
+// Where no wrap can act on a deviation (every one below 3 in size) and each measured angle's
+// circular mean has a positive resultant, z^, Pzz and Pxz are, in exact arithmetic, the moments
+// the points carry: x and P's blocks for fresh points, the predict's mean and sum Wc d d^T (before
+// Q) for the kept ones. The correction takes those (docs/filter.md), the sums otherwise.
+//
+// Tape records (filter/adjoint.hpp): Predict: dt, x and P before it; Correct: its kind
+// (ukf_correction_kind: kept or fresh points, moments or sums), x, then for moments their mean
+// and matrix, for sums the 31 sigma points; z_S, R_S, the repair's slopes and, for sums over
+// fresh points, L.
 #include "navtune/filter/state_filter.hpp"
 
 #include <array>
@@ -68,6 +74,11 @@ class Ukf15 final : public StateFilter {
   std::size_t failed_factorizations() const override { return cholesky_failures_; }
 
  private:
+  // correct() past the gathering of the measured entries, for m known at compile time (or not).
+  template <int M>
+  CorrectionResult fuse(const Measurement& measurement, Tape* tape, CorrectionResult result, bool kept,
+                        const StateMatrix& factor, bool factored);
+
   FilterBaseParams params_;
   UkfWeights weights_;
   StateVector state_;
@@ -84,9 +95,13 @@ class Ukf15 final : public StateFilter {
 
 /// Doubles of a Ukf15 tape record.
 inline constexpr std::size_t kUkfPredictRecord = 1 + kStateSize + kStateSize * kStateSize;
-constexpr std::size_t ukf_correction_record(int m, bool fresh_points) {
-  return 1 + kStateSize + kStateSize * kSigmaPoints + static_cast<std::size_t>(m) * (2 + m) +
-         (fresh_points ? kStateSize * kStateSize : 0);
+constexpr std::size_t ukf_correction_record(int m, bool fresh_points, bool moments = false) {
+  const std::size_t measured = static_cast<std::size_t>(m) * (2 + m);
+  if (moments) return 1 + 2 * kStateSize + kStateSize * kStateSize + measured;
+  return 1 + kStateSize + kStateSize * kSigmaPoints + measured + (fresh_points ? kStateSize * kStateSize : 0);
 }
+/// The first double of a correction record: 1 for the kept points (0 fresh), plus 2 where the
+/// moments stood in for the sums.
+constexpr double ukf_correction_kind(bool kept, bool moments) { return (kept ? 1.0 : 0.0) + (moments ? 2.0 : 0.0); }
 
 }  // namespace navtune::filter

@@ -115,7 +115,9 @@ Schedule build_schedule(const ScheduleInput& in, double frequency, double sensor
 
   bool initialized = false;
   double last_time = 0.0, last_differentiated = 0.0;
-  double last_published = -std::numeric_limits<double>::infinity();
+  // robot_localization's last published stamp starts at 0 and an estimate must be later than it:
+  // none is published at t = 0 (a simulated log's first sample initialises the filter there).
+  double last_published = 0.0;
   std::size_t next = 0;
   MeasurementQueue queue(stamps);
   auto push = [&](StepKind kind, std::size_t index, double dt) {

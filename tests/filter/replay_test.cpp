@@ -140,15 +140,18 @@ TEST(Replay, TimerPredictsWhenMeasurementsAreSparse) {
   const auto usbl = series("usbl", log::SensorKind::Usbl, 1, 5, {1, 2, 3});
   const ReplayResult r = replay(cfg, prepare_measurements(cfg, {usbl}));
   EXPECT_EQ(r.estimate.size(), r.schedule.publish_times.size());
-  EXPECT_EQ(r.estimate.size(), 1u + r.schedule.timer_predicts + 4u);  // the first fix, each predict, 4 more fixes
+  // Each predict and the 4 fixes after the first: the first fix initialised the filter at t = 0,
+  // where robot_localization publishes nothing (its last published stamp starts at 0).
+  EXPECT_EQ(r.estimate.size(), r.schedule.timer_predicts + 4u);
   EXPECT_GT(r.schedule.timer_predicts, 20u);
   for (std::size_t i = 1; i < r.estimate.size(); ++i) {
     EXPECT_LT(r.estimate[i - 1].t, r.estimate[i].t);                // no row repeats a stamp
     EXPECT_LE(r.estimate[i].t - r.estimate[i - 1].t, 0.1 + 1e-12);  // at most one tick skipped in a row
   }
-  EXPECT_DOUBLE_EQ(r.estimate.front().t, 0.0);  // the first fix initialised the filter at t = 0
-  EXPECT_DOUBLE_EQ(r.estimate.front().state[kX], 1.0);
-  EXPECT_EQ(r.statistics[0].updates, 4u);  // the first of 5 fixes initialised, 4 corrected
+  EXPECT_GT(r.estimate.front().t, 0.0);
+  EXPECT_LE(r.estimate.front().t, 0.1 + 1e-12);         // the first predicting tick
+  EXPECT_DOUBLE_EQ(r.estimate.front().state[kX], 1.0);  // the first fix, predicted at rest
+  EXPECT_EQ(r.statistics[0].updates, 4u);               // the first of 5 fixes initialised, 4 corrected
 }
 
 TEST(PrepareMeasurements, TwoDModeForcesSevenEntriesOnEveryPart) {

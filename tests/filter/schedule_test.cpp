@@ -24,7 +24,7 @@ int check_timer_rule(const std::vector<double>& stamps, double frequency, double
   const std::int64_t period = timer_period_ns(frequency);
   std::size_t next = 0;
   bool initialized = false;
-  double last = 0.0, published = -1e300;
+  double last = 0.0, published = 0.0;  // the node's last published stamp starts at 0
   int near_misses = 0;
   for (std::int64_t k = 1; next < stamps.size(); ++k) {
     const double now = ros_seconds(k * period);
@@ -156,8 +156,10 @@ TEST(Schedule, ValidateDeltaClampsHugeGaps) {
   EXPECT_EQ(validated_delta(100000.0), 100000.0);
   EXPECT_EQ(validated_delta(100000.5), 0.01);
   const Schedule s = make_schedule({0.0, 200000.0}, 1e-3, 1e9);
-  ASSERT_EQ(s.steps[2].kind, StepKind::Predict);
-  EXPECT_EQ(s.steps[2].dt, 0.01);
+  // Initialised at t = 0 (nothing published there), then the predict to the second stamp.
+  ASSERT_EQ(s.steps[1].kind, StepKind::Predict);
+  EXPECT_EQ(s.steps[1].dt, 0.01);
+  EXPECT_EQ(s.publish_times, (std::vector<double>{200000.0}));  // stamped at the measurement
 }
 
 TEST(Schedule, RefusesATimerThatWouldTickTooOften) {

@@ -1,23 +1,42 @@
-// Filter updates per second, each fast filter against its plain reference in one run, on a mixed
-// stream: IMU 50 Hz as three measurements (orientation, angular velocity, linear acceleration),
-// DVL 7 Hz (twist vx vy vz), depth 10 Hz (pose z), USBL 1 Hz (pose x y, with outliers and a
-// gate). items_per_second = measurements processed per second; the EKFs run the whole hour, the
-// UKFs (31 sigma points, 10-30 times the work) its first 6 minutes. Each reference run also checks
-// that both filters end in the same place.
+// Filter updates per second, each fast filter against its plain reference in one run.
+//
+// BM_Ekf15 ... BM_PlainReferenceUkf: a synthetic mixed stream, measurements only: IMU 50 Hz as
+// three measurements (orientation, angular velocity, linear acceleration), DVL 7 Hz (twist vx vy
+// vz), depth 10 Hz (pose z), USBL 1 Hz (pose x y, with outliers and a gate). items_per_second =
+// measurements processed per second; the EKFs run the whole hour, the UKFs (31 sigma points,
+// 10-30 times the work) its first 6 minutes. Each reference run also checks that both filters end
+// in the same place.
+//
+// BM_Mission/<mission>/<filter>: a simulated mission (0 = the paper mission, configs/scenarios/
+// paper.yaml; 1 = the one-hour litter survey, litter-survey-1h.yaml, its DVL on a lever arm), seed
+// 1, the paper's IMU+DVL+USBL filter, EKF (0) or UKF (1). Each iteration runs, side by side, the
+// fast filter and the plain robot_localization-formula reference (dense_reference_ekf.hpp,
+// plain_reference_ukf.hpp) twice: through the node's schedule (timer ticks, queue, publication:
+// what navtune run does) and measurements only (each measurement predicted to and fused in stamp
+// order). Counters: microseconds per measurement for each, and the reference/fast ratios.
 #include "../tests/filter/dense_reference_ekf.hpp"
 #include "../tests/filter/plain_reference_ukf.hpp"
 #include "../tests/filter/test_support.hpp"
 
+#include "navtune/config/filter_loader.hpp"
+#include "navtune/config/scenario_loader.hpp"
 #include "navtune/filter/ekf15.hpp"
+#include "navtune/filter/measurement_stream.hpp"
 #include "navtune/filter/process_model.hpp"
+#include "navtune/filter/replay.hpp"
 #include "navtune/filter/ukf15.hpp"
+#include "navtune/sim/simulator.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -230,10 +249,178 @@ void BM_PlainReferenceUkf(benchmark::State& state) {
   compare(state, run(fast_ukf(), kUkfRecords), e, 1e-5, 2);
 }
 
+// --- Missions -------------------------------------------------------------------------------
+
+struct Mission {
+  filter::FilterConfig config;
+  filter::MeasurementStream stream;
+  filter::Schedule schedule;
+};
+
+const Mission& mission(int which, filter::FilterType type) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Mission>> cache;
+  auto& slot = cache[{which, static_cast<int>(type)}];
+  if (!slot) {
+    const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+    const char* scenario = which == 0 ? "configs/scenarios/paper.yaml" : "configs/scenarios/litter-survey-1h.yaml";
+    const log::MeasurementLog log = sim::simulate(config::load_scenario(root / scenario), 1);
+    slot = std::make_unique<Mission>();
+    slot->config = config::load_filter(root / "configs/filters/paper-imu-dvl-usbl.yaml");
+    slot->config.type = type;
+    slot->stream = filter::prepare_measurements(slot->config, log.sensors, log.manifest.transforms);
+    slot->schedule = filter::make_schedule(slot->stream, slot->config.frequency, slot->config.sensor_timeout);
+  }
+  return *slot;
+}
+
+// The estimate a node would publish, kept as navtune run keeps it (one row per publication).
+class Publications final : public filter::ScheduleObserver {
+ public:
+  void published(std::size_t, const filter::StateFilter& f) override { rows.push_back(f.state()); }
+  std::vector<StateVector> rows;
+};
+
+// A plain reference driven by the node's steps. The references clock themselves from the stamps
+// (process(z) predicts to z's stamp, then corrects); the schedule's predicts come as predict(dt),
+// so every measurement is handed over stamped at the reference's own (initial) time, where
+// process() only corrects.
+template <class Reference>
+std::vector<StateVector> run_reference_schedule(Reference& ref, const Mission& m) {
+  filter::MeasurementFeed feed(m.stream);
+  filter::NodeState node;
+  std::vector<StateVector> rows;
+  rows.reserve(m.schedule.publish_times.size());
+  double clock = 0.0;
+  for (const filter::Step& step : m.schedule.steps) {
+    switch (step.kind) {
+      case filter::StepKind::Arrive:
+        feed.arrive(step.index, ref.state(), node.angular_acceleration);
+        break;
+      case filter::StepKind::Differentiate: {
+        const Vec3 rate = ref.state().template segment<3>(kVroll);
+        node.angular_acceleration = (rate - node.previous_rate) / step.dt;
+        node.previous_rate = rate;
+        break;
+      }
+      case filter::StepKind::Initialize:
+      case filter::StepKind::Correct: {
+        Measurement z = feed.at(step.index);
+        if (step.kind == filter::StepKind::Initialize) clock = z.time;
+        z.time = clock;
+        ref.process(z);
+        break;
+      }
+      case filter::StepKind::Predict:
+        ref.predict(step.dt);
+        break;
+      case filter::StepKind::Publish:
+        rows.push_back(ref.state());
+        break;
+    }
+  }
+  return rows;
+}
+
+// Measurements only: each one in stamp order, the filter's clock predicting to its stamp.
+template <class Filter>
+StateVector run_measurements(Filter& filter, const Mission& m) {
+  filter::MeasurementFeed feed(m.stream);
+  std::vector<std::size_t> order(m.stream.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return m.stream.time[a] < m.stream.time[b]; });
+  for (std::size_t i : order) {
+    // A lever-arm term from the state at the measurement (no angular acceleration: the same for both).
+    if (m.stream.state_terms_of(i) != filter::kNoStateTerm) feed.arrive(i, filter.state(), Vec3::Zero());
+    filter.process(feed.at(i));
+  }
+  return filter.state();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <class Fast, class Reference>
+void time_mission(benchmark::State& state, const Mission& m, Fast make_fast, Reference make_reference,
+                  double tolerance) {
+  double fast_schedule = 0, ref_schedule = 0, fast_only = 0, ref_only = 0;
+  double schedule_diff = 0, only_diff = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    const std::unique_ptr<filter::StateFilter> fast = filter::make_filter(m.config);
+    filter::MeasurementFeed feed(m.stream);
+    Publications published;
+    published.rows.reserve(m.schedule.publish_times.size());
+    filter::run_schedule(m.schedule, feed, *fast, published);
+    fast_schedule += seconds_since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    auto ref = make_reference(m.config.base);
+    const std::vector<StateVector> ref_rows = run_reference_schedule(ref, m);
+    ref_schedule += seconds_since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    auto clocked = make_fast(m.config);
+    const StateVector fast_end = run_measurements(clocked, m);
+    fast_only += seconds_since(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    auto ref_only_filter = make_reference(m.config.base);
+    const StateVector ref_end = run_measurements(ref_only_filter, m);
+    ref_only += seconds_since(t0);
+
+    schedule_diff = ref_rows.empty() ? 0.0 : (published.rows.back() - ref_rows.back()).cwiseAbs().maxCoeff();
+    only_diff = (fast_end - ref_end).cwiseAbs().maxCoeff();
+    benchmark::DoNotOptimize(published.rows.data());
+  }
+  const double n = static_cast<double>(state.iterations()) * static_cast<double>(m.stream.size()) / 1e6;
+  state.counters["measurements"] = static_cast<double>(m.stream.size());
+  state.counters["schedule_us"] = fast_schedule / n;
+  state.counters["schedule_reference_us"] = ref_schedule / n;
+  state.counters["schedule_ratio"] = ref_schedule / fast_schedule;
+  state.counters["only_us"] = fast_only / n;
+  state.counters["only_reference_us"] = ref_only / n;
+  state.counters["only_ratio"] = ref_only / fast_only;
+  state.counters["schedule_end_diff"] = schedule_diff;
+  state.counters["only_end_diff"] = only_diff;
+  if (!(schedule_diff <= tolerance) || !(only_diff <= tolerance))
+    state.SkipWithError("fast and reference filters end apart");
+}
+
+void BM_Mission(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  if (state.range(1) == 0) {
+    const Mission& m = mission(which, filter::FilterType::Ekf);
+    time_mission(
+        state, m, [](const filter::FilterConfig& c) { return ClockedEkf(c.base); },
+        [](const FilterBaseParams& p) {
+          return reference::DenseReferenceEkf(p.process_noise_covariance, p.initial_estimate_covariance,
+                                              p.initial_state, p.dynamic_process_noise_covariance);
+        },
+        1e-6);
+  } else {
+    const Mission& m = mission(which, filter::FilterType::Ukf);
+    time_mission(
+        state, m, [](const filter::FilterConfig& c) { return ClockedUkf(c.base, c.ukf); },
+        [&](const FilterBaseParams& p) {
+          return reference::PlainReferenceUkf(p.process_noise_covariance, p.initial_estimate_covariance,
+                                              p.initial_state, p.dynamic_process_noise_covariance, m.config.ukf.alpha,
+                                              m.config.ukf.kappa, m.config.ukf.beta);
+        },
+        1e-3);
+  }
+}
+
 BENCHMARK(BM_Ekf15)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseReferenceEkf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ukf15)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlainReferenceUkf)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Mission)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"mission", "ukf"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

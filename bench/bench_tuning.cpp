@@ -11,6 +11,11 @@
 //   tuned filter's mean MSE on the validation seeds, m^2), seconds (wall), tuning_s (to the last
 //   objective call: the training seeds' simulation and every start) and validation_s (the rest:
 //   2 x 200 seeds).
+//   BM_EvaluationRate/<filter>: the IMU+DVL study tuned by Ipopt for its first 40 objective
+//   evaluations (every one with its exact gradient), EKF (0, tuning/studies/paper-imu-dvl.yaml) and
+//   UKF (1, paper-imu-dvl-ukf.yaml: the same filter in ukf_localization_node, alpha free), 4
+//   training seeds and 2 validation seeds, one thread: counter evaluations_per_s (objective and
+//   gradient over the 4 seeds, per second of tuning), side by side in one run.
 #include "navtune/config/study_loader.hpp"
 #include "navtune/tuning/tuner.hpp"
 
@@ -55,6 +60,36 @@ void BM_Study16Seeds(benchmark::State& state) {
   std::filesystem::remove_all(out);
 }
 BENCHMARK(BM_Study16Seeds)->Arg(3)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+void BM_EvaluationRate(benchmark::State& state) {
+  const std::filesystem::path root(NAVTUNE_SOURCE_DIR);
+  const char* file =
+      state.range(0) == 0 ? "tuning/studies/paper-imu-dvl.yaml" : "tuning/studies/paper-imu-dvl-ukf.yaml";
+  tuning::StudySpec study = config::load_study(root / file);
+  study.optimizer.max_evaluations = 40;
+  study.starts.count = 1;
+  study.validation_seeds.resize(2);
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "navtune-bench-evaluation-rate";
+  for (auto _ : state) {
+    std::filesystem::remove_all(out);
+    tuning::RunOptions options;
+    options.out = out;
+    options.threads = 1;
+    std::size_t calls = 0;
+    std::chrono::steady_clock::time_point first, last;
+    options.progress = [&](const tuning::ProgressReport&) {
+      last = std::chrono::steady_clock::now();
+      if (calls++ == 0) first = last;
+    };
+    const tuning::StudyResult r = tuning::run_study(study, options);
+    const double evaluations = static_cast<double>(r.candidates.front().history.size());
+    // From the first objective call's report to the last: the simulation of the seeds excluded.
+    state.counters["evaluations"] = evaluations;
+    state.counters["evaluations_per_s"] = (evaluations - 1.0) / std::chrono::duration<double>(last - first).count();
+  }
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_EvaluationRate)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

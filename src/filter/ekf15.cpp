@@ -46,18 +46,16 @@ void correct_entries(const Measurement& z, int m, const int* idx, StateVector& x
   kernels::PaddedRows g_rows, gain_rows, c_rows;
   Columns g(g_rows.v[0], kernels::kPaddedRow, m), gain(gain_rows.v[0], kernels::kPaddedRow, m),
       c(c_rows.v[0], kernels::kPaddedRow, m);
-  Rows l(m, kN);
   Vector nu(m);
   for (int k = 0; k < m; ++k) {
     g.col(k).template head<kN>() = p.col(idx[k]);
     g(kN, k) = 0.0;
-    l.row(k) = p.row(idx[k]);
     nu[k] = z.values[idx[k]] - x[idx[k]];
     if (is_angle_state(idx[k])) nu[k] = wrap_angle(nu[k]);
   }
-  Square hph(m, m);
+  Square hph(m, m);  // P[idx, idx], read from G's columns
   for (int k = 0; k < m; ++k) {
-    for (int j = 0; j < m; ++j) hph(k, j) = l(k, idx[j]);
+    for (int j = 0; j < m; ++j) hph(k, j) = g(idx[k], j);
   }
   const Square s = hph + r;
 
@@ -99,6 +97,8 @@ void correct_entries(const Measurement& z, int m, const int* idx, StateVector& x
   if (symmetric) {  // then L = G^T, and the update is symmetric
     kernels::active::joseph_symmetric(m, gain_rows, c_rows, g_rows, p);
   } else {
+    Rows l(m, kN);  // L = H P, the rows idx of P (not G^T when P is not exactly symmetric)
+    for (int k = 0; k < m; ++k) l.row(k) = p.row(idx[k]);
     p.noalias() -= gain.template topRows<kN>().lazyProduct(l);
     p.noalias() += c.template topRows<kN>().lazyProduct(gain.template topRows<kN>().transpose());
   }

@@ -218,5 +218,44 @@ TEST(Ukf15, AFailedCholeskyIsCountedAndTheFilterGoesOn) {
   EXPECT_EQ(ukf.failed_factorizations(), 1u);
 }
 
+// Where an angle's variance is large the sums over fresh points are not P's moments: the circular
+// mean's resultant 1 - 2W sum_j (1 - cos L_kj) turns negative past about P_kk = 2.8 (alpha 0.3,
+// diagonal P: L = sqrt(1.35 P_kk), 2W = 0.74) and robot_localization's predicted yaw flips by pi.
+// Ukf15 sums there (P_kk >= 1.5) and takes the moments below: both agree with the plain
+// reference to its rounding bound (3 steps x W n eps, W = 47 at alpha 0.3).
+TEST(Ukf15, LargeAngleVariancesAreSummedAsRobotLocalizationSumsThem) {
+  const UkfParams ukf{0.3, 0.0, 2.0};
+  const double tolerance = 3.0 * sum_of_absolute_weights(ukf) * kStateSize * std::numeric_limits<double>::epsilon();
+  for (const double yaw_variance : {1.0, 3.5}) {
+    FilterBaseParams params;
+    params.initial_state[kYaw] = 0.4;
+    params.initial_state[kVx] = 1.0;
+    params.initial_estimate_covariance = 0.01 * StateMatrix::Identity();
+    params.initial_estimate_covariance(kYaw, kYaw) = yaw_variance;
+    Ukf15 fast(params, ukf);
+    reference::PlainReferenceUkf plain(params.process_noise_covariance, params.initial_estimate_covariance,
+                                       params.initial_state, false, ukf.alpha, ukf.kappa, ukf.beta);
+    // Before any predict: uses up the (zero) kept points, then the yaw fix draws fresh ones from
+    // P0 itself (a predict would already have flipped the state's yaw and inflated its variance).
+    const Measurement speed = pose_of({{kVx, 1.0}}, 0.01);
+    fast.correct(speed);
+    plain.correct(speed.mask, speed.values, speed.covariance, speed.rejection_threshold);
+    const double yaw_before = fast.state()[kYaw];
+    const Measurement yaw = pose_of({{kYaw, 0.5}}, 0.01);
+    const CorrectionResult r = fast.correct(yaw);
+    plain.correct(yaw.mask, yaw.values, yaw.covariance, yaw.rejection_threshold);
+    const auto d = filter_test::relative_difference(fast.state(), fast.covariance(), plain.state(), plain.covariance());
+    EXPECT_LE(d.state, tolerance) << yaw_variance;
+    EXPECT_LE(d.covariance, tolerance) << yaw_variance;
+    ASSERT_EQ(r.innovation.size(), 1);
+    const double flipped = wrap_angle(0.5 - yaw_before - std::numbers::pi);
+    if (yaw_variance > 2.8) {
+      EXPECT_NEAR(r.innovation[0], flipped, 1e-9) << "the predicted yaw is the mean flipped by pi";
+    } else {
+      EXPECT_NEAR(r.innovation[0], 0.5 - yaw_before, 1e-12) << "the predicted yaw is the mean";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navtune::filter

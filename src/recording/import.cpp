@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string_view>
 
@@ -194,6 +195,10 @@ class SensorBuilder {
     std::visit([&](const auto& payload) { add_payload(context, payload); }, m.data);
   }
 
+  /// The message index of the first and of the last row (valid when there are rows).
+  std::uint64_t first_message_index() const { return first_index_; }
+  std::uint64_t last_message_index() const { return last_index_; }
+
   // The series with its frame, rate and conversion parameters; the report of what was kept.
   log::SensorSeries finish(SensorImport& report) {
     report_.rows = series_.table.rows();
@@ -297,6 +302,8 @@ class SensorBuilder {
     c.finite(m.altitude, "altitude");
     c.finite(m.position_covariance, "position_covariance");
     if (std::fabs(m.latitude) > 90.0) c.fail("field latitude is " + number(m.latitude) + ", outside [-90, 90] degrees");
+    if (std::fabs(m.longitude) > 180.0)
+      c.fail("field longitude is " + number(m.longitude) + ", outside [-180, 180] degrees");
     if (!enu_) enu_.emplace(GeodeticDatum{m.latitude, m.longitude, m.altitude});  // datum: first_fix
     begin_row(c, m.header);
     if (rows() == 0) {  // the data are in the local ENU frame; the fixes' frame is the antenna's
@@ -342,6 +349,7 @@ class SensorBuilder {
       if (c.message.receive_time_ns < last_receive_ns_)
         c.fail("receive time goes backwards (the recording is not in receive-time order)");
     }
+    if (rows() == 0) first_index_ = c.message.index;
     if (h.stamp_ns == 0) ++report_.zero_stamps;
     last_stamp_ns_ = h.stamp_ns;
     last_stamp_sec_ = h.stamp_sec;
@@ -409,7 +417,7 @@ class SensorBuilder {
   std::int64_t last_stamp_ns_ = 0;
   double last_stamp_sec_ = 0.0;
   std::int64_t last_receive_ns_ = 0;
-  std::uint64_t last_index_ = 0;
+  std::uint64_t first_index_ = 0, last_index_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -526,6 +534,31 @@ ImportPlan plan_import(const ImportMapping& mapping, const Reader& reader) {
 }
 
 // The log and the report from the filled sensors and transforms.
+// The log loader's span rule (first row to last row over all sensors, every stamp counted), so
+// that import never writes a log that navtune run refuses: named at the topic and message that
+// ends the span.
+void refuse_overlong_span(const ImportPlan& plan, const ImportResult& result) {
+  std::optional<std::size_t> earliest, latest;
+  for (std::size_t s = 0; s < result.log.sensors.size(); ++s) {
+    const auto& t = result.log.sensors[s].table.t;
+    if (t.empty()) continue;
+    if (!earliest || t.front() < result.log.sensors[*earliest].table.t.front()) earliest = s;
+    if (!latest || t.back() > result.log.sensors[*latest].table.t.back()) latest = s;
+  }
+  if (!earliest) return;
+  const double first = result.log.sensors[*earliest].table.t.front();
+  const double last = result.log.sensors[*latest].table.t.back();
+  if (last - first <= limits::kMaxDuration) return;
+  const SensorBuilder& ending = *plan.by_topic[plan.topic_of_sensor[*latest]];
+  const SensorBuilder& starting = *plan.by_topic[plan.topic_of_sensor[*earliest]];
+  throw RecordingError(
+      plan.file, result.report.sensors[*latest].topic, ending.last_message_index(),
+      "its header stamp " + number(last) + " s is " + number(last - first) + " s after the first stamp imported (" +
+          number(first) + " s, topic " + result.report.sensors[*earliest].topic + " message " +
+          std::to_string(starting.first_message_index()) + "); a log spans at most " + number(limits::kMaxDuration) +
+          " s (a time-stamp error?" + (first == 0.0 ? " samples stamped 0 count too" : "") + ")");
+}
+
 ImportResult assemble(const ImportMapping& mapping, const Reader& reader, ImportPlan& plan,
                       const TransformCollector& transforms) {
   ImportResult result;
@@ -539,6 +572,7 @@ ImportResult assemble(const ImportMapping& mapping, const Reader& reader, Import
     manifest.sensors.push_back(result.log.sensors.back().info);
     manifest.mission[mapping.sensors[s].name + "_topic"] = report.topic;
   }
+  refuse_overlong_span(plan, result);
   manifest.duration = log_duration(result.log);
   manifest.transforms = transforms.transforms();
   if (const TopicInfo* tf = plan.transforms_topic) {

@@ -208,36 +208,51 @@ TEST(Import, SoniaBagsImuDvlTwistAndDepth) {
 // ---------------------------------------------------------------------------------------------
 // The ROS 2 fixtures: every type, the same log from the four storages.
 
-const char* kRos2Mapping = R"(sensors:
+// The fixture joins recordings on three clocks: test2.bag's IMU and odometry (stamps from 0), its
+// GPS fixes (epoch stamps, 1.43e9 s) and the x15 part (epoch stamps, 1.51e9 s). One log of any two
+// would span more than the log loader allows, so import refuses that (below) and each clock's
+// topics are imported on their own.
+const char* kRos2Test2Mapping = R"(sensors:
   - {topic: /imu/data, name: imu}
   - {topic: /jackal_velocity_controller/odom, name: odom}
   - {topic: /odom/twist, name: twist}
   - {topic: /odom/pose, name: pose}
+transforms: /tf
+)";
+const char* kRos2GpsMapping = R"(sensors:
   - {topic: /fix, name: gps, datum: first_fix}
+)";
+const char* kRos2X15Mapping = R"(sensors:
   - {topic: /provider_dvl/dvl_twist, name: dvl, variances: [1e-4, 1e-4, 1e-4, 1e6, 1e6, 1e6]}
   - {topic: /provider_dvl/dvl_pressure, name: depth, pressure_unit: bar, surface_pressure: 0, water_density: 997,
      variances: [1e-4]}
-transforms: /tf
 )";
 
 TEST(Import, Ros2FixturesGiveTheSameLogFromEveryStorage) {
   TempDir dir("import-ros2");
-  const ImportMapping mapping = mapping_text(dir, kRos2Mapping);
-  const ImportResult db3 = import_recording(fixture("ros2_test2"), mapping);
-  const std::map<std::string, std::string> sensor_topic = {{"imu", "/imu/data"},
-                                                           {"odom", "/jackal_velocity_controller/odom"},
-                                                           {"twist", "/odom/twist"},
-                                                           {"pose", "/odom/pose"},
-                                                           {"gps", "/fix"},
-                                                           {"dvl", "/provider_dvl/dvl_twist"},
-                                                           {"depth", "/provider_dvl/dvl_pressure"}};
-  for (const auto& [name, topic] : sensor_topic)
-    EXPECT_EQ(sensor(db3.log, name).table.rows(), expected().ros2.at(topic).count) << name;
+  const ImportMapping mapping = mapping_text(dir, kRos2Test2Mapping);
+  const std::vector<ImportMapping> mappings = {mapping, mapping_text(dir, kRos2GpsMapping),
+                                               mapping_text(dir, kRos2X15Mapping)};
+  std::vector<ImportResult> parts;
+  for (const ImportMapping& m : mappings) parts.push_back(import_recording(fixture("ros2_test2"), m));
+  const ImportResult& db3 = parts[0];
+  const ImportResult& x15_db3 = parts[2];
+  const std::map<std::string, std::pair<std::string, std::size_t>> sensor_topic = {
+      {"imu", {"/imu/data", 0}},
+      {"odom", {"/jackal_velocity_controller/odom", 0}},
+      {"twist", {"/odom/twist", 0}},
+      {"pose", {"/odom/pose", 0}},
+      {"gps", {"/fix", 1}},
+      {"dvl", {"/provider_dvl/dvl_twist", 2}},
+      {"depth", {"/provider_dvl/dvl_pressure", 2}}};
+  for (const auto& [name, where] : sensor_topic)
+    EXPECT_EQ(sensor(parts[where.second].log, name).table.rows(), expected().ros2.at(where.first).count) << name;
   EXPECT_EQ(sensor(db3.log, "twist").info.kind, log::SensorKind::Twist);
   EXPECT_EQ(sensor(db3.log, "pose").info.kind, log::SensorKind::Pose);
-  ASSERT_EQ(db3.report.unmapped.size(), 1u);
-  EXPECT_EQ(db3.report.unmapped[0].topic, "/notes");
-  EXPECT_FALSE(db3.report.unmapped[0].decodable);
+  ASSERT_EQ(db3.report.unmapped.size(), 4u);  // /fix, /notes and the x15 topics
+  EXPECT_EQ(db3.report.unmapped[1].topic, "/notes");
+  EXPECT_FALSE(db3.report.unmapped[1].decodable);
+  EXPECT_TRUE(db3.report.unmapped[0].decodable);
 
   // Messages of the same source: rows 0 and 1 of imu and odom are test2.bag's messages 0 and 1;
   // the pose and twist topics take every 5th odometry message.
@@ -252,8 +267,8 @@ TEST(Import, Ros2FixturesGiveTheSameLogFromEveryStorage) {
             expected_number("test2.bag", odom, 0, "twist.covariance.0"));
   // The x15 part's receive times were moved onto test2's clock; header stamps kept.
   const std::string x15 = "x15_2017-11-18-22-17-01.bag", pressure = "/provider_dvl/dvl_pressure";
-  expect_depth_row(sensor(db3.log, "depth"), 1, x15, pressure, 1);
-  EXPECT_NEAR(column(sensor(db3.log, "depth"), 1, "t_receive"),
+  expect_depth_row(sensor(x15_db3.log, "depth"), 1, x15, pressure, 1);
+  EXPECT_NEAR(column(sensor(x15_db3.log, "depth"), 1, "t_receive"),
               (expected_number(x15, pressure, 1, "receive_time_ns") + expected().ros2.at(pressure).offset_ns) * 1e-9,
               1e-6);
 
@@ -273,12 +288,31 @@ TEST(Import, Ros2FixturesGiveTheSameLogFromEveryStorage) {
   EXPECT_EQ(transforms[1].rotation, (std::array<double, 4>{0.5, -0.5, -0.5, 0.5}));
 
   for (const std::string file : {"ros2_test2_zstd.mcap", "ros2_test2_lz4.mcap", "ros2_test2_none.mcap"}) {
-    const ImportResult other = import_recording(fixture(file), mapping);
-    for (std::size_t s = 0; s < db3.log.sensors.size(); ++s) {
-      EXPECT_EQ(other.log.sensors[s].table.t, db3.log.sensors[s].table.t) << file << " " << s;
-      EXPECT_EQ(other.log.sensors[s].table.data, db3.log.sensors[s].table.data) << file << " " << s;
+    for (std::size_t k = 0; k < mappings.size(); ++k) {
+      const ImportResult other = import_recording(fixture(file), mappings[k]);
+      ASSERT_EQ(other.log.sensors.size(), parts[k].log.sensors.size()) << file;
+      for (std::size_t s = 0; s < other.log.sensors.size(); ++s) {
+        EXPECT_EQ(other.log.sensors[s].table.t, parts[k].log.sensors[s].table.t) << file << " " << s;
+        EXPECT_EQ(other.log.sensors[s].table.data, parts[k].log.sensors[s].table.data) << file << " " << s;
+      }
+      if (k == 0) {
+        EXPECT_EQ(other.log.manifest.transforms.size(), 2u) << file;
+      }
     }
-    EXPECT_EQ(other.log.manifest.transforms.size(), 2u) << file;
+  }
+
+  // Both parts in one log: refused, as the log loader would refuse the log, at the message that
+  // ends the span.
+  try {
+    import_recording(fixture("ros2_test2"),
+                     mapping_text(dir,
+                                  "sensors:\n  - {topic: /imu/data, name: imu}\n"
+                                  "  - {topic: /provider_dvl/dvl_pressure, name: depth, pressure_unit: bar, "
+                                  "surface_pressure: 0, water_density: 997, variances: [1e-4]}\n"));
+    ADD_FAILURE() << "a log spanning two clocks imported";
+  } catch (const RecordingError& e) {
+    EXPECT_EQ(e.topic(), "/provider_dvl/dvl_pressure");
+    EXPECT_NE(std::string(e.what()).find("a log spans at most 1e+06 s"), std::string::npos) << e.what();
   }
 }
 
@@ -522,6 +556,53 @@ TEST(Import, NoFixSkippedAndCountedTfStaticByDefaultPressureVariance) {
   EXPECT_EQ(r.log.manifest.transforms[1].child, "pressure_link");
   EXPECT_EQ(r.log.manifest.transforms[1].translation[2], -0.3);
   EXPECT_TRUE(r.report.unmapped.empty());
+}
+
+// What import writes, navtune can load: the log loader's span limit (limits::kMaxDuration, first to
+// last stamp over all sensors) and geodetic ranges are applied at import, named at the message.
+TEST(Import, RefusesASpanTheLogLoaderWouldRefuseAndALongitudeOutOfRange) {
+  TempDir dir("import-limits");
+  const auto pressure_at = [](std::int64_t t) {
+    FluidPressure p;
+    p.header = header(t, "pressure_link");
+    p.fluid_pressure = 101325.0;
+    p.variance = 1.0;
+    return p;
+  };
+  const std::string depth =
+      "sensors:\n  - {topic: /pressure, name: depth, water_density: 1000, surface_pressure: 101325}\n";
+  for (const double span : {999'999.0, 1'000'001.0}) {
+    const std::int64_t last = kT0 + static_cast<std::int64_t>(span * 1e9);
+    std::vector<BagMessage> messages = {{"/pressure", kT0, pressure_at(kT0)},
+                                        {"/pressure", kT0 + 1'000'000'000LL, pressure_at(kT0 + 1'000'000'000LL)},
+                                        {"/pressure", last, pressure_at(last)}};
+    write_bag(dir / "span.bag", BagCompression::None, messages);
+    if (span < 1e6) {
+      EXPECT_EQ(sensor(import_recording(dir / "span.bag", mapping_text(dir, depth)).log, "depth").table.rows(), 3u);
+      continue;
+    }
+    try {
+      import_recording(dir / "span.bag", mapping_text(dir, depth));
+      ADD_FAILURE() << "a span of " << span << " s imported";
+    } catch (const RecordingError& e) {
+      EXPECT_EQ(e.topic(), "/pressure");
+      EXPECT_EQ(e.message_index(), std::optional<std::uint64_t>{2});
+      EXPECT_NE(std::string(e.what()).find("a log spans at most"), std::string::npos) << e.what();
+    }
+  }
+  NavSatFix fix;
+  fix.header = header(kT0, "gps_link");
+  fix.latitude = 45.0;
+  fix.longitude = 1e300;
+  fix.altitude = 0.0;
+  write_bag(dir / "fix.bag", BagCompression::None, {{"/fix", kT0, fix}});
+  try {
+    import_recording(dir / "fix.bag", mapping_text(dir, "sensors:\n  - {topic: /fix, name: gps}\n"));
+    ADD_FAILURE() << "a longitude of 1e300 imported";
+  } catch (const RecordingError& e) {
+    EXPECT_EQ(e.topic(), "/fix");
+    EXPECT_NE(std::string(e.what()).find("longitude is 1e+300, outside [-180, 180]"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

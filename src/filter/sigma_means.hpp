@@ -1,5 +1,6 @@
 #pragma once
-// The UKF's weighted means over sigma points, and their adjoint (private to the filter module).
+// The UKF's weighted means over sigma points and their adjoint, and a correction's sums or moments,
+// written once for the filter and its adjoint (private to the filter module).
 #include "navtune/core/rotation.hpp"
 #include "navtune/filter/ukf15.hpp"
 
@@ -19,6 +20,18 @@ using SigmaMean = Eigen::Matrix<double, Rows, 1, 0, Rows == Eigen::Dynamic ? kSt
 
 inline constexpr std::array<bool, kStateSize> kStateAngles = {false, false, false, true,  true,  true,  false, false,
                                                               false, false, false, false, false, false, false};
+
+/// A correction's moments where they stand for the sums over its sigma points (ukf15.hpp):
+/// z^ = mean_S, Pzz = M_SS, Pxz = M_:S for the m measured state indices idx.
+template <class Mean, class Moments, class Predicted, class Pzz, class Pxz>
+void measured_moments(const Mean& mean, const Moments& moments, const int* idx, int m, Predicted& predicted, Pzz& pzz,
+                      Pxz& pxz) {
+  for (int l = 0; l < m; ++l) {
+    predicted[l] = mean[idx[l]];
+    pxz.col(l) = moments.col(idx[l]);
+    for (int k = 0; k < m; ++k) pzz(k, l) = moments(idx[k], idx[l]);
+  }
+}
 
 /// sum_i w_i v_i over the columns of `points`, with the rows in `angle_rows` replaced by the
 /// circular mean atan2(sum w_i sin v_i, sum w_i cos v_i) (robot_localization's mean of angles).
@@ -75,6 +88,29 @@ void weighted_mean_adjoint(const Points& points, const std::array<double, kSigma
       points_bar(k, i) += scale * w[i] * (a * cos_d[i] + b * sin_d[i]);
       if (weights_bar) (*weights_bar)[i] += scale * (a * sin_d[i] - b * cos_d[i]);
     }
+  }
+}
+
+/// robot_localization's sums over the sigma points (ukf15.hpp): Z = the rows idx of sigma (into
+/// points), z^ = their weighted mean, dz = Z - z^ and dx = chi - x, both wrapped at the positions k
+/// whose measured state is an angle (robot_localization wraps position k of dx, not state idx[k]),
+/// and Pzz += sum Wc dz dz^T, Pxz += sum Wc dx dz^T (both zero on entry).
+template <class Sigma, class X, class Points, class Predicted, class Pzz, class Pxz>
+void sigma_point_sums(const Sigma& sigma, const X& x, const int* idx, int m, const UkfWeights& weights,
+                      const std::array<bool, kStateSize>& angle_rows, Points& points, Predicted& predicted, Points& dz,
+                      SigmaPoints& dx, Pzz& pzz, Pxz& pxz) {
+  for (int k = 0; k < m; ++k) points.row(k) = sigma.row(idx[k]);
+  predicted = weighted_mean(points, weights.mean, angle_rows);
+  for (int i = 0; i < kSigmaPoints; ++i) {
+    dz.col(i) = points.col(i) - predicted;
+    dx.col(i) = sigma.col(i) - x;
+    for (int k = 0; k < m; ++k) {
+      if (!angle_rows[k]) continue;
+      dz(k, i) = wrap_angle(dz(k, i));
+      dx(k, i) = wrap_angle(dx(k, i));
+    }
+    pzz.noalias() += weights.covariance[i] * (dz.col(i) * dz.col(i).transpose());
+    pxz.noalias() += weights.covariance[i] * (dx.col(i) * dz.col(i).transpose());
   }
 }
 

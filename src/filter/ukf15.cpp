@@ -271,29 +271,13 @@ CorrectionResult Ukf15::fuse(const Measurement& measurement, Tape* tape, Correct
       kept ? kept_moments_exact_ : factored && fresh_points_reduce(covariance_, weights_.scale, idx, m);
   if (!kept && !reduces) fill_sigma_points(state_, factor, sigma_);
   if (reduces) {
-    const StateVector& mean = kept ? kept_mean_ : state_;
-    const StateMatrix& moments = kept ? kept_covariance_ : covariance_;
-    for (int l = 0; l < m; ++l) {
-      predicted[l] = mean[idx[l]];
-      pxz.col(l) = moments.col(idx[l]);
-      for (int k = 0; k < m; ++k) pzz(k, l) = moments(idx[k], idx[l]);
-    }
+    measured_moments(kept ? kept_mean_ : state_, kept ? kept_covariance_ : covariance_, idx, m, predicted, pzz, pxz);
   } else {
-    PointsM points;
+    PointsM points, dz;
     points.resize(m, kSigmaPoints);
-    for (int k = 0; k < m; ++k) points.row(k) = sigma_.row(idx[k]);
-    predicted = weighted_mean(points, weights_.mean, angle_rows);
-    for (int i = 0; i < kSigmaPoints; ++i) {
-      VectorM dz = points.col(i) - predicted;
-      StateVector dx = sigma_.col(i) - state_;
-      for (int k = 0; k < m; ++k) {
-        if (!angle_rows[k]) continue;
-        dz[k] = wrap_angle(dz[k]);
-        dx[k] = wrap_angle(dx[k]);  // robot_localization wraps position k, not state idx[k]
-      }
-      pzz.noalias() += weights_.covariance[i] * (dz * dz.transpose());
-      pxz.noalias() += weights_.covariance[i] * (dx * dz.transpose());
-    }
+    dz.resize(m, kSigmaPoints);
+    SigmaPoints dx;
+    sigma_point_sums(sigma_, state_, idx, m, weights_, angle_rows, points, predicted, dz, dx, pzz, pxz);
   }
 
   const SquareM s = pzz + r;

@@ -126,27 +126,11 @@ void Ukf15Adjoint::correct(const Tape& tape, const TapeRecord& record, const Lik
   MeasuredPoints points(m, kSigmaPoints), dz(m, kSigmaPoints);
   SigmaPoints dx;
   if (moments) {
-    for (int l = 0; l < m; ++l) {
-      predicted[l] = mean[idx[l]];
-      pxz.col(l) = moment_matrix.col(idx[l]);
-      for (int k = 0; k < m; ++k) pzz(k, l) = moment_matrix(idx[k], idx[l]);
-    }
+    measured_moments(mean, moment_matrix, idx.data(), m, predicted, pzz, pxz);
   } else {
-    for (int k = 0; k < m; ++k) points.row(k) = sigma.row(idx[k]);
-    predicted = weighted_mean(points, weights_.mean, angle_rows);
     pzz.setZero();
     pxz.setZero();
-    for (int i = 0; i < kSigmaPoints; ++i) {
-      dz.col(i) = points.col(i) - predicted;
-      dx.col(i) = sigma.col(i) - x;
-      for (int k = 0; k < m; ++k) {
-        if (!angle_rows[k]) continue;
-        dz(k, i) = wrap_angle(dz(k, i));
-        dx(k, i) = wrap_angle(dx(k, i));  // robot_localization's index quirk (ukf15.hpp)
-      }
-      pzz.noalias() += weights_.covariance[i] * (dz.col(i) * dz.col(i).transpose());
-      pxz.noalias() += weights_.covariance[i] * (dx.col(i) * dz.col(i).transpose());
-    }
+    sigma_point_sums(sigma, x, idx.data(), m, weights_, angle_rows, points, predicted, dz, dx, pzz, pxz);
   }
   const Square s_inv = (pzz + Square(r)).partialPivLu().inverse();
   const Columns gain = pxz * s_inv;

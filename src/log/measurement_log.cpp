@@ -420,6 +420,20 @@ std::pair<double, double> log_span(const MeasurementLog& log) {
   return {a, b};
 }
 
+std::optional<SpanExcess> span_beyond_limit(const std::vector<SensorSeries>& sensors) {
+  std::optional<std::size_t> earliest, latest;
+  for (std::size_t s = 0; s < sensors.size(); ++s) {
+    const std::vector<double>& t = sensors[s].table.t;
+    if (t.empty()) continue;
+    if (!earliest || t.front() < sensors[*earliest].table.t.front()) earliest = s;
+    if (!latest || t.back() > sensors[*latest].table.t.back()) latest = s;
+  }
+  if (!earliest) return std::nullopt;
+  const SpanExcess span{*earliest, *latest, sensors[*earliest].table.t.front(), sensors[*latest].table.t.back()};
+  if (span.last - span.first <= limits::kMaxDuration) return std::nullopt;
+  return span;
+}
+
 MeasurementLog truncate_log(const MeasurementLog& log, double t_end) {
   MeasurementLog out = log;
   for (auto& s : out.sensors) {
@@ -481,20 +495,15 @@ MeasurementLog read_log(const std::filesystem::path& dir) {
   }
   // The log's time span over all its sensors (each file's own span is checked as it is read):
   // a filter's estimate holds frequency x span rows.
-  const SensorSeries* earliest = nullptr;
-  const SensorSeries* latest = nullptr;
-  for (const SensorSeries& s : log.sensors) {
-    if (s.table.rows() == 0) continue;
-    if (!earliest || s.table.t.front() < earliest->table.t.front()) earliest = &s;
-    if (!latest || s.table.t.back() > latest->table.t.back()) latest = &s;
-  }
-  if (earliest && !(latest->table.t.back() - earliest->table.t.front() <= limits::kMaxDuration))
-    throw DataError((dir / latest->info.file).string(), static_cast<int>(latest->table.rows()) + 1,
-                    "its last row's t = " + detail::format_number(latest->table.t.back()) + " is " +
-                        detail::format_number(latest->table.t.back() - earliest->table.t.front()) + " s after " +
-                        earliest->info.file + " starts (t = " + detail::format_number(earliest->table.t.front()) +
+  if (const auto span = span_beyond_limit(log.sensors)) {
+    const SensorSeries& latest = log.sensors[span->latest];
+    throw DataError((dir / latest.info.file).string(), static_cast<int>(latest.table.rows()) + 1,
+                    "its last row's t = " + detail::format_number(span->last) + " is " +
+                        detail::format_number(span->last - span->first) + " s after " +
+                        log.sensors[span->earliest].info.file + " starts (t = " + detail::format_number(span->first) +
                         "); a log spans at most " + detail::format_number(limits::kMaxDuration) +
                         " s (a time-stamp error?)");
+  }
   if (parsed.truth_required || fs::is_regular_file(dir / parsed.truth_file)) {
     log.truth = detail::read_table_csv(dir / parsed.truth_file, truth_columns());
   }

@@ -534,29 +534,20 @@ ImportPlan plan_import(const ImportMapping& mapping, const Reader& reader) {
 }
 
 // The log and the report from the filled sensors and transforms.
-// The log loader's span rule (first row to last row over all sensors, every stamp counted), so
-// that import never writes a log that navtune run refuses: named at the topic and message that
-// ends the span.
+// The log loader's span rule (log::span_beyond_limit), so that import never writes a log that
+// navtune run refuses: named at the topic and message that ends the span.
 void refuse_overlong_span(const ImportPlan& plan, const ImportResult& result) {
-  std::optional<std::size_t> earliest, latest;
-  for (std::size_t s = 0; s < result.log.sensors.size(); ++s) {
-    const auto& t = result.log.sensors[s].table.t;
-    if (t.empty()) continue;
-    if (!earliest || t.front() < result.log.sensors[*earliest].table.t.front()) earliest = s;
-    if (!latest || t.back() > result.log.sensors[*latest].table.t.back()) latest = s;
-  }
-  if (!earliest) return;
-  const double first = result.log.sensors[*earliest].table.t.front();
-  const double last = result.log.sensors[*latest].table.t.back();
-  if (last - first <= limits::kMaxDuration) return;
-  const SensorBuilder& ending = *plan.by_topic[plan.topic_of_sensor[*latest]];
-  const SensorBuilder& starting = *plan.by_topic[plan.topic_of_sensor[*earliest]];
-  throw RecordingError(
-      plan.file, result.report.sensors[*latest].topic, ending.last_message_index(),
-      "its header stamp " + number(last) + " s is " + number(last - first) + " s after the first stamp imported (" +
-          number(first) + " s, topic " + result.report.sensors[*earliest].topic + " message " +
-          std::to_string(starting.first_message_index()) + "); a log spans at most " + number(limits::kMaxDuration) +
-          " s (a time-stamp error?" + (first == 0.0 ? " samples stamped 0 count too" : "") + ")");
+  const auto span = log::span_beyond_limit(result.log.sensors);
+  if (!span) return;
+  const SensorBuilder& ending = *plan.by_topic[plan.topic_of_sensor[span->latest]];
+  const SensorBuilder& starting = *plan.by_topic[plan.topic_of_sensor[span->earliest]];
+  throw RecordingError(plan.file, result.report.sensors[span->latest].topic, ending.last_message_index(),
+                       "its header stamp " + number(span->last) + " s is " + number(span->last - span->first) +
+                           " s after the first stamp imported (" + number(span->first) + " s, topic " +
+                           result.report.sensors[span->earliest].topic + " message " +
+                           std::to_string(starting.first_message_index()) + "); a log spans at most " +
+                           number(limits::kMaxDuration) + " s (a time-stamp error?" +
+                           (span->first == 0.0 ? " samples stamped 0 count too" : "") + ")");
 }
 
 ImportResult assemble(const ImportMapping& mapping, const Reader& reader, ImportPlan& plan,

@@ -152,6 +152,14 @@ struct MeasurementLog {
 /// sensor has a sample.
 std::pair<double, double> log_span(const MeasurementLog& log);
 
+/// Where a log's span (first row to last row over all its sensors, every stamp counted) exceeds
+/// limits::kMaxDuration, the log loader's rule: the sensors whose rows begin and end it.
+struct SpanExcess {
+  std::size_t earliest = 0, latest = 0;  // indices into the sensors
+  double first = 0.0, last = 0.0;        // their first and last stamps
+};
+std::optional<SpanExcess> span_beyond_limit(const std::vector<SensorSeries>& sensors);
+
 /// The log with every sample (and truth row) stamped after t_end removed: the training part of a
 /// time split, or the first seconds of a log.
 MeasurementLog truncate_log(const MeasurementLog& log, double t_end);

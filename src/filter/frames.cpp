@@ -8,17 +8,20 @@ namespace navtune::filter {
 
 void FrameTree::add(const log::FrameTransform& t, const std::string& source) {
   if (t.parent == t.child) throw InvalidArgument(source + ": a transform from frame '" + t.child + "' to itself");
-  const auto existing = parent_of_.find(t.child);
-  if (existing != parent_of_.end())
-    throw InvalidArgument(source + ": frame '" + t.child + "' already has the parent '" + existing->second.parent +
-                          "' (from " + existing->second.source + "); a frame has one parent");
-  // A loop would make the new parent a descendant of the child.
-  for (std::string frame = t.parent;;) {
-    if (frame == t.child)
+  const auto parent_of = [this](const std::string& frame) -> const std::string* {
+    const auto it = parent_of_.find(frame);
+    return it == parent_of_.end() ? nullptr : &it->second.parent;
+  };
+  switch (log::frame_tree_fault(t, parent_of)) {
+    case log::FrameTreeFault::second_parent: {
+      const Edge& existing = parent_of_.at(t.child);
+      throw InvalidArgument(source + ": frame '" + t.child + "' already has the parent '" + existing.parent +
+                            "' (from " + existing.source + "); a frame has one parent");
+    }
+    case log::FrameTreeFault::loop:
       throw InvalidArgument(source + ": the transform " + t.parent + " <- " + t.child + " closes a loop of frames");
-    const auto up = parent_of_.find(frame);
-    if (up == parent_of_.end()) break;
-    frame = up->second.parent;
+    case log::FrameTreeFault::none:
+      break;
   }
   RigidTransform transform;
   transform.rotation = rotation_from_quaternion(t.rotation[0], t.rotation[1], t.rotation[2], t.rotation[3]);

@@ -261,6 +261,11 @@ class ManifestReader {
   std::vector<FrameTransform> read_transforms(const Entry& entry) const {
     std::vector<FrameTransform> transforms;
     if (entry.value.IsNull()) return transforms;
+    std::map<std::string, std::string> parent_of;  // the tree so far: one parent a frame, no loop
+    const auto parent = [&](const std::string& frame) -> const std::string* {
+      const auto it = parent_of.find(frame);
+      return it == parent_of.end() ? nullptr : &it->second;
+    };
     if (!entry.value.IsSequence())
       fail(entry.value, "'transforms'", std::string("expected a list of transforms, found ") + type_name(entry.value));
     for (std::size_t i = 0; i < entry.value.size(); ++i) {
@@ -286,6 +291,17 @@ class ManifestReader {
         fail(rotation.value, key_context(context, "rotation"), "expected a unit quaternion [x, y, z, w]");
       std::copy(xyz.begin(), xyz.end(), t.translation.begin());
       std::copy(q.begin(), q.end(), t.rotation.begin());
+      switch (frame_tree_fault(t, parent)) {
+        case FrameTreeFault::second_parent:
+          fail(
+              node, context,
+              "frame '" + t.child + "' already has the parent '" + parent_of.at(t.child) + "'; a frame has one parent");
+        case FrameTreeFault::loop:
+          fail(node, context, "the transform " + t.parent + " <- " + t.child + " closes a loop of frames");
+        case FrameTreeFault::none:
+          break;
+      }
+      parent_of.emplace(t.child, t.parent);
       transforms.push_back(std::move(t));
     }
     return transforms;

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <system_error>
 
@@ -162,6 +163,12 @@ void check_for_write(const MeasurementLog& log) {
   std::set<std::string> names;
   for (const auto& sensor : log.sensors) check_sensor(sensor, names, files);
   for (std::size_t i = 0; i < manifest.transforms.size(); ++i) check_transform(manifest.transforms[i], i);
+  if (const auto conflict = first_frame_tree_conflict(manifest.transforms)) {
+    const FrameTransform& t = manifest.transforms[conflict->index];
+    invalid("transform " + std::to_string(conflict->index + 1) + " (" + t.parent + " <- " + t.child + ") " +
+            (conflict->fault == FrameTreeFault::loop ? "closes a loop of frames"
+                                                     : "gives frame '" + t.child + "' a second parent"));
+  }
   if (log.truth) check_table(*log.truth, truth_columns(), "truth");
   for (std::size_t i = 0; i < log.events.size(); ++i) {
     const TruthEvent& event = log.events[i];
@@ -418,6 +425,29 @@ std::pair<double, double> log_span(const MeasurementLog& log) {
   }
   if (!(a <= b)) throw InvalidArgument("the log '" + log.manifest.scenario + "' has no samples");
   return {a, b};
+}
+
+FrameTreeFault frame_tree_fault(const FrameTransform& transform,
+                                const std::function<const std::string*(const std::string&)>& parent_of) {
+  if (parent_of(transform.child)) return FrameTreeFault::second_parent;
+  // A loop would make the new parent a descendant of the child.
+  for (const std::string* frame = &transform.parent; frame; frame = parent_of(*frame))
+    if (*frame == transform.child) return FrameTreeFault::loop;
+  return FrameTreeFault::none;
+}
+
+std::optional<FrameTreeConflict> first_frame_tree_conflict(const std::vector<FrameTransform>& transforms) {
+  std::map<std::string, std::string> parent_of;
+  const auto parent = [&](const std::string& frame) -> const std::string* {
+    const auto it = parent_of.find(frame);
+    return it == parent_of.end() ? nullptr : &it->second;
+  };
+  for (std::size_t i = 0; i < transforms.size(); ++i) {
+    const FrameTreeFault fault = frame_tree_fault(transforms[i], parent);
+    if (fault != FrameTreeFault::none) return FrameTreeConflict{i, fault};
+    parent_of.emplace(transforms[i].child, transforms[i].parent);
+  }
+  return std::nullopt;
 }
 
 std::optional<SpanExcess> span_beyond_limit(const std::vector<SensorSeries>& sensors) {

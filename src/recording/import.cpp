@@ -455,14 +455,30 @@ class TransformCollector {
     out.child = t.child_frame_id;
     out.translation = {t.translation.x, t.translation.y, t.translation.z};
     out.rotation = {q.x * inverse, q.y * inverse, q.z * inverse, q.w * inverse};
-    // A frame has one parent in tf2, and a later transform of it replaces the earlier one.
+    // A later transform of a frame from the same parent replaces the earlier one (a static
+    // broadcaster publishing again); the tree must stay one (the rule of a filter's
+    // static_transforms).
     const auto same_child = [&](const log::FrameTransform& f) { return f.child == out.child; };
     const auto it = std::find_if(transforms_.begin(), transforms_.end(), same_child);
-    if (it == transforms_.end()) {
-      transforms_.push_back(std::move(out));
-    } else {
+    if (it != transforms_.end() && it->parent == out.parent) {
       *it = std::move(out);
+      return;
     }
+    const auto parent_of = [this](const std::string& frame) -> const std::string* {
+      for (const auto& f : transforms_)
+        if (f.child == frame) return &f.parent;
+      return nullptr;
+    };
+    switch (log::frame_tree_fault(out, parent_of)) {
+      case log::FrameTreeFault::second_parent:
+        c.fail(field + ": frame '" + out.child + "' already has the parent '" + it->parent +
+               "' from an earlier transform; a frame has one parent");
+      case log::FrameTreeFault::loop:
+        c.fail(field + ": the transform " + out.parent + " <- " + out.child + " closes a loop of frames");
+      case log::FrameTreeFault::none:
+        break;
+    }
+    transforms_.push_back(std::move(out));
   }
 
   const std::string& file_;

@@ -108,7 +108,12 @@ TEST(RecordingFieldsTest, WriterRefusesReceiveTimesGoingBackwardsAndBadTransform
   log = recorded_log();
   log.manifest.transforms[0].child = "base_link";
   EXPECT_THROW(write_log(log, temp / "c"), InvalidArgument);
-  EXPECT_FALSE(fs::exists(temp / "a") || fs::exists(temp / "b") || fs::exists(temp / "c"));
+  log = recorded_log();
+  FrameTransform back = log.manifest.transforms[0];  // the mount's inverse: a loop of two frames
+  std::swap(back.parent, back.child);
+  log.manifest.transforms.push_back(back);
+  EXPECT_THROW(write_log(log, temp / "d"), InvalidArgument);
+  EXPECT_FALSE(fs::exists(temp / "a") || fs::exists(temp / "b") || fs::exists(temp / "c") || fs::exists(temp / "d"));
 }
 
 class RecordedLogReadTest : public ::testing::Test {
@@ -182,6 +187,23 @@ TEST_F(RecordedLogReadTest, TransformMissingItsChildIsReported) {
   write(kDepthManifest + "transforms:\n  - {parent: base_link, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}\n",
         "t,z,cov_z_z,t_receive\n1,-2,0.01,1.05\n");
   error(8, {"transform 1", "'child'"});
+}
+
+// tf2 holds a tree: a log's transforms with a loop, or a frame with two parents, are refused at the
+// transform that breaks it (a log run would otherwise drop the closing transform unseen).
+TEST_F(RecordedLogReadTest, TransformsThatAreNotATreeAreReportedAtTheBreakingOne) {
+  const std::string csv = "t,z,cov_z_z,t_receive\n1,-2,0.01,1.05\n";
+  const std::string head =
+      kDepthManifest +
+      "transforms:\n"                                                                           // 7
+      "  - {parent: odom, child: base_link, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}\n"  // 8
+      "  - {parent: base_link, child: dvl, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}\n";  // 9
+  write(head + "  - {parent: dvl, child: odom, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}\n", csv);
+  error(10, {"transform 3", "dvl <- odom closes a loop of frames"});
+  write(head + "  - {parent: map, child: dvl, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}\n", csv);
+  error(10, {"transform 3", "frame 'dvl' already has the parent 'base_link'"});
+  write(head + "  - {parent: map, child: odom, translation: [0, 0, 0], rotation: [0, 0, 0, 1]}\n", csv);
+  EXPECT_EQ(read_log(temp_.path()).manifest.transforms.size(), 3u);  // a new root above: still a tree
 }
 
 }  // namespace

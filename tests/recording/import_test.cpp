@@ -605,5 +605,45 @@ TEST(Import, RefusesASpanTheLogLoaderWouldRefuseAndALongitudeOutOfRange) {
   }
 }
 
+// /tf_static is held to a filter's static_transforms rule (one parent a frame, no loop): refused
+// at the message and transform that breaks the tree; a broadcaster publishing a frame again from
+// the same parent replaces it.
+TEST(Import, RefusesTfStaticThatIsNotATree) {
+  TempDir dir("import-tf-tree");
+  FluidPressure p;
+  p.header = header(kT0, "pressure_link");
+  p.fluid_pressure = 101325.0;
+  p.variance = 1.0;
+  const auto transform = [](const std::string& parent, const std::string& child, double x) {
+    return TransformStamped{header(kT0, parent), child, {x, 0.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+  };
+  const std::string depth =
+      "sensors:\n  - {topic: /pressure, name: depth, water_density: 1000, surface_pressure: 101325}\n";
+  const auto bag_with = [&](const std::vector<TransformStamped>& second) {
+    const TFMessage first{{transform("odom", "base_link", 0.0), transform("base_link", "pressure_link", 0.1)}};
+    write_bag(dir / "tf.bag", BagCompression::None,
+              {{"/tf_static", kT0, first}, {"/tf_static", kT0 + 1, TFMessage{second}}, {"/pressure", kT0 + 2, p}});
+    return dir / "tf.bag";
+  };
+  const ImportResult again =
+      import_recording(bag_with({transform("base_link", "pressure_link", 0.2)}), mapping_text(dir, depth));
+  ASSERT_EQ(again.log.manifest.transforms.size(), 2u);
+  EXPECT_EQ(again.log.manifest.transforms[1].translation[0], 0.2);
+  const std::vector<std::pair<std::vector<TransformStamped>, std::string>> faults = {
+      {{transform("pressure_link", "odom", 0.0)}, "transforms[0]: the transform pressure_link <- odom closes a loop"},
+      {{transform("map", "odom", 0.0), transform("map", "pressure_link", 0.0)},
+       "transforms[1]: frame 'pressure_link' already has the parent 'base_link'"}};
+  for (const auto& [second, expected] : faults) {
+    try {
+      import_recording(bag_with(second), mapping_text(dir, depth));
+      ADD_FAILURE() << "imported: " << expected;
+    } catch (const RecordingError& e) {
+      EXPECT_EQ(e.topic(), "/tf_static");
+      EXPECT_EQ(e.message_index(), std::optional<std::uint64_t>{1});
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navtune::recording::testing

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -118,6 +119,22 @@ struct FrameTransform {
   std::array<double, 3> translation{0.0, 0.0, 0.0};    // m
   std::array<double, 4> rotation{0.0, 0.0, 0.0, 1.0};  // quaternion x, y, z, w (unit)
 };
+
+/// Why a transform cannot join a tree of frames (tf2 holds one): its child already has another
+/// parent, or its child is an ancestor of its parent (a loop). `parent_of(frame)` is a frame's
+/// parent in the tree, nullptr at a root. The one rule for a filter's static_transforms, a log's
+/// transforms and a recording's /tf_static.
+enum class FrameTreeFault { none, second_parent, loop };
+FrameTreeFault frame_tree_fault(const FrameTransform& transform,
+                                const std::function<const std::string*(const std::string&)>& parent_of);
+
+/// The first transform of `transforms` that cannot join the tree of those before it (its index
+/// and why); nullopt when they form a tree.
+struct FrameTreeConflict {
+  std::size_t index = 0;
+  FrameTreeFault fault = FrameTreeFault::none;
+};
+std::optional<FrameTreeConflict> first_frame_tree_conflict(const std::vector<FrameTransform>& transforms);
 
 struct Manifest {
   std::string format = "navtune-log/1";

@@ -46,8 +46,10 @@ std::string num(double v, int digits = 3) {
   return buffer;
 }
 
+// An entry that is NaN (not fused) is shown as "-": no output holds a "nan".
 std::string vec(const Vec3& v, int digits = 3) {
-  return "(" + num(v[0], digits) + ", " + num(v[1], digits) + ", " + num(v[2], digits) + ")";
+  const auto entry = [digits](double x) { return std::isnan(x) ? std::string("-") : num(x, digits); };
+  return "(" + entry(v[0]) + ", " + entry(v[1]) + ", " + entry(v[2]) + ")";
 }
 
 // An angle as a launch file would write it when it is a multiple of pi/2, else in radians.
@@ -361,7 +363,7 @@ void check_accelerometer(const InputContext& c, const filter::MeasurementStream&
   }
   const bool from_state = !c.stream.state_terms.empty() && in.remove_gravitational_acceleration;
   r.evidence = "the filter fuses " + vec(shown) + " m/s^2 of acceleration (" + c.config.frames.base_link +
-               ", nan: not fused) at rest, gravity " +
+               ", - : not fused) at rest, gravity " +
                (in.remove_gravitational_acceleration ? "removed" : "not removed") + " by " + in.parameter;
   if (from_state) r.evidence += " (from the filter's own orientation where the message has none)";
   if (worst_entry > kResidualFail) {

@@ -84,9 +84,12 @@ void register_check(CLI::App& app) {
       ->required();
   sub->add_option("--filter", o->filter, "Filter YAML (configs/filters/*.yaml)")->required();
   sub->add_option("--mapping", o->mapping, "Import mapping for a recording (configs/recordings/*.yaml)");
+  // Checked as text first: the same rule as every number option (nan, inf and overflow refused).
   sub->add_option("--replay-seconds", o->replay_seconds,
-                  "Seconds from the start replayed untuned for the innovation means (default 60)");
-  sub->add_option("--still-seconds", o->still_seconds, "Length of the still window of an IMU (default 1 s)");
+                  "Seconds from the start replayed untuned for the innovation means (default 60)")
+      ->check(finite_number());
+  sub->add_option("--still-seconds", o->still_seconds, "Length of the still window of an IMU (default 1 s)")
+      ->check(finite_number());
   set_action(sub, [o]() { return run_check(*o); });
 }
 

@@ -4,8 +4,10 @@
 #include "navtune/core/limits.hpp"
 #include "navtune/parallel/cluster.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -81,6 +83,58 @@ void check_output_directory(const std::string& option, const std::filesystem::pa
     throw InvalidArgument(
         option + " '" + dir.string() +
         "': the directory exists and is not empty; choose another, or replace a log with --overwrite");
+}
+
+OutputDirectory::OutputDirectory(const std::string& option, const std::filesystem::path& dir,
+                                 const std::string& command, bool force,
+                                 const std::vector<std::filesystem::path>& inputs)
+    : dir_(dir) {
+  namespace fs = std::filesystem;
+  check_output_directory(option, dir);
+  std::error_code ec;
+  const auto said = [&](const std::string& problem) {
+    return InvalidArgument(option + " '" + dir.string() + "': " + problem);
+  };
+  for (const fs::path& input : inputs) {
+    if (!fs::exists(input, ec) || !fs::exists(dir, ec)) continue;
+    if (fs::equivalent(input, dir, ec)) throw said("it is an input of this command; choose another directory");
+    const fs::path resolved_dir = fs::canonical(dir, ec), resolved_input = fs::canonical(input, ec);
+    const auto [end, _] =
+        std::mismatch(resolved_dir.begin(), resolved_dir.end(), resolved_input.begin(), resolved_input.end());
+    if (end == resolved_dir.end())
+      throw said("it holds " + input.string() + ", an input of this command; choose another directory");
+  }
+  const fs::path marker = dir / kOutputMarker;
+  if (fs::exists(dir, ec) && !fs::is_empty(dir, ec) && !force) {
+    if (!fs::is_regular_file(marker, ec))
+      throw said("the directory holds files navtune did not write (it has no " + std::string(kOutputMarker) +
+                 "); choose a new directory, or give --force to write into it");
+    std::ifstream in(marker);
+    std::string owner;
+    std::getline(in, owner);
+    if (owner != command)
+      throw said("the directory is the output of navtune " + owner + ", not of " + command +
+                 "; choose another, or give --force");
+    return;
+  }
+  made_ = !fs::exists(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create " + dir.string() + ": " + ec.message());
+  if (fs::exists(marker, ec)) return;
+  std::ofstream out(marker);
+  out << command << "\n";
+  if (!out) throw IoError("cannot write " + marker.string());
+  marked_ = true;
+}
+
+OutputDirectory::~OutputDirectory() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!marked_) return;
+  for (const auto& entry : fs::directory_iterator(dir_, ec))
+    if (entry.path().filename() != kOutputMarker) return;  // the run wrote into it: kept
+  fs::remove(dir_ / kOutputMarker, ec);
+  if (made_) fs::remove(dir_, ec);
 }
 
 void check_output_file(const std::string& option, const std::filesystem::path& file,

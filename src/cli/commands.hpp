@@ -64,6 +64,29 @@ unsigned threads_option(const std::string& option, const std::string& text);
 /// An output directory: must not be an existing non-directory. With `must_be_empty`, an
 /// existing directory must also be empty.
 void check_output_directory(const std::string& option, const std::filesystem::path& dir, bool must_be_empty = false);
+/// The file a command leaves in an output directory it writes (holding the command's name): the
+/// sign that the directory is navtune's, so that a later run of the same command may write there.
+inline constexpr const char* kOutputMarker = ".navtune-output";
+
+/// Claims an output directory for `command` before anything is written into it: a new or empty
+/// directory is made and marked; an existing one only when this command marked it, or with
+/// `force` (a user's files are never overwritten unasked). The directory must not be, nor hold,
+/// one of `inputs` (compared after resolving links). A run that fails before writing anything
+/// leaves no directory behind: the destructor removes what the claim made while the directory
+/// holds nothing else. Throws InvalidArgument (exit 2) naming the option.
+class OutputDirectory {
+ public:
+  OutputDirectory(const std::string& option, const std::filesystem::path& dir, const std::string& command, bool force,
+                  const std::vector<std::filesystem::path>& inputs = {});
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+ private:
+  std::filesystem::path dir_;
+  bool made_ = false, marked_ = false;
+};
+
 /// An output file: must not be an existing directory, nor one of `protected_files` (inputs it
 /// would overwrite).
 void check_output_file(const std::string& option, const std::filesystem::path& file,

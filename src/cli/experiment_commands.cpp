@@ -52,7 +52,7 @@ void write_experiment(const eval::ExperimentResult& result, const fs::path& dir)
 struct ExperimentOptions {
   std::string file, out;
   std::string threads;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 struct ReproduceOptions {
@@ -61,7 +61,7 @@ struct ReproduceOptions {
   std::string templates = "reports/templates";
   std::string seeds = "50";
   std::string threads;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 // --- The paper reproduction ---
@@ -184,8 +184,8 @@ int reproduce(const ReproduceOptions& o) {
   // At least 2 for a confidence interval.
   const std::uint64_t seeds = integer_option("--seeds", o.seeds, 2, limits::kMaxSeeds);
   const unsigned threads = threads_option("--threads", o.threads);
-  check_output_directory("--out", out);
   check_input_directory("--configs", configs);
+  const OutputDirectory claim("--out", out, "reproduce", o.force, {configs, o.templates});
   eval::ExperimentSpec spec;
   spec.name = "paper reproduction";
   for (std::size_t i = 0; i < seeds; ++i) spec.seeds.push_back(i + 1);
@@ -262,12 +262,13 @@ void register_experiment_commands(CLI::App& app) {
   sub->add_option("--out", ex->out, "Output directory (default: out/<experiment name>)");
   sub->add_option("--threads", ex->threads, "Worker threads (default: all cores); results do not depend on it");
   sub->add_flag("-q,--quiet", ex->quiet, "No progress line");
+  sub->add_flag("--force", ex->force, "Write into an existing directory that navtune experiment did not make");
   set_action(sub, [ex]() {
     const unsigned threads = threads_option("--threads", ex->threads);
     if (!ex->out.empty()) check_output_directory("--out", ex->out);
     const eval::ExperimentSpec spec = config::load_experiment(ex->file);
     const fs::path out = ex->out.empty() ? fs::path("out") / spec.name : fs::path(ex->out);
-    check_output_directory("--out", out);
+    const OutputDirectory claim("--out", out, "experiment", ex->force, {ex->file});
     const eval::ExperimentResult result = eval::run_experiment(spec, threads, progress_line(ex->quiet));
     write_experiment(result, out);
     std::cout << report::summary_markdown(result) << "\nwrote " << out.string()
@@ -284,6 +285,7 @@ void register_experiment_commands(CLI::App& app) {
   rsub->add_option("--templates", rep->templates, "Directory with paper_discussion.md")->capture_default_str();
   rsub->add_option("--threads", rep->threads, "Worker threads (default: all cores)");
   rsub->add_flag("-q,--quiet", rep->quiet, "No progress line");
+  rsub->add_flag("--force", rep->force, "Write into an existing directory that navtune reproduce did not make");
   set_action(rsub, [rep]() { return reproduce(*rep); });
 }
 

@@ -223,7 +223,13 @@ void register_filter_commands(CLI::App& app) {
   set_action(esub, [ev]() {
     check_input_directory("--log", ev->log_dir);
     const log::MeasurementLog log = log::read_log(ev->log_dir);
-    if (!ev->json.empty()) check_output_file("--json", ev->json, log_files(ev->log_dir, log));
+    if (!ev->json.empty()) {
+      std::vector<fs::path> inputs = log_files(ev->log_dir, log);
+      if (!ev->filter.empty()) inputs.push_back(ev->filter);
+      const fs::path est = ev->estimate.empty() ? fs::path(ev->log_dir) / "estimate.csv" : fs::path(ev->estimate);
+      if (ev->filter.empty()) inputs.insert(inputs.end(), {est, stats_path_for(est)});
+      check_output_file("--json", ev->json, inputs);
+    }
     if (!log.truth)
       throw DataError((fs::path(ev->log_dir) / "truth.csv").string(), 0, "the log has no truth to evaluate against");
     eval::Metrics metrics;

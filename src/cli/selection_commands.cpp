@@ -31,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 struct SelectOptions {
   std::string selection, out;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, force = false;
   std::string jobs = "1", threads;
 };
 
@@ -40,11 +40,13 @@ int select(const SelectOptions& o) {
   const unsigned threads = threads_option("--threads", o.threads);
   check_output_directory("--out", o.out);
   const parallel::Cluster& cluster = parallel::Cluster::world();
+  const selection::SelectionSpec spec = config::load_selection(o.selection);
   // Only the root looks into the output directory: another rank could see the root's new files.
+  std::optional<OutputDirectory> claim;
+  if (cluster.is_root()) claim.emplace("--out", o.out, "select", o.force, spec.inputs);
   if (cluster.is_root() && !o.resume && fs::exists(fs::path(o.out) / "outcomes.csv"))
     throw InvalidArgument((fs::path(o.out) / "outcomes.csv").string() +
                           " exists: continue the search with --resume, or choose another --out");
-  const selection::SelectionSpec spec = config::load_selection(o.selection);
   const fs::path out = o.out;
   selection::SearchOptions run;
   run.out = out;
@@ -142,6 +144,7 @@ void register_selection_commands(CLI::App& app) {
   sub->add_flag("--resume", s->resume,
                 "Continue an interrupted search: recorded suites are reused, a half-tuned one continues");
   sub->add_flag("-q,--quiet", s->quiet, "No progress lines");
+  sub->add_flag("--force", s->force, "Write into an existing directory that navtune select did not make");
   sub->add_option("--jobs", s->jobs,
                   "Suites tuned at once (Ipopt solves stay serialised; 1 under mpirun, where every rank tunes "
                   "suites); results do not depend on it");

@@ -27,6 +27,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace navtune::cli {
 namespace {
@@ -35,7 +36,7 @@ namespace fs = std::filesystem;
 
 struct TuneOptions {
   std::string study, out;
-  bool resume = false, quiet = false, ignore_check = false;
+  bool resume = false, quiet = false, ignore_check = false, force = false;
   std::string threads;
 };
 
@@ -129,6 +130,8 @@ int tune(const TuneOptions& o) {
   const fs::path out = o.out;
   const parallel::Cluster& cluster = parallel::Cluster::world();
   // Only the root looks into the output directory: another rank could see the root's new files.
+  std::optional<OutputDirectory> claim;
+  if (cluster.is_root()) claim.emplace("--out", out, "tune", o.force, spec.inputs);
   if (cluster.is_root() && !o.resume && fs::exists(out / "evaluations.csv"))
     throw InvalidArgument((out / "evaluations.csv").string() +
                           " exists: continue the run with --resume, or choose another --out");
@@ -252,6 +255,7 @@ void register_tuning_commands(CLI::App& app) {
   sub->add_option("--out", t->out, "Output directory (evaluation log, tuned.yaml, filter.yaml, ekf.yaml, report)")
       ->required();
   sub->add_flag("--resume", t->resume, "Continue an interrupted run from its evaluation log");
+  sub->add_flag("--force", t->force, "Write into an existing directory that navtune tune did not make");
   sub->add_flag("-q,--quiet", t->quiet, "No progress line");
   sub->add_flag("--ignore-check", t->ignore_check,
                 "Tune a recording study although a pre-flight check fails (recorded in tuned.yaml and the report)");

@@ -9,6 +9,7 @@
 #include "navtune/core/limits.hpp"
 #include "navtune/optim/optimizer.hpp"
 #include "navtune/recording/import.hpp"
+#include "navtune/tuning/recording_study.hpp"
 #include "study_fields.hpp"
 #include "yaml_reader.hpp"
 
@@ -119,6 +120,13 @@ void read_recordings(const YamlReader& r, const YAML::Node& root, tuning::StudyS
   };
   for (const auto& t : train) d.train.push_back(import(t));
   for (const auto& v : validate) d.validate.push_back(import(v));
+  for (const tuning::RecordingWindow& w : tuning::recording_windows(d, s.filter)) {
+    const auto problem = tuning::window_shortfall(w, d);
+    if (!problem) continue;
+    const YAML::Node at = d.train_until > 0.0 ? rec["split"]["train_until"]
+                                              : rec[w.validation_recording ? "validate" : "train"][w.recording];
+    r.fail(at, tuning::window_key(w, d), *problem);
+  }
   s.recordings = std::move(d);
 }
 

@@ -293,6 +293,7 @@ void InnovationRecorder::corrected(std::size_t measurement, const filter::Correc
 }
 
 void InnovationRecorder::add(std::size_t part, const filter::CorrectionResult& r) {
+  if (!r.accepted) return;  // as the NIS: the tests are over what the filter fused
   const auto l = static_cast<std::uint64_t>(lags_);
   for (int j = 0; j < r.measured_count; ++j) {
     const int c = component_of_[part][static_cast<std::size_t>(r.measured_indices[static_cast<std::size_t>(j)])];
@@ -407,10 +408,13 @@ Consistency assess_innovations(const std::vector<const std::vector<PartSums>*>& 
     in.nis.updates = nis.updates;
     in.nis.rejected = nis.rejected;
     in.nis.dof_sum = nis.dof_sum;
-    if (nis.updates > 0 && nis.dof_sum > 0) {
-      in.nis.mean = nis.nis_sum / static_cast<double>(nis.updates);
-      in.nis.band = chi2_mean_band(static_cast<double>(nis.dof_sum), static_cast<double>(nis.updates));
+    if (nis.accepted() > 0 && nis.dof_sum > 0) {
+      in.nis.mean = nis.nis_sum / static_cast<double>(nis.accepted());
+      in.nis.band = chi2_mean_band(static_cast<double>(nis.dof_sum), static_cast<double>(nis.accepted()));
       in.nis.verdict = band_verdict(in.nis.mean, in.nis.band);
+      // The gate truncates the accepted updates' chi-square, which lowers their mean: above the
+      // band is still overconfidence proven, within or below it proves nothing.
+      if (nis.rejected > 0 && in.nis.verdict != Verdict::High) in.nis.verdict = Verdict::Untested;
     }
     std::vector<Verdict> verdicts{in.nis.verdict};
     for (std::size_t c = 0; c < pooled.size(); ++c) {

@@ -35,6 +35,19 @@ void axes_object(std::string& out, const std::array<double, 6>& v) {
 
 }  // namespace
 
+PartScore part_score(const std::string& name, const filter::PartStatistics& s) {
+  PartScore ps;
+  ps.name = name;
+  ps.updates = s.updates;
+  ps.rejected = s.rejected;
+  if (s.accepted() > 0) {
+    ps.nis_mean = s.nis_sum / static_cast<double>(s.accepted());
+    ps.nis_dof = static_cast<double>(s.dof_sum) / static_cast<double>(s.accepted());
+  }
+  if (s.updates > 0) ps.rejected_fraction = static_cast<double>(s.rejected) / static_cast<double>(s.updates);
+  return ps;
+}
+
 Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table& truth,
               const std::vector<filter::MeasurementPart>& parts,
               const std::vector<filter::PartStatistics>& statistics) {
@@ -77,18 +90,9 @@ Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table
   const StateVector last = truth_at(truth, estimate.back().t);
   m.final_position_error = (estimate.back().state.head<3>() - last.head<3>()).norm();
   for (std::size_t p = 0; p < parts.size() && p < statistics.size(); ++p) {
-    const filter::PartStatistics& s = statistics[p];
-    PartScore ps;
-    ps.name = parts[p].name;
-    ps.updates = s.updates;
-    if (s.updates > 0) {
-      ps.nis_mean = s.nis_sum / static_cast<double>(s.updates);
-      ps.nis_dof = static_cast<double>(s.dof_sum) / static_cast<double>(s.updates);
-      ps.rejected_fraction = static_cast<double>(s.rejected) / static_cast<double>(s.updates);
-    }
-    m.parts.push_back(ps);
+    m.parts.push_back(part_score(parts[p].name, statistics[p]));
     // NIS sums only; run_filter replaces them with the replay's innovation sums.
-    m.innovations.push_back({parts[p].name, s, false, {}});
+    m.innovations.push_back({parts[p].name, statistics[p], false, {}});
   }
   return m;
 }

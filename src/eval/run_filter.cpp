@@ -6,9 +6,18 @@
 #include "navtune/log/table_file.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace navtune::eval {
-namespace {}  // namespace
+namespace {
+
+// A trace cell: a rejected update's d^2 or diag(S) may be infinite or NaN (why the gate refused
+// it); such a cell is left empty rather than written as a number.
+void append_finite(std::string& out, double v) {
+  if (std::isfinite(v)) append_shortest(out, v);
+}
+
+}  // namespace
 
 FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementLog& log, bool keep_trace) {
   FilterRun run;
@@ -33,7 +42,7 @@ void write_trace(const std::filesystem::path& path, const filter::MeasurementStr
     const filter::MeasurementPart& part = stream.parts[row.part];
     append_shortest(out, row.time);
     out += "," + part.name + (row.initialized_filter ? ",1," : ",0,") + (row.accepted ? "1," : "0,");
-    append_shortest(out, row.mahalanobis_squared);
+    append_finite(out, row.mahalanobis_squared);
     out += "," + std::to_string(row.measured) + ",";
     for (int k = 0; k < kStateSize; ++k) out += part.mask[k] ? '1' : '0';
     const StateVector* columns[4] = {&row.values, &row.variances, &row.innovation, &row.innovation_variance};
@@ -41,7 +50,7 @@ void write_trace(const std::filesystem::path& path, const filter::MeasurementStr
       for (int k = 0; k < kStateSize; ++k) {
         out += ",";
         const bool present = part.mask[k] && (c < 2 || !row.initialized_filter);
-        if (present) append_shortest(out, (*columns[c])[k]);
+        if (present) append_finite(out, (*columns[c])[k]);
       }
     }
     out += "\n";
@@ -74,6 +83,12 @@ void read_part_statistics(const std::filesystem::path& path, std::vector<filter:
     s.rejected = csv.count(r, 2);
     s.nis_sum = csv.value(r, 3);
     s.dof_sum = csv.count(r, 4);
+    if (s.rejected > s.updates)
+      throw DataError(csv.file, r.line,
+                      "column 'rejected': " + r.fields[2] + " is more than the " + r.fields[1] + " updates");
+    if (!std::isfinite(s.nis_sum) || s.nis_sum < 0.0)
+      throw DataError(csv.file, r.line,
+                      "column 'nis_sum': expected a finite sum of d^2 over the accepted updates, found " + r.fields[3]);
     parts.push_back(part);
     statistics.push_back(s);
   }

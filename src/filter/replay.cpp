@@ -22,11 +22,7 @@ class ReplayRecorder final : public ScheduleObserver {
 
   void corrected(std::size_t i, const CorrectionResult& r) override {
     last_measurement_ = i;
-    PartStatistics& s = result_.statistics[stream_.part[i]];
-    ++s.updates;
-    s.rejected += !r.accepted;
-    s.nis_sum += r.mahalanobis_squared;
-    s.dof_sum += static_cast<std::uint64_t>(r.measured_count);
+    result_.statistics[stream_.part[i]].add(r.accepted, r.mahalanobis_squared, r.measured_count);
     if (keep_trace_) result_.trace.push_back(trace_row(i, &r));
     if (corrections_) corrections_->corrected(i, r);
   }

@@ -17,6 +17,7 @@
 
 #include "backend.hpp"
 #include "mapped_file.hpp"
+#include "navtune/core/limits.hpp"
 
 namespace navtune::recording {
 namespace {
@@ -336,6 +337,12 @@ class Mcap final : public Backend {
     chunk.records_size = c.u64("records");
     chunk.records_offset = record_pos + 9 + c.pos();
     c.bytes(chunk.records_size, "records");
+    if (chunk.compression != Compression::None &&
+        chunk.uncompressed_size / limits::kMaxDecompressionRatio > chunk.records_size)
+      throw DecodeFailure(compression + " chunk claims " + std::to_string(chunk.uncompressed_size) +
+                          " bytes uncompressed from " + std::to_string(chunk.records_size) + ", more than " +
+                          std::to_string(limits::kMaxDecompressionRatio) +
+                          " times its size (the most navtune decompresses; see core/limits.hpp)");
     if (chunk.compression == Compression::None && chunk.uncompressed_size != chunk.records_size) {
       throw DecodeFailure("uncompressed chunk of " + std::to_string(chunk.records_size) + " bytes says it holds " +
                           std::to_string(chunk.uncompressed_size));

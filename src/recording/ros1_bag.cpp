@@ -21,6 +21,7 @@
 
 #include "backend.hpp"
 #include "mapped_file.hpp"
+#include "navtune/core/limits.hpp"
 
 namespace navtune::recording {
 namespace {
@@ -297,6 +298,11 @@ class BagStructure {
     if (compression == "none") {
       if (chunk.data_len != size) fail(chunk.pos, "uncompressed chunk's size differs from its data length");
     } else if (compression == "bz2" || compression == "lz4") {
+      if (size > limits::kMaxDecompressionRatio * chunk.data_len)
+        fail(chunk.pos, compression + " chunk claims " + std::to_string(size) + " bytes uncompressed from " +
+                            std::to_string(chunk.data_len) + ", more than " +
+                            std::to_string(limits::kMaxDecompressionRatio) +
+                            " times its size (the most navtune decompresses; see core/limits.hpp)");
       buffer_.resize(size);
       unsigned int out = size;
       const bool ok = compression == "bz2"

@@ -45,11 +45,7 @@ class WindowObserver final : public filter::ScheduleObserver {
   void corrected(std::size_t measurement, const filter::CorrectionResult& r) override {
     const double t = model_.stream.time[measurement];
     if (t < from_ || t > to_) return;
-    filter::PartStatistics& s = parts_[model_.stream.part[measurement]];
-    ++s.updates;
-    if (!r.accepted) ++s.rejected;
-    s.nis_sum += r.mahalanobis_squared;
-    s.dof_sum += static_cast<std::uint64_t>(r.measured_count);
+    parts_[model_.stream.part[measurement]].add(r.accepted, r.mahalanobis_squared, r.measured_count);
     innovations_.add(model_.stream.part[measurement], r);
     if (!r.accepted) return;
     // As ReplayObjective's InnovationNll: an accepted update without finite entries counts with 0.
@@ -224,18 +220,8 @@ WindowScore RecordingEvaluator::score(const FilterParameters& p, double from, do
   WindowScore w;
   w.from = from;
   w.to = to;
-  for (std::size_t k = 0; k < m.stream.parts.size(); ++k) {
-    const filter::PartStatistics& s = r.parts()[k];
-    eval::PartScore ps;
-    ps.name = m.stream.parts[k].name;
-    ps.updates = s.updates;
-    if (s.updates > 0) {
-      ps.nis_mean = s.nis_sum / static_cast<double>(s.updates);
-      ps.nis_dof = static_cast<double>(s.dof_sum) / static_cast<double>(s.updates);
-      ps.rejected_fraction = static_cast<double>(s.rejected) / static_cast<double>(s.updates);
-    }
-    w.parts.push_back(ps);
-  }
+  for (std::size_t k = 0; k < m.stream.parts.size(); ++k)
+    w.parts.push_back(eval::part_score(m.stream.parts[k].name, r.parts()[k]));
   w.innovations = r.innovations();
   w.corrections = r.accepted();
   w.nll = r.nll();
@@ -256,6 +242,83 @@ WindowScore RecordingEvaluator::score(const FilterParameters& p, double from, do
   return w;
 }
 
+double split_time(const log::MeasurementLog& log, double train_until) {
+  const auto [a, b] = log::log_span(log);
+  return a + train_until * (b - a);
+}
+
+namespace {
+
+// The samples of `sensors` in the log stamped in [from, to], or (from, to] when `after`.
+std::size_t samples_in(const log::MeasurementLog& log, const std::vector<std::string>& sensors, double from, double to,
+                       bool after) {
+  std::size_t n = 0;
+  for (const std::string& name : sensors)
+    if (const log::SensorSeries* s = log.find(name))
+      for (double t : s->table.t) n += (after ? t > from : t >= from) && t <= to;
+  return n;
+}
+
+}  // namespace
+
+std::vector<RecordingWindow> recording_windows(const RecordingData& data, const filter::FilterConfig& filter) {
+  std::vector<std::string> fused;
+  for (const auto& in : filter.inputs)
+    if (std::find(fused.begin(), fused.end(), in.sensor) == fused.end()) fused.push_back(in.sensor);
+  const std::vector<std::string> reference =
+      data.reference.empty() ? std::vector<std::string>{} : std::vector<std::string>{data.reference};
+  const auto window = [&](bool training, bool validation, std::size_t index, double from, double to, bool after) {
+    const log::MeasurementLog& log = (validation ? data.validate : data.train)[index].log;
+    return RecordingWindow{training,
+                           validation,
+                           index,
+                           from,
+                           to,
+                           samples_in(log, fused, from, to, after),
+                           samples_in(log, reference, from, to, after)};
+  };
+  std::vector<RecordingWindow> windows;
+  if (data.train_until > 0.0 && data.train.size() == 1) {
+    const auto [a, b] = log::log_span(data.train.front().log);
+    const double split = split_time(data.train.front().log, data.train_until);
+    windows.push_back(window(true, false, 0, a, split, false));
+    windows.push_back(window(false, false, 0, split, b, true));
+    return windows;
+  }
+  for (std::size_t i = 0; i < data.train.size(); ++i) {
+    const auto [a, b] = log::log_span(data.train[i].log);
+    windows.push_back(window(true, false, i, a, b, false));
+  }
+  for (std::size_t i = 0; i < data.validate.size(); ++i) {
+    const auto [a, b] = log::log_span(data.validate[i].log);
+    windows.push_back(window(false, true, i, a, b, false));
+  }
+  return windows;
+}
+
+std::optional<std::string> window_shortfall(const RecordingWindow& w, const RecordingData& data) {
+  const bool split = data.train_until > 0.0;
+  const std::string& name = (w.validation_recording ? data.validate : data.train)[w.recording].name;
+  const std::string role = w.training ? "training" : "held-out";
+  const std::string where = split ? "the " + role + " window " + (w.training ? "[" : "(") + shortest(w.from) + ", " +
+                                        shortest(w.to) + "] s of " + name
+                                  : "the " + role + " recording " + name;
+  if (w.measurements < kMinWindowMeasurements)
+    return where + " holds " + std::to_string(w.measurements) + " samples of the sensors the filter fuses; at least " +
+           std::to_string(kMinWindowMeasurements) + " are needed to score it";
+  if (!data.reference.empty() && w.reference_samples < kMinWindowReferenceSamples)
+    return where + " holds " + std::to_string(w.reference_samples) + " samples of the reference '" + data.reference +
+           "'; at least " + std::to_string(kMinWindowReferenceSamples) +
+           " are needed (the alignment fits three parameters on the training window)";
+  return std::nullopt;
+}
+
+std::string window_key(const RecordingWindow& w, const RecordingData& data) {
+  if (data.train_until > 0.0) return "recordings.split.train_until";
+  return std::string(w.validation_recording ? "recordings.validate[" : "recordings.train[") +
+         std::to_string(w.recording) + "]";
+}
+
 RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions& options) {
   if (!spec.recordings) throw InvalidArgument("study '" + spec.name + "' names no recordings");
   const RecordingData& rd = *spec.recordings;
@@ -274,13 +337,16 @@ RecordingStudyResult run_recording_study(const StudySpec& spec, const RunOptions
                           "recordings and train_until in (0, 1)");
   if (!(rd.train_until > 0.0) && rd.validate.empty())
     throw InvalidArgument("study '" + spec.name + "': no held-out data (validate recordings or a time split)");
+  // Before anything is written (the study loader reports these at the key's line).
+  for (const RecordingWindow& w : recording_windows(rd, spec.filter))
+    if (const auto problem = window_shortfall(w, rd))
+      throw InvalidArgument("study '" + spec.name + "': " + window_key(w, rd) + ": " + *problem);
 
   // The training parts: whole recordings, or the first part of a split one (the rest removed, so
   // the training objective cannot see it).
   std::vector<log::MeasurementLog> training_logs;
   if (rd.train_until > 0.0) {
-    const auto [a, b] = log::log_span(rd.train.front().log);
-    result.split_time = a + rd.train_until * (b - a);
+    result.split_time = split_time(rd.train.front().log, rd.train_until);
     training_logs.push_back(log::truncate_log(rd.train.front().log, result.split_time));
   } else {
     for (const auto& r : rd.train) training_logs.push_back(r.log);

@@ -79,6 +79,34 @@ TEST_F(FilterCli, RunWritesEstimateAndTraceAndEvaluateScoresThem) {
   EXPECT_NE(printed.out.find("NEES horizontal (2 dof): "), std::string::npos) << printed.out;
 }
 
+// A gated USBL fix 1e200 m off has d^2 = inf: the run exits 0, counts it rejected, and no output
+// holds a non-finite number (run_cli checks every text output; the trace leaves its d2 empty).
+TEST_F(FilterCli, AGatedOutlierWithInfiniteNisLeavesEveryOutputFinite) {
+  const fs::path usbl = dir / "log" / "usbl.csv";
+  std::string csv = testing::read_file(usbl);
+  const std::size_t row = csv.find("\n100,");
+  ASSERT_NE(row, std::string::npos);
+  csv.replace(row + 5, csv.find(',', row + 5) - row - 5, "1e200");
+  testing::write_file(usbl, csv);
+  const fs::path filter = dir / "gated.yaml";
+  testing::write_file(filter,
+                      testing::read_file(fs::path(NAVTUNE_SOURCE_DIR) / "configs/filters/paper-imu-dvl-usbl.yaml") +
+                          "pose1_rejection_threshold: 5\n");
+  const Result r = run("run " + filter.string() + " --log " + log_dir() + " --trace " + (dir / "trace.csv").string() +
+                           " --out " + (dir / "est.csv").string(),
+                       dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string parts = testing::read_file(dir / "est.parts.csv");
+  const std::regex pose1("\npose1,([0-9]+),([0-9]+),");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(parts, m, pose1)) << parts;
+  EXPECT_GE(std::stoi(m[2]), 1) << parts;
+  EXPECT_NE(testing::read_file(dir / "trace.csv").find(",pose1,0,0,,"), std::string::npos);  // d2 left empty
+  const Result e = run(
+      "evaluate --log " + log_dir() + " --filter " + filter.string() + " --json " + (dir / "gated.json").string(), dir);
+  EXPECT_EQ(e.exit_code, 0) << e.err;
+}
+
 TEST_F(FilterCli, ATunedFilterWarnsOnALogOfAnotherPresetOrScenarioAndNotOnItsOwn) {
   // The fixture's log is the paper scenario as-intended; the filter says it was tuned as-run.
   const std::string filter = testing::read_file(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));

@@ -279,17 +279,30 @@ TEST(Consistency, StreamingSumsMatchTheDefinition) {
   }
 }
 
-TEST(Consistency, GatedUpdatesCountAndTooFewSamplesAreUntested) {
+// Gated updates are counted apart: the NIS and the component tests are over what the filter fused
+// (a rejected update's d^2 can be infinite).
+TEST(Consistency, GatedUpdatesCountApartAndTooFewSamplesAreUntested) {
   const filter::MeasurementStream stream = two_part_stream();
   InnovationRecorder recorder(stream, kDefaultLags, 0);
-  filter::CorrectionResult c = scalar_correction(1.0, 1.0);
-  c.accepted = false;  // gated: still an attempted update, in every test
-  for (int k = 0; k < 10; ++k) recorder.add(0, c);
+  filter::PartStatistics statistics;
+  filter::CorrectionResult gated = scalar_correction(1e200, 1.0);  // d^2 = inf
+  gated.accepted = false;
+  const filter::CorrectionResult fused = scalar_correction(1.0, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    const filter::CorrectionResult& c = k % 2 ? fused : gated;
+    recorder.add(0, c);
+    statistics.add(c.accepted, c.mahalanobis_squared, c.measured_count);
+  }
+  EXPECT_EQ(statistics.rejected, 10u);
+  EXPECT_EQ(statistics.nis_sum, 10.0);
   std::vector<filter::PartStatistics> nis(2);
-  nis[0] = {10, 10, 10.0, 10};
+  nis[0] = statistics;
   const auto sums = recorder.finish(nis);
   const Consistency r = assess_innovations({&sums});
+  EXPECT_EQ(r.inputs[0].nis.updates, 20u);
   EXPECT_EQ(r.inputs[0].nis.rejected, 10u);
+  EXPECT_EQ(r.inputs[0].nis.mean, 1.0);
+  EXPECT_EQ(r.inputs[0].nis.band.lower, chi2_mean_band(10.0, 10.0).lower);
   EXPECT_EQ(r.inputs[0].components[0].samples, 10u);
   EXPECT_EQ(r.inputs[0].components[0].whiteness, Verdict::Untested);  // 5 to 9 lagged pairs
   EXPECT_EQ(r.inputs[0].components[0].mean, Verdict::High);           // u = 1 throughout

@@ -83,6 +83,8 @@ TEST(Metrics, EstimateOutsideTruthIsAnError) {
   EXPECT_THROW(score({row(20.0, StateVector::Zero(), 1.0)}, truth), DataError);
 }
 
+// The NIS sums run over the accepted updates (10 attempted, 3 rejected: 7), the rejected ones
+// are a fraction of the attempted.
 TEST(Metrics, PartStatisticsBecomeNisAndRejectedFraction) {
   const log::Table truth = cubic_truth();
   filter::MeasurementPart part;
@@ -94,9 +96,14 @@ TEST(Metrics, PartStatisticsBecomeNisAndRejectedFraction) {
   s.dof_sum = 20;
   const Metrics m = score({row(0.0, Eigen::Map<const StateVector>(truth.row(0)), 1.0)}, truth, {part}, {s});
   ASSERT_EQ(m.parts.size(), 1u);
-  EXPECT_DOUBLE_EQ(m.parts[0].nis_mean, 2.5);
-  EXPECT_DOUBLE_EQ(m.parts[0].nis_dof, 2.0);
+  EXPECT_DOUBLE_EQ(m.parts[0].nis_mean, 25.0 / 7.0);
+  EXPECT_DOUBLE_EQ(m.parts[0].nis_dof, 20.0 / 7.0);
+  EXPECT_EQ(m.parts[0].rejected, 3u);
   EXPECT_DOUBLE_EQ(m.parts[0].rejected_fraction, 0.3);
+  s.rejected = 10;  // none accepted: no NIS to average, and no NaN
+  const Metrics none = score({row(0.0, Eigen::Map<const StateVector>(truth.row(0)), 1.0)}, truth, {part}, {s});
+  EXPECT_EQ(none.parts[0].nis_mean, 0.0);
+  EXPECT_EQ(none.parts[0].rejected_fraction, 1.0);
   const std::string json = to_json(m);
   for (const char* key : {"\"mse\"", "\"rmse\"", "\"max_abs\"", "\"final_position_error\"", "\"nees\"", "\"nis\"",
                           "\"rejected_fraction\"", "\"pose1\": 0.3"})

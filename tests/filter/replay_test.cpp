@@ -226,6 +226,32 @@ TEST(Replay, GateRejectsAnOutlierAndCountsIt) {
   for (const auto& row : r.estimate) EXPECT_LT(std::abs(row.state[kX]), 1e-6);
 }
 
+// A rejected update's d^2 may overflow (an outlier of 1e200 m): the NIS sums hold the accepted
+// updates only, so they stay finite and equal the sum over the trace's accepted rows.
+TEST(Replay, RejectedUpdatesStayOutOfTheNisSums) {
+  FilterConfig cfg;
+  InputConfig in = pose_input("pose0", "usbl", mask_of({kX}));
+  in.rejection = 3.0;
+  cfg.inputs = {in};
+  auto usbl = series("usbl", log::SensorKind::Usbl, 1, 20, {0, 0, 0});
+  usbl.table.data[10 * 3] = 1e200;
+  const ReplayResult r = replay(cfg, prepare_measurements(cfg, {usbl}), true);
+  EXPECT_FALSE(std::isfinite(r.trace[10].mahalanobis_squared));
+  const PartStatistics& s = r.statistics[0];
+  EXPECT_EQ(s.rejected, 1u);
+  double sum = 0.0;
+  std::uint64_t dof = 0, accepted = 0;
+  for (const auto& t : r.trace) {
+    if (t.initialized_filter || !t.accepted) continue;
+    sum += t.mahalanobis_squared;
+    dof += static_cast<std::uint64_t>(t.measured);
+    ++accepted;
+  }
+  EXPECT_EQ(s.accepted(), accepted);
+  EXPECT_EQ(s.nis_sum, sum);
+  EXPECT_EQ(s.dof_sum, dof);
+}
+
 }  // namespace
 }  // namespace navtune::filter
 

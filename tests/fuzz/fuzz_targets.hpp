@@ -5,6 +5,10 @@
 //               catalog, selection) on the input as a YAML file
 //   Manifest    the measurement-log manifest parser
 //   CsvLog      the strict CSV reader in each of its modes, a sensor table, the events file
+//   Ros1Bag     a ROS 1 bag opened and read to its end (every message decoded)
+//   Mcap        an MCAP file opened and read to its end (CDR payloads decoded)
+//   Db3         a rosbag2 sqlite3 storage file opened and read to its end
+//   Rosbag2Metadata  a rosbag2 directory's metadata.yaml, beside the committed .db3
 // An input may be accepted or refused with one of navtune's typed errors; anything else (another
 // exception, a crash, a sanitizer report) is a finding: run_one aborts so that the fuzzer or the
 // test reports it with the input.
@@ -19,6 +23,7 @@
 #include "navtune/config/tuned_loader.hpp"
 #include "navtune/core/error.hpp"
 #include "navtune/log/csv_reader.hpp"
+#include "navtune/recording/reader.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +36,7 @@
 
 namespace navtune::fuzz {
 
-enum class Target { YamlConfig, Manifest, CsvLog };
+enum class Target { YamlConfig, Manifest, CsvLog, Ros1Bag, Mcap, Db3, Rosbag2Metadata };
 
 inline const char* target_name(Target t) {
   switch (t) {
@@ -41,6 +46,14 @@ inline const char* target_name(Target t) {
       return "manifest";
     case Target::CsvLog:
       return "csv_log";
+    case Target::Ros1Bag:
+      return "ros1_bag";
+    case Target::Mcap:
+      return "mcap";
+    case Target::Db3:
+      return "db3";
+    case Target::Rosbag2Metadata:
+      return "rosbag2_metadata";
   }
   return "?";
 }
@@ -83,6 +96,17 @@ inline void prepare_workspace(const std::filesystem::path& scratch, const std::f
     for (const char* name : {"tuned.yaml", "filter.yaml"})
       if (fs::exists(entry.path() / name)) fs::copy_file(entry.path() / name, dir / name, opts);
   }
+  // A rosbag2 directory whose metadata.yaml the Rosbag2Metadata target replaces.
+  fs::create_directories(scratch / "bag2");
+  fs::copy_file(source / "tests/data/recordings/ros2_test2/ros2_test2_0.db3", scratch / "bag2" / "ros2_test2_0.db3",
+                opts);
+}
+
+// Opens a recording and reads every message (decoding each of a known type).
+inline void read_recording(const std::filesystem::path& path) {
+  recording::Reader reader(path);
+  recording::Message m;
+  while (reader.next(m)) {}
 }
 
 /// One input through every parser of `target`; `scratch` was laid out by prepare_workspace.
@@ -129,6 +153,20 @@ inline void run_one(Target target, std::string_view data, const std::filesystem:
       expect_clean("read_table_csv", data,
                    [&] { log::detail::read_table_csv(file, log::columns_for(log::SensorKind::Imu)); });
       expect_clean("read_events_csv", data, [&] { log::detail::read_events_csv(file); });
+      break;
+    }
+    case Target::Ros1Bag:
+    case Target::Mcap:
+    case Target::Db3: {
+      const char* ext = target == Target::Ros1Bag ? "input.bag" : target == Target::Mcap ? "input.mcap" : "input.db3";
+      const auto file = scratch / ext;
+      write(file, data);
+      expect_clean(target_name(target), data, [&] { read_recording(file); });
+      break;
+    }
+    case Target::Rosbag2Metadata: {
+      write(scratch / "bag2" / "metadata.yaml", data);
+      expect_clean("rosbag2 metadata", data, [&] { read_recording(scratch / "bag2"); });
       break;
     }
   }

@@ -193,11 +193,34 @@ void run(Target target, const std::vector<std::string>& seeds, std::size_t count
   SUCCEED() << count << " mutated inputs";
 }
 
+// The committed recordings as seeds (robot_localization's test2 bag, its rosbag2 conversions).
+std::vector<std::string> recording_seeds(std::initializer_list<const char*> files) {
+  std::vector<std::string> seeds;
+  for (const char* f : files) seeds.push_back(testing::read_file(testing::source_path(f)));
+  return seeds;
+}
+
 // Counts chosen for about 10 s each on the project's 2-core machine (Release build, shared): about 30 s
 // of CPU for the three, run in parallel by ctest -j2.
 TEST(FuzzMutation, YamlConfigs) { run(Target::YamlConfig, yaml_seeds(), iterations(2000), 1); }
 TEST(FuzzMutation, Manifest) { run(Target::Manifest, {log_seeds().manifest}, iterations(6000), 2); }
 TEST(FuzzMutation, CsvLogs) { run(Target::CsvLog, log_seeds().tables, iterations(6000), 3); }
+TEST(FuzzMutation, Ros1Bags) {
+  run(Target::Ros1Bag, recording_seeds({"tests/data/recordings/test2.bag"}), iterations(2000), 4);
+}
+TEST(FuzzMutation, McapFiles) {
+  run(Target::Mcap,
+      recording_seeds({"tests/data/recordings/ros2_test2_zstd.mcap", "tests/data/recordings/ros2_test2_lz4.mcap",
+                       "tests/data/recordings/ros2_test2_none.mcap"}),
+      iterations(5000), 5);
+}
+TEST(FuzzMutation, Db3Files) {
+  run(Target::Db3, recording_seeds({"tests/data/recordings/ros2_test2/ros2_test2_0.db3"}), iterations(4000), 6);
+}
+TEST(FuzzMutation, Rosbag2Metadata) {
+  run(Target::Rosbag2Metadata, recording_seeds({"tests/data/recordings/ros2_test2/metadata.yaml"}), iterations(2000),
+      7);
+}
 
 }  // namespace
 }  // namespace navtune::fuzz

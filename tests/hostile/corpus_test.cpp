@@ -2,7 +2,8 @@
 // run against the real navtune executable, with the exit code and a fragment of the message it
 // must give. Each case runs in a workspace of its own holding a copy of configs/, the studies
 // and the committed tuned files (so that relative paths resolve as in the repository) and, when
-// the case asks for it, a simulated log; its edits are applied there. Besides the exit code and
+// the case asks for it, a simulated log; its edits are applied there. tests/data is linked in,
+// read only: a case that edits a recording copies it first. Besides the exit code and
 // message, every failing case must leave the workspace as it found it: no partial output, no
 // .partial-* leftover, no estimate.
 //
@@ -12,7 +13,8 @@
 //   replace-all OLD => NEW
 //   append TEXT | write TEXT | copy SRC | truncate N (keep N bytes) | chop N (drop the last N
 //   bytes) | delete | mkdir
-// In TEXT, OLD and NEW: \n newline, \r carriage return, \t tab, \\ backslash, \s space (for leading blanks), and
+// In TEXT, OLD and NEW: \n newline, \r carriage return, \t tab, \\ backslash, \s space (for leading blanks), \xHH
+// one byte (binary recordings), and
 // {repeat N TEXT} expands to TEXT N times. In the arguments: {out} is a path that does not
 // exist yet, {ws} the workspace; "log/" in a PATH or the arguments gets the simulated log
 // (configs/scenarios/paper.yaml, seed 1).
@@ -20,7 +22,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -79,6 +84,11 @@ std::string unescape(const std::string& text) {
       continue;
     }
     const char c = text[++i];
+    if (c == 'x' && i + 2 < text.size()) {  // \xHH: one byte, for binary recordings
+      out += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+      continue;
+    }
     out += c == 'n' ? '\n' : c == 'r' ? '\r' : c == 't' ? '\t' : c == 's' ? ' ' : c;
   }
   return out;
@@ -125,6 +135,9 @@ void fill_workspace(const fs::path& ws) {
     for (const char* name : {"tuned.yaml", "filter.yaml", "ekf.yaml"})
       if (fs::exists(entry.path() / name)) fs::copy_file(entry.path() / name, dir / name);
   }
+  // The recordings and fixtures, read only (a link: a case edits a copy it makes, never these).
+  fs::create_directories(ws / "tests");
+  fs::create_directory_symlink(testing::source_path("tests/data"), ws / "tests" / "data");
 }
 
 std::string read(const fs::path& p) { return testing::read_file(p); }
@@ -133,6 +146,8 @@ void apply_edit(const fs::path& ws, const std::string& edit) {
   const std::size_t colon = edit.find(": ");
   if (colon == std::string::npos) throw std::runtime_error("edit without 'PATH: ': " + edit);
   const fs::path file = ws / trim(edit.substr(0, colon));
+  if (trim(edit.substr(0, colon)).rfind("tests/", 0) == 0)
+    throw std::runtime_error("edit of the shared fixtures (copy them first): " + edit);
   for (const std::string& raw : split(edit.substr(colon + 2), " && ")) {
     const std::string op = trim(raw);
     const auto arg = [&](const char* verb) { return op.substr(std::string(verb).size() + 1); };
@@ -208,8 +223,16 @@ class HostileCase : public ::testing::Test {
     args = replace_all(args, "{ws}", ws.string());
     const std::string cmd = "cd " + ws.string() + " && " + NAVTUNE_CLI_PATH + " " + args + " >" +
                             (scratch / "stdout.txt").string() + " 2>" + (scratch / "stderr.txt").string();
+    const auto started = fs::file_time_type::clock::now();
     const int status = std::system(cmd.c_str());
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    // Memory bounded by the input, not by its claims: every case's inputs are under a few MB, so
+    // navtune (and the simulate that made the log) peak below 256 MB. ru_maxrss of the children is
+    // the largest of any child this test process waited for (one case per process under CTest).
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    const double peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+    std::printf("peak RSS %.1f MB\n", peak_mb);
     const std::string err = read(scratch / "stderr.txt"), out = read(scratch / "stdout.txt");
     const std::string where = "cases.txt:" + std::to_string(c.line) + " [" + c.id + "]: navtune " + args;
     EXPECT_EQ(code, c.exit_code) << where << "\nstderr: " << err << "\nstdout: " << out.substr(0, 2000);
@@ -219,6 +242,10 @@ class HostileCase : public ::testing::Test {
     // No partial output, whatever the case.
     for (const std::string& f : listing(ws))
       EXPECT_EQ(f.find(".partial-"), std::string::npos) << where << ": left " << f;
+    EXPECT_LT(peak_mb, 256.0) << where << ": navtune held " << peak_mb << " MB";
+    if (code == 0)
+      if (const auto at = testing::non_finite_output(ws, started))
+        ADD_FAILURE() << where << ": exited 0 and wrote a non-finite number: " << *at;
     if (c.exit_code != 0) {
       const auto after = listing(ws);
       for (const std::string& f : after)

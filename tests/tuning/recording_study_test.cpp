@@ -121,9 +121,14 @@ TEST(RecordingStudy, ReferenceMustNotBeFused) {
 // after it cannot change the training value; they do change the held-out score.
 TEST(RecordingStudy, TrainingSeesOnlyTheTrainingWindow) {
   const testing::TempDir dir("recording-split");
+  // At 10 Hz, between the twist's stamps (0.15 .. 5.95 s): 45 samples before the split at 4.6 s,
+  // 14 after it (at least kMinWindowReferenceSamples each).
   auto reference = [](double late_offset) {
     std::vector<std::array<double, 3>> r;
-    for (int i = 1; i <= 6; ++i) r.push_back({double(i), i - 0.1, i >= 5 ? late_offset : 0.1 * (i % 2)});
+    for (int i = 1; i <= 59; ++i) {
+      const double t = 0.1 * i + 0.05;
+      r.push_back({t, t - 0.1, i >= 46 ? late_offset : 0.1 * (i % 2)});
+    }
     return r;
   };
   tuning::StudySpec spec;
@@ -156,7 +161,7 @@ TEST(RecordingStudy, TrainingSeesOnlyTheTrainingWindow) {
   EXPECT_EQ(a.training_after, b.training_after);
   EXPECT_EQ(a.history, b.history);
   ASSERT_EQ(a.after.size(), 1u);
-  EXPECT_EQ(a.after[0].reference_samples, 2u);  // t = 5, 6
+  EXPECT_EQ(a.after[0].reference_samples, 14u);  // t = 4.65 .. 5.95
   EXPECT_GT(b.after[0].horizontal_rms, a.after[0].horizontal_rms + 1.0);
 
   // The library refuses what the loader refuses: a reference on whole validation recordings.
@@ -166,6 +171,29 @@ TEST(RecordingStudy, TrainingSeesOnlyTheTrainingWindow) {
   tuning::RunOptions none;
   none.out = dir / "bad";
   EXPECT_THROW(tuning::run_recording_study(bad, none), InvalidArgument);
+
+  // A held-out window too thin to score is refused at the split before anything is written: the
+  // reference stops at 4.55 s but for t = 5 and 6, 2 samples after the split at 4.6 s.
+  tuning::StudySpec thin = spec;
+  std::vector<std::array<double, 3>> sparse;
+  for (const auto& r : reference(0.0))
+    if (r[0] < 4.6) sparse.push_back(r);
+  sparse.push_back({5.0, 4.9, 0.0});
+  sparse.push_back({6.0, 5.9, 0.0});
+  thin.recordings->train.front().log = synthetic_log(sparse);
+  tuning::RunOptions thin_out;
+  thin_out.out = dir / "thin";
+  fs::create_directories(thin_out.out);
+  try {
+    tuning::run_recording_study(thin, thin_out);
+    ADD_FAILURE() << "a held-out window of 2 reference samples was scored";
+  } catch (const InvalidArgument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("recordings.split.train_until: the held-out window (4.6"), std::string::npos) << what;
+    EXPECT_NE(what.find("s of synthetic holds 2 samples of the reference 'ref'; at least 10"), std::string::npos)
+        << what;
+  }
+  EXPECT_TRUE(fs::is_empty(thin_out.out));
 
   // Resumable as scenario studies: a second run into the same directory is refused without
   // --resume, and with it retraces the recorded evaluations to the same result.
@@ -239,6 +267,14 @@ INSTANTIATE_TEST_SUITE_P(
                    "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.5}, reference: {sensor: "
                    "gnss}}\noptimizer: {name: \"nlopt:LN_BOBYQA\"}\n",
                    "has no sensor 'gnss'"},
+        LoaderCase{"split_training_window_empty",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 1e-9}}\n"
+                   "objective: {kind: innovation_nll}\n",
+                   "'recordings.split.train_until': the training window"},
+        LoaderCase{"split_held_out_window_empty",
+                   "recordings: {mapping: MAPPING, train: [BAG], split: {train_until: 0.999999999}}\n"
+                   "objective: {kind: innovation_nll}\n",
+                   "samples of the sensors the filter fuses; at least 10 are needed to score it"},
         LoaderCase{"reference_without_split",
                    "recordings: {mapping: MAPPING, train: [BAG], validate: [other.bag], reference: {sensor: gps}}\n"
                    "optimizer: {name: \"nlopt:LN_BOBYQA\"}\n",

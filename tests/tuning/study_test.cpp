@@ -229,6 +229,7 @@ TEST(TuneCli, AMultiStartRunRecordsEveryStartAndResumesToTheSameFiles) {
     if (log[i] == '\n') ends.push_back(i);
   fs::create_directories(s.dir / "b");
   testing::write_file(s.dir / "b" / "evaluations.csv", log.substr(0, ends[2 + (ends.size() - 2) / 2] + 1));
+  testing::write_file(s.dir / "b" / ".navtune-output", "tune\n");  // as the interrupted run left it
   const auto resumed =
       testing::run_cli("tune " + s.file.string() + " -q --resume --out " + (s.dir / "b").string(), s.dir);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
@@ -293,6 +294,7 @@ TEST(TuneCli, WritesTheTunedFilesAndAResumedRunEndsTheSame) {
   const std::size_t keep = ends[2 + (ends.size() - 2) / 2];
   fs::create_directories(s.dir / "b");
   testing::write_file(s.dir / "b" / "evaluations.csv", log.substr(0, keep + 1) + "0,0,0.5");
+  testing::write_file(s.dir / "b" / ".navtune-output", "tune\n");  // as the interrupted run left it
   const auto again = testing::run_cli("tune " + s.file.string() + " -q --out " + (s.dir / "b").string(), s.dir);
   EXPECT_NE(again.exit_code, 0);  // an existing log without --resume is refused
   const auto resumed =
@@ -349,6 +351,7 @@ TEST(TuneCli, AStudySubjectToTheNeesBandEndsInsideItWhereTheFreeOptimumDoesNot) 
     if (log[i] == '\n') ends.push_back(i);
   fs::create_directories(constrained.dir / "b");
   testing::write_file(constrained.dir / "b" / "evaluations.csv", log.substr(0, ends[2 + (ends.size() - 2) / 2] + 1));
+  testing::write_file(constrained.dir / "b" / ".navtune-output", "tune\n");  // as the interrupted run left it
   const auto resumed = testing::run_cli(
       "tune " + constrained.file.string() + " -q --resume --threads 1 --out " + (constrained.dir / "b").string(),
       constrained.dir);

@@ -25,6 +25,12 @@ inline constexpr double kMaxRate = 1e5;
 /// A mission's duration and a log's time span (last stamp minus first), in seconds: 11.6 days.
 /// Longer is taken for a time-stamp error (a log row at t = 1e15).
 inline constexpr double kMaxDuration = 1e6;
+/// A compressed chunk of a recording (ROS 1 bz2/lz4, MCAP zstd/lz4) decompresses to at most this
+/// many times its compressed size: real sensor recordings give 6-8 (robot_localization's test
+/// bags, their rosbag2 MCAP conversions). A larger claim is refused before anything is allocated,
+/// so the chunks a recording makes navtune hold at once are bounded by 100 times the file's size
+/// (100 MB for a 1 MB file), whatever its headers say; an uncompressed chunk is read in place.
+inline constexpr std::uint64_t kMaxDecompressionRatio = 100;
 /// Surfacings of one mission (each adds four phases to the trajectory).
 inline constexpr double kMaxSurfacings = 1e5;
 

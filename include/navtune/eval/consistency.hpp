@@ -90,8 +90,8 @@ struct ComponentSums {
   std::vector<std::uint64_t> lag_pairs;  // lag l: K - l pairs (0 when K <= l)
 };
 
-/// One part over one run: its NIS sums (replay's PartStatistics, over every attempted update,
-/// gated ones included) and its components.
+/// One part over one run: its NIS sums (replay's PartStatistics: over the accepted updates, the
+/// gated ones counted apart) and its components (over the accepted updates too).
 struct PartSums {
   std::string name;
   filter::PartStatistics nis;
@@ -99,7 +99,7 @@ struct PartSums {
   std::vector<ComponentSums> components;  // the part's measured states, in state order
 };
 
-/// Gathers the standardised innovations of every correction of a run, per part and component,
+/// Gathers the standardised innovations of every accepted correction of a run, per part and component,
 /// as a replay observer (or fed by `add` from an observer that picks the corrections itself).
 /// Memory O(L) per component: lagged products are summed on the fly.
 class InnovationRecorder final : public filter::ScheduleObserver {
@@ -131,7 +131,10 @@ class InnovationRecorder final : public filter::ScheduleObserver {
 // --- Pooled results ---
 
 struct NisResult {
-  std::uint64_t updates = 0, rejected = 0, dof_sum = 0;  // K, gated updates, D
+  // K = updates - rejected: the NIS of the updates the gate accepted. A gate truncates their
+  // distribution and lowers their mean, so where it rejected any the verdict is `high` above the
+  // band and untested otherwise.
+  std::uint64_t updates = 0, rejected = 0, dof_sum = 0;  // attempted, gated, D (over the K accepted)
   double mean = 0.0;                                     // sum of NIS / K
   Band band;                                             // chi2_D(0.025) / K .. chi2_D(0.975) / K
   Verdict verdict = Verdict::Untested;

@@ -18,11 +18,15 @@ inline constexpr std::array<const char*, 6> kPoseAxes = {"x", "y", "z", "roll", 
 
 struct PartScore {
   std::string name;
-  std::uint64_t updates = 0;
-  double nis_mean = 0.0;  // mean d^2 over attempted updates
-  double nis_dof = 0.0;   // mean number of measured entries (the NIS's expected value)
+  std::uint64_t updates = 0;   // attempted
+  std::uint64_t rejected = 0;  // by the gate
+  double nis_mean = 0.0;       // mean d^2 over accepted updates (0 without any)
+  double nis_dof = 0.0;        // mean number of measured entries of those (the NIS's expected value)
   double rejected_fraction = 0.0;
 };
+
+/// A part's score from its NIS sums.
+PartScore part_score(const std::string& name, const filter::PartStatistics& statistics);
 
 struct Metrics {
   std::size_t samples = 0;       // estimate rows scored

@@ -68,11 +68,24 @@ struct TraceRow {
   StateVector innovation_variance = StateVector::Zero();  // diag(S)
 };
 
+// A rejected update's d^2 may be infinite (that is why the gate refused it), so the NIS sums run
+// over the accepted corrections only and the rejected ones are counted apart.
 struct PartStatistics {
   std::uint64_t updates = 0;   // corrections attempted (initialisation excluded)
   std::uint64_t rejected = 0;  // failed the gate
-  double nis_sum = 0.0;        // sum of d^2 over attempted corrections
-  std::uint64_t dof_sum = 0;   // sum of m over attempted corrections
+  double nis_sum = 0.0;        // sum of d^2 over accepted corrections
+  std::uint64_t dof_sum = 0;   // sum of m over accepted corrections
+  std::uint64_t accepted() const { return updates - rejected; }
+  /// Counts one attempted correction; its NIS only when the gate accepted it.
+  void add(bool accepted_update, double mahalanobis_squared, int measured) {
+    ++updates;
+    if (!accepted_update) {
+      ++rejected;
+      return;
+    }
+    nis_sum += mahalanobis_squared;
+    dof_sum += static_cast<std::uint64_t>(measured);
+  }
 };
 
 struct ReplayResult {

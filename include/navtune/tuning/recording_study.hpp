@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +40,37 @@ struct Alignment2D {
 /// (pairs of x, y). Throws InvalidArgument with fewer than two pairs.
 Alignment2D fit_alignment(const std::vector<std::pair<double, double>>& reference,
                           const std::vector<std::pair<double, double>>& estimate);
+
+/// A window of a recording study's data: a training or a held-out part (a whole recording, or
+/// one side of a time split), with what it holds to be scored.
+struct RecordingWindow {
+  bool training = true;
+  bool validation_recording = false;  // the recording is one of `validate` (else of `train`)
+  std::size_t recording = 0;          // its index there
+  double from = 0.0, to = 0.0;        // stamps (s, the log's clock): [from, to], (split, to] after a split
+  std::size_t measurements = 0;       // samples of the sensors the filter fuses, stamped in the window
+  std::size_t reference_samples = 0;  // samples of the reference sensor there (0 without one)
+};
+
+/// The least a window must hold to be scored: measurements the filter fuses, and with a
+/// reference its samples (the alignment fits three parameters, so ten leave seven for the
+/// error; a floor against empty or degenerate windows, not a promise of accuracy).
+inline constexpr std::size_t kMinWindowMeasurements = 10;
+inline constexpr std::size_t kMinWindowReferenceSamples = 10;
+
+/// The absolute time where a split recording's training part ends: `train_until` of its span.
+double split_time(const log::MeasurementLog& log, double train_until);
+
+/// The study's windows in order: the training ones, then the held-out ones.
+std::vector<RecordingWindow> recording_windows(const RecordingData& data, const filter::FilterConfig& filter);
+
+/// Why a window cannot be scored (too few measurements, or reference samples), naming the
+/// recording, the window and the minimum; nothing when it can.
+std::optional<std::string> window_shortfall(const RecordingWindow& window, const RecordingData& data);
+
+/// The study key that decides a window: recordings.split.train_until for a split, else the
+/// recording's entry (recordings.train[i], recordings.validate[i]).
+std::string window_key(const RecordingWindow& window, const RecordingData& data);
 
 /// What one run of a filter over a log gives in a window of time.
 struct WindowScore {

@@ -1,6 +1,7 @@
 # libFuzzer targets, one per parser family (see tests/fuzz/fuzz_targets.hpp). Configured by
 # scripts/fuzz.sh with clang and -fsanitize=fuzzer-no-link,address,undefined for everything.
-foreach(pair yaml_config:YamlConfig manifest:Manifest csv_log:CsvLog)
+foreach(pair yaml_config:YamlConfig manifest:Manifest csv_log:CsvLog ros1_bag:Ros1Bag mcap:Mcap db3:Db3
+                  rosbag2_metadata:Rosbag2Metadata)
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 name)
   list(GET parts 1 target)

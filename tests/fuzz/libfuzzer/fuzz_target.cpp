@@ -1,6 +1,6 @@
 // A libFuzzer target for one parser family of tests/fuzz/fuzz_targets.hpp, chosen at compile
-// time by NAVTUNE_FUZZ_TARGET (YamlConfig, Manifest or CsvLog). Built by scripts/fuzz.sh with
-// clang (-fsanitize=fuzzer,address,undefined); not part of the normal build.
+// time by NAVTUNE_FUZZ_TARGET (YamlConfig, Manifest, CsvLog, Ros1Bag, Mcap, Db3 or Rosbag2Metadata). Built by
+// scripts/fuzz.sh with clang (-fsanitize=fuzzer,address,undefined); not part of the normal build.
 #include "fuzz/fuzz_targets.hpp"
 
 #include <unistd.h>

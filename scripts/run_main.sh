@@ -21,11 +21,12 @@ echo
 echo
 echo "== sensor-suite selection (configs/selection/quick.yaml: the litter survey for 10 minutes) =="
 # Resume a previous run; if its outcomes belong to other inputs (the selection, catalog, scenario
-# or filter changed since) or were recorded before the log said whether each suite's tuning
-# converged, keep them aside as selection.stale/ and start afresh.
+# or filter changed since), were recorded before the log said whether each suite's tuning
+# converged, or the directory has no output marker (an older navtune's), keep them aside as
+# selection.stale/ and start afresh.
 run_selection() { "$BUILD_DIR/navtune" select configs/selection/quick.yaml --out "$OUT/selection" "$@" 2>&1 | tee "$OUT/select.log"; }
 if ! run_selection --resume; then
-  grep -qE "belong to other inputs|whether each suite's tuning converged" "$OUT/select.log" || exit 1
+  grep -qE "belong to other inputs|whether each suite's tuning converged|navtune did not write" "$OUT/select.log" || exit 1
   rm -rf "$OUT/selection.stale"
   mv "$OUT/selection" "$OUT/selection.stale"
   echo "$OUT/selection was written for other inputs or by an older navtune: kept it as $OUT/selection.stale, starting afresh"

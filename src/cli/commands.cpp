@@ -151,6 +151,23 @@ void check_output_file(const std::string& option, const std::filesystem::path& f
                             "); choose another file");
 }
 
+void check_replaceable_file(const std::string& option, const std::filesystem::path& file,
+                            const std::vector<std::string>& signatures, bool force) {
+  std::error_code ec;
+  if (force || !std::filesystem::exists(file, ec)) return;
+  std::size_t longest = 0;
+  for (const std::string& s : signatures) longest = std::max(longest, s.size());
+  std::ifstream in(file, std::ios::binary);
+  std::string head(longest, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(longest));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  for (const std::string& s : signatures)
+    if (head.compare(0, s.size(), s) == 0) return;
+  throw InvalidArgument(option + " '" + file.string() +
+                        "': the file exists and is not one navtune wrote (it does not start as this output does); "
+                        "choose another name, or give --force to replace it");
+}
+
 void check_input_directory(const std::string& what, const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec)) throw InvalidArgument(what + " '" + dir.string() + "': it does not exist");

@@ -91,6 +91,11 @@ class OutputDirectory {
 /// would overwrite).
 void check_output_file(const std::string& option, const std::filesystem::path& file,
                        const std::vector<std::filesystem::path>& protected_files = {});
+/// An existing output file is replaced only when navtune wrote it, i.e. its text starts with one
+/// of `signatures` (what this command writes first), or with `force`: a user's file of the same
+/// name is never overwritten unasked. Throws InvalidArgument (exit 2) naming the option.
+void check_replaceable_file(const std::string& option, const std::filesystem::path& file,
+                            const std::vector<std::string>& signatures, bool force);
 /// A log's time span (its sensors' first to last stamp; 0 without samples), for the estimate's size.
 double time_span(const log::MeasurementLog& log);
 

@@ -143,13 +143,21 @@ class PairedFiles {
 
 struct RunOptions {
   std::string filter, log_dir, out, trace;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 struct EvaluateOptions {
   std::string log_dir, filter, estimate, json;
   std::vector<double> at;  // times (s) to report the horizontal error at
+  bool force = false;
 };
+
+// How the files run and evaluate write begin (eval/run_filter.cpp, log's estimate table,
+// eval::to_json): an existing file that begins otherwise is a user's (check_replaceable_file).
+const std::vector<std::string> kEstimateStart = {"t,x,y,z,roll,pitch,yaw,"};
+const std::vector<std::string> kPartsStart = {"part,updates,rejected,nis_sum,dof_sum\n"};
+const std::vector<std::string> kTraceStart = {"t,part,initialized,accepted,d2,m,mask,"};
+const std::vector<std::string> kMetricsStart = {"{\n  \"samples\": "};
 
 }  // namespace
 
@@ -170,6 +178,7 @@ void register_filter_commands(CLI::App& app) {
   sub->add_option("--trace", run->trace,
                   "Also write every measurement as fed to the filter, with innovation, d^2 and the gate's decision");
   sub->add_flag("-q,--quiet", run->quiet, "Print nothing on success");
+  sub->add_flag("--force", run->force, "Replace output files that navtune did not write");
   set_action(sub, [run]() {
     const fs::path out = run->out.empty() ? fs::path(run->log_dir) / "estimate.csv" : fs::path(run->out);
     check_input_directory("--log", run->log_dir);
@@ -179,8 +188,11 @@ void register_filter_commands(CLI::App& app) {
     inputs.push_back(run->filter);
     check_output_file("--out", out, inputs);
     check_output_file("--out", stats_path_for(out), inputs);
+    check_replaceable_file("--out", out, kEstimateStart, run->force);
+    check_replaceable_file("--out", stats_path_for(out), kPartsStart, run->force);
     if (!run->trace.empty()) {
       check_output_file("--trace", run->trace, inputs);
+      check_replaceable_file("--trace", run->trace, kTraceStart, run->force);
       if (fs::path(run->trace).lexically_normal() == out.lexically_normal() ||
           fs::path(run->trace).lexically_normal() == stats_path_for(out).lexically_normal())
         throw InvalidArgument("--trace '" + run->trace + "': it is also the estimate's file; choose another");
@@ -217,6 +229,7 @@ void register_filter_commands(CLI::App& app) {
                              "Run this filter configuration in-process (full pose covariance for NEES)");
   esub->add_option("--estimate", ev->estimate, "Estimate CSV to score (default: <log>/estimate.csv)")->excludes(f);
   esub->add_option("--json", ev->json, "Also write the metrics as JSON");
+  esub->add_flag("--force", ev->force, "Replace a --json file that navtune did not write");
   esub->add_option("--at", ev->at, "Also print the horizontal error at these times (s; comma-separated)")
       ->delimiter(',')
       ->check(finite_number());
@@ -229,6 +242,7 @@ void register_filter_commands(CLI::App& app) {
       const fs::path est = ev->estimate.empty() ? fs::path(ev->log_dir) / "estimate.csv" : fs::path(ev->estimate);
       if (ev->filter.empty()) inputs.insert(inputs.end(), {est, stats_path_for(est)});
       check_output_file("--json", ev->json, inputs);
+      check_replaceable_file("--json", ev->json, kMetricsStart, ev->force);
     }
     if (!log.truth)
       throw DataError((fs::path(ev->log_dir) / "truth.csv").string(), 0, "the log has no truth to evaluate against");

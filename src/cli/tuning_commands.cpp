@@ -220,7 +220,7 @@ int tune(const TuneOptions& o) {
 
 // The comparison of every tuned study under a directory against the configured (hand-set) filter
 // and, where one study adds sensors to another, against each other.
-int summarise_tuned(const std::string& dir, const std::string& out_file) {
+int summarise_tuned(const std::string& dir, const std::string& out_file, bool force) {
   check_input_directory("summarise-tuned: the directory", dir);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir))
@@ -240,6 +240,7 @@ int summarise_tuned(const std::string& dir, const std::string& out_file) {
     entries.push_back(std::move(e));
   }
   check_output_file("--out", out_file, filters);
+  check_replaceable_file("--out", out_file, {"# Tuned filters against"}, force);
   const std::string md = report::tuned_summary(entries);
   log::write_text_file_atomically(out_file, md);
   std::cout << md;
@@ -269,7 +270,9 @@ void register_tuning_commands(CLI::App& app) {
       app.add_subcommand("summarise-tuned", "Compare every tuned study in a directory with its configured filter");
   sm->add_option("dir", *sdir, "Directory of tuned study folders (tuning/tuned)")->required();
   sm->add_option("--out", *sout, "Markdown file to write")->required();
-  set_action(sm, [sdir, sout]() { return summarise_tuned(*sdir, *sout); });
+  auto sforce = std::make_shared<bool>(false);
+  sm->add_flag("--force", *sforce, "Replace an --out file that navtune did not write");
+  set_action(sm, [sdir, sout, sforce]() { return summarise_tuned(*sdir, *sout, *sforce); });
 
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
@@ -279,10 +282,16 @@ void register_tuning_commands(CLI::App& app) {
   ex->add_option("--out", *out, "robot_localization parameter file to write")->required();
   ex->add_flag("--ros1", *ros1,
                "The same parameters flat, for a ROS 1 launch (<rosparam command=\"load\" file=...> inside the node)");
-  set_action(ex, [in, out, ros1]() {
+  auto eforce = std::make_shared<bool>(false);
+  ex->add_flag("--force", *eforce, "Replace an --out file that navtune did not export");
+  set_action(ex, [in, out, ros1, eforce]() {
     const tuning::TunedRecord record = config::load_tuned(*in);
     const fs::path filter_file = fs::path(*in).parent_path() / record.filter_file;
     check_output_file("--out", *out, {*in, filter_file});
+    check_replaceable_file("--out", *out,
+                           {"# robot_localization ekf_localization_node parameters exported by navtune",
+                            "# robot_localization ukf_localization_node parameters exported by navtune"},
+                           *eforce);
     const filter::FilterConfig cfg = config::load_filter(filter_file);
     config::check_tuned_against_filter(*in, record, cfg, filter_file);
     const std::string text = rl_export(with_topics(cfg, record.topics), *in, !record.topics.empty());

@@ -107,6 +107,24 @@ TEST_F(FilterCli, AGatedOutlierWithInfiniteNisLeavesEveryOutputFinite) {
   EXPECT_EQ(e.exit_code, 0) << e.err;
 }
 
+// run replaces its own estimate (a second run, the same files) but not a user's file of that name
+// unless told to (--force).
+TEST_F(FilterCli, RunReplacesItsOwnOutputsButAUsersFileOnlyWithForce) {
+  const std::string args = "run configs/filters/paper-imu-dvl-usbl.yaml --log " + log_dir() + " --trace " +
+                           (dir / "trace.csv").string() + " -q --out " + (dir / "est.csv").string();
+  ASSERT_EQ(run(args, dir).exit_code, 0);
+  const std::string first = testing::read_file(dir / "est.csv");
+  ASSERT_EQ(run(args, dir).exit_code, 0);
+  EXPECT_EQ(testing::read_file(dir / "est.csv"), first);
+  testing::write_file(dir / "est.csv", "my own table\n");
+  const Result refused = run(args, dir);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("is not one navtune wrote"), std::string::npos) << refused.err;
+  EXPECT_EQ(testing::read_file(dir / "est.csv"), "my own table\n");
+  ASSERT_EQ(run(args + " --force", dir).exit_code, 0);
+  EXPECT_EQ(testing::read_file(dir / "est.csv"), first);
+}
+
 TEST_F(FilterCli, ATunedFilterWarnsOnALogOfAnotherPresetOrScenarioAndNotOnItsOwn) {
   // The fixture's log is the paper scenario as-intended; the filter says it was tuned as-run.
   const std::string filter = testing::read_file(testing::source_path("configs/filters/paper-imu-dvl-usbl.yaml"));

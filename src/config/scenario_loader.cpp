@@ -46,7 +46,23 @@ std::vector<sim::Waypoint> read_area(const YamlReader& r, const YAML::Node& n) {
   r.expect_map(n, p, {"rectangle", "polygon"});
   if (n["rectangle"].IsDefined() == n["polygon"].IsDefined())
     r.fail(n, p, "expected exactly one of rectangle and polygon");
-  if (n["polygon"].IsDefined()) return read_points(r, n["polygon"], p + ".polygon", 3);
+  if (const YAML::Node polygon = n["polygon"]; polygon.IsDefined()) {
+    if (polygon.IsSequence() && polygon.size() > limits::kMaxPolygonVertices)
+      r.fail(polygon, p + ".polygon",
+             "expected at most " + std::to_string(limits::kMaxPolygonVertices) + " vertices, found " +
+                 std::to_string(polygon.size()));
+    const std::vector<sim::Waypoint> area = read_points(r, polygon, p + ".polygon", 3);
+    // The lanes are clipped to the polygon's outermost crossings: a bow-tie would give lanes
+    // outside the area, not an error later.
+    if (const auto edges = sim::crossing_edges(area))
+      r.fail(polygon, p + ".polygon",
+             "edge " + std::to_string(edges->first) + " (vertices " + std::to_string(edges->first) + "-" +
+                 std::to_string((edges->first + 1) % area.size()) + ") meets edge " + std::to_string(edges->second) +
+                 " (vertices " + std::to_string(edges->second) + "-" +
+                 std::to_string((edges->second + 1) % area.size()) +
+                 "): expected a simple polygon (vertices in order around the area, no edge crossing another)");
+    return area;
+  }
   const YAML::Node rect = n["rectangle"];
   const std::string q = p + ".rectangle";
   r.expect_map(rect, q, {"origin", "length", "width", "heading_deg"});

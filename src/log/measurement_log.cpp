@@ -451,16 +451,21 @@ std::optional<FrameTreeConflict> first_frame_tree_conflict(const std::vector<Fra
 }
 
 std::optional<SpanExcess> span_beyond_limit(const std::vector<SensorSeries>& sensors) {
-  std::optional<std::size_t> earliest, latest;
+  std::optional<SpanExcess> span;
   for (std::size_t s = 0; s < sensors.size(); ++s) {
-    const std::vector<double>& t = sensors[s].table.t;
-    if (t.empty()) continue;
-    if (!earliest || t.front() < sensors[*earliest].table.t.front()) earliest = s;
-    if (!latest || t.back() > sensors[*latest].table.t.back()) latest = s;
+    const Table& table = sensors[s].table;
+    if (table.t.empty()) continue;
+    // The first and last stamps, and receive times (each column in row order).
+    const auto consider = [&](double first, double last, bool received) {
+      if (!span) span = SpanExcess{s, s, first, last, received, received};
+      if (first < span->first) span->earliest = s, span->first = first, span->first_received = received;
+      if (last > span->last) span->latest = s, span->last = last, span->last_received = received;
+    };
+    consider(table.t.front(), table.t.back(), false);
+    if (sensors[s].info.receive_times)
+      consider(table.at(0, table.cols() - 1), table.at(table.rows() - 1, table.cols() - 1), true);
   }
-  if (!earliest) return std::nullopt;
-  const SpanExcess span{*earliest, *latest, sensors[*earliest].table.t.front(), sensors[*latest].table.t.back()};
-  if (span.last - span.first <= limits::kMaxDuration) return std::nullopt;
+  if (!span || span->last - span->first <= limits::kMaxDuration) return std::nullopt;
   return span;
 }
 
@@ -528,9 +533,10 @@ MeasurementLog read_log(const std::filesystem::path& dir) {
   if (const auto span = span_beyond_limit(log.sensors)) {
     const SensorSeries& latest = log.sensors[span->latest];
     throw DataError((dir / latest.info.file).string(), static_cast<int>(latest.table.rows()) + 1,
-                    "its last row's t = " + detail::format_number(span->last) + " is " +
-                        detail::format_number(span->last - span->first) + " s after " +
-                        log.sensors[span->earliest].info.file + " starts (t = " + detail::format_number(span->first) +
+                    std::string("its last row's ") + (span->last_received ? "t_receive" : "t") + " = " +
+                        detail::format_number(span->last) + " is " + detail::format_number(span->last - span->first) +
+                        " s after " + log.sensors[span->earliest].info.file + " starts (" +
+                        (span->first_received ? "t_receive" : "t") + " = " + detail::format_number(span->first) +
                         "); a log spans at most " + detail::format_number(limits::kMaxDuration) +
                         " s (a time-stamp error?)");
   }

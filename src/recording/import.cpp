@@ -558,9 +558,10 @@ void refuse_overlong_span(const ImportPlan& plan, const ImportResult& result) {
   const SensorBuilder& ending = *plan.by_topic[plan.topic_of_sensor[span->latest]];
   const SensorBuilder& starting = *plan.by_topic[plan.topic_of_sensor[span->earliest]];
   throw RecordingError(plan.file, result.report.sensors[span->latest].topic, ending.last_message_index(),
-                       "its header stamp " + number(span->last) + " s is " + number(span->last - span->first) +
-                           " s after the first stamp imported (" + number(span->first) + " s, topic " +
-                           result.report.sensors[span->earliest].topic + " message " +
+                       std::string(span->last_received ? "its receive time " : "its header stamp ") +
+                           number(span->last) + " s is " + number(span->last - span->first) + " s after the first " +
+                           (span->first_received ? "receive time" : "stamp") + " imported (" + number(span->first) +
+                           " s, topic " + result.report.sensors[span->earliest].topic + " message " +
                            std::to_string(starting.first_message_index()) + "); a log spans at most " +
                            number(limits::kMaxDuration) + " s (a time-stamp error?" +
                            (span->first == 0.0 ? " samples stamped 0 count too" : "") + ")");

@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "navtune/core/limits.hpp"
+#include "navtune/log/yaml_document.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -106,13 +109,20 @@ Rosbag2Directory read_rosbag2_directory(const std::filesystem::path& dir) {
   }
   const std::string file = metadata.string();
   auto fail = [&](int line, const std::string& problem) { throw DataError(file, line, problem); };
+  if (!std::filesystem::is_regular_file(metadata))
+    throw RecordingError(file, "", std::nullopt,
+                         "not a regular file; a rosbag2 directory's metadata.yaml is a YAML file");
+  if (std::filesystem::file_size(metadata) > limits::kMaxYamlBytes)
+    fail(0, "larger than " + std::to_string(limits::kMaxYamlBytes) + " bytes, the most navtune reads as YAML");
   YAML::Node info;
   try {
-    info = YAML::LoadFile(file)["rosbag2_bagfile_information"];
-  } catch (const YAML::BadFile&) {
-    throw IoError(file + ": cannot open for reading");
-  } catch (const YAML::Exception& e) {
-    fail(e.mark.line + 1, "not valid YAML: " + e.msg);
+    std::ifstream in(metadata, std::ios::binary);
+    if (!in) throw IoError(file + ": cannot open for reading");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // navtune's strict YAML reader: a duplicate key is refused (yaml-cpp alone keeps the first).
+    info = log::load_yaml_document(text)["rosbag2_bagfile_information"];
+  } catch (const log::YamlError& e) {
+    throw DataError(file, e.line(), (e.key().empty() ? std::string() : "'" + e.key() + "': ") + e.problem());
   }
   try {
     if (!info || !info.IsMap()) fail(0, "expected a map 'rosbag2_bagfile_information' (rosbag2 metadata)");

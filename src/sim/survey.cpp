@@ -25,6 +25,25 @@ struct Lane {
   double v, u_min, u_max;
 };
 
+// The sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear.
+int turn(const Waypoint& a, const Waypoint& b, const Waypoint& c) {
+  const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  return (cross > 0.0) - (cross < 0.0);
+}
+
+// c on the segment a-b, given that the three are collinear.
+bool within(const Waypoint& a, const Waypoint& b, const Waypoint& c) {
+  return std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= c.y &&
+         c.y <= std::max(a.y, b.y);
+}
+
+bool segments_meet(const Waypoint& p1, const Waypoint& p2, const Waypoint& q1, const Waypoint& q2) {
+  const int a = turn(p1, p2, q1), b = turn(p1, p2, q2), c = turn(q1, q2, p1), d = turn(q1, q2, p2);
+  if (a != b && c != d && a != 0 && b != 0 && c != 0 && d != 0) return true;
+  return (a == 0 && within(p1, p2, q1)) || (b == 0 && within(p1, p2, q2)) || (c == 0 && within(q1, q2, p1)) ||
+         (d == 0 && within(q1, q2, p2));
+}
+
 // The extent along u of the line at `v` inside the polygon (its outermost edge crossings), or
 // nothing when the line misses it.
 std::optional<Lane> clip_lane(const std::vector<Waypoint>& polygon, double v) {
@@ -72,6 +91,16 @@ std::size_t ping_pong(std::size_t k, std::size_t n) {
 double distance(const Waypoint& a, const Waypoint& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 }  // namespace
+
+std::optional<std::pair<std::size_t, std::size_t>> crossing_edges(const std::vector<Waypoint>& polygon) {
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // the closing edge meets the first at vertex 0
+      if (segments_meet(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n])) return {{i, j}};
+    }
+  return std::nullopt;
+}
 
 std::vector<Waypoint> rectangle_area(Waypoint origin, double length, double width, double heading) {
   const LaneFrame f(heading);

@@ -189,6 +189,13 @@ TEST_F(RecordedLogReadTest, TransformMissingItsChildIsReported) {
   error(8, {"transform 1", "'child'"});
 }
 
+// The node's schedule runs over the receive times as well as the stamps, so a log's span counts
+// both: receive times 4.1e9 s after the stamps are refused at the file that ends the span.
+TEST_F(RecordedLogReadTest, ReceiveTimesBeyondTheSpanLimitAreReportedAtTheirFile) {
+  write(kDepthManifest, "t,z,cov_z_z,t_receive\n1,-2,0.01,1.05\n1.125,-2.1,0.01,4100000000\n");
+  error(3, {"its last row's t_receive = 4.1e+09", "a log spans at most"}, "depth.csv");
+}
+
 // tf2 holds a tree: a log's transforms with a loop, or a frame with two parents, are refused at the
 // transform that breaks it (a log run would otherwise drop the closing transform unseen).
 TEST_F(RecordedLogReadTest, TransformsThatAreNotATreeAreReportedAtTheBreakingOne) {

@@ -18,6 +18,17 @@ void expect_point(const Waypoint& p, double x, double y) {
   EXPECT_NEAR(p.y, y, 1e-9);
 }
 
+// A simple polygon passes (convex or not); a bow-tie's crossing, a spike that touches an edge,
+// and an edge that doubles back along its neighbour's line are found, naming the two edges.
+TEST(Survey, CrossingEdgesFindsSelfIntersections) {
+  using Edges = std::optional<std::pair<std::size_t, std::size_t>>;
+  EXPECT_EQ(crossing_edges({{0, 0}, {10, 0}, {10, 5}, {0, 5}}), Edges{});
+  EXPECT_EQ(crossing_edges({{0, 0}, {10, 0}, {5, 2}, {10, 5}, {0, 5}}), Edges{});  // concave
+  EXPECT_EQ(crossing_edges({{0, 0}, {10, 5}, {10, 0}, {0, 5}}), (Edges{{0, 2}}));  // bow-tie
+  EXPECT_EQ(crossing_edges({{0, 0}, {10, 0}, {5, 4}, {5, 0}, {0, 8}}), (Edges{{0, 2}}));
+  EXPECT_EQ(crossing_edges({{0, 0}, {10, 0}, {4, 0}, {4, 6}}), (Edges{{0, 2}}));  // back along edge 0
+}
+
 TEST(Survey, RectangleLanesAreCentredAndAlternate) {
   SurveySpec s;
   s.area = rectangle_area({0, 0}, 100, 40, 0.0);

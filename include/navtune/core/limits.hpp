@@ -10,6 +10,7 @@
 // memory and up to about 400 B more while it is formatted as or parsed from CSV text, so a row
 // is budgeted at 512 B: 4 GiB / 512 B = 8,388,608 rows. That is a 15-hour mission with truth at
 // 100 Hz and an IMU at 50 Hz, or 78 hours of a 30 Hz filter's estimate.
+#include <cstddef>
 #include <cstdint>
 
 namespace navtune::limits {
@@ -31,6 +32,8 @@ inline constexpr double kMaxDuration = 1e6;
 /// so the chunks a recording makes navtune hold at once are bounded by 100 times the file's size
 /// (100 MB for a 1 MB file), whatever its headers say; an uncompressed chunk is read in place.
 inline constexpr std::uint64_t kMaxDecompressionRatio = 100;
+/// Vertices of a survey polygon (its self-intersection test is quadratic in them).
+inline constexpr std::size_t kMaxPolygonVertices = 10'000;
 /// Surfacings of one mission (each adds four phases to the trajectory).
 inline constexpr double kMaxSurfacings = 1e5;
 

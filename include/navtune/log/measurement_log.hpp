@@ -169,11 +169,13 @@ struct MeasurementLog {
 /// sensor has a sample.
 std::pair<double, double> log_span(const MeasurementLog& log);
 
-/// Where a log's span (first row to last row over all its sensors, every stamp counted) exceeds
-/// limits::kMaxDuration, the log loader's rule: the sensors whose rows begin and end it.
+/// Where a log's span (first row to last row over all its sensors, every stamp and receive time
+/// counted: the node's schedule runs over both) exceeds limits::kMaxDuration, the log loader's
+/// rule: the sensors whose rows begin and end it.
 struct SpanExcess {
-  std::size_t earliest = 0, latest = 0;  // indices into the sensors
-  double first = 0.0, last = 0.0;        // their first and last stamps
+  std::size_t earliest = 0, latest = 0;                // indices into the sensors
+  double first = 0.0, last = 0.0;                      // their first and last times
+  bool first_received = false, last_received = false;  // that time is a t_receive (else a stamp t)
 };
 std::optional<SpanExcess> span_beyond_limit(const std::vector<SensorSeries>& sensors);
 

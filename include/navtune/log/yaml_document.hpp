@@ -5,7 +5,7 @@
 // key that is not a plain name, nesting deeper than limits::kMaxYamlDepth, and more than
 // limits::kMaxYamlNodes nodes (aliases can expand a small text exponentially).
 //
-// Includes yaml-cpp: only the log and config modules, which link it, may include this header.
+// Includes yaml-cpp: only the modules that link it (log, config, recording) may include this header.
 #include "navtune/core/error.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -4,7 +4,9 @@
 // is the waypoint list the trajectory flies; its turns are the path's smooth turns.
 #include "navtune/sim/scenario_spec.hpp"
 
+#include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace navtune::sim {
@@ -12,6 +14,11 @@ namespace navtune::sim {
 /// The corners of a rectangle with one corner at `origin`, sides `length` along `heading` (rad)
 /// and `width` to its left.
 std::vector<Waypoint> rectangle_area(Waypoint origin, double length, double width, double heading);
+
+/// Two edges of a closed polygon (edge i joins vertex i to vertex i + 1, the last one closes it)
+/// that cross or touch although they are not neighbours; nullopt for a simple polygon. O(n^2):
+/// the loader bounds n (limits::kMaxPolygonVertices).
+std::optional<std::pair<std::size_t, std::size_t>> crossing_edges(const std::vector<Waypoint>& polygon);
 
 /// The lawnmower's waypoints: lane k lies lane_spacing * (k + 1/2) across the area from its
 /// first edge (perpendicular to lane_heading), clipped to the polygon's extent along that line;

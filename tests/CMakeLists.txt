@@ -38,7 +38,7 @@ set_tests_properties(format PROPERTIES LABELS style)
 # rank must resume to the same files. Each case takes a few seconds.
 find_program(NAVTUNE_MPIRUN NAMES mpirun REQUIRED)
 foreach(case IN ITEMS select-2 select-3 select-metric-2 tune-2 tune-3 tune-starts-2 tune-starts-3 tune-resume simulate-on-root
-                     resume-after-failure resume-after-kill)
+                     resume-after-failure resume-after-kill refused-out)
   add_test(NAME mpi_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_mpi_test.sh $<TARGET_FILE:navtune> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi-work ${case})

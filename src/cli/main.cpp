@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   }
   const int code = navtune::cli::run_selected(app);
   // A failure in an MPI job ends every rank: one still waiting for this one would wait forever.
-  if (code != 0 && navtune::parallel::Cluster::world().distributed()) {
+  // A failure every rank raised at once (a refused input the root checked) ends each with it.
+  if (code != 0 && navtune::parallel::Cluster::world().distributed() && !navtune::parallel::failure_was_collective()) {
     std::cerr.flush();
     navtune::parallel::Cluster::world().abort(code);
   }

@@ -41,12 +41,16 @@ int select(const SelectOptions& o) {
   check_output_directory("--out", o.out);
   const parallel::Cluster& cluster = parallel::Cluster::world();
   const selection::SelectionSpec spec = config::load_selection(o.selection);
-  // Only the root looks into the output directory: another rank could see the root's new files.
+  // Only the root looks into the output directory (another rank could see the root's new files);
+  // its verdict goes to every rank, so that a refusal ends them all with it (no MPI_Abort).
   std::optional<OutputDirectory> claim;
-  if (cluster.is_root()) claim.emplace("--out", o.out, "select", o.force, spec.inputs);
-  if (cluster.is_root() && !o.resume && fs::exists(fs::path(o.out) / "outcomes.csv"))
-    throw InvalidArgument((fs::path(o.out) / "outcomes.csv").string() +
-                          " exists: continue the search with --resume, or choose another --out");
+  parallel::broadcast_checked(cluster, [&] {
+    claim.emplace("--out", o.out, "select", o.force, spec.inputs);
+    if (!o.resume && fs::exists(fs::path(o.out) / "outcomes.csv"))
+      throw InvalidArgument((fs::path(o.out) / "outcomes.csv").string() +
+                            " exists: continue the search with --resume, or choose another --out");
+    return std::string();
+  });
   const fs::path out = o.out;
   selection::SearchOptions run;
   run.out = out;

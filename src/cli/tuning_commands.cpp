@@ -129,12 +129,16 @@ int tune(const TuneOptions& o) {
   const tuning::StudySpec spec = config::load_study(o.study);
   const fs::path out = o.out;
   const parallel::Cluster& cluster = parallel::Cluster::world();
-  // Only the root looks into the output directory: another rank could see the root's new files.
+  // Only the root looks into the output directory (another rank could see the root's new files);
+  // its verdict goes to every rank, so that a refusal ends them all with it (no MPI_Abort).
   std::optional<OutputDirectory> claim;
-  if (cluster.is_root()) claim.emplace("--out", out, "tune", o.force, spec.inputs);
-  if (cluster.is_root() && !o.resume && fs::exists(out / "evaluations.csv"))
-    throw InvalidArgument((out / "evaluations.csv").string() +
-                          " exists: continue the run with --resume, or choose another --out");
+  parallel::broadcast_checked(cluster, [&] {
+    claim.emplace("--out", out, "tune", o.force, spec.inputs);
+    if (!o.resume && fs::exists(out / "evaluations.csv"))
+      throw InvalidArgument((out / "evaluations.csv").string() +
+                            " exists: continue the run with --resume, or choose another --out");
+    return std::string();
+  });
   tuning::RunOptions run;
   run.out = out;
   run.resume = o.resume;

@@ -5,6 +5,7 @@
 
 #include <mpi.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -14,6 +15,9 @@
 
 namespace navtune::parallel {
 namespace {
+
+// Set when gather_checked or broadcast_checked rethrows a failure: every rank raised it at once.
+std::atomic<bool> collective_failure{false};
 
 // Set by the launchers before the process starts: Open MPI's mpirun, and PMIx or PMI-2 (Slurm's
 // srun --mpi=pmix / pmi2, other MPIs' launchers).
@@ -205,12 +209,15 @@ std::vector<std::string> gather_checked(const Cluster& cluster, const std::funct
     ByteReader in(all[r]);
     const bool ok = in.get<std::uint8_t>() != 0;
     std::string payload = in.text();
+    if (!ok) collective_failure = true;
     if (!ok && static_cast<int>(r) == cluster.rank()) std::rethrow_exception(own_failure);
     if (!ok) rethrow_failure(payload, "rank " + std::to_string(r) + " failed");
     out.push_back(std::move(payload));
   }
   return out;
 }
+
+bool failure_was_collective() { return collective_failure; }
 
 std::string broadcast_checked(const Cluster& cluster, const std::function<std::string()>& work) {
   if (!cluster.distributed()) return work();
@@ -229,6 +236,7 @@ std::string broadcast_checked(const Cluster& cluster, const std::function<std::s
   ByteReader in(all);
   const bool ok = in.get<std::uint8_t>() != 0;
   std::string payload = in.text();
+  if (!ok) collective_failure = true;
   if (!ok && own_failure) std::rethrow_exception(own_failure);
   if (!ok) rethrow_failure(payload, "rank 0 failed");
   return payload;

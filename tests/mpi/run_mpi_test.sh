@@ -4,7 +4,8 @@
 # files. Every run gets its own directory holding copies of the configurations, so that the paths
 # the outputs name (the study file as given, --out) are the same in every run.
 #   run_mpi_test.sh NAVTUNE SOURCE_DIR WORK_DIR CASE
-# CASE: select-2, select-3, select-metric-2, tune-2, tune-3, tune-resume, simulate-on-root, resume-after-failure, resume-after-kill
+# CASE: select-2, select-3, select-metric-2, tune-2, tune-3, tune-resume, simulate-on-root, resume-after-failure,
+#       resume-after-kill, refused-out
 set -euo pipefail
 NAVTUNE="$1" SOURCE="$2" WORK="$3" CASE="$4"
 # CI runs as root; Open MPI refuses root without both of these.
@@ -110,6 +111,20 @@ case "$CASE" in
     sed -i 's/^| 4 | 3 | [0-9]* |/| 4 | 3 | N |/' one/out/README.md many/out/README.md
     grep -q '^| 4 | 3 | N |' many/out/README.md || { echo "FAIL: the counts row is not where expected" >&2; exit 1; }
     same one/out many/out
+    ;;
+  refused-out)
+    # An --out the root refuses (a user's directory) ends every rank with exit 2, no MPI_Abort.
+    fresh many && mkdir many/mine && echo "my notes" >many/mine/notes.md
+    set +e
+    (cd many && mpi 2 select selection.yaml --out mine -q) 2>err.txt
+    status=$?
+    set -e
+    cat err.txt >&2
+    [ "$status" -eq 2 ] || { echo "FAIL: exit $status, expected 2" >&2; exit 1; }
+    grep -q "the directory holds files navtune did not write" err.txt || { echo "FAIL: no refusal" >&2; exit 1; }
+    ! grep -q "MPI_ABORT" err.txt || { echo "FAIL: the ranks were aborted" >&2; exit 1; }
+    [ "$(cat many/mine/notes.md)" = "my notes" ] && [ "$(ls -A many/mine)" = "notes.md" ] ||
+      { echo "FAIL: the user's directory changed" >&2; exit 1; }
     ;;
   *)
     echo "unknown case $CASE" >&2

@@ -68,6 +68,10 @@ std::vector<std::string> gather_checked(const Cluster& cluster, const std::funct
 /// throws it (as gather_checked). In one process: work().
 std::string broadcast_checked(const Cluster& cluster, const std::function<std::string()>& work);
 
+/// Whether a failure was raised on every rank at once (by gather_checked or broadcast_checked):
+/// the ranks then all end with it, and none needs MPI_Abort to stop waiting.
+bool failure_was_collective();
+
 /// The bytes of a failure, for a message: its type and text (see rethrow_failure).
 std::string encode_failure(const std::exception_ptr& failure);
 /// Throws the failure `encode_failure` wrote, as an error of the same type whose message says

@@ -261,11 +261,6 @@ class ManifestReader {
   std::vector<FrameTransform> read_transforms(const Entry& entry) const {
     std::vector<FrameTransform> transforms;
     if (entry.value.IsNull()) return transforms;
-    std::map<std::string, std::string> parent_of;  // the tree so far: one parent a frame, no loop
-    const auto parent = [&](const std::string& frame) -> const std::string* {
-      const auto it = parent_of.find(frame);
-      return it == parent_of.end() ? nullptr : &it->second;
-    };
     if (!entry.value.IsSequence())
       fail(entry.value, "'transforms'", std::string("expected a list of transforms, found ") + type_name(entry.value));
     for (std::size_t i = 0; i < entry.value.size(); ++i) {
@@ -291,18 +286,19 @@ class ManifestReader {
         fail(rotation.value, key_context(context, "rotation"), "expected a unit quaternion [x, y, z, w]");
       std::copy(xyz.begin(), xyz.end(), t.translation.begin());
       std::copy(q.begin(), q.end(), t.rotation.begin());
-      switch (frame_tree_fault(t, parent)) {
-        case FrameTreeFault::second_parent:
-          fail(
-              node, context,
-              "frame '" + t.child + "' already has the parent '" + parent_of.at(t.child) + "'; a frame has one parent");
-        case FrameTreeFault::loop:
-          fail(node, context, "the transform " + t.parent + " <- " + t.child + " closes a loop of frames");
-        case FrameTreeFault::none:
-          break;
-      }
-      parent_of.emplace(t.child, t.parent);
       transforms.push_back(std::move(t));
+    }
+    // One parent a frame, no loop: reported at the transform that breaks the tree.
+    if (const auto conflict = first_frame_tree_conflict(transforms)) {
+      const FrameTransform& t = transforms[conflict->index];
+      const std::string context = "transform " + std::to_string(conflict->index + 1);
+      if (conflict->fault == FrameTreeFault::loop)
+        fail(entry.value[conflict->index], context,
+             "the transform " + t.parent + " <- " + t.child + " closes a loop of frames");
+      const auto first = std::find_if(transforms.begin(), transforms.end(),
+                                      [&](const FrameTransform& f) { return f.child == t.child; });
+      fail(entry.value[conflict->index], context,
+           "frame '" + t.child + "' already has the parent '" + first->parent + "'; a frame has one parent");
     }
     return transforms;
   }

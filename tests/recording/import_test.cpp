@@ -209,9 +209,10 @@ TEST(Import, SoniaBagsImuDvlTwistAndDepth) {
 // The ROS 2 fixtures: every type, the same log from the four storages.
 
 // The fixture joins recordings on three clocks: test2.bag's IMU and odometry (stamps from 0), its
-// GPS fixes (epoch stamps, 1.43e9 s) and the x15 part (epoch stamps, 1.51e9 s). One log of any two
-// would span more than the log loader allows, so import refuses that (below) and each clock's
-// topics are imported on their own.
+// GPS fixes (epoch stamps, 1.43e9 s) and the x15 part (epoch stamps, 1.51e9 s), all received on
+// test2's clock (its receive times from 47 s). The node's schedule runs over both stamps and
+// receive times, so the GPS and x15 topics span more than the log loader allows, alone or with
+// the others: import refuses them (below), and the test2 clock's topics import on their own.
 const char* kRos2Test2Mapping = R"(sensors:
   - {topic: /imu/data, name: imu}
   - {topic: /jackal_velocity_controller/odom, name: odom}
@@ -231,22 +232,12 @@ const char* kRos2X15Mapping = R"(sensors:
 TEST(Import, Ros2FixturesGiveTheSameLogFromEveryStorage) {
   TempDir dir("import-ros2");
   const ImportMapping mapping = mapping_text(dir, kRos2Test2Mapping);
-  const std::vector<ImportMapping> mappings = {mapping, mapping_text(dir, kRos2GpsMapping),
-                                               mapping_text(dir, kRos2X15Mapping)};
-  std::vector<ImportResult> parts;
-  for (const ImportMapping& m : mappings) parts.push_back(import_recording(fixture("ros2_test2"), m));
-  const ImportResult& db3 = parts[0];
-  const ImportResult& x15_db3 = parts[2];
-  const std::map<std::string, std::pair<std::string, std::size_t>> sensor_topic = {
-      {"imu", {"/imu/data", 0}},
-      {"odom", {"/jackal_velocity_controller/odom", 0}},
-      {"twist", {"/odom/twist", 0}},
-      {"pose", {"/odom/pose", 0}},
-      {"gps", {"/fix", 1}},
-      {"dvl", {"/provider_dvl/dvl_twist", 2}},
-      {"depth", {"/provider_dvl/dvl_pressure", 2}}};
-  for (const auto& [name, where] : sensor_topic)
-    EXPECT_EQ(sensor(parts[where.second].log, name).table.rows(), expected().ros2.at(where.first).count) << name;
+  const ImportResult db3 = import_recording(fixture("ros2_test2"), mapping);
+  for (const auto& [name, topic] : std::map<std::string, std::string>{{"imu", "/imu/data"},
+                                                                      {"odom", "/jackal_velocity_controller/odom"},
+                                                                      {"twist", "/odom/twist"},
+                                                                      {"pose", "/odom/pose"}})
+    EXPECT_EQ(sensor(db3.log, name).table.rows(), expected().ros2.at(topic).count) << name;
   EXPECT_EQ(sensor(db3.log, "twist").info.kind, log::SensorKind::Twist);
   EXPECT_EQ(sensor(db3.log, "pose").info.kind, log::SensorKind::Pose);
   ASSERT_EQ(db3.report.unmapped.size(), 4u);  // /fix, /notes and the x15 topics
@@ -265,13 +256,6 @@ TEST(Import, Ros2FixturesGiveTheSameLogFromEveryStorage) {
   EXPECT_EQ(column(sensor(db3.log, "twist"), 0, "vx"), expected_number("test2.bag", odom, 0, "twist.linear.x"));
   EXPECT_EQ(column(sensor(db3.log, "twist"), 0, "cov_vx_vx"),
             expected_number("test2.bag", odom, 0, "twist.covariance.0"));
-  // The x15 part's receive times were moved onto test2's clock; header stamps kept.
-  const std::string x15 = "x15_2017-11-18-22-17-01.bag", pressure = "/provider_dvl/dvl_pressure";
-  expect_depth_row(sensor(x15_db3.log, "depth"), 1, x15, pressure, 1);
-  EXPECT_NEAR(column(sensor(x15_db3.log, "depth"), 1, "t_receive"),
-              (expected_number(x15, pressure, 1, "receive_time_ns") + expected().ros2.at(pressure).offset_ns) * 1e-9,
-              1e-6);
-
   // /tf: odom -> base_link from the pose (the last one kept, as tf2 would) and the fixed imu_link,
   // which the fixture script stamps with the odometry's header (parent odom).
   const auto& transforms = db3.log.manifest.transforms;
@@ -288,32 +272,34 @@ TEST(Import, Ros2FixturesGiveTheSameLogFromEveryStorage) {
   EXPECT_EQ(transforms[1].rotation, (std::array<double, 4>{0.5, -0.5, -0.5, 0.5}));
 
   for (const std::string file : {"ros2_test2_zstd.mcap", "ros2_test2_lz4.mcap", "ros2_test2_none.mcap"}) {
-    for (std::size_t k = 0; k < mappings.size(); ++k) {
-      const ImportResult other = import_recording(fixture(file), mappings[k]);
-      ASSERT_EQ(other.log.sensors.size(), parts[k].log.sensors.size()) << file;
-      for (std::size_t s = 0; s < other.log.sensors.size(); ++s) {
-        EXPECT_EQ(other.log.sensors[s].table.t, parts[k].log.sensors[s].table.t) << file << " " << s;
-        EXPECT_EQ(other.log.sensors[s].table.data, parts[k].log.sensors[s].table.data) << file << " " << s;
-      }
-      if (k == 0) {
-        EXPECT_EQ(other.log.manifest.transforms.size(), 2u) << file;
-      }
+    const ImportResult other = import_recording(fixture(file), mapping);
+    ASSERT_EQ(other.log.sensors.size(), db3.log.sensors.size()) << file;
+    for (std::size_t s = 0; s < other.log.sensors.size(); ++s) {
+      EXPECT_EQ(other.log.sensors[s].table.t, db3.log.sensors[s].table.t) << file << " " << s;
+      EXPECT_EQ(other.log.sensors[s].table.data, db3.log.sensors[s].table.data) << file << " " << s;
     }
+    EXPECT_EQ(other.log.manifest.transforms.size(), 2u) << file;
   }
 
-  // Both parts in one log: refused, as the log loader would refuse the log, at the message that
-  // ends the span.
-  try {
-    import_recording(fixture("ros2_test2"),
-                     mapping_text(dir,
-                                  "sensors:\n  - {topic: /imu/data, name: imu}\n"
-                                  "  - {topic: /provider_dvl/dvl_pressure, name: depth, pressure_unit: bar, "
-                                  "surface_pressure: 0, water_density: 997, variances: [1e-4]}\n"));
-    ADD_FAILURE() << "a log spanning two clocks imported";
-  } catch (const RecordingError& e) {
-    EXPECT_EQ(e.topic(), "/provider_dvl/dvl_pressure");
-    EXPECT_NE(std::string(e.what()).find("a log spans at most 1e+06 s"), std::string::npos) << e.what();
-  }
+  // Epoch stamps received on test2's clock, from every storage, and two clocks in one log:
+  // refused, as the log loader would refuse the log, at the message that ends the span.
+  const std::string both =
+      "sensors:\n  - {topic: /imu/data, name: imu}\n"
+      "  - {topic: /provider_dvl/dvl_pressure, name: depth, pressure_unit: bar, "
+      "surface_pressure: 0, water_density: 997, variances: [1e-4]}\n";
+  for (const std::string file : {"ros2_test2", "ros2_test2_zstd.mcap", "ros2_test2_lz4.mcap", "ros2_test2_none.mcap"})
+    for (const auto& [text, topic] :
+         std::vector<std::pair<std::string, std::string>>{{kRos2GpsMapping, "/fix"},
+                                                          {kRos2X15Mapping, "/provider_dvl/dvl_pressure"},
+                                                          {both, "/provider_dvl/dvl_pressure"}}) {
+      try {
+        import_recording(fixture(file), mapping_text(dir, text));
+        ADD_FAILURE() << file << ": a log spanning two clocks imported (" << topic << ")";
+      } catch (const RecordingError& e) {
+        EXPECT_EQ(e.topic(), topic) << file;
+        EXPECT_NE(std::string(e.what()).find("a log spans at most 1e+06 s"), std::string::npos) << e.what();
+      }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

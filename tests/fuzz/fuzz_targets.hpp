@@ -2,7 +2,7 @@
 // One entry point per parser family, shared by the libFuzzer targets (libfuzzer/, scripts/fuzz.sh)
 // and the deterministic mutation run in CTest (tests/fuzz/mutation_test.cpp):
 //   YamlConfig  every configuration loader (scenario, filter, study, experiment, tuned file,
-//               catalog, selection) on the input as a YAML file
+//               catalog, selection, import mapping) on the input as a YAML file
 //   Manifest    the measurement-log manifest parser
 //   CsvLog      the strict CSV reader in each of its modes, a sensor table, the events file
 //   Ros1Bag     a ROS 1 bag opened and read to its end (every message decoded)
@@ -17,11 +17,13 @@
 #include "navtune/config/catalog_loader.hpp"
 #include "navtune/config/experiment_loader.hpp"
 #include "navtune/config/filter_loader.hpp"
+#include "navtune/config/import_mapping_loader.hpp"
 #include "navtune/config/scenario_loader.hpp"
 #include "navtune/config/selection_loader.hpp"
 #include "navtune/config/study_loader.hpp"
 #include "navtune/config/tuned_loader.hpp"
 #include "navtune/core/error.hpp"
+#include "navtune/eval/run_filter.hpp"
 #include "navtune/log/csv_reader.hpp"
 #include "navtune/recording/reader.hpp"
 
@@ -122,6 +124,7 @@ inline void run_one(Target target, std::string_view data, const std::filesystem:
       expect_clean("load_experiment", data, [&] { config::load_experiment(file); });
       expect_clean("load_study", data, [&] { config::load_study(file); });
       expect_clean("load_selection", data, [&] { config::load_selection(file); });
+      expect_clean("load_import_mapping", data, [&] { config::load_import_mapping(file); });
       break;
     }
     case Target::Manifest: {
@@ -153,6 +156,11 @@ inline void run_one(Target target, std::string_view data, const std::filesystem:
       expect_clean("read_table_csv", data,
                    [&] { log::detail::read_table_csv(file, log::columns_for(log::SensorKind::Imu)); });
       expect_clean("read_events_csv", data, [&] { log::detail::read_events_csv(file); });
+      expect_clean("read_part_statistics", data, [&] {
+        std::vector<filter::MeasurementPart> parts;
+        std::vector<filter::PartStatistics> statistics;
+        eval::read_part_statistics(file, parts, statistics);
+      });
       break;
     }
     case Target::Ros1Bag:

@@ -176,6 +176,8 @@ LogSeeds log_seeds() {
       "# navtune 0.1.0 evaluations; inputs abc\ncandidate,period,value,has_gradient,x:Q.x,g:Q.x\n"
       "0,0,0.5,1,0.1,0.2\n1,5,inf,0,0.3,\n");
   seeds.tables.push_back("# inputs abc\nid,status\nimu-a,\"stopped, at the limit\"\n");
+  seeds.tables.push_back(
+      "part,updates,rejected,nis_sum,dof_sum\npose1,214,1,180.5,642\nimu0.orientation,4286,0,12.25,12858\n");
   return seeds;
 }
 

@@ -120,9 +120,14 @@ Rosbag2Directory read_rosbag2_directory(const std::filesystem::path& dir) {
     if (!in) throw IoError(file + ": cannot open for reading");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     // navtune's strict YAML reader: a duplicate key is refused (yaml-cpp alone keeps the first).
-    info = log::load_yaml_document(text)["rosbag2_bagfile_information"];
+    const YAML::Node document = log::load_yaml_document(text);
+    const YAML::Node bagfile = document.IsMap() ? document["rosbag2_bagfile_information"] : YAML::Node();
+    if (!bagfile || !bagfile.IsMap()) fail(0, "expected a map 'rosbag2_bagfile_information' (rosbag2 metadata)");
+    info = bagfile;
   } catch (const log::YamlError& e) {
     throw DataError(file, e.line(), (e.key().empty() ? std::string() : "'" + e.key() + "': ") + e.problem());
+  } catch (const YAML::Exception& e) {
+    fail(e.mark.line + 1, "not valid rosbag2 metadata: " + e.msg);
   }
   try {
     if (!info || !info.IsMap()) fail(0, "expected a map 'rosbag2_bagfile_information' (rosbag2 metadata)");

@@ -12,7 +12,7 @@
 //   replace OLD => NEW   the first occurrence of OLD (an error if absent)
 //   replace-all OLD => NEW
 //   append TEXT | write TEXT | copy SRC | truncate N (keep N bytes) | chop N (drop the last N
-//   bytes) | delete | mkdir
+//   bytes) | delete | mkdir | mkfifo (a named pipe: a reader that opens it blocks)
 // In TEXT, OLD and NEW: \n newline, \r carriage return, \t tab, \\ backslash, \s space (for leading blanks), \xHH
 // one byte (binary recordings), and
 // {repeat N TEXT} expands to TEXT N times. In the arguments: {out} is a path that does not
@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -180,6 +181,8 @@ void apply_edit(const fs::path& ws, const std::string& edit) {
       fs::remove_all(file);
     } else if (op == "mkdir") {
       fs::create_directories(file);
+    } else if (op == "mkfifo") {
+      if (::mkfifo(file.c_str(), 0600) != 0) throw std::runtime_error("mkfifo failed: " + file.string());
     } else {
       throw std::runtime_error("unknown edit '" + op + "'");
     }

@@ -152,12 +152,13 @@ struct EvaluateOptions {
   bool force = false;
 };
 
-// How the files run and evaluate write begin (eval/run_filter.cpp, log's estimate table,
-// eval::to_json): an existing file that begins otherwise is a user's (check_replaceable_file).
-const std::vector<std::string> kEstimateStart = {"t,x,y,z,roll,pitch,yaw,"};
-const std::vector<std::string> kPartsStart = {"part,updates,rejected,nis_sum,dof_sum\n"};
-const std::vector<std::string> kTraceStart = {"t,part,initialized,accepted,d2,m,mask,"};
-const std::vector<std::string> kMetricsStart = {"{\n  \"samples\": "};
+// How an estimate file begins: its header's time and the first state columns (an existing file
+// that begins otherwise is a user's; check_replaceable_file).
+std::string estimate_start() {
+  std::string start = "t";
+  for (std::size_t k = 0; k < 6; ++k) start += "," + log::estimate_columns()[k];
+  return start + ",";
+}
 
 }  // namespace
 
@@ -188,11 +189,11 @@ void register_filter_commands(CLI::App& app) {
     inputs.push_back(run->filter);
     check_output_file("--out", out, inputs);
     check_output_file("--out", stats_path_for(out), inputs);
-    check_replaceable_file("--out", out, kEstimateStart, run->force);
-    check_replaceable_file("--out", stats_path_for(out), kPartsStart, run->force);
+    check_replaceable_file("--out", out, {estimate_start()}, run->force);
+    check_replaceable_file("--out", stats_path_for(out), {std::string(eval::kPartStatisticsHeader) + "\n"}, run->force);
     if (!run->trace.empty()) {
       check_output_file("--trace", run->trace, inputs);
-      check_replaceable_file("--trace", run->trace, kTraceStart, run->force);
+      check_replaceable_file("--trace", run->trace, {std::string(eval::kTraceHeaderStart) + ","}, run->force);
       if (fs::path(run->trace).lexically_normal() == out.lexically_normal() ||
           fs::path(run->trace).lexically_normal() == stats_path_for(out).lexically_normal())
         throw InvalidArgument("--trace '" + run->trace + "': it is also the estimate's file; choose another");
@@ -242,7 +243,7 @@ void register_filter_commands(CLI::App& app) {
       const fs::path est = ev->estimate.empty() ? fs::path(ev->log_dir) / "estimate.csv" : fs::path(ev->estimate);
       if (ev->filter.empty()) inputs.insert(inputs.end(), {est, stats_path_for(est)});
       check_output_file("--json", ev->json, inputs);
-      check_replaceable_file("--json", ev->json, kMetricsStart, ev->force);
+      check_replaceable_file("--json", ev->json, {std::string(eval::kMetricsJsonStart)}, ev->force);
     }
     if (!log.truth)
       throw DataError((fs::path(ev->log_dir) / "truth.csv").string(), 0, "the log has no truth to evaluate against");

@@ -64,12 +64,16 @@ filter::FilterConfig with_topics(filter::FilterConfig cfg, const std::map<std::s
   return cfg;
 }
 
+// The export's first words (its first comment line): what tells it from a user's file.
+std::string rl_export_title(bool ukf) {
+  return std::string("robot_localization ") + (ukf ? "ukf" : "ekf") +
+         "_localization_node parameters exported by navtune";
+}
+
 std::string rl_export(const filter::FilterConfig& cfg, const std::string& source, bool topics = false) {
   const bool ukf = cfg.type == filter::FilterType::Ukf;
   return config::filter_to_yaml(cfg,
-                                std::string("robot_localization ") + (ukf ? "ukf" : "ekf") +
-                                    "_localization_node parameters exported by navtune " + std::string(kVersion) +
-                                    " from " + source +
+                                rl_export_title(ukf) + " " + std::string(kVersion) + " from " + source +
                                     (topics ? ".\nThe inputs name the recording's topics."
                                             : ".\nThe sensor names stand for the topics; remap them to yours."),
                                 ukf ? "ukf_filter_node" : "ekf_filter_node");
@@ -244,7 +248,7 @@ int summarise_tuned(const std::string& dir, const std::string& out_file, bool fo
     entries.push_back(std::move(e));
   }
   check_output_file("--out", out_file, filters);
-  check_replaceable_file("--out", out_file, {"# Tuned filters against"}, force);
+  check_replaceable_file("--out", out_file, {std::string(report::kTunedSummaryTitle)}, force);
   const std::string md = report::tuned_summary(entries);
   log::write_text_file_atomically(out_file, md);
   std::cout << md;
@@ -292,10 +296,7 @@ void register_tuning_commands(CLI::App& app) {
     const tuning::TunedRecord record = config::load_tuned(*in);
     const fs::path filter_file = fs::path(*in).parent_path() / record.filter_file;
     check_output_file("--out", *out, {*in, filter_file});
-    check_replaceable_file("--out", *out,
-                           {"# robot_localization ekf_localization_node parameters exported by navtune",
-                            "# robot_localization ukf_localization_node parameters exported by navtune"},
-                           *eforce);
+    check_replaceable_file("--out", *out, {"# " + rl_export_title(false), "# " + rl_export_title(true)}, *eforce);
     const filter::FilterConfig cfg = config::load_filter(filter_file);
     config::check_tuned_against_filter(*in, record, cfg, filter_file);
     const std::string text = rl_export(with_topics(cfg, record.topics), *in, !record.topics.empty());

@@ -121,7 +121,7 @@ double horizontal_error_at(const Metrics& m, double t) {
 }
 
 std::string to_json(const Metrics& m) {
-  std::string out = "{\n  \"samples\": " + std::to_string(m.samples) + ",\n  \"mse\": ";
+  std::string out = std::string(kMetricsJsonStart) + std::to_string(m.samples) + ",\n  \"mse\": ";
   axes_object(out, m.mse);
   out += ",\n  \"rmse\": ";
   axes_object(out, m.rmse);

@@ -33,7 +33,7 @@ FilterRun run_filter(const filter::FilterConfig& config, const log::MeasurementL
 
 void write_trace(const std::filesystem::path& path, const filter::MeasurementStream& stream,
                  const std::vector<filter::TraceRow>& trace) {
-  std::string out = "t,part,initialized,accepted,d2,m,mask";
+  std::string out(kTraceHeaderStart);
   for (const char* prefix : {"z_", "r_", "nu_", "s_"})
     for (auto name : kStateNames) out.append(",").append(prefix).append(name);
   out += "\n";
@@ -60,7 +60,7 @@ void write_trace(const std::filesystem::path& path, const filter::MeasurementStr
 
 void write_part_statistics(const std::filesystem::path& path, const filter::MeasurementStream& stream,
                            const std::vector<filter::PartStatistics>& statistics) {
-  std::string out = "part,updates,rejected,nis_sum,dof_sum\n";
+  std::string out = std::string(kPartStatisticsHeader) + "\n";
   for (std::size_t p = 0; p < stream.parts.size(); ++p) {
     const auto& s = statistics[p];
     out += stream.parts[p].name + "," + std::to_string(s.updates) + "," + std::to_string(s.rejected) + ",";

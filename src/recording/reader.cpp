@@ -130,7 +130,6 @@ Rosbag2Directory read_rosbag2_directory(const std::filesystem::path& dir) {
     fail(e.mark.line + 1, "not valid rosbag2 metadata: " + e.msg);
   }
   try {
-    if (!info || !info.IsMap()) fail(0, "expected a map 'rosbag2_bagfile_information' (rosbag2 metadata)");
     const auto line = [](const YAML::Node& n) { return n.Mark().line + 1; };
     const std::string storage = info["storage_identifier"] ? info["storage_identifier"].as<std::string>() : "";
     if (storage == "sqlite3") {

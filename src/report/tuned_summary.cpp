@@ -177,7 +177,8 @@ std::vector<ConsistencyCost> consistency_costs(const std::vector<TunedEntry>& en
 
 std::string tuned_summary(const std::vector<TunedEntry>& entries) {
   std::string md =
-      "# Tuned filters against the paper's hand-set filter\n\n"
+      std::string(kTunedSummaryTitle) +
+      "\n\n"
       "Each row is a study under `tuning/studies/` (as-run preset), tuned on its training seeds and "
       "scored on its held-out validation seeds; MSE in m² (mean over the validation seeds, ± the 95 % "
       "CI half-width of the tuned mean). \"configured\" is the paper's filter (its Q, R from the sensors' "

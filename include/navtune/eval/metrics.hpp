@@ -10,6 +10,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace navtune::eval {
@@ -66,6 +67,9 @@ double horizontal_error_at(const Metrics& metrics, double t);
 Metrics score(const std::vector<filter::EstimateRow>& estimate, const log::Table& truth,
               const std::vector<filter::MeasurementPart>& parts = {},
               const std::vector<filter::PartStatistics>& statistics = {});
+
+/// How to_json's text begins: what tells a metrics file from a user's file of the same name.
+inline constexpr std::string_view kMetricsJsonStart = "{\n  \"samples\": ";
 
 /// The metrics as JSON with keys mse, rmse, max_abs, final_position_error, nees, nis,
 /// rejected_fraction (per-axis objects keyed x..yaw; per-part objects keyed by part name),

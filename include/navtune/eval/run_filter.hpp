@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace navtune::eval {
 
@@ -31,6 +32,11 @@ std::optional<std::string> tuned_elsewhere(const filter::FilterConfig& config, c
 /// 15 states, empty where the part does not measure the state.
 void write_trace(const std::filesystem::path& path, const filter::MeasurementStream& stream,
                  const std::vector<filter::TraceRow>& trace);
+
+/// How write_trace's and write_part_statistics' files begin (their header lines): what tells
+/// them from a user's file of the same name.
+inline constexpr std::string_view kTraceHeaderStart = "t,part,initialized,accepted,d2,m,mask";
+inline constexpr std::string_view kPartStatisticsHeader = "part,updates,rejected,nis_sum,dof_sum";
 
 /// Per-part statistics beside an estimate (part, updates, rejected, nis_sum, dof_sum), so that
 /// `evaluate` can report NIS and rejections from files.

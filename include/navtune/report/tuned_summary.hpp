@@ -10,6 +10,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace navtune::report {
@@ -50,6 +51,9 @@ struct ConsistencyCost {
 /// scenario, period and validation seeds, the second tuned subject to consistency
 /// (objective.subject_to) and the first not: what consistency costs in MSE.
 std::vector<ConsistencyCost> consistency_costs(const std::vector<TunedEntry>& entries);
+
+/// The summary's first line: what tells it from a user's Markdown file of the same name.
+inline constexpr std::string_view kTunedSummaryTitle = "# Tuned filters against the paper's hand-set filter";
 
 /// The Markdown of tuning/tuned/README.md.
 std::string tuned_summary(const std::vector<TunedEntry>& entries);

@@ -213,14 +213,19 @@ TEST(Replay, DenseMeasurementsSetTheStampsAndNoTimerPredictRuns) {
   for (const auto& t : r.trace) EXPECT_TRUE(t.accepted);  // no gate configured
 }
 
-TEST(Replay, GateRejectsAnOutlierAndCountsIt) {
+// A USBL at 1 Hz for 20 s at the origin, gated at 3 sigma, with one outlier `x` in x at t = 10.
+ReplayResult gated_usbl_with_outlier(double x) {
   FilterConfig cfg;
   InputConfig in = pose_input("pose0", "usbl", mask_of({kX}));
   in.rejection = 3.0;
   cfg.inputs = {in};
   auto usbl = series("usbl", log::SensorKind::Usbl, 1, 20, {0, 0, 0});
-  usbl.table.data[10 * 3] = 1000.0;  // one gross outlier in x at t = 10
-  const ReplayResult r = replay(cfg, prepare_measurements(cfg, {usbl}), true);
+  usbl.table.data[10 * 3] = x;
+  return replay(cfg, prepare_measurements(cfg, {usbl}), true);
+}
+
+TEST(Replay, GateRejectsAnOutlierAndCountsIt) {
+  const ReplayResult r = gated_usbl_with_outlier(1000.0);  // one gross outlier
   EXPECT_EQ(r.statistics[0].rejected, 1u);
   EXPECT_FALSE(r.trace[10].accepted);
   for (const auto& row : r.estimate) EXPECT_LT(std::abs(row.state[kX]), 1e-6);
@@ -229,13 +234,7 @@ TEST(Replay, GateRejectsAnOutlierAndCountsIt) {
 // A rejected update's d^2 may overflow (an outlier of 1e200 m): the NIS sums hold the accepted
 // updates only, so they stay finite and equal the sum over the trace's accepted rows.
 TEST(Replay, RejectedUpdatesStayOutOfTheNisSums) {
-  FilterConfig cfg;
-  InputConfig in = pose_input("pose0", "usbl", mask_of({kX}));
-  in.rejection = 3.0;
-  cfg.inputs = {in};
-  auto usbl = series("usbl", log::SensorKind::Usbl, 1, 20, {0, 0, 0});
-  usbl.table.data[10 * 3] = 1e200;
-  const ReplayResult r = replay(cfg, prepare_measurements(cfg, {usbl}), true);
+  const ReplayResult r = gated_usbl_with_outlier(1e200);
   EXPECT_FALSE(std::isfinite(r.trace[10].mahalanobis_squared));
   const PartStatistics& s = r.statistics[0];
   EXPECT_EQ(s.rejected, 1u);

@@ -154,7 +154,13 @@ void check_output_file(const std::string& option, const std::filesystem::path& f
 void check_replaceable_file(const std::string& option, const std::filesystem::path& file,
                             const std::vector<std::string>& signatures, bool force) {
   std::error_code ec;
-  if (force || !std::filesystem::exists(file, ec)) return;
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) return;
+  // Opening a FIFO to read its first bytes would block: refused by what it is, --force or not.
+  if (!std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status))
+    throw InvalidArgument(option + " '" + file.string() +
+                          "': it is not a regular file (a FIFO, socket or device); expected a file name");
+  if (force) return;
   std::size_t longest = 0;
   for (const std::string& s : signatures) longest = std::max(longest, s.size());
   std::ifstream in(file, std::ios::binary);
